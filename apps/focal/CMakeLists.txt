@@ -1,0 +1,5 @@
+file(GLOB focal_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(focal_app ${focal_app_sources})
+set_target_properties(focal_app PROPERTIES OUTPUT_NAME focal)
+target_link_libraries(focal_app PRIVATE focal CLI11::CLI11)
+focal_set_warnings(focal_app)

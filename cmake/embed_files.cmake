@@ -1,0 +1,13 @@
+# Script mode helper of focal_embed_files: writes HEADER and SOURCE from FILES.
+file(WRITE ${HEADER} "#pragma once\n#include <string_view>\nnamespace ${NAMESPACE} {\n")
+file(WRITE ${SOURCE} "#include \"${HEADER}\"\nnamespace ${NAMESPACE} {\n")
+foreach(f ${FILES})
+  get_filename_component(name ${f} NAME)
+  string(MAKE_C_IDENTIFIER ${name} id)
+  file(READ ${f} hex HEX)
+  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
+  file(APPEND ${HEADER} "std::string_view ${id}();\n")
+  file(APPEND ${SOURCE} "static const char k_${id}[] = {${bytes} 0};\nstd::string_view ${id}() { return {k_${id}, sizeof(k_${id}) - 1}; }\n")
+endforeach()
+file(APPEND ${HEADER} "} // namespace ${NAMESPACE}\n")
+file(APPEND ${SOURCE} "} // namespace ${NAMESPACE}\n")

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine: install what is missing, build (release) and
+# render the built-in demo to demo.png.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+bash scripts/install-deps.sh
+cmake --preset release
+cmake --build --preset release
+./build/release/apps/focal/focal render --demo -o demo.png
+echo "demo: wrote $(pwd)/demo.png"

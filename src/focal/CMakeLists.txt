@@ -1,0 +1,43 @@
+# The focal library, split by module so each can be built and tested on its own.
+# Sources are listed by directory: one concept per file, one directory per pipeline stage.
+function(focal_module name)
+  cmake_parse_arguments(ARG "" "" "DIRS;DEPS" ${ARGN})
+  set(sources)
+  foreach(dir ${ARG_DIRS})
+    file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+    list(APPEND sources ${dir_sources})
+  endforeach()
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  focal_set_warnings(${name})
+endfunction()
+
+# core maths, volume model, camera, renderer interface and shared render maths
+focal_module(focal_core DIRS core volume camera render DEPS glm::glm TBB::tbb fmt::fmt)
+
+# readers and writers: volumes (ITK ImageIO), images (libpng, OpenEXR), scene files (JSON)
+focal_module(focal_io DIRS io DEPS focal_core ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR
+             nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_include_directories(focal_io PRIVATE ${ITK_INCLUDE_DIRS})
+
+# CPU slice renderer and the thin-lens reference
+focal_module(focal_cpu DIRS backends/cpu backends/reference DEPS focal_core)
+
+set(backend_deps focal_cpu)
+if(FOCAL_BUILD_GL)
+  focal_module(focal_gl DIRS backends/gl DEPS focal_core PkgConfig::EPOXY OpenGL::EGL)
+  file(GLOB shaders CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.vert
+       ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.frag)
+  if(shaders)
+    focal_embed_files(TARGET focal_gl NAMESPACE focal::gl::shaders FILES ${shaders})
+  endif()
+  target_compile_definitions(focal_gl PUBLIC FOCAL_HAS_GL=1)
+  list(APPEND backend_deps focal_gl)
+endif()
+
+# make_renderer(): the one factory over the backends
+focal_module(focal_backends DIRS backends DEPS ${backend_deps})
+
+add_library(focal INTERFACE)
+target_link_libraries(focal INTERFACE focal_backends focal_io)

@@ -1,0 +1,11 @@
+#pragma once
+// Thin-lens Monte Carlo reference (DESIGN §6): ground truth for both DOF modes.
+#include <memory>
+
+#include <focal/render/renderer.h>
+
+namespace focal::reference {
+
+std::unique_ptr<Renderer> make_reference_renderer();
+
+} // namespace focal::reference

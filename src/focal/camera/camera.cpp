@@ -1,0 +1,74 @@
+#include <focal/camera/camera.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+namespace focal {
+
+View View::make(const Camera& camera, int width, int height) {
+  View v;
+  v.eye = camera.eye;
+  const glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
+  const glm::dvec3 right = glm::normalize(glm::cross(forward, camera.up));
+  const glm::dvec3 up = glm::cross(right, forward);
+  // rows of the rotation are the view axes expressed in world space
+  v.world_to_view_rot = glm::transpose(glm::dmat3(right, up, -forward));
+  v.width = width;
+  v.height = height;
+  v.tan_half_fov = std::tan(camera.fov_y * std::numbers::pi / 360.0);
+  v.aspect = static_cast<double>(width) / static_cast<double>(height);
+  v.pixels_per_unit = (height * 0.5) / v.tan_half_fov;
+  return v;
+}
+
+glm::dvec3 View::to_world(glm::dvec3 view) const {
+  return eye + glm::transpose(world_to_view_rot) * view;
+}
+
+glm::dvec3 View::pixel_dir(double x, double y) const {
+  const double ndc_x = 2.0 * (x + 0.5) / width - 1.0;
+  const double ndc_y = 1.0 - 2.0 * (y + 0.5) / height;
+  return {ndc_x * tan_half_fov * aspect, ndc_y * tan_half_fov, -1.0};
+}
+
+glm::dvec2 View::project(glm::dvec3 p) const {
+  const double z = -p.z;
+  const double ndc_x = p.x / (z * tan_half_fov * aspect);
+  const double ndc_y = p.y / (z * tan_half_fov);
+  // inverse of pixel_dir with the +0.5 centre convention: continuous coordinate of centres
+  return {(ndc_x + 1.0) * 0.5 * width, (1.0 - ndc_y) * 0.5 * height};
+}
+
+Camera fit_camera(const std::array<glm::dvec3, 8>& corners, NamedView view, double fov_y, double aspect) {
+  glm::dvec3 lo = corners[0], hi = corners[0];
+  for (const auto& c : corners) {
+    lo = glm::min(lo, c);
+    hi = glm::max(hi, c);
+  }
+  const glm::dvec3 center = 0.5 * (lo + hi);
+  const double radius = 0.5 * glm::length(hi - lo);
+  glm::dvec3 dir{0.0, 1.0, 0.0}, up{0.0, 0.0, 1.0};
+  switch (view) {
+  case NamedView::anterior: dir = {0, 1, 0}; break;
+  case NamedView::posterior: dir = {0, -1, 0}; break;
+  case NamedView::left: dir = {-1, 0, 0}; break;
+  case NamedView::right: dir = {1, 0, 0}; break;
+  case NamedView::superior: dir = {0, 0, 1}, up = {0, 1, 0}; break;
+  case NamedView::inferior: dir = {0, 0, -1}, up = {0, 1, 0}; break;
+  }
+  const double half = fov_y * std::numbers::pi / 360.0;
+  const double half_x = std::atan(std::tan(half) * aspect);
+  const double distance = radius / std::sin(std::min(half, half_x)) * 1.02;
+  Camera cam;
+  cam.target = center;
+  cam.eye = center + dir * distance;
+  cam.up = up;
+  cam.fov_y = fov_y;
+  return cam;
+}
+
+} // namespace focal

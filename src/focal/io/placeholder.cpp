@@ -1,0 +1,1 @@
+// Temporary: keeps focal_io non-empty until the readers land.

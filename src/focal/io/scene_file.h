@@ -1,0 +1,34 @@
+#pragma once
+// Scene files (JSON) → typed settings, with command-line overrides. Unknown keys, wrong
+// types and out-of-range values are InputErrors naming the JSON path ("dof.R: must be
+// >= 0, got -1"). docs/scene-format.md documents every key.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <focal/render/scene.h>
+
+namespace focal {
+
+/// Parses a scene file. Relative volume paths are resolved against the file's folder.
+Scene load_scene_file(const std::string& path);
+
+/// Parses a scene from JSON; `source` names it in errors; `base_dir` resolves relative paths.
+Scene parse_scene(const nlohmann::json& json, const std::string& source, const std::string& base_dir = {});
+
+/// The JSON form of a scene (round-trips through parse_scene).
+nlohmann::json scene_to_json(const Scene& scene);
+
+/// Applies "key.path=value" (e.g. "dof.R=0.6", "camera.eye=[0,0,5]"); the value is JSON,
+/// or a bare string. Errors name the key path and "command line".
+void apply_override(Scene& scene, std::string_view assignment);
+
+/// Imports a ParaView colour-map/opacity preset JSON (first preset, or the one named).
+TransferFunction import_paraview_preset(const std::string& path, const std::string& name = {});
+
+/// Writes the scene as JSON, atomically.
+void save_scene_file(const Scene& scene, const std::string& path);
+
+} // namespace focal

@@ -1,0 +1,57 @@
+#include <focal/render/circle_of_confusion.h>
+
+#include <cmath>
+
+namespace focal {
+
+double bilinear_tap_variance(double offset) {
+  const double o = std::abs(offset);
+  const double i = std::floor(o);
+  const double f = o - i;
+  return i * i + (2.0 * i + 1.0) * f;
+}
+
+double grid_filter_variance(double radius, int n) {
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) sum += bilinear_tap_variance(radius * grid_factor(i, n));
+  return sum / n;
+}
+
+double grid_radius_for_variance(double variance, int n) {
+  if (variance <= 0.0 || n < 2) return 0.0;
+  double lo = 0.0, hi = 1.0;
+  while (grid_filter_variance(hi, n) < variance) hi *= 2.0;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (grid_filter_variance(mid, n) < variance ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit) {
+  const int count = plan.slice_count();
+  SliceFilters out;
+  out.radius.assign(count, 0.0);
+  out.dilation.assign(count, 0.0);
+  for (int k = 0; k < count; ++k)
+    out.dilation[k] = coc_pixels(plan.depths[k], plan.focus_depth, dof.rate, pixels_per_unit);
+  if (dof.mode == DofMode::paper) {
+    out.radius = out.dilation;
+    return out;
+  }
+  // calibrated: walk each set towards the focal plane
+  const auto walk = [&](int begin, int end, int step) {
+    double previous = -1.0;
+    for (int k = begin; k != end; k += step) {
+      const double rho = out.dilation[k];
+      const double variance = previous < 0.0 ? 0.0 : (previous * previous - rho * rho) / 4.0;
+      out.radius[k] = grid_radius_for_variance(std::max(variance, 0.0), dof.grid);
+      previous = rho;
+    }
+  };
+  walk(0, plan.first_back, +1);               // front set: near → far
+  walk(count - 1, plan.first_back - 1, -1);   // back set: far → near
+  return out;
+}
+
+} // namespace focal

@@ -1,0 +1,42 @@
+#pragma once
+// Circle of confusion and per-slice filter radii (DESIGN §4–5; paper eqs. 4–7).
+#include <vector>
+
+#include <focal/camera/dof_settings.h>
+#include <focal/render/slicing.h>
+
+namespace focal {
+
+/// CoC radius of the slice at view depth z in pixels: ρ = R·|z − z_f| · s / z.
+inline double coc_pixels(double z, double focus_depth, double rate, double pixels_per_unit) {
+  return rate * (z > focus_depth ? z - focus_depth : focus_depth - z) * pixels_per_unit / z;
+}
+
+/// Offset factor g_i = −1 + (2i+1)/n of grid tap i (DESIGN §4).
+inline double grid_factor(int i, int n) {
+  return -1.0 + (2.0 * i + 1.0) / n;
+}
+
+/// Per-axis variance of one bilinear fetch at offset |o| = i + f about 0:
+/// v = i² + (2i+1)·f (DESIGN §5).
+double bilinear_tap_variance(double offset);
+
+/// Per-axis variance of the n×n grid of bilinear taps with radius r (offsets r·g_i).
+double grid_filter_variance(double radius, int n);
+
+/// The grid radius whose filter has per-axis variance `variance` (inverse of
+/// grid_filter_variance; monotone, found by bisection).
+double grid_radius_for_variance(double variance, int n);
+
+/// For every slice of `plan`, the radius (pixels) of the grid that blurs the buffer before
+/// the slice is composited, and the footprint dilation ρ_k.
+struct SliceFilters {
+  std::vector<double> radius;    ///< grid radius per slice
+  std::vector<double> dilation;  ///< ρ_k per slice
+};
+
+/// paper: radius = ρ_k. calibrated: radius chosen so the filter's variance (bilinear
+/// included) is (ρ_{u−1}² − ρ_u²)/4 along each set's order towards the focal plane.
+SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit);
+
+} // namespace focal

@@ -1,0 +1,50 @@
+#pragma once
+// Image and sampling settings of a render (DESIGN §3, §7).
+#include <array>
+#include <cstdint>
+#include <utility>
+
+#include <glm/vec4.hpp>
+
+#include <focal/core/enum_labels.h>
+
+namespace focal {
+
+enum class Backend { cpu, gl };
+template <> struct EnumLabels<Backend> {
+  static constexpr std::array<std::pair<Backend, std::string_view>, 2> table{{{Backend::cpu, "cpu"}, {Backend::gl, "gl"}}};
+};
+
+enum class RendererKind { slice, reference };
+template <> struct EnumLabels<RendererKind> {
+  static constexpr std::array<std::pair<RendererKind, std::string_view>, 2> table{
+      {{RendererKind::slice, "slice"}, {RendererKind::reference, "reference"}}};
+};
+
+enum class Tonemap { none, reinhard, aces };
+template <> struct EnumLabels<Tonemap> {
+  static constexpr std::array<std::pair<Tonemap, std::string_view>, 3> table{
+      {{Tonemap::none, "none"}, {Tonemap::reinhard, "reinhard"}, {Tonemap::aces, "aces"}}};
+};
+
+struct RenderSettings {
+  int width = 512;
+  int height = 512;
+  /// Distance between view-aligned slices, world units; 0: half the smallest spacing.
+  double slice_distance = 0.0;
+  glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f}; ///< straight RGBA
+  Backend backend = Backend::cpu;
+  RendererKind renderer = RendererKind::slice;
+  int lens_samples = 64;          ///< reference renderer: Monte Carlo lens samples per pixel
+  std::uint64_t seed = 1;         ///< reference renderer: fixed seed
+  Tonemap tonemap = Tonemap::none;
+  float exposure = 1.0f;
+  bool progress = false;          ///< print a progress bar on stderr (long renders)
+};
+
+/// Limits that keep a render bounded (issue: robustness).
+inline constexpr int k_max_image_size = 16384;
+inline constexpr int k_max_slices = 20000;
+inline constexpr int k_max_grid = 16;
+
+} // namespace focal

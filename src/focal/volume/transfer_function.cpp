@@ -1,0 +1,87 @@
+#include <focal/volume/transfer_function.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace focal {
+
+glm::vec4 TransferFunction1D::evaluate(double value) const {
+  if (points.empty()) return glm::vec4(0.0f);
+  if (value <= points.front().value) return points.front().rgba;
+  if (value >= points.back().value) return points.back().rgba;
+  auto hi = std::upper_bound(points.begin(), points.end(), value,
+                             [](double v, const TfPoint& p) { return v < p.value; });
+  auto lo = hi - 1;
+  const double span = hi->value - lo->value;
+  const float t = span > 0.0 ? static_cast<float>((value - lo->value) / span) : 1.0f;
+  return glm::mix(lo->rgba, hi->rgba, t);
+}
+
+float Tf2DPrimitive::weight(glm::dvec2 p) const {
+  const glm::dvec2 d = p - center;
+  switch (shape) {
+  case Tf2DShape::box:
+    return (std::abs(d.x) <= half_size.x && std::abs(d.y) <= half_size.y) ? 1.0f : 0.0f;
+  case Tf2DShape::triangle: {
+    if (p.y < 0.0 || p.y > half_size.y || half_size.y <= 0.0) return 0.0f;
+    const double half_width = half_size.x * (p.y / half_size.y);
+    if (half_width <= 0.0) return std::abs(d.x) < 1e-12 ? 1.0f : 0.0f;
+    return static_cast<float>(std::max(0.0, 1.0 - std::abs(d.x) / half_width));
+  }
+  case Tf2DShape::gaussian: {
+    const glm::dvec2 q = d / glm::max(half_size, glm::dvec2(1e-12));
+    return static_cast<float>(std::exp(-0.5 * glm::dot(q, q)));
+  }
+  }
+  return 0.0f;
+}
+
+glm::vec4 TransferFunction2D::evaluate(double value, double gradient_magnitude) const {
+  glm::vec4 sum(0.0f);
+  for (const auto& prim : primitives) {
+    const float w = prim.weight({value, gradient_magnitude});
+    sum += w * prim.rgba;
+  }
+  return glm::clamp(sum, glm::vec4(0.0f), glm::vec4(1.0f));
+}
+
+glm::vec4 TfLut::lookup(float value, float gradient_magnitude) const {
+  const float fv = static_cast<float>((value - value_min) / (value_max - value_min)) * value_bins - 0.5f;
+  const float cv = std::clamp(fv, 0.0f, static_cast<float>(value_bins - 1));
+  const int v0 = std::min(static_cast<int>(cv), value_bins - 1);
+  const int v1 = std::min(v0 + 1, value_bins - 1);
+  const float tv = cv - static_cast<float>(v0);
+  if (gradient_bins <= 1) return glm::mix(table[v0], table[v1], tv);
+  const float fg = static_cast<float>(gradient_magnitude / gradient_max) * gradient_bins - 0.5f;
+  const float cg = std::clamp(fg, 0.0f, static_cast<float>(gradient_bins - 1));
+  const int g0 = std::min(static_cast<int>(cg), gradient_bins - 1);
+  const int g1 = std::min(g0 + 1, gradient_bins - 1);
+  const float tg = cg - static_cast<float>(g0);
+  const auto at = [&](int v, int g) { return table[static_cast<std::size_t>(g) * value_bins + v]; };
+  return glm::mix(glm::mix(at(v0, g0), at(v1, g0), tv), glm::mix(at(v0, g1), at(v1, g1), tv), tg);
+}
+
+TfLut make_tf_lut(const TransferFunction& tf, double value_min, double value_max, double gradient_max,
+                  int value_bins, int gradient_bins) {
+  TfLut lut;
+  lut.value_min = value_min;
+  lut.value_max = value_max > value_min ? value_max : value_min + 1.0;
+  lut.gradient_max = gradient_max > 0.0 ? gradient_max : 1.0;
+  lut.value_bins = std::max(value_bins, 2);
+  lut.gradient_bins = tf.kind == TfKind::two_d ? std::max(gradient_bins, 2) : 1;
+  lut.table.resize(static_cast<std::size_t>(lut.value_bins) * lut.gradient_bins);
+  for (int g = 0; g < lut.gradient_bins; ++g) {
+    const double gm = (g + 0.5) / lut.gradient_bins * lut.gradient_max;
+    for (int v = 0; v < lut.value_bins; ++v) {
+      const double value = lut.value_min + (v + 0.5) / lut.value_bins * (lut.value_max - lut.value_min);
+      lut.table[static_cast<std::size_t>(g) * lut.value_bins + v] =
+          tf.kind == TfKind::two_d ? tf.tf2d.evaluate(value, gm) : tf.tf1d.evaluate(value);
+    }
+  }
+  return lut;
+}
+
+} // namespace focal

@@ -1,0 +1,85 @@
+#pragma once
+// Transfer functions (DESIGN §2): data value (and gradient magnitude) → colour, opacity.
+#include <array>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <focal/core/enum_labels.h>
+
+namespace focal {
+
+/// One control point of a 1D TF: value in data units → straight (not premultiplied) RGBA.
+struct TfPoint {
+  double value = 0.0;
+  glm::vec4 rgba{0.0f};
+};
+
+/// Piecewise-linear 1D transfer function; constant beyond the first/last points.
+struct TransferFunction1D {
+  std::vector<TfPoint> points; ///< sorted by value
+  glm::vec4 evaluate(double value) const;
+};
+
+enum class Tf2DShape { box, triangle, gaussian };
+template <> struct EnumLabels<Tf2DShape> {
+  static constexpr std::array<std::pair<Tf2DShape, std::string_view>, 3> table{
+      {{Tf2DShape::box, "box"}, {Tf2DShape::triangle, "triangle"}, {Tf2DShape::gaussian, "gaussian"}}};
+};
+
+/// A primitive over (value, gradient magnitude) in data units (Kniss-style widgets).
+/// box: `center` ± `half_size`, constant weight 1.
+/// triangle: apex at (center.x, 0), widening to ± half_size.x at gradient = half_size.y,
+///   weight falling linearly from the centre line to the edges (Kniss et al. 2002).
+/// gaussian: exp(−½ Σ ((x − center)/half_size)²).
+/// Weight × rgba (alpha scaled) is summed over primitives and clamped to [0,1].
+struct Tf2DPrimitive {
+  Tf2DShape shape = Tf2DShape::box;
+  glm::dvec2 center{0.0};
+  glm::dvec2 half_size{1.0};
+  glm::vec4 rgba{1.0f};
+  float weight(glm::dvec2 p) const;
+};
+
+struct TransferFunction2D {
+  std::vector<Tf2DPrimitive> primitives;
+  glm::vec4 evaluate(double value, double gradient_magnitude) const;
+};
+
+enum class TfKind { one_d, two_d };
+template <> struct EnumLabels<TfKind> {
+  static constexpr std::array<std::pair<TfKind, std::string_view>, 2> table{{{TfKind::one_d, "1d"}, {TfKind::two_d, "2d"}}};
+};
+
+struct TransferFunction {
+  TfKind kind = TfKind::one_d;
+  TransferFunction1D tf1d;
+  TransferFunction2D tf2d;
+  /// Length over which TF opacity is defined (world units); unset: the smallest spacing.
+  std::optional<double> reference_length;
+};
+
+/// The rasterised TF used by renderers: straight RGBA over [value_min, value_max] ×
+/// [0, gradient_max], `value_bins` × `gradient_bins` entries (gradient_bins = 1 for 1D),
+/// sampled at bin centres and looked up with linear interpolation.
+struct TfLut {
+  int value_bins = 0;
+  int gradient_bins = 1;
+  double value_min = 0.0, value_max = 1.0;
+  double gradient_max = 1.0;
+  std::vector<glm::vec4> table; ///< value fastest
+
+  bool is_2d() const { return gradient_bins > 1; }
+  /// Linear interpolation in the table; values outside clamp to the edge bins.
+  glm::vec4 lookup(float value, float gradient_magnitude = 0.0f) const;
+};
+
+/// Rasterises `tf` over the data range (and gradient range for 2D TFs).
+TfLut make_tf_lut(const TransferFunction& tf, double value_min, double value_max, double gradient_max,
+                  int value_bins = 1024, int gradient_bins = 256);
+
+} // namespace focal

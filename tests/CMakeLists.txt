@@ -1,0 +1,43 @@
+# One test executable per module; every TEST is its own CTest entry (gtest_discover_tests).
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(focal_test_support STATIC ${support_sources})
+target_include_directories(focal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(focal_test_support PUBLIC focal_core GTest::gtest)
+target_compile_definitions(focal_test_support PUBLIC
+  FOCAL_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  FOCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOCAL_BINARY="$<TARGET_FILE:focal_app>")
+focal_set_warnings(focal_test_support)
+
+# focal_test_module(<dir> LIBS <libs...> [LABELS <labels...>] [TIMEOUT s])
+function(focal_test_module dir)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "LIBS;LABELS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target ${dir}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE focal_test_support ${ARG_LIBS} GTest::gtest_main)
+  focal_set_warnings(${target})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${target} TEST_PREFIX "${dir}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${dir};${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+focal_test_module(core LIBS focal_core)
+focal_test_module(volume LIBS focal_core)
+focal_test_module(render LIBS focal_core)
+focal_test_module(io LIBS focal_io)
+focal_test_module(cpu LIBS focal_cpu focal_io)
+focal_test_module(reference LIBS focal_cpu focal_io)
+if(FOCAL_BUILD_GL)
+  focal_test_module(gl LIBS focal_gl focal_cpu focal_io LABELS gpu)
+endif()
+focal_test_module(cli LIBS focal_io LABELS cli)
+if(TARGET cli_tests)
+  add_dependencies(cli_tests focal_app)
+endif()
