@@ -4,9 +4,7 @@
 
 namespace focal::test {
 
-std::filesystem::path shared_data_dir() {
-  return std::filesystem::path(FOCAL_SHARED_DATA_DIR);
-}
+std::filesystem::path shared_data_dir() { return std::filesystem::path(FOCAL_SHARED_DATA_DIR); }
 
 std::filesystem::path shared_data_file(const std::string& name) {
   const auto p = shared_data_dir() / name;

@@ -17,6 +17,6 @@ std::filesystem::path temp_dir(const std::string& name);
 } // namespace focal::test
 
 /// Skips the current test when a file of ../shared/data is missing.
-#define FOCAL_REQUIRE_SHARED_DATA(path_var, name)                                                              \
-  const auto path_var = ::focal::test::shared_data_file(name);                                                 \
+#define FOCAL_REQUIRE_SHARED_DATA(path_var, name)                                                                      \
+  const auto path_var = ::focal::test::shared_data_file(name);                                                         \
   if (path_var.empty()) GTEST_SKIP() << "../shared/data/" << (name) << " is absent: skipping the real-data test"

@@ -25,9 +25,7 @@ View View::make(const Camera& camera, int width, int height) {
   return v;
 }
 
-glm::dvec3 View::to_world(glm::dvec3 view) const {
-  return eye + glm::transpose(world_to_view_rot) * view;
-}
+glm::dvec3 View::to_world(glm::dvec3 view) const { return eye + glm::transpose(world_to_view_rot) * view; }
 
 glm::dvec3 View::pixel_dir(double x, double y) const {
   const double ndc_x = 2.0 * (x + 0.5) / width - 1.0;

@@ -16,14 +16,14 @@ template <class A, class B> std::string values_of(const A& a, const B& b) {
 }
 } // namespace focal::detail
 
-#define FOCAL_CHECK(x)                                                                                         \
-  do {                                                                                                         \
-    if (!(x)) ::focal::detail::check_failed(#x, __FILE__, __LINE__);                                           \
+#define FOCAL_CHECK(x)                                                                                                 \
+  do {                                                                                                                 \
+    if (!(x)) ::focal::detail::check_failed(#x, __FILE__, __LINE__);                                                   \
   } while (0)
-#define FOCAL_CHECK_EQ(a, b)                                                                                   \
-  do {                                                                                                         \
-    if (!((a) == (b)))                                                                                         \
-      ::focal::detail::check_failed(#a " == " #b, __FILE__, __LINE__, ::focal::detail::values_of((a), (b)));  \
+#define FOCAL_CHECK_EQ(a, b)                                                                                           \
+  do {                                                                                                                 \
+    if (!((a) == (b)))                                                                                                 \
+      ::focal::detail::check_failed(#a " == " #b, __FILE__, __LINE__, ::focal::detail::values_of((a), (b)));           \
   } while (0)
 #ifdef NDEBUG
 #define FOCAL_DCHECK(x) ((void)0)

@@ -31,12 +31,9 @@ void set_thread_count(int threads) {
   g_arena.reset();
 }
 
-int thread_count() {
-  return arena().max_concurrency();
-}
+int thread_count() { return arena().max_concurrency(); }
 
-void parallel_for(std::int64_t count, std::int64_t grain,
-                  const std::function<void(std::int64_t, std::int64_t)>& body) {
+void parallel_for(std::int64_t count, std::int64_t grain, const std::function<void(std::int64_t, std::int64_t)>& body) {
   if (count <= 0) return;
   if (grain < 1) grain = 1;
   arena().execute([&] {

@@ -13,7 +13,8 @@ namespace focal {
 
 enum class Endian { little, big };
 template <> struct EnumLabels<Endian> {
-  static constexpr std::array<std::pair<Endian, std::string_view>, 2> table{{{Endian::little, "little"}, {Endian::big, "big"}}};
+  static constexpr std::array<std::pair<Endian, std::string_view>, 2> table{
+      {{Endian::little, "little"}, {Endian::big, "big"}}};
 };
 
 /// Explicit layout of a headerless raw file (`--dims/--type/--spacing/--endian`). Unset
@@ -27,9 +28,9 @@ struct RawLayout {
 };
 
 struct ReadOptions {
-  int frame = 0;                   ///< frame of a 4D file / time series
-  std::size_t max_memory = 0;      ///< bytes the decoded frame may take; 0: default_max_memory()
-  std::optional<RawLayout> raw;    ///< force the raw reader with this layout
+  int frame = 0;                ///< frame of a 4D file / time series
+  std::size_t max_memory = 0;   ///< bytes the decoded frame may take; 0: default_max_memory()
+  std::optional<RawLayout> raw; ///< force the raw reader with this layout
 };
 
 /// Default memory cap: half the physical RAM (documented; `--max-memory` raises it).
@@ -38,13 +39,13 @@ std::size_t default_max_memory();
 /// What a file holds, from its header alone (no voxel data read).
 struct VolumeInfo {
   std::string path;
-  std::string format;              ///< "NRRD", "NIfTI-1", "NIfTI-2", "MetaImage", "DICOM", "raw"
+  std::string format; ///< "NRRD", "NIfTI-1", "NIfTI-2", "MetaImage", "DICOM", "raw"
   VolumeGeometry geometry;
   VoxelType stored_type = VoxelType::uint8;
   int frame_count = 1;
   double rescale_slope = 1.0, rescale_intercept = 0.0;
-  std::size_t stored_bytes = 0;    ///< bytes of one frame in the file's voxel type
-  std::string compression;         ///< "none", "gzip", "bzip2", transfer syntax, ...
+  std::size_t stored_bytes = 0; ///< bytes of one frame in the file's voxel type
+  std::string compression;      ///< "none", "gzip", "bzip2", transfer syntax, ...
 };
 
 /// Reads the header of `path` (a file or a DICOM folder). Throws InputError naming the

@@ -49,8 +49,8 @@ SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double
       previous = rho;
     }
   };
-  walk(0, plan.first_back, +1);               // front set: near → far
-  walk(count - 1, plan.first_back - 1, -1);   // back set: far → near
+  walk(0, plan.first_back, +1);             // front set: near → far
+  walk(count - 1, plan.first_back - 1, -1); // back set: far → near
   return out;
 }
 

@@ -13,9 +13,7 @@ inline double coc_pixels(double z, double focus_depth, double rate, double pixel
 }
 
 /// Offset factor g_i = −1 + (2i+1)/n of grid tap i (DESIGN §4).
-inline double grid_factor(int i, int n) {
-  return -1.0 + (2.0 * i + 1.0) / n;
-}
+inline double grid_factor(int i, int n) { return -1.0 + (2.0 * i + 1.0) / n; }
 
 /// Per-axis variance of one bilinear fetch at offset |o| = i + f about 0:
 /// v = i² + (2i+1)·f (DESIGN §5).
@@ -31,8 +29,8 @@ double grid_radius_for_variance(double variance, int n);
 /// For every slice of `plan`, the radius (pixels) of the grid that blurs the buffer before
 /// the slice is composited, and the footprint dilation ρ_k.
 struct SliceFilters {
-  std::vector<double> radius;    ///< grid radius per slice
-  std::vector<double> dilation;  ///< ρ_k per slice
+  std::vector<double> radius;   ///< grid radius per slice
+  std::vector<double> dilation; ///< ρ_k per slice
 };
 
 /// paper: radius = ρ_k. calibrated: radius chosen so the filter's variance (bilinear

@@ -12,7 +12,8 @@ namespace focal {
 
 enum class Backend { cpu, gl };
 template <> struct EnumLabels<Backend> {
-  static constexpr std::array<std::pair<Backend, std::string_view>, 2> table{{{Backend::cpu, "cpu"}, {Backend::gl, "gl"}}};
+  static constexpr std::array<std::pair<Backend, std::string_view>, 2> table{
+      {{Backend::cpu, "cpu"}, {Backend::gl, "gl"}}};
 };
 
 enum class RendererKind { slice, reference };
@@ -35,11 +36,11 @@ struct RenderSettings {
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f}; ///< straight RGBA
   Backend backend = Backend::cpu;
   RendererKind renderer = RendererKind::slice;
-  int lens_samples = 64;          ///< reference renderer: Monte Carlo lens samples per pixel
-  std::uint64_t seed = 1;         ///< reference renderer: fixed seed
+  int lens_samples = 64;  ///< reference renderer: Monte Carlo lens samples per pixel
+  std::uint64_t seed = 1; ///< reference renderer: fixed seed
   Tonemap tonemap = Tonemap::none;
   float exposure = 1.0f;
-  bool progress = false;          ///< print a progress bar on stderr (long renders)
+  bool progress = false; ///< print a progress bar on stderr (long renders)
 };
 
 /// Limits that keep a render bounded (issue: robustness).

@@ -14,9 +14,9 @@ namespace focal {
 
 /// Where the voxels come from.
 struct VolumeSource {
-  std::string path;      ///< file or DICOM folder; empty with `demo`
-  int frame = 0;         ///< frame of a time series
-  bool demo = false;     ///< the built-in procedural demo volume
+  std::string path;  ///< file or DICOM folder; empty with `demo`
+  int frame = 0;     ///< frame of a time series
+  bool demo = false; ///< the built-in procedural demo volume
 };
 
 struct Scene {

@@ -22,9 +22,9 @@ template <> struct EnumLabels<GradientMode> {
 
 struct ShadingSettings {
   ShadingModel model = ShadingModel::phong;
-  float ambient = 0.3f;   ///< k_a
-  float diffuse = 0.7f;   ///< k_d
-  float specular = 0.3f;  ///< k_s
+  float ambient = 0.3f;  ///< k_a
+  float diffuse = 0.7f;  ///< k_d
+  float specular = 0.3f; ///< k_s
   float shininess = 32.0f;
   GradientMode gradients = GradientMode::on_the_fly;
 };

@@ -27,13 +27,14 @@ SlicePlan plan_slices(const View& view, const VolumeGeometry& geometry, double f
   const double kmax = std::floor((zmax - focus_depth) / delta);
   const double count = kmax - kmin + 1.0;
   if (count > max_slices)
-    throw ResourceLimitError("render", "slice_distance",
-                             fmt::format("{:g} gives {:.0f} slices, more than the limit of {}", delta, count, max_slices));
+    throw ResourceLimitError(
+        "render", "slice_distance",
+        fmt::format("{:g} gives {:.0f} slices, more than the limit of {}", delta, count, max_slices));
   if (count <= 0) return plan;
   plan.depths.reserve(static_cast<std::size_t>(count));
   for (double k = kmin; k <= kmax; k += 1.0) plan.depths.push_back(focus_depth + k * delta);
-  plan.first_back = static_cast<int>(std::lower_bound(plan.depths.begin(), plan.depths.end(), focus_depth) -
-                                     plan.depths.begin());
+  plan.first_back =
+      static_cast<int>(std::lower_bound(plan.depths.begin(), plan.depths.end(), focus_depth) - plan.depths.begin());
   return plan;
 }
 

@@ -12,10 +12,10 @@
 namespace focal {
 
 struct SlicePlan {
-  double focus_depth = 0.0;    ///< z_f, view depth of the focus point
-  double delta = 1.0;          ///< Δ, world units
-  std::vector<double> depths;  ///< z_k = z_f + kΔ inside the box's depth range, near → far
-  int first_back = 0;          ///< depths[0, first_back) is the front set (z_k < z_f)
+  double focus_depth = 0.0;   ///< z_f, view depth of the focus point
+  double delta = 1.0;         ///< Δ, world units
+  std::vector<double> depths; ///< z_k = z_f + kΔ inside the box's depth range, near → far
+  int first_back = 0;         ///< depths[0, first_back) is the front set (z_k < z_f)
   int slice_count() const { return static_cast<int>(depths.size()); }
 };
 
@@ -30,8 +30,8 @@ SlicePlan plan_slices(const View& view, const VolumeGeometry& geometry, double f
 /// A slice's proxy polygon in pixel coordinates (convex; plane ∩ box), as half-planes
 /// n·p + c ≤ 0 with unit n, so the polygon dilated by r is n·p + c ≤ r for every edge.
 struct SliceFootprint {
-  std::vector<glm::dvec2> vertices;  ///< pixel coordinates, counter-clockwise in the image
-  std::vector<glm::dvec3> edges;     ///< (n.x, n.y, c) per edge
+  std::vector<glm::dvec2> vertices; ///< pixel coordinates, counter-clockwise in the image
+  std::vector<glm::dvec3> edges;    ///< (n.x, n.y, c) per edge
   bool empty() const { return vertices.size() < 3; }
   /// Is the pixel centre (x+0.5, y+0.5) within `dilation` pixels of the polygon's edges?
   bool contains(double px, double py, double dilation) const;

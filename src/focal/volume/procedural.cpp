@@ -42,9 +42,10 @@ Volume make_demo_volume(int size) {
           }
           // back plate with a fine checker relief (4 mm cells) facing the camera
           {
-            const double relief = ((static_cast<int>(std::floor(p.x / 4)) + static_cast<int>(std::floor(p.z / 4))) & 1) ? 2.0 : 0.0;
-            const double sd = std::max({std::abs(p.y - 28.0) - (2.0 + relief), std::abs(p.x - 80) - 62.0,
-                                        std::abs(p.z - 80) - 62.0});
+            const double relief =
+                ((static_cast<int>(std::floor(p.x / 4)) + static_cast<int>(std::floor(p.z / 4))) & 1) ? 2.0 : 0.0;
+            const double sd =
+                std::max({std::abs(p.y - 28.0) - (2.0 + relief), std::abs(p.x - 80) - 62.0, std::abs(p.z - 80) - 62.0});
             v = std::max(v, solid(sd));
           }
           // semi-transparent cloud: a soft Gaussian blob peaking at 0.3
@@ -65,9 +66,8 @@ Scene make_demo_scene() {
   auto& tf = scene.transfer_function;
   tf.kind = TfKind::one_d;
   tf.tf1d.points = {
-      {0.00, {0.0f, 0.0f, 0.0f, 0.0f}},  {0.12, {0.2f, 0.4f, 1.0f, 0.0f}},
-      {0.24, {0.3f, 0.6f, 1.0f, 0.035f}}, {0.34, {0.3f, 0.6f, 1.0f, 0.035f}},
-      {0.45, {1.0f, 0.6f, 0.3f, 0.0f}},  {0.60, {1.0f, 0.7f, 0.4f, 1.0f}},
+      {0.00, {0.0f, 0.0f, 0.0f, 0.0f}},   {0.12, {0.2f, 0.4f, 1.0f, 0.0f}}, {0.24, {0.3f, 0.6f, 1.0f, 0.035f}},
+      {0.34, {0.3f, 0.6f, 1.0f, 0.035f}}, {0.45, {1.0f, 0.6f, 0.3f, 0.0f}}, {0.60, {1.0f, 0.7f, 0.4f, 1.0f}},
       {1.00, {1.0f, 0.95f, 0.85f, 1.0f}},
   };
   scene.shading.model = ShadingModel::phong;

@@ -12,8 +12,8 @@ glm::vec4 TransferFunction1D::evaluate(double value) const {
   if (points.empty()) return glm::vec4(0.0f);
   if (value <= points.front().value) return points.front().rgba;
   if (value >= points.back().value) return points.back().rgba;
-  auto hi = std::upper_bound(points.begin(), points.end(), value,
-                             [](double v, const TfPoint& p) { return v < p.value; });
+  auto hi =
+      std::upper_bound(points.begin(), points.end(), value, [](double v, const TfPoint& p) { return v < p.value; });
   auto lo = hi - 1;
   const double span = hi->value - lo->value;
   const float t = span > 0.0 ? static_cast<float>((value - lo->value) / span) : 1.0f;
@@ -23,8 +23,7 @@ glm::vec4 TransferFunction1D::evaluate(double value) const {
 float Tf2DPrimitive::weight(glm::dvec2 p) const {
   const glm::dvec2 d = p - center;
   switch (shape) {
-  case Tf2DShape::box:
-    return (std::abs(d.x) <= half_size.x && std::abs(d.y) <= half_size.y) ? 1.0f : 0.0f;
+  case Tf2DShape::box: return (std::abs(d.x) <= half_size.x && std::abs(d.y) <= half_size.y) ? 1.0f : 0.0f;
   case Tf2DShape::triangle: {
     if (p.y < 0.0 || p.y > half_size.y || half_size.y <= 0.0) return 0.0f;
     const double half_width = half_size.x * (p.y / half_size.y);
@@ -64,8 +63,8 @@ glm::vec4 TfLut::lookup(float value, float gradient_magnitude) const {
   return glm::mix(glm::mix(at(v0, g0), at(v1, g0), tv), glm::mix(at(v0, g1), at(v1, g1), tv), tg);
 }
 
-TfLut make_tf_lut(const TransferFunction& tf, double value_min, double value_max, double gradient_max,
-                  int value_bins, int gradient_bins) {
+TfLut make_tf_lut(const TransferFunction& tf, double value_min, double value_max, double gradient_max, int value_bins,
+                  int gradient_bins) {
   TfLut lut;
   lut.value_min = value_min;
   lut.value_max = value_max > value_min ? value_max : value_min + 1.0;

@@ -52,7 +52,8 @@ struct TransferFunction2D {
 
 enum class TfKind { one_d, two_d };
 template <> struct EnumLabels<TfKind> {
-  static constexpr std::array<std::pair<TfKind, std::string_view>, 2> table{{{TfKind::one_d, "1d"}, {TfKind::two_d, "2d"}}};
+  static constexpr std::array<std::pair<TfKind, std::string_view>, 2> table{
+      {{TfKind::one_d, "1d"}, {TfKind::two_d, "2d"}}};
 };
 
 struct TransferFunction {

@@ -12,9 +12,7 @@ std::size_t VolumeGeometry::voxel_count() const {
   return static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) * static_cast<std::size_t>(dims.z);
 }
 
-glm::dvec3 VolumeGeometry::index_to_world(glm::dvec3 ijk) const {
-  return origin + direction * (ijk * spacing);
-}
+glm::dvec3 VolumeGeometry::index_to_world(glm::dvec3 ijk) const { return origin + direction * (ijk * spacing); }
 
 glm::dvec3 VolumeGeometry::world_to_index(glm::dvec3 world) const {
   return (glm::inverse(direction) * (world - origin)) / spacing;
@@ -32,9 +30,7 @@ glm::dvec3 VolumeGeometry::world_center() const {
   return index_to_world(glm::dvec3(glm::max(dims - 1, glm::ivec3(0))) * 0.5);
 }
 
-double VolumeGeometry::min_spacing() const {
-  return std::min({spacing.x, spacing.y, spacing.z});
-}
+double VolumeGeometry::min_spacing() const { return std::min({spacing.x, spacing.y, spacing.z}); }
 
 void Volume::update_range() {
   float lo = std::numeric_limits<float>::infinity();

@@ -38,12 +38,12 @@ struct ValueRange {
 struct Volume {
   VolumeGeometry geometry;
   std::vector<float> voxels;
-  ValueRange range;                      ///< over finite voxels
+  ValueRange range;                           ///< over finite voxels
   VoxelType stored_type = VoxelType::float32; ///< the type in the file
-  std::string format;                    ///< "NRRD", "NIfTI-1", "MetaImage", "DICOM", "raw", "procedural"
+  std::string format;                         ///< "NRRD", "NIfTI-1", "MetaImage", "DICOM", "raw", "procedural"
   std::string path;
-  int frame = 0;        ///< index of this frame in a time series
-  int frame_count = 1;  ///< frames in the file (4D files)
+  int frame = 0;       ///< index of this frame in a time series
+  int frame_count = 1; ///< frames in the file (4D files)
 
   const glm::ivec3& dims() const { return geometry.dims; }
   float at(int i, int j, int k) const {

@@ -24,9 +24,7 @@ template <> struct EnumLabels<VoxelType> {
   }};
 };
 
-template <class T> struct TypeTag {
-  using type = T;
-};
+template <class T> struct TypeTag { using type = T; };
 
 /// Calls f(TypeTag<T>{}) with the C++ type of `type`: the one place that dispatches over
 /// voxel types (CONVENTIONS "Kernels").

@@ -4,12 +4,8 @@
 
 namespace focal::cpu {
 
-std::unique_ptr<Renderer> make_cpu_renderer() {
-  throw InputError("render", "backend", "not implemented yet");
-}
+std::unique_ptr<Renderer> make_cpu_renderer() { throw InputError("render", "backend", "not implemented yet"); }
 
-std::optional<glm::dvec3> pick_focus(const Scene&, const Volume&, double, double) {
-  return std::nullopt;
-}
+std::optional<glm::dvec3> pick_focus(const Scene&, const Volume&, double, double) { return std::nullopt; }
 
 } // namespace focal::cpu

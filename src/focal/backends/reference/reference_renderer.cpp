@@ -4,8 +4,6 @@
 
 namespace focal::reference {
 
-std::unique_ptr<Renderer> make_reference_renderer() {
-  throw InputError("render", "renderer", "not implemented yet");
-}
+std::unique_ptr<Renderer> make_reference_renderer() { throw InputError("render", "renderer", "not implemented yet"); }
 
 } // namespace focal::reference
