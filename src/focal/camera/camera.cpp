@@ -42,14 +42,9 @@ glm::dvec2 View::project(glm::dvec3 p) const {
 }
 
 Camera fit_camera(const std::array<glm::dvec3, 8>& corners, NamedView view, double fov_y, double aspect) {
-  glm::dvec3 lo = corners[0], hi = corners[0];
-  for (const auto& c : corners) {
-    lo = glm::min(lo, c);
-    hi = glm::max(hi, c);
-  }
-  const glm::dvec3 center = 0.5 * (lo + hi);
-  const double radius = 0.5 * glm::length(hi - lo);
-  glm::dvec3 dir{0.0, 1.0, 0.0}, up{0.0, 0.0, 1.0};
+  glm::dvec3 center(0.0);
+  for (const auto& c : corners) center += c / 8.0;
+  glm::dvec3 dir{0.0, 1.0, 0.0}, up{0.0, 0.0, 1.0}; // dir: from the target towards the eye
   switch (view) {
   case NamedView::anterior: dir = {0, 1, 0}; break;
   case NamedView::posterior: dir = {0, -1, 0}; break;
@@ -58,9 +53,18 @@ Camera fit_camera(const std::array<glm::dvec3, 8>& corners, NamedView view, doub
   case NamedView::superior: dir = {0, 0, 1}, up = {0, 1, 0}; break;
   case NamedView::inferior: dir = {0, 0, -1}, up = {0, 1, 0}; break;
   }
-  const double half = fov_y * std::numbers::pi / 360.0;
-  const double half_x = std::atan(std::tan(half) * aspect);
-  const double distance = radius / std::sin(std::min(half, half_x)) * 1.02;
+  // the nearest eye distance at which every corner projects inside the image (5 % margin)
+  const glm::dvec3 right = glm::normalize(glm::cross(-dir, up));
+  const glm::dvec3 true_up = glm::cross(right, -dir);
+  const double tan_y = std::tan(fov_y * std::numbers::pi / 360.0) * 0.95;
+  const double tan_x = tan_y * aspect;
+  double distance = 0.0;
+  for (const auto& c : corners) {
+    const glm::dvec3 d = c - center;
+    const double toward = glm::dot(d, dir);
+    distance = std::max({distance, toward + std::abs(glm::dot(d, right)) / tan_x,
+                         toward + std::abs(glm::dot(d, true_up)) / tan_y});
+  }
   Camera cam;
   cam.target = center;
   cam.eye = center + dir * distance;

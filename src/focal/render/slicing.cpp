@@ -68,6 +68,29 @@ void SliceFootprint::bounds(double dilation, int width, int height, int& x0, int
   y1 = clampi(std::ceil(hi_y + grow), 0, height);
 }
 
+bool SliceFootprint::row_span(double py, double dilation, int width, int& x0, int& x1) const {
+  x0 = x1 = 0;
+  if (empty()) return false;
+  // each edge n·p + c <= d bounds px from one side (or rejects/accepts the whole row)
+  double lo = -INFINITY, hi = INFINITY;
+  for (const auto& e : edges) {
+    const double rhs = dilation - e.z - e.y * py;
+    if (std::abs(e.x) < 1e-12) {
+      if (rhs < 0.0) return false;
+      continue;
+    }
+    const double bound = rhs / e.x;
+    if (e.x > 0.0) hi = std::min(hi, bound);
+    else lo = std::max(lo, bound);
+  }
+  if (!(lo <= hi)) return false;
+  // pixel x is inside when lo <= x + 0.5 <= hi
+  const double first = std::ceil(lo - 0.5), last = std::floor(hi - 0.5);
+  x0 = static_cast<int>(std::clamp(first, 0.0, static_cast<double>(width)));
+  x1 = static_cast<int>(std::clamp(last + 1.0, 0.0, static_cast<double>(width)));
+  return x1 > x0;
+}
+
 SliceFootprint slice_footprint(const View& view, const VolumeGeometry& geometry, double depth) {
   SliceFootprint fp;
   const auto corners = geometry.world_corners();

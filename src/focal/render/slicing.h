@@ -38,6 +38,9 @@ struct SliceFootprint {
   /// Pixel rectangle [x0,x1)×[y0,y1) covering the polygon dilated by `dilation`, clipped
   /// to the image.
   void bounds(double dilation, int width, int height, int& x0, int& y0, int& x1, int& y1) const;
+  /// The pixels [x0, x1) of the row whose centres lie at `py` (= y + 0.5) that contains()
+  /// accepts; false (and x0 = x1) when none.
+  bool row_span(double py, double dilation, int width, int& x0, int& x1) const;
 };
 
 /// The footprint of the slice at view depth `depth` (empty when the plane misses the box).

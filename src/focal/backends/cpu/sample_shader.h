@@ -1,0 +1,93 @@
+#pragma once
+// Classification and shading of one sample (DESIGN §2): value → TF → opacity correction →
+// Blinn-Phong or emission-absorption → premultiplied RGBA.
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/vec4.hpp>
+
+#include <focal/backends/cpu/volume_sampler.h>
+#include <focal/render/frame_setup.h>
+#include <focal/render/shading.h>
+
+namespace focal::cpu {
+
+class SampleShader {
+public:
+  SampleShader(const FrameSetup& frame, const ShadingSettings& shading, const Volume& volume,
+               const GradientField* precomputed)
+      : m_sampler(volume), m_lut(frame.lut), m_shading(shading), m_precomputed(precomputed),
+        m_gradient_to_world(frame.gradient_to_world), m_min_gradient(static_cast<float>(frame.min_gradient)),
+        m_inv_reference_length(static_cast<float>(1.0 / frame.reference_length)),
+        m_phong(shading.model == ShadingModel::phong), m_tf_2d(frame.lut.is_2d()) {}
+
+  const VolumeSampler& sampler() const { return m_sampler; }
+
+  /// The premultiplied sample at index coordinates u for a segment of `segment_length`
+  /// world units, lit from unit world direction `to_light` (towards the eye / lens).
+  /// Zero outside the box and for NaN/Inf data.
+  glm::vec4 shade(glm::vec3 u, glm::vec3 to_light, float segment_length) const {
+    if (!m_sampler.inside(u)) return glm::vec4(0.0f);
+    const float v = m_sampler.value(u);
+    if (!std::isfinite(v)) return glm::vec4(0.0f);
+    glm::vec4 tf(0.0f);
+    if (!m_tf_2d) {
+      tf = m_lut.lookup(v);
+      if (tf.a <= 0.0f) return glm::vec4(0.0f);
+    }
+    glm::vec3 grad(0.0f);
+    float grad_len = 0.0f;
+    if (m_phong || m_tf_2d) {
+      const glm::vec3 gi = m_precomputed ? m_precomputed->gradient(u) : m_sampler.gradient(u);
+      grad = glm::vec3(m_gradient_to_world * glm::dvec3(gi));
+      grad_len = glm::length(grad);
+      if (!std::isfinite(grad_len)) grad_len = 0.0f, grad = glm::vec3(0.0f);
+    }
+    if (m_tf_2d) {
+      tf = m_lut.lookup(v, grad_len);
+      if (tf.a <= 0.0f) return glm::vec4(0.0f);
+    }
+    // opacity correction: α = 1 − (1 − α_tf)^(ℓ/ℓ_ref)
+    const float alpha = tf.a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - tf.a, segment_length * m_inv_reference_length);
+    glm::vec3 colour(tf);
+    if (m_phong) {
+      const bool has_normal = grad_len > m_min_gradient;
+      const float n_dot_l = has_normal ? glm::dot(grad, to_light) / grad_len : 0.0f;
+      const auto [diffuse, specular] = phong_terms(m_shading, n_dot_l, has_normal);
+      colour = colour * diffuse + glm::vec3(specular);
+    }
+    return glm::vec4(colour * alpha, alpha);
+  }
+
+private:
+  VolumeSampler m_sampler;
+  const TfLut& m_lut;
+  ShadingSettings m_shading;
+  const GradientField* m_precomputed;
+  glm::dmat3 m_gradient_to_world;
+  float m_min_gradient;
+  float m_inv_reference_length;
+  bool m_phong, m_tf_2d;
+};
+
+/// Index coordinates and light direction along one image row of one slice: both are
+/// affine/constant in x, so a row is walked with additions only.
+struct RowWalk {
+  glm::dvec3 u0{0.0}, du{0.0};        ///< index coordinates at x = 0 and per pixel
+  glm::dvec3 dir0{0.0}, ddir{0.0};    ///< world ray direction (unnormalised) at x = 0 and per pixel
+
+  RowWalk(const View& view, const VolumeGeometry& geometry, double depth, int y) {
+    const glm::dvec3 d0 = view.pixel_dir(0.0, y), d1 = view.pixel_dir(1.0, y);
+    const glm::dvec3 w0 = view.to_world(depth * d0), w1 = view.to_world(depth * d1);
+    u0 = geometry.world_to_index(w0);
+    du = geometry.world_to_index(w1) - u0;
+    dir0 = w0 - view.eye;
+    ddir = (w1 - view.eye) - dir0;
+  }
+  glm::vec3 index(int x) const { return glm::vec3(u0 + static_cast<double>(x) * du); }
+  /// Unit direction from the sample towards the eye.
+  glm::vec3 to_eye(int x) const { return glm::vec3(-glm::normalize(dir0 + static_cast<double>(x) * ddir)); }
+};
+
+} // namespace focal::cpu

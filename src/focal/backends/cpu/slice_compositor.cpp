@@ -1,0 +1,114 @@
+#include <focal/backends/cpu/slice_compositor.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <focal/backends/cpu/grid_blur.h>
+#include <focal/core/parallel.h>
+
+namespace focal::cpu {
+
+namespace {
+
+constexpr int k_row_grain = 2;
+
+// The undilated footprint's span of row y, grown by one pixel: samples outside it are
+// outside the box (and shade() checks the box exactly).
+bool sample_span(const SliceFootprint& fp, int y, int width, int& x0, int& x1) {
+  return fp.row_span(y + 0.5, 1.0, width, x0, x1);
+}
+
+enum class Set { front, back };
+
+// One slice of a DOF set: D = blur(buffer) over the dilated footprint, then composite S.
+void dof_slice(Image& buffer, Image& scratch, const FrameSetup& frame, int k, int grid, Set set,
+               const SampleShader& shader, const VolumeGeometry& geometry) {
+  const View& view = frame.view;
+  const double depth = frame.plan.depths[k];
+  const SliceFootprint fp = slice_footprint(view, geometry, depth);
+  if (fp.empty()) return;
+  const double dilation = frame.filters.dilation[k];
+  const double radius = frame.filters.radius[k];
+  int bx0, by0, bx1, by1;
+  fp.bounds(dilation, view.width, view.height, bx0, by0, bx1, by1);
+  if (bx0 >= bx1 || by0 >= by1) return;
+  const bool blur = radius > 0.0 && grid > 1;
+  const BlurTaps taps = make_blur_taps(radius, grid);
+  if (blur) { // x pass over every row the y pass reads
+    const int ry0 = std::max(by0 + taps.reach_lo, 0), ry1 = std::min(by1 + taps.reach_hi, view.height);
+    parallel_for(ry1 - ry0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
+      for (std::int64_t r = a; r < b; ++r) blur_row_x(buffer, scratch, ry0 + static_cast<int>(r), bx0, bx1, taps);
+    });
+  }
+  const float segment = static_cast<float>(frame.plan.delta);
+  parallel_for(by1 - by0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
+    for (std::int64_t r = a; r < b; ++r) {
+      const int y = by0 + static_cast<int>(r);
+      int x0, x1;
+      if (!fp.row_span(y + 0.5, dilation, view.width, x0, x1)) continue;
+      int s0 = 0, s1 = 0;
+      const bool has_samples = sample_span(fp, y, view.width, s0, s1);
+      const RowWalk walk(view, geometry, depth, y);
+      for (int x = x0; x < x1; ++x) {
+        const glm::vec4 d = blur ? blur_at_y(scratch, x, y, taps) : buffer.at(x, y);
+        glm::vec4 s(0.0f);
+        if (has_samples && x >= s0 && x < s1) {
+          const float len = segment * static_cast<float>(pixel_dir_length(view, x, y));
+          s = shader.shade(walk.index(x), walk.to_eye(x), len);
+        }
+        buffer.at(x, y) = set == Set::back ? s + (1.0f - s.a) * d  // E' = S + (1 − α_S)·D
+                                           : d + (1.0f - d.a) * s; // I' = D + (1 − α_D)·S
+      }
+    }
+  });
+}
+
+} // namespace
+
+Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry) {
+  const View& view = frame.view;
+  Image out(view.width, view.height);
+  const int count = frame.plan.slice_count();
+  std::vector<SliceFootprint> footprints(count);
+  for (int k = 0; k < count; ++k) footprints[k] = slice_footprint(view, geometry, frame.plan.depths[k]);
+  const float segment = static_cast<float>(frame.plan.delta);
+  parallel_for(view.height, k_row_grain, [&](std::int64_t a, std::int64_t b) {
+    std::vector<float> seg(view.width);
+    for (std::int64_t yy = a; yy < b; ++yy) {
+      const int y = static_cast<int>(yy);
+      for (int x = 0; x < view.width; ++x) seg[x] = segment * static_cast<float>(pixel_dir_length(view, x, y));
+      glm::vec4* row = &out.pixels[static_cast<std::size_t>(y) * view.width];
+      int open_lo = 0, open_hi = view.width; // pixels not yet terminated lie in [open_lo, open_hi)
+      for (int k = 0; k < count && open_lo < open_hi; ++k) {
+        int x0, x1;
+        if (!sample_span(footprints[k], y, view.width, x0, x1)) continue;
+        x0 = std::max(x0, open_lo), x1 = std::min(x1, open_hi);
+        const RowWalk walk(view, geometry, frame.plan.depths[k], y);
+        for (int x = x0; x < x1; ++x) {
+          glm::vec4& acc = row[x];
+          if (acc.a >= k_early_termination_alpha) continue;
+          const glm::vec4 s = shader.shade(walk.index(x), walk.to_eye(x), seg[x]);
+          acc += (1.0f - acc.a) * s; // A ← A + (1 − A.α)·S
+        }
+        while (open_lo < open_hi && row[open_lo].a >= k_early_termination_alpha) ++open_lo;
+        while (open_hi > open_lo && row[open_hi - 1].a >= k_early_termination_alpha) --open_hi;
+      }
+    }
+  });
+  return out;
+}
+
+Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shader, const VolumeGeometry& geometry) {
+  const View& view = frame.view;
+  Image eye(view.width, view.height), intermediate(view.width, view.height), scratch(view.width, view.height);
+  const int count = frame.plan.slice_count();
+  const int first_back = frame.plan.first_back;
+  for (int k = count - 1; k >= first_back; --k) dof_slice(eye, scratch, frame, k, grid, Set::back, shader, geometry);
+  for (int k = 0; k < first_back; ++k) dof_slice(intermediate, scratch, frame, k, grid, Set::front, shader, geometry);
+  // F = I + (1 − I.α)·E
+  for (std::size_t i = 0; i < eye.pixels.size(); ++i)
+    eye.pixels[i] = intermediate.pixels[i] + (1.0f - intermediate.pixels[i].a) * eye.pixels[i];
+  return eye;
+}
+
+} // namespace focal::cpu

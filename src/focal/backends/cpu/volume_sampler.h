@@ -1,0 +1,92 @@
+#pragma once
+// Trilinear sampling and central-difference gradients of a float volume (DESIGN §2), in
+// continuous index coordinates (voxel centres at integers).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include <focal/volume/volume.h>
+
+namespace focal::cpu {
+
+class VolumeSampler {
+public:
+  explicit VolumeSampler(const Volume& volume)
+      : m_data(volume.voxels.data()), m_dims(volume.geometry.dims),
+        m_hi(glm::vec3(glm::max(volume.geometry.dims - 1, glm::ivec3(0)))),
+        m_inv_2h(glm::vec3(0.5 / volume.geometry.spacing)),
+        m_sy(static_cast<std::size_t>(volume.geometry.dims.x)),
+        m_sz(static_cast<std::size_t>(volume.geometry.dims.x) * volume.geometry.dims.y) {}
+
+  /// Inside the box spanned by the voxel centres (outside: transparent).
+  bool inside(glm::vec3 u) const {
+    return u.x >= 0.0f && u.y >= 0.0f && u.z >= 0.0f && u.x <= m_hi.x && u.y <= m_hi.y && u.z <= m_hi.z;
+  }
+
+  /// Trilinear value at u, which must be inside().
+  float value(glm::vec3 u) const {
+    const auto axis = [](float c, int n, int& i0, int& i1, float& f) {
+      const int i = std::min(static_cast<int>(c), n - 1);
+      i0 = i;
+      i1 = std::min(i + 1, n - 1);
+      f = c - static_cast<float>(i);
+    };
+    int x0, x1, y0, y1, z0, z1;
+    float fx, fy, fz;
+    axis(u.x, m_dims.x, x0, x1, fx);
+    axis(u.y, m_dims.y, y0, y1, fy);
+    axis(u.z, m_dims.z, z0, z1, fz);
+    const float* p = m_data;
+    const std::size_t r00 = y0 * m_sy + z0 * m_sz, r10 = y1 * m_sy + z0 * m_sz;
+    const std::size_t r01 = y0 * m_sy + z1 * m_sz, r11 = y1 * m_sy + z1 * m_sz;
+    const float c00 = p[r00 + x0] + fx * (p[r00 + x1] - p[r00 + x0]);
+    const float c10 = p[r10 + x0] + fx * (p[r10 + x1] - p[r10 + x0]);
+    const float c01 = p[r01 + x0] + fx * (p[r01 + x1] - p[r01 + x0]);
+    const float c11 = p[r11 + x0] + fx * (p[r11 + x1] - p[r11 + x0]);
+    const float c0 = c00 + fy * (c10 - c00);
+    const float c1 = c01 + fy * (c11 - c01);
+    return c0 + fz * (c1 - c0);
+  }
+
+  /// Central differences in index space at u, neighbours clamped to the box, divided by
+  /// 2·spacing: data units per world unit along each index axis.
+  glm::vec3 gradient(glm::vec3 u) const {
+    const auto at = [&](glm::vec3 q) { return value(glm::clamp(q, glm::vec3(0.0f), m_hi)); };
+    return glm::vec3(at({u.x + 1, u.y, u.z}) - at({u.x - 1, u.y, u.z}),
+                     at({u.x, u.y + 1, u.z}) - at({u.x, u.y - 1, u.z}),
+                     at({u.x, u.y, u.z + 1}) - at({u.x, u.y, u.z - 1})) *
+           m_inv_2h;
+  }
+
+private:
+  const float* m_data;
+  glm::ivec3 m_dims;
+  glm::vec3 m_hi;
+  glm::vec3 m_inv_2h;
+  std::size_t m_sy, m_sz;
+};
+
+/// Gradients precomputed at voxel centres (same central differences), fetched
+/// trilinearly: the paper's alternative to on-the-fly gradients.
+class GradientField {
+public:
+  GradientField() = default;
+  explicit GradientField(const Volume& volume);
+  bool empty() const { return m_data.empty(); }
+  /// Trilinear gradient at u (inside the box).
+  glm::vec3 gradient(glm::vec3 u) const;
+  /// The volume this field was computed from (cache key).
+  bool computed_from(const Volume& volume) const;
+
+private:
+  std::vector<glm::vec3> m_data;
+  glm::ivec3 m_dims{0};
+  std::size_t m_sy = 0, m_sz = 0;
+  const void* m_key = nullptr;
+  std::size_t m_key_size = 0;
+};
+
+} // namespace focal::cpu

@@ -1,0 +1,71 @@
+#include <focal/render/frame_setup.h>
+
+#include <cmath>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <focal/core/error.h>
+
+namespace focal {
+
+namespace {
+void require(bool ok, const char* parameter, const std::string& message) {
+  if (!ok) throw InputError("render", parameter, message);
+}
+bool finite3(glm::dvec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+} // namespace
+
+double gradient_magnitude_limit(const Volume& volume) {
+  const double span = volume.range.max - volume.range.min;
+  return std::sqrt(3.0) * (span > 0.0 ? span : 1.0) / (2.0 * volume.geometry.min_spacing());
+}
+
+double pixel_dir_length(const View& view, double x, double y) {
+  return glm::length(view.pixel_dir(x, y));
+}
+
+FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
+  const auto& r = scene.render;
+  require(r.width >= 1 && r.width <= k_max_image_size, "render.width",
+          fmt::format("must be in [1, {}], got {}", k_max_image_size, r.width));
+  require(r.height >= 1 && r.height <= k_max_image_size, "render.height",
+          fmt::format("must be in [1, {}], got {}", k_max_image_size, r.height));
+  require(std::isfinite(r.slice_distance) && r.slice_distance >= 0.0, "render.slice_distance",
+          fmt::format("must be finite and >= 0 (0: automatic), got {}", r.slice_distance));
+  require(volume.geometry.voxel_count() > 0, "volume", "the volume has no voxels");
+  const Camera camera = resolve_camera(scene, volume);
+  require(finite3(camera.eye) && finite3(camera.target) && finite3(camera.up), "camera", "eye, target and up must be finite");
+  require(glm::length(camera.target - camera.eye) > 0.0, "camera.eye", "must differ from camera.target");
+  require(glm::length(glm::cross(camera.target - camera.eye, camera.up)) > 1e-9 * glm::length(camera.target - camera.eye),
+          "camera.up", "must not be parallel to the view direction");
+  require(camera.fov_y > 0.0 && camera.fov_y < 180.0, "camera.fov_y",
+          fmt::format("must be in (0, 180) degrees, got {}", camera.fov_y));
+  const auto& dof = scene.dof;
+  require(std::isfinite(dof.rate) && dof.rate >= 0.0, "dof.R", fmt::format("must be >= 0, got {}", dof.rate));
+  require(dof.grid >= 1 && dof.grid <= k_max_grid, "dof.grid",
+          fmt::format("must be in [1, {}], got {}", k_max_grid, dof.grid));
+
+  FrameSetup f;
+  f.view = View::make(camera, r.width, r.height);
+  f.focus = resolve_focus(scene, volume);
+  require(finite3(f.focus), "dof.focus", "must be finite");
+  const double focus_depth = f.view.depth(f.focus);
+  require(focus_depth > 0.0, "dof.focus",
+          fmt::format("is behind the camera (view depth {:.4g}); focus on a point in front of it", focus_depth));
+  const double delta = resolve_slice_distance(scene, volume);
+  f.plan = plan_slices(f.view, volume.geometry, focus_depth, delta, k_max_slices);
+  f.dof = dof.enabled;
+  if (f.dof) f.filters = slice_filters(f.plan, dof, f.view.pixels_per_unit);
+  f.needs_gradient = scene.shading.model == ShadingModel::phong || scene.transfer_function.kind == TfKind::two_d;
+  f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
+  f.reference_length = resolve_reference_length(scene, volume);
+  const double span = volume.range.max - volume.range.min;
+  f.min_gradient = k_min_gradient_fraction * (span > 0.0 ? span : 1.0) / volume.geometry.min_spacing();
+  f.gradient_to_world = glm::inverse(glm::transpose(volume.geometry.direction));
+  return f;
+}
+
+} // namespace focal
