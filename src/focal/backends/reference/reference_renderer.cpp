@@ -1,9 +1,120 @@
 #include <focal/backends/reference/reference_renderer.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+
+#include <focal/backends/cpu/sample_shader.h>
+#include <focal/backends/cpu/slice_compositor.h>
+#include <focal/backends/reference/lens_sampling.h>
 #include <focal/core/error.h>
+#include <focal/core/parallel.h>
+#include <focal/render/frame_setup.h>
 
 namespace focal::reference {
 
-std::unique_ptr<Renderer> make_reference_renderer() { throw InputError("render", "renderer", "not implemented yet"); }
+namespace {
+
+// Range of view depths over which the ray u(z) = a + z·b (index space) is inside the box.
+bool clip_to_box(glm::dvec3 a, glm::dvec3 b, glm::dvec3 hi, double& z0, double& z1) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (std::abs(b[axis]) < 1e-15) {
+      if (a[axis] < 0.0 || a[axis] > hi[axis]) return false;
+      continue;
+    }
+    double t0 = (0.0 - a[axis]) / b[axis], t1 = (hi[axis] - a[axis]) / b[axis];
+    if (t0 > t1) std::swap(t0, t1);
+    z0 = std::max(z0, t0);
+    z1 = std::min(z1, t1);
+  }
+  return z0 <= z1;
+}
+
+class ProgressBar {
+public:
+  ProgressBar(bool enabled, int total) : m_enabled(enabled), m_total(total) {}
+  void advance() {
+    const int done = ++m_done;
+    if (!m_enabled) return;
+    const int percent = done * 100 / m_total;
+    std::lock_guard lock(m_mutex);
+    if (percent == m_last) return;
+    m_last = percent;
+    const int bar = percent / 2;
+    std::fprintf(stderr, "\rreference [%.*s%*s] %3d%%", bar, "##################################################",
+                 50 - bar, "", percent);
+    if (done == m_total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+private:
+  bool m_enabled;
+  int m_total;
+  std::atomic<int> m_done{0};
+  std::mutex m_mutex;
+  int m_last = -1;
+};
+
+class ReferenceRenderer final : public Renderer {
+public:
+  Image render(const Scene& scene, const Volume& volume) override {
+    const FrameSetup frame = prepare_frame(scene, volume);
+    if (scene.render.lens_samples < 1)
+      throw InputError("render", "render.lens_samples", "must be >= 1");
+    const cpu::SampleShader shader(frame, scene.shading, volume, nullptr);
+    const View& view = frame.view;
+    const VolumeGeometry& geometry = volume.geometry;
+    const double zf = frame.plan.focus_depth;
+    // thin lens: aperture radius a = R·z_f (paper eq. 8 gives the diameter); without DOF a pinhole
+    const double aperture = frame.dof ? scene.dof.rate * zf : 0.0;
+    const LensGrid grid(aperture > 0.0 ? scene.render.lens_samples : 1);
+    const glm::dvec3 hi = glm::dvec3(glm::max(geometry.dims - 1, glm::ivec3(0)));
+    const auto& depths = frame.plan.depths;
+    Image out(view.width, view.height);
+    ProgressBar progress(scene.render.progress, view.height);
+    parallel_for(view.height, 1, [&](std::int64_t a, std::int64_t b) {
+      for (std::int64_t yy = a; yy < b; ++yy) {
+        const int y = static_cast<int>(yy);
+        for (int x = 0; x < view.width; ++x) {
+          const glm::dvec3 q = zf * view.pixel_dir(x, y); // focal point of the pixel, view space
+          const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view.width + x;
+          glm::vec4 sum(0.0f);
+          for (int s = 0; s < grid.count(); ++s) {
+            const glm::dvec2 d = grid.sample(scene.render.seed, pixel, s) * aperture;
+            const LensRay ray(q, zf, d);
+            // in index space the ray is affine in the view depth z: u(z) = ua + z·ub
+            const glm::dvec3 ua = geometry.world_to_index(view.to_world(ray.at(0.0)));
+            const glm::dvec3 ub = geometry.world_to_index(view.to_world(ray.at(1.0))) - ua;
+            double z0 = 0.0, z1 = INFINITY;
+            if (!clip_to_box(ua, ub, hi, z0, z1)) continue;
+            const float segment = static_cast<float>(frame.plan.delta * glm::length(ray.step));
+            auto k = std::lower_bound(depths.begin(), depths.end(), z0 - 1e-9);
+            glm::vec4 acc(0.0f);
+            for (; k != depths.end() && *k <= z1 + 1e-9; ++k) {
+              const glm::dvec3 p = ray.at(*k);
+              const glm::vec3 to_light = glm::vec3(-glm::normalize(view.to_world(p) - view.eye));
+              const glm::vec4 smp = shader.shade(glm::vec3(ua + *k * ub), to_light, segment);
+              acc += (1.0f - acc.a) * smp;
+              if (acc.a >= cpu::k_early_termination_alpha) break;
+            }
+            sum += acc;
+          }
+          out.at(x, y) = sum / static_cast<float>(grid.count());
+        }
+        progress.advance();
+      }
+    });
+    return out;
+  }
+  std::string_view name() const override { return "reference"; }
+};
+
+} // namespace
+
+std::unique_ptr<Renderer> make_reference_renderer() {
+  return std::make_unique<ReferenceRenderer>();
+}
 
 } // namespace focal::reference

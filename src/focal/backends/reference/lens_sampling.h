@@ -1,0 +1,60 @@
+#pragma once
+// Stratified samples on the thin lens (DESIGN §6).
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <focal/core/rng.h>
+
+namespace focal::reference {
+
+/// Shirley–Chiu concentric map of the unit square onto the unit disk (area-preserving, so
+/// strata of the square stay strata of the disk).
+inline glm::dvec2 concentric_disk(double u, double v) {
+  const double a = 2.0 * u - 1.0, b = 2.0 * v - 1.0;
+  if (a == 0.0 && b == 0.0) return {0.0, 0.0};
+  double r, phi;
+  if (std::abs(a) > std::abs(b)) {
+    r = a;
+    phi = (std::numbers::pi / 4.0) * (b / a);
+  } else {
+    r = b;
+    phi = (std::numbers::pi / 2.0) - (std::numbers::pi / 4.0) * (a / b);
+  }
+  return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+/// The stratified grid used for K requested samples: ceil(√K) × ceil(K / ceil(√K)) strata,
+/// so at least K samples are taken and each stratum gets exactly one.
+struct LensGrid {
+  int nx = 1, ny = 1;
+  explicit LensGrid(int samples) {
+    nx = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(samples < 1 ? 1 : samples))));
+    ny = (samples + nx - 1) / nx;
+    if (ny < 1) ny = 1;
+  }
+  int count() const { return nx * ny; }
+  /// Lens sample `s` of pixel `pixel` on the unit disk, jittered in its stratum from a
+  /// hash of (seed, pixel, s): independent of threads.
+  glm::dvec2 sample(std::uint64_t seed, std::uint64_t pixel, int s) const {
+    const double jx = hash_to_unit(seed, pixel, static_cast<std::uint64_t>(s), 0);
+    const double jy = hash_to_unit(seed, pixel, static_cast<std::uint64_t>(s), 1);
+    return concentric_disk(((s % nx) + jx) / nx, ((s / nx) + jy) / ny);
+  }
+};
+
+/// A thin-lens ray in view space (DESIGN §6): from lens point l (plane z = 0) through the
+/// pixel's focal point q = z_f·dir_p; `at(z)` is its point at view depth z.
+struct LensRay {
+  glm::dvec3 lens{0.0};
+  glm::dvec3 step{0.0}; ///< (q − l) / z_f: the change per unit of view depth
+
+  LensRay(glm::dvec3 focal_point, double focus_depth, glm::dvec2 lens_point)
+      : lens(lens_point.x, lens_point.y, 0.0), step((focal_point - lens) / focus_depth) {}
+  glm::dvec3 at(double depth) const { return lens + depth * step; }
+};
+
+} // namespace focal::reference
