@@ -11,7 +11,8 @@ function(focal_embed_files)
     COMMAND ${CMAKE_COMMAND} -DHEADER=${header} -DSOURCE=${source} -DNAMESPACE=${ARG_NAMESPACE}
             "-DFILES=${ARG_FILES}" -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/embed_files.cmake
     DEPENDS ${ARG_FILES} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/embed_files.cmake
-    COMMENT "Embedding ${ARG_TARGET} files")
+    COMMENT "Embedding ${ARG_TARGET} files"
+    VERBATIM)
   target_sources(${ARG_TARGET} PRIVATE ${source} ${header})
   target_include_directories(${ARG_TARGET} PUBLIC ${out_dir})
 endfunction()

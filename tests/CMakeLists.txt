@@ -23,8 +23,10 @@ function(focal_test_module dir)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # the label list's ";" must survive gtest_discover_tests' flattening of PROPERTIES
+  string(REPLACE ";" "\\;" labels "${dir};${ARG_LABELS}")
   gtest_discover_tests(${target} TEST_PREFIX "${dir}." DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${dir};${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+                       PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT}
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
@@ -32,6 +34,10 @@ focal_test_module(core LIBS focal_core)
 focal_test_module(volume LIBS focal_core)
 focal_test_module(render LIBS focal_core)
 focal_test_module(io LIBS focal_io)
+if(TARGET io_tests)
+  target_include_directories(io_tests PRIVATE ${ITK_INCLUDE_DIRS})
+  target_link_libraries(io_tests PRIVATE ${ITK_LIBRARIES})
+endif()
 focal_test_module(cpu LIBS focal_cpu)
 focal_test_module(reference LIBS focal_cpu focal_io)
 if(FOCAL_BUILD_GL)

@@ -1,10 +1,185 @@
+// `focal info FILE`: what a volume file holds — header, geometry, value range and a
+// histogram summary — as text or `--json`. Reading the voxels is what makes the range
+// honest, so the memory cap and every reader check apply here as in `focal render`.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <focal/io/volume_reader.h>
+
 #include "commands.h"
+#include "raw_options.h"
 
 namespace focal::app {
 
+namespace {
+
+/// Counts of finite voxels in `bins` equal bins over [range.min, range.max].
+std::vector<std::size_t> histogram(const Volume& volume, int bins) {
+  std::vector<std::size_t> counts(static_cast<std::size_t>(bins), 0);
+  const double lo = volume.range.min, width = volume.range.max - volume.range.min;
+  for (float v : volume.voxels) {
+    if (!std::isfinite(v)) continue;
+    int bin = width > 0 ? static_cast<int>((v - lo) / width * bins) : 0;
+    counts[static_cast<std::size_t>(std::clamp(bin, 0, bins - 1))]++;
+  }
+  return counts;
+}
+
+/// Per-bin count and smallest value over 65536 bins: percentiles from it are exact for
+/// data with fewer distinct values than bins (all 8/16-bit data) and within range/65536
+/// otherwise, without sorting a copy of the volume.
+struct FineHistogram {
+  std::vector<std::size_t> counts;
+  std::vector<float> lowest;
+  std::size_t total = 0;
+};
+
+FineHistogram fine_histogram(const Volume& volume) {
+  constexpr int bins = 65536;
+  FineHistogram h{std::vector<std::size_t>(bins, 0), std::vector<float>(bins, INFINITY), 0};
+  const double lo = volume.range.min, width = volume.range.max - volume.range.min;
+  for (float v : volume.voxels) {
+    if (!std::isfinite(v)) continue;
+    const int bin = std::clamp(width > 0 ? static_cast<int>((v - lo) / width * bins) : 0, 0, bins - 1);
+    h.counts[static_cast<std::size_t>(bin)]++;
+    h.lowest[static_cast<std::size_t>(bin)] = std::min(h.lowest[static_cast<std::size_t>(bin)], v);
+    ++h.total;
+  }
+  return h;
+}
+
+/// Smallest value v with at least p% (0..100) of the finite voxels <= v.
+double percentile(const FineHistogram& h, double p) {
+  if (h.total == 0) return 0.0;
+  const double target = std::max(1.0, p / 100.0 * static_cast<double>(h.total));
+  std::size_t seen = 0;
+  for (std::size_t b = 0; b < h.counts.size(); ++b) {
+    seen += h.counts[b];
+    if (static_cast<double>(seen) >= target) return h.lowest[b];
+  }
+  return 0.0;
+}
+
+std::string num(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+std::string vec(const glm::dvec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
+
+struct Summary {
+  VolumeInfo info;
+  Volume volume;
+  std::size_t finite = 0, non_finite = 0;
+  double p1 = 0, p50 = 0, p99 = 0;
+  std::vector<std::size_t> bins;
+};
+
+Summary summarise(const std::string& path, const ReadOptions& options) {
+  Summary s;
+  s.info = read_volume_info(path, options);
+  s.volume = read_volume(path, options);
+  for (float v : s.volume.voxels) (std::isfinite(v) ? s.finite : s.non_finite)++;
+  const FineHistogram fine = fine_histogram(s.volume);
+  s.p1 = percentile(fine, 1);
+  s.p50 = percentile(fine, 50);
+  s.p99 = percentile(fine, 99);
+  s.bins = histogram(s.volume, 16);
+  return s;
+}
+
+void print_text(const Summary& s) {
+  const VolumeInfo& info = s.info;
+  const VolumeGeometry& g = info.geometry;
+  const glm::dvec3 extent = glm::dvec3(g.dims - 1) * g.spacing;
+  std::printf("file         %s\n", info.path.c_str());
+  std::printf("format       %s (compression: %s)\n", info.format.c_str(), info.compression.c_str());
+  std::printf("dims         %d x %d x %d voxels\n", g.dims.x, g.dims.y, g.dims.z);
+  std::printf("frames       %d (showing frame %d)\n", info.frame_count, s.volume.frame);
+  std::printf("voxel type   %s (stored), float32 in memory\n", std::string(to_string(info.stored_type)).c_str());
+  if (info.rescale_slope != 1.0 || info.rescale_intercept != 0.0)
+    std::printf("rescale      value = stored x %s + %s\n", num(info.rescale_slope).c_str(),
+                num(info.rescale_intercept).c_str());
+  std::printf("spacing      %s x %s x %s\n", num(g.spacing.x).c_str(), num(g.spacing.y).c_str(),
+              num(g.spacing.z).c_str());
+  std::printf("extent       %s x %s x %s (voxel centre to centre)\n", num(extent.x).c_str(), num(extent.y).c_str(),
+              num(extent.z).c_str());
+  std::printf("origin       %s\n", vec(g.origin).c_str());
+  std::printf("direction    i %s  j %s  k %s\n", vec(g.direction[0]).c_str(), vec(g.direction[1]).c_str(),
+              vec(g.direction[2]).c_str());
+  const double stored = static_cast<double>(info.stored_bytes);
+  std::printf("bytes        %zu per frame stored (%.1f MB), %zu as float32 (%.1f MB)\n", info.stored_bytes,
+              stored / 1e6, s.volume.voxels.size() * sizeof(float),
+              static_cast<double>(s.volume.voxels.size() * sizeof(float)) / 1e6);
+  std::printf("range        %s .. %s", num(s.volume.range.min).c_str(), num(s.volume.range.max).c_str());
+  if (s.non_finite) std::printf(" (%zu NaN/Inf voxels ignored)", s.non_finite);
+  std::printf("\npercentiles  p1 %s  p50 %s  p99 %s\n", num(s.p1).c_str(), num(s.p50).c_str(), num(s.p99).c_str());
+  std::printf("histogram    16 bins over the range, %% of finite voxels\n");
+  std::size_t largest = 1;
+  for (auto c : s.bins) largest = std::max(largest, c);
+  const double width = (s.volume.range.max - s.volume.range.min) / 16.0;
+  for (std::size_t b = 0; b < s.bins.size(); ++b) {
+    const double lo = s.volume.range.min + width * static_cast<double>(b);
+    const int bar = static_cast<int>(std::lround(40.0 * static_cast<double>(s.bins[b]) / static_cast<double>(largest)));
+    const double percent = s.finite ? 100.0 * static_cast<double>(s.bins[b]) / static_cast<double>(s.finite) : 0.0;
+    std::printf("  %10s %10s %6.2f%% %s\n", num(lo).c_str(), num(lo + width).c_str(), percent,
+                std::string(static_cast<std::size_t>(bar), '#').c_str());
+  }
+}
+
+void print_json(const Summary& s) {
+  const VolumeInfo& info = s.info;
+  const VolumeGeometry& g = info.geometry;
+  const auto v3 = [](const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+  nlohmann::json j;
+  j["path"] = info.path;
+  j["format"] = info.format;
+  j["compression"] = info.compression;
+  j["dims"] = {g.dims.x, g.dims.y, g.dims.z};
+  j["frame_count"] = info.frame_count;
+  j["frame"] = s.volume.frame;
+  j["voxel_type"] = std::string(to_string(info.stored_type));
+  j["rescale"] = {{"slope", info.rescale_slope}, {"intercept", info.rescale_intercept}};
+  j["spacing"] = v3(g.spacing);
+  j["origin"] = v3(g.origin);
+  j["direction"] = {v3(g.direction[0]), v3(g.direction[1]), v3(g.direction[2])}; // columns i, j, k
+  j["stored_bytes"] = info.stored_bytes;
+  j["float_bytes"] = s.volume.voxels.size() * sizeof(float);
+  j["range"] = {{"min", s.volume.range.min}, {"max", s.volume.range.max}};
+  j["non_finite_voxels"] = s.non_finite;
+  j["percentiles"] = {{"p1", s.p1}, {"p50", s.p50}, {"p99", s.p99}};
+  j["histogram"] = {{"min", s.volume.range.min}, {"max", s.volume.range.max}, {"counts", s.bins}};
+  std::cout << j.dump(2) << "\n";
+}
+
+} // namespace
+
 Action add_info_command(CLI::App& app) {
-  app.add_subcommand("info", "(not yet implemented)");
-  return [] { return 1; };
+  auto* command = app.add_subcommand("info", "print a volume's header, geometry, value range and histogram");
+  struct State {
+    std::string path;
+    bool json = false;
+    ReadCliOptions read;
+  };
+  auto state = std::make_shared<State>();
+  command->add_option("file", state->path, "volume file (.nrrd .nhdr .nii .nii.gz .hdr .mhd .mha .raw) or DICOM folder")
+      ->required();
+  command->add_flag("--json", state->json, "print JSON instead of text");
+  add_read_options(*command, state->read);
+  return [state] {
+    const Summary s = summarise(state->path, to_read_options(state->read));
+    if (state->json) print_json(s);
+    else print_text(s);
+    return 0;
+  };
 }
 
 } // namespace focal::app

@@ -30,7 +30,9 @@ if(FOCAL_BUILD_GL)
   file(GLOB shaders CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.vert
        ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.frag)
   if(shaders)
-    focal_embed_files(TARGET focal_gl NAMESPACE focal::gl::shaders FILES ${shaders})
+    # shader_shared.h is embedded too: the loader inserts it after each #version line
+    focal_embed_files(TARGET focal_gl NAMESPACE focal::gl::shaders FILES ${shaders}
+                      ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shader_shared.h)
   endif()
   target_compile_definitions(focal_gl PUBLIC FOCAL_HAS_GL=1)
   list(APPEND backend_deps focal_gl)

@@ -1,11 +1,207 @@
 #include <focal/backends/gl/gl_renderer.h>
 
-#include <focal/core/error.h>
+#include <utility>
+#include <vector>
+
+#include <focal/backends/gl/egl_context.h>
+#include <focal/backends/gl/frame_uniforms.h>
+#include <focal/backends/gl/gl_check.h>
+#include <focal/backends/gl/render_targets.h>
+#include <focal/backends/gl/shader_program.h>
+#include <focal/backends/gl/tf_texture.h>
+#include <focal/backends/gl/volume_textures.h>
+#include <focal/render/frame_setup.h>
 
 namespace focal::gl {
 
-std::unique_ptr<Renderer> make_gl_renderer() {
-  throw InputError("render", "backend", "the GL backend is not implemented yet (use --backend cpu)");
+namespace {
+
+std::string composite_define(int composite, bool hardware_filtering) {
+  std::string d = "#define FOCAL_COMPOSITE " + std::to_string(composite) + "\n";
+  if (hardware_filtering) d += "#define FOCAL_HARDWARE_FILTER 1\n";
+  return d;
+}
+
+// One slice to draw: its index k and the pixels it covers.
+struct SliceDraw {
+  int k = 0;
+  PixelRect rect;
+};
+
+class GlRenderer final : public Renderer {
+public:
+  GlRenderer(std::shared_ptr<GlContext> context, const GlRendererOptions& options)
+      : m_context(std::move(context)), m_options(options) {
+    m_context->make_current();
+    m_source = ShaderProgram("quad.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_SOURCE, false));
+    m_back =
+        ShaderProgram("quad.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_BACK, options.hardware_filtering));
+    m_front =
+        ShaderProgram("quad.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_FRONT, options.hardware_filtering));
+    m_combine = ShaderProgram("quad.vert", "combine.frag");
+    m_gradient = ShaderProgram("quad.vert", "gradient.frag");
+    m_vertex_array = VertexArray::create();
+    FOCAL_GL_DCHECK("renderer setup");
+  }
+
+  ~GlRenderer() override {
+    try {
+      m_context->make_current(); // GL objects are deleted in the members' destructors
+    } catch (...) {
+    }
+  }
+
+  std::string_view name() const override { return "gl"; }
+
+  Image render(const Scene& scene, const Volume& volume) override {
+    m_context->make_current();
+    const FrameSetup frame = prepare_frame(scene, volume);
+    const View& view = frame.view;
+    m_targets.resize(view.width, view.height, m_options.half_float_buffers);
+    m_volume.update(volume);
+    m_tf.update(frame.lut);
+    m_frame_block.upload(make_frame_uniforms(frame, scene, volume));
+
+    glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_VOLUME);
+    glBindTexture(GL_TEXTURE_3D, m_volume.values());
+    if (frame.needs_gradient && scene.shading.gradients == GradientMode::precomputed) {
+      const GLuint gradients = m_volume.gradients(m_gradient, m_vertex_array.id());
+      glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_GRADIENTS);
+      glBindTexture(GL_TEXTURE_3D, gradients);
+    }
+    glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_TF);
+    glBindTexture(GL_TEXTURE_2D, m_tf.id());
+
+    // slices with a footprint, in plan order, and their uniform blocks
+    const int count = frame.plan.slice_count();
+    std::vector<SliceDraw> draws(static_cast<std::size_t>(count));
+    std::vector<shared::SliceUniforms> blocks(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) {
+      const SliceFootprint fp = slice_footprint(view, volume.geometry, frame.plan.depths[k]);
+      draws[k].k = k;
+      if (fp.empty()) continue;
+      const double dilation = frame.dof ? frame.filters.dilation[k] : 0.0;
+      PixelRect& r = draws[k].rect;
+      fp.bounds(dilation, view.width, view.height, r.x0, r.y0, r.x1, r.y1);
+      blocks[k] = make_slice_uniforms(frame, volume.geometry, k, fp);
+    }
+    m_slice_blocks.upload(blocks);
+
+    glViewport(0, 0, view.width, view.height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glBindVertexArray(m_vertex_array.id());
+    const int result = frame.dof ? draw_dof(frame, draws) : draw_no_dof(draws);
+
+    Image image(view.width, view.height);
+    m_targets.read(result, &image.pixels[0].x);
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return image;
+  }
+
+private:
+  void set_rect(const ShaderProgram& program, PixelRect r) const {
+    glUniform4f(program.uniform("u_rect"), static_cast<float>(r.x0), static_cast<float>(r.y0), static_cast<float>(r.x1),
+                static_cast<float>(r.y1));
+  }
+  void set_target_size(const ShaderProgram& program) const {
+    glUniform2f(program.uniform("u_target_size"), static_cast<float>(m_targets.width()),
+                static_cast<float>(m_targets.height()));
+  }
+
+  // DESIGN §3: every slice front to back, A ← A + (1 − A.α)·S, by blending.
+  int draw_no_dof(const std::vector<SliceDraw>& draws) {
+    m_targets.clear(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(0));
+    m_source.use();
+    set_target_size(m_source);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    for (const SliceDraw& d : draws) {
+      if (d.rect.empty()) continue;
+      m_slice_blocks.bind(d.k);
+      set_rect(m_source, d.rect);
+      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+      FOCAL_GL_DCHECK("no-DOF slice");
+    }
+    glDisable(GL_BLEND);
+    return 0;
+  }
+
+  // One DOF set (DESIGN §4.2–4.3) ping-ponging between targets a and b, visiting `order`:
+  // each slice reads the buffer from one and writes the other over its dilated footprint.
+  // Invariant: after each slice the two targets differ only inside the rectangle just
+  // drawn, so copying that rectangle before the next slice makes pixels the next slice
+  // does not write keep their value. Returns the target holding the result.
+  int draw_set(const ShaderProgram& program, const std::vector<SliceDraw>& draws, const std::vector<int>& order, int a,
+               int b) {
+    m_targets.clear(a);
+    m_targets.clear(b);
+    program.use();
+    set_target_size(program);
+    int current = a, next = b;
+    PixelRect last;
+    for (int k : order) {
+      const SliceDraw& d = draws[k];
+      if (d.rect.empty()) continue;
+      m_targets.copy(current, next, last);
+      glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(next));
+      glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
+      glBindTexture(GL_TEXTURE_2D, m_targets.texture(current));
+      m_slice_blocks.bind(k);
+      set_rect(program, d.rect);
+      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+      FOCAL_GL_DCHECK("DOF slice");
+      last = d.rect;
+      std::swap(current, next);
+    }
+    return current;
+  }
+
+  int draw_dof(const FrameSetup& frame, const std::vector<SliceDraw>& draws) {
+    const int count = frame.plan.slice_count(), first_back = frame.plan.first_back;
+    std::vector<int> back, front;
+    for (int k = count - 1; k >= first_back; --k) back.push_back(k); // far → near
+    for (int k = 0; k < first_back; ++k) front.push_back(k);         // near → far
+    const int eye = draw_set(m_back, draws, back, 0, 1);
+    const int spare = 1 - eye;
+    const int intermediate = draw_set(m_front, draws, front, 2, spare);
+    const int out = intermediate == 2 ? spare : 2;
+    // F = I + (1 − I.α)·E (DESIGN §4.4)
+    glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(out));
+    m_combine.use();
+    set_target_size(m_combine);
+    set_rect(m_combine, {0, 0, m_targets.width(), m_targets.height()});
+    glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
+    glBindTexture(GL_TEXTURE_2D, m_targets.texture(intermediate));
+    glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_EYE);
+    glBindTexture(GL_TEXTURE_2D, m_targets.texture(eye));
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    FOCAL_GL_DCHECK("DOF combine");
+    return out;
+  }
+
+  std::shared_ptr<GlContext> m_context; // first member: destroyed last
+  GlRendererOptions m_options;
+  ShaderProgram m_source, m_back, m_front, m_combine, m_gradient;
+  VertexArray m_vertex_array;
+  VolumeTextures m_volume;
+  TfTexture m_tf;
+  FrameBlockBuffer m_frame_block;
+  SliceBlockBuffer m_slice_blocks;
+  RenderTargets m_targets;
+};
+
+} // namespace
+
+std::unique_ptr<Renderer> make_gl_renderer(const GlRendererOptions& options) {
+  return make_gl_renderer(std::shared_ptr<GlContext>(make_egl_context()), options);
+}
+
+std::unique_ptr<Renderer> make_gl_renderer(std::shared_ptr<GlContext> context, const GlRendererOptions& options) {
+  return std::make_unique<GlRenderer>(std::move(context), options);
 }
 
 } // namespace focal::gl

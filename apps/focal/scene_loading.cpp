@@ -1,0 +1,149 @@
+#include "scene_loading.h"
+
+#include <filesystem>
+#include <fmt/format.h>
+
+#include <focal/backends/cpu/cpu_renderer.h>
+#include <focal/core/error.h>
+#include <focal/io/scene_file.h>
+#include <focal/io/volume_reader.h>
+#include <focal/volume/procedural.h>
+
+namespace focal::app {
+
+namespace {
+
+// "a,b,c" → [a,b,c] as JSON text, checking the count.
+std::string numbers_json(const std::string& option, const std::string& text, int count) {
+  std::vector<double> values;
+  std::string item;
+  std::stringstream ss(text);
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      values.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError("command line", option, fmt::format("expected {} comma-separated numbers, got \"{}\"", count, text));
+    }
+  }
+  if (static_cast<int>(values.size()) != count)
+    throw InputError("command line", option, fmt::format("expected {} comma-separated numbers, got \"{}\"", count, text));
+  return fmt::format("[{}]", fmt::join(values, ","));
+}
+
+bool is_scene_file(const std::string& path) {
+  return std::filesystem::path(path).extension() == ".json";
+}
+
+} // namespace
+
+void add_scene_options(CLI::App& cmd, SceneOptions& o) {
+  cmd.add_option("input", o.input, "Scene file (.json) or volume (NRRD, NIfTI, MetaImage, DICOM folder, raw)");
+  cmd.add_flag("--demo", o.demo, "Use the built-in procedural demo scene");
+  cmd.add_option("--set", o.sets, "Override any scene key: --set dof.R=0.6 (repeatable; value is JSON)");
+  cmd.add_option("--backend", o.backend, "cpu|gl");
+  cmd.add_option("--renderer", o.renderer, "slice|reference (thin-lens Monte Carlo ground truth)");
+  cmd.add_flag("--dof", o.dof_on, "Enable depth of field");
+  cmd.add_flag("--no-dof", o.dof_off, "Disable depth of field");
+  cmd.add_option("--dof-mode", o.dof_mode, "paper|calibrated");
+  cmd.add_option("-R,--rate", o.rate, "Circle-of-confusion rate R (paper eq. 7), >= 0");
+  cmd.add_option("--grid", o.grid, "Filter sample grid n (n x n taps)");
+  cmd.add_option("--focus", o.focus, "Focus point in world space: x,y,z");
+  cmd.add_option("--focus-pixel", o.focus_pixel,
+                 "Focus on the first point along pixel X,Y's ray where accumulated opacity reaches 0.5");
+  cmd.add_option("--slice-distance", o.slice_distance, "Distance between slices, world units (0: half the smallest spacing)");
+  cmd.add_option("--lens-samples", o.lens_samples, "Reference renderer: lens samples per pixel");
+  cmd.add_option("--tonemap", o.tonemap, "none|reinhard|aces");
+  cmd.add_option("--exposure", o.exposure, "Exposure multiplier before tone mapping");
+  cmd.add_option("--width", o.width, "Image width in pixels");
+  cmd.add_option("--height", o.height, "Image height in pixels");
+  cmd.add_option("--size", o.size, "Image size WxH (or N for N x N)");
+  cmd.add_option("--view", o.view, "Fit the camera from a named side: anterior|posterior|left|right|superior|inferior");
+  cmd.add_option("--fov", o.fov, "Vertical field of view, degrees");
+  cmd.add_option("--frame", o.frame, "Frame of a time series");
+  cmd.add_option("--max-memory", o.max_memory, "Largest decoded volume frame in bytes (default: half the RAM)");
+}
+
+Scene default_scene_for_volume(const std::string& path) {
+  const VolumeInfo info = read_volume_info(path);
+  (void)info; // header checked up front; the TF needs the value range, set in load_scene
+  Scene scene;
+  scene.volume.path = path;
+  scene.camera_fit = NamedView::anterior;
+  scene.shading.model = ShadingModel::phong;
+  return scene;
+}
+
+Volume load_volume(const Scene& scene, std::optional<std::size_t> max_memory) {
+  if (scene.volume.demo) return make_demo_volume();
+  ReadOptions options;
+  options.frame = scene.volume.frame;
+  if (max_memory) options.max_memory = *max_memory;
+  return read_volume(scene.volume.path, options);
+}
+
+LoadedScene load_scene(const SceneOptions& o) {
+  LoadedScene out;
+  Scene& scene = out.scene;
+  bool bare_volume = false;
+  if (o.demo) {
+    scene = make_demo_scene();
+  } else if (o.input.empty()) {
+    throw InputError("command line", "input", "give a scene file or a volume, or --demo");
+  } else if (is_scene_file(o.input)) {
+    scene = load_scene_file(o.input);
+  } else {
+    scene = default_scene_for_volume(o.input);
+    bare_volume = true;
+  }
+  std::vector<std::string> sets;
+  const auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
+  if (o.backend) sets.push_back("render.backend=" + quoted(*o.backend));
+  if (o.renderer) sets.push_back("render.renderer=" + quoted(*o.renderer));
+  if (o.dof_on) sets.push_back("dof.enabled=true");
+  if (o.dof_off) sets.push_back("dof.enabled=false");
+  if (o.dof_mode) sets.push_back("dof.mode=" + quoted(*o.dof_mode));
+  if (o.rate) sets.push_back(fmt::format("dof.R={}", *o.rate));
+  if (o.grid) sets.push_back(fmt::format("dof.grid={}", *o.grid));
+  if (o.focus) sets.push_back("dof.focus=" + numbers_json("--focus", *o.focus, 3));
+  if (o.slice_distance) sets.push_back(fmt::format("render.slice_distance={}", *o.slice_distance));
+  if (o.lens_samples) sets.push_back(fmt::format("render.lens_samples={}", *o.lens_samples));
+  if (o.tonemap) sets.push_back("render.tonemap=" + quoted(*o.tonemap));
+  if (o.exposure) sets.push_back(fmt::format("render.exposure={}", *o.exposure));
+  if (o.size) {
+    const auto x = o.size->find('x');
+    const std::string w = o.size->substr(0, x), h = x == std::string::npos ? w : o.size->substr(x + 1);
+    sets.push_back("render.width=" + w);
+    sets.push_back("render.height=" + h);
+  }
+  if (o.width) sets.push_back(fmt::format("render.width={}", *o.width));
+  if (o.height) sets.push_back(fmt::format("render.height={}", *o.height));
+  if (o.view) sets.push_back("camera.view=" + quoted(*o.view));
+  if (o.fov) sets.push_back(fmt::format("camera.fov_y={}", *o.fov));
+  if (o.frame) sets.push_back(fmt::format("volume.frame={}", *o.frame));
+  sets.insert(sets.end(), o.sets.begin(), o.sets.end());
+  for (const auto& s : sets) apply_override(scene, s);
+
+  out.volume = load_volume(scene, o.max_memory);
+  if (bare_volume) { // a grey ramp over the upper 75 % of the value range
+    const double lo = out.volume.range.min, hi = out.volume.range.max;
+    scene.transfer_function.tf1d.points = {{lo + 0.25 * (hi - lo), {1, 1, 1, 0}}, {hi, {1, 1, 1, 0.6f}}};
+  }
+  if (o.focus_pixel) {
+    const std::string xy = numbers_json("--focus-pixel", *o.focus_pixel, 2);
+    double x = 0, y = 0;
+    std::sscanf(xy.c_str(), "[%lf,%lf]", &x, &y);
+    if (x < 0 || y < 0 || x >= scene.render.width || y >= scene.render.height)
+      throw InputError("command line", "--focus-pixel",
+                       fmt::format("{},{} is outside the {}x{} image", x, y, scene.render.width, scene.render.height));
+    const auto hit = cpu::pick_focus(scene, out.volume, x, y);
+    if (!hit)
+      throw InputError("command line", "--focus-pixel",
+                       fmt::format("the ray of pixel {},{} never reaches opacity 0.5: nothing to focus on", x, y));
+    scene.dof.focus = *hit;
+  }
+  return out;
+}
+
+} // namespace focal::app

@@ -1,0 +1,48 @@
+#pragma once
+// What `render`, `bench` and `view` share: turning a positional argument (scene file or
+// volume) and command-line overrides into a Scene and its Volume.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include <focal/render/scene.h>
+#include <focal/volume/volume.h>
+
+namespace focal::app {
+
+/// Options common to every command that renders.
+struct SceneOptions {
+  std::string input;             ///< SCENE.json or a volume file / DICOM folder
+  bool demo = false;             ///< the built-in demo instead of `input`
+  std::vector<std::string> sets; ///< --set key.path=value
+  std::optional<std::string> backend, renderer, dof_mode, tonemap, view;
+  std::optional<double> rate, slice_distance, exposure, fov;
+  std::optional<int> grid, lens_samples, width, height, frame;
+  std::optional<std::string> focus, focus_pixel, size;
+  bool dof_on = false, dof_off = false;
+  std::optional<std::size_t> max_memory;
+};
+
+/// Declares the options above on a subcommand.
+void add_scene_options(CLI::App& cmd, SceneOptions& options);
+
+/// A scene for a bare volume file: a grey ramp TF over the upper part of the value range,
+/// Phong, fitted anterior camera, DOF off.
+Scene default_scene_for_volume(const std::string& path);
+
+struct LoadedScene {
+  Scene scene;
+  Volume volume;
+};
+
+/// Loads the scene (or builds the default for a volume, or the demo), applies every
+/// override (each a "key=value" through apply_override so errors name the JSON path),
+/// reads the volume, and resolves --focus-pixel.
+LoadedScene load_scene(const SceneOptions& options);
+
+/// Reads the scene's volume (or makes the demo).
+Volume load_volume(const Scene& scene, std::optional<std::size_t> max_memory);
+
+} // namespace focal::app

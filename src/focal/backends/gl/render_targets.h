@@ -1,0 +1,45 @@
+#pragma once
+// The colour buffers of one frame: three RGBA32F (or RGBA16F, as in the paper) textures with
+// framebuffers, enough for the eye buffer and the intermediate buffer's ping-pong pair.
+#include <array>
+
+#include <focal/backends/gl/gl_objects.h>
+
+namespace focal::gl {
+
+/// A pixel rectangle [x0, x1) × [y0, y1) in image coordinates (== GL window coordinates).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+class RenderTargets {
+public:
+  static constexpr int k_count = 3;
+
+  /// (Re)allocates when the size or format changes. Throws ResourceLimitError when the GPU
+  /// is out of memory, InputError when the size exceeds the GPU's limits.
+  void resize(int width, int height, bool half_float);
+  int width() const { return m_width; }
+  int height() const { return m_height; }
+
+  GLuint texture(int i) const { return m_targets[i].texture.id(); }
+  GLuint framebuffer(int i) const { return m_targets[i].framebuffer.id(); }
+  /// Clears target i to transparent black.
+  void clear(int i) const;
+  /// Copies `rect` of target `src` into target `dst` (glBlitFramebuffer, nearest).
+  void copy(int src, int dst, PixelRect rect) const;
+  /// Reads target i back as float RGBA, GL row 0 first (== image top row first).
+  void read(int i, float* rgba) const;
+
+private:
+  struct Target {
+    Texture texture;
+    Framebuffer framebuffer;
+  };
+  std::array<Target, k_count> m_targets;
+  int m_width = 0, m_height = 0;
+  bool m_half_float = false;
+};
+
+} // namespace focal::gl

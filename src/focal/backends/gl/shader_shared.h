@@ -1,0 +1,83 @@
+// Constants and uniform-block layouts shared by the GL backend's C++ code and its GLSL
+// shaders (CONVENTIONS "Shaders"; OSPRay's *Shared.h). Valid C++20 and GLSL 330 core: only
+// preprocessor lines, comments and the two std140 blocks written with the macros below.
+// The shader loader inserts this file after each shader's #version line. ASCII only: GLSL 330
+// allows no other characters, not even in comments.
+// An include guard rather than #pragma once: GLSL has no #pragma once.
+#ifndef FOCAL_GL_SHADER_SHARED_H
+#define FOCAL_GL_SHADER_SHARED_H
+
+#ifdef __cplusplus
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+namespace focal::gl::shared {
+#define FOCAL_UNIFORM_BLOCK(name) struct name
+#define FOCAL_VEC4 glm::vec4
+#define FOCAL_IVEC4 glm::ivec4
+#define FOCAL_MAT4 glm::mat4
+#else
+#define FOCAL_UNIFORM_BLOCK(name) layout(std140) uniform name
+#define FOCAL_VEC4 vec4
+#define FOCAL_IVEC4 ivec4
+#define FOCAL_MAT4 mat4
+#endif
+
+// Texture units of the samplers (the C++ side binds sampler uniforms by name to these).
+#define FOCAL_UNIT_VOLUME 0    // sampler3D u_volume: R32F data units
+#define FOCAL_UNIT_GRADIENTS 1 // sampler3D u_gradients: precomputed index-space gradients
+#define FOCAL_UNIT_TF 2        // sampler2D u_tf: the TfLut, value fastest
+#define FOCAL_UNIT_BUFFER 3    // sampler2D u_buffer: the buffer being filtered (E or I)
+#define FOCAL_UNIT_EYE 4       // sampler2D u_eye: the eye buffer E in the final combine
+
+// Uniform-block binding points.
+#define FOCAL_BINDING_FRAME 0
+#define FOCAL_BINDING_SLICE 1
+
+// FrameUniforms.modes.x
+#define FOCAL_SHADING_EMISSION_ABSORPTION 0
+#define FOCAL_SHADING_PHONG 1
+// FrameUniforms.modes.y
+#define FOCAL_GRADIENTS_ON_THE_FLY 0
+#define FOCAL_GRADIENTS_PRECOMPUTED 1
+
+// Compile-time variants of slice.frag (FOCAL_COMPOSITE is defined by the loader).
+#define FOCAL_COMPOSITE_SOURCE 0 // output S; blended A += (1 - A.alpha)*S (no DOF, DESIGN sec. 3)
+#define FOCAL_COMPOSITE_BACK 1   // E' = S + (1 - S.alpha)*D (DESIGN sec. 4.2)
+#define FOCAL_COMPOSITE_FRONT 2  // I' = D + (1 - D.alpha)*S (DESIGN sec. 4.3)
+
+// A plane cuts a box in at most 6 edges; 8 leaves room.
+#define FOCAL_MAX_EDGES 8
+// Largest DOF grid n (k_max_grid in render_settings.h).
+#define FOCAL_MAX_GRID 16
+
+// Per render. Pixel coordinates p are continuous image coordinates, x right, y down, pixel
+// centres at +0.5; GL window coordinates are used as image coordinates (image row 0 is GL
+// row 0), so gl_FragCoord.xy is p and glReadPixels returns the top row first.
+FOCAL_UNIFORM_BLOCK(FrameUniforms) {
+  FOCAL_MAT4 gradient_to_view; // index-space gradient (data units per world unit) -> view space
+  FOCAL_VEC4 volume_dims;      // xyz: voxels per axis
+  FOCAL_VEC4 volume_hi;        // xyz: dims - 1, the box of voxel centres in index space
+  FOCAL_VEC4 volume_inv_2h;    // xyz: 1 / (2*spacing), central-difference divisor
+  FOCAL_VEC4 ray;              // dir_p = (ray.x*p.x + ray.y, ray.z*p.y + ray.w, -1), view space
+  FOCAL_VEC4 tf_map;           // x: value_min, y: value_bins / (value_max - value_min), z: gradient_bins / gradient_max
+  FOCAL_IVEC4 tf_size;         // x: value_bins, y: gradient_bins (1: 1D TF)
+  FOCAL_VEC4 opacity;          // x: delta / l_ref, y: |grad v| at or below which there is no normal
+  FOCAL_VEC4 phong;            // k_a, k_d, k_s, shininess
+  FOCAL_IVEC4 modes;           // x: shading model, y: gradient mode, z: needs gradient, w: grid n
+};
+
+// Per slice k: the sample of pixel p is at index coordinates u = origin + p.x*dx + p.y*dy
+// (affine in p on a view-aligned plane).
+FOCAL_UNIFORM_BLOCK(SliceUniforms) {
+  FOCAL_VEC4 index_origin;
+  FOCAL_VEC4 index_dx;
+  FOCAL_VEC4 index_dy;
+  FOCAL_VEC4 taps;                   // x: grid radius (pixels), y: footprint dilation rho_k, z: edge count
+  FOCAL_VEC4 edges[FOCAL_MAX_EDGES]; // footprint half-planes n*p + c <= 0 as (n.x, n.y, c, 0)
+};
+
+#ifdef __cplusplus
+} // namespace focal::gl::shared
+#endif
+
+#endif // FOCAL_GL_SHADER_SHARED_H

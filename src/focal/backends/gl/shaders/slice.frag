@@ -1,0 +1,142 @@
+// One view-aligned slice (DESIGN sec. 2-4): sample, classify, shade and, for the DOF
+// variants, filter the previous buffer and composite. FOCAL_COMPOSITE selects the variant;
+// FOCAL_HARDWARE_FILTER, when defined, uses the texture unit's bilinear filter for the
+// grid taps instead of exact float interpolation.
+
+uniform sampler3D u_volume;
+uniform sampler3D u_gradients;
+uniform sampler2D u_tf;
+#if FOCAL_COMPOSITE != FOCAL_COMPOSITE_SOURCE
+uniform sampler2D u_buffer;
+#endif
+
+layout(location = 0) out vec4 o_colour;
+
+// Trilinear value at index coordinates u (voxel centres at integers).
+float volume_value(vec3 u) { return texture(u_volume, (u + 0.5) / volume_dims.xyz).r; }
+
+float volume_value_clamped(vec3 u) { return volume_value(clamp(u, vec3(0.0), volume_hi.xyz)); }
+
+// Central differences in index space / (2*spacing), neighbours clamped to the box.
+vec3 index_gradient(vec3 u) {
+  if (modes.y == FOCAL_GRADIENTS_PRECOMPUTED) return texture(u_gradients, (u + 0.5) / volume_dims.xyz).xyz;
+  vec3 d = vec3(volume_value_clamped(u + vec3(1, 0, 0)) - volume_value_clamped(u - vec3(1, 0, 0)),
+                volume_value_clamped(u + vec3(0, 1, 0)) - volume_value_clamped(u - vec3(0, 1, 0)),
+                volume_value_clamped(u + vec3(0, 0, 1)) - volume_value_clamped(u - vec3(0, 0, 1)));
+  return d * volume_inv_2h.xyz;
+}
+
+// TfLut::lookup: linear between bin centres, clamped to the edge bins.
+vec4 tf_lookup(float value, float gradient_magnitude) {
+  float fv = clamp((value - tf_map.x) * tf_map.y - 0.5, 0.0, float(tf_size.x - 1));
+  int v0 = min(int(fv), tf_size.x - 1);
+  int v1 = min(v0 + 1, tf_size.x - 1);
+  float tv = fv - float(v0);
+  if (tf_size.y <= 1) return mix(texelFetch(u_tf, ivec2(v0, 0), 0), texelFetch(u_tf, ivec2(v1, 0), 0), tv);
+  float fg = clamp(gradient_magnitude * tf_map.z - 0.5, 0.0, float(tf_size.y - 1));
+  int g0 = min(int(fg), tf_size.y - 1);
+  int g1 = min(g0 + 1, tf_size.y - 1);
+  float tg = fg - float(g0);
+  vec4 a = mix(texelFetch(u_tf, ivec2(v0, g0), 0), texelFetch(u_tf, ivec2(v1, g0), 0), tv);
+  vec4 b = mix(texelFetch(u_tf, ivec2(v0, g1), 0), texelFetch(u_tf, ivec2(v1, g1), 0), tv);
+  return mix(a, b, tg);
+}
+
+bool not_finite(float x) { return isnan(x) || isinf(x); }
+
+// The premultiplied source sample S of pixel p on this slice; zero outside the box.
+vec4 source_sample(vec2 p) {
+  vec3 u = index_origin.xyz + p.x * index_dx.xyz + p.y * index_dy.xyz;
+  if (any(lessThan(u, vec3(0.0))) || any(greaterThan(u, volume_hi.xyz))) return vec4(0.0);
+  float v = volume_value(u);
+  if (not_finite(v)) return vec4(0.0);
+  bool tf_2d = tf_size.y > 1;
+  vec4 tf = vec4(0.0);
+  if (!tf_2d) {
+    tf = tf_lookup(v, 0.0);
+    if (tf.a <= 0.0) return vec4(0.0);
+  }
+  vec3 g = vec3(0.0);
+  float g_len = 0.0;
+  if (modes.z != 0) {
+    g = (gradient_to_view * vec4(index_gradient(u), 0.0)).xyz;
+    g_len = length(g);
+    if (not_finite(g_len)) {
+      g = vec3(0.0);
+      g_len = 0.0;
+    }
+  }
+  if (tf_2d) {
+    tf = tf_lookup(v, g_len);
+    if (tf.a <= 0.0) return vec4(0.0);
+  }
+  vec3 dir = vec3(ray.x * p.x + ray.y, ray.z * p.y + ray.w, -1.0);
+  // opacity correction alpha = 1 - (1 - alpha_tf)^(l/l_ref), l = delta*|dir_p| (DESIGN sec. 2-3)
+  float alpha = tf.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - tf.a, opacity.x * length(dir));
+  vec3 colour = tf.rgb;
+  if (modes.x == FOCAL_SHADING_PHONG) {
+    // Blinn-Phong, light at the eye, two-sided, h = l = -normalize(dir) (shading.h phong_terms)
+    if (g_len > opacity.y) {
+      float d = abs(dot(g, -normalize(dir)) / g_len);
+      colour = colour * (phong.x + phong.y * d) + vec3(phong.z * pow(d, phong.w));
+    } else {
+      colour = colour * (phong.x + phong.y);
+    }
+  }
+  return vec4(colour * alpha, alpha);
+}
+
+#if FOCAL_COMPOSITE != FOCAL_COMPOSITE_SOURCE
+// Bilinear fetch at continuous pixel coordinate p, clamp-to-edge.
+vec4 buffer_bilinear(vec2 p) {
+#ifdef FOCAL_HARDWARE_FILTER
+  return texture(u_buffer, p / vec2(textureSize(u_buffer, 0)));
+#else
+  ivec2 hi = textureSize(u_buffer, 0) - 1;
+  vec2 q = p - 0.5;
+  vec2 f = floor(q);
+  vec2 t = q - f;
+  ivec2 i0 = ivec2(f);
+  ivec2 a = clamp(i0, ivec2(0), hi), b = clamp(i0 + 1, ivec2(0), hi);
+  vec4 r0 = mix(texelFetch(u_buffer, ivec2(a.x, a.y), 0), texelFetch(u_buffer, ivec2(b.x, a.y), 0), t.x);
+  vec4 r1 = mix(texelFetch(u_buffer, ivec2(a.x, b.y), 0), texelFetch(u_buffer, ivec2(b.x, b.y), 0), t.x);
+  return mix(r0, r1, t.y);
+#endif
+}
+
+// D = (1/n^2) sum_ij buffer(p + r*(g_i, g_j)), g_i = -1 + (2i+1)/n (DESIGN sec. 4).
+vec4 filtered_buffer(vec2 p) {
+  int n = modes.w;
+  float r = taps.x;
+  if (r <= 0.0 || n <= 1) return texelFetch(u_buffer, ivec2(p), 0);
+  vec4 sum = vec4(0.0);
+  for (int j = 0; j < n; ++j) {
+    float gy = -1.0 + float(2 * j + 1) / float(n);
+    for (int i = 0; i < n; ++i) {
+      float gx = -1.0 + float(2 * i + 1) / float(n);
+      sum += buffer_bilinear(p + r * vec2(gx, gy));
+    }
+  }
+  return sum / float(n * n);
+}
+#endif
+
+void main() {
+  vec2 p = gl_FragCoord.xy;
+#if FOCAL_COMPOSITE == FOCAL_COMPOSITE_SOURCE
+  o_colour = source_sample(p);
+#else
+  // the slice polygon dilated by rho_k (the paper's scaled proxy geometry, DESIGN sec. 4.5);
+  // pixels outside keep their value (the target already holds it)
+  int edge_count = int(taps.z);
+  for (int e = 0; e < edge_count; ++e)
+    if (edges[e].x * p.x + edges[e].y * p.y + edges[e].z > taps.y) discard;
+  vec4 d = filtered_buffer(p);
+  vec4 s = source_sample(p);
+#if FOCAL_COMPOSITE == FOCAL_COMPOSITE_BACK
+  o_colour = s + (1.0 - s.a) * d;
+#else
+  o_colour = d + (1.0 - d.a) * s;
+#endif
+#endif
+}

@@ -1,0 +1,49 @@
+#pragma once
+// The volume's GPU resources (DESIGN §2): the data as an R32F 3D texture and, on first
+// use, the precomputed gradients as an RGBA32F 3D texture. Kept across render() calls for
+// the same volume, so a renderer reused frame after frame uploads once.
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include <focal/backends/gl/gl_objects.h>
+#include <focal/backends/gl/shader_program.h>
+#include <focal/volume/volume.h>
+
+namespace focal::gl {
+
+/// Identifies a volume's contents cheaply: the data pointer and size, the geometry and a
+/// hash of up to 4096 evenly spread voxels (the same Volume edited in place changes it).
+struct VolumeKey {
+  const void* data = nullptr;
+  std::size_t size = 0;
+  glm::ivec3 dims{0};
+  glm::dvec3 spacing{0.0};
+  std::uint64_t hash = 0;
+  bool operator==(const VolumeKey&) const = default;
+};
+VolumeKey volume_key(const Volume& volume);
+
+class VolumeTextures {
+public:
+  /// Uploads `volume` unless it is already resident (the gradients are then dropped).
+  /// Throws InputError when a dimension exceeds GL_MAX_3D_TEXTURE_SIZE and
+  /// ResourceLimitError when the GPU is out of memory.
+  void update(const Volume& volume);
+  /// The data texture: data units, GL_LINEAR, clamp to edge.
+  GLuint values() const { return m_values.id(); }
+  /// The gradient texture: central differences / (2·spacing) at voxel centres in index
+  /// space, trilinearly filtered; computed on the GPU by `program` (gradient.frag) the
+  /// first time it is asked for. The FrameUniforms buffer must be bound.
+  GLuint gradients(const ShaderProgram& program, GLuint vertex_array);
+  /// Resident bytes on the GPU.
+  std::size_t bytes() const { return m_bytes; }
+
+private:
+  VolumeKey m_key;
+  glm::ivec3 m_dims{0};
+  Texture m_values, m_gradients;
+  std::size_t m_bytes = 0;
+};
+
+} // namespace focal::gl

@@ -1,0 +1,27 @@
+#pragma once
+// Scene-file keys that exclude each other (docs/scene-format.md). One table feeds both the
+// parser (rejects a scene that sets both sides) and apply_override (setting a key of one
+// side drops the other, so "camera.view=left" works on a scene with an explicit eye).
+#include <algorithm>
+#include <array>
+#include <string_view>
+
+namespace focal::detail {
+
+struct ExclusiveKeys {
+  std::string_view section;
+  std::array<std::string_view, 3> first;  ///< unused slots are empty
+  std::array<std::string_view, 3> second; ///< unused slots are empty
+};
+
+inline constexpr std::array<ExclusiveKeys, 3> k_exclusive_scene_keys{{
+    {"volume", {"demo"}, {"path", "frame"}},
+    {"camera", {"view"}, {"eye", "target", "up"}},
+    {"transfer_function", {"paraview_preset", "preset_name", "preset_range"}, {"points"}},
+}};
+
+inline bool contains_key(const std::array<std::string_view, 3>& keys, std::string_view key) {
+  return !key.empty() && std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+} // namespace focal::detail

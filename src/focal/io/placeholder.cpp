@@ -1,1 +1,0 @@
-// Temporary: keeps focal_io non-empty until the readers land.

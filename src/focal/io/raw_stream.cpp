@@ -1,0 +1,136 @@
+#include <focal/io/raw_stream.h>
+
+#include <zlib.h>
+
+#include <bit>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <system_error>
+
+#include <focal/core/error.h>
+#include <focal/io/memory_limits.h>
+
+namespace focal::detail {
+
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+File open_at(const std::filesystem::path& path, std::uintmax_t offset, const std::string& source) {
+  File file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw InputError(source, "cannot open " + path.string() + ": " + std::strerror(errno));
+  if (fseeko(file.get(), static_cast<off_t>(offset), SEEK_SET) != 0)
+    throw InputError(source, "cannot seek to byte " + std::to_string(offset) + " of " + path.string());
+  return file;
+}
+
+template <class T> T byte_swapped(T value) {
+  auto bytes = std::bit_cast<std::array<unsigned char, sizeof(T)>>(value);
+  for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
+  return std::bit_cast<T>(bytes);
+}
+
+} // namespace
+
+Endian native_endian() { return std::endian::native == std::endian::big ? Endian::big : Endian::little; }
+
+std::uintmax_t file_size_checked(const std::filesystem::path& path, const std::string& source,
+                                 const std::string& location) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw InputError(source, location, "data file " + path.string() + " not found");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(source, location, path.string() + " is not a regular file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(source, location, "cannot read the size of " + path.string() + ": " + ec.message());
+  return size;
+}
+
+void require_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t needed,
+                   const std::string& source, const std::string& location) {
+  const std::uintmax_t size = file_size_checked(path, source, location);
+  if (offset > size || size - offset < needed)
+    throw InputError(source, location,
+                     "truncated data: the header needs " + std::to_string(needed) + " bytes of voxels from byte " +
+                         std::to_string(offset) + " but " + path.filename().string() + " has " +
+                         std::to_string(size) + " bytes");
+}
+
+void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::size_t count, std::byte* out,
+                const std::string& source) {
+  File file = open_at(path, offset, source);
+  if (std::fread(out, 1, count, file.get()) != count)
+    throw InputError(source, "truncated data: could not read " + std::to_string(count) + " bytes from byte " +
+                                 std::to_string(offset) + " of " + path.string());
+}
+
+void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected,
+                     std::byte* out, const std::string& source, const std::string& location) {
+  const std::uintmax_t size = file_size_checked(path, source, location);
+  const std::uintmax_t compressed = offset < size ? size - offset : 0;
+  // 1 KiB slack covers the gzip header/trailer of tiny streams.
+  if (expected / max_deflate_ratio > compressed + 1024)
+    throw InputError(source, location,
+                     "the header claims " + format_bytes(expected) + " of voxels but the compressed data has only " +
+                         std::to_string(compressed) + " bytes (deflate expands at most ~1032×): truncated or wrong sizes");
+  File file = open_at(path, offset, source);
+  z_stream zs{};
+  // 15 + 32: accept both zlib and gzip headers (NRRD/NIfTI use gzip, MetaImage zlib).
+  if (inflateInit2(&zs, 15 + 32) != Z_OK) throw InputError(source, location, "zlib initialisation failed");
+  std::unique_ptr<z_stream, int (*)(z_stream*)> guard(&zs, inflateEnd);
+  std::vector<unsigned char> in(1 << 16), scratch(1 << 16);
+  std::uintmax_t produced = 0;
+  int status = Z_OK;
+  while (produced < expected) {
+    if (zs.avail_in == 0) {
+      zs.avail_in = static_cast<uInt>(std::fread(in.data(), 1, in.size(), file.get()));
+      zs.next_in = in.data();
+      if (zs.avail_in == 0) break; // end of file before the stream ended
+    }
+    const std::uintmax_t want = std::min<std::uintmax_t>(expected - produced, scratch.size());
+    unsigned char* dst = out ? reinterpret_cast<unsigned char*>(out) + produced : scratch.data();
+    zs.next_out = dst;
+    zs.avail_out = static_cast<uInt>(want);
+    status = inflate(&zs, Z_NO_FLUSH);
+    produced += want - zs.avail_out;
+    if (status == Z_STREAM_END) {
+      // Concatenated gzip members are legal (pigz, bgzip): continue with the next one.
+      if (produced < expected && (zs.avail_in > 0 || !std::feof(file.get()))) {
+        inflateReset(&zs);
+        continue;
+      }
+      break;
+    }
+    if (status != Z_OK && status != Z_BUF_ERROR)
+      throw InputError(source, location,
+                       std::string("corrupt compressed data: ") + (zs.msg ? zs.msg : "zlib error " + std::to_string(status)) +
+                           " after " + std::to_string(produced) + " bytes");
+  }
+  if (produced < expected)
+    throw InputError(source, location,
+                     "truncated compressed data: the header needs " + std::to_string(expected) +
+                         " bytes but the stream ends after " + std::to_string(produced));
+}
+
+void convert_to_float(const std::byte* in, VoxelType type, Endian endian, std::size_t count, double slope,
+                      double intercept, float* out) {
+  const bool swap = endian != native_endian();
+  const bool identity = slope == 1.0 && intercept == 0.0;
+  visit_voxel_type(type, [&](auto tag) {
+    using T = typename decltype(tag)::type;
+    for (std::size_t n = 0; n < count; ++n) {
+      T value;
+      std::memcpy(&value, in + n * sizeof(T), sizeof(T));
+      if constexpr (sizeof(T) > 1)
+        if (swap) value = byte_swapped(value);
+      out[n] = identity ? static_cast<float>(value) : static_cast<float>(static_cast<double>(value) * slope + intercept);
+    }
+  });
+}
+
+} // namespace focal::detail

@@ -1,0 +1,135 @@
+// GL renderer properties that need no CPU image: analytic slabs, image orientation,
+// invariants of DESIGN §7, caching across frames.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <focal/backends/gl/gl_renderer.h>
+#include <focal/render/frame_setup.h>
+
+#include "gl_test_scenes.h"
+#include "gl_test_support.h"
+
+namespace focal::test {
+namespace {
+
+// Alpha of the centre pixel of a homogeneous slab: every slice whose sample lies in the box
+// contributes α = 1 − (1 − α_tf)^(Δ·|dir|/ℓ_ref) (DESIGN §2–3).
+double slab_alpha(const Scene& scene, const Volume& volume, int x, int y, double alpha_tf) {
+  const FrameSetup f = prepare_frame(scene, volume);
+  const glm::dvec3 dir = f.view.pixel_dir(x, y);
+  const glm::dvec3 hi = glm::dvec3(volume.geometry.dims - 1);
+  int inside = 0;
+  for (double z : f.plan.depths) {
+    const glm::dvec3 u = volume.geometry.world_to_index(f.view.to_world(z * dir));
+    if (glm::all(glm::greaterThanEqual(u, glm::dvec3(0.0))) && glm::all(glm::lessThanEqual(u, hi))) ++inside;
+  }
+  const double exponent = f.plan.delta * glm::length(dir) / f.reference_length;
+  return 1.0 - std::pow(1.0 - alpha_tf, inside * exponent);
+}
+
+class GlRendererTest : public ::testing::Test {
+protected:
+  void SetUp() override {
+    FOCAL_REQUIRE_GL();
+    renderer = gl::make_gl_renderer();
+  }
+  std::unique_ptr<Renderer> renderer;
+};
+
+TEST_F(GlRendererTest, HomogeneousSlabMatchesAnalyticTransmittance) {
+  const Volume slab = procedural_volume(24, [](int, int, int) { return 1.0f; });
+  const glm::vec4 rgba(1.0f, 0.5f, 0.25f, 0.05f);
+  for (bool dof : {false, true}) {
+    Scene scene = analytic_scene(rgba, 64);
+    scene.render.slice_distance = 0.3; // no slice on a face of the box: the count is exact
+    scene.dof.enabled = dof;
+    scene.dof.rate = 0.01; // uniform interior: blur must not change it
+    const Image image = renderer->render(scene, slab);
+    const double expected = slab_alpha(scene, slab, 32, 32, rgba.a);
+    const glm::vec4 p = image.at(32, 32);
+    EXPECT_NEAR(p.a, expected, 2e-4) << (dof ? "dof" : "no dof");
+    EXPECT_NEAR(p.r, expected * rgba.r, 2e-4);
+    EXPECT_NEAR(p.g, expected * rgba.g, 2e-4);
+    EXPECT_NEAR(p.b, expected * rgba.b, 2e-4);
+    EXPECT_EQ(image.at(0, 0).a, 0.0f) << "outside the box is transparent";
+  }
+}
+
+TEST_F(GlRendererTest, ImageIsTopRowFirst) {
+  // opaque only in the upper half of the box (world +z is up in the anterior view)
+  const Volume top = procedural_volume(24, [](int, int, int k) { return k >= 12 ? 1.0f : 0.0f; });
+  const Scene scene = analytic_scene({1.0f, 1.0f, 1.0f, 1.0f}, 48);
+  const Image image = renderer->render(scene, top);
+  EXPECT_GT(image.at(24, 16).a, 0.9f);
+  EXPECT_LT(image.at(24, 31).a, 0.1f);
+}
+
+TEST_F(GlRendererTest, ZeroRateEqualsNoDof) {
+  TestCase c = demo_case(48, 96);
+  c.scene.dof.enabled = false;
+  const Image reference = renderer->render(c.scene, *c.volume);
+  for (DofMode mode : {DofMode::paper, DofMode::calibrated}) {
+    Scene s = c.scene;
+    s.dof.enabled = true;
+    s.dof.mode = mode;
+    s.dof.rate = 0.0;
+    const double psnr = finished_psnr(renderer->render(s, *c.volume), reference, s.render);
+    std::printf("R = 0 %s vs no DOF: %.1f dB\n", mode == DofMode::paper ? "paper" : "calibrated", psnr);
+    EXPECT_GE(psnr, 60.0);
+  }
+}
+
+TEST_F(GlRendererTest, PrecomputedGradientsMatchOnTheFly) {
+  TestCase c = demo_case(48, 96);
+  c.scene.dof.enabled = false;
+  const Image on_the_fly = renderer->render(c.scene, *c.volume);
+  c.scene.shading.gradients = GradientMode::precomputed;
+  const Image precomputed = renderer->render(c.scene, *c.volume);
+  float largest = 0.0f;
+  for (std::size_t i = 0; i < precomputed.pixels.size(); ++i)
+    for (int ch = 0; ch < 4; ++ch)
+      largest = std::max(largest, std::abs(precomputed.pixels[i][ch] - on_the_fly.pixels[i][ch]));
+  EXPECT_GT(largest, 0.0f) << "the two gradient modes sample differently";
+  const double psnr = finished_psnr(precomputed, on_the_fly, c.scene.render);
+  std::printf("precomputed vs on-the-fly gradients: %.1f dB (largest difference %.2g)\n", psnr, largest);
+  EXPECT_GE(psnr, 40.0);
+}
+
+TEST_F(GlRendererTest, HalfFloatBuffersStayClose) {
+  const TestCase c = demo_case(48, 96);
+  auto half = gl::make_gl_renderer({.half_float_buffers = true});
+  const double psnr =
+      finished_psnr(half->render(c.scene, *c.volume), renderer->render(c.scene, *c.volume), c.scene.render);
+  std::printf("RGBA16F vs RGBA32F buffers: %.1f dB\n", psnr);
+  EXPECT_GE(psnr, 35.0);
+}
+
+TEST_F(GlRendererTest, HardwareFilteringStaysClose) {
+  const TestCase c = demo_case(48, 96);
+  auto hardware = gl::make_gl_renderer({.hardware_filtering = true});
+  const double psnr =
+      finished_psnr(hardware->render(c.scene, *c.volume), renderer->render(c.scene, *c.volume), c.scene.render);
+  std::printf("hardware vs exact bilinear taps: %.1f dB\n", psnr);
+  EXPECT_GE(psnr, 35.0);
+}
+
+TEST_F(GlRendererTest, ReusedAcrossFramesAndNoticesEditedVolumes) {
+  Volume volume = procedural_volume(20, [](int i, int j, int k) { return (i + j + k) / 57.0f; });
+  Scene scene = analytic_scene({1.0f, 0.8f, 0.6f, 0.2f}, 40);
+  scene.shading.model = ShadingModel::phong;
+  scene.shading.gradients = GradientMode::precomputed;
+  const Image first = renderer->render(scene, volume);
+  const Image again = renderer->render(scene, volume);
+  EXPECT_EQ(first.pixels, again.pixels);
+  for (float& v : volume.voxels) v = 1.0f - v; // edited in place: same pointer, new contents
+  const Image edited = renderer->render(scene, volume);
+  EXPECT_NE(first.pixels, edited.pixels);
+  scene.transfer_function.tf1d.points.back().rgba.a = 0.6f; // new TF, same volume
+  const Image denser = renderer->render(scene, volume);
+  EXPECT_GT(denser.at(20, 20).a, edited.at(20, 20).a);
+}
+
+} // namespace
+} // namespace focal::test

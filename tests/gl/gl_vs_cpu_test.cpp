@@ -1,0 +1,73 @@
+// The GL backend renders the CPU backend's images (DESIGN §7: GPU vs CPU ≥ 40 dB), on the
+// demo and on both real scenes, without DOF and in both DOF modes.
+#include <string>
+#include <tuple>
+
+#include <gtest/gtest.h>
+
+#include <focal/backends/cpu/cpu_renderer.h>
+#include <focal/backends/gl/gl_renderer.h>
+
+#include "gl_test_scenes.h"
+#include "gl_test_support.h"
+
+namespace focal::test {
+namespace {
+
+enum class Dof { none, paper, calibrated };
+
+struct Source {
+  const char* name;      // "demo" or a scenes/*.json stem
+  const char* data_file; // in ../shared/data; nullptr for the demo
+};
+
+constexpr Source k_sources[] = {
+    {"demo", nullptr},
+    {"chest-ct", "lidc2-chest-ct.nhdr"},
+    {"mri-head", "colin27-mri-head.nii.gz"},
+};
+
+constexpr int k_image = 128;
+
+class GlVsCpu : public ::testing::TestWithParam<std::tuple<Source, Dof>> {};
+
+TEST_P(GlVsCpu, MatchesTheCpuBackend) {
+  FOCAL_REQUIRE_GL();
+  const auto [source, dof] = GetParam();
+  std::optional<TestCase> c;
+  if (source.data_file) {
+    c = real_case(source.name, source.data_file, k_image);
+    if (!c) GTEST_SKIP() << "../shared/data/" << source.data_file << " is absent: skipping the real-data test";
+  } else {
+    c = demo_case(64, k_image);
+  }
+  c->scene.dof.enabled = dof != Dof::none;
+  if (dof != Dof::none) c->scene.dof.mode = dof == Dof::paper ? DofMode::paper : DofMode::calibrated;
+
+  static std::unique_ptr<Renderer> gl = gl::make_gl_renderer(); // reused: also exercises the caches
+  static std::unique_ptr<Renderer> cpu = cpu::make_cpu_renderer();
+  const Image gpu_image = gl->render(c->scene, *c->volume);
+  const Image cpu_image = cpu->render(c->scene, *c->volume);
+  const ImageMetrics m =
+      compare_images(finish_image(gpu_image, c->scene.render), finish_image(cpu_image, c->scene.render));
+  std::printf("GL vs CPU, %s, %s: PSNR %.1f dB, SSIM %.5f\n", source.name,
+              dof == Dof::none ? "no DOF" : (dof == Dof::paper ? "paper" : "calibrated"), m.psnr_db, m.ssim);
+  RecordProperty("psnr_db", std::to_string(m.psnr_db));
+  EXPECT_GE(m.psnr_db, 40.0);
+}
+
+std::string case_name(const ::testing::TestParamInfo<std::tuple<Source, Dof>>& info) {
+  std::string name = std::get<0>(info.param).name;
+  for (char& ch : name)
+    if (ch == '-') ch = '_';
+  const Dof dof = std::get<1>(info.param);
+  return name + (dof == Dof::none ? "_no_dof" : (dof == Dof::paper ? "_paper" : "_calibrated"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GlVsCpu,
+                         ::testing::Combine(::testing::ValuesIn(k_sources),
+                                            ::testing::Values(Dof::none, Dof::paper, Dof::calibrated)),
+                         case_name);
+
+} // namespace
+} // namespace focal::test
