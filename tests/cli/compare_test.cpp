@@ -14,6 +14,7 @@
 #include <focal/io/image_io.h>
 #include <focal/render/metrics.h>
 
+#include "support/cli_runner.h"
 #include "support/image_asserts.h"
 #include "support/test_data.h"
 
@@ -22,29 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output; ///< stdout and stderr together
-};
+using test::CliRun;
+using test::focal_cli;
 
-CliRun focal_cli(const std::string& args) {
-  const std::string command = std::string("'") + FOCAL_BINARY + "' " + args + " 2>&1";
-  CliRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-/// Single-quoted for the shell (test paths hold no quotes).
 std::string q(const fs::path& p) {
-  std::string quoted(1, '\'');
-  quoted += p.string();
-  quoted += '\'';
-  return quoted;
+  return test::shell_quote(p);
 }
 
 Image pattern(int shift) {

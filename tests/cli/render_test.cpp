@@ -1,0 +1,134 @@
+// `focal render` end to end: outputs, overrides, errors and exit codes.
+#include <filesystem>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <focal/io/image_io.h>
+#include <focal/render/metrics.h>
+
+#include "support/cli_runner.h"
+#include "support/test_data.h"
+
+namespace focal {
+
+namespace fs = std::filesystem;
+using test::focal_cli;
+using test::shell_quote;
+
+TEST(RenderCli, DemoWritesAPngOfTheRequestedSize) {
+  const auto out = test::temp_dir("render") / "demo.png";
+  const auto run = focal_cli("render --demo --size 64x48 -o " + shell_quote(out));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("wrote"), std::string::npos);
+  const Image image = read_image(out.string());
+  EXPECT_EQ(image.width, 64);
+  EXPECT_EQ(image.height, 48);
+}
+
+TEST(RenderCli, ExrOutputIsLinearFloat) {
+  const auto dir = test::temp_dir("render");
+  ASSERT_EQ(focal_cli("render --demo --size 32 -q -o " + shell_quote(dir / "a.exr")).exit_code, 0);
+  ASSERT_EQ(focal_cli("render --demo --size 32 -q -o " + shell_quote(dir / "a.png")).exit_code, 0);
+  // the same render through both files agrees to 8-bit quantisation
+  EXPECT_GE(psnr_db(read_image((dir / "a.exr").string()), read_image((dir / "a.png").string())), 50.0);
+}
+
+TEST(RenderCli, ZeroRateFromTheCommandLineEqualsNoDof) {
+  const auto dir = test::temp_dir("render");
+  ASSERT_EQ(focal_cli("render --demo --size 48 -q --no-dof -o " + shell_quote(dir / "a.png")).exit_code, 0);
+  ASSERT_EQ(focal_cli("render --demo --size 48 -q --dof --dof-mode paper -R 0 -o " + shell_quote(dir / "b.png")).exit_code,
+            0);
+  ASSERT_EQ(focal_cli("render --demo --size 48 -q --dof -R 0.08 -o " + shell_quote(dir / "c.png")).exit_code, 0);
+  const Image a = read_image((dir / "a.png").string()), b = read_image((dir / "b.png").string());
+  EXPECT_GE(psnr_db(a, b), 60.0);
+  EXPECT_LT(psnr_db(a, read_image((dir / "c.png").string())), 40.0) << "R = 0.08 must visibly blur";
+}
+
+TEST(RenderCli, SaveSceneRoundTripsToTheSameImage) {
+  const auto dir = test::temp_dir("render");
+  ASSERT_EQ(focal_cli("render --demo --size 40 -q -R 0.05 --save-scene " + shell_quote(dir / "s.json") + " -o " +
+                      shell_quote(dir / "a.png"))
+                .exit_code,
+            0);
+  ASSERT_EQ(focal_cli("render " + shell_quote(dir / "s.json") + " -q -o " + shell_quote(dir / "b.png")).exit_code, 0);
+  EXPECT_EQ(psnr_db(read_image((dir / "a.png").string()), read_image((dir / "b.png").string())),
+            std::numeric_limits<double>::infinity());
+}
+
+TEST(RenderCli, FocusPixelRefocuses) {
+  const auto dir = test::temp_dir("render");
+  const auto run = focal_cli("render --demo --size 64 -q --focus-pixel 32,32 --save-scene " + shell_quote(dir / "s.json") +
+                             " -o " + shell_quote(dir / "a.png"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+}
+
+TEST(RenderCli, FocusPixelOnEmptyBackgroundIsAnError) {
+  const auto run = focal_cli("render --demo --size 64 --focus-pixel 0,0 -o /tmp/focal_never.png");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("--focus-pixel"), std::string::npos) << run.output;
+}
+
+TEST(RenderCli, OutOfRangeOverrideNamesTheKey) {
+  const auto run = focal_cli("render --demo --set dof.R=-1 -o /tmp/focal_never.png");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("dof.R: must be >= 0, got -1"), std::string::npos) << run.output;
+}
+
+TEST(RenderCli, UnknownKeyIsAnError) {
+  const auto run = focal_cli("render --demo --set dof.aperture=2 -o /tmp/focal_never.png");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("dof.aperture"), std::string::npos) << run.output;
+}
+
+TEST(RenderCli, UnknownImageExtensionIsAnError) {
+  const auto run = focal_cli("render --demo --size 16 -o /tmp/focal_never.bmp");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("focal_never.bmp"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists("/tmp/focal_never.bmp"));
+}
+
+TEST(RenderCli, MissingVolumeNamesTheFile) {
+  const auto run = focal_cli("render /nonexistent/head.nii.gz -o /tmp/focal_never.png");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("/nonexistent/head.nii.gz"), std::string::npos) << run.output;
+}
+
+TEST(RenderCli, ReferenceOnGlIsAnError) {
+  const auto run = focal_cli("render --demo --size 16 --renderer reference --backend gl -o /tmp/focal_never.png");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("reference"), std::string::npos) << run.output;
+}
+
+TEST(RenderCli, TooManySlicesIsAResourceLimit) {
+  const auto run = focal_cli("render --demo --size 16 --slice-distance 0.0001 -o /tmp/focal_never.png");
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_NE(run.output.find("slice_distance"), std::string::npos) << run.output;
+}
+
+TEST(RenderCli, HelpListsTheDepthOfFieldOptions) {
+  const auto run = focal_cli("render --help");
+  EXPECT_EQ(run.exit_code, 0);
+  for (const char* option : {"--dof-mode", "--focus-pixel", "--renderer", "--lens-samples", "--tonemap", "--grid"})
+    EXPECT_NE(run.output.find(option), std::string::npos) << option;
+}
+
+TEST(RenderCli, ReferenceRendererRuns) {
+  const auto out = test::temp_dir("render") / "ref.png";
+  const auto run = focal_cli("render --demo --size 24 --renderer reference --lens-samples 4 -o " + shell_quote(out));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(fs::exists(out));
+}
+
+TEST(RenderCli, ExampleScenesRender) {
+  if (test::shared_data_file("lidc2-chest-ct.nhdr").empty())
+    GTEST_SKIP() << "../shared/data is absent: skipping the real-data test";
+  for (const char* scene : {"chest-ct.json", "mri-head.json"}) {
+    const auto out = test::temp_dir("render") / "scene.png";
+    const auto run = focal_cli("render " + shell_quote(fs::path(FOCAL_SOURCE_DIR) / "scenes" / scene) +
+                               " --size 48 -q -o " + shell_quote(out));
+    EXPECT_EQ(run.exit_code, 0) << scene << ": " << run.output;
+  }
+}
+
+} // namespace focal

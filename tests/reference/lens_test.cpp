@@ -1,0 +1,68 @@
+// Thin-lens geometry of the reference renderer (DESIGN §6).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <focal/backends/reference/lens_sampling.h>
+#include <focal/camera/camera.h>
+#include <focal/render/circle_of_confusion.h>
+
+namespace focal {
+
+TEST(LensRay, RaysOfOnePixelMeetOnTheFocalPlane) {
+  const View view = View::make(Camera{{0, 0, 100}, {0, 0, 0}, {0, 1, 0}, 40.0}, 64, 48);
+  const double zf = 80.0, rate = 0.3, aperture = rate * zf;
+  const glm::dvec3 q = zf * view.pixel_dir(10, 37);
+  const reference::LensGrid grid(64);
+  for (int s = 0; s < grid.count(); ++s) {
+    const reference::LensRay ray(q, zf, grid.sample(7, 123, s) * aperture);
+    const glm::dvec3 p = ray.at(zf);
+    EXPECT_NEAR(glm::length(p - q), 0.0, 1e-9);
+  }
+}
+
+TEST(LensRay, SpreadAtDepthIsTheCircleOfConfusion) {
+  const View view = View::make(Camera{{0, 0, 100}, {0, 0, 0}, {0, 1, 0}, 40.0}, 64, 64);
+  const double zf = 80.0, rate = 0.3, aperture = rate * zf;
+  const glm::dvec3 q = zf * view.pixel_dir(32, 32);
+  for (double z : {40.0, 70.0, 120.0}) {
+    // a ray from the lens rim lands R·|z − z_f| from the pinhole ray (DESIGN §6)
+    const reference::LensRay rim(q, zf, {aperture, 0.0});
+    const reference::LensRay centre(q, zf, {0.0, 0.0});
+    const double spread = glm::length(rim.at(z) - centre.at(z));
+    EXPECT_NEAR(spread, rate * std::abs(z - zf), 1e-9);
+    // in pixels it is the slice renderer's ρ
+    EXPECT_NEAR(spread * view.pixels_per_unit / z, coc_pixels(z, zf, rate, view.pixels_per_unit), 1e-9);
+  }
+}
+
+TEST(LensGrid, StratifiedSamplesCoverTheDiskOncePerStratum) {
+  const reference::LensGrid grid(50);
+  EXPECT_EQ(grid.nx, 8);
+  EXPECT_EQ(grid.ny, 7);
+  EXPECT_GE(grid.count(), 50);
+  glm::dvec2 mean(0.0);
+  for (int s = 0; s < grid.count(); ++s) {
+    const glm::dvec2 p = grid.sample(1, 5, s);
+    EXPECT_LE(glm::length(p), 1.0 + 1e-12);
+    mean += p / static_cast<double>(grid.count());
+  }
+  EXPECT_LT(glm::length(mean), 0.05) << "stratified samples are balanced about the lens centre";
+  // fixed seed: the same samples every time, different for another pixel
+  EXPECT_EQ(grid.sample(1, 5, 3), grid.sample(1, 5, 3));
+  EXPECT_NE(grid.sample(1, 5, 3), grid.sample(1, 6, 3));
+}
+
+TEST(LensGrid, ConcentricMapIsAreaPreserving) {
+  // the quarter of the square u, v < 0.5 maps to a quarter of the disk's area
+  int inside = 0, total = 0;
+  for (int i = 0; i < 200; ++i)
+    for (int j = 0; j < 200; ++j) {
+      const glm::dvec2 p = reference::concentric_disk((i + 0.5) / 200.0, (j + 0.5) / 200.0);
+      inside += glm::length(p) <= std::sqrt(0.5) ? 1 : 0;
+      ++total;
+    }
+  EXPECT_NEAR(static_cast<double>(inside) / total, 0.5, 0.01);
+}
+
+} // namespace focal

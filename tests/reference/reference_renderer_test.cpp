@@ -1,0 +1,128 @@
+// The thin-lens reference as ground truth (DESIGN §6–7).
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include <focal/backends/cpu/cpu_renderer.h>
+#include <focal/backends/reference/reference_renderer.h>
+#include <focal/core/error.h>
+#include <focal/core/parallel.h>
+#include <focal/io/scene_file.h>
+#include <focal/io/volume_reader.h>
+#include <focal/render/metrics.h>
+#include <focal/render/post_process.h>
+#include <focal/volume/procedural.h>
+
+#include "support/image_asserts.h"
+#include "support/test_data.h"
+
+namespace focal {
+
+namespace {
+
+const Volume& demo_volume() {
+  static const Volume v = make_demo_volume(96);
+  return v;
+}
+
+Scene demo_scene(int size) {
+  Scene s = make_demo_scene();
+  s.render.width = s.render.height = size;
+  s.dof.focus = demo_volume().geometry.world_center();
+  s.dof.rate = 0.06;
+  return s;
+}
+
+Image finished(Renderer& r, const Scene& s, const Volume& v) {
+  return finish_image(r.render(s, v), s.render);
+}
+
+// paper and calibrated against a converged reference; prints the figures
+void expect_calibrated_closer(const char* name, Scene scene, const Volume& volume, int lens_samples) {
+  auto cpu = cpu::make_cpu_renderer();
+  auto ref = reference::make_reference_renderer();
+  scene.dof.enabled = true;
+  scene.render.lens_samples = lens_samples;
+  const Image truth = finished(*ref, scene, volume);
+  scene.dof.mode = DofMode::paper;
+  const ImageMetrics paper = compare_images(finished(*cpu, scene, volume), truth);
+  scene.dof.mode = DofMode::calibrated;
+  const ImageMetrics calibrated = compare_images(finished(*cpu, scene, volume), truth);
+  std::printf("%s vs reference (K=%d, %dx%d, R=%g): paper %.2f dB / SSIM %.4f, calibrated %.2f dB / SSIM %.4f\n", name,
+              lens_samples, scene.render.width, scene.render.height, scene.dof.rate, paper.psnr_db, paper.ssim,
+              calibrated.psnr_db, calibrated.ssim);
+  EXPECT_GT(calibrated.psnr_db, paper.psnr_db) << name;
+}
+
+} // namespace
+
+TEST(ReferenceRenderer, ZeroRateEqualsNoDof) {
+  Scene scene = demo_scene(64);
+  auto cpu = cpu::make_cpu_renderer();
+  auto ref = reference::make_reference_renderer();
+  scene.dof.enabled = false;
+  const Image sharp = finished(*cpu, scene, demo_volume());
+  scene.dof.enabled = true;
+  scene.dof.rate = 0.0;
+  EXPECT_PSNR_AT_LEAST(finished(*ref, scene, demo_volume()), sharp, 60.0);
+}
+
+TEST(ReferenceRenderer, ErrorFallsAsLensSamplesGrow) {
+  Scene scene = demo_scene(48);
+  scene.dof.enabled = true;
+  auto ref = reference::make_reference_renderer();
+  scene.render.lens_samples = 256;
+  const Image truth = finished(*ref, scene, demo_volume());
+  double previous = 0.0;
+  for (int k : {4, 16, 64}) {
+    scene.render.lens_samples = k;
+    scene.render.seed = 99; // independent of the truth's samples
+    const double db = psnr_db(finished(*ref, scene, demo_volume()), truth);
+    std::printf("K=%d vs K=256: %.2f dB\n", k, db);
+    EXPECT_GT(db, previous + 2.0) << "K=" << k;
+    previous = db;
+  }
+}
+
+TEST(ReferenceRenderer, OutputDoesNotDependOnThreadCount) {
+  Scene scene = demo_scene(32);
+  scene.dof.enabled = true;
+  scene.render.lens_samples = 9;
+  auto ref = reference::make_reference_renderer();
+  set_thread_count(1);
+  const Image one = ref->render(scene, demo_volume());
+  set_thread_count(0);
+  const Image all = ref->render(scene, demo_volume());
+  for (std::size_t i = 0; i < one.pixels.size(); ++i) ASSERT_EQ(one.pixels[i], all.pixels[i]) << "pixel " << i;
+}
+
+TEST(ReferenceRenderer, RejectsZeroLensSamples) {
+  Scene scene = demo_scene(8);
+  scene.dof.enabled = true;
+  scene.render.lens_samples = 0;
+  EXPECT_THROW(reference::make_reference_renderer()->render(scene, demo_volume()), InputError);
+}
+
+TEST(ReferenceQuality, CalibratedIsCloserThanPaperOnTheDemo) {
+  expect_calibrated_closer("demo", demo_scene(96), demo_volume(), 64);
+}
+
+class RealScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RealScene, CalibratedIsCloserThanPaper) {
+  const std::string scene_file = std::string(FOCAL_SOURCE_DIR) + "/scenes/" + GetParam();
+  Scene scene = load_scene_file(scene_file);
+  if (!std::filesystem::exists(scene.volume.path))
+    GTEST_SKIP() << scene.volume.path << " is absent (../shared/data): skipping the real-data test";
+  const Volume volume = read_volume(scene.volume.path);
+  scene.render.width = scene.render.height = 72;
+  expect_calibrated_closer(GetParam(), scene, volume, 36);
+}
+
+INSTANTIATE_TEST_SUITE_P(ExampleScenes, RealScene, ::testing::Values("chest-ct.json", "mri-head.json"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           return n.substr(0, n.find('-'));
+                         });
+
+} // namespace focal
