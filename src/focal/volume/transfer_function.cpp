@@ -47,22 +47,6 @@ glm::vec4 TransferFunction2D::evaluate(double value, double gradient_magnitude) 
   return glm::clamp(sum, glm::vec4(0.0f), glm::vec4(1.0f));
 }
 
-glm::vec4 TfLut::lookup(float value, float gradient_magnitude) const {
-  const float fv = static_cast<float>((value - value_min) / (value_max - value_min)) * value_bins - 0.5f;
-  const float cv = std::clamp(fv, 0.0f, static_cast<float>(value_bins - 1));
-  const int v0 = std::min(static_cast<int>(cv), value_bins - 1);
-  const int v1 = std::min(v0 + 1, value_bins - 1);
-  const float tv = cv - static_cast<float>(v0);
-  if (gradient_bins <= 1) return glm::mix(table[v0], table[v1], tv);
-  const float fg = static_cast<float>(gradient_magnitude / gradient_max) * gradient_bins - 0.5f;
-  const float cg = std::clamp(fg, 0.0f, static_cast<float>(gradient_bins - 1));
-  const int g0 = std::min(static_cast<int>(cg), gradient_bins - 1);
-  const int g1 = std::min(g0 + 1, gradient_bins - 1);
-  const float tg = cg - static_cast<float>(g0);
-  const auto at = [&](int v, int g) { return table[static_cast<std::size_t>(g) * value_bins + v]; };
-  return glm::mix(glm::mix(at(v0, g0), at(v1, g0), tv), glm::mix(at(v0, g1), at(v1, g1), tv), tg);
-}
-
 TfLut make_tf_lut(const TransferFunction& tf, double value_min, double value_max, double gradient_max, int value_bins,
                   int gradient_bins) {
   TfLut lut;
@@ -72,6 +56,8 @@ TfLut make_tf_lut(const TransferFunction& tf, double value_min, double value_max
   lut.value_bins = std::max(value_bins, 2);
   lut.gradient_bins = tf.kind == TfKind::two_d ? std::max(gradient_bins, 2) : 1;
   lut.table.resize(static_cast<std::size_t>(lut.value_bins) * lut.gradient_bins);
+  lut.value_scale = static_cast<float>(lut.value_bins / (lut.value_max - lut.value_min));
+  lut.gradient_scale = static_cast<float>(lut.gradient_bins / lut.gradient_max);
   for (int g = 0; g < lut.gradient_bins; ++g) {
     const double gm = (g + 0.5) / lut.gradient_bins * lut.gradient_max;
     for (int v = 0; v < lut.value_bins; ++v) {

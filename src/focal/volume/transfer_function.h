@@ -73,10 +73,38 @@ struct TfLut {
   double value_min = 0.0, value_max = 1.0;
   double gradient_max = 1.0;
   std::vector<glm::vec4> table; ///< value fastest
+  float value_scale = 1.0f;     ///< value_bins / (value_max − value_min)
+  float gradient_scale = 1.0f;  ///< gradient_bins / gradient_max
 
   bool is_2d() const { return gradient_bins > 1; }
-  /// Linear interpolation in the table; values outside clamp to the edge bins.
-  glm::vec4 lookup(float value, float gradient_magnitude = 0.0f) const;
+  /// Linear interpolation between bin centres; values outside clamp to the edge bins
+  /// (a GL texture with GL_LINEAR and clamp-to-edge at (value − min)/(max − min)).
+  glm::vec4 lookup(float value, float gradient_magnitude = 0.0f) const {
+    int v0, v1;
+    float tv;
+    axis(static_cast<float>(value - value_min) * value_scale, value_bins, v0, v1, tv);
+    if (gradient_bins <= 1) return table[v0] + tv * (table[v1] - table[v0]);
+    int g0, g1;
+    float tg;
+    axis(gradient_magnitude * gradient_scale, gradient_bins, g0, g1, tg);
+    const glm::vec4* r0 = &table[static_cast<std::size_t>(g0) * value_bins];
+    const glm::vec4* r1 = &table[static_cast<std::size_t>(g1) * value_bins];
+    const glm::vec4 a = r0[v0] + tv * (r0[v1] - r0[v0]);
+    const glm::vec4 b = r1[v0] + tv * (r1[v1] - r1[v0]);
+    return a + tg * (b - a);
+  }
+
+private:
+  // bin pair and weight for a coordinate in bins (bin centres at +0.5)
+  static void axis(float bins_coord, int bins, int& i0, int& i1, float& t) {
+    float c = bins_coord - 0.5f;
+    const float hi = static_cast<float>(bins - 1);
+    c = c >= 0.0f ? (c > hi ? hi : c) : 0.0f; // NaN → 0
+    i0 = static_cast<int>(c);
+    if (i0 > bins - 1) i0 = bins - 1;
+    i1 = i0 + 1 < bins ? i0 + 1 : bins - 1;
+    t = c - static_cast<float>(i0);
+  }
 };
 
 /// Rasterises `tf` over the data range (and gradient range for 2D TFs).

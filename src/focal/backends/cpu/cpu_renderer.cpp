@@ -17,7 +17,9 @@ public:
       if (!m_gradients.computed_from(volume)) m_gradients = GradientField(volume);
       gradients = &m_gradients;
     }
-    const SampleShader shader(frame, scene.shading, volume, gradients);
+    if (!m_minmax.computed_from(volume)) m_minmax = MinMaxGrid(volume);
+    const OccupancyGrid occupancy(m_minmax, frame.lut);
+    const SampleShader shader(frame, scene.shading, volume, gradients, &occupancy);
     return frame.dof ? composite_dof(frame, scene.dof.grid, shader, volume.geometry)
                      : composite_no_dof(frame, shader, volume.geometry);
   }
@@ -25,6 +27,7 @@ public:
 
 private:
   GradientField m_gradients; // cached across frames for the same volume
+  MinMaxGrid m_minmax;       // likewise; the occupancy derived from it follows the TF
 };
 
 } // namespace

@@ -7,6 +7,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec4.hpp>
 
+#include <focal/backends/cpu/occupancy_grid.h>
 #include <focal/backends/cpu/volume_sampler.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/shading.h>
@@ -15,9 +16,11 @@ namespace focal::cpu {
 
 class SampleShader {
 public:
+  /// `precomputed` gradients and the `occupancy` grid are optional (nullptr: on the fly,
+  /// no empty-space skipping).
   SampleShader(const FrameSetup& frame, const ShadingSettings& shading, const Volume& volume,
-               const GradientField* precomputed)
-      : m_sampler(volume), m_lut(frame.lut), m_shading(shading), m_precomputed(precomputed),
+               const GradientField* precomputed, const OccupancyGrid* occupancy = nullptr)
+      : m_sampler(volume), m_lut(frame.lut), m_shading(shading), m_precomputed(precomputed), m_occupancy(occupancy),
         m_gradient_to_world(frame.gradient_to_world), m_min_gradient(static_cast<float>(frame.min_gradient)),
         m_inv_reference_length(static_cast<float>(1.0 / frame.reference_length)),
         m_phong(shading.model == ShadingModel::phong), m_tf_2d(frame.lut.is_2d()) {}
@@ -29,6 +32,7 @@ public:
   /// Zero outside the box and for NaN/Inf data.
   glm::vec4 shade(glm::vec3 u, glm::vec3 to_light, float segment_length) const {
     if (!m_sampler.inside(u)) return glm::vec4(0.0f);
+    if (m_occupancy && !m_occupancy->occupied(u)) return glm::vec4(0.0f);
     const float v = m_sampler.value(u);
     if (!std::isfinite(v)) return glm::vec4(0.0f);
     glm::vec4 tf(0.0f);
@@ -65,6 +69,7 @@ private:
   const TfLut& m_lut;
   ShadingSettings m_shading;
   const GradientField* m_precomputed;
+  const OccupancyGrid* m_occupancy;
   glm::dmat3 m_gradient_to_world;
   float m_min_gradient;
   float m_inv_reference_length;

@@ -20,9 +20,21 @@ bool sample_span(const SliceFootprint& fp, int y, int width, int& x0, int& x1) {
 
 enum class Set { front, back };
 
+// ℓ_p = Δ·|dir_p| for every pixel (DESIGN §3), computed once per frame.
+std::vector<float> segment_lengths(const FrameSetup& frame) {
+  const View& view = frame.view;
+  std::vector<float> seg(static_cast<std::size_t>(view.width) * view.height);
+  parallel_for(view.height, 16, [&](std::int64_t a, std::int64_t b) {
+    for (std::int64_t y = a; y < b; ++y)
+      for (int x = 0; x < view.width; ++x)
+        seg[y * view.width + x] = static_cast<float>(frame.plan.delta * pixel_dir_length(view, x, static_cast<double>(y)));
+  });
+  return seg;
+}
+
 // One slice of a DOF set: D = blur(buffer) over the dilated footprint, then composite S.
 void dof_slice(Image& buffer, Image& scratch, const FrameSetup& frame, int k, int grid, Set set,
-               const SampleShader& shader, const VolumeGeometry& geometry) {
+               const SampleShader& shader, const VolumeGeometry& geometry, const std::vector<float>& seg) {
   const View& view = frame.view;
   const double depth = frame.plan.depths[k];
   const SliceFootprint fp = slice_footprint(view, geometry, depth);
@@ -40,7 +52,6 @@ void dof_slice(Image& buffer, Image& scratch, const FrameSetup& frame, int k, in
       for (std::int64_t r = a; r < b; ++r) blur_row_x(buffer, scratch, ry0 + static_cast<int>(r), bx0, bx1, taps);
     });
   }
-  const float segment = static_cast<float>(frame.plan.delta);
   parallel_for(by1 - by0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t r = a; r < b; ++r) {
       const int y = by0 + static_cast<int>(r);
@@ -52,10 +63,8 @@ void dof_slice(Image& buffer, Image& scratch, const FrameSetup& frame, int k, in
       for (int x = x0; x < x1; ++x) {
         const glm::vec4 d = blur ? blur_at_y(scratch, x, y, taps) : buffer.at(x, y);
         glm::vec4 s(0.0f);
-        if (has_samples && x >= s0 && x < s1) {
-          const float len = segment * static_cast<float>(pixel_dir_length(view, x, y));
-          s = shader.shade(walk.index(x), walk.to_eye(x), len);
-        }
+        if (has_samples && x >= s0 && x < s1)
+          s = shader.shade(walk.index(x), walk.to_eye(x), seg[static_cast<std::size_t>(y) * view.width + x]);
         buffer.at(x, y) = set == Set::back ? s + (1.0f - s.a) * d  // E' = S + (1 − α_S)·D
                                            : d + (1.0f - d.a) * s; // I' = D + (1 − α_D)·S
       }
@@ -71,12 +80,11 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
   const int count = frame.plan.slice_count();
   std::vector<SliceFootprint> footprints(count);
   for (int k = 0; k < count; ++k) footprints[k] = slice_footprint(view, geometry, frame.plan.depths[k]);
-  const float segment = static_cast<float>(frame.plan.delta);
+  const std::vector<float> seg_all = segment_lengths(frame);
   parallel_for(view.height, k_row_grain, [&](std::int64_t a, std::int64_t b) {
-    std::vector<float> seg(view.width);
     for (std::int64_t yy = a; yy < b; ++yy) {
       const int y = static_cast<int>(yy);
-      for (int x = 0; x < view.width; ++x) seg[x] = segment * static_cast<float>(pixel_dir_length(view, x, y));
+      const float* seg = &seg_all[static_cast<std::size_t>(y) * view.width];
       glm::vec4* row = &out.pixels[static_cast<std::size_t>(y) * view.width];
       int open_lo = 0, open_hi = view.width; // pixels not yet terminated lie in [open_lo, open_hi)
       for (int k = 0; k < count && open_lo < open_hi; ++k) {
@@ -103,8 +111,10 @@ Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shade
   Image eye(view.width, view.height), intermediate(view.width, view.height), scratch(view.width, view.height);
   const int count = frame.plan.slice_count();
   const int first_back = frame.plan.first_back;
-  for (int k = count - 1; k >= first_back; --k) dof_slice(eye, scratch, frame, k, grid, Set::back, shader, geometry);
-  for (int k = 0; k < first_back; ++k) dof_slice(intermediate, scratch, frame, k, grid, Set::front, shader, geometry);
+  const std::vector<float> seg = segment_lengths(frame);
+  for (int k = count - 1; k >= first_back; --k)
+    dof_slice(eye, scratch, frame, k, grid, Set::back, shader, geometry, seg);
+  for (int k = 0; k < first_back; ++k) dof_slice(intermediate, scratch, frame, k, grid, Set::front, shader, geometry, seg);
   // F = I + (1 − I.α)·E
   for (std::size_t i = 0; i < eye.pixels.size(); ++i)
     eye.pixels[i] = intermediate.pixels[i] + (1.0f - intermediate.pixels[i].a) * eye.pixels[i];
