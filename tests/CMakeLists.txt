@@ -23,8 +23,9 @@ function(focal_test_module dir)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
-  # the label list's ";" must survive gtest_discover_tests' flattening of PROPERTIES
-  string(REPLACE ";" "\\;" labels "${dir};${ARG_LABELS}")
+  # gtest_discover_tests flattens a list-valued property, so the labels travel as one
+  # comma-joined label; `ctest -L` takes a regular expression, so `-L gpu` still selects it
+  string(JOIN "," labels ${dir} ${ARG_LABELS})
   gtest_discover_tests(${target} TEST_PREFIX "${dir}." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT}
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -3,9 +3,9 @@
 // honest, so the memory cap and every reader check apply here as in `focal render`.
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -176,8 +176,10 @@ Action add_info_command(CLI::App& app) {
   add_read_options(*command, state->read);
   return [state] {
     const Summary s = summarise(state->path, to_read_options(state->read));
-    if (state->json) print_json(s);
-    else print_text(s);
+    if (state->json)
+      print_json(s);
+    else
+      print_text(s);
     return 0;
   };
 }

@@ -27,7 +27,8 @@ struct RenderOptions {
 
 Action add_render_command(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
-  auto* cmd = app.add_subcommand("render", "Render a scene, a volume or the built-in demo to PNG (sRGB) or EXR (linear)");
+  auto* cmd =
+      app.add_subcommand("render", "Render a scene, a volume or the built-in demo to PNG (sRGB) or EXR (linear)");
   add_scene_options(*cmd, options->scene);
   cmd->add_option("-o,--output", options->output, "Output image (.png or .exr)")->required();
   cmd->add_option("--save-scene", options->save_scene, "Also write the resolved scene as JSON");
@@ -47,9 +48,10 @@ Action add_render_command(CLI::App& app) {
       const std::string dof = scene.dof.enabled ? fmt::format("{} DOF R={:g} n={}", to_string(scene.dof.mode),
                                                               scene.dof.rate, scene.dof.grid)
                                                 : std::string("no DOF");
-      std::printf("wrote %s (%dx%d, %s %s, %s, %d slices, %.2f s)\n", options->output.c_str(), scene.render.width,
-                  scene.render.height, std::string(renderer->name()).c_str(),
-                  std::string(to_string(scene.render.renderer)).c_str(), dof.c_str(), frame.plan.slice_count(), seconds);
+      std::printf("wrote %s (%dx%d, %s backend, %s renderer, %s, %d slices, %.2f s)\n", options->output.c_str(),
+                  scene.render.width, scene.render.height, std::string(to_string(scene.render.backend)).c_str(),
+                  std::string(to_string(scene.render.renderer)).c_str(), dof.c_str(), frame.plan.slice_count(),
+                  seconds);
     }
     return 0;
   };

@@ -47,8 +47,8 @@ std::size_t parse_byte_size(const std::string& text, const std::string& option) 
   if (!suffix.empty() && (suffix.back() == 'B' || suffix.back() == 'b')) suffix.pop_back();
   double scale = 1.0;
   static const std::pair<const char*, double> units[] = {
-      {"", 1.0},        {"k", 1e3},           {"K", 1e3},           {"M", 1e6},           {"G", 1e9},
-      {"T", 1e12},      {"Ki", 1024.0},       {"Mi", 1048576.0},    {"Gi", 1073741824.0}, {"Ti", 1099511627776.0}};
+      {"", 1.0},   {"k", 1e3},     {"K", 1e3},        {"M", 1e6},           {"G", 1e9},
+      {"T", 1e12}, {"Ki", 1024.0}, {"Mi", 1048576.0}, {"Gi", 1073741824.0}, {"Ti", 1099511627776.0}};
   bool known = false;
   for (const auto& [name, factor] : units)
     if (suffix == name) {
@@ -87,14 +87,14 @@ ReadOptions to_read_options(const ReadCliOptions& options) {
   if (!options.type.empty()) {
     layout.type = parse_enum<VoxelType>(options.type);
     if (!layout.type)
-      throw InputError(command_line, "--type",
-                       "\"" + options.type + "\" (expected " + enum_choices<VoxelType>() + ")");
+      throw InputError(command_line, "--type", "\"" + options.type + "\" (expected " + enum_choices<VoxelType>() + ")");
   }
   if (!options.spacing.empty()) layout.spacing = parse_spacing(options.spacing);
   if (!options.endian.empty()) {
     const auto endian = parse_enum<Endian>(options.endian);
     if (!endian)
-      throw InputError(command_line, "--endian", "\"" + options.endian + "\" (expected " + enum_choices<Endian>() + ")");
+      throw InputError(command_line, "--endian",
+                       "\"" + options.endian + "\" (expected " + enum_choices<Endian>() + ")");
     layout.endian = *endian;
   }
   layout.header_bytes = options.header_bytes;

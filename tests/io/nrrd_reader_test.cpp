@@ -19,25 +19,25 @@ struct NrrdSpec {
   std::string encoding = "raw";
   std::string geometry = "spacings: 1 1 1";
   bool detached = false;
-  std::string extra;            ///< more header lines
-  long truncate = 0;            ///< bytes to cut from the (encoded) data
+  std::string extra; ///< more header lines
+  long truncate = 0; ///< bytes to cut from the (encoded) data
 };
 
 std::filesystem::path write_nrrd(const std::filesystem::path& dir, const std::string& name, const NrrdSpec& s) {
   auto data = test::pattern_bytes(s.dims, s.type, s.endian);
   if (s.encoding == "gzip") data = test::gzip(data);
   data.resize(data.size() - static_cast<std::size_t>(s.truncate));
-  std::string header = "NRRD0004\n# written by the focal tests\ntype: " + s.type_name + "\ndimension: 3\nsizes: " +
-                       std::to_string(s.dims.x) + " " + std::to_string(s.dims.y) + " " + std::to_string(s.dims.z) +
-                       "\nendian: " + std::string(to_string(s.endian)) + "\nencoding: " + s.encoding + "\n" +
-                       s.geometry + "\n" + s.extra;
+  std::string header = "NRRD0004\n# written by the focal tests\ntype: " + s.type_name +
+                       "\ndimension: 3\nsizes: " + std::to_string(s.dims.x) + " " + std::to_string(s.dims.y) + " " +
+                       std::to_string(s.dims.z) + "\nendian: " + std::string(to_string(s.endian)) +
+                       "\nencoding: " + s.encoding + "\n" + s.geometry + "\n" + s.extra;
   const auto path = dir / (name + (s.detached ? ".nhdr" : ".nrrd"));
   if (s.detached) {
     test::write_file(dir / (name + ".data"), data);
     test::write_file(path, header + "data file: " + name + ".data\n");
   } else {
-    test::write_file(path, test::concat(std::vector<unsigned char>(header.begin(), header.end()),
-                                        test::concat({'\n'}, data)));
+    test::write_file(
+        path, test::concat(std::vector<unsigned char>(header.begin(), header.end()), test::concat({'\n'}, data)));
   }
   return path;
 }
@@ -60,7 +60,9 @@ TEST(NrrdReader, ReadsEveryVoxelTypeAttachedRawBothEndians) {
   for (const auto& [type, label] : EnumLabels<VoxelType>::table)
     for (Endian endian : {Endian::little, Endian::big}) {
       SCOPED_TRACE(std::string(label) + " " + std::string(to_string(endian)));
-      const std::string name_in_file = type == VoxelType::float32 ? "float" : type == VoxelType::float64 ? "double" : std::string(label);
+      const std::string name_in_file = type == VoxelType::float32   ? "float"
+                                       : type == VoxelType::float64 ? "double"
+                                                                    : std::string(label);
       NrrdSpec s{.type = type, .type_name = name_in_file, .endian = endian};
       const Volume v = read_volume(write_nrrd(dir, std::string(label) + std::string(to_string(endian)), s).string());
       EXPECT_EQ(v.stored_type, type);
@@ -69,7 +71,8 @@ TEST(NrrdReader, ReadsEveryVoxelTypeAttachedRawBothEndians) {
 }
 
 TEST(NrrdReader, ReadsDetachedGzipData) {
-  NrrdSpec s{.type = VoxelType::int16, .type_name = "short", .endian = Endian::big, .encoding = "gzip", .detached = true};
+  NrrdSpec s{
+      .type = VoxelType::int16, .type_name = "short", .endian = Endian::big, .encoding = "gzip", .detached = true};
   const auto path = write_nrrd(test::temp_dir("nrrd"), "detached", s);
   const Volume v = read_volume(path.string());
   test::expect_pattern(v, VoxelType::int16);
@@ -103,13 +106,14 @@ TEST(NrrdReader, ReadsRotatedSpaceDirectionsInFileSpace) {
 TEST(NrrdReader, RejectsUnsupportedEncodingWithLine) {
   NrrdSpec s{.encoding = "hex"};
   const auto path = write_nrrd(test::temp_dir("nrrd"), "hex", s);
-  test::expect_error([&] { read_volume(path.string()); }, "hex.nrrd:7: unsupported encoding \"hex\" (expected raw, gzip, bzip2)");
+  test::expect_error([&] { read_volume(path.string()); },
+                     "hex.nrrd:7: unsupported encoding \"hex\" (expected raw, gzip, bzip2)");
 }
 
 TEST(NrrdReader, RejectsZeroSize) {
   NrrdSpec s{.dims = {4, 4, 0}};
   const auto path = write_nrrd(test::temp_dir("nrrd"), "chest", s);
-  test::expect_error([&] { read_volume(path.string()); }, "chest.nrrd: sizes: dimension 2 is 0 (expected > 0)");
+  test::expect_error([&] { read_volume(path.string()); }, "chest.nrrd:sizes: dimension 2 is 0 (expected > 0)");
 }
 
 TEST(NrrdReader, RejectsNegativeSize) {
@@ -208,6 +212,18 @@ TEST(NrrdReader, RejectsOverMemoryLimit) {
   options.max_memory = 1000000;
   test::expect_error<ResourceLimitError>([&] { read_volume(path.string(), options); },
                                          "memory limit of 1.0 MB (1000000 bytes) (raise it with --max-memory");
+}
+
+} // namespace
+} // namespace focal
+
+namespace focal {
+namespace {
+
+TEST(NrrdReader, RejectsBzip2WithClearMessage) {
+  NrrdSpec s{.encoding = "bzip2", .detached = true};
+  test::expect_error([&] { read_volume(write_nrrd(test::temp_dir("nrrd"), "bz", s).string()); },
+                     "bzip2 is not supported by this build");
 }
 
 } // namespace

@@ -97,15 +97,21 @@ TEST(RawReader, RejectsMissingLayout) {
 TEST(RawReader, RejectsZeroDimension) {
   const auto path = test::temp_dir("raw") / "zero.bin";
   test::write_file(path, std::vector<unsigned char>(8, 1));
-  test::expect_error([&] { read_volume(path.string(), raw_options({2, 0, 2}, VoxelType::uint8)); },
-                     "dims: dimension 1 is 0 (expected > 0)");
+  test::expect_error(
+      [&] {
+        read_volume(path.string(), raw_options({2, 0, 2}, VoxelType::uint8));
+      },
+      "dims: dimension 1 is 0 (expected > 0)");
 }
 
 TEST(RawReader, RejectsNegativeDimension) {
   const auto path = test::temp_dir("raw") / "neg.bin";
   test::write_file(path, std::vector<unsigned char>(8, 1));
-  test::expect_error([&] { read_volume(path.string(), raw_options({2, 2, -4}, VoxelType::uint8)); },
-                     "dimension 2 is -4");
+  test::expect_error(
+      [&] {
+        read_volume(path.string(), raw_options({2, 2, -4}, VoxelType::uint8));
+      },
+      "dimension 2 is -4");
 }
 
 TEST(RawReader, RejectsNonPositiveSpacing) {
@@ -153,9 +159,11 @@ namespace {
 TEST(RawReader, RejectsOverflowingByteCount) {
   const auto path = test::temp_dir("raw") / "huge.bin";
   test::write_file(path, std::vector<unsigned char>(8, 1));
-  test::expect_error([&] {
-    read_volume(path.string(), raw_options({2000000000, 2000000000, 2000000000}, VoxelType::float64));
-  }, "overflows");
+  test::expect_error(
+      [&] {
+        read_volume(path.string(), raw_options({2000000000, 2000000000, 2000000000}, VoxelType::float64));
+      },
+      "overflows");
 }
 
 } // namespace

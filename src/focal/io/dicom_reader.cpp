@@ -47,9 +47,9 @@ struct Slice {
 
 struct Series {
   VolumeInfo info;
-  std::vector<Slice> slices; ///< sorted along the slice normal
+  std::vector<Slice> slices;                ///< sorted along the slice normal
   VoxelType read_type = VoxelType::float32; ///< type GDCMImageIO::Read writes (after rescale)
-  int slice_depth = 1;       ///< frames per file (1 for a classic series)
+  int slice_depth = 1;                      ///< frames per file (1 for a classic series)
 };
 
 itk::GDCMImageIO::Pointer read_header(const std::string& file, const std::string& source) {
@@ -119,14 +119,14 @@ Series scan_series(const std::string& path) {
   g.origin = s.slices.front().position;
   if (s.slices.size() > 1) {
     if (depth != 1) throw InputError(path, "NumberOfFrames", "a series of multi-frame files is not supported");
-    const double step = (s.slices.back().along_normal - s.slices.front().along_normal) /
-                        static_cast<double>(s.slices.size() - 1);
+    const double step =
+        (s.slices.back().along_normal - s.slices.front().along_normal) / static_cast<double>(s.slices.size() - 1);
     for (std::size_t k = 1; k < s.slices.size(); ++k) {
       const double gap = s.slices[k].along_normal - s.slices[k - 1].along_normal;
       if (!(step > 0) || std::abs(gap - step) > 0.01 * step + 1e-6)
         throw InputError(path, "ImagePositionPatient",
-                         "slices are not evenly spaced (" + s.slices[k - 1].file + " → " + s.slices[k].file +
-                             ": " + std::to_string(gap) + " mm, expected " + std::to_string(step) + " mm)");
+                         "slices are not evenly spaced (" + s.slices[k - 1].file + " → " + s.slices[k].file + ": " +
+                             std::to_string(gap) + " mm, expected " + std::to_string(step) + " mm)");
     }
     g.spacing.z = step;
     g.dims.z = static_cast<int>(s.slices.size());
@@ -169,7 +169,7 @@ Volume read_dicom(const std::string& path, const ReadOptions& options) {
         region.SetSize(axis, io->GetDimensions(axis));
       }
       io->SetIORegion(region);
-      if (io->GetImageSizeInBytes() != slice_bytes)
+      if (static_cast<std::size_t>(io->GetImageSizeInBytes()) != slice_bytes)
         throw InputError(path, "PixelData", s.slices[k].file + " has an unexpected pixel data size");
       io->Read(buffer.data());
       convert_to_float(buffer.data(), s.read_type, native_endian(), slice_voxels, 1.0, 0.0,

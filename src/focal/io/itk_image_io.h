@@ -19,10 +19,10 @@ enum class ItkFormat { nrrd, nifti, metaimage };
 /// What ITK's ReadImageInformation reports, in ITK's conventions: geometry in LPS for
 /// NIfTI and NRRD with a declared RAS space; MetaImage as written.
 struct ItkHeader {
-  int dimensions = 0;                  ///< ImageIO's GetNumberOfDimensions
-  std::array<std::size_t, 4> size{};   ///< axes past `dimensions` are 1
+  int dimensions = 0;                ///< ImageIO's GetNumberOfDimensions
+  std::array<std::size_t, 4> size{}; ///< axes past `dimensions` are 1
   glm::dvec3 spacing{1.0}, origin{0.0};
-  glm::dmat3 direction{1.0};           ///< columns: GetDirection(0..2)
+  glm::dmat3 direction{1.0};              ///< columns: GetDirection(0..2)
   VoxelType component = VoxelType::uint8; ///< type ITK's Read() writes (after its own rescale)
   int components = 1;
 };

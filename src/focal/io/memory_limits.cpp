@@ -25,7 +25,8 @@ std::size_t checked_mul(std::size_t a, std::size_t b, const std::string& source,
   std::size_t out = 0;
   if (__builtin_mul_overflow(a, b, &out))
     throw InputError(source, location,
-                     what + " overflows: " + std::to_string(a) + " × " + std::to_string(b) + " does not fit in 64 bits");
+                     what + " overflows: " + std::to_string(a) + " × " + std::to_string(b) +
+                         " does not fit in 64 bits");
   return out;
 }
 
@@ -34,7 +35,8 @@ std::size_t checked_add(std::size_t a, std::size_t b, const std::string& source,
   std::size_t out = 0;
   if (__builtin_add_overflow(a, b, &out))
     throw InputError(source, location,
-                     what + " overflows: " + std::to_string(a) + " + " + std::to_string(b) + " does not fit in 64 bits");
+                     what + " overflows: " + std::to_string(a) + " + " + std::to_string(b) +
+                         " does not fit in 64 bits");
   return out;
 }
 
@@ -43,8 +45,8 @@ std::size_t checked_voxel_count(glm::ivec3 dims, const std::string& source, cons
     if (dims[axis] <= 0)
       throw InputError(source, location,
                        "dimension " + std::to_string(axis) + " is " + std::to_string(dims[axis]) + " (expected > 0)");
-  const std::size_t xy = checked_mul(static_cast<std::size_t>(dims.x), static_cast<std::size_t>(dims.y), source,
-                                     location, "voxel count");
+  const std::size_t xy =
+      checked_mul(static_cast<std::size_t>(dims.x), static_cast<std::size_t>(dims.y), source, location, "voxel count");
   return checked_mul(xy, static_cast<std::size_t>(dims.z), source, location, "voxel count");
 }
 

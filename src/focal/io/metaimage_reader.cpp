@@ -41,8 +41,8 @@ std::string trim(const std::string& s) {
 
 std::optional<VoxelType> meta_type(const std::string& t) {
   static const std::map<std::string, VoxelType> types{
-      {"MET_UCHAR", VoxelType::uint8},  {"MET_CHAR", VoxelType::int8},   {"MET_USHORT", VoxelType::uint16},
-      {"MET_SHORT", VoxelType::int16},  {"MET_UINT", VoxelType::uint32}, {"MET_INT", VoxelType::int32},
+      {"MET_UCHAR", VoxelType::uint8},   {"MET_CHAR", VoxelType::int8},     {"MET_USHORT", VoxelType::uint16},
+      {"MET_SHORT", VoxelType::int16},   {"MET_UINT", VoxelType::uint32},   {"MET_INT", VoxelType::int32},
       {"MET_FLOAT", VoxelType::float32}, {"MET_DOUBLE", VoxelType::float64}};
   const auto it = types.find(t);
   return it == types.end() ? std::nullopt : std::optional(it->second);
@@ -93,13 +93,18 @@ MetaHeader parse_meta_header(const std::string& path) {
     if (!(sizes >> size[axis]))
       throw InputError(path, where("DimSize"), "DimSize: expected " + std::to_string(h.ndims) + " integers");
     if (size[axis] <= 0 || size[axis] > 2147483647LL)
-      throw InputError(path, "DimSize", "dimension " + std::to_string(axis) + " is " + std::to_string(size[axis]) + " (expected > 0)");
+      throw InputError(path, "DimSize",
+                       "dimension " + std::to_string(axis) + " is " + std::to_string(size[axis]) + " (expected > 0)");
   }
   h.dims = {static_cast<int>(size[0]), static_cast<int>(size[1]), static_cast<int>(size[2])};
   h.frame_count = static_cast<int>(size[3]);
   const std::string type = require("ElementType");
   const auto vt = meta_type(type);
-  if (!vt) throw InputError(path, where("ElementType"), "unsupported ElementType \"" + type + "\" (expected MET_UCHAR, MET_CHAR, MET_USHORT, MET_SHORT, MET_UINT, MET_INT, MET_FLOAT, MET_DOUBLE)");
+  if (!vt)
+    throw InputError(
+        path, where("ElementType"),
+        "unsupported ElementType \"" + type +
+            "\" (expected MET_UCHAR, MET_CHAR, MET_USHORT, MET_SHORT, MET_UINT, MET_INT, MET_FLOAT, MET_DOUBLE)");
   h.type = *vt;
   if (auto channels = value("ElementNumberOfChannels"); channels && std::atoi(channels->c_str()) != 1)
     throw InputError(path, where("ElementNumberOfChannels"), "multi-channel voxels are not supported (expected 1)");
@@ -107,7 +112,9 @@ MetaHeader parse_meta_header(const std::string& path) {
     std::istringstream s(*spacing);
     glm::dvec3 sp{1.0};
     for (int axis = 0; axis < 3; ++axis)
-      if (!(s >> sp[axis])) throw InputError(path, where("ElementSpacing"), "ElementSpacing: expected " + std::to_string(h.ndims) + " numbers");
+      if (!(s >> sp[axis]))
+        throw InputError(path, where("ElementSpacing"),
+                         "ElementSpacing: expected " + std::to_string(h.ndims) + " numbers");
     validate_spacing(sp, path, where("ElementSpacing"));
   }
   if (auto c = value("CompressedData")) h.compressed = (*c == "True" || *c == "true" || *c == "1");
@@ -116,7 +123,8 @@ MetaHeader parse_meta_header(const std::string& path) {
     throw InputError(path, where("ElementDataFile"), "file lists are not supported (expected LOCAL or one file name)");
   long long header_size = 0;
   if (auto hs = value("HeaderSize")) header_size = std::atoll(hs->c_str());
-  if (header_size < -1) throw InputError(path, where("HeaderSize"), "HeaderSize " + std::to_string(header_size) + " (expected >= -1)");
+  if (header_size < -1)
+    throw InputError(path, where("HeaderSize"), "HeaderSize " + std::to_string(header_size) + " (expected >= -1)");
   if (data == "LOCAL") {
     h.data_file = path;
     h.data_offset = static_cast<std::uintmax_t>(in.tellg());
@@ -137,10 +145,14 @@ MetaHeader parse_meta_header(const std::string& path) {
 }
 
 void check_meta_data(const std::string& path, const MetaHeader& h) {
-  const std::size_t bytes = checked_mul(h.frame_bytes, static_cast<std::size_t>(h.frame_count), path, "DimSize", "byte count");
-  if (h.compressed) inflate_checked(h.data_file, h.data_offset, bytes, nullptr, path, "ElementDataFile");
-  else if (h.data_at_end) require_bytes(h.data_file, 0, bytes, path, "ElementDataFile");
-  else require_bytes(h.data_file, h.data_offset, bytes, path, "ElementDataFile");
+  const std::size_t bytes =
+      checked_mul(h.frame_bytes, static_cast<std::size_t>(h.frame_count), path, "DimSize", "byte count");
+  if (h.compressed)
+    inflate_checked(h.data_file, h.data_offset, bytes, nullptr, path, "ElementDataFile");
+  else if (h.data_at_end)
+    require_bytes(h.data_file, 0, bytes, path, "ElementDataFile");
+  else
+    require_bytes(h.data_file, h.data_offset, bytes, path, "ElementDataFile");
 }
 
 VolumeInfo meta_info(const std::string& path, const MetaHeader& h, const ItkHeader& itk) {

@@ -39,6 +39,10 @@ std::vector<unsigned char> read_head(const std::string& path, std::size_t count)
   if (!f) throw InputError(path, "cannot open the file");
   std::vector<unsigned char> out(count);
   const int n = gzread(f.get(), out.data(), static_cast<unsigned>(count));
+  if (n < 0) {
+    int code = 0;
+    throw InputError(path, "header", std::string("corrupt compressed data: ") + gzerror(f.get(), &code));
+  }
   out.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
   return out;
 }
@@ -95,7 +99,8 @@ NiftiHeader parse_nifti_header(const std::string& path) {
   h.gzip = is_gzip(h.header_path);
 
   const std::vector<unsigned char> head = read_head(h.header_path, 540);
-  if (head.size() < 348) throw InputError(path, "header", "truncated: " + std::to_string(head.size()) + " bytes (expected at least 348)");
+  if (head.size() < 348)
+    throw InputError(path, "header", "truncated: " + std::to_string(head.size()) + " bytes (expected at least 348)");
   int32_t sizeof_hdr;
   std::memcpy(&sizeof_hdr, head.data(), 4);
   const int32_t swapped = static_cast<int32_t>(__builtin_bswap32(static_cast<uint32_t>(sizeof_hdr)));
@@ -104,15 +109,17 @@ NiftiHeader parse_nifti_header(const std::string& path) {
   if (size != 348 && size != 540)
     throw InputError(path, "sizeof_hdr", std::to_string(sizeof_hdr) + " (expected 348 for NIfTI-1 or 540 for NIfTI-2)");
   h.version = size == 348 ? 1 : 2;
-  if (h.version == 2 && head.size() < 540) throw InputError(path, "header", "truncated NIfTI-2 header (expected 540 bytes)");
+  if (h.version == 2 && head.size() < 540)
+    throw InputError(path, "header", "truncated NIfTI-2 header (expected 540 bytes)");
   h.endian = (swap == (native_endian() == Endian::little)) ? Endian::big : Endian::little;
   const Fields f{head.data(), swap};
   const bool v1 = h.version == 1;
   const std::string magic(reinterpret_cast<const char*>(head.data()) + (v1 ? 344 : 4), 3);
   if (magic != (v1 ? "n+1" : "n+2") && magic != (v1 ? "ni1" : "ni2"))
-    throw InputError(path, "magic", "\"" + magic + "\" (expected n+" + std::to_string(h.version) + " or ni" +
-                                        std::to_string(h.version) + "; Analyze 7.5 files are not supported)");
-  if (magic[1] == 'i' && h.data_path == path && !ends(".hdr"))
+    throw InputError(path, "magic",
+                     "\"" + magic + "\" (expected n+" + std::to_string(h.version) + " or ni" +
+                         std::to_string(h.version) + "; Analyze 7.5 files are not supported)");
+  if (magic[1] == 'i' && h.data_path == h.header_path)
     throw InputError(path, "magic", "a two-file NIfTI header (ni" + std::to_string(h.version) + ") needs its .img");
 
   std::array<long long, 8> dim{};
@@ -128,30 +135,36 @@ NiftiHeader parse_nifti_header(const std::string& path) {
   const int qform_code = v1 ? f.get<int16_t>(252) : f.get<int32_t>(344);
   const int sform_code = v1 ? f.get<int16_t>(254) : f.get<int32_t>(348);
 
-  if (dim[0] < 1 || dim[0] > 7) throw InputError(path, "dim", "dim[0] = " + std::to_string(dim[0]) + " (expected 1..7)");
+  if (dim[0] < 1 || dim[0] > 7)
+    throw InputError(path, "dim", "dim[0] = " + std::to_string(dim[0]) + " (expected 1..7)");
   for (int n = 1; n <= 4; ++n) {
     if (n > dim[0]) dim[n] = 1;
     if (dim[n] <= 0)
-      throw InputError(path, "dim", "dimension " + std::to_string(n - 1) + " is " + std::to_string(dim[n]) + " (expected > 0)");
+      throw InputError(path, "dim",
+                       "dimension " + std::to_string(n - 1) + " is " + std::to_string(dim[n]) + " (expected > 0)");
     if (dim[n] > 2147483647LL) throw InputError(path, "dim", "dimension " + std::to_string(n - 1) + " is too large");
   }
   for (int n = 5; n <= dim[0]; ++n)
     if (dim[n] != 1)
-      throw InputError(path, "dim", "dim[" + std::to_string(n) + "] = " + std::to_string(dim[n]) +
-                                        ": vector or multi-component data is not supported (expected scalar voxels)");
+      throw InputError(path, "dim",
+                       "dim[" + std::to_string(n) + "] = " + std::to_string(dim[n]) +
+                           ": vector or multi-component data is not supported (expected scalar voxels)");
   h.geometry.dims = {static_cast<int>(dim[1]), static_cast<int>(dim[2]), static_cast<int>(dim[3])};
   h.frame_count = static_cast<int>(dim[4]);
   const auto type = nifti_type(datatype);
-  if (!type) throw InputError(path, "datatype", std::to_string(datatype) + " is not supported (expected " + enum_choices<VoxelType>() + ")");
+  if (!type)
+    throw InputError(path, "datatype",
+                     std::to_string(datatype) + " is not supported (expected " + enum_choices<VoxelType>() + ")");
   h.type = *type;
-  if (!std::isfinite(h.slope) || !std::isfinite(h.intercept)) throw InputError(path, "scl_slope", "rescale slope/intercept not finite");
+  if (!std::isfinite(h.slope) || !std::isfinite(h.intercept))
+    throw InputError(path, "scl_slope", "rescale slope/intercept not finite");
   if (h.slope == 0.0) { // NIfTI: slope 0 means "no scaling"
     h.slope = 1.0;
     h.intercept = 0.0;
   }
   if (!std::isfinite(vox_offset) || vox_offset < 0 || (h.data_path == h.header_path && vox_offset < size))
     throw InputError(path, "vox_offset", std::to_string(vox_offset) + " (expected >= " + std::to_string(size) + ")");
-  h.vox_offset = h.data_path == h.header_path ? static_cast<std::uintmax_t>(vox_offset) : static_cast<std::uintmax_t>(vox_offset);
+  h.vox_offset = static_cast<std::uintmax_t>(vox_offset);
 
   if (sform_code > 0) {
     h.transform = "sform";

@@ -36,33 +36,80 @@ std::string trim(const std::string& s) {
 }
 
 std::optional<VoxelType> parse_nrrd_type(const std::string& t) {
-  static const std::map<std::string, VoxelType> types{
-      {"uchar", VoxelType::uint8},           {"unsigned char", VoxelType::uint8},
-      {"uint8", VoxelType::uint8},           {"uint8_t", VoxelType::uint8},
-      {"signed char", VoxelType::int8},      {"int8", VoxelType::int8},
-      {"int8_t", VoxelType::int8},           {"short", VoxelType::int16},
-      {"short int", VoxelType::int16},       {"signed short", VoxelType::int16},
-      {"signed short int", VoxelType::int16}, {"int16", VoxelType::int16},
-      {"int16_t", VoxelType::int16},         {"ushort", VoxelType::uint16},
-      {"unsigned short", VoxelType::uint16}, {"unsigned short int", VoxelType::uint16},
-      {"uint16", VoxelType::uint16},         {"uint16_t", VoxelType::uint16},
-      {"int", VoxelType::int32},             {"signed int", VoxelType::int32},
-      {"int32", VoxelType::int32},           {"int32_t", VoxelType::int32},
-      {"uint", VoxelType::uint32},           {"unsigned int", VoxelType::uint32},
-      {"uint32", VoxelType::uint32},         {"uint32_t", VoxelType::uint32},
-      {"float", VoxelType::float32},         {"double", VoxelType::float64}};
+  static const std::map<std::string, VoxelType> types{{"uchar", VoxelType::uint8},
+                                                      {"unsigned char", VoxelType::uint8},
+                                                      {"uint8", VoxelType::uint8},
+                                                      {"uint8_t", VoxelType::uint8},
+                                                      {"signed char", VoxelType::int8},
+                                                      {"int8", VoxelType::int8},
+                                                      {"int8_t", VoxelType::int8},
+                                                      {"short", VoxelType::int16},
+                                                      {"short int", VoxelType::int16},
+                                                      {"signed short", VoxelType::int16},
+                                                      {"signed short int", VoxelType::int16},
+                                                      {"int16", VoxelType::int16},
+                                                      {"int16_t", VoxelType::int16},
+                                                      {"ushort", VoxelType::uint16},
+                                                      {"unsigned short", VoxelType::uint16},
+                                                      {"unsigned short int", VoxelType::uint16},
+                                                      {"uint16", VoxelType::uint16},
+                                                      {"uint16_t", VoxelType::uint16},
+                                                      {"int", VoxelType::int32},
+                                                      {"signed int", VoxelType::int32},
+                                                      {"int32", VoxelType::int32},
+                                                      {"int32_t", VoxelType::int32},
+                                                      {"uint", VoxelType::uint32},
+                                                      {"unsigned int", VoxelType::uint32},
+                                                      {"uint32", VoxelType::uint32},
+                                                      {"uint32_t", VoxelType::uint32},
+                                                      {"float", VoxelType::float32},
+                                                      {"double", VoxelType::float64}};
   const auto it = types.find(t);
   return it == types.end() ? std::nullopt : std::optional(it->second);
 }
 
 /// Fields focal reads or knowingly ignores; anything else is a misspelling (an error).
 bool known_field(const std::string& key) {
-  static const char* known[] = {
-      "type", "dimension", "sizes", "spacings", "space directions", "space origin", "space", "space dimension",
-      "endian", "encoding", "data file", "datafile", "byte skip", "byteskip", "line skip", "lineskip", "kinds",
-      "centers", "centerings", "labels", "units", "space units", "thicknesses", "axis mins", "axismins",
-      "axis maxs", "axismaxs", "content", "min", "max", "old min", "oldmin", "old max", "oldmax",
-      "sample units", "sampleunits", "measurement frame", "number", "block size", "blocksize"};
+  static const char* known[] = {"type",
+                                "dimension",
+                                "sizes",
+                                "spacings",
+                                "space directions",
+                                "space origin",
+                                "space",
+                                "space dimension",
+                                "endian",
+                                "encoding",
+                                "data file",
+                                "datafile",
+                                "byte skip",
+                                "byteskip",
+                                "line skip",
+                                "lineskip",
+                                "kinds",
+                                "centers",
+                                "centerings",
+                                "labels",
+                                "units",
+                                "space units",
+                                "thicknesses",
+                                "axis mins",
+                                "axismins",
+                                "axis maxs",
+                                "axismaxs",
+                                "content",
+                                "min",
+                                "max",
+                                "old min",
+                                "oldmin",
+                                "old max",
+                                "oldmax",
+                                "sample units",
+                                "sampleunits",
+                                "measurement frame",
+                                "number",
+                                "block size",
+                                "blocksize"};
   for (const char* k : known)
     if (key == k) return true;
   return false;
@@ -167,19 +214,26 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
     h.geometry.dims[axis] = static_cast<int>(s);
   }
   const Field& encoding = require("encoding");
-  if (encoding.value == "raw") h.encoding = "none";
-  else if (encoding.value == "gzip" || encoding.value == "gz") h.encoding = "gzip";
-  else if (encoding.value == "bzip2" || encoding.value == "bz2") h.encoding = "bzip2";
+  if (encoding.value == "raw")
+    h.encoding = "none";
+  else if (encoding.value == "gzip" || encoding.value == "gz")
+    h.encoding = "gzip";
+  else if (encoding.value == "bzip2" || encoding.value == "bz2")
+    h.encoding = "bzip2";
   else
     throw InputError(path, where(encoding),
                      "unsupported encoding \"" + encoding.value + "\" (expected raw, gzip, bzip2)");
   if (const Field* endian = get("endian")) {
-    if (endian->value == "little") h.endian = Endian::little;
-    else if (endian->value == "big") h.endian = Endian::big;
-    else throw InputError(path, where(*endian), "endian \"" + endian->value + "\" (expected little or big)");
+    if (endian->value == "little")
+      h.endian = Endian::little;
+    else if (endian->value == "big")
+      h.endian = Endian::big;
+    else
+      throw InputError(path, where(*endian), "endian \"" + endian->value + "\" (expected little or big)");
   } else if (voxel_size(h.type) > 1) {
-    throw InputError(path, "endian", "missing (required for the " + std::to_string(voxel_size(h.type)) +
-                                         "-byte type " + std::string(to_string(h.type)) + "; expected little or big)");
+    throw InputError(path, "endian",
+                     "missing (required for the " + std::to_string(voxel_size(h.type)) + "-byte type " +
+                         std::string(to_string(h.type)) + "; expected little or big)");
   }
   const Field* directions = get("space directions");
   const Field* spacings = get("spacings");
@@ -192,8 +246,8 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
       const double length = glm::length(columns[axis]);
       if (!std::isfinite(length) || length <= 0.0)
         throw InputError(path, where(*directions),
-                         "space directions: vector " + std::to_string(axis) + " has length " +
-                             std::to_string(length) + " (expected a finite value > 0)");
+                         "space directions: vector " + std::to_string(axis) + " has length " + std::to_string(length) +
+                             " (expected a finite value > 0)");
       h.geometry.spacing[axis] = length;
       h.geometry.direction[axis] = columns[axis] / length;
     }
@@ -221,7 +275,8 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
     h.data_file = data.string();
     h.data_offset = 0;
   } else {
-    if (!blank) throw InputError(path, std::to_string(number), "no data: the header has no blank line and no data file");
+    if (!blank)
+      throw InputError(path, std::to_string(number), "no data: the header has no blank line and no data file");
     h.data_file = path;
     h.data_offset = static_cast<std::uintmax_t>(in.tellg());
   }
@@ -231,7 +286,8 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
       throw InputError(path, where(*skip), "line skip: expected one integer >= 0");
     std::ifstream data(h.data_file, std::ios::binary);
     data.seekg(static_cast<std::streamoff>(h.data_offset));
-    for (int k = 0; k < static_cast<int>(n[0]) && std::getline(data, line); ++k) {}
+    for (int k = 0; k < static_cast<int>(n[0]) && std::getline(data, line); ++k) {
+    }
     if (!data) throw InputError(path, where(*skip), "line skip goes past the end of the data file");
     h.data_offset = static_cast<std::uintmax_t>(data.tellg());
   }
@@ -258,16 +314,22 @@ namespace {
 void check_nrrd_data(const std::string& path, const NrrdHeader& h) {
   const std::string location = "data file";
   if (h.encoding == "none") {
-    if (h.byte_skip == -1) require_bytes(h.data_file, 0, h.stored_bytes, path, location);
-    else require_bytes(h.data_file, h.data_offset + static_cast<std::uintmax_t>(h.byte_skip), h.stored_bytes, path,
-                       location);
+    if (h.byte_skip == -1)
+      require_bytes(h.data_file, 0, h.stored_bytes, path, location);
+    else
+      require_bytes(h.data_file, h.data_offset + static_cast<std::uintmax_t>(h.byte_skip), h.stored_bytes, path,
+                    location);
   } else if (h.encoding == "gzip") {
     const std::size_t expected =
         checked_add(h.stored_bytes, static_cast<std::size_t>(h.byte_skip), path, location, "byte count");
     inflate_checked(h.data_file, h.data_offset, expected, nullptr, path, location);
   } else {
-    // bzip2 has no useful ratio bound; ITK decodes into a buffer already checked against the cap.
-    require_bytes(h.data_file, h.data_offset, 1, path, location);
+    // ITK 5.2's bundled NrrdIO is built without libbz2, so it would fail after reading the
+    // header; say so plainly instead of relaying its five-line trace.
+    file_size_checked(h.data_file, path, location);
+    throw InputError(path, "encoding",
+                     "bzip2 is not supported by this build (ITK's NrrdIO lacks bzip2; recompress with gzip, e.g. "
+                     "`unu save -e gzip`)");
   }
 }
 

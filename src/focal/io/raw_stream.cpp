@@ -57,8 +57,8 @@ void require_bytes(const std::filesystem::path& path, std::uintmax_t offset, std
   if (offset > size || size - offset < needed)
     throw InputError(source, location,
                      "truncated data: the header needs " + std::to_string(needed) + " bytes of voxels from byte " +
-                         std::to_string(offset) + " but " + path.filename().string() + " has " +
-                         std::to_string(size) + " bytes");
+                         std::to_string(offset) + " but " + path.filename().string() + " has " + std::to_string(size) +
+                         " bytes");
 }
 
 void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::size_t count, std::byte* out,
@@ -69,15 +69,16 @@ void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::s
                                  std::to_string(offset) + " of " + path.string());
 }
 
-void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected,
-                     std::byte* out, const std::string& source, const std::string& location) {
+void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,
+                     const std::string& source, const std::string& location) {
   const std::uintmax_t size = file_size_checked(path, source, location);
   const std::uintmax_t compressed = offset < size ? size - offset : 0;
   // 1 KiB slack covers the gzip header/trailer of tiny streams.
   if (expected / max_deflate_ratio > compressed + 1024)
     throw InputError(source, location,
                      "the header claims " + format_bytes(expected) + " of voxels but the compressed data has only " +
-                         std::to_string(compressed) + " bytes (deflate expands at most ~1032×): truncated or wrong sizes");
+                         std::to_string(compressed) +
+                         " bytes (deflate expands at most ~1032×): truncated or wrong sizes");
   File file = open_at(path, offset, source);
   z_stream zs{};
   // 15 + 32: accept both zlib and gzip headers (NRRD/NIfTI use gzip, MetaImage zlib).
@@ -108,8 +109,9 @@ void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, s
     }
     if (status != Z_OK && status != Z_BUF_ERROR)
       throw InputError(source, location,
-                       std::string("corrupt compressed data: ") + (zs.msg ? zs.msg : "zlib error " + std::to_string(status)) +
-                           " after " + std::to_string(produced) + " bytes");
+                       std::string("corrupt compressed data: ") +
+                           (zs.msg ? zs.msg : "zlib error " + std::to_string(status)) + " after " +
+                           std::to_string(produced) + " bytes");
   }
   if (produced < expected)
     throw InputError(source, location,
@@ -128,7 +130,8 @@ void convert_to_float(const std::byte* in, VoxelType type, Endian endian, std::s
       std::memcpy(&value, in + n * sizeof(T), sizeof(T));
       if constexpr (sizeof(T) > 1)
         if (swap) value = byte_swapped(value);
-      out[n] = identity ? static_cast<float>(value) : static_cast<float>(static_cast<double>(value) * slope + intercept);
+      out[n] =
+          identity ? static_cast<float>(value) : static_cast<float>(static_cast<double>(value) * slope + intercept);
     }
   });
 }

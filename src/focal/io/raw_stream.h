@@ -31,8 +31,8 @@ void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::s
 /// (ratio bound, before anything is decompressed) and then inflates it through a small
 /// buffer: corrupt data or fewer than `expected` bytes is an InputError. When `out` is
 /// non-null the first `expected` bytes are stored there.
-void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected,
-                     std::byte* out, const std::string& source, const std::string& location);
+void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,
+                     const std::string& source, const std::string& location);
 
 /// Converts `count` voxels of `type` (byte order `endian`) to float data units
 /// v·slope + intercept.

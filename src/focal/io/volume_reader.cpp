@@ -33,8 +33,7 @@ void validate_placement(const glm::dvec3& origin, const glm::dmat3& direction, c
     if (!std::isfinite(origin[axis]))
       throw InputError(source, location, "origin is not finite (expected finite coordinates)");
     for (int row = 0; row < 3; ++row)
-      if (!std::isfinite(direction[axis][row]))
-        throw InputError(source, location, "direction matrix is not finite");
+      if (!std::isfinite(direction[axis][row])) throw InputError(source, location, "direction matrix is not finite");
   }
   // Columns are unit vectors here, so |det| is the volume of the parallelepiped they span.
   if (std::abs(glm::determinant(direction)) < 1e-6)
@@ -108,8 +107,9 @@ Format detect_format(const std::string& path, const ReadOptions& options) {
     const unsigned be = b[3] | b[2] << 8 | b[1] << 16 | static_cast<unsigned>(b[0]) << 24;
     if (le == 348 || be == 348 || le == 540 || be == 540) return Format::nifti;
   }
-  throw InputError(path, "unknown volume format (expected .nrrd/.nhdr, .nii/.nii.gz/.hdr, .mhd/.mha, a DICOM "
-                         "folder, or a raw file with --dims WxHxD --type T or a name like head_256x256x128_uint16.raw)");
+  throw InputError(path,
+                   "unknown volume format (expected .nrrd/.nhdr, .nii/.nii.gz/.hdr, .mhd/.mha, a DICOM "
+                   "folder, or a raw file with --dims WxHxD --type T or a name like head_256x256x128_uint16.raw)");
 }
 
 } // namespace

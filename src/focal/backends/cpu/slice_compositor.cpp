@@ -32,8 +32,26 @@ std::vector<float> segment_lengths(const FrameSetup& frame) {
   return seg;
 }
 
+// A pixel rectangle [x0, x1) × [y0, y1).
+struct Rect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+  bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+};
+Rect intersect(Rect a, Rect b) {
+  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+Rect unite(Rect a, Rect b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
 // One slice of a DOF set: D = blur(buffer) over the dilated footprint, then composite S.
-void dof_slice(Image& buffer, Image& scratch, const FrameSetup& frame, int k, int grid, Set set,
+// `content` bounds the buffer's non-zero pixels. Work is limited to the pixels that can
+// change: those whose blur reads content, and those with a non-zero sample; every other
+// pixel of the footprint has D = 0 and S = 0 and stays 0 (exact, no approximation).
+void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& frame, int k, int grid, Set set,
                const SampleShader& shader, const VolumeGeometry& geometry, const std::vector<float>& seg) {
   const View& view = frame.view;
   const double depth = frame.plan.depths[k];
@@ -41,35 +59,57 @@ void dof_slice(Image& buffer, Image& scratch, const FrameSetup& frame, int k, in
   if (fp.empty()) return;
   const double dilation = frame.filters.dilation[k];
   const double radius = frame.filters.radius[k];
-  int bx0, by0, bx1, by1;
-  fp.bounds(dilation, view.width, view.height, bx0, by0, bx1, by1);
-  if (bx0 >= bx1 || by0 >= by1) return;
+  Rect footprint;
+  fp.bounds(dilation, view.width, view.height, footprint.x0, footprint.y0, footprint.x1, footprint.y1);
   const bool blur = radius > 0.0 && grid > 1;
   const BlurTaps taps = make_blur_taps(radius, grid);
-  if (blur) { // x pass over every row the y pass reads
-    const int ry0 = std::max(by0 + taps.reach_lo, 0), ry1 = std::min(by1 + taps.reach_hi, view.height);
+  // content at q reaches p = q − offset for offsets in [reach_lo, reach_hi]
+  const Rect reached = blur ? Rect{content.x0 - taps.reach_hi, content.y0 - taps.reach_hi, content.x1 - taps.reach_lo,
+                                   content.y1 - taps.reach_lo}
+                            : content;
+  const Rect active = content.empty() ? Rect{} : intersect(reached, footprint);
+  Rect samples;
+  fp.bounds(1.0, view.width, view.height, samples.x0, samples.y0, samples.x1, samples.y1);
+  samples = intersect(samples, footprint);
+  const Rect work = unite(active, samples);
+  if (work.empty()) return;
+  if (blur && !active.empty()) { // x pass over every row the y pass reads
+    const int ry0 = std::max(active.y0 + taps.reach_lo, 0), ry1 = std::min(active.y1 + taps.reach_hi, view.height);
     parallel_for(ry1 - ry0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
-      for (std::int64_t r = a; r < b; ++r) blur_row_x(buffer, scratch, ry0 + static_cast<int>(r), bx0, bx1, taps);
+      for (std::int64_t r = a; r < b; ++r)
+        blur_row_x(buffer, scratch, ry0 + static_cast<int>(r), active.x0, active.x1, taps);
     });
   }
-  parallel_for(by1 - by0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
+  std::vector<Rect> visible(static_cast<std::size_t>(work.y1 - work.y0)); // non-zero samples per row
+  parallel_for(work.y1 - work.y0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t r = a; r < b; ++r) {
-      const int y = by0 + static_cast<int>(r);
+      const int y = work.y0 + static_cast<int>(r);
       int x0, x1;
       if (!fp.row_span(y + 0.5, dilation, view.width, x0, x1)) continue;
+      x0 = std::max(x0, work.x0), x1 = std::min(x1, work.x1);
       int s0 = 0, s1 = 0;
-      const bool has_samples = sample_span(fp, y, view.width, s0, s1);
+      const bool row_samples = y >= samples.y0 && y < samples.y1 && sample_span(fp, y, view.width, s0, s1);
+      const bool row_active = y >= active.y0 && y < active.y1;
       const RowWalk walk(view, geometry, depth, y);
+      Rect& vis = visible[static_cast<std::size_t>(r)];
+      vis = {view.width, y, 0, y + 1};
       for (int x = x0; x < x1; ++x) {
-        const glm::vec4 d = blur ? blur_at_y(scratch, x, y, taps) : buffer.at(x, y);
+        const bool in_active = row_active && x >= active.x0 && x < active.x1;
+        const bool in_samples = row_samples && x >= s0 && x < s1;
+        if (!in_active && !in_samples) continue;
+        const glm::vec4 d = !in_active ? glm::vec4(0.0f) : blur ? blur_at_y(scratch, x, y, taps) : buffer.at(x, y);
         glm::vec4 s(0.0f);
-        if (has_samples && x >= s0 && x < s1)
+        if (in_samples) {
           s = shader.shade(walk.index(x), walk.to_eye(x), seg[static_cast<std::size_t>(y) * view.width + x]);
+          if (s.a > 0.0f) vis.x0 = std::min(vis.x0, x), vis.x1 = std::max(vis.x1, x + 1);
+        }
         buffer.at(x, y) = set == Set::back ? s + (1.0f - s.a) * d  // E' = S + (1 − α_S)·D
                                            : d + (1.0f - d.a) * s; // I' = D + (1 − α_D)·S
       }
     }
   });
+  content = unite(content, active);
+  for (const Rect& v : visible) content = unite(content, v);
 }
 
 } // namespace
@@ -112,9 +152,11 @@ Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shade
   const int count = frame.plan.slice_count();
   const int first_back = frame.plan.first_back;
   const std::vector<float> seg = segment_lengths(frame);
+  Rect eye_content, intermediate_content;
   for (int k = count - 1; k >= first_back; --k)
-    dof_slice(eye, scratch, frame, k, grid, Set::back, shader, geometry, seg);
-  for (int k = 0; k < first_back; ++k) dof_slice(intermediate, scratch, frame, k, grid, Set::front, shader, geometry, seg);
+    dof_slice(eye, scratch, eye_content, frame, k, grid, Set::back, shader, geometry, seg);
+  for (int k = 0; k < first_back; ++k)
+    dof_slice(intermediate, scratch, intermediate_content, frame, k, grid, Set::front, shader, geometry, seg);
   // F = I + (1 − I.α)·E
   for (std::size_t i = 0; i < eye.pixels.size(); ++i)
     eye.pixels[i] = intermediate.pixels[i] + (1.0f - intermediate.pixels[i].a) * eye.pixels[i];

@@ -1,5 +1,7 @@
 #include <focal/backends/gl/gl_renderer.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <utility>
 #include <vector>
 
@@ -197,7 +199,11 @@ private:
 } // namespace
 
 std::unique_ptr<Renderer> make_gl_renderer(const GlRendererOptions& options) {
-  return make_gl_renderer(std::shared_ptr<GlContext>(make_egl_context()), options);
+  std::shared_ptr<GlContext> context = make_egl_context();
+  // diagnostics for benchmarks: which device renders (an NVIDIA GPU or Mesa's llvmpipe)
+  if (const char* verbose = std::getenv("FOCAL_GL_VERBOSE"); verbose && std::string_view(verbose) != "0")
+    std::fprintf(stderr, "focal gl: %s\n", context->description().c_str());
+  return make_gl_renderer(std::move(context), options);
 }
 
 std::unique_ptr<Renderer> make_gl_renderer(std::shared_ptr<GlContext> context, const GlRendererOptions& options) {

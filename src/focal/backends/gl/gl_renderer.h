@@ -18,7 +18,8 @@ struct GlRendererOptions {
   bool hardware_filtering = false;
 };
 
-/// A GL renderer on a headless EGL context of its own. Throws InputError saying why when
+/// A GL renderer on a headless EGL context of its own (FOCAL_GL_VERBOSE=1 prints which one
+/// on stderr). Throws InputError saying why when
 /// no context can be made, and which backend to use instead.
 std::unique_ptr<Renderer> make_gl_renderer(const GlRendererOptions& options = {});
 

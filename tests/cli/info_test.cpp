@@ -1,0 +1,107 @@
+// `focal info` end to end: text and JSON on the shared volumes and on small raw files,
+// and the exit codes of bad input (2) and the memory cap (3) with their messages.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_runner.h"
+#include "support/test_data.h"
+
+namespace focal {
+namespace {
+
+using test::focal_cli;
+using test::shell_quote;
+
+std::filesystem::path write_raw(const std::string& name, std::size_t bytes) {
+  const auto path = test::temp_dir("info") / name;
+  std::ofstream out(path, std::ios::binary);
+  for (std::size_t n = 0; n < bytes; ++n) out.put(static_cast<char>(n % 10));
+  return path;
+}
+
+bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+
+TEST(InfoCli, PrintsChestCtSummary) {
+  FOCAL_REQUIRE_SHARED_DATA(path, "lidc2-chest-ct.nhdr");
+  const auto run = focal_cli("info " + shell_quote(path));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(contains(run.output, "NRRD (compression: gzip)")) << run.output;
+  EXPECT_TRUE(contains(run.output, "256 x 256 x 133 voxels"));
+  EXPECT_TRUE(contains(run.output, "uint8 (stored)"));
+  EXPECT_TRUE(contains(run.output, "1.40625 x 1.40625 x 2.5"));
+  EXPECT_TRUE(contains(run.output, "range        0 .. 255"));
+  EXPECT_TRUE(contains(run.output, "percentiles"));
+  EXPECT_TRUE(contains(run.output, "histogram"));
+}
+
+TEST(InfoCli, PrintsMriHeadAsJson) {
+  FOCAL_REQUIRE_SHARED_DATA(path, "colin27-mri-head.nii.gz");
+  const auto run = focal_cli("info --json " + shell_quote(path) + " 2>/dev/null");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto j = nlohmann::json::parse(run.output);
+  EXPECT_EQ(j["format"], "NIfTI-1");
+  EXPECT_EQ(j["dims"], nlohmann::json::array({181, 217, 181}));
+  EXPECT_EQ(j["voxel_type"], "uint8");
+  EXPECT_EQ(j["spacing"], nlohmann::json::array({1.0, 1.0, 1.0}));
+  EXPECT_EQ(j["histogram"]["counts"].size(), 16u);
+  EXPECT_LE(j["percentiles"]["p1"].get<double>(), j["percentiles"]["p99"].get<double>());
+}
+
+TEST(InfoCli, ReadsRawWithLayoutOptions) {
+  const auto path = write_raw("plain.bin", 4 * 3 * 2 * 2);
+  const auto run =
+      focal_cli("info " + shell_quote(path) + " --dims 4x3x2 --type uint16 --endian big --spacing 1,2,3 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto j = nlohmann::json::parse(run.output);
+  EXPECT_EQ(j["format"], "raw");
+  EXPECT_EQ(j["spacing"], nlohmann::json::array({1.0, 2.0, 3.0}));
+}
+
+TEST(InfoCli, ReadsRawLayoutFromFileName) {
+  const auto run = focal_cli("info " + shell_quote(write_raw("head_8x4x2_uint8.raw", 64)));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(contains(run.output, "8 x 4 x 2 voxels"));
+  EXPECT_TRUE(contains(run.output, "range        0 .. 9"));
+}
+
+TEST(InfoCli, TruncatedFileExitsWithCode2) {
+  const auto run = focal_cli("info " + shell_quote(write_raw("cut_8x8x8_uint8.raw", 100)));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(contains(run.output, "focal: error:")) << run.output;
+  EXPECT_TRUE(contains(run.output, "truncated data")) << run.output;
+}
+
+TEST(InfoCli, MissingFileExitsWithCode2) {
+  const auto run = focal_cli("info /nonexistent/head.nrrd");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(contains(run.output, "/nonexistent/head.nrrd: file not found")) << run.output;
+}
+
+TEST(InfoCli, BadDimsOptionExitsWithCode2) {
+  const auto run = focal_cli("info " + shell_quote(write_raw("x.bin", 8)) + " --dims 2x2 --type uint8");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(contains(run.output, "command line:--dims")) << run.output;
+}
+
+TEST(InfoCli, MemoryLimitExitsWithCode3AndSaysHowToRaiseIt) {
+  const auto path = write_raw("big_64x64x64_uint8.raw", 64 * 64 * 64);
+  const auto run = focal_cli("info " + shell_quote(path) + " --max-memory 100k");
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_TRUE(contains(run.output, "memory limit of 100.0 KB")) << run.output;
+  EXPECT_TRUE(contains(run.output, "--max-memory")) << run.output;
+  EXPECT_EQ(focal_cli("info " + shell_quote(path) + " --max-memory 2M").exit_code, 0);
+}
+
+TEST(InfoCli, FrameOutOfRangeExitsWithCode2) {
+  const auto run = focal_cli("info " + shell_quote(write_raw("f_2x2x2_uint8.raw", 16)) + " --frame 2");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(contains(run.output, "frame 2 is out of range (the file has 2 frames: 0..1)")) << run.output;
+}
+
+} // namespace
+} // namespace focal

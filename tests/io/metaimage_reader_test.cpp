@@ -1,0 +1,171 @@
+// The MetaImage reader: .mhd/.mha written by ITK (every type, rotated, compressed, 4D)
+// and by hand, and one test per kind of bad header.
+#include <glm/geometric.hpp>
+#include <itkMetaImageIO.h>
+
+#include "io/volume_files.h"
+#include "support/test_data.h"
+
+namespace focal {
+namespace {
+
+const Endian native = std::endian::native == std::endian::little ? Endian::little : Endian::big;
+
+itk::IOComponentEnum itk_type(VoxelType t) {
+  using C = itk::IOComponentEnum;
+  switch (t) {
+  case VoxelType::uint8: return C::UCHAR;
+  case VoxelType::int8: return C::CHAR;
+  case VoxelType::uint16: return C::USHORT;
+  case VoxelType::int16: return C::SHORT;
+  case VoxelType::uint32: return C::UINT;
+  case VoxelType::int32: return C::INT;
+  case VoxelType::float32: return C::FLOAT;
+  case VoxelType::float64: return C::DOUBLE;
+  }
+  return C::UCHAR;
+}
+
+struct MetaSpec {
+  glm::ivec3 dims{5, 4, 3};
+  int frames = 1;
+  VoxelType type = VoxelType::int16;
+  bool compress = false;
+  glm::dvec3 spacing{1.0}, origin{0.0};
+  glm::dmat3 direction{1.0};
+};
+
+std::filesystem::path write_itk(const std::filesystem::path& path, const MetaSpec& s) {
+  auto io = itk::MetaImageIO::New();
+  const unsigned n = s.frames > 1 ? 4 : 3;
+  io->SetNumberOfDimensions(n);
+  itk::ImageIORegion region(n);
+  for (unsigned a = 0; a < n; ++a) {
+    const auto size =
+        a < 3 ? static_cast<std::size_t>(s.dims[static_cast<int>(a)]) : static_cast<std::size_t>(s.frames);
+    io->SetDimensions(a, size);
+    region.SetSize(a, size);
+    io->SetSpacing(a, a < 3 ? s.spacing[static_cast<int>(a)] : 1.0);
+    io->SetOrigin(a, a < 3 ? s.origin[static_cast<int>(a)] : 0.0);
+    std::vector<double> column(n, 0.0);
+    for (unsigned r = 0; r < n; ++r)
+      column[r] = (a < 3 && r < 3) ? s.direction[static_cast<int>(a)][static_cast<int>(r)] : (a == r ? 1.0 : 0.0);
+    io->SetDirection(a, column);
+  }
+  io->SetComponentType(itk_type(s.type));
+  io->SetPixelType(itk::IOPixelEnum::SCALAR);
+  io->SetNumberOfComponents(1);
+  io->SetUseCompression(s.compress);
+  io->SetFileName(path.string());
+  io->SetIORegion(region);
+  const auto bytes = test::pattern_bytes(s.dims, s.type, native, s.frames);
+  io->WriteImageInformation();
+  io->Write(bytes.data());
+  return path;
+}
+
+TEST(MetaImageReader, ReadsEveryVoxelTypeWrittenByItk) {
+  const auto dir = test::temp_dir("meta");
+  for (const auto& [type, label] : EnumLabels<VoxelType>::table)
+    for (const char* ext : {".mhd", ".mha"}) {
+      SCOPED_TRACE(std::string(label) + ext);
+      const Volume v = read_volume(write_itk(dir / (std::string(label) + ext), {.type = type}).string());
+      EXPECT_EQ(v.format, "MetaImage");
+      EXPECT_EQ(v.stored_type, type);
+      test::expect_pattern(v, type);
+    }
+}
+
+TEST(MetaImageReader, ReadsCompressedData) {
+  const auto dir = test::temp_dir("meta");
+  for (const char* ext : {".mhd", ".mha"}) {
+    const auto path =
+        write_itk(dir / (std::string("z") + ext), {.dims = {20, 20, 20}, .type = VoxelType::uint16, .compress = true});
+    EXPECT_EQ(read_volume_info(path.string()).compression, "zlib");
+    test::expect_pattern(read_volume(path.string()), VoxelType::uint16);
+  }
+}
+
+TEST(MetaImageReader, ReadsRotatedAnisotropicGeometryAsWritten) {
+  glm::dmat3 d(0.0);
+  d[0] = {0, 1, 0}; // i → +y
+  d[1] = {0, 0, 1}; // j → +z
+  d[2] = {1, 0, 0}; // k → +x
+  const auto path =
+      write_itk(test::temp_dir("meta") / "rot.mha", {.spacing = {0.5, 1.5, 4.0}, .origin = {1, 2, 3}, .direction = d});
+  const Volume v = read_volume(path.string());
+  EXPECT_EQ(v.geometry.spacing, glm::dvec3(0.5, 1.5, 4.0));
+  EXPECT_EQ(v.geometry.origin, glm::dvec3(1, 2, 3));
+  for (int a = 0; a < 3; ++a) EXPECT_LT(glm::distance(v.geometry.direction[a], d[a]), 1e-9) << "axis " << a;
+  EXPECT_LT(glm::distance(v.geometry.index_to_world({2, 1, 1}), glm::dvec3(1 + 4, 2 + 1, 3 + 1.5)), 1e-9);
+}
+
+TEST(MetaImageReader, ReadsFramesOf4dFiles) {
+  const auto path = write_itk(test::temp_dir("meta") / "t.mha", {.frames = 3, .type = VoxelType::float32});
+  ReadOptions options;
+  options.frame = 1;
+  const Volume v = read_volume(path.string(), options);
+  EXPECT_EQ(v.frame_count, 3);
+  test::expect_pattern(v, VoxelType::float32, 1);
+}
+
+std::filesystem::path write_mhd(const std::filesystem::path& dir, const std::string& body,
+                                std::size_t data_bytes = 60) {
+  test::write_file(dir / "d.raw", std::vector<unsigned char>(data_bytes, 1));
+  test::write_file(dir / "h.mhd", "ObjectType = Image\n" + body + "ElementDataFile = d.raw\n");
+  return dir / "h.mhd";
+}
+
+const std::string good = "NDims = 3\nDimSize = 5 4 3\nElementType = MET_UCHAR\n";
+
+TEST(MetaImageReader, ReadsHandWrittenHeader) {
+  const Volume v = read_volume(write_mhd(test::temp_dir("meta"), good + "ElementSpacing = 1 2 3\n").string());
+  EXPECT_EQ(v.geometry.spacing, glm::dvec3(1, 2, 3));
+  EXPECT_EQ(v.range.max, 1.0);
+}
+
+TEST(MetaImageReader, RejectsZeroDimension) {
+  test::expect_error(
+      [&] {
+        read_volume(
+            write_mhd(test::temp_dir("meta"), "NDims = 3\nDimSize = 5 0 3\nElementType = MET_UCHAR\n").string());
+      },
+      "h.mhd:DimSize: dimension 1 is 0 (expected > 0)");
+}
+
+TEST(MetaImageReader, RejectsTruncatedData) {
+  test::expect_error([&] { read_volume(write_mhd(test::temp_dir("meta"), good, 59).string()); }, "truncated data");
+}
+
+TEST(MetaImageReader, RejectsUnknownElementType) {
+  test::expect_error(
+      [&] {
+        read_volume(
+            write_mhd(test::temp_dir("meta"), "NDims = 3\nDimSize = 5 4 3\nElementType = MET_STRING\n").string());
+      },
+      "unsupported ElementType \"MET_STRING\"");
+}
+
+TEST(MetaImageReader, RejectsNonPositiveSpacing) {
+  test::expect_error(
+      [&] { read_volume(write_mhd(test::temp_dir("meta"), good + "ElementSpacing = 1 -1 1\n").string()); },
+      "spacing of axis 1 is -1");
+}
+
+TEST(MetaImageReader, RejectsMissingDataFile) {
+  const auto dir = test::temp_dir("meta");
+  const auto path = write_mhd(dir, good);
+  std::filesystem::remove(dir / "d.raw");
+  test::expect_error([&] { read_volume(path.string()); }, "d.raw not found");
+}
+
+TEST(MetaImageReader, RejectsCorruptCompressedData) {
+  const auto dir = test::temp_dir("meta");
+  test::write_file(dir / "d.zraw", std::string(200, 'x'));
+  test::write_file(dir / "h.mhd", "NDims = 3\nDimSize = 5 4 3\nElementType = MET_UCHAR\nCompressedData = True\n"
+                                  "ElementDataFile = d.zraw\n");
+  test::expect_error([&] { read_volume((dir / "h.mhd").string()); }, "corrupt compressed data");
+}
+
+} // namespace
+} // namespace focal

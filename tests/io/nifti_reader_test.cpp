@@ -1,0 +1,306 @@
+// The NIfTI reader on the shared MRI and on files written here: NIfTI-1 and -2 headers
+// by hand (sform, qform, scl_slope, 4D, both byte orders, .hdr/.img, gzip) and by ITK,
+// which fixes the space convention: focal keeps the file's RAS, ITK reports LPS.
+#include <focal/io/nifti_reader.h>
+
+#include <glm/geometric.hpp>
+#include <itkNiftiImageIO.h>
+
+#include "io/volume_files.h"
+#include "support/test_data.h"
+
+namespace focal {
+namespace {
+
+struct NiftiSpec {
+  int version = 1;
+  glm::ivec3 dims{5, 4, 3};
+  int frames = 1;
+  VoxelType type = VoxelType::int16;
+  int datatype = 4;
+  Endian endian = Endian::little;
+  glm::dvec3 pixdim{1.0};
+  float qfac = 1.0f;
+  int qform_code = 0, sform_code = 0;
+  std::array<double, 3> quatern{0, 0, 0}, qoffset{0, 0, 0};
+  std::array<std::array<double, 4>, 3> srow{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
+  double slope = 0.0, intercept = 0.0;
+  bool gzip = false, pair = false;
+  long truncate = 0;
+};
+
+template <class T> void put(std::vector<unsigned char>& h, std::size_t offset, T value, Endian endian) {
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, &value, sizeof(T));
+  if ((endian == Endian::little) != (std::endian::native == std::endian::little)) std::reverse(b, b + sizeof(T));
+  std::memcpy(h.data() + offset, b, sizeof(T));
+}
+
+std::filesystem::path write_nifti(const std::filesystem::path& dir, const std::string& name, const NiftiSpec& s) {
+  const bool v1 = s.version == 1;
+  const std::size_t size = v1 ? 348 : 540, offset = s.pair ? 0 : (v1 ? 352 : 544);
+  std::vector<unsigned char> h(offset == 0 ? size : offset, 0);
+  const Endian e = s.endian;
+  put<int32_t>(h, 0, static_cast<int32_t>(size), e);
+  const long long dim[8] = {s.frames > 1 ? 4 : 3, s.dims.x, s.dims.y, s.dims.z, s.frames, 1, 1, 1};
+  const double pixdim[8] = {s.qfac, s.pixdim.x, s.pixdim.y, s.pixdim.z, 1, 1, 1, 1};
+  const char* magic = s.pair ? (v1 ? "ni1" : "ni2") : (v1 ? "n+1" : "n+2");
+  if (v1) {
+    for (int n = 0; n < 8; ++n) put<int16_t>(h, 40 + 2 * n, static_cast<int16_t>(dim[n]), e);
+    for (int n = 0; n < 8; ++n) put<float>(h, 76 + 4 * n, static_cast<float>(pixdim[n]), e);
+    put<int16_t>(h, 70, static_cast<int16_t>(s.datatype), e);
+    put<int16_t>(h, 72, static_cast<int16_t>(8 * voxel_size(s.type)), e);
+    put<float>(h, 108, static_cast<float>(offset), e);
+    put<float>(h, 112, static_cast<float>(s.slope), e);
+    put<float>(h, 116, static_cast<float>(s.intercept), e);
+    put<int16_t>(h, 252, static_cast<int16_t>(s.qform_code), e);
+    put<int16_t>(h, 254, static_cast<int16_t>(s.sform_code), e);
+    for (int k = 0; k < 3; ++k) put<float>(h, 256 + 4 * k, static_cast<float>(s.quatern[k]), e);
+    for (int k = 0; k < 3; ++k) put<float>(h, 268 + 4 * k, static_cast<float>(s.qoffset[k]), e);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) put<float>(h, 280 + 16 * r + 4 * c, static_cast<float>(s.srow[r][c]), e);
+    std::memcpy(h.data() + 344, magic, 4);
+  } else {
+    std::memcpy(h.data() + 4, magic, 3);
+    const unsigned char tail[5] = {'\r', '\n', 0x1a, '\n', 0};
+    std::memcpy(h.data() + 7, tail, 5);
+    put<int16_t>(h, 12, static_cast<int16_t>(s.datatype), e);
+    put<int16_t>(h, 14, static_cast<int16_t>(8 * voxel_size(s.type)), e);
+    for (int n = 0; n < 8; ++n) put<int64_t>(h, 16 + 8 * n, dim[n], e);
+    for (int n = 0; n < 8; ++n) put<double>(h, 104 + 8 * n, pixdim[n], e);
+    put<int64_t>(h, 168, static_cast<int64_t>(offset), e);
+    put<double>(h, 176, s.slope, e);
+    put<double>(h, 184, s.intercept, e);
+    put<int32_t>(h, 344, s.qform_code, e);
+    put<int32_t>(h, 348, s.sform_code, e);
+    for (int k = 0; k < 3; ++k) put<double>(h, 352 + 8 * k, s.quatern[k], e);
+    for (int k = 0; k < 3; ++k) put<double>(h, 376 + 8 * k, s.qoffset[k], e);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) put<double>(h, 400 + 32 * r + 8 * c, s.srow[r][c], e);
+  }
+  auto data = test::pattern_bytes(s.dims, s.type, s.endian, s.frames);
+  data.resize(data.size() - static_cast<std::size_t>(s.truncate));
+  if (s.pair) {
+    test::write_file(dir / (name + ".hdr"), h);
+    test::write_file(dir / (name + ".img"), data);
+    return dir / (name + ".hdr");
+  }
+  auto file = test::concat(h, data);
+  const auto path = dir / (name + (s.gzip ? ".nii.gz" : ".nii"));
+  test::write_file(path, s.gzip ? test::gzip(file) : file);
+  return path;
+}
+
+TEST(NiftiReader, ReadsSharedMriHead) {
+  FOCAL_REQUIRE_SHARED_DATA(path, "colin27-mri-head.nii.gz");
+  const Volume v = read_volume(path.string());
+  EXPECT_EQ(v.format, "NIfTI-1");
+  EXPECT_EQ(v.dims(), glm::ivec3(181, 217, 181));
+  EXPECT_EQ(v.stored_type, VoxelType::uint8);
+  EXPECT_EQ(v.geometry.spacing, glm::dvec3(1.0));
+  // RAS (README): +i right, +j anterior, +k superior; the origin is the file's, not ITK's LPS.
+  EXPECT_EQ(v.geometry.direction, glm::dmat3(1.0));
+  EXPECT_EQ(v.geometry.origin, glm::dvec3(-90, -125, -71));
+  EXPECT_GT(v.range.max, 200.0);
+}
+
+TEST(NiftiReader, ReadsEveryVoxelTypeInBothVersionsAndEndians) {
+  const auto dir = test::temp_dir("nifti");
+  const std::pair<VoxelType, int> types[] = {
+      {VoxelType::uint8, 2},    {VoxelType::int8, 256}, {VoxelType::uint16, 512}, {VoxelType::int16, 4},
+      {VoxelType::uint32, 768}, {VoxelType::int32, 8},  {VoxelType::float32, 16}, {VoxelType::float64, 64}};
+  for (int version : {1, 2})
+    for (const auto& [type, code] : types)
+      for (Endian endian : {Endian::little, Endian::big}) {
+        const std::string name =
+            std::string("v").append(std::to_string(version)).append(to_string(type)).append(to_string(endian));
+        SCOPED_TRACE(name);
+        NiftiSpec s{.version = version, .type = type, .datatype = code, .endian = endian};
+        const Volume v = read_volume(write_nifti(dir, name, s).string());
+        EXPECT_EQ(v.format, version == 1 ? "NIfTI-1" : "NIfTI-2");
+        EXPECT_EQ(v.stored_type, type);
+        test::expect_pattern(v, type);
+      }
+}
+
+TEST(NiftiReader, ReadsGzipAndHeaderImagePairs) {
+  const auto dir = test::temp_dir("nifti");
+  for (int version : {1, 2}) {
+    SCOPED_TRACE(version);
+    test::expect_pattern(
+        read_volume(write_nifti(dir, "gz" + std::to_string(version), {.version = version, .gzip = true}).string()),
+        VoxelType::int16);
+    const auto hdr = write_nifti(dir, "pair" + std::to_string(version), {.version = version, .pair = true});
+    test::expect_pattern(read_volume(hdr.string()), VoxelType::int16);
+    test::expect_pattern(read_volume(std::filesystem::path(hdr).replace_extension(".img").string()), VoxelType::int16);
+  }
+}
+
+TEST(NiftiReader, ReadsFramesOf4dFiles) {
+  const auto dir = test::temp_dir("nifti");
+  for (int version : {1, 2}) {
+    const auto path = write_nifti(dir, "t" + std::to_string(version), {.version = version, .frames = 3, .gzip = true});
+    EXPECT_EQ(read_volume_info(path.string()).frame_count, 3);
+    ReadOptions options;
+    options.frame = 2;
+    const Volume v = read_volume(path.string(), options);
+    EXPECT_EQ(v.frame, 2);
+    EXPECT_EQ(v.frame_count, 3);
+    test::expect_pattern(v, VoxelType::int16, 2);
+    options.frame = 5;
+    test::expect_error([&] { read_volume(path.string(), options); }, "frame 5 is out of range");
+  }
+}
+
+TEST(NiftiReader, AppliesSclSlopeAndIntercept) {
+  const auto dir = test::temp_dir("nifti");
+  for (int version : {1, 2})
+    for (auto [type, code] : {std::pair{VoxelType::int16, 4}, std::pair{VoxelType::float32, 16}}) {
+      SCOPED_TRACE(std::to_string(version) + std::string(to_string(type)));
+      NiftiSpec s{.version = version, .type = type, .datatype = code, .slope = 2.0, .intercept = -10.0};
+      const auto path = write_nifti(dir, "slope" + std::to_string(version) + std::to_string(code), s);
+      test::expect_pattern(read_volume(path.string()), type, 0, 2.0, -10.0);
+      EXPECT_EQ(read_volume_info(path.string()).rescale_slope, 2.0);
+    }
+}
+
+TEST(NiftiReader, UsesSformInFileSpace) {
+  // i along +y (2 mm), j along −x (0.5 mm), k along z (3 mm), as written in the file (RAS).
+  NiftiSpec s{.pixdim = {2, 0.5, 3}, .sform_code = 1, .srow = {{{0, -0.5, 0, 10}, {2, 0, 0, -20}, {0, 0, 3, 5}}}};
+  for (int version : {1, 2}) {
+    s.version = version;
+    const Volume v = read_volume(write_nifti(test::temp_dir("nifti"), "sform", s).string());
+    EXPECT_EQ(v.geometry.spacing, glm::dvec3(2.0, 0.5, 3.0));
+    EXPECT_EQ(v.geometry.direction[0], glm::dvec3(0, 1, 0));
+    EXPECT_EQ(v.geometry.direction[1], glm::dvec3(-1, 0, 0));
+    EXPECT_EQ(v.geometry.origin, glm::dvec3(10, -20, 5));
+    EXPECT_EQ(v.geometry.index_to_world({1, 2, 1}), glm::dvec3(10 - 1, -20 + 2, 8));
+  }
+}
+
+TEST(NiftiReader, UsesQformWithQfac) {
+  // Quaternion (0,0,sin 45°): 90° about z, so i → +y and j → −x; qfac −1 flips k.
+  const double h = std::sqrt(0.5);
+  NiftiSpec s{.pixdim = {1.5, 2, 2.5}, .qfac = -1, .qform_code = 1, .quatern = {0, 0, h}, .qoffset = {1, 2, 3}};
+  const Volume v = read_volume(write_nifti(test::temp_dir("nifti"), "qform", s).string());
+  EXPECT_EQ(v.geometry.spacing, glm::dvec3(1.5, 2, 2.5));
+  EXPECT_LT(glm::distance(v.geometry.direction[0], glm::dvec3(0, 1, 0)), 1e-6);
+  EXPECT_LT(glm::distance(v.geometry.direction[1], glm::dvec3(-1, 0, 0)), 1e-6);
+  EXPECT_LT(glm::distance(v.geometry.direction[2], glm::dvec3(0, 0, -1)), 1e-6);
+  EXPECT_LT(glm::distance(v.geometry.origin, glm::dvec3(1, 2, 3)), 1e-6);
+}
+
+TEST(NiftiReader, KeepsFileRasWhereItkReportsLps) {
+  // ITK writes LPS geometry as RAS in the file: focal must see x and y negated.
+  const auto path = test::temp_dir("nifti") / "itk.nii.gz";
+  auto io = itk::NiftiImageIO::New();
+  io->SetNumberOfDimensions(3);
+  const glm::ivec3 dims{4, 3, 2};
+  const double lps_dir[3][3] = {{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}}; // columns
+  for (int a = 0; a < 3; ++a) {
+    io->SetDimensions(a, dims[a]);
+    io->SetSpacing(a, 1.0 + a);
+    io->SetOrigin(a, 10.0 * (a + 1));
+    io->SetDirection(a, std::vector<double>(lps_dir[a], lps_dir[a] + 3));
+  }
+  io->SetComponentType(itk::IOComponentEnum::SHORT);
+  io->SetPixelType(itk::IOPixelEnum::SCALAR);
+  io->SetNumberOfComponents(1);
+  io->SetFileName(path.string());
+  itk::ImageIORegion region(3);
+  for (int a = 0; a < 3; ++a) region.SetSize(a, dims[a]);
+  io->SetIORegion(region);
+  const auto bytes = test::pattern_bytes(dims, VoxelType::int16,
+                                         (std::endian::native == std::endian::little ? Endian::little : Endian::big));
+  io->WriteImageInformation();
+  io->Write(bytes.data());
+  const Volume v = read_volume(path.string());
+  test::expect_pattern(v, VoxelType::int16);
+  EXPECT_EQ(v.geometry.spacing, glm::dvec3(1, 2, 3));
+  EXPECT_LT(glm::distance(v.geometry.origin, glm::dvec3(-10, -20, 30)), 1e-5);
+  EXPECT_LT(glm::distance(v.geometry.direction[0], glm::dvec3(0, -1, 0)), 1e-6);
+  EXPECT_LT(glm::distance(v.geometry.direction[1], glm::dvec3(1, 0, 0)), 1e-6);
+  EXPECT_LT(glm::distance(v.geometry.direction[2], glm::dvec3(0, 0, 1)), 1e-6);
+}
+
+TEST(NiftiReader, RejectsZeroDimension) {
+  test::expect_error(
+      [&] {
+        read_volume(write_nifti(test::temp_dir("nifti"), "zero", {.dims = {4, 0, 2}}).string());
+      },
+      "zero.nii:dim: dimension 1 is 0 (expected > 0)");
+}
+
+TEST(NiftiReader, RejectsNegativeDimension) {
+  test::expect_error(
+      [&] {
+        read_volume(write_nifti(test::temp_dir("nifti"), "neg", {.dims = {4, 2, -1}}).string());
+      },
+      "dimension 2 is -1");
+}
+
+TEST(NiftiReader, RejectsTruncatedData) {
+  test::expect_error([&] { read_volume(write_nifti(test::temp_dir("nifti"), "cut", {.truncate = 3}).string()); },
+                     "truncated data");
+}
+
+TEST(NiftiReader, RejectsTruncatedGzipData) {
+  test::expect_error(
+      [&] {
+        read_volume(write_nifti(test::temp_dir("nifti"), "cutgz", {.dims = {30, 30, 30}, .gzip = true, .truncate = 3})
+                        .string());
+      },
+      "truncated compressed data");
+}
+
+TEST(NiftiReader, RejectsCorruptGzip) {
+  const auto path = write_nifti(test::temp_dir("nifti"), "bad", {.dims = {30, 30, 30}, .gzip = true});
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(200);
+  f.write("not deflate data at all", 23);
+  f.close();
+  test::expect_error([&] { read_volume(path.string()); }, "corrupt");
+}
+
+TEST(NiftiReader, RejectsUnknownDatatype) {
+  test::expect_error([&] { read_volume(write_nifti(test::temp_dir("nifti"), "cplx", {.datatype = 32}).string()); },
+                     "datatype: 32 is not supported");
+}
+
+TEST(NiftiReader, RejectsNonPositivePixdim) {
+  test::expect_error(
+      [&] {
+        read_volume(write_nifti(test::temp_dir("nifti"), "pd", {.pixdim = {1, 0, 1}}).string());
+      },
+      "pixdim: spacing of axis 1 is 0");
+}
+
+TEST(NiftiReader, RejectsNaNPixdim) {
+  test::expect_error(
+      [&] {
+        read_volume(write_nifti(test::temp_dir("nifti"), "pdnan", {.pixdim = {1, 1, std::nan("")}}).string());
+      },
+      "spacing of axis 2 is nan");
+}
+
+TEST(NiftiReader, RejectsMissingImageFile) {
+  const auto hdr = write_nifti(test::temp_dir("nifti"), "lonely", {.pair = true});
+  std::filesystem::remove(std::filesystem::path(hdr).replace_extension(".img"));
+  test::expect_error([&] { read_volume(hdr.string()); }, "lonely.img not found");
+}
+
+TEST(NiftiReader, RejectsBadSizeofHdr) {
+  const auto path = test::temp_dir("nifti") / "junk.nii";
+  test::write_file(path, std::string(400, 'x'));
+  test::expect_error([&] { read_volume(path.string()); }, "sizeof_hdr");
+}
+
+TEST(NiftiReader, RejectsOverMemoryLimit) {
+  ReadOptions options;
+  options.max_memory = 100;
+  test::expect_error<ResourceLimitError>(
+      [&] { read_volume(write_nifti(test::temp_dir("nifti"), "mem", {}).string(), options); }, "--max-memory");
+}
+
+} // namespace
+} // namespace focal
