@@ -56,7 +56,8 @@ TEST(OccupancyGrid, SkippingChangesNoPixel) {
     EXPECT_LT(occupancy.occupied_fraction(), 0.9) << "the demo has empty space to skip";
     const cpu::SampleShader plain(frame, scene.shading, v, nullptr, nullptr);
     const cpu::SampleShader skipping(frame, scene.shading, v, nullptr, &occupancy);
-    const Image a = dof ? cpu::composite_dof(frame, 2, plain, v.geometry) : cpu::composite_no_dof(frame, plain, v.geometry);
+    const Image a =
+        dof ? cpu::composite_dof(frame, 2, plain, v.geometry) : cpu::composite_no_dof(frame, plain, v.geometry);
     const Image b =
         dof ? cpu::composite_dof(frame, 2, skipping, v.geometry) : cpu::composite_no_dof(frame, skipping, v.geometry);
     for (std::size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << "pixel " << i;

@@ -65,9 +65,8 @@ TEST(SliceRenderer, EarlyTerminationStopsAtOpaque) {
 }
 
 TEST(SliceRenderer, NanVoxelsAreTransparent) {
-  Volume v = test::make_volume({5, 5, 21}, glm::dvec3(1.0), [](int, int, int k) {
-    return k < 10 ? std::numeric_limits<float>::quiet_NaN() : 1.0f;
-  });
+  Volume v = test::make_volume({5, 5, 21}, glm::dvec3(1.0),
+                               [](int, int, int k) { return k < 10 ? std::numeric_limits<float>::quiet_NaN() : 1.0f; });
   EXPECT_EQ(v.range.min, 1.0);
   Scene scene = test::axis_scene(v, 80.0, 33, test::step_tf(0.0, 0.5, {1, 1, 1, 0.05f}));
   const Image image = cpu::make_cpu_renderer()->render(scene, v);

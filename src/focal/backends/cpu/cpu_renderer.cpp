@@ -32,9 +32,7 @@ private:
 
 } // namespace
 
-std::unique_ptr<Renderer> make_cpu_renderer() {
-  return std::make_unique<CpuRenderer>();
-}
+std::unique_ptr<Renderer> make_cpu_renderer() { return std::make_unique<CpuRenderer>(); }
 
 std::optional<glm::dvec3> pick_focus(const Scene& scene, const Volume& volume, double x, double y) {
   Scene probe = scene;

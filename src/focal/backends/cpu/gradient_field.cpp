@@ -1,5 +1,7 @@
 #include <focal/backends/cpu/volume_sampler.h>
 
+#include <algorithm>
+
 #include <focal/core/parallel.h>
 
 namespace focal::cpu {
@@ -8,13 +10,25 @@ GradientField::GradientField(const Volume& volume)
     : m_dims(volume.geometry.dims), m_sy(static_cast<std::size_t>(m_dims.x)),
       m_sz(static_cast<std::size_t>(m_dims.x) * m_dims.y), m_key(volume.voxels.data()),
       m_key_size(volume.voxels.size()) {
-  const VolumeSampler sampler(volume);
+  // central differences between voxel centres, neighbours clamped to the box: the same
+  // values VolumeSampler::gradient gives at integer coordinates, without its 48 fetches
+  const glm::vec3 inv_2h(0.5 / volume.geometry.spacing);
   m_data.resize(volume.geometry.voxel_count());
   parallel_for(m_dims.z, 1, [&](std::int64_t k0, std::int64_t k1) {
-    for (std::int64_t k = k0; k < k1; ++k)
-      for (int j = 0; j < m_dims.y; ++j)
-        for (int i = 0; i < m_dims.x; ++i)
-          m_data[k * m_sz + j * m_sy + i] = sampler.gradient(glm::vec3(i, j, static_cast<float>(k)));
+    for (std::int64_t kk = k0; kk < k1; ++kk) {
+      const int k = static_cast<int>(kk);
+      const int kp = std::min(k + 1, m_dims.z - 1), km = std::max(k - 1, 0);
+      for (int j = 0; j < m_dims.y; ++j) {
+        const int jp = std::min(j + 1, m_dims.y - 1), jm = std::max(j - 1, 0);
+        for (int i = 0; i < m_dims.x; ++i) {
+          const int ip = std::min(i + 1, m_dims.x - 1), im = std::max(i - 1, 0);
+          m_data[k * m_sz + j * m_sy + i] =
+              glm::vec3(volume.at(ip, j, k) - volume.at(im, j, k), volume.at(i, jp, k) - volume.at(i, jm, k),
+                        volume.at(i, j, kp) - volume.at(i, j, km)) *
+              inv_2h;
+        }
+      }
+    }
   });
 }
 

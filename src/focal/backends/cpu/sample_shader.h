@@ -79,8 +79,8 @@ private:
 /// Index coordinates and light direction along one image row of one slice: both are
 /// affine/constant in x, so a row is walked with additions only.
 struct RowWalk {
-  glm::dvec3 u0{0.0}, du{0.0};        ///< index coordinates at x = 0 and per pixel
-  glm::dvec3 dir0{0.0}, ddir{0.0};    ///< world ray direction (unnormalised) at x = 0 and per pixel
+  glm::dvec3 u0{0.0}, du{0.0};     ///< index coordinates at x = 0 and per pixel
+  glm::dvec3 dir0{0.0}, ddir{0.0}; ///< world ray direction (unnormalised) at x = 0 and per pixel
 
   RowWalk(const View& view, const VolumeGeometry& geometry, double depth, int y) {
     const glm::dvec3 d0 = view.pixel_dir(0.0, y), d1 = view.pixel_dir(1.0, y);

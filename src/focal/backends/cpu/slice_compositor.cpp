@@ -27,7 +27,8 @@ std::vector<float> segment_lengths(const FrameSetup& frame) {
   parallel_for(view.height, 16, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t y = a; y < b; ++y)
       for (int x = 0; x < view.width; ++x)
-        seg[y * view.width + x] = static_cast<float>(frame.plan.delta * pixel_dir_length(view, x, static_cast<double>(y)));
+        seg[y * view.width + x] =
+            static_cast<float>(frame.plan.delta * pixel_dir_length(view, x, static_cast<double>(y)));
   });
   return seg;
 }

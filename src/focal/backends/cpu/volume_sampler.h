@@ -17,8 +17,7 @@ public:
   explicit VolumeSampler(const Volume& volume)
       : m_data(volume.voxels.data()), m_dims(volume.geometry.dims),
         m_hi(glm::vec3(glm::max(volume.geometry.dims - 1, glm::ivec3(0)))),
-        m_inv_2h(glm::vec3(0.5 / volume.geometry.spacing)),
-        m_sy(static_cast<std::size_t>(volume.geometry.dims.x)),
+        m_inv_2h(glm::vec3(0.5 / volume.geometry.spacing)), m_sy(static_cast<std::size_t>(volume.geometry.dims.x)),
         m_sz(static_cast<std::size_t>(volume.geometry.dims.x) * volume.geometry.dims.y) {}
 
   /// Inside the box spanned by the voxel centres (outside: transparent).
