@@ -37,17 +37,11 @@ bool GradientField::computed_from(const Volume& volume) const {
 }
 
 glm::vec3 GradientField::gradient(glm::vec3 u) const {
-  const auto axis = [](float c, int n, int& i0, int& i1, float& f) {
-    const int i = std::min(static_cast<int>(c), n - 1);
-    i0 = i;
-    i1 = std::min(i + 1, n - 1);
-    f = c - static_cast<float>(i);
-  };
   int x0, x1, y0, y1, z0, z1;
   float fx, fy, fz;
-  axis(u.x, m_dims.x, x0, x1, fx);
-  axis(u.y, m_dims.y, y0, y1, fy);
-  axis(u.z, m_dims.z, z0, z1, fz);
+  trilinear_axis(u.x, m_dims.x, x0, x1, fx);
+  trilinear_axis(u.y, m_dims.y, y0, y1, fy);
+  trilinear_axis(u.z, m_dims.z, z0, z1, fz);
   const auto at = [&](int x, int y, int z) { return m_data[z * m_sz + y * m_sy + x]; };
   const glm::vec3 c00 = glm::mix(at(x0, y0, z0), at(x1, y0, z0), fx);
   const glm::vec3 c10 = glm::mix(at(x0, y1, z0), at(x1, y1, z0), fx);

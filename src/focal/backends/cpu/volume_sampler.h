@@ -12,6 +12,15 @@
 
 namespace focal::cpu {
 
+/// One axis of a trilinear fetch at coordinate c in [0, n−1]: the two voxels and the weight
+/// of the second (the last voxel pairs with itself).
+inline void trilinear_axis(float c, int n, int& i0, int& i1, float& f) {
+  const int i = std::min(static_cast<int>(c), n - 1);
+  i0 = i;
+  i1 = std::min(i + 1, n - 1);
+  f = c - static_cast<float>(i);
+}
+
 class VolumeSampler {
 public:
   explicit VolumeSampler(const Volume& volume)
@@ -27,17 +36,11 @@ public:
 
   /// Trilinear value at u, which must be inside().
   float value(glm::vec3 u) const {
-    const auto axis = [](float c, int n, int& i0, int& i1, float& f) {
-      const int i = std::min(static_cast<int>(c), n - 1);
-      i0 = i;
-      i1 = std::min(i + 1, n - 1);
-      f = c - static_cast<float>(i);
-    };
     int x0, x1, y0, y1, z0, z1;
     float fx, fy, fz;
-    axis(u.x, m_dims.x, x0, x1, fx);
-    axis(u.y, m_dims.y, y0, y1, fy);
-    axis(u.z, m_dims.z, z0, z1, fz);
+    trilinear_axis(u.x, m_dims.x, x0, x1, fx);
+    trilinear_axis(u.y, m_dims.y, y0, y1, fy);
+    trilinear_axis(u.z, m_dims.z, z0, z1, fz);
     const float* p = m_data;
     const std::size_t r00 = y0 * m_sy + z0 * m_sz, r10 = y1 * m_sy + z0 * m_sz;
     const std::size_t r01 = y0 * m_sy + z1 * m_sz, r11 = y1 * m_sy + z1 * m_sz;
