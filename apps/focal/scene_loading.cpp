@@ -61,13 +61,11 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
   cmd.add_option("--size", o.size, "Image size WxH (or N for N x N)");
   cmd.add_option("--view", o.view, "Fit the camera from a named side: anterior|posterior|left|right|superior|inferior");
   cmd.add_option("--fov", o.fov, "Vertical field of view, degrees");
-  cmd.add_option("--frame", o.frame, "Frame of a time series");
-  cmd.add_option("--max-memory", o.max_memory, "Largest decoded volume frame in bytes (default: half the RAM)");
+  add_read_options(cmd, o.read);
+  o.frame_option = cmd.get_option("--frame");
 }
 
 Scene default_scene_for_volume(const std::string& path) {
-  const VolumeInfo info = read_volume_info(path);
-  (void)info; // header checked up front; the TF needs the value range, set in load_scene
   Scene scene;
   scene.volume.path = path;
   scene.camera_fit = NamedView::anterior;
@@ -75,11 +73,9 @@ Scene default_scene_for_volume(const std::string& path) {
   return scene;
 }
 
-Volume load_volume(const Scene& scene, std::optional<std::size_t> max_memory) {
+Volume load_volume(const Scene& scene, ReadOptions options) {
   if (scene.volume.demo) return make_demo_volume();
-  ReadOptions options;
   options.frame = scene.volume.frame;
-  if (max_memory) options.max_memory = *max_memory;
   return read_volume(scene.volume.path, options);
 }
 
@@ -121,11 +117,11 @@ LoadedScene load_scene(const SceneOptions& o) {
   if (o.height) sets.push_back(fmt::format("render.height={}", *o.height));
   if (o.view) sets.push_back("camera.view=" + quoted(*o.view));
   if (o.fov) sets.push_back(fmt::format("camera.fov_y={}", *o.fov));
-  if (o.frame) sets.push_back(fmt::format("volume.frame={}", *o.frame));
+  if (o.frame_option && o.frame_option->count() > 0) sets.push_back(fmt::format("volume.frame={}", o.read.frame));
   sets.insert(sets.end(), o.sets.begin(), o.sets.end());
   for (const auto& s : sets) apply_override(scene, s);
 
-  out.volume = load_volume(scene, o.max_memory);
+  out.volume = load_volume(scene, to_read_options(o.read));
   if (bare_volume) { // a grey ramp over the upper 75 % of the value range
     const double lo = out.volume.range.min, hi = out.volume.range.max;
     scene.transfer_function.tf1d.points = {{lo + 0.25 * (hi - lo), {1, 1, 1, 0}}, {hi, {1, 1, 1, 0.6f}}};

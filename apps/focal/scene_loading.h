@@ -7,6 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "raw_options.h"
+
+#include <focal/io/volume_reader.h>
 #include <focal/render/scene.h>
 #include <focal/volume/volume.h>
 
@@ -19,17 +22,18 @@ struct SceneOptions {
   std::vector<std::string> sets; ///< --set key.path=value
   std::optional<std::string> backend, renderer, dof_mode, tonemap, view;
   std::optional<double> rate, slice_distance, exposure, fov;
-  std::optional<int> grid, lens_samples, width, height, frame;
+  std::optional<int> grid, lens_samples, width, height;
   std::optional<std::string> focus, focus_pixel, size;
   bool dof_on = false, dof_off = false;
-  std::optional<std::size_t> max_memory;
+  ReadCliOptions read;                 ///< --frame, --max-memory, raw layout
+  const CLI::Option* frame_option = nullptr; ///< to tell whether --frame was given
 };
 
 /// Declares the options above on a subcommand.
 void add_scene_options(CLI::App& cmd, SceneOptions& options);
 
-/// A scene for a bare volume file: a grey ramp TF over the upper part of the value range,
-/// Phong, fitted anterior camera, DOF off.
+/// A scene for a bare volume file: Phong, fitted anterior camera, DOF off (the TF, a grey
+/// ramp over the upper part of the value range, is set once the range is known).
 Scene default_scene_for_volume(const std::string& path);
 
 struct LoadedScene {
@@ -42,7 +46,7 @@ struct LoadedScene {
 /// reads the volume, and resolves --focus-pixel.
 LoadedScene load_scene(const SceneOptions& options);
 
-/// Reads the scene's volume (or makes the demo).
-Volume load_volume(const Scene& scene, std::optional<std::size_t> max_memory);
+/// Reads the scene's volume (or makes the demo); `options.frame` is replaced by the scene's.
+Volume load_volume(const Scene& scene, ReadOptions options);
 
 } // namespace focal::app

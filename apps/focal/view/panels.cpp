@@ -1,0 +1,185 @@
+// The ImGui panels: view and performance, depth of field, shading, transfer function,
+// render settings, time series, files. Each edits the viewer's scene directly; the render
+// scheduler sees the change through the scene's JSON form.
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include <fmt/format.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <focal/core/enum_labels.h>
+#include <focal/render/frame_setup.h>
+
+#include "viewer.h"
+
+namespace focal::view {
+
+namespace {
+
+// One combo per enum, fed by its label table (CONVENTIONS "Names").
+template <class E> bool enum_combo(const char* label, E& value) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, std::string(to_string(value)).c_str())) {
+    for (const auto& [e, name] : EnumLabels<E>::table)
+      if (ImGui::Selectable(std::string(name).c_str(), e == value)) value = e, changed = true;
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+bool drag_double(const char* label, double& v, double speed, double lo, double hi, const char* format = "%.4g") {
+  return ImGui::DragScalar(label, ImGuiDataType_Double, &v, static_cast<float>(speed), &lo, &hi, format,
+                           ImGuiSliderFlags_AlwaysClamp);
+}
+
+} // namespace
+
+void Viewer::draw_panels() {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - k_panel_width, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(k_panel_width, io.DisplaySize.y));
+  ImGui::Begin("focal", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  draw_view_panel();
+  if (ready()) {
+    if (ImGui::CollapsingHeader("Depth of field", ImGuiTreeNodeFlags_DefaultOpen)) draw_dof_panel();
+    if (ImGui::CollapsingHeader("Transfer function", ImGuiTreeNodeFlags_DefaultOpen) && m_histogram)
+      edit_transfer_function(m_scene.transfer_function, *m_histogram, m_tf_state);
+    if (ImGui::CollapsingHeader("Shading")) draw_shading_panel();
+    if (ImGui::CollapsingHeader("Render settings")) draw_render_panel();
+    if (m_loader.frame_count() > 1 && ImGui::CollapsingHeader("Time series", ImGuiTreeNodeFlags_DefaultOpen))
+      draw_series_panel();
+  }
+  if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) draw_files_panel();
+  ImGui::End();
+}
+
+void Viewer::draw_view_panel() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const Scene shown = render_scene(false);
+  ImGui::Text("%s  %dx%d  %.1f ms render  (%.0f UI fps)", m_render_backend.empty() ? "-" : m_render_backend.c_str(),
+              shown.render.width, shown.render.height, m_render_seconds * 1e3, io.Framerate);
+  if (m_volume) {
+    const auto d = m_volume->dims();
+    ImGui::TextDisabled("%s %dx%dx%d [%.4g, %.4g]", m_volume->format.c_str(), d.x, d.y, d.z, m_volume->range.min,
+                        m_volume->range.max);
+  }
+  int backend = m_use_gl ? 1 : 0;
+  if (ImGui::RadioButton("CPU", &backend, 0)) set_backend(Backend::cpu);
+  ImGui::SameLine();
+  if (ImGui::RadioButton("GL", &backend, 1)) {
+    try {
+      set_backend(Backend::gl);
+    } catch (const std::exception& e) {
+      m_message = e.what();
+      m_message_until = m_now + 8.0;
+    }
+  }
+  ImGui::SameLine();
+  ImGui::Checkbox("autofocus (F)", &m_autofocus);
+  if (!ready()) return;
+  if (ImGui::Button("reset (R)")) reset_camera();
+  for (std::size_t i = 0; i < EnumLabels<NamedView>::table.size(); ++i) {
+    const auto& [v, name] = EnumLabels<NamedView>::table[i];
+    ImGui::SameLine();
+    if (ImGui::SmallButton(fmt::format("{}##view", name.substr(0, 3)).c_str())) standard_view(v);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s view (key %zu)", std::string(name).c_str(), i + 1);
+  }
+}
+
+void Viewer::draw_dof_panel() {
+  DofSettings& dof = m_scene.dof;
+  ImGui::Checkbox("enabled (D)", &dof.enabled);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120.0f);
+  enum_combo("mode", dof.mode);
+  drag_double("R (CoC rate)", dof.rate, 0.0005, 0.0, 1.0, "%.4f");
+  ImGui::SliderInt("grid n", &dof.grid, 1, 8);
+  glm::dvec3 focus = resolve_focus(m_scene, *m_volume);
+  if (ImGui::DragScalarN("focus (world)", ImGuiDataType_Double, &focus.x, 3, 0.5f, nullptr, nullptr, "%.1f")) {
+    dof.focus = focus;
+    m_focus_animation.cancel();
+  }
+  const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
+  ImGui::Text("focal depth z_f = %.2f", view.depth(focus));
+  ImGui::SameLine();
+  ImGui::TextDisabled("(right click: focus)");
+  if (ImGui::Button("focus on image centre")) click_focus({0.5 * m_scene.render.width, 0.5 * m_scene.render.height});
+}
+
+void Viewer::draw_shading_panel() {
+  ShadingSettings& s = m_scene.shading;
+  enum_combo("model", s.model);
+  ImGui::SliderFloat("ambient k_a", &s.ambient, 0.0f, 1.0f);
+  ImGui::SliderFloat("diffuse k_d", &s.diffuse, 0.0f, 1.0f);
+  ImGui::SliderFloat("specular k_s", &s.specular, 0.0f, 1.0f);
+  ImGui::SliderFloat("shininess", &s.shininess, 1.0f, 256.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+  enum_combo("gradients", s.gradients);
+}
+
+void Viewer::draw_render_panel() {
+  RenderSettings& r = m_scene.render;
+  int size[2] = {r.width, r.height};
+  if (ImGui::InputInt2("image size", size, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    r.width = std::clamp(size[0], 1, k_max_image_size);
+    r.height = std::clamp(size[1], 1, k_max_image_size);
+  }
+  ImGui::Checkbox("image size follows the window", &m_follow_window);
+  const double resolved = resolve_slice_distance(m_scene, *m_volume);
+  drag_double("slice distance", r.slice_distance, resolved / 50.0, 0.0, 100.0 * m_volume->geometry.min_spacing());
+  ImGui::SameLine();
+  ImGui::TextDisabled("(%.3g)", resolved);
+  float scale = static_cast<float>(m_image_scale);
+  if (ImGui::SliderFloat("image scale", &scale, 0.1f, 1.0f, "%.2f")) m_image_scale = scale;
+  float moving = static_cast<float>(m_options.interactive_scale);
+  if (ImGui::SliderFloat("scale while moving", &moving, 0.1f, 1.0f, "%.2f")) m_options.interactive_scale = moving;
+  float slices = static_cast<float>(m_options.interactive_slices);
+  if (ImGui::SliderFloat("slice distance x while moving", &slices, 1.0f, 8.0f, "%.1f"))
+    m_options.interactive_slices = slices;
+  ImGui::ColorEdit3("background", &r.background.r, ImGuiColorEditFlags_Float);
+  enum_combo("tone map", r.tonemap);
+  ImGui::SliderFloat("exposure", &r.exposure, 0.05f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+  enum_combo("renderer", r.renderer);
+  if (r.renderer == RendererKind::reference) ImGui::SliderInt("lens samples", &r.lens_samples, 1, 1024);
+}
+
+void Viewer::draw_series_panel() {
+  const int count = m_loader.frame_count();
+  if (ImGui::Button(m_playing ? "pause (space)" : "play (space)")) m_playing = !m_playing;
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("prev", ImGuiDir_Left)) show_frame(m_wanted_frame - 1);
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("next", ImGuiDir_Right)) show_frame(m_wanted_frame + 1);
+  int f = m_wanted_frame;
+  if (ImGui::SliderInt("frame", &f, 0, count - 1)) show_frame(f);
+  float fps = static_cast<float>(m_fps);
+  if (ImGui::SliderFloat("fps", &fps, 1.0f, 60.0f, "%.0f")) m_fps = fps;
+  if (!m_loader.series().files.empty())
+    ImGui::TextDisabled("%s", m_loader.series().files[static_cast<std::size_t>(m_frame)].c_str());
+}
+
+void Viewer::draw_files_panel() {
+  const auto action = [&](const char* button, std::string& path, auto&& run) {
+    ImGui::PushID(button);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 110.0f);
+    ImGui::InputText("##path", &path);
+    ImGui::SameLine();
+    if (ImGui::Button(button, ImVec2(100.0f, 0.0f))) {
+      try {
+        run(path);
+        m_message = fmt::format("{}: {}", button, path);
+      } catch (const std::exception& e) {
+        m_message = e.what();
+      }
+      m_message_until = m_now + 5.0;
+    }
+    ImGui::PopID();
+  };
+  action("open", m_open_path, [&](const std::string& p) { open(p); });
+  if (!ready()) return;
+  action("save scene", m_save_path, [&](const std::string& p) { save_scene(p); });
+  action("screenshot", m_shot_path, [&](const std::string& p) { screenshot(p); });
+}
+
+} // namespace focal::view

@@ -1,0 +1,68 @@
+#pragma once
+// Runs the viewer's renders. The CPU backend (and the thin-lens reference) render on a
+// worker thread, latest request wins, so the window stays responsive; the GL backend renders
+// on the window's context in the UI thread (make_gl_renderer(borrow_current_context())).
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <focal/core/image.h>
+#include <focal/render/renderer.h>
+#include <focal/render/scene.h>
+
+namespace focal::view {
+
+struct RenderJob {
+  Scene scene; ///< at the resolution and slice distance to render (already scaled)
+  std::shared_ptr<const Volume> volume;
+  bool use_gl = false;
+  std::uint64_t id = 0;
+};
+
+struct RenderOutput {
+  std::uint64_t id = 0;
+  Image finished;    ///< finish_image(): over the background, tone mapped (what a PNG stores)
+  std::string error; ///< the renderer's message when it failed (then `finished` is empty)
+  std::string backend;
+  double seconds = 0.0;
+};
+
+class RenderService {
+public:
+  RenderService();
+  ~RenderService();
+  RenderService(const RenderService&) = delete;
+  RenderService& operator=(const RenderService&) = delete;
+
+  /// Queues `job` (replacing a queued one not yet started), or renders it at once on GL.
+  void submit(RenderJob job);
+  /// The newest finished render, once.
+  std::optional<RenderOutput> poll();
+  /// A render is queued or running.
+  bool busy() const;
+  /// Makes the GL renderer on the current context if needed; its error when it cannot.
+  std::optional<std::string> ensure_gl();
+
+private:
+  void worker_loop();
+  RenderOutput render_on_gl(const RenderJob& job);
+
+  mutable std::mutex m_mutex;
+  std::condition_variable m_wake;
+  std::optional<RenderJob> m_queued;
+  std::optional<RenderOutput> m_done;
+  bool m_running = false, m_stop = false;
+  std::thread m_thread;
+
+  std::unique_ptr<Renderer> m_gl; // UI thread only
+  std::optional<std::string> m_gl_error;
+};
+
+/// Renders `job` with `renderer` and finishes it; errors become RenderOutput::error.
+RenderOutput run_job(Renderer& renderer, const RenderJob& job);
+
+} // namespace focal::view

@@ -1,0 +1,294 @@
+// The viewer's commands and its frame: loading, time series, render scheduling with
+// reduced quality while the camera moves, and refinement when it stops.
+#include "viewer.h"
+
+#include "../raw_options.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <fmt/format.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include <focal/backends/cpu/cpu_renderer.h>
+#include <focal/core/error.h>
+#include <focal/io/image_io.h>
+#include <focal/io/scene_file.h>
+
+namespace focal::view {
+
+namespace {
+constexpr double k_settle_seconds = 0.25; // no input for this long: render at full quality
+} // namespace
+
+Viewer::Viewer(const ViewerOptions& options)
+    : m_options(options), m_loader(app::to_read_options(options.scene.read)), m_autofocus(options.autofocus),
+      m_image_scale(options.image_scale) {
+  show_panels = !options.no_panels;
+  m_loader.open(options.scene);
+}
+
+void Viewer::install(OpenedScene opened) {
+  auto volume = std::make_shared<const Volume>(std::move(opened.loaded.volume));
+  Scene scene = std::move(opened.loaded.scene);
+  // the viewer works on an explicit camera and focus, so a saved scene renders the same
+  scene.camera = resolve_camera(scene, *volume);
+  scene.camera_fit.reset();
+  if (!scene.dof.focus) scene.dof.focus = resolve_focus(scene, *volume);
+  m_scene = std::move(scene);
+  m_home_camera = m_scene.camera;
+  m_volume = volume;
+  m_histogram = opened.histogram;
+  m_frame = m_wanted_frame = opened.series.initial_frame;
+  m_loader.set_series(std::move(opened.series), LoadedFrame{volume, opened.histogram});
+  m_focus_animation.cancel();
+  m_tf_state = {};
+  m_load_error.clear();
+  if (!m_window_sized && !m_options.window) // the image 1:1 beside the panel, within a typical screen
+    m_window_request =
+        glm::ivec2(std::min(m_scene.render.width + (show_panels ? static_cast<int>(k_panel_width) : 0), 1800),
+                   std::min(std::max(m_scene.render.height, show_panels ? 760 : 1), 1100));
+  m_window_sized = true;
+  if (m_scene.render.backend == Backend::gl) {
+    try {
+      set_backend(Backend::gl);
+    } catch (const InputError& e) {
+      m_use_gl = false;
+      m_scene.render.backend = Backend::cpu;
+      m_message = fmt::format("GL backend unavailable, using the CPU: {}", e.message());
+      m_message_until = m_now + 8.0;
+    }
+  }
+}
+
+void Viewer::update_frames() {
+  if (m_loader.opening()) {
+    try {
+      if (auto opened = m_loader.take_opened()) install(std::move(*opened));
+    } catch (const std::exception& e) {
+      m_load_error = e.what();
+      if (!m_volume) m_first_load_failed = true;
+    }
+  }
+  if (!ready() || m_loader.frame_count() <= 1) return;
+  const int count = m_loader.frame_count();
+  try {
+    if (m_playing && m_wanted_frame == m_frame && m_now >= m_next_frame_time) m_wanted_frame = (m_frame + 1) % count;
+    if (auto f = m_loader.frame(m_wanted_frame)) { // also pages in the frame after it
+      if (m_wanted_frame != m_frame) {
+        m_frame = m_wanted_frame;
+        m_volume = f->volume;
+        m_histogram = f->histogram;
+        m_scene.volume = m_loader.series().source(m_frame);
+        m_next_frame_time = m_now + 1.0 / m_fps;
+      }
+    }
+  } catch (const std::exception& e) {
+    m_load_error = e.what();
+    m_playing = false;
+    m_wanted_frame = m_frame;
+  }
+}
+
+void Viewer::camera_moved() {
+  m_last_motion = m_now;
+  m_motion_pending_autofocus = m_autofocus;
+}
+
+void Viewer::orbit(double yaw_deg, double pitch_deg) {
+  m_scene.camera = view::orbit(m_scene.camera, yaw_deg, pitch_deg);
+  camera_moved();
+}
+
+void Viewer::pan(glm::dvec2 image_pixels) {
+  m_scene.camera = view::pan(m_scene.camera, image_pixels, m_scene.render.height);
+  camera_moved();
+}
+
+void Viewer::zoom(double factor) {
+  if (!(factor > 0.0)) throw InputError("viewer", "zoom", fmt::format("factor must be > 0, got {}", factor));
+  m_scene.camera = dolly(m_scene.camera, 1.0 / factor);
+  camera_moved();
+}
+
+void Viewer::reset_camera() {
+  m_scene.camera = m_home_camera;
+  camera_moved();
+}
+
+void Viewer::standard_view(NamedView view) {
+  if (!m_volume) return;
+  const double aspect = static_cast<double>(m_scene.render.width) / m_scene.render.height;
+  m_scene.camera = fit_camera(m_volume->geometry.world_corners(), view, m_scene.camera.fov_y, aspect);
+  camera_moved();
+}
+
+bool Viewer::click_focus(glm::dvec2 px) {
+  if (!m_volume) return false;
+  const auto hit = cpu::pick_focus(m_scene, *m_volume, px.x, px.y);
+  const glm::dvec3 from = m_focus_animation.value(m_now).value_or(resolve_focus(m_scene, *m_volume));
+  m_marker.shown_at = m_now;
+  m_marker.hit = hit.has_value();
+  if (!hit) { // mark the miss on the current focal plane
+    const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
+    m_marker.world = view.to_world(view.pixel_dir(px.x, px.y) * view.depth(from));
+    return false;
+  }
+  m_marker.world = *hit;
+  m_focus_animation.start(from, *hit, m_now);
+  m_scene.dof.focus = *hit;
+  return true;
+}
+
+void Viewer::set(const std::string& key, const std::string& value) {
+  const Scene before = m_scene;
+  apply_override(m_scene, key + "=" + value);
+  if (m_volume) {
+    if (m_scene.camera_fit) {
+      m_scene.camera = resolve_camera(m_scene, *m_volume);
+      m_scene.camera_fit.reset();
+      camera_moved();
+    }
+    if (!m_scene.dof.focus) m_scene.dof.focus = resolve_focus(m_scene, *m_volume);
+  }
+  if (key.rfind("dof.focus", 0) == 0) m_focus_animation.cancel();
+  if (m_scene.render.backend != before.render.backend) {
+    const Backend wanted = m_scene.render.backend;
+    m_scene.render.backend = before.render.backend;
+    set_backend(wanted);
+  }
+  const VolumeSource &a = before.volume, &b = m_scene.volume;
+  if (a.path != b.path || a.demo != b.demo) {
+    m_loader.open(m_scene);
+  } else if (a.frame != b.frame && m_loader.series().files.empty()) {
+    m_scene.volume.frame = a.frame; // shown once loaded
+    show_frame(b.frame);
+  }
+}
+
+void Viewer::set_backend(Backend backend) {
+  if (backend == Backend::gl) {
+    if (const auto error = m_renders.ensure_gl()) throw InputError("viewer", "backend", *error);
+  }
+  m_use_gl = backend == Backend::gl;
+  m_scene.render.backend = backend;
+}
+
+void Viewer::open(const std::string& path) {
+  app::SceneOptions options;
+  options.input = path;
+  options.demo = path == "demo";
+  options.read.max_memory = m_options.scene.read.max_memory; // not the raw layout or frame of the first input
+  m_loader.open(options);
+}
+
+void Viewer::show_frame(int frame) {
+  const int count = std::max(m_loader.frame_count(), 1);
+  m_wanted_frame = ((frame % count) + count) % count;
+}
+
+void Viewer::screenshot(const std::string& path) const {
+  if (m_shown.empty()) throw InputError(path, "nothing rendered yet");
+  write_image(path, m_shown);
+}
+
+void Viewer::save_scene(const std::string& path) const {
+  if (!ready()) throw InputError(path, "no scene loaded yet");
+  save_scene_file(m_scene, path);
+}
+
+double Viewer::focus_depth() const {
+  if (!m_volume) return 0.0;
+  const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
+  return view.depth(resolve_focus(m_scene, *m_volume));
+}
+
+bool Viewer::interactive() const {
+  return m_controller.dragging() || m_now - m_last_motion < k_settle_seconds || m_focus_animation.active(m_now) ||
+         ImGui::IsAnyItemActive();
+}
+
+bool Viewer::idle() const {
+  return ready() && !m_loader.opening() && !m_loader.busy_seconds() && m_wanted_frame == m_frame && !m_playing &&
+         !interactive() && !m_motion_pending_autofocus && !m_renders.busy() &&
+         m_shown_key == render_key(render_scene(false), m_use_gl); // now, not as of the last frame
+}
+
+std::optional<std::string> Viewer::failure() const {
+  if (m_first_load_failed) return m_load_error;
+  if (!m_render_error.empty() && m_shown_key == m_full_key) return m_render_error;
+  return std::nullopt;
+}
+
+Scene Viewer::render_scene(bool interactive) const {
+  Scene s = m_scene;
+  if (const auto f = m_focus_animation.value(m_now)) s.dof.focus = *f;
+  const double scale = m_image_scale * (interactive ? m_options.interactive_scale : 1.0);
+  s.render.width = std::max(1, static_cast<int>(std::lround(m_scene.render.width * scale)));
+  s.render.height = std::max(1, static_cast<int>(std::lround(m_scene.render.height * scale)));
+  if (interactive) {
+    s.render.slice_distance = resolve_slice_distance(m_scene, *m_volume) * m_options.interactive_slices;
+    s.render.lens_samples = std::max(1, s.render.lens_samples / 8);
+  }
+  return s;
+}
+
+std::string Viewer::render_key(const Scene& scene, bool gl) const {
+  return fmt::format("{}|{}|{}", scene_to_json(scene).dump(), gl ? "gl" : "cpu",
+                     static_cast<const void*>(m_volume.get()));
+}
+
+void Viewer::schedule_render() {
+  if (!m_volume) return;
+  const Scene full = render_scene(false);
+  m_full_key = render_key(full, m_use_gl);
+  const bool moving = interactive();
+  const Scene scene = moving ? render_scene(true) : full;
+  const std::string key = moving ? render_key(scene, m_use_gl) : m_full_key;
+  if (key == m_submitted_key) return;
+  m_submitted_key = key;
+  const std::uint64_t id = m_next_id++;
+  m_key_of_job[id] = key;
+  m_renders.submit(RenderJob{scene, m_volume, m_use_gl, id});
+}
+
+void Viewer::receive_render() {
+  auto out = m_renders.poll();
+  if (!out || out->id <= m_shown_id) return;
+  m_shown_id = out->id;
+  m_shown_key = m_key_of_job[out->id];
+  m_key_of_job.erase(m_key_of_job.begin(), m_key_of_job.upper_bound(out->id));
+  m_render_seconds = out->seconds;
+  m_render_backend = out->backend;
+  if (std::getenv("FOCAL_VIEW_VERBOSE"))
+    std::fprintf(stderr, "focal view: render %llu on %s, %dx%d, %.3f s %s\n", static_cast<unsigned long long>(out->id),
+                 out->backend.c_str(), out->finished.width, out->finished.height, out->seconds, out->error.c_str());
+  if (!out->error.empty()) {
+    m_render_error = out->error;
+    return;
+  }
+  m_render_error.clear();
+  m_texture.upload(out->finished);
+  m_shown = std::move(out->finished);
+}
+
+void Viewer::frame(double now) {
+  m_now = now;
+  update_frames();
+  if (ready()) {
+    handle_input();
+    if (m_motion_pending_autofocus && !m_controller.dragging() && m_now - m_last_motion >= k_settle_seconds) {
+      m_motion_pending_autofocus = false;
+      click_focus({0.5 * m_scene.render.width, 0.5 * m_scene.render.height});
+    }
+  }
+  if (show_panels) draw_panels();
+  schedule_render();
+  receive_render();
+  draw_image();
+}
+
+} // namespace focal::view
