@@ -63,7 +63,7 @@ TEST(SliceFilters, CalibratedVariancesSumToTheThinLensCoc) {
   for (int k = -40; k <= 40; ++k) plan.depths.push_back(50.0 + 0.25 * k);
   plan.first_back = 40;
   DofSettings dof{true, DofMode::calibrated, std::nullopt, 0.2, 3};
-  const SliceFilters f = slice_filters(plan, dof, 100.0);
+  const SliceFilters f = slice_filters(plan, dof, 100.0, 0.0); // no merging: exact per slice
   // a feature on slice t of the front set is blurred by the filters of slices t+1 .. T
   for (int t : {0, 10, 30}) {
     double sum = 0.0;
@@ -76,8 +76,36 @@ TEST(SliceFilters, CalibratedVariancesSumToTheThinLensCoc) {
   double sum = 0.0;
   for (int u = last - 1; u >= plan.first_back; --u) sum += grid_filter_variance(f.radius[u], 3);
   EXPECT_NEAR(sum, f.dilation[last] * f.dilation[last] / 4.0, 1e-6); // ρ = 0 at the focal plane
-  EXPECT_EQ(f.radius[0], 0.0);    // nothing to blur before the first slice
+  EXPECT_EQ(f.radius[0], 0.0);                                       // nothing to blur before the first slice
   EXPECT_EQ(f.radius[last], 0.0);
+}
+
+TEST(SliceFilters, MergedCalibratedBlursOweLessThanTheMergeVariance) {
+  SlicePlan plan;
+  plan.focus_depth = 50.0;
+  plan.delta = 0.25;
+  for (int k = -40; k <= 40; ++k) plan.depths.push_back(50.0 + 0.25 * k);
+  plan.first_back = 40;
+  DofSettings dof{true, DofMode::calibrated, std::nullopt, 0.2, 2};
+  const SliceFilters exact = slice_filters(plan, dof, 100.0, 0.0);
+  const SliceFilters merged = slice_filters(plan, dof, 100.0);
+  int passes = 0, exact_passes = 0;
+  for (int k = 0; k < plan.slice_count(); ++k) passes += merged.radius[k] > 0.0, exact_passes += exact.radius[k] > 0.0;
+  EXPECT_LT(passes, exact_passes) << "merging saves blur passes";
+  // every feature of the front set gets its thin-lens variance within the merge bound
+  for (int t = 0; t < plan.first_back; ++t) {
+    double want = 0.0, got = 0.0;
+    for (int u = t + 1; u < plan.first_back; ++u) {
+      want += grid_filter_variance(exact.radius[u], 2);
+      got += grid_filter_variance(merged.radius[u], 2);
+    }
+    EXPECT_NEAR(got, want, k_calibrated_merge_variance + 1e-9) << t;
+  }
+  // the total over a set is kept exactly
+  double want = 0.0, got = 0.0;
+  for (int u = 0; u < plan.first_back; ++u)
+    want += grid_filter_variance(exact.radius[u], 2), got += grid_filter_variance(merged.radius[u], 2);
+  EXPECT_NEAR(got, want, 1e-9);
 }
 
 } // namespace focal

@@ -1,5 +1,6 @@
 #include <focal/render/circle_of_confusion.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace focal {
@@ -28,7 +29,8 @@ double grid_radius_for_variance(double variance, int n) {
   return 0.5 * (lo + hi);
 }
 
-SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit) {
+SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit,
+                           double merge_variance) {
   const int count = plan.slice_count();
   SliceFilters out;
   out.radius.assign(count, 0.0);
@@ -39,14 +41,19 @@ SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double
     out.radius = out.dilation;
     return out;
   }
-  // calibrated: walk each set towards the focal plane
+  // calibrated: walk each set towards the focal plane; a blur is applied at the first slice
+  // where the variance owed since the last blur reaches merge_variance, and at the last
+  // slice of the set so nothing owed is dropped
   const auto walk = [&](int begin, int end, int step) {
-    double previous = -1.0;
+    double previous = -1.0, owed = 0.0;
     for (int k = begin; k != end; k += step) {
       const double rho = out.dilation[k];
-      const double variance = previous < 0.0 ? 0.0 : (previous * previous - rho * rho) / 4.0;
-      out.radius[k] = grid_radius_for_variance(std::max(variance, 0.0), dof.grid);
+      owed += previous < 0.0 ? 0.0 : std::max((previous * previous - rho * rho) / 4.0, 0.0);
       previous = rho;
+      if (owed > 0.0 && (owed >= merge_variance || k + step == end)) {
+        out.radius[k] = grid_radius_for_variance(owed, dof.grid);
+        owed = 0.0;
+      }
     }
   };
   walk(0, plan.first_back, +1);             // front set: near → far

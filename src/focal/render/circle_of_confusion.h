@@ -33,8 +33,17 @@ struct SliceFilters {
   std::vector<double> dilation; ///< ρ_k per slice
 };
 
+/// Calibrated mode merges consecutive slices' blurs into one pass while their summed
+/// variance stays below this (pixels², σ = 0.5 px): a feature composited inside a merged
+/// run gets at most this much variance too much or too little, and the run costs one blur
+/// pass instead of one per slice (issue: performance). Paper mode never merges.
+inline constexpr double k_calibrated_merge_variance = 0.25;
+
 /// paper: radius = ρ_k. calibrated: radius chosen so the filter's variance (bilinear
-/// included) is (ρ_{u−1}² − ρ_u²)/4 along each set's order towards the focal plane.
-SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit);
+/// included) is (ρ_{u−1}² − ρ_u²)/4 along each set's order towards the focal plane,
+/// consecutive small variances merged into the first slice where their sum reaches
+/// `merge_variance` (0: never merge; radius 0 on the slices in between).
+SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit,
+                           double merge_variance = k_calibrated_merge_variance);
 
 } // namespace focal

@@ -38,7 +38,7 @@ inline constexpr float k_min_gradient_fraction = 1e-4f;
 inline std::pair<float, float> phong_terms(const ShadingSettings& s, float n_dot_l, bool has_normal) {
   if (!has_normal) return {s.ambient + s.diffuse, 0.0f};
   const float d = std::abs(n_dot_l);
-  return {s.ambient + s.diffuse * d, s.specular * std::pow(d, s.shininess)};
+  return {s.ambient + s.diffuse * d, s.specular > 0.0f ? s.specular * std::pow(d, s.shininess) : 0.0f};
 }
 
 } // namespace focal

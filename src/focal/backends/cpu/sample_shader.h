@@ -31,6 +31,13 @@ public:
   /// world units, lit from unit world direction `to_light` (towards the eye / lens).
   /// Zero outside the box and for NaN/Inf data.
   glm::vec4 shade(glm::vec3 u, glm::vec3 to_light, float segment_length) const {
+    return shade_lazy(
+        u, [&] { return to_light; }, segment_length);
+  }
+
+  /// The same, with the light direction computed by `to_light()` only for a visible Phong
+  /// sample (most samples are transparent: the normalisation is wasted on them).
+  template <class LightFn> glm::vec4 shade_lazy(glm::vec3 u, LightFn&& to_light, float segment_length) const {
     if (!m_sampler.inside(u)) return glm::vec4(0.0f);
     if (m_occupancy && !m_occupancy->occupied(u)) return glm::vec4(0.0f);
     const float v = m_sampler.value(u);
@@ -57,7 +64,7 @@ public:
     glm::vec3 colour(tf);
     if (m_phong) {
       const bool has_normal = grad_len > m_min_gradient;
-      const float n_dot_l = has_normal ? glm::dot(grad, to_light) / grad_len : 0.0f;
+      const float n_dot_l = has_normal ? glm::dot(grad, to_light()) / grad_len : 0.0f;
       const auto [diffuse, specular] = phong_terms(m_shading, n_dot_l, has_normal);
       colour = colour * diffuse + glm::vec3(specular);
     }
@@ -77,22 +84,24 @@ private:
 };
 
 /// Index coordinates and light direction along one image row of one slice: both are
-/// affine/constant in x, so a row is walked with additions only.
+/// affine/constant in x, so a row is walked with additions only (float: 512 steps of a
+/// 256-voxel axis lose ~1e-5 voxel).
 struct RowWalk {
-  glm::dvec3 u0{0.0}, du{0.0};     ///< index coordinates at x = 0 and per pixel
-  glm::dvec3 dir0{0.0}, ddir{0.0}; ///< world ray direction (unnormalised) at x = 0 and per pixel
+  glm::vec3 u0{0.0f}, du{0.0f};     ///< index coordinates at x = 0 and per pixel
+  glm::vec3 dir0{0.0f}, ddir{0.0f}; ///< world ray direction (unnormalised) at x = 0 and per pixel
 
   RowWalk(const View& view, const VolumeGeometry& geometry, double depth, int y) {
     const glm::dvec3 d0 = view.pixel_dir(0.0, y), d1 = view.pixel_dir(1.0, y);
     const glm::dvec3 w0 = view.to_world(depth * d0), w1 = view.to_world(depth * d1);
-    u0 = geometry.world_to_index(w0);
-    du = geometry.world_to_index(w1) - u0;
-    dir0 = w0 - view.eye;
-    ddir = (w1 - view.eye) - dir0;
+    const glm::dvec3 i0 = geometry.world_to_index(w0);
+    u0 = glm::vec3(i0);
+    du = glm::vec3(geometry.world_to_index(w1) - i0);
+    dir0 = glm::vec3(w0 - view.eye);
+    ddir = glm::vec3((w1 - view.eye) - (w0 - view.eye));
   }
-  glm::vec3 index(int x) const { return glm::vec3(u0 + static_cast<double>(x) * du); }
+  glm::vec3 index(int x) const { return u0 + static_cast<float>(x) * du; }
   /// Unit direction from the sample towards the eye.
-  glm::vec3 to_eye(int x) const { return glm::vec3(-glm::normalize(dir0 + static_cast<double>(x) * ddir)); }
+  glm::vec3 to_eye(int x) const { return -glm::normalize(dir0 + static_cast<float>(x) * ddir); }
 };
 
 } // namespace focal::cpu

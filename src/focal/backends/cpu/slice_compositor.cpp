@@ -64,11 +64,11 @@ void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& f
   fp.bounds(dilation, view.width, view.height, footprint.x0, footprint.y0, footprint.x1, footprint.y1);
   const bool blur = radius > 0.0 && grid > 1;
   const BlurTaps taps = make_blur_taps(radius, grid);
-  // content at q reaches p = q − offset for offsets in [reach_lo, reach_hi]
-  const Rect reached = blur ? Rect{content.x0 - taps.reach_hi, content.y0 - taps.reach_hi, content.x1 - taps.reach_lo,
-                                   content.y1 - taps.reach_lo}
-                            : content;
-  const Rect active = content.empty() ? Rect{} : intersect(reached, footprint);
+  // content at q reaches p = q − offset for offsets in [reach_lo, reach_hi]; without a blur
+  // a pixel with no sample keeps its value, so only the samples need work
+  const Rect reached{content.x0 - taps.reach_hi, content.y0 - taps.reach_hi, content.x1 - taps.reach_lo,
+                     content.y1 - taps.reach_lo};
+  const Rect active = blur && !content.empty() ? intersect(reached, footprint) : Rect{};
   Rect samples;
   fp.bounds(1.0, view.width, view.height, samples.x0, samples.y0, samples.x1, samples.y1);
   samples = intersect(samples, footprint);
@@ -98,10 +98,11 @@ void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& f
         const bool in_active = row_active && x >= active.x0 && x < active.x1;
         const bool in_samples = row_samples && x >= s0 && x < s1;
         if (!in_active && !in_samples) continue;
-        const glm::vec4 d = !in_active ? glm::vec4(0.0f) : blur ? blur_at_y(scratch, x, y, taps) : buffer.at(x, y);
+        const glm::vec4 d = !blur ? buffer.at(x, y) : in_active ? blur_at_y(scratch, x, y, taps) : glm::vec4(0.0f);
         glm::vec4 s(0.0f);
         if (in_samples) {
-          s = shader.shade(walk.index(x), walk.to_eye(x), seg[static_cast<std::size_t>(y) * view.width + x]);
+          s = shader.shade_lazy(
+              walk.index(x), [&] { return walk.to_eye(x); }, seg[static_cast<std::size_t>(y) * view.width + x]);
           if (s.a > 0.0f) vis.x0 = std::min(vis.x0, x), vis.x1 = std::max(vis.x1, x + 1);
         }
         buffer.at(x, y) = set == Set::back ? s + (1.0f - s.a) * d  // E' = S + (1 − α_S)·D
@@ -136,7 +137,8 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
         for (int x = x0; x < x1; ++x) {
           glm::vec4& acc = row[x];
           if (acc.a >= k_early_termination_alpha) continue;
-          const glm::vec4 s = shader.shade(walk.index(x), walk.to_eye(x), seg[x]);
+          const glm::vec4 s = shader.shade_lazy(
+              walk.index(x), [&] { return walk.to_eye(x); }, seg[x]);
           acc += (1.0f - acc.a) * s; // A ← A + (1 − A.α)·S
         }
         while (open_lo < open_hi && row[open_lo].a >= k_early_termination_alpha) ++open_lo;

@@ -61,8 +61,7 @@ class ReferenceRenderer final : public Renderer {
 public:
   Image render(const Scene& scene, const Volume& volume) override {
     const FrameSetup frame = prepare_frame(scene, volume);
-    if (scene.render.lens_samples < 1)
-      throw InputError("render", "render.lens_samples", "must be >= 1");
+    if (scene.render.lens_samples < 1) throw InputError("render", "render.lens_samples", "must be >= 1");
     const cpu::SampleShader shader(frame, scene.shading, volume, nullptr);
     const View& view = frame.view;
     const VolumeGeometry& geometry = volume.geometry;
@@ -93,9 +92,9 @@ public:
             auto k = std::lower_bound(depths.begin(), depths.end(), z0 - 1e-9);
             glm::vec4 acc(0.0f);
             for (; k != depths.end() && *k <= z1 + 1e-9; ++k) {
-              const glm::dvec3 p = ray.at(*k);
-              const glm::vec3 to_light = glm::vec3(-glm::normalize(view.to_world(p) - view.eye));
-              const glm::vec4 smp = shader.shade(glm::vec3(ua + *k * ub), to_light, segment);
+              const double depth = *k;
+              const auto to_light = [&] { return glm::vec3(-glm::normalize(view.to_world(ray.at(depth)) - view.eye)); };
+              const glm::vec4 smp = shader.shade_lazy(glm::vec3(ua + depth * ub), to_light, segment);
               acc += (1.0f - acc.a) * smp;
               if (acc.a >= cpu::k_early_termination_alpha) break;
             }
@@ -113,8 +112,6 @@ public:
 
 } // namespace
 
-std::unique_ptr<Renderer> make_reference_renderer() {
-  return std::make_unique<ReferenceRenderer>();
-}
+std::unique_ptr<Renderer> make_reference_renderer() { return std::make_unique<ReferenceRenderer>(); }
 
 } // namespace focal::reference

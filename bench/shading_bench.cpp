@@ -1,0 +1,134 @@
+// Classification + shading of one sample (SampleShader::shade): value → TF (1D or 2D) →
+// opacity correction → emission-absorption or Blinn-Phong, gradients on the fly or
+// precomputed. The TF is non-zero over the whole value range, so every sample takes the
+// full path (no early return). Items = samples.
+//
+// Kernel variants as in sampling_bench.cpp: add a SIMD shade (e.g. 8 samples per call) to
+// k_variants and it is timed on the same positions.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <focal/backends/cpu/sample_shader.h>
+#include <focal/render/frame_setup.h>
+
+#include "support/test_volumes.h"
+
+namespace {
+
+using namespace focal;
+using focal::cpu::GradientField;
+using focal::cpu::SampleShader;
+
+constexpr int k_n = 128;
+constexpr std::size_t k_batch = 1 << 15;
+
+float field(int i, int j, int k) {
+  const float x = static_cast<float>(i), y = static_cast<float>(j), z = static_cast<float>(k);
+  return 0.5f + 0.25f * std::sin(0.11f * x + 0.07f * y) * std::cos(0.05f * z) + 0.25f * std::sin(0.31f * (x + z) - 0.23f * y);
+}
+
+const Volume& volume() {
+  static const Volume v = test::make_volume({k_n, k_n, k_n}, {1.0, 1.0, 1.0}, field);
+  return v;
+}
+
+TransferFunction tf(bool two_d) {
+  TransferFunction t;
+  if (!two_d) {
+    t.tf1d.points = {{0.0, {0.2f, 0.3f, 0.8f, 0.05f}}, {0.5, {0.9f, 0.4f, 0.2f, 0.3f}}, {1.0, {1.0f, 1.0f, 0.9f, 0.8f}}};
+    return t;
+  }
+  t.kind = TfKind::two_d;
+  Tf2DPrimitive wide; // covers the whole (value, |grad|) domain: every sample visible
+  wide.center = {0.5, 0.0};
+  wide.half_size = {1.0, 1e3};
+  wide.rgba = {0.3f, 0.5f, 0.9f, 0.05f};
+  Tf2DPrimitive edge;
+  edge.shape = Tf2DShape::gaussian;
+  edge.center = {0.6, 0.1};
+  edge.half_size = {0.1, 0.05};
+  edge.rgba = {1.0f, 0.9f, 0.8f, 0.6f};
+  t.tf2d.primitives = {wide, edge};
+  return t;
+}
+
+// the compositor's pattern: one slice row, ~0.7 voxel per pixel, random row starts
+std::vector<glm::vec3> positions() {
+  std::vector<glm::vec3> out(k_batch);
+  const float hi = static_cast<float>(k_n - 1);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, hi);
+  for (std::size_t s = 0; s < out.size(); s += 256) {
+    glm::vec3 p{u(rng), u(rng), u(rng)};
+    for (std::size_t x = s; x < std::min(out.size(), s + 256); ++x) {
+      out[x] = p;
+      p += glm::vec3(0.5f, 0.3f, 0.4f);
+      for (int a = 0; a < 3; ++a)
+        if (p[a] > hi) p[a] -= hi;
+    }
+  }
+  return out;
+}
+
+using Kernel = void (*)(const SampleShader&, const std::vector<glm::vec3>&, glm::vec3, float, std::vector<glm::vec4>&);
+void shade_scalar(const SampleShader& s, const std::vector<glm::vec3>& pos, glm::vec3 to_light, float seg,
+                  std::vector<glm::vec4>& out) {
+  for (std::size_t i = 0; i < pos.size(); ++i) out[i] = s.shade(pos[i], to_light, seg);
+}
+struct Variant {
+  const char* name;
+  Kernel shade;
+};
+// Add SIMD variants here: {"avx2", shade_avx2}.
+const Variant k_variants[] = {{"scalar", shade_scalar}};
+
+void run(benchmark::State& state, Kernel kernel) {
+  const bool two_d = state.range(0) != 0;
+  const bool phong = state.range(1) != 0;
+  const bool precomputed = state.range(2) != 0;
+  const Volume& v = volume();
+  Scene scene = test::axis_scene(v, 400.0, 64, tf(two_d));
+  scene.shading.model = phong ? ShadingModel::phong : ShadingModel::emission_absorption;
+  scene.shading.gradients = precomputed ? GradientMode::precomputed : GradientMode::on_the_fly;
+  const FrameSetup frame = prepare_frame(scene, v);
+  static GradientField field_cache;
+  if (precomputed && !field_cache.computed_from(v)) field_cache = GradientField(v);
+  const SampleShader shader(frame, scene.shading, v, precomputed ? &field_cache : nullptr);
+  const auto pos = positions();
+  std::vector<glm::vec4> out(pos.size());
+  const glm::vec3 to_light = glm::normalize(glm::vec3(0.2f, 0.3f, 1.0f));
+  const float seg = 0.5f;
+  for (auto _ : state) {
+    kernel(shader, pos, to_light, seg, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  std::size_t visible = 0;
+  for (const auto& c : out) visible += c.a > 0.0f;
+  state.counters["visible"] = static_cast<double>(visible) / static_cast<double>(out.size());
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(pos.size()));
+  state.SetLabel(std::string(two_d ? "2D TF" : "1D TF") + (phong ? ", phong" : ", emission-absorption") +
+                 (phong || two_d ? (precomputed ? ", precomputed gradients" : ", gradients on the fly") : ""));
+}
+
+void args(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"tf2d", "phong", "precomputed"});
+  for (int two_d : {0, 1})
+    for (int phong : {0, 1})
+      for (int pre : {0, 1})
+        if (phong || two_d || !pre) b->Args({two_d, phong, pre}); // 1D EA never reads gradients
+}
+
+[[maybe_unused]] const bool registered = [] {
+  for (const Variant& v : k_variants)
+    benchmark::RegisterBenchmark((std::string("Shade/") + v.name).c_str(),
+                                 [k = v.shade](benchmark::State& s) { run(s, k); })
+        ->Apply(args);
+  return true;
+}();
+
+} // namespace

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# Issue 7 workloads: `focal bench` (no DOF / paper / calibrated, CPU backend) on
+#   chest-ct      scenes/chest-ct.json   (256x256x133 uint8), Phong, gradients on the fly
+#   mri-head      scenes/mri-head.json   (181x217x181 uint8, 2D TF), Phong, gradients on the fly
+#   chest-ct-x2   the CT resampled x2 per axis (512x512x266) by focal_resample, same scene
+#   mri-head-x2   the MRI resampled x2 per axis (362x434x362), same scene
+#   rm-1024       synthetic Richtmyer-Meshkov-like 1024x1024x384 uint8 (focal_make_rm),
+#                 bench/workloads/rm-1024x1024x384.json, BIG_FRAMES frames
+# each at SIZE x SIZE with the slice distance of DESIGN §3 (half the smallest spacing), under
+# /usr/bin/time -v for the peak RSS; prints one table (and keeps the JSON in $WORK).
+#
+# Generated volumes go to $WORK (default /tmp/focal-bench) and /tmp/rm_1024x1024x384_uint8.raw
+# (400 MB): made on demand, reused when present, never committed.
+#
+# Environment: SIZE (512), FRAMES (5), BIG_FRAMES (1), THREADS (0: all), BUILD_DIR (build/bench),
+# WORK (/tmp/focal-bench), ONLY (space-separated workload names), GRADIENTS (on_the_fly |
+# precomputed), FOCAL_BIN (skip the build). The load average is printed before and after: on a
+# shared 2-core machine a number taken under load is not comparable with one taken idle.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+size=${SIZE:-512}
+frames=${FRAMES:-5}
+big_frames=${BIG_FRAMES:-1}
+threads=${THREADS:-0}
+build=${BUILD_DIR:-build/bench}
+work=${WORK:-/tmp/focal-bench}
+gradients=${GRADIENTS:-on_the_fly}
+only=${ONLY:-chest-ct mri-head chest-ct-x2 mri-head-x2 rm-1024}
+rm_raw=/tmp/rm_1024x1024x384_uint8.raw
+py=/usr/bin/python3 # the system python: json and nothing else needed
+
+log() { printf '== %s\n' "$*" >&2; }
+
+if [ -z "${FOCAL_BIN:-}" ]; then
+  if [ ! -f "$build/build.ninja" ]; then
+    cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFOCAL_BUILD_VIEWER=OFF -DFOCAL_BUILD_TESTS=OFF >&2
+  fi
+  cmake --build "$build" --target focal_app focal_resample focal_make_rm >&2
+  focal=$build/apps/focal/focal
+else
+  focal=$FOCAL_BIN
+fi
+tools=$build/bench
+mkdir -p "$work"
+
+want() { [[ " $only " == *" $1 "* ]]; }
+if want chest-ct-x2 && [ ! -f "$work/chest-ct-x2.nhdr" ]; then
+  log "resampling the chest CT x2"
+  "$tools/focal_resample" "$root/../shared/data/lidc2-chest-ct.nhdr" "$work/chest-ct-x2.nhdr" 2 >&2
+fi
+if want mri-head-x2 && [ ! -f "$work/mri-head-x2.nhdr" ]; then
+  log "resampling the MRI head x2"
+  "$tools/focal_resample" "$root/../shared/data/colin27-mri-head.nii.gz" "$work/mri-head-x2.nhdr" 2 >&2
+fi
+if want rm-1024 && [ "$(stat -c %s "$rm_raw" 2> /dev/null || echo 0)" != 402653184 ]; then
+  log "generating $rm_raw (400 MB)"
+  "$tools/focal_make_rm" "$rm_raw" >&2
+fi
+
+# name | scene | volume file (for `focal info`) | frames | extra options
+workloads=(
+  "chest-ct|scenes/chest-ct.json|$root/../shared/data/lidc2-chest-ct.nhdr|$frames|"
+  "mri-head|scenes/mri-head.json|$root/../shared/data/colin27-mri-head.nii.gz|$frames|"
+  "chest-ct-x2|scenes/chest-ct.json|$work/chest-ct-x2.nhdr|$frames|--set volume.path=\"$work/chest-ct-x2.nhdr\""
+  "mri-head-x2|scenes/mri-head.json|$work/mri-head-x2.nhdr|$frames|--set volume.path=\"$work/mri-head-x2.nhdr\""
+  "rm-1024|bench/workloads/rm-1024x1024x384.json|$rm_raw|$big_frames|"
+)
+
+log "machine: $(nproc) CPUs, $(lscpu | sed -n 's/^Model name: *//p')"
+log "load before: $(uptime)"
+results=()
+for w in "${workloads[@]}"; do
+  IFS='|' read -r name scene volume nframes extra <<< "$w"
+  want "$name" || continue
+  log "$name: $focal bench $scene --size $size --frames $nframes --threads $threads --set shading.gradients=\"$gradients\" $extra"
+  # shellcheck disable=SC2086 # $extra is a list of options
+  /usr/bin/time -v -o "$work/$name.time" "$focal" bench "$scene" --json --size "$size" --frames "$nframes" \
+    --threads "$threads" --set "shading.gradients=\"$gradients\"" $extra > "$work/$name.json"
+  "$focal" info --json "$volume" > "$work/$name.info.json"
+  results+=("$name")
+done
+log "load after: $(uptime)"
+
+"$py" - "$work" "${results[@]}" << 'PY'
+import json, re, sys
+work, names = sys.argv[1], sys.argv[2:]
+def find(obj, *keys):
+    for k in keys:
+        if isinstance(obj, dict) and k in obj: return obj[k]
+    return None
+print(f"{'workload':<12} {'volume':<16} {'slices':>6} {'no-DOF ms':>9} {'fps':>6} {'paper ms':>8} {'x':>5}"
+      f" {'calib ms':>8} {'x':>5} {'Msamples/s':>10} {'RSS MiB':>8} {'vol MiB':>8} {'RSS-vol':>8}")
+for n in names:
+    b = json.load(open(f"{work}/{n}.json"))
+    info = json.load(open(f"{work}/{n}.info.json"))
+    dims = find(info, "dims", "size", "sizes") or find(info.get("geometry", {}), "dims")
+    voxels = dims[0] * dims[1] * dims[2]
+    m = {x["mode"]: x for x in b["modes"]}
+    rss = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", open(f"{work}/{n}.time").read()).group(1)) / 1024
+    vol = voxels * 4 / 2**20  # focal holds float32 voxels
+    nd, pa, ca = m["no_dof"], m["paper"], m["calibrated"]
+    print(f"{n:<12} {'x'.join(map(str, dims)):<16} {nd['slices']:>6.0f} {nd['median_ms']:>9.1f} {nd['fps']:>6.2f}"
+          f" {pa['median_ms']:>8.1f} {pa['ratio_to_no_dof']:>5.2f} {ca['median_ms']:>8.1f} {ca['ratio_to_no_dof']:>5.2f}"
+          f" {nd['samples_per_second']/1e6:>10.1f} {rss:>8.0f} {vol:>8.0f} {rss-vol:>8.0f}")
+print(f"(median of the frames; x = ratio to no-DOF; samples/s = pixels x slices / no-DOF median; "
+      f"RSS = peak of the whole `focal bench` process; vol = dims x 4 B float32; threads {b['threads']}, "
+      f"{b['width']}x{b['height']})")
+PY
