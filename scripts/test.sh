@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine: install what is missing, build (release),
-# render the demo and run every test (CTest, all labels, GPU tests on Mesa llvmpipe).
+# render the demo and run every test (CTest, all labels, GPU tests on Mesa llvmpipe); then
+# the core, volume, render, io and cpu modules again under ASan + UBSan and a short fuzz
+# smoke run of every libFuzzer target (docs/robustness.md).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/install-deps.sh
@@ -8,3 +10,16 @@ cmake --preset release
 cmake --build --preset release
 ./build/release/apps/focal/focal render --demo -o build/release/demo.png
 ctest --preset release
+
+# Sanitizers: only the test executables of those modules are built in the asan tree (a
+# module without tests yet, e.g. volume, has no target).
+cmake --preset asan
+asan_targets=()
+for module in core volume render io cpu; do
+  if ninja -C build/asan -t query "${module}_tests" > /dev/null 2>&1; then asan_targets+=("${module}_tests"); fi
+done
+cmake --build --preset asan --target "${asan_targets[@]}"
+ctest --preset asan -L 'core|volume|render|io|cpu'
+
+# Fuzz smoke run: ~6 s per target on the committed seed corpora (scripts/fuzz.sh SECONDS).
+bash scripts/fuzz.sh "${FOCAL_FUZZ_SECONDS:-6}"

@@ -38,6 +38,7 @@ Action add_render_command(CLI::App& app) {
     Scene& scene = loaded.scene;
     if (scene.render.renderer == RendererKind::reference) scene.render.progress = !options->quiet && isatty(2);
     const FrameSetup frame = prepare_frame(scene, loaded.volume); // validates before a long render
+    for (const auto& warning : frame.warnings) std::fprintf(stderr, "focal: warning: %s\n", warning.c_str());
     auto renderer = make_renderer(scene.render.backend, scene.render.renderer);
     const auto t0 = std::chrono::steady_clock::now();
     const Image image = renderer->render(scene, loaded.volume);

@@ -7,8 +7,16 @@
 // = ImageOrientationPatient row/column cosines and the slice normal, slice spacing = the
 // distance between consecutive positions along that normal (DESIGN §1).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <memory>
+#include <string_view>
+
+#include <fmt/format.h>
 
 #include <glm/geometric.hpp>
 
@@ -52,7 +60,129 @@ struct Series {
   int slice_depth = 1;                      ///< frames per file (1 for a classic series)
 };
 
+/// GDCM allocates each data element's declared length before reading it, so a 100-byte
+/// file claiming a 4 GB element allocates 4 GB (found by fuzz_dicom, docs/robustness.md).
+/// This walks the elements (explicit/implicit VR, little/big endian, nested sequences and
+/// encapsulated fragments) and checks every defined length against the bytes left in the
+/// file before GDCM sees it. Deflated datasets are left to GDCM.
+void check_element_lengths(const std::string& file, const std::string& source) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "rb"), std::fclose);
+  if (!f) throw InputError(source, "cannot open " + file);
+  const std::uintmax_t size = file_size_checked(file, source);
+  const auto read_at = [&](std::uintmax_t offset, unsigned char* out, std::size_t n) {
+    return fseeko(f.get(), static_cast<off_t>(offset), SEEK_SET) == 0 && std::fread(out, 1, n, f.get()) == n;
+  };
+  const auto u16 = [](const unsigned char* b, bool little) {
+    return static_cast<unsigned>(little ? b[0] | b[1] << 8 : b[1] | b[0] << 8);
+  };
+  const auto u32 = [](const unsigned char* b, bool little) {
+    return little
+               ? std::uint32_t{b[0]} | std::uint32_t{b[1]} << 8 | std::uint32_t{b[2]} << 16 | std::uint32_t{b[3]} << 24
+               : std::uint32_t{b[3]} | std::uint32_t{b[2]} << 8 | std::uint32_t{b[1]} << 16 | std::uint32_t{b[0]} << 24;
+  };
+  constexpr std::uint32_t undefined = 0xFFFFFFFFu;
+  unsigned char b[12];
+  std::uintmax_t offset = 0;
+  if (size >= 132 && read_at(128, b, 4) && std::memcmp(b, "DICM", 4) == 0) offset = 132;
+  // Without a preamble: explicit VR when the first VR field holds two capitals.
+  bool explicit_vr = read_at(offset, b, 6) && std::isupper(b[4]) && std::isupper(b[5]);
+  bool little = true;
+  // Nesting: the dataset, sequences, items and encapsulated pixel data, each with its end
+  // (UINTMAX_MAX: undefined length, closed by a delimiter) and the last tag seen in it.
+  enum class Kind { dataset, sequence, item, fragments };
+  struct Frame {
+    Kind kind;
+    std::uintmax_t end;
+    std::uint32_t last = 0;
+  };
+  constexpr std::uintmax_t open_end = UINTMAX_MAX;
+  std::vector<Frame> frames{{Kind::dataset, size}};
+  bool dataset_seen = false;
+  const auto pop_until = [&](Kind kind) {
+    while (frames.size() > 1) {
+      const Kind k = frames.back().kind;
+      frames.pop_back();
+      if (k == kind || (kind == Kind::sequence && k == Kind::fragments)) break;
+    }
+  };
+  while (offset + 8 <= size && read_at(offset, b, 8)) {
+    while (frames.size() > 1 && offset >= frames.back().end) frames.pop_back();
+    const bool meta = u16(b, true) == 0x0002; // group 0002 is always explicit VR little endian
+    const bool le = meta || little, ex = meta || explicit_vr;
+    const unsigned group = u16(b, le), element = u16(b + 2, le);
+    const std::string tag = fmt::format("({:04X},{:04X})", group, element);
+    offset += 8;
+    if (group == 0xFFFE) { // items and delimiters: 4-byte length, no VR
+      const std::uint32_t length = u32(b + 4, le);
+      if (element == 0xE00D) pop_until(Kind::item);
+      if (element == 0xE0DD) pop_until(Kind::sequence);
+      if (element != 0xE000) continue;
+      if (length != undefined && length > size - offset)
+        throw InputError(source, tag,
+                         fmt::format("item claims {} bytes but {} has only {} left", length, file, size - offset));
+      if (frames.back().kind == Kind::fragments)
+        offset += length == undefined ? 0 : length; // a fragment: raw bytes
+      else
+        frames.push_back({Kind::item, length == undefined ? open_end : offset + length}); // a dataset: walk in
+      continue;
+    }
+    dataset_seen = dataset_seen || !meta;
+    // Tags ascend within a dataset (PS3.5 §7.1); GDCM asserts on some that do not.
+    const std::uint32_t tag_number = std::uint32_t{group} << 16 | element;
+    if (tag_number <= frames.back().last && frames.back().last != 0)
+      throw InputError(source, tag, fmt::format("data elements out of order in {}", file));
+    frames.back().last = tag_number;
+    std::uint32_t length;
+    bool sequence = false, long_form = false;
+    if (ex) {
+      // A VR outside the standard's list is corrupt: GDCM would re-read the element as
+      // implicit VR (its fallback for broken files), where lengths come from other bytes.
+      static constexpr std::string_view short_vrs[] = {"AE", "AS", "AT", "CS", "DA", "DS", "DT", "FL", "FD", "IS", "LO",
+                                                       "LT", "PN", "SH", "SL", "SS", "ST", "TM", "UI", "UL", "US"};
+      static constexpr std::string_view long_vrs[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ",
+                                                      "SV", "UC", "UN", "UR", "UT", "UV"};
+      const std::string_view vr(reinterpret_cast<const char*>(b) + 4, 2);
+      sequence = vr == "SQ";
+      long_form = std::find(std::begin(long_vrs), std::end(long_vrs), vr) != std::end(long_vrs);
+      if (!long_form && std::find(std::begin(short_vrs), std::end(short_vrs), vr) == std::end(short_vrs))
+        throw InputError(source, tag, fmt::format("invalid value representation in {}", file));
+      if (long_form) {
+        if (offset + 4 > size || !read_at(offset, b + 8, 4)) break;
+        length = u32(b + 8, le);
+        offset += 4;
+      } else {
+        length = u16(b + 6, le);
+      }
+    } else {
+      length = u32(b + 4, le);
+    }
+    if (length == undefined) { // implicit VR: only sequences have undefined length
+      frames.push_back({ex && !sequence ? Kind::fragments : Kind::sequence, open_end});
+      continue;
+    }
+    if (length > size - offset)
+      throw InputError(
+          source, tag,
+          fmt::format("data element claims {} bytes but {} has only {} left", length, file, size - offset));
+    if (meta && element == 0x0010) { // transfer syntax of the dataset
+      std::string syntax(length, '\0');
+      if (!read_at(offset, reinterpret_cast<unsigned char*>(syntax.data()), length)) break;
+      while (!syntax.empty() && (syntax.back() == '\0' || syntax.back() == ' ')) syntax.pop_back();
+      if (syntax == "1.2.840.10008.1.2.1.99") return; // deflated: not walkable here
+      explicit_vr = syntax != "1.2.840.10008.1.2";
+      little = syntax != "1.2.840.10008.1.2.2";
+    }
+    if (sequence)
+      frames.push_back({Kind::sequence, offset + length}); // a defined-length sequence: walk into its items
+    else
+      offset += length;
+  }
+  // GDCM asserts on a file that ends inside or right after its meta information.
+  if (!dataset_seen) throw InputError(source, file + " holds no data set after its file meta information");
+}
+
 itk::GDCMImageIO::Pointer read_header(const std::string& file, const std::string& source) {
+  check_element_lengths(file, source);
   auto io = itk::GDCMImageIO::New();
   io->SetFileName(file);
   if (!io->CanReadFile(file.c_str())) throw InputError(source, file + " is not a readable DICOM file");
@@ -64,6 +194,17 @@ Series scan_series(const std::string& path) {
   Series s;
   std::vector<std::string> files;
   if (std::filesystem::is_directory(path)) {
+    // GDCM's scanner parses every file of the folder: check the DICOM ones first (files
+    // without the "DICM" magic are not walked: a readme.txt is no error).
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(path, ec)) {
+      if (!entry.is_regular_file(ec)) continue;
+      char magic[4] = {};
+      std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(entry.path().c_str(), "rb"), std::fclose);
+      if (f && fseeko(f.get(), 128, SEEK_SET) == 0 && std::fread(magic, 1, 4, f.get()) == 4 &&
+          std::memcmp(magic, "DICM", 4) == 0)
+        check_element_lengths(entry.path().string(), path);
+    }
     auto names = itk::GDCMSeriesFileNames::New();
     names->SetUseSeriesDetails(false);
     names->SetDirectory(path);

@@ -41,9 +41,24 @@ std::string lower_extension(const std::string& path) {
 
 void check_size(const std::string& path, std::uint64_t width, std::uint64_t height) {
   if (width == 0 || height == 0) throw InputError(path, fmt::format("empty image ({}x{})", width, height));
-  if (width * height > max_pixels)
+  std::uint64_t pixels = 0;
+  if (__builtin_mul_overflow(width, height, &pixels) || pixels > max_pixels)
     throw ResourceLimitError(
         path, fmt::format("image of {}x{} pixels exceeds the limit of {} pixels", width, height, max_pixels));
+}
+
+/// Bytes available: PNG and EXR store at least 1/8 byte per pixel before compression (1-bit
+/// grey PNG; an EXR half channel is 2 bytes, subsampled at most 2×2 here), and no codec of
+/// either (deflate, RLE, PIZ, B44, ...) expands more than ~1032:1, so a header claiming more
+/// than 8 · 1032 pixels per file byte is lying or truncated. Checked before allocating.
+void check_compressed_bytes(const std::string& path, std::uint64_t pixels) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw InputError(path, fmt::format("cannot read the file size: {}", ec.message()));
+  constexpr std::uint64_t max_pixels_per_byte = 8 * 1032;
+  if (pixels / max_pixels_per_byte > size)
+    throw InputError(
+        path, fmt::format("truncated image: the header claims {} pixels but the file has only {} bytes", pixels, size));
 }
 
 /// Writes through `write_to(temp_path)` to a temporary file beside `path`, then renames it
@@ -105,6 +120,7 @@ Image read_png(const std::string& path) {
   if (!png_image_begin_read_from_file(&png.image, path.c_str()))
     throw InputError(path, fmt::format("not a readable PNG file: {}", png.image.message));
   check_size(path, png.image.width, png.image.height);
+  check_compressed_bytes(path, std::uint64_t{png.image.width} * png.image.height);
   // Any PNG (grey, palette, 16-bit, other gamma) is converted by libpng to 8-bit sRGB RGBA
   // with straight alpha; files in sRGB already (ours) pass through unchanged.
   png.image.format = PNG_FORMAT_RGBA;
@@ -135,6 +151,7 @@ Image read_exr(const std::string& path) {
     const std::int64_t height = std::int64_t{window.max.y} - window.min.y + 1;
     if (width <= 0 || height <= 0) throw InputError(path, "EXR data window is empty");
     check_size(path, static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height));
+    check_compressed_bytes(path, static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height));
 
     Image image(static_cast<int>(width), static_cast<int>(height));
     const Imf::ChannelList& channels = file.header().channels();

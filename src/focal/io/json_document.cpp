@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -33,10 +34,27 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
     if (const auto colon = message.find(": ", message.find("parse error")); colon != std::string::npos)
       message = message.substr(colon + 2);
     throw InputError(source, fmt::format("{}:{}", line, column), "invalid JSON: " + message);
+  } catch (const nlohmann::json::exception& e) {
+    // The parser also throws out_of_range 406 for numbers beyond double ("1e400"): bad
+    // input, not a crash (found by fuzz_scene, docs/robustness.md).
+    std::string message = e.what();
+    if (const auto bracket = message.find("] "); bracket != std::string::npos) message = message.substr(bracket + 2);
+    throw InputError(source, "invalid JSON: " + message);
   }
 }
 
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
+  // A regular file of bounded size: a scene naming /dev/zero or a FIFO as its ParaView
+  // preset would otherwise read forever (found by fuzz_scene, docs/robustness.md).
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw InputError(path, fmt::format("cannot open {}: {}", what, std::strerror(ENOENT)));
+  if (!std::filesystem::is_regular_file(status)) throw InputError(path, fmt::format("{} is not a regular file", what));
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > k_max_json_bytes)
+    throw ResourceLimitError(path,
+                             fmt::format("{} of {} bytes exceeds the limit of {} bytes", what, size, k_max_json_bytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, fmt::format("cannot open {}: {}", what, std::strerror(errno)));
   std::ostringstream text;

@@ -1,5 +1,6 @@
 #pragma once
 // Reading JSON text and files, with syntax errors reported as "file:line:column: message".
+#include <cstdint>
 #include <string>
 #include <utility>
 
@@ -11,7 +12,11 @@ namespace focal::detail {
 /// `source` at "line:column".
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 
-/// Reads and parses a JSON file; `what` names it in errors ("scene file", "ParaView preset").
+/// Largest JSON file read (scene files, ParaView presets): 64 MiB, far above any real one.
+inline constexpr std::uintmax_t k_max_json_bytes = std::uintmax_t{64} << 20;
+
+/// Reads and parses a JSON file (a regular file of at most k_max_json_bytes; larger is a
+/// ResourceLimitError); `what` names it in errors ("scene file", "ParaView preset").
 nlohmann::json read_json_file(const std::string& path, const std::string& what);
 
 /// 1-based line and column of a 0-based byte offset in `text`.

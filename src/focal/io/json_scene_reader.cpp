@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include <focal/core/error.h>
 #include <focal/io/json_fields.h>
 #include <focal/io/json_scene_schema.h>
 #include <focal/io/scene_file.h>
@@ -77,10 +78,14 @@ Tf2DPrimitive parse_tf_primitive(const json& j, const JsonPath& at) {
   return p;
 }
 
-template <class T, class F> std::vector<T> parse_list(const JsonObject& obj, std::string_view key, F&& parse_item) {
+template <class T, class F>
+std::vector<T> parse_list(const JsonObject& obj, std::string_view key, std::size_t max_count, F&& parse_item) {
   std::vector<T> out;
   if (const auto* v = obj.find(key)) {
     detail::json_expect_array(*v, obj.at(key));
+    if (v->size() > max_count)
+      throw ResourceLimitError(obj.at(key).source, obj.at(key).path,
+                               fmt::format("{} entries, more than the limit of {}", v->size(), max_count));
     for (std::size_t i = 0; i < v->size(); ++i) out.push_back(parse_item((*v)[i], obj.at(key).index(i)));
   }
   return out;
@@ -111,10 +116,10 @@ TransferFunction parse_transfer_function(const json& j, const JsonPath& at, cons
   } else if (obj.has("preset_name") || obj.has("preset_range")) {
     obj.at(obj.has("preset_name") ? "preset_name" : "preset_range").fail("needs paraview_preset");
   }
-  if (obj.has("points")) tf.tf1d.points = parse_list<TfPoint>(obj, "points", parse_tf_point);
+  if (obj.has("points")) tf.tf1d.points = parse_list<TfPoint>(obj, "points", detail::k_max_tf_points, parse_tf_point);
   std::stable_sort(tf.tf1d.points.begin(), tf.tf1d.points.end(),
                    [](const TfPoint& a, const TfPoint& b) { return a.value < b.value; });
-  tf.tf2d.primitives = parse_list<Tf2DPrimitive>(obj, "primitives", parse_tf_primitive);
+  tf.tf2d.primitives = parse_list<Tf2DPrimitive>(obj, "primitives", detail::k_max_tf_primitives, parse_tf_primitive);
   // Both lists are kept (the type picks one), but a list without its type is a mistake.
   const bool is_1d = tf.kind == TfKind::one_d;
   if (obj.has(is_1d ? "primitives" : "points") && !obj.has(is_1d ? "points" : "primitives") &&

@@ -4,9 +4,16 @@
 // side drops the other, so "camera.view=left" works on a scene with an explicit eye).
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <string_view>
 
 namespace focal::detail {
+
+/// Longest transfer-function lists a scene file or ParaView preset may hold
+/// (ResourceLimitError beyond): not for memory but for the rasterisation's work, 1024 bins ×
+/// points (1D) and 1024 × 256 bins × primitives (2D). Real TFs have tens.
+inline constexpr std::size_t k_max_tf_points = 65536;
+inline constexpr std::size_t k_max_tf_primitives = 256;
 
 struct ExclusiveKeys {
   std::string_view section;

@@ -5,7 +5,10 @@
 // World space is the file's own: Offset and TransformMatrix as ITK's MetaImageIO reports
 // them (MetaImage has no space field; ITK and 3D Slicer treat it as LPS, focal does not
 // convert anything), DESIGN §1.
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -31,6 +34,9 @@ struct MetaHeader {
   std::uintmax_t data_offset = 0;
   bool data_at_end = false; ///< HeaderSize = -1: the voxels are the last bytes of the file
   std::size_t frame_bytes = 0;
+  /// CompressedDataSize: MetaIO allocates this many bytes for the zlib stream before
+  /// reading it, so it is checked against the file like the voxel bytes.
+  std::optional<std::uintmax_t> compressed_size;
 };
 
 std::string trim(const std::string& s) {
@@ -118,6 +124,15 @@ MetaHeader parse_meta_header(const std::string& path) {
     validate_spacing(sp, path, where("ElementSpacing"));
   }
   if (auto c = value("CompressedData")) h.compressed = (*c == "True" || *c == "true" || *c == "1");
+  if (auto c = value("CompressedDataSize")) {
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long n = std::strtoull(c->c_str(), &end, 10);
+    if (c->empty() || !std::isdigit(static_cast<unsigned char>((*c)[0])) || *end != '\0' || errno == ERANGE)
+      throw InputError(path, where("CompressedDataSize"),
+                       "CompressedDataSize \"" + *c + "\" (expected a byte count >= 0)");
+    if (n > 0) h.compressed_size = n; // 0: "the rest of the file" (MetaIO)
+  }
   const std::string data = require("ElementDataFile");
   if (data == "LIST" || data.find('%') != std::string::npos)
     throw InputError(path, where("ElementDataFile"), "file lists are not supported (expected LOCAL or one file name)");
@@ -147,6 +162,8 @@ MetaHeader parse_meta_header(const std::string& path) {
 void check_meta_data(const std::string& path, const MetaHeader& h) {
   const std::size_t bytes =
       checked_mul(h.frame_bytes, static_cast<std::size_t>(h.frame_count), path, "DimSize", "byte count");
+  if (h.compressed && h.compressed_size)
+    require_bytes(h.data_file, h.data_offset, *h.compressed_size, path, "CompressedDataSize");
   if (h.compressed)
     inflate_checked(h.data_file, h.data_offset, bytes, nullptr, path, "ElementDataFile");
   else if (h.data_at_end)

@@ -162,8 +162,11 @@ NiftiHeader parse_nifti_header(const std::string& path) {
     h.slope = 1.0;
     h.intercept = 0.0;
   }
-  if (!std::isfinite(vox_offset) || vox_offset < 0 || (h.data_path == h.header_path && vox_offset < size))
-    throw InputError(path, "vox_offset", std::to_string(vox_offset) + " (expected >= " + std::to_string(size) + ")");
+  // The upper bound (2^53, exact in a double) keeps the cast below defined.
+  if (!std::isfinite(vox_offset) || vox_offset < 0 || vox_offset > 9007199254740992.0 ||
+      (h.data_path == h.header_path && vox_offset < size))
+    throw InputError(path, "vox_offset",
+                     std::to_string(vox_offset) + " (expected an offset >= " + std::to_string(size) + ")");
   h.vox_offset = static_cast<std::uintmax_t>(vox_offset);
 
   if (sform_code > 0) {

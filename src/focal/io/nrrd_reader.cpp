@@ -5,6 +5,7 @@
 // World space is the file's own: `space directions` columns and `space origin` as
 // written (not converted to LPS as ITK does for RAS files), DESIGN §1.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -22,6 +23,10 @@
 namespace focal::detail {
 
 namespace {
+
+/// Largest line/byte skip: 1 TiB, far beyond any real file, small enough for exact integer
+/// arithmetic on offsets (a double beyond 2^63 cannot be cast to an integer).
+constexpr double k_max_skip = 1099511627776.0;
 
 /// A field with its 1-based header line, for "file:line: message" errors.
 struct Field {
@@ -207,10 +212,14 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
     throw InputError(path, where(sizes), "sizes: " + std::to_string(size_values.size()) + " values (expected 3)");
   for (int axis = 0; axis < 3; ++axis) {
     const double s = size_values[axis];
-    if (!(s > 0.0) || s != std::floor(s) || s > 2147483647.0)
+    if (!(s > 0.0) || s != std::floor(s) || s > 2147483647.0) {
+      // %g, not a cast: NaN or 1e300 do not fit an integer (casting them is undefined).
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", s);
       throw InputError(path, "sizes",
-                       "dimension " + std::to_string(axis) + " is " + std::to_string(static_cast<long long>(s)) +
-                           " (expected > 0)");
+                       "dimension " + std::to_string(axis) + " is " + value +
+                           (s > 0.0 ? " (expected an integer < 2^31)" : " (expected > 0)"));
+    }
     h.geometry.dims[axis] = static_cast<int>(s);
   }
   const Field& encoding = require("encoding");
@@ -282,19 +291,19 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
   }
   if (const Field* skip = get("line skip", "lineskip")) {
     const auto n = parse_numbers(*skip, path, "line skip");
-    if (n.size() != 1 || n[0] < 0 || n[0] != std::floor(n[0]))
-      throw InputError(path, where(*skip), "line skip: expected one integer >= 0");
+    if (n.size() != 1 || !(n[0] >= 0 && n[0] <= k_max_skip) || n[0] != std::floor(n[0]))
+      throw InputError(path, where(*skip), "line skip: expected one integer in [0, 2^40]");
     std::ifstream data(h.data_file, std::ios::binary);
     data.seekg(static_cast<std::streamoff>(h.data_offset));
-    for (int k = 0; k < static_cast<int>(n[0]) && std::getline(data, line); ++k) {
+    for (long long k = 0; k < static_cast<long long>(n[0]) && std::getline(data, line); ++k) {
     }
     if (!data) throw InputError(path, where(*skip), "line skip goes past the end of the data file");
     h.data_offset = static_cast<std::uintmax_t>(data.tellg());
   }
   if (const Field* skip = get("byte skip", "byteskip")) {
     const auto n = parse_numbers(*skip, path, "byte skip");
-    if (n.size() != 1 || n[0] < -1 || n[0] != std::floor(n[0]))
-      throw InputError(path, where(*skip), "byte skip: expected one integer >= -1");
+    if (n.size() != 1 || !(n[0] >= -1 && n[0] <= k_max_skip) || n[0] != std::floor(n[0]))
+      throw InputError(path, where(*skip), "byte skip: expected one integer in [-1, 2^40]");
     h.byte_skip = static_cast<long long>(n[0]);
     if (h.byte_skip == -1 && h.encoding != "none")
       throw InputError(path, where(*skip), "byte skip -1 is only allowed with raw encoding");

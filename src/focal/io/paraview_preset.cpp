@@ -6,8 +6,10 @@
 
 #include <fmt/format.h>
 
+#include <focal/core/error.h>
 #include <focal/io/json_document.h>
 #include <focal/io/json_fields.h>
+#include <focal/io/json_scene_schema.h>
 #include <focal/io/scene_file.h>
 
 namespace focal {
@@ -24,6 +26,10 @@ std::vector<std::vector<double>> read_tuples(const json& v, const JsonPath& at, 
   detail::json_expect_array(v, at);
   if (v.empty() || v.size() % stride != 0)
     at.fail(fmt::format("expected a non-empty list of {}-tuples, got {} numbers", stride, v.size()));
+  if (v.size() / stride > detail::k_max_tf_points)
+    throw ResourceLimitError(
+        at.source, at.path,
+        fmt::format("{} points, more than the limit of {}", v.size() / stride, detail::k_max_tf_points));
   std::vector<std::vector<double>> out(v.size() / stride);
   for (std::size_t i = 0; i < v.size(); ++i)
     out[i / stride].push_back(detail::json_to_double(v[i], at.index(i), i % stride == 0 ? NumberRange{} : value_range));

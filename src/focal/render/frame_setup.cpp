@@ -1,5 +1,6 @@
 #include <focal/render/frame_setup.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -13,9 +14,7 @@ namespace {
 void require(bool ok, const char* parameter, const std::string& message) {
   if (!ok) throw InputError("render", parameter, message);
 }
-bool finite3(glm::dvec3 v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+bool finite3(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 } // namespace
 
 double gradient_magnitude_limit(const Volume& volume) {
@@ -23,9 +22,7 @@ double gradient_magnitude_limit(const Volume& volume) {
   return std::sqrt(3.0) * (span > 0.0 ? span : 1.0) / (2.0 * volume.geometry.min_spacing());
 }
 
-double pixel_dir_length(const View& view, double x, double y) {
-  return glm::length(view.pixel_dir(x, y));
-}
+double pixel_dir_length(const View& view, double x, double y) { return glm::length(view.pixel_dir(x, y)); }
 
 FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   const auto& r = scene.render;
@@ -37,9 +34,11 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
           fmt::format("must be finite and >= 0 (0: automatic), got {}", r.slice_distance));
   require(volume.geometry.voxel_count() > 0, "volume", "the volume has no voxels");
   const Camera camera = resolve_camera(scene, volume);
-  require(finite3(camera.eye) && finite3(camera.target) && finite3(camera.up), "camera", "eye, target and up must be finite");
+  require(finite3(camera.eye) && finite3(camera.target) && finite3(camera.up), "camera",
+          "eye, target and up must be finite");
   require(glm::length(camera.target - camera.eye) > 0.0, "camera.eye", "must differ from camera.target");
-  require(glm::length(glm::cross(camera.target - camera.eye, camera.up)) > 1e-9 * glm::length(camera.target - camera.eye),
+  require(glm::length(glm::cross(camera.target - camera.eye, camera.up)) >
+              1e-9 * glm::length(camera.target - camera.eye),
           "camera.up", "must not be parallel to the view direction");
   require(camera.fov_y > 0.0 && camera.fov_y < 180.0, "camera.fov_y",
           fmt::format("must be in (0, 180) degrees, got {}", camera.fov_y));
@@ -52,13 +51,34 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   f.view = View::make(camera, r.width, r.height);
   f.focus = resolve_focus(scene, volume);
   require(finite3(f.focus), "dof.focus", "must be finite");
-  const double focus_depth = f.view.depth(f.focus);
+  double focus_depth = f.view.depth(f.focus);
+  if (!(focus_depth > 0.0) && !dof.enabled) {
+    // without DOF the focus only anchors the slices: anchor them at the view depth of the
+    // volume's centre instead of rejecting a focus the user does not use
+    f.focus = volume.geometry.world_center();
+    focus_depth = std::max(f.view.depth(f.focus), 1e-9);
+  }
   require(focus_depth > 0.0, "dof.focus",
           fmt::format("is behind the camera (view depth {:.4g}); focus on a point in front of it", focus_depth));
   const double delta = resolve_slice_distance(scene, volume);
   f.plan = plan_slices(f.view, volume.geometry, focus_depth, delta, k_max_slices);
   f.dof = dof.enabled;
-  if (f.dof) f.filters = slice_filters(f.plan, dof, f.view.pixels_per_unit);
+  if (f.dof) {
+    f.filters = slice_filters(f.plan, dof, f.view.pixels_per_unit);
+    // A CoC wider than the image blurs a slice over all of it already; clamping ρ_k and the
+    // grid radius at the image diagonal changes no visible result but keeps the filter
+    // offsets finite (a huge R, or slices just in front of a camera inside the volume,
+    // where ρ = R·|z − z_f|·s/z grows without bound).
+    const double diagonal = std::hypot(double(r.width), double(r.height));
+    bool clamped = false;
+    for (auto* list : {&f.filters.radius, &f.filters.dilation})
+      for (double& rho : *list)
+        if (!(rho <= diagonal)) rho = diagonal, clamped = true;
+    if (clamped)
+      f.warnings.push_back(fmt::format("dof.R: the circle of confusion of some slices exceeds the image diagonal "
+                                       "({:.0f} pixels) and is clamped to it",
+                                       diagonal));
+  }
   f.needs_gradient = scene.shading.model == ShadingModel::phong || scene.transfer_function.kind == TfKind::two_d;
   f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
   f.reference_length = resolve_reference_length(scene, volume);

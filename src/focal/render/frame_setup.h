@@ -2,6 +2,9 @@
 // What every backend derives from (scene, volume) before drawing a frame: the view, the
 // slices, the rasterised TF, the per-slice filters. Computed once here so the CPU and GL
 // backends cannot disagree.
+#include <string>
+#include <vector>
+
 #include <glm/mat3x3.hpp>
 
 #include <focal/render/circle_of_confusion.h>
@@ -13,9 +16,9 @@ namespace focal {
 
 struct FrameSetup {
   View view;
-  glm::dvec3 focus{0.0};     ///< world space
-  SlicePlan plan;            ///< z_k near → far, anchored on the focal plane
-  SliceFilters filters;      ///< per-slice grid radius and footprint dilation (DOF only)
+  glm::dvec3 focus{0.0}; ///< world space
+  SlicePlan plan;        ///< z_k near → far, anchored on the focal plane
+  SliceFilters filters;  ///< per-slice grid radius and footprint dilation (DOF only)
   TfLut lut;
   double reference_length = 1.0; ///< ℓ_ref, world units
   /// |∇v| at or below this has no normal: shaded with k_a + k_d (DESIGN §2).
@@ -23,8 +26,10 @@ struct FrameSetup {
   /// Maps an index-space gradient in data units per world unit along each index axis
   /// (central differences divided by spacing) to world space: inverse(transpose(D)).
   glm::dmat3 gradient_to_world{1.0};
-  bool dof = false;          ///< DOF compositing (front/back sets) instead of one front-to-back pass
+  bool dof = false;            ///< DOF compositing (front/back sets) instead of one front-to-back pass
   bool needs_gradient = false; ///< phong or a 2D TF
+  /// Parameters clamped rather than rejected ("dof.R: ... clamped"), for the caller to show.
+  std::vector<std::string> warnings;
 };
 
 /// Validates the render parameters (InputError naming the parameter) and derives the frame.
