@@ -39,7 +39,8 @@ void pass_scalar(const Image& src, Image& scratch, Image& dst, const BlurTaps& t
   });
   parallel_for(k_size, k_row_grain, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t y = a; y < b; ++y)
-      for (int x = 0; x < k_size; ++x) dst.at(x, static_cast<int>(y)) = cpu::blur_at_y(scratch, x, static_cast<int>(y), taps);
+      for (int x = 0; x < k_size; ++x)
+        dst.at(x, static_cast<int>(y)) = cpu::blur_at_y(scratch, x, static_cast<int>(y), taps);
   });
 }
 
@@ -78,9 +79,9 @@ void args(benchmark::internal::Benchmark* b) {
 
 [[maybe_unused]] const bool registered = [] {
   for (const Variant& v : k_variants)
-    benchmark::RegisterBenchmark((std::string("BlurPass512/") + v.name).c_str(),
-                                 [k = v.pass](benchmark::State& s) { run(s, k); })
-        ->Apply(args);
+    benchmark::RegisterBenchmark((std::string("BlurPass512/") + v.name).c_str(), [k = v.pass](benchmark::State& s) {
+      run(s, k);
+    })->Apply(args);
   return true;
 }();
 

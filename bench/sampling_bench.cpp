@@ -28,7 +28,8 @@ using focal::cpu::VolumeSampler;
 // A smooth field with structure at several scales, values in [0, 1].
 float field(int i, int j, int k) {
   const float x = static_cast<float>(i), y = static_cast<float>(j), z = static_cast<float>(k);
-  return 0.5f + 0.25f * std::sin(0.11f * x + 0.07f * y) * std::cos(0.05f * z) + 0.25f * std::sin(0.31f * (x + z) - 0.23f * y);
+  return 0.5f + 0.25f * std::sin(0.11f * x + 0.07f * y) * std::cos(0.05f * z) +
+         0.25f * std::sin(0.31f * (x + z) - 0.23f * y);
 }
 
 const Volume& volume(int n) {
@@ -65,7 +66,8 @@ std::vector<glm::vec3> positions(int n, Pattern pattern, std::size_t count) {
 constexpr std::size_t k_batch = 1 << 16;
 
 // --- kernels: fill out[i] from positions[i] ---------------------------------------------
-void value_scalar(const VolumeSampler& s, const GradientField&, const std::vector<glm::vec3>& pos, std::vector<float>& out) {
+void value_scalar(const VolumeSampler& s, const GradientField&, const std::vector<glm::vec3>& pos,
+                  std::vector<float>& out) {
   for (std::size_t i = 0; i < pos.size(); ++i) out[i] = s.value(pos[i]);
 }
 void gradient_scalar(const VolumeSampler& s, const GradientField&, const std::vector<glm::vec3>& pos,
@@ -119,15 +121,17 @@ void args(benchmark::internal::Benchmark* b) {
 [[maybe_unused]] const bool registered = [] {
   for (const Variant& v : k_variants) {
     const std::string suffix = std::string("/") + v.name;
-    benchmark::RegisterBenchmark(("Sampler_value" + suffix).c_str(),
-                                 [k = v.value](benchmark::State& s) { run(s, k, false); })
-        ->Apply(args);
-    benchmark::RegisterBenchmark(("Sampler_gradient_on_the_fly" + suffix).c_str(),
-                                 [k = v.gradient](benchmark::State& s) { run(s, k, false); })
-        ->Apply(args);
-    benchmark::RegisterBenchmark(("Sampler_gradient_precomputed" + suffix).c_str(),
-                                 [k = v.precomputed](benchmark::State& s) { run(s, k, true); })
-        ->Apply(args);
+    benchmark::RegisterBenchmark(("Sampler_value" + suffix).c_str(), [k = v.value](benchmark::State& s) {
+      run(s, k, false);
+    })->Apply(args);
+    benchmark::RegisterBenchmark(("Sampler_gradient_on_the_fly" + suffix).c_str(), [k = v.gradient](
+                                                                                       benchmark::State& s) {
+      run(s, k, false);
+    })->Apply(args);
+    benchmark::RegisterBenchmark(("Sampler_gradient_precomputed" + suffix).c_str(), [k = v.precomputed](
+                                                                                        benchmark::State& s) {
+      run(s, k, true);
+    })->Apply(args);
   }
   return true;
 }();

@@ -28,7 +28,8 @@ constexpr std::size_t k_batch = 1 << 15;
 
 float field(int i, int j, int k) {
   const float x = static_cast<float>(i), y = static_cast<float>(j), z = static_cast<float>(k);
-  return 0.5f + 0.25f * std::sin(0.11f * x + 0.07f * y) * std::cos(0.05f * z) + 0.25f * std::sin(0.31f * (x + z) - 0.23f * y);
+  return 0.5f + 0.25f * std::sin(0.11f * x + 0.07f * y) * std::cos(0.05f * z) +
+         0.25f * std::sin(0.31f * (x + z) - 0.23f * y);
 }
 
 const Volume& volume() {
@@ -39,7 +40,8 @@ const Volume& volume() {
 TransferFunction tf(bool two_d) {
   TransferFunction t;
   if (!two_d) {
-    t.tf1d.points = {{0.0, {0.2f, 0.3f, 0.8f, 0.05f}}, {0.5, {0.9f, 0.4f, 0.2f, 0.3f}}, {1.0, {1.0f, 1.0f, 0.9f, 0.8f}}};
+    t.tf1d.points = {
+        {0.0, {0.2f, 0.3f, 0.8f, 0.05f}}, {0.5, {0.9f, 0.4f, 0.2f, 0.3f}}, {1.0, {1.0f, 1.0f, 0.9f, 0.8f}}};
     return t;
   }
   t.kind = TfKind::two_d;
@@ -125,9 +127,9 @@ void args(benchmark::internal::Benchmark* b) {
 
 [[maybe_unused]] const bool registered = [] {
   for (const Variant& v : k_variants)
-    benchmark::RegisterBenchmark((std::string("Shade/") + v.name).c_str(),
-                                 [k = v.shade](benchmark::State& s) { run(s, k); })
-        ->Apply(args);
+    benchmark::RegisterBenchmark((std::string("Shade/") + v.name).c_str(), [k = v.shade](benchmark::State& s) {
+      run(s, k);
+    })->Apply(args);
   return true;
 }();
 

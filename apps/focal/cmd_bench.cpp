@@ -41,7 +41,8 @@ Camera orbit(const Camera& camera, double degrees) {
   const glm::dvec3 axis = glm::normalize(camera.up);
   const glm::dvec3 v = camera.eye - camera.target;
   // Rodrigues' rotation
-  const glm::dvec3 r = v * std::cos(a) + glm::cross(axis, v) * std::sin(a) + axis * glm::dot(axis, v) * (1 - std::cos(a));
+  const glm::dvec3 r =
+      v * std::cos(a) + glm::cross(axis, v) * std::sin(a) + axis * glm::dot(axis, v) * (1 - std::cos(a));
   Camera out = camera;
   out.eye = camera.target + r;
   return out;
@@ -68,7 +69,8 @@ Timing run_mode(Renderer& renderer, Scene scene, const Volume& volume, const std
   t.median_ms = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
   t.min_ms = ms.front();
   t.slices = slices / frames;
-  t.samples_per_second = static_cast<double>(scene.render.width) * scene.render.height * t.slices / (t.median_ms * 1e-3);
+  t.samples_per_second =
+      static_cast<double>(scene.render.width) * scene.render.height * t.slices / (t.median_ms * 1e-3);
   return t;
 }
 
@@ -80,7 +82,8 @@ Action add_bench_command(CLI::App& app) {
   add_scene_options(*cmd, options->scene);
   cmd->add_option("--frames", options->frames, "Frames per mode (median and minimum are reported)")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--threads", options->threads, "Worker threads (0: all hardware threads)")->check(CLI::Range(0, 4096));
+  cmd->add_option("--threads", options->threads, "Worker threads (0: all hardware threads)")
+      ->check(CLI::Range(0, 4096));
   cmd->add_option("--orbit", options->orbit_degrees, "Degrees the camera orbits between frames");
   cmd->add_flag("--json", options->json, "Print JSON instead of a table");
   return [options] {

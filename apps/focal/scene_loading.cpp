@@ -24,17 +24,17 @@ std::string numbers_json(const std::string& option, const std::string& text, int
       values.push_back(std::stod(item, &used));
       if (used != item.size()) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw InputError("command line", option, fmt::format("expected {} comma-separated numbers, got \"{}\"", count, text));
+      throw InputError("command line", option,
+                       fmt::format("expected {} comma-separated numbers, got \"{}\"", count, text));
     }
   }
   if (static_cast<int>(values.size()) != count)
-    throw InputError("command line", option, fmt::format("expected {} comma-separated numbers, got \"{}\"", count, text));
+    throw InputError("command line", option,
+                     fmt::format("expected {} comma-separated numbers, got \"{}\"", count, text));
   return fmt::format("[{}]", fmt::join(values, ","));
 }
 
-bool is_scene_file(const std::string& path) {
-  return std::filesystem::path(path).extension() == ".json";
-}
+bool is_scene_file(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
 
 } // namespace
 
@@ -52,7 +52,8 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
   cmd.add_option("--focus", o.focus, "Focus point in world space: x,y,z");
   cmd.add_option("--focus-pixel", o.focus_pixel,
                  "Focus on the first point along pixel X,Y's ray where accumulated opacity reaches 0.5");
-  cmd.add_option("--slice-distance", o.slice_distance, "Distance between slices, world units (0: half the smallest spacing)");
+  cmd.add_option("--slice-distance", o.slice_distance,
+                 "Distance between slices, world units (0: half the smallest spacing)");
   cmd.add_option("--lens-samples", o.lens_samples, "Reference renderer: lens samples per pixel");
   cmd.add_option("--tonemap", o.tonemap, "none|reinhard|aces");
   cmd.add_option("--exposure", o.exposure, "Exposure multiplier before tone mapping");

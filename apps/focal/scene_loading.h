@@ -25,7 +25,7 @@ struct SceneOptions {
   std::optional<int> grid, lens_samples, width, height;
   std::optional<std::string> focus, focus_pixel, size;
   bool dof_on = false, dof_off = false;
-  ReadCliOptions read;                 ///< --frame, --max-memory, raw layout
+  ReadCliOptions read;                       ///< --frame, --max-memory, raw layout
   const CLI::Option* frame_option = nullptr; ///< to tell whether --frame was given
 };
 

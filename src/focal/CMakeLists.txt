@@ -18,7 +18,7 @@ focal_module(focal_core DIRS core volume camera render DEPS glm::glm TBB::tbb fm
 
 # readers and writers: volumes (ITK ImageIO), images (libpng, OpenEXR), scene files (JSON)
 focal_module(focal_io DIRS io DEPS focal_core ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR
-             nlohmann_json::nlohmann_json ZLIB::ZLIB)
+             nlohmann_json::nlohmann_json ZLIB::ZLIB BZip2::BZip2)
 target_include_directories(focal_io PRIVATE ${ITK_INCLUDE_DIRS})
 
 # CPU slice renderer and the thin-lens reference

@@ -26,9 +26,7 @@ namespace fs = std::filesystem;
 using test::CliRun;
 using test::focal_cli;
 
-std::string q(const fs::path& p) {
-  return test::shell_quote(p);
-}
+std::string q(const fs::path& p) { return test::shell_quote(p); }
 
 Image pattern(int shift) {
   return test::image_from_srgb8(32, 24,

@@ -37,8 +37,9 @@ TEST(RenderCli, ExrOutputIsLinearFloat) {
 TEST(RenderCli, ZeroRateFromTheCommandLineEqualsNoDof) {
   const auto dir = test::temp_dir("render");
   ASSERT_EQ(focal_cli("render --demo --size 48 -q --no-dof -o " + shell_quote(dir / "a.png")).exit_code, 0);
-  ASSERT_EQ(focal_cli("render --demo --size 48 -q --dof --dof-mode paper -R 0 -o " + shell_quote(dir / "b.png")).exit_code,
-            0);
+  ASSERT_EQ(
+      focal_cli("render --demo --size 48 -q --dof --dof-mode paper -R 0 -o " + shell_quote(dir / "b.png")).exit_code,
+      0);
   ASSERT_EQ(focal_cli("render --demo --size 48 -q --dof -R 0.08 -o " + shell_quote(dir / "c.png")).exit_code, 0);
   const Image a = read_image((dir / "a.png").string()), b = read_image((dir / "b.png").string());
   EXPECT_GE(psnr_db(a, b), 60.0);
@@ -58,8 +59,8 @@ TEST(RenderCli, SaveSceneRoundTripsToTheSameImage) {
 
 TEST(RenderCli, FocusPixelRefocuses) {
   const auto dir = test::temp_dir("render");
-  const auto run = focal_cli("render --demo --size 64 -q --focus-pixel 32,32 --save-scene " + shell_quote(dir / "s.json") +
-                             " -o " + shell_quote(dir / "a.png"));
+  const auto run = focal_cli("render --demo --size 64 -q --focus-pixel 32,32 --save-scene " +
+                             shell_quote(dir / "s.json") + " -o " + shell_quote(dir / "a.png"));
   ASSERT_EQ(run.exit_code, 0) << run.output;
 }
 

@@ -26,6 +26,7 @@ struct NrrdSpec {
 std::filesystem::path write_nrrd(const std::filesystem::path& dir, const std::string& name, const NrrdSpec& s) {
   auto data = test::pattern_bytes(s.dims, s.type, s.endian);
   if (s.encoding == "gzip") data = test::gzip(data);
+  if (s.encoding == "bzip2") data = test::bzip2(data);
   data.resize(data.size() - static_cast<std::size_t>(s.truncate));
   std::string header = "NRRD0004\n# written by the focal tests\ntype: " + s.type_name +
                        "\ndimension: 3\nsizes: " + std::to_string(s.dims.x) + " " + std::to_string(s.dims.y) + " " +
@@ -220,10 +221,20 @@ TEST(NrrdReader, RejectsOverMemoryLimit) {
 namespace focal {
 namespace {
 
-TEST(NrrdReader, RejectsBzip2WithClearMessage) {
-  NrrdSpec s{.encoding = "bzip2", .detached = true};
+TEST(NrrdReader, ReadsBzip2BigEndianDetached) {
+  NrrdSpec s{
+      .type = VoxelType::int16, .type_name = "short", .endian = Endian::big, .encoding = "bzip2", .detached = true};
+  const auto path = write_nrrd(test::temp_dir("nrrd"), "bz", s);
+  const Volume v = read_volume(path.string());
+  EXPECT_EQ(v.dims(), s.dims);
+  EXPECT_EQ(read_volume_info(path.string()).compression, "bzip2");
+  test::expect_pattern(v, s.type);
+}
+
+TEST(NrrdReader, RejectsTruncatedBzip2) {
+  NrrdSpec s{.dims = {40, 40, 40}, .encoding = "bzip2", .detached = true, .truncate = 40};
   test::expect_error([&] { read_volume(write_nrrd(test::temp_dir("nrrd"), "bz", s).string()); },
-                     "bzip2 is not supported by this build");
+                     "truncated compressed data");
 }
 
 } // namespace

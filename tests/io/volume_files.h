@@ -1,6 +1,7 @@
 #pragma once
 // Writers for the volume files the reader tests make themselves: a closed-form voxel
 // pattern in every type and byte order, raw bytes, gzip, and hand-written headers.
+#include <bzlib.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -69,6 +70,17 @@ inline void write_file(const std::filesystem::path& path, const std::string& byt
 
 inline void write_file(const std::filesystem::path& path, const std::vector<unsigned char>& bytes) {
   write_file(path, std::string(bytes.begin(), bytes.end()));
+}
+
+/// bzip2-compressed copy of `bytes` (libbz2, block size 9).
+inline std::vector<unsigned char> bzip2(const std::vector<unsigned char>& bytes) {
+  unsigned int size = static_cast<unsigned int>(bytes.size() + bytes.size() / 100 + 600);
+  std::vector<unsigned char> out(size);
+  std::vector<unsigned char> in = bytes;
+  BZ2_bzBuffToBuffCompress(reinterpret_cast<char*>(out.data()), &size, reinterpret_cast<char*>(in.data()),
+                           static_cast<unsigned int>(in.size()), 9, 0, 0);
+  out.resize(size);
+  return out;
 }
 
 /// gzip-compressed copy of `bytes` (deflate with a gzip wrapper, windowBits 15 + 16).

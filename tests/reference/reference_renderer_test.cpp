@@ -33,9 +33,7 @@ Scene demo_scene(int size) {
   return s;
 }
 
-Image finished(Renderer& r, const Scene& s, const Volume& v) {
-  return finish_image(r.render(s, v), s.render);
-}
+Image finished(Renderer& r, const Scene& s, const Volume& v) { return finish_image(r.render(s, v), s.render); }
 
 // paper and calibrated against a converged reference; prints the figures
 void expect_calibrated_closer(const char* name, Scene scene, const Volume& volume, int lens_samples) {

@@ -19,8 +19,6 @@ CliRun focal_cli(const std::string& args) {
   return run;
 }
 
-std::string shell_quote(const std::filesystem::path& p) {
-  return "'" + p.string() + "'";
-}
+std::string shell_quote(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 } // namespace focal::test

@@ -62,8 +62,8 @@ Camera fit_camera(const std::array<glm::dvec3, 8>& corners, NamedView view, doub
   for (const auto& c : corners) {
     const glm::dvec3 d = c - center;
     const double toward = glm::dot(d, dir);
-    distance = std::max({distance, toward + std::abs(glm::dot(d, right)) / tan_x,
-                         toward + std::abs(glm::dot(d, true_up)) / tan_y});
+    distance = std::max(
+        {distance, toward + std::abs(glm::dot(d, right)) / tan_x, toward + std::abs(glm::dot(d, true_up)) / tan_y});
   }
   Camera cam;
   cam.target = center;

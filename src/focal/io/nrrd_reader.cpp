@@ -332,14 +332,25 @@ void check_nrrd_data(const std::string& path, const NrrdHeader& h) {
     const std::size_t expected =
         checked_add(h.stored_bytes, static_cast<std::size_t>(h.byte_skip), path, location, "byte count");
     inflate_checked(h.data_file, h.data_offset, expected, nullptr, path, location);
-  } else {
-    // ITK 5.2's bundled NrrdIO is built without libbz2, so it would fail after reading the
-    // header; say so plainly instead of relaying its five-line trace.
-    file_size_checked(h.data_file, path, location);
-    throw InputError(path, "encoding",
-                     "bzip2 is not supported by this build (ITK's NrrdIO lacks bzip2; recompress with gzip, e.g. "
-                     "`unu save -e gzip`)");
+  } else { // bzip2: decoded by us, ITK 5.2's bundled NrrdIO is built without libbz2
+    const std::size_t expected =
+        checked_add(h.stored_bytes, static_cast<std::size_t>(h.byte_skip), path, location, "byte count");
+    bunzip2_checked(h.data_file, h.data_offset, expected, nullptr, path, location);
   }
+}
+
+// bzip2 data: the decoded bytes (after `byte skip`) converted to float data units.
+std::vector<float> read_bzip2_voxels(const std::string& path, const NrrdHeader& h, const ReadOptions& options) {
+  const std::size_t skip = static_cast<std::size_t>(h.byte_skip);
+  const std::size_t decoded = checked_add(h.stored_bytes, skip, path, "data file", "byte count");
+  const std::size_t voxels = h.stored_bytes / voxel_size(h.type);
+  const std::size_t floats = checked_mul(voxels, sizeof(float), path, "sizes", "byte count");
+  check_memory(checked_add(decoded, floats, path, "sizes", "byte count"), options, path);
+  std::vector<std::byte> bytes(decoded);
+  bunzip2_checked(h.data_file, h.data_offset, decoded, bytes.data(), path, "data file");
+  std::vector<float> out(voxels);
+  convert_to_float(bytes.data() + skip, h.type, h.endian, voxels, 1.0, 0.0, out.data());
+  return out;
 }
 
 VolumeInfo to_info(const std::string& path, const NrrdHeader& h) {
@@ -363,6 +374,11 @@ VolumeInfo read_nrrd_info(const std::string& path, const ReadOptions&) {
 
 Volume read_nrrd(const std::string& path, const ReadOptions& options) {
   const NrrdHeader h = parse_nrrd_header(path);
+  if (h.encoding == "bzip2") { // decoding is the check
+    const VolumeInfo info = to_info(path, h);
+    const int frame = checked_frame(options, info.frame_count, path);
+    return make_volume(info, frame, read_bzip2_voxels(path, h, options));
+  }
   check_nrrd_data(path, h);
   const VolumeInfo info = to_info(path, h);
   const int frame = checked_frame(options, info.frame_count, path);

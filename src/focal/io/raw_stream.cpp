@@ -1,5 +1,6 @@
 #include <focal/io/raw_stream.h>
 
+#include <bzlib.h>
 #include <zlib.h>
 
 #include <bit>
@@ -111,6 +112,50 @@ void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, s
       throw InputError(source, location,
                        std::string("corrupt compressed data: ") +
                            (zs.msg ? zs.msg : "zlib error " + std::to_string(status)) + " after " +
+                           std::to_string(produced) + " bytes");
+  }
+  if (produced < expected)
+    throw InputError(source, location,
+                     "truncated compressed data: the header needs " + std::to_string(expected) +
+                         " bytes but the stream ends after " + std::to_string(produced));
+}
+
+void bunzip2_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,
+                     const std::string& source, const std::string& location) {
+  file_size_checked(path, source, location);
+  File file = open_at(path, offset, source);
+  bz_stream bs{};
+  if (BZ2_bzDecompressInit(&bs, 0, 0) != BZ_OK) throw InputError(source, location, "bzip2 initialisation failed");
+  std::unique_ptr<bz_stream, int (*)(bz_stream*)> guard(&bs, BZ2_bzDecompressEnd);
+  std::vector<char> in(1 << 16), scratch(1 << 16);
+  std::uintmax_t produced = 0;
+  while (produced < expected) {
+    if (bs.avail_in == 0) {
+      bs.avail_in = static_cast<unsigned>(std::fread(in.data(), 1, in.size(), file.get()));
+      bs.next_in = in.data();
+      if (bs.avail_in == 0) break; // end of file before the stream ended
+    }
+    const std::uintmax_t want = std::min<std::uintmax_t>(expected - produced, scratch.size());
+    bs.next_out = out ? reinterpret_cast<char*>(out) + produced : scratch.data();
+    bs.avail_out = static_cast<unsigned>(want);
+    const int status = BZ2_bzDecompress(&bs);
+    produced += want - bs.avail_out;
+    if (status == BZ_STREAM_END) {
+      if (produced < expected && (bs.avail_in > 0 || !std::feof(file.get()))) { // concatenated streams
+        BZ2_bzDecompressEnd(&bs);
+        const unsigned avail = bs.avail_in;
+        char* next = bs.next_in;
+        bs = bz_stream{};
+        if (BZ2_bzDecompressInit(&bs, 0, 0) != BZ_OK) throw InputError(source, location, "bzip2 initialisation failed");
+        bs.avail_in = avail;
+        bs.next_in = next;
+        continue;
+      }
+      break;
+    }
+    if (status != BZ_OK)
+      throw InputError(source, location,
+                       "corrupt bzip2 data (libbz2 error " + std::to_string(status) + ") after " +
                            std::to_string(produced) + " bytes");
   }
   if (produced < expected)

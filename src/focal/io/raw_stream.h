@@ -34,6 +34,12 @@ void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::s
 void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,
                      const std::string& source, const std::string& location);
 
+/// The same for a bzip2 stream (libbz2; concatenated streams allowed). bzip2 has no useful
+/// expansion bound, so only the decompression is capped at `expected`; the caller's memory
+/// cap bounds the allocation.
+void bunzip2_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,
+                     const std::string& source, const std::string& location);
+
 /// Converts `count` voxels of `type` (byte order `endian`) to float data units
 /// v·slope + intercept.
 void convert_to_float(const std::byte* in, VoxelType type, Endian endian, std::size_t count, double slope,

@@ -80,8 +80,10 @@ bool SliceFootprint::row_span(double py, double dilation, int width, int& x0, in
       continue;
     }
     const double bound = rhs / e.x;
-    if (e.x > 0.0) hi = std::min(hi, bound);
-    else lo = std::max(lo, bound);
+    if (e.x > 0.0)
+      hi = std::min(hi, bound);
+    else
+      lo = std::max(lo, bound);
   }
   if (!(lo <= hi)) return false;
   // pixel x is inside when lo <= x + 0.5 <= hi
