@@ -24,6 +24,7 @@
 #include <itkGDCMSeriesFileNames.h>
 
 #include <focal/core/error.h>
+#include <focal/io/itk_voxel_type.h>
 #include <focal/io/memory_limits.h>
 #include <focal/io/raw_stream.h>
 #include <focal/io/volume_reader_detail.h>
@@ -31,21 +32,6 @@
 namespace focal::detail {
 
 namespace {
-
-std::optional<VoxelType> to_voxel_type(itk::IOComponentEnum c) {
-  using C = itk::IOComponentEnum;
-  switch (c) {
-  case C::UCHAR: return VoxelType::uint8;
-  case C::CHAR: return VoxelType::int8;
-  case C::USHORT: return VoxelType::uint16;
-  case C::SHORT: return VoxelType::int16;
-  case C::UINT: return VoxelType::uint32;
-  case C::INT: return VoxelType::int32;
-  case C::FLOAT: return VoxelType::float32;
-  case C::DOUBLE: return VoxelType::float64;
-  default: return std::nullopt;
-  }
-}
 
 struct Slice {
   std::string file;

@@ -10,21 +10,11 @@
 #include <itkNrrdImageIO.h>
 
 #include <focal/core/error.h>
+#include <focal/io/itk_voxel_type.h>
 #include <focal/io/memory_limits.h>
 #include <focal/io/raw_stream.h>
 
 namespace focal::detail {
-
-namespace {
-
-itk::ImageIOBase::Pointer make_io(ItkFormat format) {
-  switch (format) {
-  case ItkFormat::nrrd: return itk::NrrdImageIO::New().GetPointer();
-  case ItkFormat::nifti: return itk::NiftiImageIO::New().GetPointer();
-  case ItkFormat::metaimage: return itk::MetaImageIO::New().GetPointer();
-  }
-  return nullptr;
-}
 
 std::optional<VoxelType> to_voxel_type(itk::IOComponentEnum c) {
   using C = itk::IOComponentEnum;
@@ -39,6 +29,17 @@ std::optional<VoxelType> to_voxel_type(itk::IOComponentEnum c) {
   case C::DOUBLE: return VoxelType::float64;
   default: return std::nullopt;
   }
+}
+
+namespace {
+
+itk::ImageIOBase::Pointer make_io(ItkFormat format) {
+  switch (format) {
+  case ItkFormat::nrrd: return itk::NrrdImageIO::New().GetPointer();
+  case ItkFormat::nifti: return itk::NiftiImageIO::New().GetPointer();
+  case ItkFormat::metaimage: return itk::MetaImageIO::New().GetPointer();
+  }
+  return nullptr;
 }
 
 /// ITK's descriptions start with the source location; keep only the message.
