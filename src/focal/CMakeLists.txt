@@ -14,7 +14,10 @@ function(focal_module name)
 endfunction()
 
 # core maths, volume model, camera, renderer interface and shared render maths
-focal_module(focal_core DIRS core volume camera render DEPS glm::glm TBB::tbb fmt::fmt)
+focal_module(focal_core DIRS core volume camera render DEPS glm::glm TBB::tbb fmt::fmt hwy::hwy)
+# SIMD kernels are compiled for SSE4, AVX2 and AVX-512 (plus Highway's portable fallback);
+# SSSE3 and AVX3_DL would only lengthen the build (no float instructions they add are used)
+target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
 
 # readers and writers: volumes (ITK ImageIO), images (libpng, OpenEXR), scene files (JSON)
 focal_module(focal_io DIRS io DEPS focal_core ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR

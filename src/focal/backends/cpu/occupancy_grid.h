@@ -47,10 +47,13 @@ public:
   }
   bool empty() const { return m_flags.empty(); }
   double occupied_fraction() const;
+  glm::ivec3 cells() const { return m_cells; }
+  /// One flag per cell, x fastest; 32-bit so SIMD kernels can gather them.
+  const std::int32_t* flags() const { return m_flags.data(); }
 
 private:
   glm::ivec3 m_cells{0};
-  std::vector<std::uint8_t> m_flags;
+  std::vector<std::int32_t> m_flags;
 };
 
 } // namespace focal::cpu

@@ -26,6 +26,15 @@ public:
         m_phong(shading.model == ShadingModel::phong), m_tf_2d(frame.lut.is_2d()) {}
 
   const VolumeSampler& sampler() const { return m_sampler; }
+  const TfLut& lut() const { return m_lut; }
+  const ShadingSettings& shading() const { return m_shading; }
+  const GradientField* precomputed() const { return m_precomputed; }
+  const OccupancyGrid* occupancy() const { return m_occupancy; }
+  const glm::dmat3& gradient_to_world() const { return m_gradient_to_world; }
+  float min_gradient() const { return m_min_gradient; }
+  float inv_reference_length() const { return m_inv_reference_length; }
+  bool phong() const { return m_phong; }
+  bool tf_2d() const { return m_tf_2d; }
 
   /// The premultiplied sample at index coordinates u for a segment of `segment_length`
   /// world units, lit from unit world direction `to_light` (towards the eye / lens).

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <focal/backends/cpu/grid_blur.h>
+#include <focal/backends/cpu/shade_span.h>
 #include <focal/core/parallel.h>
 
 namespace focal::cpu {
@@ -91,18 +92,28 @@ void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& f
       int s0 = 0, s1 = 0;
       const bool row_samples = y >= samples.y0 && y < samples.y1 && sample_span(fp, y, view.width, s0, s1);
       const bool row_active = y >= active.y0 && y < active.y1;
-      const RowWalk walk(view, geometry, depth, y);
+      const glm::vec4* samples_row = nullptr; // indexed by x over [s0, s1)
       Rect& vis = visible[static_cast<std::size_t>(r)];
       vis = {view.width, y, 0, y + 1};
+      // the row's samples first, as one span (SIMD), then the blur and composite per pixel
+      if (row_samples) s0 = std::max(s0, x0), s1 = std::min(s1, x1);
+      bool any_sample = false;
+      if (row_samples && s0 < s1) {
+        thread_local std::vector<glm::vec4> span;
+        span.resize(static_cast<std::size_t>(s1 - s0));
+        const RowWalk walk(view, geometry, depth, y);
+        any_sample = shade_span(shader, walk, s0, s1, &seg[static_cast<std::size_t>(y) * view.width + s0], nullptr,
+                                0.0f, span.data());
+        samples_row = span.data() - s0;
+      }
       for (int x = x0; x < x1; ++x) {
         const bool in_active = row_active && x >= active.x0 && x < active.x1;
-        const bool in_samples = row_samples && x >= s0 && x < s1;
+        const bool in_samples = any_sample && x >= s0 && x < s1;
         if (!in_active && !in_samples) continue;
         const glm::vec4 d = !blur ? buffer.at(x, y) : in_active ? blur_at_y(scratch, x, y, taps) : glm::vec4(0.0f);
         glm::vec4 s(0.0f);
         if (in_samples) {
-          s = shader.shade_lazy(
-              walk.index(x), [&] { return walk.to_eye(x); }, seg[static_cast<std::size_t>(y) * view.width + x]);
+          s = samples_row[x];
           if (s.a > 0.0f) vis.x0 = std::min(vis.x0, x), vis.x1 = std::max(vis.x1, x + 1);
         }
         buffer.at(x, y) = set == Set::back ? s + (1.0f - s.a) * d  // E' = S + (1 − α_S)·D
@@ -129,17 +140,19 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
       const float* seg = &seg_all[static_cast<std::size_t>(y) * view.width];
       glm::vec4* row = &out.pixels[static_cast<std::size_t>(y) * view.width];
       int open_lo = 0, open_hi = view.width; // pixels not yet terminated lie in [open_lo, open_hi)
+      thread_local std::vector<glm::vec4> span;
+      span.resize(static_cast<std::size_t>(view.width));
       for (int k = 0; k < count && open_lo < open_hi; ++k) {
         int x0, x1;
         if (!sample_span(footprints[k], y, view.width, x0, x1)) continue;
         x0 = std::max(x0, open_lo), x1 = std::min(x1, open_hi);
+        if (x0 >= x1) continue;
         const RowWalk walk(view, geometry, frame.plan.depths[k], y);
+        // terminated pixels (α ≥ 0.99) get a zero sample, so they stay as they are
+        if (!shade_span(shader, walk, x0, x1, seg + x0, &row[x0].a, k_early_termination_alpha, span.data())) continue;
         for (int x = x0; x < x1; ++x) {
-          glm::vec4& acc = row[x];
-          if (acc.a >= k_early_termination_alpha) continue;
-          const glm::vec4 s = shader.shade_lazy(
-              walk.index(x), [&] { return walk.to_eye(x); }, seg[x]);
-          acc += (1.0f - acc.a) * s; // A ← A + (1 − A.α)·S
+          const glm::vec4& s = span[static_cast<std::size_t>(x - x0)];
+          if (s.a > 0.0f) row[x] += (1.0f - row[x].a) * s; // A ← A + (1 − A.α)·S
         }
         while (open_lo < open_hi && row[open_lo].a >= k_early_termination_alpha) ++open_lo;
         while (open_hi > open_lo && row[open_hi - 1].a >= k_early_termination_alpha) --open_hi;

@@ -63,6 +63,11 @@ public:
            m_inv_2h;
   }
 
+  const float* data() const { return m_data; }
+  glm::ivec3 dims() const { return m_dims; }
+  glm::vec3 hi() const { return m_hi; }         ///< the last voxel centre on each axis
+  glm::vec3 inv_2h() const { return m_inv_2h; } ///< 1 / (2·spacing)
+
 private:
   const float* m_data;
   glm::ivec3 m_dims;
@@ -82,6 +87,8 @@ public:
   glm::vec3 gradient(glm::vec3 u) const;
   /// The volume this field was computed from (cache key).
   bool computed_from(const Volume& volume) const;
+  /// x, y, z per voxel, x fastest.
+  const float* data() const { return &m_data.data()->x; }
 
 private:
   std::vector<glm::vec3> m_data;

@@ -1,0 +1,331 @@
+// shade_span: SampleShader::shade_lazy for a run of pixels, as one Highway kernel compiled
+// for each x86 target (foreach_target re-includes this file once per target) and
+// dispatched at run time. Same steps and order as SampleShader (DESIGN §2); every lane
+// whose sample is known to be zero is masked off, and a batch stops as soon as all are.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "focal/backends/cpu/shade_span.cpp" // NOLINT
+#include <hwy/foreach_target.h>                                // IWYU pragma: keep
+
+#include <algorithm>
+
+#include <hwy/contrib/math/math-inl.h>
+#include <hwy/highway.h>
+
+#include <focal/backends/cpu/shade_span.h>
+
+HWY_BEFORE_NAMESPACE();
+namespace focal::cpu::HWY_NAMESPACE {
+namespace {
+
+namespace hn = hwy::HWY_NAMESPACE;
+using D = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<D>;
+using V = hn::Vec<D>;
+using VI = hn::Vec<DI>;
+using M = hn::Mask<D>;
+
+// One axis of a trilinear fetch (trilinear_axis): c must lie in [0, n − 1].
+HWY_INLINE void axis(V c, int n, VI& i0, VI& i1, V& f) {
+  const D d;
+  const DI di;
+  const VI last = hn::Set(di, n - 1);
+  i0 = hn::Min(hn::ConvertTo(di, c), last);
+  i1 = hn::Min(hn::Add(i0, hn::Set(di, 1)), last);
+  f = hn::Sub(c, hn::ConvertTo(d, i0));
+}
+
+HWY_INLINE V lerp(V a, V b, V t) { return hn::MulAdd(t, hn::Sub(b, a), a); }
+
+// The 8 corners (voxel offsets) and weights of trilinear fetches at u.
+struct Cell {
+  VI r[8]; // x0y0z0 x1y0z0 x0y1z0 x1y1z0 x0y0z1 x1y0z1 x0y1z1 x1y1z1
+  V fx, fy, fz;
+};
+
+HWY_INLINE Cell cell_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
+  const DI di;
+  VI x0, x1, y0, y1, z0, z1;
+  Cell c;
+  axis(ux, a.nx, x0, x1, c.fx);
+  axis(uy, a.ny, y0, y1, c.fy);
+  axis(uz, a.nz, z0, z1, c.fz);
+  const VI sy = hn::Set(di, a.sy), sz = hn::Set(di, a.sz);
+  const VI r00 = hn::Add(hn::Mul(y0, sy), hn::Mul(z0, sz)), r10 = hn::Add(hn::Mul(y1, sy), hn::Mul(z0, sz));
+  const VI r01 = hn::Add(hn::Mul(y0, sy), hn::Mul(z1, sz)), r11 = hn::Add(hn::Mul(y1, sy), hn::Mul(z1, sz));
+  c.r[0] = hn::Add(r00, x0), c.r[1] = hn::Add(r00, x1), c.r[2] = hn::Add(r10, x0), c.r[3] = hn::Add(r10, x1);
+  c.r[4] = hn::Add(r01, x0), c.r[5] = hn::Add(r01, x1), c.r[6] = hn::Add(r11, x0), c.r[7] = hn::Add(r11, x1);
+  return c;
+}
+
+// Trilinear interpolation of base[stride·r + offset] over a cell (VolumeSampler::value order).
+HWY_INLINE V interpolate(const Cell& c, const float* base, int stride, int offset) {
+  const D d;
+  const DI di;
+  V p[8];
+  for (int i = 0; i < 8; ++i) {
+    const VI idx = stride == 1 ? c.r[i] : hn::Add(hn::Mul(c.r[i], hn::Set(di, stride)), hn::Set(di, offset));
+    p[i] = hn::GatherIndex(d, base, idx);
+  }
+  const V c00 = lerp(p[0], p[1], c.fx), c10 = lerp(p[2], p[3], c.fx);
+  const V c01 = lerp(p[4], p[5], c.fx), c11 = lerp(p[6], p[7], c.fx);
+  return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
+}
+
+HWY_INLINE V value_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
+  return interpolate(cell_at(a, ux, uy, uz), a.data, 1, 0);
+}
+
+// Central differences of trilinear values, neighbours clamped to the box (VolumeSampler::gradient).
+HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, V ux, V uy, V uz, V& gx, V& gy, V& gz) {
+  const D d;
+  const V one = hn::Set(d, 1.0f), zero = hn::Zero(d);
+  const auto clamp = [&](V c, int axis_index) { return hn::Min(hn::Max(c, zero), hn::Set(d, a.hi[axis_index])); };
+  gx =
+      hn::Mul(hn::Sub(value_at(a, clamp(hn::Add(ux, one), 0), uy, uz), value_at(a, clamp(hn::Sub(ux, one), 0), uy, uz)),
+              hn::Set(d, a.inv_2h[0]));
+  gy =
+      hn::Mul(hn::Sub(value_at(a, ux, clamp(hn::Add(uy, one), 1), uz), value_at(a, ux, clamp(hn::Sub(uy, one), 1), uz)),
+              hn::Set(d, a.inv_2h[1]));
+  gz =
+      hn::Mul(hn::Sub(value_at(a, ux, uy, clamp(hn::Add(uz, one), 2)), value_at(a, ux, uy, clamp(hn::Sub(uz, one), 2))),
+              hn::Set(d, a.inv_2h[2]));
+}
+
+// The TF table's bin pair and weight on one axis (TfLut::axis): NaN and out-of-range clamp.
+HWY_INLINE void lut_axis(V bins_coord, int bins, VI& i0, VI& i1, V& t) {
+  const D d;
+  const DI di;
+  V c = hn::Sub(bins_coord, hn::Set(d, 0.5f));
+  c = hn::IfThenZeroElse(hn::IsNaN(c), c);
+  c = hn::Min(hn::Max(c, hn::Zero(d)), hn::Set(d, static_cast<float>(bins - 1)));
+  const VI last = hn::Set(di, bins - 1);
+  i0 = hn::Min(hn::ConvertTo(di, c), last);
+  i1 = hn::Min(hn::Add(i0, hn::Set(di, 1)), last);
+  t = hn::Sub(c, hn::ConvertTo(d, i0));
+}
+
+HWY_INLINE V lut_channel(const float* lut, VI e0, VI e1, V t, int channel) {
+  const D d;
+  const DI di;
+  const VI four = hn::Set(di, 4), ch = hn::Set(di, channel);
+  return lerp(hn::GatherIndex(d, lut, hn::Add(hn::Mul(e0, four), ch)),
+              hn::GatherIndex(d, lut, hn::Add(hn::Mul(e1, four), ch)), t);
+}
+
+// x^y for x in [0, 1] (0^y = 0), y > 0.
+HWY_INLINE V pow01(V x, V y) {
+  const D d;
+  const M positive = hn::Gt(x, hn::Zero(d));
+  const V safe = hn::IfThenElse(positive, x, hn::Set(d, 1.0f));
+  return hn::IfThenElseZero(positive, hn::Exp(d, hn::Mul(y, hn::Log(d, safe))));
+}
+
+void ShadeSpan(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_alpha,
+               float skip_threshold, float* out, bool* any_visible) {
+  const D d;
+  const DI di;
+  const int lanes = static_cast<int>(hn::Lanes(d));
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  const bool tf_2d = a.gradient_bins > 1;
+  const bool needs_gradient = a.phong || tf_2d;
+  HWY_ALIGN float tail_seg[HWY_MAX_BYTES / sizeof(float)] = {};
+  HWY_ALIGN float tail_out[4 * HWY_MAX_BYTES / sizeof(float)];
+  bool any = false;
+  for (int i = 0; i < count; i += lanes) {
+    const int n = count - i < lanes ? count - i : lanes;
+    float* dst = n == lanes ? out + 4 * i : tail_out;
+    const M valid = hn::FirstN(d, static_cast<std::size_t>(n));
+    const V xf = hn::ConvertTo(d, hn::Iota(di, a.x0 + i));
+    V ux = hn::MulAdd(xf, hn::Set(d, a.du[0]), hn::Set(d, a.u0[0]));
+    V uy = hn::MulAdd(xf, hn::Set(d, a.du[1]), hn::Set(d, a.u0[1]));
+    V uz = hn::MulAdd(xf, hn::Set(d, a.du[2]), hn::Set(d, a.u0[2]));
+    M m = hn::And(valid, hn::And(hn::Ge(ux, zero), hn::And(hn::Ge(uy, zero), hn::Ge(uz, zero))));
+    m = hn::And(m, hn::And(hn::Le(ux, hn::Set(d, a.hi[0])),
+                           hn::And(hn::Le(uy, hn::Set(d, a.hi[1])), hn::Le(uz, hn::Set(d, a.hi[2])))));
+    const VI lane_index = hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Iota(di, i));
+    if (skip_alpha != nullptr) {
+      const V acc_alpha = hn::GatherIndex(d, skip_alpha, hn::Mul(lane_index, hn::Set(di, 4)));
+      m = hn::And(m, hn::Lt(acc_alpha, hn::Set(d, skip_threshold)));
+    }
+    const auto finish_zero = [&] {
+      for (int k = 0; k < 4 * n; ++k) dst[k] = 0.0f;
+      if (dst == tail_out)
+        for (int k = 0; k < 4 * n; ++k) out[4 * i + k] = 0.0f;
+    };
+    if (hn::AllFalse(d, m)) {
+      finish_zero();
+      continue;
+    }
+    // every lane from here on reads memory: park the inactive ones on voxel 0
+    ux = hn::IfThenElseZero(m, ux), uy = hn::IfThenElseZero(m, uy), uz = hn::IfThenElseZero(m, uz);
+    if (a.occupancy != nullptr) {
+      const auto cell_axis = [&](V u, int cells) {
+        return hn::Min(hn::ShiftRight<3>(hn::ConvertTo(di, u)), hn::Set(di, cells - 1)); // k_cell = 8
+      };
+      const VI cell = hn::Add(
+          hn::Mul(hn::Add(hn::Mul(cell_axis(uz, a.cells[2]), hn::Set(di, a.cells[1])), cell_axis(uy, a.cells[1])),
+                  hn::Set(di, a.cells[0])),
+          cell_axis(ux, a.cells[0]));
+      const VI flag = hn::GatherIndex(di, a.occupancy, cell);
+      m = hn::And(m, hn::RebindMask(d, hn::Ne(flag, hn::Zero(di))));
+      if (hn::AllFalse(d, m)) {
+        finish_zero();
+        continue;
+      }
+    }
+    V v = value_at(a, ux, uy, uz);
+    m = hn::And(m, hn::IsFinite(v));
+    v = hn::IfThenElseZero(m, v); // NaN/Inf data: transparent, and no NaN reaches an index
+    VI v0, v1;
+    V tv;
+    lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
+    V alpha_tf = zero;
+    if (!tf_2d) {
+      alpha_tf = lut_channel(a.lut, v0, v1, tv, 3);
+      m = hn::And(m, hn::Gt(alpha_tf, zero));
+      if (hn::AllFalse(d, m)) {
+        finish_zero();
+        continue;
+      }
+    }
+    V gx = zero, gy = zero, gz = zero, grad_len = zero;
+    if (needs_gradient) {
+      V ix, iy, iz;
+      if (a.gradients != nullptr) {
+        const Cell c = cell_at(a, ux, uy, uz);
+        ix = interpolate(c, a.gradients, 3, 0), iy = interpolate(c, a.gradients, 3, 1);
+        iz = interpolate(c, a.gradients, 3, 2);
+      } else {
+        gradient_on_the_fly(a, ux, uy, uz, ix, iy, iz);
+      }
+      const float* t = a.to_world;
+      gx = hn::MulAdd(hn::Set(d, t[0]), ix, hn::MulAdd(hn::Set(d, t[1]), iy, hn::Mul(hn::Set(d, t[2]), iz)));
+      gy = hn::MulAdd(hn::Set(d, t[3]), ix, hn::MulAdd(hn::Set(d, t[4]), iy, hn::Mul(hn::Set(d, t[5]), iz)));
+      gz = hn::MulAdd(hn::Set(d, t[6]), ix, hn::MulAdd(hn::Set(d, t[7]), iy, hn::Mul(hn::Set(d, t[8]), iz)));
+      grad_len = hn::Sqrt(hn::MulAdd(gx, gx, hn::MulAdd(gy, gy, hn::Mul(gz, gz))));
+      const M finite = hn::IsFinite(grad_len);
+      gx = hn::IfThenElseZero(finite, gx), gy = hn::IfThenElseZero(finite, gy), gz = hn::IfThenElseZero(finite, gz);
+      grad_len = hn::IfThenElseZero(finite, grad_len);
+    }
+    V r, g, b;
+    if (tf_2d) {
+      VI g0, g1;
+      V tg;
+      lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, tg);
+      const VI bins = hn::Set(di, a.value_bins);
+      const VI e00 = hn::Add(hn::Mul(g0, bins), v0), e01 = hn::Add(hn::Mul(g0, bins), v1);
+      const VI e10 = hn::Add(hn::Mul(g1, bins), v0), e11 = hn::Add(hn::Mul(g1, bins), v1);
+      const auto channel = [&](int ch) {
+        return lerp(lut_channel(a.lut, e00, e01, tv, ch), lut_channel(a.lut, e10, e11, tv, ch), tg);
+      };
+      alpha_tf = channel(3);
+      m = hn::And(m, hn::Gt(alpha_tf, zero));
+      if (hn::AllFalse(d, m)) {
+        finish_zero();
+        continue;
+      }
+      r = channel(0), g = channel(1), b = channel(2);
+    } else {
+      r = lut_channel(a.lut, v0, v1, tv, 0), g = lut_channel(a.lut, v0, v1, tv, 1);
+      b = lut_channel(a.lut, v0, v1, tv, 2);
+    }
+    // opacity correction: α = 1 − (1 − α_tf)^(ℓ/ℓ_ref)
+    const float* seg_batch = seg + i;
+    if (n < lanes) {
+      std::copy_n(seg + i, n, tail_seg);
+      seg_batch = tail_seg;
+    }
+    const V ratio = hn::Mul(hn::LoadU(d, seg_batch), hn::Set(d, a.inv_reference_length));
+    const M opaque = hn::Ge(alpha_tf, one);
+    const V alpha = hn::IfThenElse(opaque, one, hn::Sub(one, pow01(hn::Sub(one, hn::Min(alpha_tf, one)), ratio)));
+    if (a.phong) {
+      const M has_normal = hn::Gt(grad_len, hn::Set(d, a.min_gradient));
+      const V lx = hn::MulAdd(xf, hn::Set(d, a.ddir[0]), hn::Set(d, a.dir0[0]));
+      const V ly = hn::MulAdd(xf, hn::Set(d, a.ddir[1]), hn::Set(d, a.dir0[1]));
+      const V lz = hn::MulAdd(xf, hn::Set(d, a.ddir[2]), hn::Set(d, a.dir0[2]));
+      const V light_len = hn::Sqrt(hn::MulAdd(lx, lx, hn::MulAdd(ly, ly, hn::Mul(lz, lz))));
+      // n·l with l = −dir/|dir|, n = ∇/|∇|; two-sided, so only |n·l| matters
+      const V dot = hn::MulAdd(gx, lx, hn::MulAdd(gy, ly, hn::Mul(gz, lz)));
+      const V safe_len = hn::IfThenElse(has_normal, hn::Mul(grad_len, light_len), one);
+      const V n_dot_l = hn::IfThenElseZero(has_normal, hn::Abs(hn::Div(dot, safe_len)));
+      const V diffuse = hn::IfThenElse(has_normal, hn::MulAdd(hn::Set(d, a.diffuse), n_dot_l, hn::Set(d, a.ambient)),
+                                       hn::Set(d, a.ambient + a.diffuse));
+      V specular = zero;
+      if (a.specular > 0.0f)
+        specular =
+            hn::IfThenElseZero(has_normal, hn::Mul(hn::Set(d, a.specular), pow01(n_dot_l, hn::Set(d, a.shininess))));
+      r = hn::MulAdd(r, diffuse, specular), g = hn::MulAdd(g, diffuse, specular);
+      b = hn::MulAdd(b, diffuse, specular);
+    }
+    const V alpha_out = hn::IfThenElseZero(m, alpha);
+    hn::StoreInterleaved4(hn::Mul(r, alpha_out), hn::Mul(g, alpha_out), hn::Mul(b, alpha_out), alpha_out, d, dst);
+    if (dst == tail_out)
+      for (int k = 0; k < 4 * n; ++k) out[4 * i + k] = tail_out[k];
+    any = true;
+  }
+  *any_visible = any;
+}
+
+} // namespace
+} // namespace focal::cpu::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include <focal/core/simd.h>
+
+namespace focal::cpu {
+
+HWY_EXPORT(ShadeSpan);
+
+bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
+                const float* skip_alpha, float skip_threshold, glm::vec4* out) {
+  if (x1 <= x0) return false;
+  const VolumeSampler& sampler = shader.sampler();
+  const glm::ivec3 dims = sampler.dims();
+  const bool fits_32_bits = static_cast<double>(dims.x) * dims.y * dims.z * 3.0 < 2147483647.0;
+  if (!simd_enabled() || !fits_32_bits) {
+    bool any = false;
+    for (int x = x0; x < x1; ++x) {
+      const int i = x - x0;
+      if (skip_alpha != nullptr && skip_alpha[4 * i] >= skip_threshold) {
+        out[i] = glm::vec4(0.0f);
+        continue;
+      }
+      out[i] = shader.shade_lazy(
+          walk.index(x), [&] { return walk.to_eye(x); }, seg[i]);
+      any = any || out[i].a > 0.0f;
+    }
+    return any;
+  }
+  detail::ShadeSpanArgs a{};
+  a.data = sampler.data();
+  a.nx = dims.x, a.ny = dims.y, a.nz = dims.z, a.sy = dims.x, a.sz = dims.x * dims.y;
+  for (int k = 0; k < 3; ++k) a.hi[k] = sampler.hi()[k], a.inv_2h[k] = sampler.inv_2h()[k];
+  const OccupancyGrid* occupancy = shader.occupancy();
+  if (occupancy != nullptr && !occupancy->empty()) {
+    a.occupancy = occupancy->flags();
+    for (int k = 0; k < 3; ++k) a.cells[k] = occupancy->cells()[k];
+  }
+  const TfLut& lut = shader.lut();
+  a.lut = &lut.table.data()->x;
+  a.value_bins = lut.value_bins, a.gradient_bins = lut.gradient_bins;
+  a.value_min = static_cast<float>(lut.value_min), a.value_scale = lut.value_scale;
+  a.gradient_scale = lut.gradient_scale;
+  a.gradients = shader.precomputed() != nullptr ? shader.precomputed()->data() : nullptr;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col)
+      a.to_world[row * 3 + col] = static_cast<float>(shader.gradient_to_world()[col][row]);
+  a.min_gradient = shader.min_gradient(), a.inv_reference_length = shader.inv_reference_length();
+  a.phong = shader.phong();
+  const ShadingSettings& s = shader.shading();
+  a.ambient = s.ambient, a.diffuse = s.diffuse, a.specular = s.specular, a.shininess = s.shininess;
+  a.x0 = x0;
+  for (int k = 0; k < 3; ++k)
+    a.u0[k] = walk.u0[k], a.du[k] = walk.du[k], a.dir0[k] = walk.dir0[k], a.ddir[k] = walk.ddir[k];
+  bool any = false;
+  HWY_DYNAMIC_DISPATCH(ShadeSpan)(a, x1 - x0, seg, skip_alpha, skip_threshold, &out->x, &any);
+  return any;
+}
+
+} // namespace focal::cpu
+#endif

@@ -1,0 +1,46 @@
+#pragma once
+// Shading of a run of pixels along one row of one slice: the hot loop of every CPU
+// traversal. With SIMD enabled (core/simd.h) the pixels go through a Highway kernel, a
+// batch of 4–16 at a time on the widest instruction set the CPU has; otherwise, and for
+// volumes too large for 32-bit gather indices, through SampleShader one pixel at a time.
+// Both give the same samples up to float rounding (tests/cpu/shade_span_test.cpp).
+#include <glm/vec4.hpp>
+
+#include <focal/backends/cpu/sample_shader.h>
+
+namespace focal::cpu {
+
+/// Shades pixels [x0, x1) of the slice row `walk`: out[i] is the premultiplied sample of
+/// pixel x0 + i, zero when transparent. seg[i] is that pixel's segment length. When
+/// `skip_alpha` is set, pixel x0 + i is skipped (sample zero) where skip_alpha[4·i] ≥
+/// `skip_threshold` (the accumulated opacity of an RGBA row: early termination).
+/// Returns false when every sample is zero.
+bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
+                const float* skip_alpha, float skip_threshold, glm::vec4* out);
+
+namespace detail {
+
+/// Everything the SIMD kernel reads, as plain values (built from a SampleShader and a RowWalk).
+struct ShadeSpanArgs {
+  const float* data;             ///< voxels, x fastest
+  int nx, ny, nz, sy, sz;        ///< dims and strides (voxel count < 2³¹)
+  float hi[3];                   ///< last voxel centre per axis
+  float inv_2h[3];               ///< 1 / (2·spacing)
+  const std::int32_t* occupancy; ///< flags per macro cell, or nullptr
+  int cells[3];                  ///< macro cells per axis
+  const float* lut;              ///< RGBA per bin, value fastest
+  int value_bins, gradient_bins; ///< gradient_bins > 1: 2D TF
+  float value_min, value_scale, gradient_scale;
+  const float* gradients; ///< precomputed xyz per voxel, or nullptr (on the fly)
+  float to_world[9];      ///< index gradient → world, row major
+  float min_gradient, inv_reference_length;
+  bool phong;
+  float ambient, diffuse, specular, shininess;
+  int x0;                 ///< first pixel of the span
+  float u0[3], du[3];     ///< index coordinates at pixel x = 0 and per pixel
+  float dir0[3], ddir[3]; ///< world ray direction at pixel x = 0 and per pixel
+};
+
+} // namespace detail
+
+} // namespace focal::cpu

@@ -1,0 +1,119 @@
+// The SIMD shading kernel against the scalar SampleShader it replaces: the same samples
+// up to float rounding, for every TF kind, shading model and gradient source, with NaN/Inf
+// voxels, rows leaving the box, spans of every length (batch tails) and early termination.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <fmt/format.h>
+
+#include <focal/backends/cpu/cpu_renderer.h>
+#include <focal/backends/cpu/occupancy_grid.h>
+#include <focal/backends/cpu/shade_span.h>
+#include <focal/core/simd.h>
+
+#include "support/random_scenes.h"
+
+namespace focal {
+
+namespace {
+
+// Restores the SIMD switch whatever a test does with it.
+struct SimdGuard {
+  bool saved = simd_enabled();
+  ~SimdGuard() { set_simd_enabled(saved); }
+};
+
+// |a − b| small against the sample's own scale (samples are premultiplied, α ≤ 1).
+bool close(glm::vec4 a, glm::vec4 b) {
+  for (int c = 0; c < 4; ++c)
+    if (!(std::abs(a[c] - b[c]) <= 2e-5f + 2e-4f * std::abs(b[c]))) return false;
+  return true;
+}
+
+} // namespace
+
+TEST(ShadeSpan, SimdTargetIsNamed) {
+  SimdGuard guard;
+  set_simd_enabled(true);
+  EXPECT_NE(simd_target(), "scalar");
+  set_simd_enabled(false);
+  EXPECT_EQ(simd_target(), "scalar");
+}
+
+TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
+  SimdGuard guard;
+  std::mt19937_64 rng(20261213);
+  int visible = 0, compared = 0;
+  for (int c = 0; c < 300; ++c) {
+    test::RandomCase rc = test::random_case(rng);
+    rc.scene.render.width = 1 + static_cast<int>(rng() % 41); // every tail length of 4-, 8- and 16-lane batches
+    rc.scene.render.height = 5;
+    rc.scene.dof.enabled = false;
+    const FrameSetup frame = prepare_frame(rc.scene, rc.volume);
+    const cpu::GradientField field(rc.volume);
+    const cpu::MinMaxGrid minmax(rc.volume);
+    const cpu::OccupancyGrid occupancy(minmax, frame.lut);
+    const bool precomputed = rc.scene.shading.gradients == GradientMode::precomputed;
+    const bool skipping = c % 2 == 0;
+    const cpu::SampleShader shader(frame, rc.scene.shading, rc.volume, precomputed ? &field : nullptr,
+                                   skipping ? &occupancy : nullptr);
+    const View& view = frame.view;
+    const int width = view.width;
+    std::vector<float> seg(static_cast<std::size_t>(width));
+    std::vector<glm::vec4> acc(static_cast<std::size_t>(width));
+    std::vector<glm::vec4> simd(static_cast<std::size_t>(width)), scalar(simd.size());
+    for (int k = 0; k < frame.plan.slice_count(); k += 3) {
+      const int y = static_cast<int>(rng() % static_cast<unsigned>(view.height));
+      const cpu::RowWalk walk(view, rc.volume.geometry, frame.plan.depths[k], y);
+      for (int x = 0; x < width; ++x) {
+        seg[x] = static_cast<float>(frame.plan.delta * pixel_dir_length(view, x, y));
+        acc[x].a = (rng() % 4 == 0) ? 0.995f : 0.5f;
+      }
+      const int x0 = static_cast<int>(rng() % static_cast<unsigned>(width));
+      const int x1 = x0 + 1 + static_cast<int>(rng() % static_cast<unsigned>(width - x0));
+      const float* skip = k % 2 == 0 ? &acc[x0].a : nullptr;
+      set_simd_enabled(true);
+      const bool any_simd = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, 0.99f, simd.data());
+      set_simd_enabled(false);
+      const bool any_scalar = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, 0.99f, scalar.data());
+      for (int i = 0; i < x1 - x0; ++i) {
+        ++compared;
+        visible += scalar[i].a > 0.0f;
+        ASSERT_TRUE(std::isfinite(simd[i].r + simd[i].g + simd[i].b + simd[i].a));
+        ASSERT_TRUE(close(simd[i], scalar[i]))
+            << fmt::format("case {} slice {} pixel {}: simd ({},{},{},{}) scalar ({},{},{},{})\n", c, k, x0 + i,
+                           simd[i].r, simd[i].g, simd[i].b, simd[i].a, scalar[i].r, scalar[i].g, scalar[i].b,
+                           scalar[i].a)
+            << rc.description;
+      }
+      if (any_scalar) EXPECT_TRUE(any_simd) << "case " << c;
+    }
+  }
+  // the comparison must have covered real samples, not only transparent ones
+  EXPECT_GT(compared, 20000);
+  EXPECT_GT(visible, 500);
+}
+
+TEST(ShadeSpan, SimdFramesMatchScalarFrames) {
+  SimdGuard guard;
+  std::mt19937_64 rng(7);
+  for (int c = 0; c < 100; ++c) {
+    test::RandomCase rc = test::random_case(rng);
+    rc.scene.render.width = rc.scene.render.height = 23;
+    auto renderer = cpu::make_cpu_renderer();
+    set_simd_enabled(true);
+    const Image a = renderer->render(rc.scene, rc.volume);
+    set_simd_enabled(false);
+    const Image b = renderer->render(rc.scene, rc.volume);
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+      ASSERT_TRUE(close(a.pixels[i], b.pixels[i]) ||
+                  glm::length(a.pixels[i] - b.pixels[i]) < 1e-4f) // compositing adds up rounding over slices
+          << "case " << c << " pixel " << i << "\n"
+          << rc.description;
+  }
+}
+
+} // namespace focal
