@@ -1,11 +1,93 @@
+// The grid blur's two passes: scalar code (the reference, and the image edges where taps
+// clamp) and a Highway kernel per pass for the interior, compiled for each x86 target
+// (foreach_target re-includes this file) and dispatched at run time. A vector holds
+// Lanes/4 RGBA pixels; the taps of neighbouring pixels are neighbouring memory, so every
+// fetch is a plain unaligned load.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "focal/backends/cpu/grid_blur.cpp" // NOLINT
+#include <hwy/foreach_target.h>                               // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
 #include <focal/backends/cpu/grid_blur.h>
 
+HWY_BEFORE_NAMESPACE();
+namespace focal::cpu::HWY_NAMESPACE {
+namespace {
+
+namespace hn = hwy::HWY_NAMESPACE;
+using D = hn::ScalableTag<float>;
+using V = hn::Vec<D>;
+
+// Pixels [x, x + count) of the x pass, every tap inside the row; returns the pixels done
+// (a multiple of the pixels per vector).
+int BlurRowX(const float* row, float* out, int x, int count, const int* offset, const float* frac, int n, float inv_n) {
+  const D d;
+  const int per = static_cast<int>(hn::Lanes(d)) / 4;
+  if (per == 0) return 0; // a one-lane target: the scalar code does it all
+  const V scale = hn::Set(d, inv_n);
+  int done = 0;
+  for (; done + per <= count; done += per) {
+    const int px = x + done;
+    V sum = hn::Zero(d);
+    for (int i = 0; i < n; ++i) {
+      const float* p = row + 4 * (px + offset[i]);
+      const V a = hn::LoadU(d, p), b = hn::LoadU(d, p + 4);
+      sum = hn::Add(sum, hn::MulAdd(hn::Set(d, frac[i]), hn::Sub(b, a), a));
+    }
+    hn::StoreU(hn::Mul(sum, scale), d, out + 4 * px);
+  }
+  return done;
+}
+
+// Pixels [x0, x0 + count) of the y pass from rows ra[i]/rb[i] (tap i's two rows), over or
+// under the samples; returns the pixels done.
+int BlurYComposite(const float* const* ra, const float* const* rb, const float* frac, int n, float inv_n, int x0,
+                   int count, const float* samples, bool sample_over_buffer, float* out) {
+#if HWY_TARGET == HWY_SCALAR // one float per vector: not even one pixel; the scalar code does it all
+  (void)ra, (void)rb, (void)frac, (void)n, (void)inv_n, (void)x0, (void)count, (void)samples, (void)sample_over_buffer,
+      (void)out;
+  return 0;
+#else
+  const D d;
+  const int per = static_cast<int>(hn::Lanes(d)) / 4;
+  const V scale = hn::Set(d, inv_n), one = hn::Set(d, 1.0f);
+  int done = 0;
+  for (; done + per <= count; done += per) {
+    const std::ptrdiff_t f = 4 * static_cast<std::ptrdiff_t>(x0 + done);
+    V sum = hn::Zero(d);
+    for (int i = 0; i < n; ++i) {
+      const V a = hn::LoadU(d, ra[i] + f), b = hn::LoadU(d, rb[i] + f);
+      sum = hn::Add(sum, hn::MulAdd(hn::Set(d, frac[i]), hn::Sub(b, a), a));
+    }
+    V result = hn::Mul(sum, scale);
+    if (samples != nullptr) {
+      const V s = hn::LoadU(d, samples + f);
+      // α of each pixel to its four lanes: lane 3 of every 128-bit block
+      result = sample_over_buffer ? hn::MulAdd(hn::Sub(one, hn::Broadcast<3>(s)), result, s)
+                                  : hn::MulAdd(hn::Sub(one, hn::Broadcast<3>(result)), s, result);
+    }
+    hn::StoreU(result, d, out + f);
+  }
+  return done;
+#endif
+}
+
+} // namespace
+} // namespace focal::cpu::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
 #include <algorithm>
 #include <cmath>
 
+#include <focal/core/simd.h>
 #include <focal/render/circle_of_confusion.h>
 
 namespace focal::cpu {
+
+HWY_EXPORT(BlurRowX);
+HWY_EXPORT(BlurYComposite);
 
 BlurTaps make_blur_taps(double radius, int n) {
   BlurTaps taps;
@@ -23,10 +105,11 @@ BlurTaps make_blur_taps(double radius, int n) {
   return taps;
 }
 
-void blur_row_x(const Image& src, Image& dst, int y, int x0, int x1, const BlurTaps& taps) {
-  const int last = src.width - 1;
-  const glm::vec4* row = &src.pixels[static_cast<std::size_t>(y) * src.width];
-  glm::vec4* out = &dst.pixels[static_cast<std::size_t>(y) * dst.width];
+namespace {
+
+// Scalar x pass over [x0, x1) of one row, taps clamped to the row.
+void blur_row_x_scalar(const glm::vec4* row, glm::vec4* out, int width, int x0, int x1, const BlurTaps& taps) {
+  const int last = width - 1;
   const std::size_t n = taps.offset.size();
   for (int x = x0; x < x1; ++x) {
     glm::vec4 sum(0.0f);
@@ -40,4 +123,49 @@ void blur_row_x(const Image& src, Image& dst, int y, int x0, int x1, const BlurT
   }
 }
 
+glm::vec4 over(glm::vec4 d, glm::vec4 s, Over mode) {
+  return mode == Over::sample_over_buffer ? s + (1.0f - s.a) * d : d + (1.0f - d.a) * s;
+}
+
+} // namespace
+
+void blur_row_x(const Image& src, Image& dst, int y, int x0, int x1, const BlurTaps& taps) {
+  const glm::vec4* row = &src.pixels[static_cast<std::size_t>(y) * src.width];
+  glm::vec4* out = &dst.pixels[static_cast<std::size_t>(y) * dst.width];
+  if (!simd_enabled()) return blur_row_x_scalar(row, out, src.width, x0, x1, taps);
+  // pixels whose every tap lies inside the row: x + reach_lo ≥ 0 and x + reach_hi ≤ width − 1
+  const int a = std::clamp(-taps.reach_lo, x0, std::max(x0, x1));
+  const int b = std::clamp(src.width - 1 - taps.reach_hi + 1, a, std::max(a, x1));
+  blur_row_x_scalar(row, out, src.width, x0, a, taps);
+  const int done = HWY_DYNAMIC_DISPATCH(BlurRowX)(&row->x, &out->x, a, b - a, taps.offset.data(), taps.frac.data(),
+                                                  static_cast<int>(taps.offset.size()), taps.inv_n);
+  blur_row_x_scalar(row, out, src.width, a + done, x1, taps);
+}
+
+void blur_y_composite(const Image& src, int y, int x0, int x1, const BlurTaps& taps, const glm::vec4* samples,
+                      Over mode, glm::vec4* out) {
+  if (x1 <= x0) return;
+  int done = 0;
+  if (simd_enabled()) {
+    constexpr int k_taps = 64; // ≥ k_max_grid
+    const float* ra[k_taps];
+    const float* rb[k_taps];
+    const int n = std::min(static_cast<int>(taps.offset.size()), k_taps);
+    const int last = src.height - 1;
+    for (int i = 0; i < n; ++i) {
+      const int y0 = y + taps.offset[i];
+      ra[i] = &src.pixels[static_cast<std::size_t>(std::clamp(y0, 0, last)) * src.width].x;
+      rb[i] = &src.pixels[static_cast<std::size_t>(std::clamp(y0 + 1, 0, last)) * src.width].x;
+    }
+    done = HWY_DYNAMIC_DISPATCH(BlurYComposite)(ra, rb, taps.frac.data(), n, taps.inv_n, x0, x1 - x0,
+                                                samples != nullptr ? &samples->x : nullptr,
+                                                mode == Over::sample_over_buffer, &out->x);
+  }
+  for (int x = x0 + done; x < x1; ++x) {
+    const glm::vec4 d = blur_at_y(src, x, y, taps);
+    out[x] = samples != nullptr ? over(d, samples[x], mode) : d;
+  }
+}
+
 } // namespace focal::cpu
+#endif

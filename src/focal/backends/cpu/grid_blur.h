@@ -2,7 +2,8 @@
 // The paper's incremental filter (DESIGN §4): the mean of n×n bilinear fetches of the
 // previous buffer at offsets r·(g_i, g_j), clamp-to-edge. The grid and bilinear
 // interpolation are both separable, so it is computed exactly as an x pass then a y pass
-// of n linear taps each (4n fetches per pixel instead of 4n²).
+// of n linear taps each (4n fetches per pixel instead of 4n²). Both passes have a SIMD
+// kernel (Highway, several pixels per vector, core/simd.h) beside the scalar code here.
 #include <vector>
 
 #include <focal/core/image.h>
@@ -34,5 +35,17 @@ inline glm::vec4 blur_at_y(const Image& src, int x, int y, const BlurTaps& taps)
   }
   return sum * taps.inv_n;
 }
+
+/// How a slice's sample S goes onto the blurred buffer D (DESIGN §4).
+enum class Over {
+  sample_over_buffer, ///< back set: E' = S + (1 − α_S)·D
+  buffer_over_sample  ///< front set: I' = D + (1 − α_D)·S
+};
+
+/// The y pass of row y over x in [x0, x1), composited with the slice's samples:
+/// out[x] = D over/under S with D = blur_at_y(src, x, y), S = samples[x] (zero when
+/// `samples` is nullptr). `samples` and `out` are indexed by x.
+void blur_y_composite(const Image& src, int y, int x0, int x1, const BlurTaps& taps, const glm::vec4* samples,
+                      Over over, glm::vec4* out);
 
 } // namespace focal::cpu

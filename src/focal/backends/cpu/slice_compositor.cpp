@@ -95,7 +95,7 @@ void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& f
       const glm::vec4* samples_row = nullptr; // indexed by x over [s0, s1)
       Rect& vis = visible[static_cast<std::size_t>(r)];
       vis = {view.width, y, 0, y + 1};
-      // the row's samples first, as one span (SIMD), then the blur and composite per pixel
+      // the row's samples first, as one span, then the y pass composited with them
       if (row_samples) s0 = std::max(s0, x0), s1 = std::min(s1, x1);
       bool any_sample = false;
       if (row_samples && s0 < s1) {
@@ -106,18 +106,33 @@ void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& f
                                 0.0f, span.data());
         samples_row = span.data() - s0;
       }
-      for (int x = x0; x < x1; ++x) {
-        const bool in_active = row_active && x >= active.x0 && x < active.x1;
-        const bool in_samples = any_sample && x >= s0 && x < s1;
-        if (!in_active && !in_samples) continue;
-        const glm::vec4 d = !blur ? buffer.at(x, y) : in_active ? blur_at_y(scratch, x, y, taps) : glm::vec4(0.0f);
-        glm::vec4 s(0.0f);
-        if (in_samples) {
-          s = samples_row[x];
-          if (s.a > 0.0f) vis.x0 = std::min(vis.x0, x), vis.x1 = std::max(vis.x1, x + 1);
-        }
-        buffer.at(x, y) = set == Set::back ? s + (1.0f - s.a) * d  // E' = S + (1 − α_S)·D
-                                           : d + (1.0f - d.a) * s; // I' = D + (1 − α_D)·S
+      glm::vec4* out = &buffer.pixels[static_cast<std::size_t>(y) * view.width];
+      const Over over = set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample;
+      if (any_sample)
+        for (int x = s0; x < s1; ++x)
+          if (samples_row[x].a > 0.0f) vis.x0 = std::min(vis.x0, x), vis.x1 = x + 1;
+      if (!blur) { // D is the buffer itself; pixels without a sample keep their value
+        if (any_sample)
+          for (int x = s0; x < s1; ++x)
+            out[x] = over == Over::sample_over_buffer ? samples_row[x] + (1.0f - samples_row[x].a) * out[x]
+                                                      : out[x] + (1.0f - out[x].a) * samples_row[x];
+        continue;
+      }
+      // D is the blurred buffer over the active range and zero elsewhere (nothing reaches it)
+      int a0 = row_active ? std::max(x0, active.x0) : x1, a1 = row_active ? std::min(x1, active.x1) : x1;
+      if (a0 >= a1) a0 = a1 = any_sample ? s1 : x1;
+      const auto blurred = [&](int p, int q, bool with_samples) {
+        if (p < q) blur_y_composite(scratch, y, p, q, taps, with_samples ? samples_row : nullptr, over, out);
+      };
+      const int lo = any_sample ? std::max(a0, s0) : a1, hi = any_sample ? std::min(a1, s1) : a1;
+      if (lo < hi) {
+        blurred(a0, lo, false), blurred(lo, hi, true), blurred(hi, a1, false);
+      } else {
+        blurred(a0, a1, false);
+      }
+      if (any_sample) { // samples outside the active range: D = 0, so the pixel becomes S
+        for (int x = s0; x < std::min(s1, a0); ++x) out[x] = samples_row[x];
+        for (int x = std::max(s0, a1); x < s1; ++x) out[x] = samples_row[x];
       }
     }
   });
