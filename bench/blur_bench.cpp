@@ -5,7 +5,8 @@
 // parallel_for with the compositor's grain (1 vs 2 threads via focal::set_thread_count).
 // Items = pixels (per pass, x and y together).
 //
-// Kernel variants as in sampling_bench.cpp: a SIMD x/y pass goes into k_variants.
+// Variants: `scalar` and `simd` run the same two library calls (blur_row_x, blur_y_composite
+// without samples) with the SIMD switch (core/simd.h) off and on.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -13,6 +14,7 @@
 
 #include <focal/backends/cpu/grid_blur.h>
 #include <focal/core/parallel.h>
+#include <focal/core/simd.h>
 
 namespace {
 
@@ -33,15 +35,24 @@ Image random_image() {
   return img;
 }
 
-void pass_scalar(const Image& src, Image& scratch, Image& dst, const BlurTaps& taps) {
+void pass(const Image& src, Image& scratch, Image& dst, const BlurTaps& taps) {
   parallel_for(k_size, k_row_grain, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t y = a; y < b; ++y) cpu::blur_row_x(src, scratch, static_cast<int>(y), 0, k_size, taps);
   });
   parallel_for(k_size, k_row_grain, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t y = a; y < b; ++y)
-      for (int x = 0; x < k_size; ++x)
-        dst.at(x, static_cast<int>(y)) = cpu::blur_at_y(scratch, x, static_cast<int>(y), taps);
+      cpu::blur_y_composite(scratch, static_cast<int>(y), 0, k_size, taps, nullptr, cpu::Over::sample_over_buffer,
+                            &dst.pixels[static_cast<std::size_t>(y) * k_size]);
   });
+}
+void pass_scalar(const Image& src, Image& scratch, Image& dst, const BlurTaps& taps) {
+  set_simd_enabled(false);
+  pass(src, scratch, dst, taps);
+  set_simd_enabled(true);
+}
+void pass_simd(const Image& src, Image& scratch, Image& dst, const BlurTaps& taps) {
+  set_simd_enabled(true);
+  pass(src, scratch, dst, taps);
 }
 
 using Kernel = void (*)(const Image&, Image&, Image&, const BlurTaps&);
@@ -49,8 +60,7 @@ struct Variant {
   const char* name;
   Kernel pass;
 };
-// Add SIMD variants here: {"avx2", pass_avx2}.
-const Variant k_variants[] = {{"scalar", pass_scalar}};
+const Variant k_variants[] = {{"scalar", pass_scalar}, {"simd", pass_simd}};
 
 void run(benchmark::State& state, Kernel kernel) {
   const double radius = static_cast<double>(state.range(0)) / 10.0;

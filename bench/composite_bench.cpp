@@ -3,6 +3,7 @@
 // CPU renderer sets it up), at a small image size, 1 vs 2 threads (focal::set_thread_count;
 // the traversals split rows over parallel_for). Items = pixels × slices (the samples a
 // frame would take without early termination or skipping, as `focal bench` counts them).
+// simd = 0 / 1: the scalar kernels or the SIMD ones (core/simd.h), timed in one run.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -11,6 +12,7 @@
 #include <focal/backends/cpu/sample_shader.h>
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/core/parallel.h>
+#include <focal/core/simd.h>
 #include <focal/render/frame_setup.h>
 #include <focal/volume/procedural.h>
 
@@ -29,7 +31,9 @@ void BM_Composite(benchmark::State& state) {
   const auto mode = static_cast<Mode>(state.range(0));
   const int size = static_cast<int>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
+  const bool simd = state.range(3) != 0;
   set_thread_count(threads);
+  set_simd_enabled(simd);
   const Volume& volume = demo_volume();
   Scene scene = make_demo_scene();
   scene.camera = resolve_camera(scene, volume);
@@ -47,14 +51,16 @@ void BM_Composite(benchmark::State& state) {
     benchmark::DoNotOptimize(img.pixels.data());
   }
   set_thread_count(0);
+  set_simd_enabled(true);
   const double slices = static_cast<double>(frame.plan.slice_count());
   state.counters["slices"] = slices;
   state.SetItemsProcessed(static_cast<std::int64_t>(static_cast<double>(state.iterations()) * size * size * slices));
-  state.SetLabel(mode == no_dof ? "no_dof" : mode == paper ? "paper" : "calibrated");
+  state.SetLabel(std::string(mode == no_dof ? "no_dof" : mode == paper ? "paper" : "calibrated") + ", " +
+                 (simd ? simd_target() : "scalar"));
 }
 BENCHMARK(BM_Composite)
-    ->ArgNames({"mode", "size", "threads"})
-    ->ArgsProduct({{no_dof, paper, calibrated}, {128}, {1, 2}})
+    ->ArgNames({"mode", "size", "threads", "simd"})
+    ->ArgsProduct({{no_dof, paper, calibrated}, {128}, {1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

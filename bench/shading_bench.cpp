@@ -3,8 +3,8 @@
 // precomputed. The TF is non-zero over the whole value range, so every sample takes the
 // full path (no early return). Items = samples.
 //
-// Kernel variants as in sampling_bench.cpp: add a SIMD shade (e.g. 8 samples per call) to
-// k_variants and it is timed on the same positions.
+// Variants, timed on the same positions: `scalar` (SampleShader::shade per sample) and
+// `simd` (cpu::shade_span over each row, the kernel the traversals call; SIMD switch on).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -13,6 +13,8 @@
 #include <vector>
 
 #include <focal/backends/cpu/sample_shader.h>
+#include <focal/backends/cpu/shade_span.h>
+#include <focal/core/simd.h>
 #include <focal/render/frame_setup.h>
 
 #include "support/test_volumes.h"
@@ -58,20 +60,18 @@ TransferFunction tf(bool two_d) {
   return t;
 }
 
-// the compositor's pattern: one slice row, ~0.7 voxel per pixel, random row starts
+constexpr int k_row = 128;
+const glm::vec3 k_step(0.5f, 0.3f, 0.4f); // ~0.7 voxel per pixel
+
+// the compositor's pattern: rows of k_row pixels along k_step from random starts inside
 std::vector<glm::vec3> positions() {
   std::vector<glm::vec3> out(k_batch);
-  const float hi = static_cast<float>(k_n - 1);
   std::mt19937 rng(11);
-  std::uniform_real_distribution<float> u(0.0f, hi);
-  for (std::size_t s = 0; s < out.size(); s += 256) {
-    glm::vec3 p{u(rng), u(rng), u(rng)};
-    for (std::size_t x = s; x < std::min(out.size(), s + 256); ++x) {
-      out[x] = p;
-      p += glm::vec3(0.5f, 0.3f, 0.4f);
-      for (int a = 0; a < 3; ++a)
-        if (p[a] > hi) p[a] -= hi;
-    }
+  for (std::size_t s = 0; s < out.size(); s += k_row) {
+    glm::vec3 p;
+    for (int a = 0; a < 3; ++a)
+      p[a] = std::uniform_real_distribution<float>(0.0f, static_cast<float>(k_n - 1) - k_step[a] * k_row)(rng);
+    for (std::size_t x = s; x < s + k_row; ++x, p += k_step) out[x] = p;
   }
   return out;
 }
@@ -81,12 +81,22 @@ void shade_scalar(const SampleShader& s, const std::vector<glm::vec3>& pos, glm:
                   std::vector<glm::vec4>& out) {
   for (std::size_t i = 0; i < pos.size(); ++i) out[i] = s.shade(pos[i], to_light, seg);
 }
+void shade_simd(const SampleShader& s, const std::vector<glm::vec3>& pos, glm::vec3 to_light, float seg,
+                std::vector<glm::vec4>& out) {
+  static const std::vector<float> segs(k_row, seg);
+  cpu::RowWalk walk;
+  walk.du = k_step;
+  walk.dir0 = -to_light; // the same light direction for every pixel
+  for (std::size_t r = 0; r < pos.size(); r += k_row) {
+    walk.u0 = pos[r];
+    cpu::shade_span(s, walk, 0, k_row, segs.data(), nullptr, 0.0f, &out[r]);
+  }
+}
 struct Variant {
   const char* name;
   Kernel shade;
 };
-// Add SIMD variants here: {"avx2", shade_avx2}.
-const Variant k_variants[] = {{"scalar", shade_scalar}};
+const Variant k_variants[] = {{"scalar", shade_scalar}, {"simd", shade_simd}};
 
 void run(benchmark::State& state, Kernel kernel) {
   const bool two_d = state.range(0) != 0;
@@ -104,6 +114,7 @@ void run(benchmark::State& state, Kernel kernel) {
   std::vector<glm::vec4> out(pos.size());
   const glm::vec3 to_light = glm::normalize(glm::vec3(0.2f, 0.3f, 1.0f));
   const float seg = 0.5f;
+  set_simd_enabled(true);
   for (auto _ : state) {
     kernel(shader, pos, to_light, seg, out);
     benchmark::DoNotOptimize(out.data());

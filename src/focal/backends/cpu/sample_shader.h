@@ -99,6 +99,7 @@ struct RowWalk {
   glm::vec3 u0{0.0f}, du{0.0f};     ///< index coordinates at x = 0 and per pixel
   glm::vec3 dir0{0.0f}, ddir{0.0f}; ///< world ray direction (unnormalised) at x = 0 and per pixel
 
+  RowWalk() = default;
   RowWalk(const View& view, const VolumeGeometry& geometry, double depth, int y) {
     const glm::dvec3 d0 = view.pixel_dir(0.0, y), d1 = view.pixel_dir(1.0, y);
     const glm::dvec3 w0 = view.to_world(depth * d0), w1 = view.to_world(depth * d1);
