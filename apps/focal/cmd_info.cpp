@@ -24,11 +24,11 @@ namespace {
 std::vector<std::size_t> histogram(const Volume& volume, int bins) {
   std::vector<std::size_t> counts(static_cast<std::size_t>(bins), 0);
   const double lo = volume.range.min, width = volume.range.max - volume.range.min;
-  for (float v : volume.voxels) {
-    if (!std::isfinite(v)) continue;
+  volume.voxels.for_each_value([&](float v) {
+    if (!std::isfinite(v)) return;
     int bin = width > 0 ? static_cast<int>((v - lo) / width * bins) : 0;
     counts[static_cast<std::size_t>(std::clamp(bin, 0, bins - 1))]++;
-  }
+  });
   return counts;
 }
 
@@ -45,13 +45,13 @@ FineHistogram fine_histogram(const Volume& volume) {
   constexpr int bins = 65536;
   FineHistogram h{std::vector<std::size_t>(bins, 0), std::vector<float>(bins, INFINITY), 0};
   const double lo = volume.range.min, width = volume.range.max - volume.range.min;
-  for (float v : volume.voxels) {
-    if (!std::isfinite(v)) continue;
+  volume.voxels.for_each_value([&](float v) {
+    if (!std::isfinite(v)) return;
     const int bin = std::clamp(width > 0 ? static_cast<int>((v - lo) / width * bins) : 0, 0, bins - 1);
     h.counts[static_cast<std::size_t>(bin)]++;
     h.lowest[static_cast<std::size_t>(bin)] = std::min(h.lowest[static_cast<std::size_t>(bin)], v);
     ++h.total;
-  }
+  });
   return h;
 }
 
@@ -87,7 +87,7 @@ Summary summarise(const std::string& path, const ReadOptions& options) {
   Summary s;
   s.info = read_volume_info(path, options);
   s.volume = read_volume(path, options);
-  for (float v : s.volume.voxels) (std::isfinite(v) ? s.finite : s.non_finite)++;
+  s.volume.voxels.for_each_value([&](float v) { (std::isfinite(v) ? s.finite : s.non_finite)++; });
   const FineHistogram fine = fine_histogram(s.volume);
   s.p1 = percentile(fine, 1);
   s.p50 = percentile(fine, 50);
@@ -116,9 +116,10 @@ void print_text(const Summary& s) {
   std::printf("direction    i %s  j %s  k %s\n", vec(g.direction[0]).c_str(), vec(g.direction[1]).c_str(),
               vec(g.direction[2]).c_str());
   const double stored = static_cast<double>(info.stored_bytes);
-  std::printf("bytes        %zu per frame stored (%.1f MB), %zu as float32 (%.1f MB)\n", info.stored_bytes,
-              stored / 1e6, s.volume.voxels.size() * sizeof(float),
-              static_cast<double>(s.volume.voxels.size() * sizeof(float)) / 1e6);
+  const VoxelBuffer& voxels = s.volume.voxels;
+  std::printf("bytes        %zu per frame stored (%.1f MB), %zu in memory as %s (%.1f MB)\n", info.stored_bytes,
+              stored / 1e6, voxels.byte_size(), std::string(to_string(voxels.type())).c_str(),
+              static_cast<double>(voxels.byte_size()) / 1e6);
   std::printf("range        %s .. %s", num(s.volume.range.min).c_str(), num(s.volume.range.max).c_str());
   if (s.non_finite) std::printf(" (%zu NaN/Inf voxels ignored)", s.non_finite);
   std::printf("\npercentiles  p1 %s  p50 %s  p99 %s\n", num(s.p1).c_str(), num(s.p50).c_str(), num(s.p99).c_str());
@@ -152,7 +153,8 @@ void print_json(const Summary& s) {
   j["origin"] = v3(g.origin);
   j["direction"] = {v3(g.direction[0]), v3(g.direction[1]), v3(g.direction[2])}; // columns i, j, k
   j["stored_bytes"] = info.stored_bytes;
-  j["float_bytes"] = s.volume.voxels.size() * sizeof(float);
+  j["memory_bytes"] = s.volume.voxels.byte_size();
+  j["memory_type"] = std::string(to_string(s.volume.voxels.type()));
   j["range"] = {{"min", s.volume.range.min}, {"max", s.volume.range.max}};
   j["non_finite_voxels"] = s.non_finite;
   j["percentiles"] = {{"p1", s.p1}, {"p50", s.p50}, {"p99", s.p99}};

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <fmt/format.h>
@@ -43,12 +44,39 @@ TEST(ShadeSpan, SimdTargetIsNamed) {
   EXPECT_EQ(simd_target(), "scalar");
 }
 
+namespace {
+
+// The random case's float volume re-stored as 8/16-bit integers with a map to data units
+// (every 3rd case kept as float): the SIMD kernel fetches each stored type its own way.
+void restore_as_integers(Volume& v, int c) {
+  static constexpr VoxelType k_types[] = {VoxelType::uint8, VoxelType::int8, VoxelType::uint16, VoxelType::int16};
+  if (c % 3 == 0) return;
+  const VoxelType type = k_types[c % 4];
+  VoxelBuffer out(type, v.voxels.size());
+  const double lo = v.range.min, span = std::max(v.range.max - v.range.min, 1e-6);
+  visit_voxel_type(type, [&](auto tag) {
+    using T = typename decltype(tag)::type;
+    const double tmin = std::numeric_limits<T>::min(), tmax = std::numeric_limits<T>::max();
+    T* dst = out.data<T>();
+    for (std::size_t i = 0; i < v.voxels.size(); ++i) {
+      const double x = v.voxels.value(i);
+      dst[i] = static_cast<T>(std::isfinite(x) ? std::round(tmin + (x - lo) / span * (tmax - tmin)) : tmin);
+    }
+    out.set_mapping(static_cast<float>(span / (tmax - tmin)), static_cast<float>(lo - tmin * span / (tmax - tmin)));
+  });
+  v.voxels = std::move(out);
+  v.update_range();
+}
+
+} // namespace
+
 TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
   SimdGuard guard;
   std::mt19937_64 rng(20261213);
   int visible = 0, compared = 0;
   for (int c = 0; c < 300; ++c) {
     test::RandomCase rc = test::random_case(rng);
+    restore_as_integers(rc.volume, c);
     rc.scene.render.width = 1 + static_cast<int>(rng() % 41); // every tail length of 4-, 8- and 16-lane batches
     rc.scene.render.height = 5;
     rc.scene.dof.enabled = false;

@@ -123,7 +123,9 @@ TEST_F(GlRendererTest, ReusedAcrossFramesAndNoticesEditedVolumes) {
   const Image first = renderer->render(scene, volume);
   const Image again = renderer->render(scene, volume);
   EXPECT_EQ(first.pixels, again.pixels);
-  for (float& v : volume.voxels) v = 1.0f - v; // edited in place: same pointer, new contents
+  float* voxels = volume.voxels.data<float>();
+  for (std::size_t i = 0; i < volume.voxels.size(); ++i)
+    voxels[i] = 1.0f - voxels[i]; // edited in place: same pointer, new contents
   const Image edited = renderer->render(scene, volume);
   EXPECT_NE(first.pixels, edited.pixels);
   scene.transfer_function.tf1d.points.back().rgba.a = 0.6f; // new TF, same volume

@@ -46,10 +46,11 @@ template <class F> Volume procedural_volume(int size, F&& f) {
   Volume v;
   v.geometry.dims = glm::ivec3(size);
   v.format = "procedural";
-  v.voxels.resize(v.geometry.voxel_count());
+  v.voxels = VoxelBuffer(VoxelType::float32, v.geometry.voxel_count());
+  float* out = v.voxels.data<float>();
   for (int k = 0; k < size; ++k)
     for (int j = 0; j < size; ++j)
-      for (int i = 0; i < size; ++i) v.voxels[(static_cast<std::size_t>(k) * size + j) * size + i] = f(i, j, k);
+      for (int i = 0; i < size; ++i) out[(static_cast<std::size_t>(k) * size + j) * size + i] = f(i, j, k);
   v.update_range();
   return v;
 }

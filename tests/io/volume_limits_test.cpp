@@ -17,8 +17,9 @@ namespace {
 
 constexpr glm::ivec3 k_dims{4, 3, 2};
 constexpr std::size_t k_voxels = 24;
-/// What one uint8 read of k_dims holds at its peak: the stored bytes plus the float copy.
-constexpr std::size_t k_needed = k_voxels * 1 + k_voxels * sizeof(float);
+/// What one uint8 read of k_dims holds at its peak: the voxels, kept as uint8 and read
+/// straight into the volume's buffer (no second copy), plus the buffer's padding.
+constexpr std::size_t k_needed = k_voxels * 1 + VoxelBuffer::k_padding;
 
 std::vector<unsigned char> voxels() { return test::pattern_bytes(k_dims, VoxelType::uint8, Endian::little); }
 
@@ -86,6 +87,7 @@ TEST_P(MemoryCap, ReadsAtTheCapAndRefusesOneByteBelow) {
   options.max_memory = k_needed;
   const Volume v = read_volume(path, options);
   test::expect_pattern(v, VoxelType::uint8);
+  EXPECT_EQ(v.voxels.type(), VoxelType::uint8) << "held as stored, 1 byte per voxel";
   options.max_memory = k_needed - 1;
   test::expect_error<ResourceLimitError>([&] { read_volume(path, options); }, "--max-memory");
 }

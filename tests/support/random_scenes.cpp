@@ -44,7 +44,8 @@ Volume random_volume(Draw& d, std::string& text) {
   const double scale = std::pow(10.0, d.integer(-3, 3)), offset = d.uniform(-1, 1) * scale;
   const glm::dvec3 c = glm::dvec3(g.dims) * 0.5;
   const bool holes = d.chance(0.2);
-  v.voxels.resize(g.voxel_count());
+  v.voxels = VoxelBuffer(VoxelType::float32, g.voxel_count());
+  float* out = v.voxels.data<float>();
   std::size_t n = 0;
   for (int k = 0; k < g.dims.z; ++k)
     for (int j = 0; j < g.dims.y; ++j)
@@ -57,7 +58,7 @@ Volume random_volume(Draw& d, std::string& text) {
         value = value * scale + offset;
         if (holes && d.chance(0.05))
           value = d.chance(0.5) ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity();
-        v.voxels[n++] = static_cast<float>(value);
+        out[n++] = static_cast<float>(value);
       }
   v.format = "procedural";
   v.update_range();

@@ -9,11 +9,12 @@ Volume make_volume(glm::ivec3 dims, glm::dvec3 spacing, const std::function<floa
   v.geometry.dims = dims;
   v.geometry.spacing = spacing;
   v.format = "procedural";
-  v.voxels.resize(v.geometry.voxel_count());
+  v.voxels = VoxelBuffer(VoxelType::float32, v.geometry.voxel_count());
+  float* out = v.voxels.data<float>();
   std::size_t n = 0;
   for (int k = 0; k < dims.z; ++k)
     for (int j = 0; j < dims.y; ++j)
-      for (int i = 0; i < dims.x; ++i) v.voxels[n++] = f(i, j, k);
+      for (int i = 0; i < dims.x; ++i) out[n++] = f(i, j, k);
   v.update_range();
   return v;
 }

@@ -283,11 +283,12 @@ Volume read_dicom(const std::string& path, const ReadOptions& options) {
     const std::size_t voxels = s.info.geometry.voxel_count();
     const std::size_t slice_voxels = static_cast<std::size_t>(dims.x) * dims.y * s.slice_depth;
     const std::size_t slice_bytes = checked_mul(slice_voxels, voxel_size(s.read_type), path, "Rows", "byte count");
-    check_memory(checked_add(checked_mul(voxels, sizeof(float), path, "Rows", "byte count"), slice_bytes, path, "Rows",
-                             "byte count"),
-                 options, path);
-    std::vector<float> out(voxels);
-    std::vector<std::byte> buffer(slice_bytes);
+    check_memory(
+        checked_add(voxel_read_bytes(s.read_type, voxels, path, "Rows"), slice_bytes, path, "Rows", "byte count"),
+        options, path);
+    VoxelBuffer out(s.read_type, voxels);
+    std::vector<std::byte> buffer(out.type() == s.read_type ? 0 : slice_bytes); // for a conversion to float
+    const std::size_t kept_slice_bytes = slice_voxels * voxel_size(out.type());
     for (std::size_t k = 0; k < s.slices.size(); ++k) {
       const auto io = read_header(s.slices[k].file, path);
       itk::ImageIORegion region(io->GetNumberOfDimensions());
@@ -298,9 +299,13 @@ Volume read_dicom(const std::string& path, const ReadOptions& options) {
       io->SetIORegion(region);
       if (static_cast<std::size_t>(io->GetImageSizeInBytes()) != slice_bytes)
         throw InputError(path, "PixelData", s.slices[k].file + " has an unexpected pixel data size");
+      if (out.type() == s.read_type) { // straight into the volume
+        io->Read(out.bytes() + k * kept_slice_bytes);
+        continue;
+      }
       io->Read(buffer.data());
       convert_to_float(buffer.data(), s.read_type, native_endian(), slice_voxels, 1.0, 0.0,
-                       out.data() + k * slice_voxels);
+                       out.data<float>() + k * slice_voxels);
     }
     return make_volume(s.info, frame, std::move(out));
   } catch (const itk::ExceptionObject& e) {

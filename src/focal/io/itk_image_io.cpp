@@ -87,16 +87,19 @@ ItkHeader itk_read_header(ItkFormat format, const std::string& path) {
   }
 }
 
-std::vector<float> itk_read_frame(ItkFormat format, const std::string& path, const ItkHeader& header, int frame,
-                                  const ReadOptions& options) {
+VoxelBuffer itk_read_frame(ItkFormat format, const std::string& path, const ItkHeader& header, int frame,
+                           const ReadOptions& options) {
   const glm::ivec3 dims(static_cast<int>(header.size[0]), static_cast<int>(header.size[1]),
                         static_cast<int>(header.size[2]));
   const std::size_t frame_voxels = checked_voxel_count(dims, path, "size");
   const std::size_t frames = header.size[3];
   const std::size_t all_voxels = checked_mul(frame_voxels, frames, path, "size", "voxel count");
   const std::size_t itk_bytes = checked_mul(all_voxels, voxel_size(header.component), path, "size", "byte count");
-  const std::size_t float_bytes = checked_mul(frame_voxels, sizeof(float), path, "size", "byte count");
-  check_memory(checked_add(itk_bytes, float_bytes, path, "size", "byte count"), options, path);
+  const VoxelType kept = VoxelBuffer::storage_type(header.component);
+  const bool direct = frames == 1 && kept == header.component; // ITK writes into the VoxelBuffer
+  const std::size_t frame_bytes = checked_add(checked_mul(frame_voxels, voxel_size(kept), path, "size", "byte count"),
+                                              VoxelBuffer::k_padding, path, "size", "byte count");
+  check_memory(direct ? frame_bytes : checked_add(itk_bytes, frame_bytes, path, "size", "byte count"), options, path);
   try {
     auto io = make_io(format);
     io->SetFileName(path);
@@ -108,11 +111,19 @@ std::vector<float> itk_read_frame(ItkFormat format, const std::string& path, con
       region.SetSize(axis, header.size[axis]);
     }
     io->SetIORegion(region);
+    VoxelBuffer out(header.component, frame_voxels);
+    if (direct) {
+      io->Read(out.bytes());
+      return out;
+    }
     std::vector<std::byte> buffer(itk_bytes);
     io->Read(buffer.data());
-    std::vector<float> out(frame_voxels);
     const std::size_t offset = static_cast<std::size_t>(frame) * frame_voxels * voxel_size(header.component);
-    convert_to_float(buffer.data() + offset, header.component, native_endian(), frame_voxels, 1.0, 0.0, out.data());
+    if (kept == header.component)
+      std::memcpy(out.bytes(), buffer.data() + offset, out.byte_size());
+    else
+      convert_to_float(buffer.data() + offset, header.component, native_endian(), frame_voxels, 1.0, 0.0,
+                       out.data<float>());
     return out;
   } catch (const itk::ExceptionObject& e) {
     throw InputError(path, itk_message(e));

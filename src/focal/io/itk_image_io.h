@@ -31,9 +31,10 @@ struct ItkHeader {
 /// hold (64-bit integers, long double, complex) are InputErrors.
 ItkHeader itk_read_header(ItkFormat format, const std::string& path);
 
-/// Reads frame `frame` (4th axis) as float. ITK's buffer holds every frame in
-/// `header.component`; that plus the float frame is checked against the memory cap first.
-std::vector<float> itk_read_frame(ItkFormat format, const std::string& path, const ItkHeader& header, int frame,
-                                  const ReadOptions& options);
+/// Reads frame `frame` (4th axis). A single frame of a type VoxelBuffer keeps is read by
+/// ITK straight into the buffer; otherwise ITK's buffer holds every frame in
+/// `header.component` beside the frame's buffer. Checked against the memory cap first.
+VoxelBuffer itk_read_frame(ItkFormat format, const std::string& path, const ItkHeader& header, int frame,
+                           const ReadOptions& options);
 
 } // namespace focal::detail

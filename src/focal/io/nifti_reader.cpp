@@ -233,24 +233,25 @@ VolumeInfo to_info(const std::string& path, const NiftiHeader& h) {
 }
 
 /// NIfTI-2 frames, decoded by focal: ITK 5.2's NiftiImageIO only knows NIfTI-1.
-std::vector<float> read_nifti2_frame(const std::string& path, const NiftiHeader& h, int frame) {
-  std::vector<std::byte> bytes(h.frame_bytes);
+VoxelBuffer read_nifti2_frame(const std::string& path, const NiftiHeader& h, int frame) {
+  VoxelBuffer out(h.type, h.geometry.voxel_count());
+  std::vector<std::byte> scratch;
+  std::byte* const bytes = voxel_read_target(out, h.type, scratch);
   const std::uintmax_t offset = h.vox_offset + static_cast<std::uintmax_t>(frame) * h.frame_bytes;
   if (is_gzip(h.data_path)) {
     std::unique_ptr<gzFile_s, int (*)(gzFile)> f(gzopen(h.data_path.c_str(), "rb"), gzclose);
     if (!f || gzseek(f.get(), static_cast<z_off_t>(offset), SEEK_SET) < 0)
       throw InputError(path, "data", "cannot seek to the voxels in the gzip stream");
-    for (std::size_t done = 0; done < bytes.size();) {
-      const unsigned chunk = static_cast<unsigned>(std::min<std::size_t>(bytes.size() - done, 1u << 30));
-      const int n = gzread(f.get(), bytes.data() + done, chunk);
+    for (std::size_t done = 0; done < h.frame_bytes;) {
+      const unsigned chunk = static_cast<unsigned>(std::min<std::size_t>(h.frame_bytes - done, 1u << 30));
+      const int n = gzread(f.get(), bytes + done, chunk);
       if (n <= 0) throw InputError(path, "data", "truncated or corrupt gzip data");
       done += static_cast<std::size_t>(n);
     }
   } else {
-    read_bytes(h.data_path, offset, bytes.size(), bytes.data(), path);
+    read_bytes(h.data_path, offset, h.frame_bytes, bytes, path);
   }
-  std::vector<float> out(h.geometry.voxel_count());
-  convert_to_float(bytes.data(), h.type, h.endian, out.size(), h.slope, h.intercept, out.data());
+  finish_voxels(bytes, h.type, h.endian, h.slope, h.intercept, out);
   return out;
 }
 
@@ -267,9 +268,8 @@ Volume read_nifti(const std::string& path, const ReadOptions& options) {
   check_nifti_data(path, h);
   const VolumeInfo info = to_info(path, h);
   const int frame = checked_frame(options, info.frame_count, path);
-  const std::size_t float_bytes = checked_mul(h.geometry.voxel_count(), sizeof(float), path, "dim", "byte count");
   if (h.version == 2) {
-    check_memory(checked_add(h.frame_bytes, float_bytes, path, "dim", "byte count"), options, path);
+    check_memory(voxel_read_bytes(h.type, h.geometry.voxel_count(), path, "dim"), options, path);
     return make_volume(info, frame, read_nifti2_frame(path, h, frame));
   }
   const ItkHeader itk = itk_read_header(ItkFormat::nifti, path);
@@ -277,11 +277,18 @@ Volume read_nifti(const std::string& path, const ReadOptions& options) {
     if (itk.size[axis] != static_cast<std::size_t>(h.geometry.dims[axis]) ||
         itk.size[3] != static_cast<std::size_t>(h.frame_count))
       throw InputError(path, "dim", "ITK reads different dimensions than the header declares");
-  std::vector<float> voxels = itk_read_frame(ItkFormat::nifti, path, itk, frame, options);
-  // ITK applies scl_slope/scl_inter itself when it reads a rescaled file as float.
+  VoxelBuffer voxels = itk_read_frame(ItkFormat::nifti, path, itk, frame, options);
+  // ITK applies scl_slope/scl_inter itself when it reads a rescaled file as float; integer
+  // voxels keep their stored values with the rescale as the buffer's mapping.
   if (itk.component != VoxelType::float32 && itk.component != VoxelType::float64 &&
-      (h.slope != 1.0 || h.intercept != 0.0))
-    for (float& v : voxels) v = static_cast<float>(v * h.slope + h.intercept);
+      (h.slope != 1.0 || h.intercept != 0.0)) {
+    if (voxels.type() == VoxelType::float32) { // a 32-bit integer type, converted
+      float* v = voxels.data<float>();
+      for (std::size_t i = 0; i < voxels.size(); ++i) v[i] = static_cast<float>(v[i] * h.slope + h.intercept);
+    } else {
+      voxels.set_mapping(static_cast<float>(h.slope), static_cast<float>(h.intercept));
+    }
+  }
   return make_volume(info, frame, std::move(voxels));
 }
 

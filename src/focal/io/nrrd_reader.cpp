@@ -6,6 +6,7 @@
 // written (not converted to LPS as ITK does for RAS files), DESIGN §1.
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -339,17 +340,22 @@ void check_nrrd_data(const std::string& path, const NrrdHeader& h) {
   }
 }
 
-// bzip2 data: the decoded bytes (after `byte skip`) converted to float data units.
-std::vector<float> read_bzip2_voxels(const std::string& path, const NrrdHeader& h, const ReadOptions& options) {
+// bzip2 data: the decoded bytes (after `byte skip`) in a VoxelBuffer.
+VoxelBuffer read_bzip2_voxels(const std::string& path, const NrrdHeader& h, const ReadOptions& options) {
   const std::size_t skip = static_cast<std::size_t>(h.byte_skip);
   const std::size_t decoded = checked_add(h.stored_bytes, skip, path, "data file", "byte count");
   const std::size_t voxels = h.stored_bytes / voxel_size(h.type);
-  const std::size_t floats = checked_mul(voxels, sizeof(float), path, "sizes", "byte count");
-  check_memory(checked_add(decoded, floats, path, "sizes", "byte count"), options, path);
+  check_memory(checked_add(decoded, voxel_read_bytes(h.type, voxels, path, "sizes"), path, "sizes", "byte count"),
+               options, path);
   std::vector<std::byte> bytes(decoded);
   bunzip2_checked(h.data_file, h.data_offset, decoded, bytes.data(), path, "data file");
-  std::vector<float> out(voxels);
-  convert_to_float(bytes.data() + skip, h.type, h.endian, voxels, 1.0, 0.0, out.data());
+  VoxelBuffer out(h.type, voxels);
+  if (out.type() == h.type) {
+    std::memcpy(out.bytes(), bytes.data() + skip, out.byte_size());
+    finish_voxels(out.bytes(), h.type, h.endian, 1.0, 0.0, out);
+  } else {
+    finish_voxels(bytes.data() + skip, h.type, h.endian, 1.0, 0.0, out);
+  }
   return out;
 }
 
@@ -386,7 +392,7 @@ Volume read_nrrd(const std::string& path, const ReadOptions& options) {
   for (int axis = 0; axis < 3; ++axis)
     if (itk.size[axis] != static_cast<std::size_t>(h.geometry.dims[axis]) || itk.size[3] != 1)
       throw InputError(path, "sizes", "ITK reads different sizes than the header declares");
-  std::vector<float> voxels = itk_read_frame(ItkFormat::nrrd, path, itk, frame, options);
+  VoxelBuffer voxels = itk_read_frame(ItkFormat::nrrd, path, itk, frame, options);
   return make_volume(info, frame, std::move(voxels));
 }
 

@@ -84,13 +84,13 @@ Volume read_raw(const std::string& path, const ReadOptions& options) {
   const RawLayout layout = resolve_layout(path, options);
   const int frame = checked_frame(options, info.frame_count, path);
   const std::size_t voxels = info.geometry.voxel_count();
-  const std::size_t float_bytes = checked_mul(voxels, sizeof(float), path, "dims", "byte count");
-  check_memory(checked_add(info.stored_bytes, float_bytes, path, "dims", "byte count"), options, path);
-  std::vector<std::byte> bytes(info.stored_bytes);
+  check_memory(voxel_read_bytes(info.stored_type, voxels, path, "dims"), options, path);
+  VoxelBuffer out(info.stored_type, voxels);
+  std::vector<std::byte> scratch;
+  std::byte* const bytes = voxel_read_target(out, info.stored_type, scratch);
   const std::uintmax_t offset = layout.header_bytes + static_cast<std::uintmax_t>(frame) * info.stored_bytes;
-  read_bytes(path, offset, bytes.size(), bytes.data(), path);
-  std::vector<float> out(voxels);
-  convert_to_float(bytes.data(), info.stored_type, layout.endian, voxels, 1.0, 0.0, out.data());
+  read_bytes(path, offset, info.stored_bytes, bytes, path);
+  finish_voxels(bytes, info.stored_type, layout.endian, 1.0, 0.0, out);
   return make_volume(info, frame, std::move(out));
 }
 

@@ -181,4 +181,38 @@ void convert_to_float(const std::byte* in, VoxelType type, Endian endian, std::s
   });
 }
 
+std::size_t voxel_read_bytes(VoxelType file_type, std::size_t count, const std::string& source,
+                             const std::string& location) {
+  const VoxelType kept = VoxelBuffer::storage_type(file_type);
+  std::size_t bytes = checked_add(checked_mul(count, voxel_size(kept), source, location, "byte count"),
+                                  VoxelBuffer::k_padding, source, location, "byte count");
+  if (kept != file_type)
+    bytes = checked_add(bytes, checked_mul(count, voxel_size(file_type), source, location, "byte count"), source,
+                        location, "byte count");
+  return bytes;
+}
+
+std::byte* voxel_read_target(VoxelBuffer& out, VoxelType file_type, std::vector<std::byte>& scratch) {
+  if (out.type() == file_type) return out.bytes();
+  scratch.resize(out.size() * voxel_size(file_type));
+  return scratch.data();
+}
+
+void finish_voxels(const std::byte* target, VoxelType file_type, Endian endian, double slope, double intercept,
+                   VoxelBuffer& out) {
+  if (target != out.bytes()) {
+    convert_to_float(target, file_type, endian, out.size(), slope, intercept, out.data<float>());
+    return;
+  }
+  if (endian != native_endian())
+    visit_voxel_type(file_type, [&](auto tag) {
+      using T = typename decltype(tag)::type;
+      if constexpr (sizeof(T) > 1) {
+        T* v = reinterpret_cast<T*>(out.bytes());
+        for (std::size_t n = 0; n < out.size(); ++n) v[n] = byte_swapped(v[n]);
+      }
+    });
+  out.set_mapping(static_cast<float>(slope), static_cast<float>(intercept));
+}
+
 } // namespace focal::detail

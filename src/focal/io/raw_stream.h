@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <focal/io/volume_reader.h>
+#include <focal/volume/voxel_buffer.h>
 
 namespace focal::detail {
 
@@ -44,6 +45,21 @@ void bunzip2_checked(const std::filesystem::path& path, std::uintmax_t offset, s
 /// v·slope + intercept.
 void convert_to_float(const std::byte* in, VoxelType type, Endian endian, std::size_t count, double slope,
                       double intercept, float* out);
+
+/// Memory reading a frame of `count` voxels of `file_type` takes: the VoxelBuffer, plus a
+/// copy in the file's type when that type is converted (wider than 16 bits).
+std::size_t voxel_read_bytes(VoxelType file_type, std::size_t count, const std::string& source,
+                             const std::string& location);
+
+/// Where to read the file's voxel bytes: straight into `out` when it keeps the file's type
+/// (no second copy), else into `scratch`, resized to the file's bytes.
+std::byte* voxel_read_target(VoxelBuffer& out, VoxelType file_type, std::vector<std::byte>& scratch);
+
+/// Completes voxels read to `target` (from voxel_read_target): byte order, and the rescale
+/// v·slope + intercept — kept as the buffer's mapping when the type is kept, applied when
+/// converting to float32.
+void finish_voxels(const std::byte* target, VoxelType file_type, Endian endian, double slope, double intercept,
+                   VoxelBuffer& out);
 
 /// The byte order of this machine.
 Endian native_endian();

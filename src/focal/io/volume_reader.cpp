@@ -49,7 +49,7 @@ int checked_frame(const ReadOptions& options, int frame_count, const std::string
   return options.frame;
 }
 
-Volume make_volume(const VolumeInfo& info, int frame, std::vector<float> voxels) {
+Volume make_volume(const VolumeInfo& info, int frame, VoxelBuffer voxels) {
   Volume volume;
   volume.geometry = info.geometry;
   volume.voxels = std::move(voxels);

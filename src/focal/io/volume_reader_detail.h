@@ -17,7 +17,7 @@ void validate_placement(const glm::dvec3& origin, const glm::dmat3& direction, c
 int checked_frame(const ReadOptions& options, int frame_count, const std::string& source);
 
 /// Builds the Volume from a header and one decoded frame (float data units); computes range.
-Volume make_volume(const VolumeInfo& info, int frame, std::vector<float> voxels);
+Volume make_volume(const VolumeInfo& info, int frame, VoxelBuffer voxels);
 
 // Per-format entry points. Each info function reads only the header (and checks that the
 // voxel bytes are present); each read function also decodes one frame.

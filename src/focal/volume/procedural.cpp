@@ -24,7 +24,8 @@ Volume make_demo_volume(int size) {
   vol.format = "procedural";
   vol.path = "demo";
   vol.stored_type = VoxelType::float32;
-  vol.voxels.resize(vol.geometry.voxel_count());
+  vol.voxels = VoxelBuffer(VoxelType::float32, vol.geometry.voxel_count());
+  float* out = vol.voxels.data<float>();
   const double s = size / 160.0; // design coordinates are for 160³
   parallel_for(size, 1, [&](std::int64_t k0, std::int64_t k1) {
     for (std::int64_t k = k0; k < k1; ++k)
@@ -53,7 +54,7 @@ Volume make_demo_volume(int size) {
             const double r2 = glm::dot(p - glm::dvec3(118, 100, 112), p - glm::dvec3(118, 100, 112));
             v = std::max(v, static_cast<float>(0.32 * std::exp(-r2 / (2.0 * 16.0 * 16.0))));
           }
-          vol.voxels[(static_cast<std::size_t>(k) * size + j) * size + i] = v;
+          out[(static_cast<std::size_t>(k) * size + j) * size + i] = v;
         }
   });
   vol.update_range();

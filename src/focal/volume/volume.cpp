@@ -35,11 +35,15 @@ double VolumeGeometry::min_spacing() const { return std::min({spacing.x, spacing
 void Volume::update_range() {
   float lo = std::numeric_limits<float>::infinity();
   float hi = -lo;
-  for (float v : voxels) {
-    if (!std::isfinite(v)) continue;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
+  voxels.visit([&](const auto* data) {
+    const float scale = voxels.scale(), offset = voxels.offset();
+    for (std::size_t i = 0; i < voxels.size(); ++i) {
+      const float v = static_cast<float>(data[i]) * scale + offset;
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  });
   range = lo <= hi ? ValueRange{lo, hi} : ValueRange{0.0, 0.0};
 }
 

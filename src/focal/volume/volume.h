@@ -8,6 +8,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
+#include <focal/volume/voxel_buffer.h>
 #include <focal/volume/voxel_type.h>
 
 namespace focal {
@@ -33,11 +34,11 @@ struct ValueRange {
   double max = 0.0;
 };
 
-/// A 3D frame of scalar data in data units (rescale slope/intercept already applied),
-/// stored as float32, x fastest, then y, then z.
+/// A 3D frame of scalar data in data units, stored as the file stores it (VoxelBuffer:
+/// value = stored·scale + offset), x fastest, then y, then z.
 struct Volume {
   VolumeGeometry geometry;
-  std::vector<float> voxels;
+  VoxelBuffer voxels;
   ValueRange range;                           ///< over finite voxels
   VoxelType stored_type = VoxelType::float32; ///< the type in the file
   std::string format;                         ///< "NRRD", "NIfTI-1", "MetaImage", "DICOM", "raw", "procedural"
@@ -46,8 +47,9 @@ struct Volume {
   int frame_count = 1; ///< frames in the file (4D files)
 
   const glm::ivec3& dims() const { return geometry.dims; }
+  /// Voxel (i,j,k) in data units.
   float at(int i, int j, int k) const {
-    return voxels[(static_cast<std::size_t>(k) * geometry.dims.y + j) * geometry.dims.x + i];
+    return voxels.value((static_cast<std::size_t>(k) * geometry.dims.y + j) * geometry.dims.x + i);
   }
   /// Recomputes `range` over finite voxels (NaN/Inf are ignored).
   void update_range();

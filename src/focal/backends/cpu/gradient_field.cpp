@@ -8,7 +8,7 @@ namespace focal::cpu {
 
 GradientField::GradientField(const Volume& volume)
     : m_dims(volume.geometry.dims), m_sy(static_cast<std::size_t>(m_dims.x)),
-      m_sz(static_cast<std::size_t>(m_dims.x) * m_dims.y), m_key(volume.voxels.data()),
+      m_sz(static_cast<std::size_t>(m_dims.x) * m_dims.y), m_key(volume.voxels.bytes()),
       m_key_size(volume.voxels.size()) {
   // central differences between voxel centres, neighbours clamped to the box: the same
   // values VolumeSampler::gradient gives at integer coordinates, without its 48 fetches
@@ -33,7 +33,7 @@ GradientField::GradientField(const Volume& volume)
 }
 
 bool GradientField::computed_from(const Volume& volume) const {
-  return m_key == volume.voxels.data() && m_key_size == volume.voxels.size() && m_dims == volume.geometry.dims;
+  return m_key == volume.voxels.bytes() && m_key_size == volume.voxels.size() && m_dims == volume.geometry.dims;
 }
 
 glm::vec3 GradientField::gradient(glm::vec3 u) const {

@@ -7,7 +7,7 @@
 
 namespace focal::cpu {
 
-MinMaxGrid::MinMaxGrid(const Volume& volume) : m_key(volume.voxels.data()), m_key_size(volume.voxels.size()) {
+MinMaxGrid::MinMaxGrid(const Volume& volume) : m_key(volume.voxels.bytes()), m_key_size(volume.voxels.size()) {
   const glm::ivec3 d = volume.geometry.dims;
   // the last voxel index d−1 must fall in a cell: cells = ceil((d − 1) / k) (at least 1)
   m_cells = glm::max((d - 1 + (k_cell - 1)) / k_cell, glm::ivec3(1));
@@ -37,7 +37,7 @@ MinMaxGrid::MinMaxGrid(const Volume& volume) : m_key(volume.voxels.data()), m_ke
 }
 
 bool MinMaxGrid::computed_from(const Volume& volume) const {
-  return m_key == volume.voxels.data() && m_key_size == volume.voxels.size();
+  return m_key == volume.voxels.bytes() && m_key_size == volume.voxels.size();
 }
 
 OccupancyGrid::OccupancyGrid(const MinMaxGrid& minmax, const TfLut& lut) : m_cells(minmax.cells()) {

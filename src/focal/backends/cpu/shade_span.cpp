@@ -57,7 +57,35 @@ HWY_INLINE Cell cell_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
   return c;
 }
 
-// Trilinear interpolation of base[stride·r + offset] over a cell (VolumeSampler::value order).
+HWY_INLINE V lerp8(const V* p, const Cell& c) {
+  const V c00 = lerp(p[0], p[1], c.fx), c10 = lerp(p[2], p[3], c.fx);
+  const V c01 = lerp(p[4], p[5], c.fx), c11 = lerp(p[6], p[7], c.fx);
+  return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
+}
+
+// Voxels r in data units, whatever their stored type: 8- and 16-bit voxels are fetched as
+// 32-bit words at their byte offset (the buffer is padded) and masked or sign-extended.
+template <VoxelType T> HWY_INLINE V fetch(const detail::ShadeSpanArgs& a, VI r) {
+  const D d;
+  const DI di;
+  V v;
+  if constexpr (T == VoxelType::float32) {
+    v = hn::GatherIndex(d, reinterpret_cast<const float*>(a.voxels), r);
+  } else {
+    const auto* words = reinterpret_cast<const std::int32_t*>(a.voxels);
+    if constexpr (T == VoxelType::uint8)
+      v = hn::ConvertTo(d, hn::And(hn::GatherOffset(di, words, r), hn::Set(di, 0xFF)));
+    else if constexpr (T == VoxelType::int8)
+      v = hn::ConvertTo(d, hn::ShiftRight<24>(hn::ShiftLeft<24>(hn::GatherOffset(di, words, r))));
+    else if constexpr (T == VoxelType::uint16)
+      v = hn::ConvertTo(d, hn::And(hn::GatherOffset(di, words, hn::Add(r, r)), hn::Set(di, 0xFFFF)));
+    else
+      v = hn::ConvertTo(d, hn::ShiftRight<16>(hn::ShiftLeft<16>(hn::GatherOffset(di, words, hn::Add(r, r)))));
+  }
+  return hn::MulAdd(v, hn::Set(d, a.voxel_scale), hn::Set(d, a.voxel_offset));
+}
+
+// Trilinear interpolation of the precomputed gradients' component `offset` over a cell.
 HWY_INLINE V interpolate(const Cell& c, const float* base, int stride, int offset) {
   const D d;
   const DI di;
@@ -71,24 +99,28 @@ HWY_INLINE V interpolate(const Cell& c, const float* base, int stride, int offse
   return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
 }
 
-HWY_INLINE V value_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
-  return interpolate(cell_at(a, ux, uy, uz), a.data, 1, 0);
+template <VoxelType T> HWY_INLINE V value_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
+  const Cell c = cell_at(a, ux, uy, uz);
+  V p[8];
+  for (int i = 0; i < 8; ++i) p[i] = fetch<T>(a, c.r[i]);
+  return lerp8(p, c);
 }
 
 // Central differences of trilinear values, neighbours clamped to the box (VolumeSampler::gradient).
+template <VoxelType T>
 HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, V ux, V uy, V uz, V& gx, V& gy, V& gz) {
   const D d;
   const V one = hn::Set(d, 1.0f), zero = hn::Zero(d);
   const auto clamp = [&](V c, int axis_index) { return hn::Min(hn::Max(c, zero), hn::Set(d, a.hi[axis_index])); };
-  gx =
-      hn::Mul(hn::Sub(value_at(a, clamp(hn::Add(ux, one), 0), uy, uz), value_at(a, clamp(hn::Sub(ux, one), 0), uy, uz)),
-              hn::Set(d, a.inv_2h[0]));
-  gy =
-      hn::Mul(hn::Sub(value_at(a, ux, clamp(hn::Add(uy, one), 1), uz), value_at(a, ux, clamp(hn::Sub(uy, one), 1), uz)),
-              hn::Set(d, a.inv_2h[1]));
-  gz =
-      hn::Mul(hn::Sub(value_at(a, ux, uy, clamp(hn::Add(uz, one), 2)), value_at(a, ux, uy, clamp(hn::Sub(uz, one), 2))),
-              hn::Set(d, a.inv_2h[2]));
+  gx = hn::Mul(
+      hn::Sub(value_at<T>(a, clamp(hn::Add(ux, one), 0), uy, uz), value_at<T>(a, clamp(hn::Sub(ux, one), 0), uy, uz)),
+      hn::Set(d, a.inv_2h[0]));
+  gy = hn::Mul(
+      hn::Sub(value_at<T>(a, ux, clamp(hn::Add(uy, one), 1), uz), value_at<T>(a, ux, clamp(hn::Sub(uy, one), 1), uz)),
+      hn::Set(d, a.inv_2h[1]));
+  gz = hn::Mul(
+      hn::Sub(value_at<T>(a, ux, uy, clamp(hn::Add(uz, one), 2)), value_at<T>(a, ux, uy, clamp(hn::Sub(uz, one), 2))),
+      hn::Set(d, a.inv_2h[2]));
 }
 
 // The TF table's bin pair and weight on one axis (TfLut::axis): NaN and out-of-range clamp.
@@ -120,8 +152,9 @@ HWY_INLINE V pow01(V x, V y) {
   return hn::IfThenElseZero(positive, hn::Exp(d, hn::Mul(y, hn::Log(d, safe))));
 }
 
-void ShadeSpan(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_alpha,
-               float skip_threshold, float* out, bool* any_visible) {
+template <VoxelType T>
+void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_alpha,
+                      float skip_threshold, float* out, bool* any_visible) {
   const D d;
   const DI di;
   const int lanes = static_cast<int>(hn::Lanes(d));
@@ -173,7 +206,7 @@ void ShadeSpan(const detail::ShadeSpanArgs& a, int count, const float* seg, cons
         continue;
       }
     }
-    V v = value_at(a, ux, uy, uz);
+    V v = value_at<T>(a, ux, uy, uz);
     m = hn::And(m, hn::IsFinite(v));
     v = hn::IfThenElseZero(m, v); // NaN/Inf data: transparent, and no NaN reaches an index
     VI v0, v1;
@@ -196,7 +229,7 @@ void ShadeSpan(const detail::ShadeSpanArgs& a, int count, const float* seg, cons
         ix = interpolate(c, a.gradients, 3, 0), iy = interpolate(c, a.gradients, 3, 1);
         iz = interpolate(c, a.gradients, 3, 2);
       } else {
-        gradient_on_the_fly(a, ux, uy, uz, ix, iy, iz);
+        gradient_on_the_fly<T>(a, ux, uy, uz, ix, iy, iz);
       }
       const float* t = a.to_world;
       gx = hn::MulAdd(hn::Set(d, t[0]), ix, hn::MulAdd(hn::Set(d, t[1]), iy, hn::Mul(hn::Set(d, t[2]), iz)));
@@ -266,6 +299,21 @@ void ShadeSpan(const detail::ShadeSpanArgs& a, int count, const float* seg, cons
   *any_visible = any;
 }
 
+void ShadeSpan(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_alpha,
+               float skip_threshold, float* out, bool* any_visible) {
+  switch (a.voxel_type) {
+  case VoxelType::uint8:
+    return shade_span_typed<VoxelType::uint8>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
+  case VoxelType::int8:
+    return shade_span_typed<VoxelType::int8>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
+  case VoxelType::uint16:
+    return shade_span_typed<VoxelType::uint16>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
+  case VoxelType::int16:
+    return shade_span_typed<VoxelType::int16>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
+  default: return shade_span_typed<VoxelType::float32>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
+  }
+}
+
 } // namespace
 } // namespace focal::cpu::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
@@ -282,7 +330,8 @@ bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1,
   if (x1 <= x0) return false;
   const VolumeSampler& sampler = shader.sampler();
   const glm::ivec3 dims = sampler.dims();
-  const bool fits_32_bits = static_cast<double>(dims.x) * dims.y * dims.z * 3.0 < 2147483647.0;
+  // gather indices and byte offsets are 32-bit: voxels × max(3 gradient floats, voxel bytes)
+  const bool fits_32_bits = static_cast<double>(dims.x) * dims.y * dims.z * 4.0 < 2147483647.0;
   if (!simd_enabled() || !fits_32_bits) {
     bool any = false;
     for (int x = x0; x < x1; ++x) {
@@ -298,7 +347,9 @@ bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1,
     return any;
   }
   detail::ShadeSpanArgs a{};
-  a.data = sampler.data();
+  const VoxelBuffer& voxels = sampler.voxels();
+  a.voxels = voxels.bytes(), a.voxel_type = voxels.type();
+  a.voxel_scale = voxels.scale(), a.voxel_offset = voxels.offset();
   a.nx = dims.x, a.ny = dims.y, a.nz = dims.z, a.sy = dims.x, a.sz = dims.x * dims.y;
   for (int k = 0; k < 3; ++k) a.hi[k] = sampler.hi()[k], a.inv_2h[k] = sampler.inv_2h()[k];
   const OccupancyGrid* occupancy = shader.occupancy();

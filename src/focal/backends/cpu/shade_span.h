@@ -4,6 +4,8 @@
 // batch of 4–16 at a time on the widest instruction set the CPU has; otherwise, and for
 // volumes too large for 32-bit gather indices, through SampleShader one pixel at a time.
 // Both give the same samples up to float rounding (tests/cpu/shade_span_test.cpp).
+#include <cstddef>
+
 #include <glm/vec4.hpp>
 
 #include <focal/backends/cpu/sample_shader.h>
@@ -22,14 +24,16 @@ namespace detail {
 
 /// Everything the SIMD kernel reads, as plain values (built from a SampleShader and a RowWalk).
 struct ShadeSpanArgs {
-  const float* data;             ///< voxels, x fastest
-  int nx, ny, nz, sy, sz;        ///< dims and strides (voxel count < 2³¹)
-  float hi[3];                   ///< last voxel centre per axis
-  float inv_2h[3];               ///< 1 / (2·spacing)
-  const std::int32_t* occupancy; ///< flags per macro cell, or nullptr
-  int cells[3];                  ///< macro cells per axis
-  const float* lut;              ///< RGBA per bin, value fastest
-  int value_bins, gradient_bins; ///< gradient_bins > 1: 2D TF
+  const std::byte* voxels;         ///< as stored, x fastest, VoxelBuffer::k_padding bytes past the end
+  VoxelType voxel_type;            ///< uint8, int8, uint16, int16 or float32
+  float voxel_scale, voxel_offset; ///< data units = stored·scale + offset
+  int nx, ny, nz, sy, sz;          ///< dims and strides (voxel count < 2³¹)
+  float hi[3];                     ///< last voxel centre per axis
+  float inv_2h[3];                 ///< 1 / (2·spacing)
+  const std::int32_t* occupancy;   ///< flags per macro cell, or nullptr
+  int cells[3];                    ///< macro cells per axis
+  const float* lut;                ///< RGBA per bin, value fastest
+  int value_bins, gradient_bins;   ///< gradient_bins > 1: 2D TF
   float value_min, value_scale, gradient_scale;
   const float* gradients; ///< precomputed xyz per voxel, or nullptr (on the fly)
   float to_world[9];      ///< index gradient → world, row major

@@ -24,7 +24,7 @@ inline void trilinear_axis(float c, int n, int& i0, int& i1, float& f) {
 class VolumeSampler {
 public:
   explicit VolumeSampler(const Volume& volume)
-      : m_data(volume.voxels.data()), m_dims(volume.geometry.dims),
+      : m_voxels(&volume.voxels), m_dims(volume.geometry.dims),
         m_hi(glm::vec3(glm::max(volume.geometry.dims - 1, glm::ivec3(0)))),
         m_inv_2h(glm::vec3(0.5 / volume.geometry.spacing)), m_sy(static_cast<std::size_t>(volume.geometry.dims.x)),
         m_sz(static_cast<std::size_t>(volume.geometry.dims.x) * volume.geometry.dims.y) {}
@@ -34,23 +34,25 @@ public:
     return u.x >= 0.0f && u.y >= 0.0f && u.z >= 0.0f && u.x <= m_hi.x && u.y <= m_hi.y && u.z <= m_hi.z;
   }
 
-  /// Trilinear value at u, which must be inside().
+  /// Trilinear value at u, which must be inside(), in data units.
   float value(glm::vec3 u) const {
     int x0, x1, y0, y1, z0, z1;
     float fx, fy, fz;
     trilinear_axis(u.x, m_dims.x, x0, x1, fx);
     trilinear_axis(u.y, m_dims.y, y0, y1, fy);
     trilinear_axis(u.z, m_dims.z, z0, z1, fz);
-    const float* p = m_data;
     const std::size_t r00 = y0 * m_sy + z0 * m_sz, r10 = y1 * m_sy + z0 * m_sz;
     const std::size_t r01 = y0 * m_sy + z1 * m_sz, r11 = y1 * m_sy + z1 * m_sz;
-    const float c00 = p[r00 + x0] + fx * (p[r00 + x1] - p[r00 + x0]);
-    const float c10 = p[r10 + x0] + fx * (p[r10 + x1] - p[r10 + x0]);
-    const float c01 = p[r01 + x0] + fx * (p[r01 + x1] - p[r01 + x0]);
-    const float c11 = p[r11 + x0] + fx * (p[r11 + x1] - p[r11 + x0]);
-    const float c0 = c00 + fy * (c10 - c00);
-    const float c1 = c01 + fy * (c11 - c01);
-    return c0 + fz * (c1 - c0);
+    return m_voxels->visit([&](const auto* p) {
+      const auto at = [&](std::size_t i) { return static_cast<float>(p[i]) * m_voxels->scale() + m_voxels->offset(); };
+      const float c00 = at(r00 + x0) + fx * (at(r00 + x1) - at(r00 + x0));
+      const float c10 = at(r10 + x0) + fx * (at(r10 + x1) - at(r10 + x0));
+      const float c01 = at(r01 + x0) + fx * (at(r01 + x1) - at(r01 + x0));
+      const float c11 = at(r11 + x0) + fx * (at(r11 + x1) - at(r11 + x0));
+      const float c0 = c00 + fy * (c10 - c00);
+      const float c1 = c01 + fy * (c11 - c01);
+      return c0 + fz * (c1 - c0);
+    });
   }
 
   /// Central differences in index space at u, neighbours clamped to the box, divided by
@@ -63,13 +65,13 @@ public:
            m_inv_2h;
   }
 
-  const float* data() const { return m_data; }
+  const VoxelBuffer& voxels() const { return *m_voxels; }
   glm::ivec3 dims() const { return m_dims; }
   glm::vec3 hi() const { return m_hi; }         ///< the last voxel centre on each axis
   glm::vec3 inv_2h() const { return m_inv_2h; } ///< 1 / (2·spacing)
 
 private:
-  const float* m_data;
+  const VoxelBuffer* m_voxels;
   glm::ivec3 m_dims;
   glm::vec3 m_hi;
   glm::vec3 m_inv_2h;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -30,7 +31,7 @@ Texture make_3d_texture(GLint internal_format, glm::ivec3 dims, GLenum format, c
 
 VolumeKey volume_key(const Volume& volume) {
   VolumeKey key;
-  key.data = volume.voxels.data();
+  key.data = volume.voxels.bytes();
   key.size = volume.voxels.size();
   key.dims = volume.geometry.dims;
   key.spacing = volume.geometry.spacing;
@@ -39,7 +40,8 @@ VolumeKey volume_key(const Volume& volume) {
   const std::size_t step = std::max<std::size_t>(1, n / 4096);
   for (std::size_t i = 0; i < n; i += step) {
     std::uint32_t bits = 0;
-    std::memcpy(&bits, &volume.voxels[i], sizeof bits);
+    const float v = volume.voxels.value(i);
+    std::memcpy(&bits, &v, sizeof bits);
     h = (h ^ bits) * 1099511628211ull;
   }
   key.hash = h;
@@ -62,7 +64,21 @@ void VolumeTextures::update(const Volume& volume) {
   m_bytes = 0;
   m_key = {};
   check_gl_allocation("before the volume upload");
-  m_values = make_3d_texture(GL_R32F, dims, GL_RED, volume.voxels.data());
+  const VoxelBuffer& voxels = volume.voxels;
+  const bool as_is = voxels.type() == VoxelType::float32 && voxels.scale() == 1.0f && voxels.offset() == 0.0f;
+  m_values = make_3d_texture(GL_R32F, dims, GL_RED, as_is ? voxels.bytes() : nullptr);
+  if (!as_is) { // data units, converted a slab of z-planes at a time (no float copy of the volume)
+    const std::size_t plane = static_cast<std::size_t>(dims.x) * dims.y;
+    const int planes =
+        static_cast<int>(std::max<std::size_t>(1, (std::size_t{4} << 20) / std::max<std::size_t>(plane, 1)));
+    std::vector<float> slab;
+    for (int z = 0; z < dims.z; z += planes) {
+      const int n = std::min(planes, dims.z - z);
+      slab.resize(plane * n);
+      for (std::size_t i = 0; i < slab.size(); ++i) slab[i] = voxels.value(z * plane + i);
+      glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, dims.x, dims.y, n, GL_RED, GL_FLOAT, slab.data());
+    }
+  }
   check_gl_allocation("volume upload");
   m_bytes = volume.voxels.size() * sizeof(float);
   m_dims = dims;
