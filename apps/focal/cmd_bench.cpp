@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/parallel.h>
+#include <focal/core/simd.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/renderer.h>
 
@@ -109,6 +110,7 @@ Action add_bench_command(CLI::App& app) {
                             {"width", scene.render.width},
                             {"height", scene.render.height},
                             {"threads", thread_count()},
+                            {"simd", simd_target()},
                             {"frames", options->frames},
                             {"R", scene.dof.rate},
                             {"grid", scene.dof.grid},
@@ -124,9 +126,9 @@ Action add_bench_command(CLI::App& app) {
       std::printf("%s\n", out.dump(2).c_str());
       return 0;
     }
-    std::printf("%s: %dx%d, backend %s, %d threads, %d frames per mode, R=%g, grid %d\n", input.c_str(),
+    std::printf("%s: %dx%d, backend %s, %d threads, SIMD %s, %d frames per mode, R=%g, grid %d\n", input.c_str(),
                 scene.render.width, scene.render.height, std::string(renderer->name()).c_str(), thread_count(),
-                options->frames, scene.dof.rate, scene.dof.grid);
+                simd_target().c_str(), options->frames, scene.dof.rate, scene.dof.grid);
     std::printf("%-11s %10s %10s %7s %9s %8s %14s\n", "mode", "median ms", "min ms", "fps", "vs no-DOF", "slices",
                 "samples/s");
     for (const auto& t : timings)

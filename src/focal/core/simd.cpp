@@ -11,11 +11,16 @@ namespace focal {
 
 namespace {
 
+// FOCAL_SIMD: unset / "1" / "on" (the best target), "0" / "off" / "scalar", or a target
+// to cap the kernels at ("avx2", "sse4": every better one is disabled), for comparisons.
 bool enabled_from_environment() {
   const char* value = std::getenv("FOCAL_SIMD");
   if (value == nullptr) return true;
   const std::string_view v(value);
-  return !(v == "0" || v == "off" || v == "scalar" || v == "false");
+  if (v == "0" || v == "off" || v == "scalar" || v == "false") return false;
+  if (v == "avx2") hwy::DisableTargets(HWY_AVX2 - 1); // the bits below a target are the better ones
+  if (v == "sse4") hwy::DisableTargets(HWY_SSE4 - 1);
+  return true;
 }
 
 std::atomic<bool>& enabled_flag() {

@@ -9,7 +9,8 @@
 
 namespace focal {
 
-/// Whether SIMD kernels are used (default: yes, unless FOCAL_SIMD=0 / off / scalar).
+/// Whether SIMD kernels are used (default: yes, unless FOCAL_SIMD=0 / off / scalar;
+/// FOCAL_SIMD=avx2 or sse4 caps the instruction set).
 bool simd_enabled();
 void set_simd_enabled(bool enabled);
 

@@ -38,22 +38,23 @@ HWY_INLINE V lerp(V a, V b, V t) { return hn::MulAdd(t, hn::Sub(b, a), a); }
 
 // The 8 corners (voxel offsets) and weights of trilinear fetches at u.
 struct Cell {
-  VI r[8]; // x0y0z0 x1y0z0 x0y1z0 x1y1z0 x0y0z1 x1y0z1 x0y1z1 x1y1z1
+  VI r[8];          // x0y0z0 x1y0z0 x0y1z0 x1y1z0 x0y0z1 x1y0z1 x0y1z1 x1y1z1
+  VI x0, y0, z0;    // the first voxel on each axis
+  VI x1, ys[2], zs[2]; // the second x voxel; the two rows (·sy) and planes (·sz)
   V fx, fy, fz;
 };
 
 HWY_INLINE Cell cell_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
   const DI di;
-  VI x0, x1, y0, y1, z0, z1;
+  VI y1, z1;
   Cell c;
-  axis(ux, a.nx, x0, x1, c.fx);
-  axis(uy, a.ny, y0, y1, c.fy);
-  axis(uz, a.nz, z0, z1, c.fz);
+  axis(ux, a.nx, c.x0, c.x1, c.fx);
+  axis(uy, a.ny, c.y0, y1, c.fy);
+  axis(uz, a.nz, c.z0, z1, c.fz);
   const VI sy = hn::Set(di, a.sy), sz = hn::Set(di, a.sz);
-  const VI r00 = hn::Add(hn::Mul(y0, sy), hn::Mul(z0, sz)), r10 = hn::Add(hn::Mul(y1, sy), hn::Mul(z0, sz));
-  const VI r01 = hn::Add(hn::Mul(y0, sy), hn::Mul(z1, sz)), r11 = hn::Add(hn::Mul(y1, sy), hn::Mul(z1, sz));
-  c.r[0] = hn::Add(r00, x0), c.r[1] = hn::Add(r00, x1), c.r[2] = hn::Add(r10, x0), c.r[3] = hn::Add(r10, x1);
-  c.r[4] = hn::Add(r01, x0), c.r[5] = hn::Add(r01, x1), c.r[6] = hn::Add(r11, x0), c.r[7] = hn::Add(r11, x1);
+  c.ys[0] = hn::Mul(c.y0, sy), c.ys[1] = hn::Mul(y1, sy), c.zs[0] = hn::Mul(c.z0, sz), c.zs[1] = hn::Mul(z1, sz);
+  for (int i = 0; i < 8; ++i)
+    c.r[i] = hn::Add(hn::Add(c.ys[(i >> 1) & 1], c.zs[i >> 2]), (i & 1) ? c.x1 : c.x0);
   return c;
 }
 
@@ -99,28 +100,49 @@ HWY_INLINE V interpolate(const Cell& c, const float* base, int stride, int offse
   return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
 }
 
-template <VoxelType T> HWY_INLINE V value_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
-  const Cell c = cell_at(a, ux, uy, uz);
-  V p[8];
+template <VoxelType T> HWY_INLINE void corners(const detail::ShadeSpanArgs& a, const Cell& c, V* p) {
   for (int i = 0; i < 8; ++i) p[i] = fetch<T>(a, c.r[i]);
-  return lerp8(p, c);
 }
 
-// Central differences of trilinear values, neighbours clamped to the box (VolumeSampler::gradient).
+// Central differences of trilinear values at u ± one voxel per axis, neighbours clamped to
+// the box (VolumeSampler::gradient), from the cell's corners `p` and 24 more voxels instead
+// of 48: at u + e_x the trilinear fetch reads voxels x0+1, x0+2 with the same weights, and
+// x0+1 is a corner already (clamping the indices to the box is clamping the position).
 template <VoxelType T>
-HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, V ux, V uy, V uz, V& gx, V& gy, V& gz) {
+HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& c, const V* p, V& gx, V& gy, V& gz) {
   const D d;
-  const V one = hn::Set(d, 1.0f), zero = hn::Zero(d);
-  const auto clamp = [&](V c, int axis_index) { return hn::Min(hn::Max(c, zero), hn::Set(d, a.hi[axis_index])); };
-  gx = hn::Mul(
-      hn::Sub(value_at<T>(a, clamp(hn::Add(ux, one), 0), uy, uz), value_at<T>(a, clamp(hn::Sub(ux, one), 0), uy, uz)),
-      hn::Set(d, a.inv_2h[0]));
-  gy = hn::Mul(
-      hn::Sub(value_at<T>(a, ux, clamp(hn::Add(uy, one), 1), uz), value_at<T>(a, ux, clamp(hn::Sub(uy, one), 1), uz)),
-      hn::Set(d, a.inv_2h[1]));
-  gz = hn::Mul(
-      hn::Sub(value_at<T>(a, ux, uy, clamp(hn::Add(uz, one), 2)), value_at<T>(a, ux, uy, clamp(hn::Sub(uz, one), 2))),
-      hn::Set(d, a.inv_2h[2]));
+  const DI di;
+  const VI zero = hn::Zero(di), one = hn::Set(di, 1), two = hn::Set(di, 2);
+  const auto below = [&](VI i0) { return hn::Max(hn::Sub(i0, one), zero); };
+  const auto above = [&](VI i0, int n) { return hn::Min(hn::Add(i0, two), hn::Set(di, n - 1)); };
+  const VI xm = below(c.x0), xp = above(c.x0, a.nx);
+  const VI ym = hn::Mul(below(c.y0), hn::Set(di, a.sy)), yp = hn::Mul(above(c.y0, a.ny), hn::Set(di, a.sy));
+  const VI zm = hn::Mul(below(c.z0), hn::Set(di, a.sz)), zp = hn::Mul(above(c.z0, a.nz), hn::Set(di, a.sz));
+  const auto at = [&](VI x, VI y, VI z) { return fetch<T>(a, hn::Add(hn::Add(y, z), x)); };
+  V row[4], minus_x[4], plus_x[4]; // rows y0z0 y1z0 y0z1 y1z1, lerped along x
+  for (int r = 0; r < 4; ++r) {
+    const VI y = c.ys[r & 1], z = c.zs[r >> 1];
+    row[r] = lerp(p[2 * r], p[2 * r + 1], c.fx);
+    minus_x[r] = lerp(at(xm, y, z), p[2 * r], c.fx);
+    plus_x[r] = lerp(p[2 * r + 1], at(xp, y, z), c.fx);
+  }
+  const auto yz = [&](const V* rows) { return lerp(lerp(rows[0], rows[1], c.fy), lerp(rows[2], rows[3], c.fy), c.fz); };
+  gx = hn::Mul(hn::Sub(yz(plus_x), yz(minus_x)), hn::Set(d, a.inv_2h[0]));
+  V below_y[2], above_y[2]; // rows y0−1 and y0+2 in planes z0, z1, lerped along x
+  for (int k = 0; k < 2; ++k) {
+    below_y[k] = lerp(at(c.x0, ym, c.zs[k]), at(c.x1, ym, c.zs[k]), c.fx);
+    above_y[k] = lerp(at(c.x0, yp, c.zs[k]), at(c.x1, yp, c.zs[k]), c.fx);
+  }
+  const V plus_y = lerp(lerp(row[1], above_y[0], c.fy), lerp(row[3], above_y[1], c.fy), c.fz);
+  const V minus_y = lerp(lerp(below_y[0], row[0], c.fy), lerp(below_y[1], row[2], c.fy), c.fz);
+  gy = hn::Mul(hn::Sub(plus_y, minus_y), hn::Set(d, a.inv_2h[1]));
+  const auto plane = [&](VI z) { // planes z0−1 and z0+2, bilinear in x, y
+    return lerp(lerp(at(c.x0, c.ys[0], z), at(c.x1, c.ys[0], z), c.fx),
+                lerp(at(c.x0, c.ys[1], z), at(c.x1, c.ys[1], z), c.fx), c.fy);
+  };
+  const V plus_z = lerp(lerp(row[2], row[3], c.fy), plane(zp), c.fz);
+  const V minus_z = lerp(plane(zm), lerp(row[0], row[1], c.fy), c.fz);
+  gz = hn::Mul(hn::Sub(plus_z, minus_z), hn::Set(d, a.inv_2h[2]));
 }
 
 // The TF table's bin pair and weight on one axis (TfLut::axis): NaN and out-of-range clamp.
@@ -206,7 +228,10 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
         continue;
       }
     }
-    V v = value_at<T>(a, ux, uy, uz);
+    const Cell cell = cell_at(a, ux, uy, uz);
+    V corner[8];
+    corners<T>(a, cell, corner);
+    V v = lerp8(corner, cell);
     m = hn::And(m, hn::IsFinite(v));
     v = hn::IfThenElseZero(m, v); // NaN/Inf data: transparent, and no NaN reaches an index
     VI v0, v1;
@@ -225,11 +250,10 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     if (needs_gradient) {
       V ix, iy, iz;
       if (a.gradients != nullptr) {
-        const Cell c = cell_at(a, ux, uy, uz);
-        ix = interpolate(c, a.gradients, 3, 0), iy = interpolate(c, a.gradients, 3, 1);
-        iz = interpolate(c, a.gradients, 3, 2);
+        ix = interpolate(cell, a.gradients, 3, 0), iy = interpolate(cell, a.gradients, 3, 1);
+        iz = interpolate(cell, a.gradients, 3, 2);
       } else {
-        gradient_on_the_fly<T>(a, ux, uy, uz, ix, iy, iz);
+        gradient_on_the_fly<T>(a, cell, corner, ix, iy, iz);
       }
       const float* t = a.to_world;
       gx = hn::MulAdd(hn::Set(d, t[0]), ix, hn::MulAdd(hn::Set(d, t[1]), iy, hn::Mul(hn::Set(d, t[2]), iz)));
