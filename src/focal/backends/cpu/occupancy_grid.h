@@ -17,7 +17,8 @@ namespace focal::cpu {
 /// voxels [c·k_cell, c·k_cell + k_cell] on each axis (one voxel of overlap).
 class MinMaxGrid {
 public:
-  static constexpr int k_cell = 8;
+  static constexpr int k_cell_shift = 3;
+  static constexpr int k_cell = 1 << k_cell_shift;
   MinMaxGrid() = default;
   explicit MinMaxGrid(const Volume& volume);
   bool computed_from(const Volume& volume) const;

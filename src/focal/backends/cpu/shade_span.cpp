@@ -86,18 +86,21 @@ template <VoxelType T> HWY_INLINE V fetch(const detail::ShadeSpanArgs& a, VI r) 
   return hn::MulAdd(v, hn::Set(d, a.voxel_scale), hn::Set(d, a.voxel_offset));
 }
 
-// Trilinear interpolation of the precomputed gradients' component `offset` over a cell.
-HWY_INLINE V interpolate(const Cell& c, const float* base, int stride, int offset) {
+// Trilinear interpolation of the packed precomputed gradients (GradientField): one 32-bit
+// word per corner holds the three 10-bit components.
+HWY_INLINE void precomputed_gradient(const detail::ShadeSpanArgs& a, const Cell& c, V& gx, V& gy, V& gz) {
   const D d;
   const DI di;
-  V p[8];
+  V x[8], y[8], z[8];
   for (int i = 0; i < 8; ++i) {
-    const VI idx = stride == 1 ? c.r[i] : hn::Add(hn::Mul(c.r[i], hn::Set(di, stride)), hn::Set(di, offset));
-    p[i] = hn::GatherIndex(d, base, idx);
+    const VI w = hn::GatherIndex(di, a.gradients, c.r[i]);
+    x[i] = hn::ConvertTo(d, hn::ShiftRight<22>(hn::ShiftLeft<22>(w)));
+    y[i] = hn::ConvertTo(d, hn::ShiftRight<22>(hn::ShiftLeft<12>(w)));
+    z[i] = hn::ConvertTo(d, hn::ShiftRight<22>(hn::ShiftLeft<2>(w)));
   }
-  const V c00 = lerp(p[0], p[1], c.fx), c10 = lerp(p[2], p[3], c.fx);
-  const V c01 = lerp(p[4], p[5], c.fx), c11 = lerp(p[6], p[7], c.fx);
-  return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
+  gx = hn::Mul(lerp8(x, c), hn::Set(d, a.gradient_step[0]));
+  gy = hn::Mul(lerp8(y, c), hn::Set(d, a.gradient_step[1]));
+  gz = hn::Mul(lerp8(z, c), hn::Set(d, a.gradient_step[2]));
 }
 
 template <VoxelType T> HWY_INLINE void corners(const detail::ShadeSpanArgs& a, const Cell& c, V* p) {
@@ -215,7 +218,7 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     ux = hn::IfThenElseZero(m, ux), uy = hn::IfThenElseZero(m, uy), uz = hn::IfThenElseZero(m, uz);
     if (a.occupancy != nullptr) {
       const auto cell_axis = [&](V u, int cells) {
-        return hn::Min(hn::ShiftRight<3>(hn::ConvertTo(di, u)), hn::Set(di, cells - 1)); // k_cell = 8
+        return hn::Min(hn::ShiftRight<MinMaxGrid::k_cell_shift>(hn::ConvertTo(di, u)), hn::Set(di, cells - 1));
       };
       const VI cell = hn::Add(
           hn::Mul(hn::Add(hn::Mul(cell_axis(uz, a.cells[2]), hn::Set(di, a.cells[1])), cell_axis(uy, a.cells[1])),
@@ -250,8 +253,7 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     if (needs_gradient) {
       V ix, iy, iz;
       if (a.gradients != nullptr) {
-        ix = interpolate(cell, a.gradients, 3, 0), iy = interpolate(cell, a.gradients, 3, 1);
-        iz = interpolate(cell, a.gradients, 3, 2);
+        precomputed_gradient(a, cell, ix, iy, iz);
       } else {
         gradient_on_the_fly<T>(a, cell, corner, ix, iy, iz);
       }
@@ -386,7 +388,10 @@ bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1,
   a.value_bins = lut.value_bins, a.gradient_bins = lut.gradient_bins;
   a.value_min = static_cast<float>(lut.value_min), a.value_scale = lut.value_scale;
   a.gradient_scale = lut.gradient_scale;
-  a.gradients = shader.precomputed() != nullptr ? shader.precomputed()->data() : nullptr;
+  if (const GradientField* g = shader.precomputed(); g != nullptr) {
+    a.gradients = g->data();
+    for (int k = 0; k < 3; ++k) a.gradient_step[k] = g->step()[k];
+  }
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 3; ++col)
       a.to_world[row * 3 + col] = static_cast<float>(shader.gradient_to_world()[col][row]);

@@ -35,7 +35,8 @@ struct ShadeSpanArgs {
   const float* lut;                ///< RGBA per bin, value fastest
   int value_bins, gradient_bins;   ///< gradient_bins > 1: 2D TF
   float value_min, value_scale, gradient_scale;
-  const float* gradients; ///< precomputed xyz per voxel, or nullptr (on the fly)
+  const std::int32_t* gradients; ///< precomputed, packed (GradientField), or nullptr (on the fly)
+  float gradient_step[3];        ///< GradientField::step()
   float to_world[9];      ///< index gradient → world, row major
   float min_gradient, inv_reference_length;
   bool phong;
