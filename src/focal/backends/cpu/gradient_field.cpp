@@ -72,7 +72,8 @@ GradientField::GradientField(const Volume& volume)
     for (int c = 0; c < 3; ++c) {
       // NaN/Inf differences (from NaN/Inf voxels) pack as 0: no normal, as on the fly
       const float level = std::isfinite(g[c]) ? std::round(g[c] * inv_step[c]) : 0.0f;
-      const int q = static_cast<int>(std::clamp(level, -static_cast<float>(k_max_level), static_cast<float>(k_max_level)));
+      const int q =
+          static_cast<int>(std::clamp(level, -static_cast<float>(k_max_level), static_cast<float>(k_max_level)));
       w |= (static_cast<std::uint32_t>(q) & 0x3FFu) << (10 * c);
     }
     m_data[i] = static_cast<std::int32_t>(w);

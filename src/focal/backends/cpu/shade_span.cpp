@@ -38,8 +38,8 @@ HWY_INLINE V lerp(V a, V b, V t) { return hn::MulAdd(t, hn::Sub(b, a), a); }
 
 // The 8 corners (voxel offsets) and weights of trilinear fetches at u.
 struct Cell {
-  VI r[8];          // x0y0z0 x1y0z0 x0y1z0 x1y1z0 x0y0z1 x1y0z1 x0y1z1 x1y1z1
-  VI x0, y0, z0;    // the first voxel on each axis
+  VI r[8];             // x0y0z0 x1y0z0 x0y1z0 x1y1z0 x0y0z1 x1y0z1 x0y1z1 x1y1z1
+  VI x0, y0, z0;       // the first voxel on each axis
   VI x1, ys[2], zs[2]; // the second x voxel; the two rows (·sy) and planes (·sz)
   V fx, fy, fz;
 };
@@ -53,8 +53,7 @@ HWY_INLINE Cell cell_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
   axis(uz, a.nz, c.z0, z1, c.fz);
   const VI sy = hn::Set(di, a.sy), sz = hn::Set(di, a.sz);
   c.ys[0] = hn::Mul(c.y0, sy), c.ys[1] = hn::Mul(y1, sy), c.zs[0] = hn::Mul(c.z0, sz), c.zs[1] = hn::Mul(z1, sz);
-  for (int i = 0; i < 8; ++i)
-    c.r[i] = hn::Add(hn::Add(c.ys[(i >> 1) & 1], c.zs[i >> 2]), (i & 1) ? c.x1 : c.x0);
+  for (int i = 0; i < 8; ++i) c.r[i] = hn::Add(hn::Add(c.ys[(i >> 1) & 1], c.zs[i >> 2]), (i & 1) ? c.x1 : c.x0);
   return c;
 }
 

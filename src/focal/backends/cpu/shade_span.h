@@ -37,7 +37,7 @@ struct ShadeSpanArgs {
   float value_min, value_scale, gradient_scale;
   const std::int32_t* gradients; ///< precomputed, packed (GradientField), or nullptr (on the fly)
   float gradient_step[3];        ///< GradientField::step()
-  float to_world[9];      ///< index gradient → world, row major
+  float to_world[9];             ///< index gradient → world, row major
   float min_gradient, inv_reference_length;
   bool phong;
   float ambient, diffuse, specular, shininess;

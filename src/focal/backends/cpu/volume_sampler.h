@@ -101,7 +101,9 @@ public:
   glm::vec3 step() const { return m_step; }
   /// One packed voxel's components in levels.
   static glm::ivec3 unpack(std::int32_t w) {
-    const auto field = [w](int shift) { return static_cast<std::int32_t>(static_cast<std::uint32_t>(w) << (22 - shift)) >> 22; };
+    const auto field = [w](int shift) {
+      return static_cast<std::int32_t>(static_cast<std::uint32_t>(w) << (22 - shift)) >> 22;
+    };
     return {field(0), field(10), field(20)};
   }
 
