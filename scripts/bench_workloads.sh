@@ -90,7 +90,7 @@ def find(obj, *keys):
         if isinstance(obj, dict) and k in obj: return obj[k]
     return None
 print(f"{'workload':<12} {'volume':<16} {'slices':>6} {'no-DOF ms':>9} {'fps':>6} {'paper ms':>8} {'x':>5}"
-      f" {'calib ms':>8} {'x':>5} {'Msamples/s':>10} {'RSS MiB':>8} {'vol MiB':>8} {'RSS-vol':>8}")
+      f" {'calib ms':>8} {'x':>5} {'Msamples/s':>10} {'RSS MiB':>8} {'vol MiB':>8} {'RSS-vol':>8} {'SIMD':>6}")
 for n in names:
     b = json.load(open(f"{work}/{n}.json"))
     info = json.load(open(f"{work}/{n}.info.json"))
@@ -98,12 +98,13 @@ for n in names:
     voxels = dims[0] * dims[1] * dims[2]
     m = {x["mode"]: x for x in b["modes"]}
     rss = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", open(f"{work}/{n}.time").read()).group(1)) / 1024
-    vol = voxels * 4 / 2**20  # focal holds float32 voxels
+    # the volume's own bytes: focal holds the voxels as stored (VoxelBuffer)
+    vol = (info.get("memory_bytes") or info.get("stored_bytes") or voxels * 4) / 2**20
     nd, pa, ca = m["no_dof"], m["paper"], m["calibrated"]
     print(f"{n:<12} {'x'.join(map(str, dims)):<16} {nd['slices']:>6.0f} {nd['median_ms']:>9.1f} {nd['fps']:>6.2f}"
           f" {pa['median_ms']:>8.1f} {pa['ratio_to_no_dof']:>5.2f} {ca['median_ms']:>8.1f} {ca['ratio_to_no_dof']:>5.2f}"
-          f" {nd['samples_per_second']/1e6:>10.1f} {rss:>8.0f} {vol:>8.0f} {rss-vol:>8.0f}")
+          f" {nd['samples_per_second']/1e6:>10.1f} {rss:>8.0f} {vol:>8.0f} {rss-vol:>8.0f} {b.get('simd', '?'):>6}")
 print(f"(median of the frames; x = ratio to no-DOF; samples/s = pixels x slices / no-DOF median; "
-      f"RSS = peak of the whole `focal bench` process; vol = dims x 4 B float32; threads {b['threads']}, "
+      f"RSS = peak of the whole `focal bench` process; vol = the voxels' own bytes (as stored); threads {b['threads']}, "
       f"{b['width']}x{b['height']})")
 PY
