@@ -89,7 +89,7 @@ void shade_simd(const SampleShader& s, const std::vector<glm::vec3>& pos, glm::v
   walk.dir0 = -to_light; // the same light direction for every pixel
   for (std::size_t r = 0; r < pos.size(); r += k_row) {
     walk.u0 = pos[r];
-    cpu::shade_span(s, walk, 0, k_row, segs.data(), nullptr, 0.0f, &out[r]);
+    cpu::shade_span(s, walk, 0, k_row, segs.data(), {}, &out[r]);
   }
 }
 struct Variant {

@@ -102,11 +102,11 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
       }
       const int x0 = static_cast<int>(rng() % static_cast<unsigned>(width));
       const int x1 = x0 + 1 + static_cast<int>(rng() % static_cast<unsigned>(width - x0));
-      const float* skip = k % 2 == 0 ? &acc[x0].a : nullptr;
+      const cpu::SkipTest skip{k % 2 == 0 ? &acc[x0].a : nullptr, 4, 0.99f};
       set_simd_enabled(true);
-      const bool any_simd = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, 0.99f, simd.data());
+      const bool any_simd = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, simd.data());
       set_simd_enabled(false);
-      const bool any_scalar = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, 0.99f, scalar.data());
+      const bool any_scalar = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, scalar.data());
       for (int i = 0; i < x1 - x0; ++i) {
         ++compared;
         visible += scalar[i].a > 0.0f;

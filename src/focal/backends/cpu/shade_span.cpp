@@ -177,8 +177,8 @@ HWY_INLINE V pow01(V x, V y) {
 }
 
 template <VoxelType T>
-void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_alpha,
-                      float skip_threshold, float* out, bool* any_visible) {
+void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
+                      int skip_stride, float skip_threshold, float* out, bool* any_visible) {
   const D d;
   const DI di;
   const int lanes = static_cast<int>(hn::Lanes(d));
@@ -200,9 +200,9 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     m = hn::And(m, hn::And(hn::Le(ux, hn::Set(d, a.hi[0])),
                            hn::And(hn::Le(uy, hn::Set(d, a.hi[1])), hn::Le(uz, hn::Set(d, a.hi[2])))));
     const VI lane_index = hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Iota(di, i));
-    if (skip_alpha != nullptr) {
-      const V acc_alpha = hn::GatherIndex(d, skip_alpha, hn::Mul(lane_index, hn::Set(di, 4)));
-      m = hn::And(m, hn::Lt(acc_alpha, hn::Set(d, skip_threshold)));
+    if (skip_values != nullptr) {
+      const V skip = hn::GatherIndex(d, skip_values, hn::Mul(lane_index, hn::Set(di, skip_stride)));
+      m = hn::And(m, hn::Lt(skip, hn::Set(d, skip_threshold)));
     }
     const auto finish_zero = [&] {
       for (int k = 0; k < 4 * n; ++k) dst[k] = 0.0f;
@@ -324,18 +324,23 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
   *any_visible = any;
 }
 
-void ShadeSpan(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_alpha,
+void ShadeSpan(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values, int skip_stride,
                float skip_threshold, float* out, bool* any_visible) {
   switch (a.voxel_type) {
   case VoxelType::uint8:
-    return shade_span_typed<VoxelType::uint8>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
+    return shade_span_typed<VoxelType::uint8>(a, count, seg, skip_values, skip_stride, skip_threshold, out,
+                                              any_visible);
   case VoxelType::int8:
-    return shade_span_typed<VoxelType::int8>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
+    return shade_span_typed<VoxelType::int8>(a, count, seg, skip_values, skip_stride, skip_threshold, out, any_visible);
   case VoxelType::uint16:
-    return shade_span_typed<VoxelType::uint16>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
+    return shade_span_typed<VoxelType::uint16>(a, count, seg, skip_values, skip_stride, skip_threshold, out,
+                                               any_visible);
   case VoxelType::int16:
-    return shade_span_typed<VoxelType::int16>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
-  default: return shade_span_typed<VoxelType::float32>(a, count, seg, skip_alpha, skip_threshold, out, any_visible);
+    return shade_span_typed<VoxelType::int16>(a, count, seg, skip_values, skip_stride, skip_threshold, out,
+                                              any_visible);
+  default:
+    return shade_span_typed<VoxelType::float32>(a, count, seg, skip_values, skip_stride, skip_threshold, out,
+                                                any_visible);
   }
 }
 
@@ -350,8 +355,8 @@ namespace focal::cpu {
 
 HWY_EXPORT(ShadeSpan);
 
-bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
-                const float* skip_alpha, float skip_threshold, glm::vec4* out) {
+bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip,
+                glm::vec4* out) {
   if (x1 <= x0) return false;
   const VolumeSampler& sampler = shader.sampler();
   const glm::ivec3 dims = sampler.dims();
@@ -361,7 +366,7 @@ bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1,
     bool any = false;
     for (int x = x0; x < x1; ++x) {
       const int i = x - x0;
-      if (skip_alpha != nullptr && skip_alpha[4 * i] >= skip_threshold) {
+      if (skip.values != nullptr && skip.values[static_cast<std::ptrdiff_t>(skip.stride) * i] >= skip.threshold) {
         out[i] = glm::vec4(0.0f);
         continue;
       }
@@ -402,7 +407,7 @@ bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1,
   for (int k = 0; k < 3; ++k)
     a.u0[k] = walk.u0[k], a.du[k] = walk.du[k], a.dir0[k] = walk.dir0[k], a.ddir[k] = walk.ddir[k];
   bool any = false;
-  HWY_DYNAMIC_DISPATCH(ShadeSpan)(a, x1 - x0, seg, skip_alpha, skip_threshold, &out->x, &any);
+  HWY_DYNAMIC_DISPATCH(ShadeSpan)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, &any);
   return any;
 }
 

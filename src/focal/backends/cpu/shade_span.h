@@ -12,13 +12,20 @@
 
 namespace focal::cpu {
 
+/// Which pixels of a span need no sample: pixel x0 + i is skipped (sample zero) where
+/// values[stride·i] ≥ threshold — e.g. the accumulated α of an RGBA row (stride 4) for early
+/// termination. No values: nothing is skipped.
+struct SkipTest {
+  const float* values = nullptr;
+  int stride = 4;
+  float threshold = 0.0f;
+};
+
 /// Shades pixels [x0, x1) of the slice row `walk`: out[i] is the premultiplied sample of
-/// pixel x0 + i, zero when transparent. seg[i] is that pixel's segment length. When
-/// `skip_alpha` is set, pixel x0 + i is skipped (sample zero) where skip_alpha[4·i] ≥
-/// `skip_threshold` (the accumulated opacity of an RGBA row: early termination).
+/// pixel x0 + i, zero when transparent or skipped. seg[i] is that pixel's segment length.
 /// Returns false when every sample is zero.
-bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
-                const float* skip_alpha, float skip_threshold, glm::vec4* out);
+bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip,
+                glm::vec4* out);
 
 namespace detail {
 

@@ -102,8 +102,8 @@ void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& f
         thread_local std::vector<glm::vec4> span;
         span.resize(static_cast<std::size_t>(s1 - s0));
         const RowWalk walk(view, geometry, depth, y);
-        any_sample = shade_span(shader, walk, s0, s1, &seg[static_cast<std::size_t>(y) * view.width + s0], nullptr,
-                                0.0f, span.data());
+        any_sample =
+            shade_span(shader, walk, s0, s1, &seg[static_cast<std::size_t>(y) * view.width + s0], {}, span.data());
         samples_row = span.data() - s0;
       }
       glm::vec4* out = &buffer.pixels[static_cast<std::size_t>(y) * view.width];
@@ -164,7 +164,8 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
         if (x0 >= x1) continue;
         const RowWalk walk(view, geometry, frame.plan.depths[k], y);
         // terminated pixels (α ≥ 0.99) get a zero sample, so they stay as they are
-        if (!shade_span(shader, walk, x0, x1, seg + x0, &row[x0].a, k_early_termination_alpha, span.data())) continue;
+        if (!shade_span(shader, walk, x0, x1, seg + x0, {&row[x0].a, 4, k_early_termination_alpha}, span.data()))
+          continue;
         for (int x = x0; x < x1; ++x) {
           const glm::vec4& s = span[static_cast<std::size_t>(x - x0)];
           if (s.a > 0.0f) row[x] += (1.0f - row[x].a) * s; // A ← A + (1 − A.α)·S
