@@ -117,7 +117,9 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
                            scalar[i].a)
             << rc.description;
       }
-      if (any_scalar) EXPECT_TRUE(any_simd) << "case " << c;
+      if (any_scalar) {
+        EXPECT_TRUE(any_simd) << "case " << c;
+      }
     }
   }
   // the comparison must have covered real samples, not only transparent ones
