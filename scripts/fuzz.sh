@@ -19,6 +19,10 @@ fi
 configure_log=$(cmake --preset fuzz 2>&1) || { echo "$configure_log"; exit 1; }
 cmake --build --preset fuzz
 
+# Leaks inside ITK that focal cannot prevent (each documented in fuzz/lsan.supp and
+# docs/robustness.md); any other leak is still a finding.
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+
 known=" ${FOCAL_FUZZ_KNOWN-dicom} "
 work=build/fuzz/run
 mkdir -p "$work"

@@ -159,6 +159,25 @@ TEST(MetaImageReader, RejectsMissingDataFile) {
   test::expect_error([&] { read_volume(path.string()); }, "d.raw not found");
 }
 
+// fuzz_metaimage: "ElementDataFile =\r\r LOCAL" is LOCAL after trimming, but MetaIO keeps
+// the CRs, takes it for a file name and leaks the stream it fails to open.
+TEST(MetaImageReader, RejectsControlCharactersInHeader) {
+  const auto path = test::temp_dir("meta") / "cr.mha";
+  test::write_file(path, "ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementType = MET_UCHAR\n"
+                         "ElementDataFile =\r\r LOCAL\n" +
+                             std::string(24, '\0'));
+  test::expect_error([&] { read_volume_info(path.string()); },
+                     "cr.mha:5: control character 0x0D in the header (expected a text line \"Key = Value\")");
+}
+
+TEST(MetaImageReader, ReadsCrlfHeader) {
+  const auto path = test::temp_dir("meta") / "crlf.mha";
+  test::write_file(path, "ObjectType = Image\r\nNDims = 3\r\nDimSize = 4 3 2\r\nElementType = MET_UCHAR\r\n"
+                         "ElementDataFile = LOCAL\r\n" +
+                             std::string(24, '\1'));
+  EXPECT_EQ(read_volume(path.string()).dims(), glm::ivec3(4, 3, 2));
+}
+
 TEST(MetaImageReader, RejectsCorruptCompressedData) {
   const auto dir = test::temp_dir("meta");
   test::write_file(dir / "d.zraw", std::string(200, 'x'));

@@ -283,6 +283,44 @@ TEST(NiftiReader, RejectsNaNPixdim) {
       "spacing of axis 2 is nan");
 }
 
+// fuzz_nifti: ITK's NiftiImageIO takes the SVD of the sform/qform in single precision and
+// never returns when a value overflows there (an sform offset of 3e38 is finite in float).
+// read_volume_info does not reach ITK, so without the check this test fails instead of hanging.
+TEST(NiftiReader, RejectsHugeSformValuesBeforeItk) {
+  for (int version : {1, 2}) {
+    SCOPED_TRACE(version);
+    NiftiSpec s{.version = version, .sform_code = 1};
+    s.srow[2][3] = 3e38;
+    test::expect_error([&] { read_volume_info(write_nifti(test::temp_dir("nifti"), "hugesrow", s).string()); },
+                       "hugesrow.nii:srow_z: srow_z[3] = 3e+38 (expected a finite value with magnitude <= 1e9)");
+  }
+}
+
+TEST(NiftiReader, RejectsHugeQformAndPixdimValues) {
+  test::expect_error(
+      [&] {
+        read_volume_info(
+            write_nifti(test::temp_dir("nifti"), "hugeq", {.qform_code = 1, .qoffset = {0, -2e38, 0}}).string());
+      },
+      "hugeq.nii:qoffset_y: qoffset_y = -2e+38");
+  // pixdim enters nifti1_io's qform matrix even when the sform is used.
+  test::expect_error(
+      [&] {
+        read_volume_info(
+            write_nifti(test::temp_dir("nifti"), "hugepd", {.pixdim = {1, 1e30, 1}, .sform_code = 1}).string());
+      },
+      "hugepd.nii:pixdim: pixdim[2] = 1e+30");
+}
+
+TEST(NiftiReader, RejectsUnknownXformCode) {
+  test::expect_error(
+      [&] { read_volume_info(write_nifti(test::temp_dir("nifti"), "code", {.qform_code = 8224}).string()); },
+      "code.nii:qform_code: 8224 (expected 0..5");
+  test::expect_error(
+      [&] { read_volume_info(write_nifti(test::temp_dir("nifti"), "code", {.sform_code = -1}).string()); },
+      "code.nii:sform_code: -1 (expected 0..5");
+}
+
 TEST(NiftiReader, RejectsMissingImageFile) {
   const auto hdr = write_nifti(test::temp_dir("nifti"), "lonely", {.pair = true});
   std::filesystem::remove(std::filesystem::path(hdr).replace_extension(".img"));

@@ -183,6 +183,17 @@ TEST(NrrdReader, RejectsMisspeltField) {
                      "unknown field \"spacnigs\"");
 }
 
+// fuzz_nrrd / fuzz_nhdr: ITK's NrrdIO (Teem) refuses a repeated field and leaks its
+// parse state doing so; focal refuses it first, aliases ("datafile") included.
+TEST(NrrdReader, RejectsRepeatedField) {
+  NrrdSpec s{.extra = "encoding: gzip\n"};
+  test::expect_error([&] { read_volume_info(write_nrrd(test::temp_dir("nrrd"), "twice", s).string()); },
+                     "twice.nrrd:9: field \"encoding\" is repeated (first given on line 7");
+  NrrdSpec d{.detached = true, .extra = "datafile: other.raw\n"};
+  test::expect_error([&] { read_volume_info(write_nrrd(test::temp_dir("nrrd"), "alias", d).string()); },
+                     "alias.nhdr:10: field \"data file\" is repeated (first given on line 9");
+}
+
 TEST(NrrdReader, RejectsNaNSpacing) {
   NrrdSpec s{.geometry = "spacings: 1 nan 1"};
   test::expect_error([&] { read_volume(write_nrrd(test::temp_dir("nrrd"), "nan", s).string()); },

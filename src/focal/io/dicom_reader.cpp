@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -45,6 +46,38 @@ struct Series {
   VoxelType read_type = VoxelType::float32; ///< type GDCMImageIO::Read writes (after rescale)
   int slice_depth = 1;                      ///< frames per file (1 for a classic series)
 };
+
+/// The VR (or "US/SS") of the image attributes GDCM reads through gdcm::Attribute; empty
+/// for other tags.
+std::string_view image_attribute_vr(std::uint32_t tag) {
+  switch (tag) {
+  case 0x00180050:              // SliceThickness
+  case 0x00180088:              // SpacingBetweenSlices
+  case 0x00200032:              // ImagePositionPatient
+  case 0x00200037:              // ImageOrientationPatient
+  case 0x00280030:              // PixelSpacing
+  case 0x00281050:              // WindowCenter
+  case 0x00281051:              // WindowWidth
+  case 0x00281052:              // RescaleIntercept
+  case 0x00281053: return "DS"; // RescaleSlope
+  case 0x00280002:              // SamplesPerPixel
+  case 0x00280006:              // PlanarConfiguration
+  case 0x00280010:              // Rows
+  case 0x00280011:              // Columns
+  case 0x00280100:              // BitsAllocated
+  case 0x00280101:              // BitsStored
+  case 0x00280102:              // HighBit
+  case 0x00280103: return "US"; // PixelRepresentation
+  case 0x00280004: return "CS"; // PhotometricInterpretation
+  case 0x00280008:              // NumberOfFrames
+  case 0x00280034: return "IS"; // PixelAspectRatio
+  case 0x00281054: return "LO"; // RescaleType
+  case 0x00281101:              // palette colour lookup table descriptors
+  case 0x00281102:
+  case 0x00281103: return "US/SS";
+  default: return {};
+  }
+}
 
 /// GDCM allocates each data element's declared length before reading it, so a 100-byte
 /// file claiming a 4 GB element allocates 4 GB (found by fuzz_dicom, docs/robustness.md).
@@ -84,6 +117,10 @@ void check_element_lengths(const std::string& file, const std::string& source) {
   constexpr std::uintmax_t open_end = UINTMAX_MAX;
   std::vector<Frame> frames{{Kind::dataset, size}};
   bool dataset_seen = false;
+  // File meta group length (0002,0000): where the meta information ends (PS3.10 §7.1); GDCM
+  // switches to the data set's transfer syntax there, so the meta elements must end exactly
+  // at that byte.
+  std::optional<std::uintmax_t> meta_end;
   const auto pop_until = [&](Kind kind) {
     while (frames.size() > 1) {
       const Kind k = frames.back().kind;
@@ -97,6 +134,10 @@ void check_element_lengths(const std::string& file, const std::string& source) {
     const bool le = meta || little, ex = meta || explicit_vr;
     const unsigned group = u16(b, le), element = u16(b + 2, le);
     const std::string tag = fmt::format("({:04X},{:04X})", group, element);
+    if (!meta && !dataset_seen && meta_end && offset != *meta_end)
+      throw InputError(source, "(0002,0000)",
+                       fmt::format("the file meta information ends at byte {} but its group length says {} in {}",
+                                   offset, *meta_end, file));
     offset += 8;
     if (group == 0xFFFE) { // items and delimiters: 4-byte length, no VR
       const std::uint32_t length = u32(b + 4, le);
@@ -128,12 +169,18 @@ void check_element_lengths(const std::string& file, const std::string& source) {
       static constexpr std::string_view long_vrs[] = {"OB", "OD", "OF", "OL", "OV", "OW", "SQ",
                                                       "SV", "UC", "UN", "UR", "UT", "UV"};
       const std::string_view vr(reinterpret_cast<const char*>(b) + 4, 2);
+      // GDCM reads the image attributes with gdcm::Attribute, which asserts that the
+      // element's VR is the dictionary's (found by fuzz_dicom: (0028,0006) as CS).
+      if (const std::string_view expected = image_attribute_vr(std::uint32_t{group} << 16 | element);
+          !expected.empty() && expected.find(vr) == std::string_view::npos)
+        throw InputError(source, tag, fmt::format("value representation {} (expected {}) in {}", vr, expected, file));
       sequence = vr == "SQ";
       long_form = std::find(std::begin(long_vrs), std::end(long_vrs), vr) != std::end(long_vrs);
       if (!long_form && std::find(std::begin(short_vrs), std::end(short_vrs), vr) == std::end(short_vrs))
         throw InputError(source, tag, fmt::format("invalid value representation in {}", file));
       if (long_form) {
-        if (offset + 4 > size || !read_at(offset, b + 8, 4)) break;
+        if (offset + 4 > size || !read_at(offset, b + 8, 4))
+          throw InputError(source, tag, fmt::format("{} ends inside the header of this data element", file));
         length = u32(b + 8, le);
         offset += 4;
       } else {
@@ -150,6 +197,32 @@ void check_element_lengths(const std::string& file, const std::string& source) {
       throw InputError(
           source, tag,
           fmt::format("data element claims {} bytes but {} has only {} left", length, file, size - offset));
+    if (meta && frames.size() == 1) {
+      if (element == 0x0000) {
+        if (!ex || std::string_view(reinterpret_cast<const char*>(b) + 4, 2) != "UL" || length != 4 ||
+            !read_at(offset, b + 8, 4))
+          throw InputError(source, tag, fmt::format("file meta group length is not a 4-byte UL in {}", file));
+        const std::uint32_t group_length = u32(b + 8, true);
+        if (group_length > size - offset - 4)
+          throw InputError(source, tag,
+                           fmt::format("file meta group length {} but {} has only {} bytes after it", group_length,
+                                       file, size - offset - 4));
+        meta_end = offset + 4 + group_length;
+      } else if (meta_end && offset + length > *meta_end) {
+        throw InputError(source, tag,
+                         fmt::format("file meta element ends at byte {}, past the end of the file meta information "
+                                     "at byte {} given by (0002,0000) in {}",
+                                     offset + length, *meta_end, file));
+      }
+    }
+    if (group == 0x0028 && element == 0x0002) { // SamplesPerPixel, in any (icon) image
+      // GDCM's PixelFormat::SetSamplesPerPixel asserts spp <= 4 (found by fuzz_dicom).
+      if (length != 2 || !read_at(offset, b + 8, 2))
+        throw InputError(source, tag, fmt::format("SamplesPerPixel is not a 2-byte US in {}", file));
+      const unsigned samples = u16(b + 8, le);
+      if (samples != 1 && samples != 3 && samples != 4)
+        throw InputError(source, tag, fmt::format("SamplesPerPixel {} (expected 1, 3 or 4) in {}", samples, file));
+    }
     if (meta && element == 0x0010) { // transfer syntax of the dataset
       std::string syntax(length, '\0');
       if (!read_at(offset, reinterpret_cast<unsigned char*>(syntax.data()), length)) break;
@@ -162,6 +235,18 @@ void check_element_lengths(const std::string& file, const std::string& source) {
       frames.push_back({Kind::sequence, offset + length}); // a defined-length sequence: walk into its items
     else
       offset += length;
+  }
+  // A partial data element header at the end (1..7 bytes): GDCM fails to read its VR, retries
+  // the data set as VR16 explicit and asserts ("Should not happen", found by fuzz_dicom).
+  if (offset < size) {
+    std::string where = "data set";
+    if (size - offset >= 4 && read_at(offset, b, 4)) {
+      const bool le = u16(b, true) == 0x0002 || little;
+      where = fmt::format("({:04X},{:04X})", u16(b, le), u16(b + 2, le));
+    }
+    throw InputError(source, where,
+                     fmt::format("{} ends inside a data element header: {} bytes after byte {} (a header needs 8)",
+                                 file, size - offset, offset));
   }
   // GDCM asserts on a file that ends inside or right after its meta information.
   if (!dataset_seen) throw InputError(source, file + " holds no data set after its file meta information");

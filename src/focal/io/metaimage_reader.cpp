@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -64,6 +65,20 @@ MetaHeader parse_meta_header(const std::string& path) {
   while (std::getline(in, line)) {
     ++number;
     if (number > 10000) throw InputError(path, std::to_string(number), "header longer than 10000 lines");
+    // Header lines are text. MetaIO skips blanks differently from trim() here (it keeps a
+    // leading CR: "ElementDataFile =\r LOCAL" names a data file for MetaIO, whose failed
+    // open then leaks, found by fuzz_metaimage), so control characters are refused; only
+    // tabs and a CRLF line end are allowed.
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const auto c = static_cast<unsigned char>(line[i]);
+      if (c < 0x20 && c != '\t' && !(c == '\r' && i + 1 == line.size())) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02X", c);
+        throw InputError(path, std::to_string(number),
+                         std::string("control character ") + hex +
+                             " in the header (expected a text line \"Key = Value\")");
+      }
+    }
     const auto eq = line.find('=');
     if (eq == std::string::npos) {
       if (trim(line).empty()) continue;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -73,6 +74,22 @@ std::optional<VoxelType> nifti_type(int datatype) {
   case 768: return VoxelType::uint32;
   default: return std::nullopt;
   }
+}
+
+/// Largest magnitude of a geometry value (pixdim, quatern, qoffset, srow). ITK's
+/// NiftiImageIO builds the 4x4 sform/qform in single precision and takes its SVD
+/// (vnl_svd<float>); values near FLT_MAX overflow there to Inf/NaN, on which LINPACK's
+/// ssvdc never converges (a hang, found by fuzz_nifti, docs/robustness.md). 1e9 (1000 km in
+/// mm) is far beyond real data; ITK itself rejects offsets from about 1e8 ("not orthonormal").
+constexpr double k_max_geometry = 1e9;
+
+/// Finite and |value| <= k_max_geometry, else InputError naming the field and the value.
+void check_geometry_value(double value, const std::string& path, const std::string& field) {
+  if (std::isfinite(value) && std::abs(value) <= k_max_geometry) return;
+  char text[64];
+  std::snprintf(text, sizeof text, "%g", value);
+  throw InputError(path, field.substr(0, field.find('[')),
+                   field + " = " + text + " (expected a finite value with magnitude <= 1e9)");
 }
 
 /// Quaternion (b,c,d) → rotation matrix, NIfTI-1 header comments ("method 2").
@@ -194,6 +211,22 @@ NiftiHeader parse_nifti_header(const std::string& path) {
   }
   validate_spacing(h.geometry.spacing, path, h.transform == "sform" ? "srow" : "pixdim");
   validate_placement(h.geometry.origin, h.geometry.direction, path, h.transform);
+  // NIFTI_XFORM_UNKNOWN .. NIFTI_XFORM_TEMPLATE_OTHER; any other code is a corrupt header.
+  for (const auto& [code, name] : {std::pair{qform_code, "qform_code"}, std::pair{sform_code, "sform_code"}})
+    if (code < 0 || code > 5)
+      throw InputError(path, name, std::to_string(code) + " (expected 0..5, a NIFTI_XFORM_* code)");
+  // Every value nifti1_io puts into the qform/sform matrices, whichever of them focal uses.
+  for (int n = 1; n <= 3; ++n) check_geometry_value(pixdim[n], path, "pixdim[" + std::to_string(n) + "]");
+  if (qform_code > 0) {
+    static const char* names[] = {"quatern_b", "quatern_c", "quatern_d", "qoffset_x", "qoffset_y", "qoffset_z"};
+    for (int k = 0; k < 6; ++k)
+      check_geometry_value(v1 ? f.get<float>(256 + 4 * k) : f.get<double>(352 + 8 * k), path, names[k]);
+  }
+  if (sform_code > 0)
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 4; ++col)
+        check_geometry_value(v1 ? f.get<float>(280 + 16 * row + 4 * col) : f.get<double>(400 + 32 * row + 8 * col),
+                             path, std::string("srow_") + "xyz"[row] + "[" + std::to_string(col) + "]");
   const std::size_t voxels = checked_voxel_count(h.geometry.dims, path, "dim");
   h.frame_bytes = checked_mul(voxels, voxel_size(h.type), path, "dim", "byte count");
   return h;

@@ -167,6 +167,7 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
   if (line.rfind("NRRD000", 0) != 0)
     throw InputError(path, "1", "not a NRRD file (expected a first line like NRRD0004)");
   std::map<std::string, Field> fields;
+  std::map<std::string, int> first_line; ///< field name without spaces → its line
   int number = 1;
   bool blank = false;
   while (std::getline(in, line)) {
@@ -183,6 +184,14 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
       throw InputError(path, std::to_string(number), "cannot parse \"" + t + "\" (expected \"field: value\")");
     const std::string key = t.substr(0, colon);
     if (!known_field(key)) throw InputError(path, std::to_string(number), "unknown field \"" + key + "\"");
+    // A field may appear once (NRRD spec; "datafile" is "data file"). Teem refuses a repeat
+    // ("already set") and leaks on that path, so it must not see one (fuzz_nrrd/fuzz_nhdr).
+    std::string canonical = key == "centerings" ? "centers" : key;
+    std::erase(canonical, ' ');
+    if (const auto [it, inserted] = first_line.try_emplace(canonical, number); !inserted)
+      throw InputError(path, std::to_string(number),
+                       "field \"" + key + "\" is repeated (first given on line " + std::to_string(it->second) +
+                           "; each field may appear once)");
     fields[key] = Field{trim(t.substr(colon + 2)), number};
   }
   const auto get = [&](const char* a, const char* b = nullptr) -> const Field* {
