@@ -21,7 +21,8 @@ using V = hn::Vec<D>;
 
 // Pixels [x, x + count) of the x pass, every tap inside the row; returns the pixels done
 // (a multiple of the pixels per vector).
-int BlurRowX(const float* row, float* out, int x, int count, const int* offset, const float* frac, int n, float inv_n) {
+int blur_row_x_simd(const float* row, float* out, int x, int count, const int* offset, const float* frac, int n,
+                    float inv_n) {
   const D d;
   const int per = static_cast<int>(hn::Lanes(d)) / 4;
   if (per == 0) return 0; // a one-lane target: the scalar code does it all
@@ -42,8 +43,8 @@ int BlurRowX(const float* row, float* out, int x, int count, const int* offset, 
 
 // Pixels [x0, x0 + count) of the y pass from rows ra[i]/rb[i] (tap i's two rows), over or
 // under the samples; returns the pixels done.
-int BlurYComposite(const float* const* ra, const float* const* rb, const float* frac, int n, float inv_n, int x0,
-                   int count, const float* samples, bool sample_over_buffer, float* out) {
+int blur_y_composite_simd(const float* const* ra, const float* const* rb, const float* frac, int n, float inv_n, int x0,
+                          int count, const float* samples, bool sample_over_buffer, float* out) {
 #if HWY_TARGET == HWY_SCALAR // one float per vector: not even one pixel; the scalar code does it all
   (void)ra, (void)rb, (void)frac, (void)n, (void)inv_n, (void)x0, (void)count, (void)samples, (void)sample_over_buffer,
       (void)out;
@@ -86,8 +87,8 @@ HWY_AFTER_NAMESPACE();
 
 namespace focal::cpu {
 
-HWY_EXPORT(BlurRowX);
-HWY_EXPORT(BlurYComposite);
+HWY_EXPORT(blur_row_x_simd);
+HWY_EXPORT(blur_y_composite_simd);
 
 BlurTaps make_blur_taps(double radius, int n) {
   BlurTaps taps;
@@ -137,8 +138,9 @@ void blur_row_x(const Image& src, Image& dst, int y, int x0, int x1, const BlurT
   const int a = std::clamp(-taps.reach_lo, x0, std::max(x0, x1));
   const int b = std::clamp(src.width - 1 - taps.reach_hi + 1, a, std::max(a, x1));
   blur_row_x_scalar(row, out, src.width, x0, a, taps);
-  const int done = HWY_DYNAMIC_DISPATCH(BlurRowX)(&row->x, &out->x, a, b - a, taps.offset.data(), taps.frac.data(),
-                                                  static_cast<int>(taps.offset.size()), taps.inv_n);
+  const int done =
+      HWY_DYNAMIC_DISPATCH(blur_row_x_simd)(&row->x, &out->x, a, b - a, taps.offset.data(), taps.frac.data(),
+                                            static_cast<int>(taps.offset.size()), taps.inv_n);
   blur_row_x_scalar(row, out, src.width, a + done, x1, taps);
 }
 
@@ -157,9 +159,9 @@ void blur_y_composite(const Image& src, int y, int x0, int x1, const BlurTaps& t
       ra[i] = &src.pixels[static_cast<std::size_t>(std::clamp(y0, 0, last)) * src.width].x;
       rb[i] = &src.pixels[static_cast<std::size_t>(std::clamp(y0 + 1, 0, last)) * src.width].x;
     }
-    done = HWY_DYNAMIC_DISPATCH(BlurYComposite)(ra, rb, taps.frac.data(), n, taps.inv_n, x0, x1 - x0,
-                                                samples != nullptr ? &samples->x : nullptr,
-                                                mode == Over::sample_over_buffer, &out->x);
+    done = HWY_DYNAMIC_DISPATCH(blur_y_composite_simd)(ra, rb, taps.frac.data(), n, taps.inv_n, x0, x1 - x0,
+                                                       samples != nullptr ? &samples->x : nullptr,
+                                                       mode == Over::sample_over_buffer, &out->x);
   }
   for (int x = x0 + done; x < x1; ++x) {
     const glm::vec4 d = blur_at_y(src, x, y, taps);

@@ -324,8 +324,8 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
   *any_visible = any;
 }
 
-void ShadeSpan(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values, int skip_stride,
-               float skip_threshold, float* out, bool* any_visible) {
+void shade_span_simd(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
+                     int skip_stride, float skip_threshold, float* out, bool* any_visible) {
   switch (a.voxel_type) {
   case VoxelType::uint8:
     return shade_span_typed<VoxelType::uint8>(a, count, seg, skip_values, skip_stride, skip_threshold, out,
@@ -353,7 +353,7 @@ HWY_AFTER_NAMESPACE();
 
 namespace focal::cpu {
 
-HWY_EXPORT(ShadeSpan);
+HWY_EXPORT(shade_span_simd);
 
 bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip,
                 glm::vec4* out) {
@@ -407,7 +407,7 @@ bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1,
   for (int k = 0; k < 3; ++k)
     a.u0[k] = walk.u0[k], a.du[k] = walk.du[k], a.dir0[k] = walk.dir0[k], a.ddir[k] = walk.ddir[k];
   bool any = false;
-  HWY_DYNAMIC_DISPATCH(ShadeSpan)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, &any);
+  HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, &any);
   return any;
 }
 
