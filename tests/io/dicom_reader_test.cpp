@@ -1,5 +1,8 @@
 // The DICOM reader on a series written here with ITK's GDCMImageIO: slices in shuffled
 // file order must come back sorted by ImagePositionPatient, with rescale applied.
+#include <fstream>
+#include <iterator>
+
 #include <glm/geometric.hpp>
 #include <itkGDCMImageIO.h>
 #include <itkMetaDataObject.h>
@@ -100,10 +103,11 @@ void put_element(std::string& out, unsigned group, unsigned element, const std::
 /// meta elements hold (132 + 12 bytes before them, 92 bytes of elements: they end at 236),
 /// two data elements (236..256) and then `trailing`.
 std::filesystem::path write_meta_group(const std::string& name, int delta, const std::string& trailing = {},
-                                       const std::string& image_elements = {}) {
+                                       const std::string& image_elements = {},
+                                       const std::string& sop_class = std::string("1.2.840.10008.5.1.4.1.1.2\0", 26)) {
   std::string meta;
   put_element(meta, 0x0002, 0x0001, "OB", std::string("\0\1", 2));
-  put_element(meta, 0x0002, 0x0002, "UI", std::string("1.2.840.10008.5.1.4.1.1.2\0", 26));
+  put_element(meta, 0x0002, 0x0002, "UI", sop_class);
   put_element(meta, 0x0002, 0x0003, "UI", std::string("1.2.3.4\0", 8));
   put_element(meta, 0x0002, 0x0010, "UI", std::string("1.2.840.10008.1.2.1\0", 20));
   const auto length = static_cast<std::uint32_t>(static_cast<int>(meta.size()) + delta);
@@ -159,6 +163,202 @@ TEST(DicomReader, RejectsImageAttributeWithTheWrongVr) {
   test::expect_error(
       [&] { read_volume_info(write_meta_group("vr", 0, {}, encoded(0x0028, 0x0006, "CS", "MONOCHROME2 ")).string()); },
       "vr.dcm:(0028,0006): value representation CS (expected US)");
+}
+
+// fuzz_dicom (crash-458d53ad): Pixel Data without BitsAllocated. GDCM's PixelFormat then has
+// BitsAllocated 0 but its default BitsStored 8 and asserts BitsStored <= BitsAllocated.
+TEST(DicomReader, RejectsBitsAllocatedStoredAndHighBitGdcmCannotCombine) {
+  const auto us = [](unsigned v) { return std::string{static_cast<char>(v & 0xFF), static_cast<char>(v >> 8)}; };
+  const std::string pixels = encoded(0x7FE0, 0x0010, "OW", std::string(8, '\0'));
+  test::expect_error([&] { read_volume_info(write_meta_group("nobits", 0, pixels).string()); },
+                     "nobits.dcm:(0028,0100): BitsAllocated is missing in ");
+  test::expect_error(
+      [&] { read_volume_info(write_meta_group("ba12", 0, encoded(0x0028, 0x0100, "US", us(12)) + pixels).string()); },
+      "ba12.dcm:(0028,0100): BitsAllocated 12 (expected 1, 8, 16, 32 or 64)");
+  test::expect_error(
+      [&] {
+        read_volume_info(
+            write_meta_group("bs", 0,
+                             encoded(0x0028, 0x0100, "US", us(8)) + encoded(0x0028, 0x0101, "US", us(12)) + pixels)
+                .string());
+      },
+      "bs.dcm:(0028,0101): BitsStored 12 (expected 1..BitsAllocated 8)");
+  test::expect_error(
+      [&] {
+        read_volume_info(
+            write_meta_group("bs0", 0,
+                             encoded(0x0028, 0x0100, "US", us(16)) + encoded(0x0028, 0x0101, "US", us(0)) + pixels)
+                .string());
+      },
+      "bs0.dcm:(0028,0101): BitsStored 0 (expected 1..BitsAllocated 16)");
+  test::expect_error(
+      [&] {
+        read_volume_info(write_meta_group("hb", 0,
+                                          encoded(0x0028, 0x0100, "US", us(16)) +
+                                              encoded(0x0028, 0x0101, "US", us(12)) +
+                                              encoded(0x0028, 0x0102, "US", us(16)) + pixels)
+                             .string());
+      },
+      "hb.dcm:(0028,0102): HighBit 16 (expected < BitsAllocated 16)");
+  test::expect_error(
+      [&] { read_volume_info(write_meta_group("ba1b", 0, encoded(0x0028, 0x0100, "US", "\x08") + pixels).string()); },
+      "ba1b.dcm:(0028,0100): BitsAllocated is not a 2-byte US");
+}
+
+// Interop (pydicom rtdose_1frame.dcm): an RT Dose with GridFrameOffsetVector but no
+// NumberOfFrames made GDCM's ImageHelper::GetSpacingValue assert (focal aborted).
+TEST(DicomReader, RejectsRtDoseWithGridFrameOffsetsButNoNumberOfFrames) {
+  const std::string rt_dose("1.2.840.10008.5.1.4.1.1.481.2\0", 30);
+  const std::string offsets = encoded(0x3004, 0x000C, "DS", "0\\5 ");
+  test::expect_error([&] { read_volume_info(write_meta_group("dose", 0, offsets, {}, rt_dose).string()); },
+                     "dose.dcm:(0028,0008): RT Dose with a GridFrameOffsetVector (3004,000C) but no NumberOfFrames");
+  test::expect_error(
+      [&] {
+        read_volume_info(write_meta_group("dose1", 0, encoded(0x3004, 0x000C, "DS", "0 "),
+                                          encoded(0x0028, 0x0008, "IS", "1 "), rt_dose)
+                             .string());
+      },
+      "dose1.dcm:(3004,000C): GridFrameOffsetVector has 1 value(s) (GDCM needs at least 2)");
+}
+
+TEST(DicomReader, RejectsPydicomRtDoseWithoutNumberOfFramesIfInstalled) {
+  const std::filesystem::path path = "/usr/lib/python3/dist-packages/pydicom/data/test_files/rtdose_1frame.dcm";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not installed (python3-pydicom)";
+  test::expect_error([&] { read_volume(path.string()); }, "rtdose_1frame.dcm:(0028,0008): RT Dose");
+}
+
+/// A minimal uncompressed CT image in explicit VR little or big endian: `rows` x `columns`
+/// pixels of `bits` bits (`pixels` already encoded), PixelSpacing "0.5\0.25" unless given.
+std::filesystem::path write_image(const std::string& name, bool little, unsigned bits, int rows, int columns,
+                                  const std::string& pixels, const std::string& extra = {},
+                                  const std::string& spacing = "0.5\\0.25") {
+  const auto u16 = [&](unsigned v) {
+    std::string out{static_cast<char>(v & 0xFF), static_cast<char>((v >> 8) & 0xFF)};
+    if (!little) std::swap(out[0], out[1]);
+    return out;
+  };
+  const auto element = [&](std::string& out, unsigned group, unsigned elem, const std::string& vr, std::string value) {
+    if (value.size() % 2) value += vr == "UI" ? '\0' : ' ';
+    out += u16(group) + u16(elem) + vr;
+    if (vr == "OB" || vr == "OW") {
+      const auto n = static_cast<std::uint32_t>(value.size());
+      out += std::string(2, '\0') + (little ? u16(n & 0xFFFF) + u16(n >> 16) : u16(n >> 16) + u16(n & 0xFFFF));
+    } else {
+      out += u16(static_cast<unsigned>(value.size()));
+    }
+    out += value;
+  };
+  std::string meta;
+  put_element(meta, 0x0002, 0x0001, "OB", std::string("\0\1", 2));
+  put_element(meta, 0x0002, 0x0002, "UI", std::string("1.2.840.10008.5.1.4.1.1.2\0", 26));
+  put_element(meta, 0x0002, 0x0003, "UI", std::string("1.2.3.4\0", 8));
+  const std::string syntax =
+      little ? std::string("1.2.840.10008.1.2.1\0", 20) : std::string("1.2.840.10008.1.2.2\0", 20);
+  put_element(meta, 0x0002, 0x0010, "UI", syntax);
+  std::string file(128, '\0');
+  file += "DICM";
+  const auto length = static_cast<std::uint32_t>(meta.size());
+  put_element(file, 0x0002, 0x0000, "UL",
+              std::string{static_cast<char>(length & 0xFF), static_cast<char>(length >> 8), '\0', '\0'});
+  file += meta;
+  std::string ds;
+  element(ds, 0x0008, 0x0016, "UI", "1.2.840.10008.5.1.4.1.1.2");
+  element(ds, 0x0008, 0x0018, "UI", "1.2.3.4");
+  element(ds, 0x0008, 0x0060, "CS", "CT");
+  element(ds, 0x0020, 0x000D, "UI", "1.2.3.5");
+  element(ds, 0x0020, 0x000E, "UI", "1.2.3.6");
+  element(ds, 0x0020, 0x0032, "DS", "0\\0\\0");
+  element(ds, 0x0020, 0x0037, "DS", "1\\0\\0\\0\\1\\0");
+  element(ds, 0x0028, 0x0002, "US", u16(1));
+  element(ds, 0x0028, 0x0004, "CS", "MONOCHROME2");
+  element(ds, 0x0028, 0x0010, "US", u16(static_cast<unsigned>(rows)));
+  element(ds, 0x0028, 0x0011, "US", u16(static_cast<unsigned>(columns)));
+  if (!spacing.empty()) element(ds, 0x0028, 0x0030, "DS", spacing);
+  element(ds, 0x0028, 0x0100, "US", u16(bits));
+  element(ds, 0x0028, 0x0101, "US", u16(bits));
+  element(ds, 0x0028, 0x0102, "US", u16(bits - 1));
+  element(ds, 0x0028, 0x0103, "US", u16(0));
+  ds += extra;
+  element(ds, 0x7FE0, 0x0010, bits <= 8 ? "OB" : "OW", pixels);
+  const auto path = test::temp_dir("dicom_image") / (name + ".dcm");
+  test::write_file(path, file + ds);
+  return path;
+}
+
+// Interop (pydicom rtdose_expb.dcm): GDCM swaps big endian pixels as 16-bit words whatever
+// BitsAllocated is, so 32-bit values came out with their halves exchanged (2.3e7..4.29e9
+// instead of 795000..1254000).
+TEST(DicomReader, ReadsBigEndian32BitPixelsLikeLittleEndian) {
+  const std::uint32_t values[6] = {795000, 1254000, 0x01020304, 0, 1, 0xFFFFFFFE};
+  for (bool little : {true, false}) {
+    SCOPED_TRACE(little ? "little endian" : "big endian");
+    std::string pixels;
+    for (std::uint32_t v : values)
+      for (int k = 0; k < 4; ++k) pixels += static_cast<char>((v >> (8 * (little ? k : 3 - k))) & 0xFF);
+    const Volume v = read_volume(write_image(little ? "le32" : "be32", little, 32, 2, 3, pixels).string());
+    ASSERT_EQ(v.dims(), glm::ivec3(3, 2, 1));
+    EXPECT_EQ(v.stored_type, VoxelType::uint32);
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(v.at(i % 3, i / 3, 0), static_cast<float>(values[i])) << i;
+  }
+}
+
+TEST(DicomReader, ReadsBigEndian16BitPixels) {
+  const std::string pixels("\x01\x02\x00\x05\xFF\xFE\x00\x00\x12\x34\x00\x01", 12);
+  const Volume v = read_volume(write_image("be16", false, 16, 2, 3, pixels).string());
+  EXPECT_EQ(v.at(0, 0, 0), 0x0102);
+  EXPECT_EQ(v.at(2, 0, 0), 0xFFFE);
+  EXPECT_EQ(v.at(2, 1, 0), 1);
+}
+
+TEST(DicomReader, RejectsBigEndian32BitPixelsWithARescale) {
+  // RescaleSlope 2: ITK converts GDCM's wrongly ordered integers to float itself.
+  std::string extra;
+  extra += std::string("\x00\x28\x10\x52", 4) + "DS" + std::string("\x00\x02", 2) + "0 ";
+  extra += std::string("\x00\x28\x10\x53", 4) + "DS" + std::string("\x00\x02", 2) + "2 ";
+  const auto path = write_image("be32rescale", false, 32, 1, 2, std::string(8, '\1'), extra);
+  test::expect_error([&] { read_volume(path.string()); },
+                     "be32rescale.dcm:(0028,0100): big endian pixels with BitsAllocated 32 and a rescale");
+}
+
+// Interop (pydicom JPEG-lossy.dcm & al.): GDCM reports 1 mm for some SOP classes; focal takes
+// PixelSpacing = [between rows (y), between columns (x)] itself.
+TEST(DicomReader, UsesPixelSpacingRowsThenColumns) {
+  const Volume v = read_volume(write_image("spacing", true, 16, 2, 3, std::string(12, '\0')).string());
+  EXPECT_EQ(v.geometry.spacing.x, 0.25);
+  EXPECT_EQ(v.geometry.spacing.y, 0.5);
+  test::expect_error(
+      [&] { read_volume_info(write_image("spacing0", true, 16, 2, 3, std::string(12, '\0'), {}, "0\\1").string()); },
+      "spacing0.dcm:(0028,0030): PixelSpacing \"0\\1\" (expected two positive numbers");
+  test::expect_error(
+      [&] { read_volume_info(write_image("spacing1", true, 16, 2, 3, std::string(12, '\0'), {}, "0.5").string()); },
+      "spacing1.dcm:(0028,0030): PixelSpacing \"0.5\"");
+}
+
+// Interop (pydicom liver_1frame.dcm, a segmentation): GDCM unpacks 1-bit pixels to 0/255;
+// focal maps them to 0/1, the stored values.
+TEST(DicomReader, ReadsOneBitPixelsAsZeroOrOne) {
+  // 2 rows x 8 columns, bits in DICOM order (least significant bit first).
+  const Volume v = read_volume(write_image("bits1", true, 1, 2, 8, std::string("\x05\x80", 2)).string());
+  ASSERT_EQ(v.dims(), glm::ivec3(8, 2, 1));
+  const int expected[16] = {1, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(v.at(i % 8, i / 8, 0), expected[i]) << i;
+  EXPECT_EQ(v.range.max, 1.0);
+}
+
+// fuzz_dicom (leak-7fbe96b2): native (defined-length) Pixel Data under the RLE Lossless
+// transfer syntax; GDCM's ImageChangeTransferSyntax fails on it and leaks.
+TEST(DicomReader, RejectsNativePixelDataUnderACompressedTransferSyntax) {
+  const auto path = write_image("rle_native", true, 16, 2, 3, std::string(12, '\0'));
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  in.close();
+  const std::string native("1.2.840.10008.1.2.1\0", 20), rle("1.2.840.10008.1.2.5\0", 20);
+  const auto at = bytes.find(native);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, native.size(), rle);
+  test::write_file(path, bytes);
+  test::expect_error([&] { read_volume_info(path.string()); },
+                     "rle_native.dcm:(7FE0,0010): Pixel Data is not encapsulated (a defined length of 12 bytes)");
 }
 
 TEST(DicomReader, RejectsMetaGroupLengthEndingInsideAnElement) {

@@ -3,6 +3,11 @@
 // which fixes the space convention: focal keeps the file's RAS, ITK reports LPS.
 #include <focal/io/nifti_reader.h>
 
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
 #include <glm/geometric.hpp>
 #include <itkNiftiImageIO.h>
 
@@ -162,6 +167,56 @@ TEST(NiftiReader, AppliesSclSlopeAndIntercept) {
       test::expect_pattern(read_volume(path.string()), type, 0, 2.0, -10.0);
       EXPECT_EQ(read_volume_info(path.string()).rescale_slope, 2.0);
     }
+}
+
+// Interop (nibabel resampled_anat_moved.nii): ITK's nifti1_io turns NaN voxels into 0, so
+// float NIfTI-1 is decoded by focal; NaN stays NaN (transparent, outside the range). A
+// NaN scl_slope means "no scaling", as 0 does (nifti1_io, nibabel).
+TEST(NiftiReader, KeepsNaNVoxelsWithSclSlopeNaNOrZero) {
+  const auto dir = test::temp_dir("nifti_nan");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int version : {1, 2})
+    for (Endian endian : {Endian::little, Endian::big})
+      for (double slope : {0.0, nan}) {
+        const std::string name = "nan" + std::to_string(version) + std::string(to_string(endian)) +
+                                 (std::isnan(slope) ? "slope_nan" : "slope0");
+        SCOPED_TRACE(name);
+        NiftiSpec s{.version = version,
+                    .type = VoxelType::float32,
+                    .datatype = 16,
+                    .endian = endian,
+                    .slope = slope,
+                    .intercept = nan};
+        const auto path = write_nifti(dir, name, s);
+        // Voxels 0 and 7 = (2,1,0) become NaN.
+        std::ifstream in(path, std::ios::binary);
+        std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), {});
+        in.close();
+        const std::size_t offset = version == 1 ? 352 : 544;
+        for (std::size_t voxel : {0, 7}) {
+          unsigned char b[4];
+          const float value = std::numeric_limits<float>::quiet_NaN();
+          std::memcpy(b, &value, 4);
+          if ((endian == Endian::little) != (std::endian::native == std::endian::little)) std::reverse(b, b + 4);
+          std::memcpy(bytes.data() + offset + 4 * voxel, b, 4);
+        }
+        test::write_file(path, bytes);
+        const Volume v = read_volume(path.string());
+        EXPECT_EQ(v.geometry.voxel_count(), 60u);
+        EXPECT_TRUE(std::isnan(v.at(0, 0, 0)));
+        EXPECT_TRUE(std::isnan(v.at(2, 1, 0)));
+        EXPECT_FLOAT_EQ(v.at(1, 0, 0), static_cast<float>(test::pattern_value(1, 0, 0, VoxelType::float32)));
+        EXPECT_FLOAT_EQ(v.at(4, 3, 2), static_cast<float>(test::pattern_value(4, 3, 2, VoxelType::float32)));
+        EXPECT_TRUE(std::isfinite(v.range.min) && std::isfinite(v.range.max));
+        EXPECT_EQ(read_volume_info(path.string()).rescale_slope, 1.0);
+      }
+}
+
+TEST(NiftiReader, RejectsNonFiniteSclInterWithASlope) {
+  NiftiSpec s{
+      .type = VoxelType::float32, .datatype = 16, .slope = 2.0, .intercept = std::numeric_limits<double>::infinity()};
+  const auto path = write_nifti(test::temp_dir("nifti_nan"), "inter_inf", s);
+  test::expect_error([&] { read_volume_info(path.string()); }, "inter_inf.nii:scl_inter: not finite with scl_slope 2");
 }
 
 TEST(NiftiReader, UsesSformInFileSpace) {

@@ -11,11 +11,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string_view>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -40,11 +42,20 @@ struct Slice {
   double along_normal = 0.0;
 };
 
+/// What check_element_lengths learns about a file's top-level data set on its walk: GDCM
+/// (through ITK) gets some of these wrong, so focal applies them itself.
+struct DicomFacts {
+  bool little_endian = true;                ///< the data set's byte order (transfer syntax)
+  unsigned bits_allocated = 0;              ///< (0028,0100); 0 when absent
+  std::optional<std::string> pixel_spacing; ///< (0028,0030), as stored
+};
+
 struct Series {
   VolumeInfo info;
   std::vector<Slice> slices;                ///< sorted along the slice normal
   VoxelType read_type = VoxelType::float32; ///< type GDCMImageIO::Read writes (after rescale)
   int slice_depth = 1;                      ///< frames per file (1 for a classic series)
+  DicomFacts facts;                         ///< of the first file
 };
 
 /// The VR (or "US/SS") of the image attributes GDCM reads through gdcm::Attribute; empty
@@ -84,7 +95,7 @@ std::string_view image_attribute_vr(std::uint32_t tag) {
 /// This walks the elements (explicit/implicit VR, little/big endian, nested sequences and
 /// encapsulated fragments) and checks every defined length against the bytes left in the
 /// file before GDCM sees it. Deflated datasets are left to GDCM.
-void check_element_lengths(const std::string& file, const std::string& source) {
+DicomFacts check_element_lengths(const std::string& file, const std::string& source) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "rb"), std::fclose);
   if (!f) throw InputError(source, "cannot open " + file);
   const std::uintmax_t size = file_size_checked(file, source);
@@ -113,23 +124,59 @@ void check_element_lengths(const std::string& file, const std::string& source) {
     Kind kind;
     std::uintmax_t end;
     std::uint32_t last = 0;
+    // The image pixel module of this data set (the file's, or an icon image's item).
+    std::optional<unsigned> bits_allocated, bits_stored, high_bit;
+    bool pixel_data = false;
   };
   constexpr std::uintmax_t open_end = UINTMAX_MAX;
   std::vector<Frame> frames{{Kind::dataset, size}};
   bool dataset_seen = false;
+  DicomFacts facts;
+  // Top-level attributes GDCM combines without checking them (it asserts instead).
+  bool number_of_frames = false;
+  std::optional<std::size_t> grid_frame_offsets; // values in (3004,000C), when not empty
+  std::string sop_class;                         // (0002,0002), else (0008,0016)
+  // GDCM's PixelFormat asserts BitsStored <= BitsAllocated and HighBit < BitsStored; its
+  // setters keep those only when BitsAllocated is non-zero (a missing BitsAllocated is 0
+  // while BitsStored stays at its default 8: found by fuzz_dicom, crash-458d53ad). Checked
+  // for every data set with Pixel Data, and for the file's data set if it has any of them.
+  const auto check_pixel_module = [&](const Frame& fr) {
+    const bool top = fr.kind == Kind::dataset;
+    if (!fr.pixel_data && !(top && (fr.bits_allocated || fr.bits_stored || fr.high_bit))) return;
+    const std::string_view which = top ? "" : " (in a nested image)";
+    if (!fr.bits_allocated)
+      throw InputError(source, "(0028,0100)", fmt::format("BitsAllocated is missing{} in {}", which, file));
+    const unsigned ba = *fr.bits_allocated;
+    if (ba != 1 && ba != 8 && ba != 16 && ba != 32 && ba != 64)
+      throw InputError(source, "(0028,0100)",
+                       fmt::format("BitsAllocated {}{} (expected 1, 8, 16, 32 or 64) in {}", ba, which, file));
+    if (fr.bits_stored && (*fr.bits_stored == 0 || *fr.bits_stored > ba))
+      throw InputError(
+          source, "(0028,0101)",
+          fmt::format("BitsStored {}{} (expected 1..BitsAllocated {}) in {}", *fr.bits_stored, which, ba, file));
+    if (fr.high_bit && *fr.high_bit >= ba)
+      throw InputError(source, "(0028,0102)",
+                       fmt::format("HighBit {}{} (expected < BitsAllocated {}) in {}", *fr.high_bit, which, ba, file));
+    if (top) facts.bits_allocated = ba;
+  };
+  const auto pop = [&] {
+    if (frames.back().kind == Kind::item) check_pixel_module(frames.back());
+    frames.pop_back();
+  };
   // File meta group length (0002,0000): where the meta information ends (PS3.10 §7.1); GDCM
   // switches to the data set's transfer syntax there, so the meta elements must end exactly
   // at that byte.
   std::optional<std::uintmax_t> meta_end;
+  bool encapsulated = false; // a compressed transfer syntax: Pixel Data must be fragments
   const auto pop_until = [&](Kind kind) {
     while (frames.size() > 1) {
       const Kind k = frames.back().kind;
-      frames.pop_back();
+      pop();
       if (k == kind || (kind == Kind::sequence && k == Kind::fragments)) break;
     }
   };
   while (offset + 8 <= size && read_at(offset, b, 8)) {
-    while (frames.size() > 1 && offset >= frames.back().end) frames.pop_back();
+    while (frames.size() > 1 && offset >= frames.back().end) pop();
     const bool meta = u16(b, true) == 0x0002; // group 0002 is always explicit VR little endian
     const bool le = meta || little, ex = meta || explicit_vr;
     const unsigned group = u16(b, le), element = u16(b + 2, le);
@@ -159,6 +206,8 @@ void check_element_lengths(const std::string& file, const std::string& source) {
     if (tag_number <= frames.back().last && frames.back().last != 0)
       throw InputError(source, tag, fmt::format("data elements out of order in {}", file));
     frames.back().last = tag_number;
+    if (tag_number == 0x7FE00010 && (frames.back().kind == Kind::dataset || frames.back().kind == Kind::item))
+      frames.back().pixel_data = true;
     std::uint32_t length;
     bool sequence = false, long_form = false;
     if (ex) {
@@ -170,9 +219,10 @@ void check_element_lengths(const std::string& file, const std::string& source) {
                                                       "SV", "UC", "UN", "UR", "UT", "UV"};
       const std::string_view vr(reinterpret_cast<const char*>(b) + 4, 2);
       // GDCM reads the image attributes with gdcm::Attribute, which asserts that the
-      // element's VR is the dictionary's (found by fuzz_dicom: (0028,0006) as CS).
+      // element's VR is the dictionary's (found by fuzz_dicom: (0028,0006) as CS); UN
+      // (unknown, as pydicom's rtdose_rle.dcm stores SliceThickness) is compatible with any.
       if (const std::string_view expected = image_attribute_vr(std::uint32_t{group} << 16 | element);
-          !expected.empty() && expected.find(vr) == std::string_view::npos)
+          !expected.empty() && vr != "UN" && expected.find(vr) == std::string_view::npos)
         throw InputError(source, tag, fmt::format("value representation {} (expected {}) in {}", vr, expected, file));
       sequence = vr == "SQ";
       long_form = std::find(std::begin(long_vrs), std::end(long_vrs), vr) != std::end(long_vrs);
@@ -189,6 +239,14 @@ void check_element_lengths(const std::string& file, const std::string& source) {
     } else {
       length = u32(b + 4, le);
     }
+    // PS3.5 A.4: a compressed transfer syntax encapsulates Pixel Data (undefined length,
+    // fragments). GDCM's ImageChangeTransferSyntax fails on native pixels under an RLE
+    // syntax and leaks its codec (found by fuzz_dicom, leak-7fbe96b2).
+    if (tag_number == 0x7FE00010 && frames.size() == 1 && encapsulated && length != undefined)
+      throw InputError(source, tag,
+                       fmt::format("Pixel Data is not encapsulated (a defined length of {} bytes) but the transfer "
+                                   "syntax is a compressed one in {}",
+                                   length, file));
     if (length == undefined) { // implicit VR: only sequences have undefined length
       frames.push_back({ex && !sequence ? Kind::fragments : Kind::sequence, open_end});
       continue;
@@ -223,13 +281,42 @@ void check_element_lengths(const std::string& file, const std::string& source) {
       if (samples != 1 && samples != 3 && samples != 4)
         throw InputError(source, tag, fmt::format("SamplesPerPixel {} (expected 1, 3 or 4) in {}", samples, file));
     }
+    const auto value_string = [&] {
+      std::string value(length, '\0');
+      if (!read_at(offset, reinterpret_cast<unsigned char*>(value.data()), length))
+        throw InputError(source, tag, fmt::format("cannot read this data element of {}", file));
+      while (!value.empty() && (value.back() == '\0' || value.back() == ' ')) value.pop_back();
+      return value;
+    };
+    Frame& current = frames.back();
+    if (group == 0x0028 && (element == 0x0100 || element == 0x0101 || element == 0x0102) &&
+        current.kind != Kind::sequence && current.kind != Kind::fragments) {
+      static constexpr const char* names[] = {"BitsAllocated", "BitsStored", "HighBit"};
+      if (length != 2 || !read_at(offset, b + 8, 2))
+        throw InputError(source, tag, fmt::format("{} is not a 2-byte US in {}", names[element - 0x0100], file));
+      const unsigned value = u16(b + 8, le);
+      (element == 0x0100 ? current.bits_allocated : element == 0x0101 ? current.bits_stored : current.high_bit) = value;
+    }
+    if (frames.size() == 1) { // the file's own data set
+      if (tag_number == 0x00280008) number_of_frames = true;
+      if (tag_number == 0x3004000C && length > 0) {
+        const std::string value = value_string();
+        grid_frame_offsets =
+            value.empty() ? 0 : 1 + static_cast<std::size_t>(std::count(value.begin(), value.end(), '\\'));
+      }
+      if (tag_number == 0x00280030 && length <= 64) facts.pixel_spacing = value_string();
+      if ((tag_number == 0x00020002 || (tag_number == 0x00080016 && sop_class.empty())) && length <= 64)
+        sop_class = value_string();
+    }
     if (meta && element == 0x0010) { // transfer syntax of the dataset
       std::string syntax(length, '\0');
       if (!read_at(offset, reinterpret_cast<unsigned char*>(syntax.data()), length)) break;
       while (!syntax.empty() && (syntax.back() == '\0' || syntax.back() == ' ')) syntax.pop_back();
-      if (syntax == "1.2.840.10008.1.2.1.99") return; // deflated: not walkable here
+      if (syntax == "1.2.840.10008.1.2.1.99") return facts; // deflated: not walkable here
       explicit_vr = syntax != "1.2.840.10008.1.2";
       little = syntax != "1.2.840.10008.1.2.2";
+      encapsulated =
+          syntax != "1.2.840.10008.1.2" && syntax != "1.2.840.10008.1.2.1" && syntax != "1.2.840.10008.1.2.2";
     }
     if (sequence)
       frames.push_back({Kind::sequence, offset + length}); // a defined-length sequence: walk into its items
@@ -250,15 +337,86 @@ void check_element_lengths(const std::string& file, const std::string& source) {
   }
   // GDCM asserts on a file that ends inside or right after its meta information.
   if (!dataset_seen) throw InputError(source, file + " holds no data set after its file meta information");
+  while (frames.size() > 1) pop();
+  check_pixel_module(frames.front());
+  // RT Dose: GDCM takes the slice spacing from GridFrameOffsetVector and reads
+  // NumberOfFrames and the first two offsets there without looking whether they exist
+  // (gdcm::ImageHelper::GetSpacingValue asserts: pydicom's rtdose_1frame.dcm, a single
+  // frame without NumberOfFrames, aborted focal).
+  if (sop_class == "1.2.840.10008.5.1.4.1.1.481.2" && grid_frame_offsets) {
+    if (!number_of_frames)
+      throw InputError(source, "(0028,0008)",
+                       fmt::format("RT Dose with a GridFrameOffsetVector (3004,000C) but no NumberOfFrames: GDCM "
+                                   "cannot read such a file (expected NumberOfFrames with one offset per frame) in {}",
+                                   file));
+    if (*grid_frame_offsets < 2)
+      throw InputError(source, "(3004,000C)",
+                       fmt::format("GridFrameOffsetVector has {} value(s) (GDCM needs at least 2) in {}",
+                                   *grid_frame_offsets, file));
+  }
+  facts.little_endian = little;
+  return facts;
 }
 
-itk::GDCMImageIO::Pointer read_header(const std::string& file, const std::string& source) {
-  check_element_lengths(file, source);
-  auto io = itk::GDCMImageIO::New();
-  io->SetFileName(file);
-  if (!io->CanReadFile(file.c_str())) throw InputError(source, file + " is not a readable DICOM file");
-  io->ReadImageInformation();
-  return io;
+struct Header {
+  itk::GDCMImageIO::Pointer io;
+  DicomFacts facts;
+};
+
+Header read_header(const std::string& file, const std::string& source) {
+  Header h{itk::GDCMImageIO::New(), check_element_lengths(file, source)};
+  h.io->SetFileName(file);
+  if (!h.io->CanReadFile(file.c_str())) throw InputError(source, file + " is not a readable DICOM file");
+  h.io->ReadImageInformation();
+  return h;
+}
+
+/// PixelSpacing (0028,0030) = [between rows (y), between columns (x)] in mm, as
+/// (x, y). GDCM takes in-plane spacing from other attributes for some SOP classes (and 1 mm
+/// for secondary captures), so focal uses PixelSpacing itself wherever the file has one.
+std::optional<glm::dvec2> pixel_spacing(const DicomFacts& facts, const std::string& file, const std::string& source) {
+  if (!facts.pixel_spacing || facts.pixel_spacing->empty()) return std::nullopt;
+  const std::string& text = *facts.pixel_spacing;
+  double values[2] = {0, 0};
+  const char* p = text.c_str();
+  int count = 0;
+  for (; count < 3; ++count) {
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    if (end == p) break;
+    if (count < 2) values[count] = v;
+    p = end;
+    while (*p == ' ') ++p;
+    if (*p != '\\') {
+      ++count;
+      break;
+    }
+    ++p;
+  }
+  if (count != 2 || *p != '\0' || !std::isfinite(values[0]) || !std::isfinite(values[1]) || !(values[0] > 0) ||
+      !(values[1] > 0))
+    throw InputError(source, "(0028,0030)",
+                     fmt::format("PixelSpacing \"{}\" (expected two positive numbers, row\\column spacing in mm) in {}",
+                                 text, file));
+  return glm::dvec2(values[1], values[0]);
+}
+
+/// Undoes what GDCM gets wrong in the pixels it decodes: big endian voxels wider than 16
+/// bits come out with only their 16-bit words swapped (bytes B A D C of A B C D: GDCM's raw
+/// codec swaps 16-bit words whatever BitsAllocated is), and 1-bit pixels come out as 0/255.
+void fix_pixels(std::byte* pixels, std::size_t voxels, VoxelType type, const DicomFacts& facts) {
+  const std::size_t size = voxel_size(type);
+  if (!facts.little_endian && facts.bits_allocated > 16 && size * 8 == facts.bits_allocated) {
+    for (std::size_t i = 0; i < voxels; ++i) {
+      std::byte* v = pixels + i * size;
+      for (std::size_t lo = 0, hi = size - 2; lo < hi; lo += 2, hi -= 2) {
+        std::swap(v[lo], v[hi]);
+        std::swap(v[lo + 1], v[hi + 1]);
+      }
+    }
+  }
+  if (facts.bits_allocated == 1 && size == 1)
+    for (std::size_t i = 0; i < voxels; ++i) pixels[i] = pixels[i] != std::byte{0} ? std::byte{1} : std::byte{0};
 }
 
 Series scan_series(const std::string& path) {
@@ -290,12 +448,21 @@ Series scan_series(const std::string& path) {
     files = {path};
   }
   if (files.empty()) throw InputError(path, "no DICOM files found");
-  const auto first = read_header(files[0], path);
+  const Header first_header = read_header(files[0], path);
+  const auto& first = first_header.io;
+  s.facts = first_header.facts;
   if (first->GetNumberOfComponents() != 1)
     throw InputError(path, "PhotometricInterpretation", "colour DICOM images are not supported (expected MONOCHROME)");
   const auto stored = to_voxel_type(first->GetInternalComponentType());
   const auto read = to_voxel_type(first->GetComponentType());
   if (!stored || !read) throw InputError(path, "BitsAllocated", "unsupported pixel type");
+  // GDCM swaps big endian pixels as 16-bit words (fix_pixels puts the bytes right); once
+  // ITK has rescaled such wrong integers to float, nothing can.
+  if (!s.facts.little_endian && s.facts.bits_allocated > 16 && stored != read)
+    throw InputError(path, "(0028,0100)",
+                     fmt::format("big endian pixels with BitsAllocated {} and a rescale (RescaleSlope/Intercept) "
+                                 "are not supported: GDCM decodes them wrongly in {}",
+                                 s.facts.bits_allocated, files[0]));
   s.read_type = *read;
   s.info.path = path;
   s.info.format = "DICOM";
@@ -315,9 +482,13 @@ Series scan_series(const std::string& path) {
     const auto column = first->GetDirection(axis);
     for (int row = 0; row < 3 && row < static_cast<int>(column.size()); ++row) g.direction[axis][row] = column[row];
   }
+  if (const auto in_plane = pixel_spacing(s.facts, files[0], path)) {
+    g.spacing.x = in_plane->x;
+    g.spacing.y = in_plane->y;
+  }
   const glm::dvec3 normal = g.direction[2];
   for (const auto& file : files) {
-    const auto io = file == files[0] ? first : read_header(file, path);
+    const auto io = file == files[0] ? first : read_header(file, path).io;
     if (io->GetDimensions(0) != first->GetDimensions(0) || io->GetDimensions(1) != first->GetDimensions(1))
       throw InputError(path, "Rows/Columns", file + " has a different slice size than " + files[0]);
     if (io->GetComponentType() != first->GetComponentType())
@@ -375,7 +546,8 @@ Volume read_dicom(const std::string& path, const ReadOptions& options) {
     std::vector<std::byte> buffer(out.type() == s.read_type ? 0 : slice_bytes); // for a conversion to float
     const std::size_t kept_slice_bytes = slice_voxels * voxel_size(out.type());
     for (std::size_t k = 0; k < s.slices.size(); ++k) {
-      const auto io = read_header(s.slices[k].file, path);
+      const Header header = read_header(s.slices[k].file, path);
+      const auto& io = header.io;
       itk::ImageIORegion region(io->GetNumberOfDimensions());
       for (unsigned axis = 0; axis < io->GetNumberOfDimensions(); ++axis) {
         region.SetIndex(axis, 0);
@@ -386,9 +558,11 @@ Volume read_dicom(const std::string& path, const ReadOptions& options) {
         throw InputError(path, "PixelData", s.slices[k].file + " has an unexpected pixel data size");
       if (out.type() == s.read_type) { // straight into the volume
         io->Read(out.bytes() + k * kept_slice_bytes);
+        fix_pixels(out.bytes() + k * kept_slice_bytes, slice_voxels, s.read_type, header.facts);
         continue;
       }
       io->Read(buffer.data());
+      fix_pixels(buffer.data(), slice_voxels, s.read_type, header.facts);
       convert_to_float(buffer.data(), s.read_type, native_endian(), slice_voxels, 1.0, 0.0,
                        out.data<float>() + k * slice_voxels);
     }

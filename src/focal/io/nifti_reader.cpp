@@ -1,6 +1,7 @@
 // NIfTI-1 and NIfTI-2 (.nii, .nii.gz, .hdr/.img pairs). The header is decoded and
-// checked here (dims, datatype, vox_offset, bytes present); NIfTI-1 voxels are then read
-// by ITK's NiftiImageIO, NIfTI-2 voxels (which ITK 5.2 cannot read) by focal itself.
+// checked here (dims, datatype, vox_offset, bytes present); integer NIfTI-1 voxels are then
+// read by ITK's NiftiImageIO, NIfTI-2 voxels (which ITK 5.2 cannot read) and floating-point
+// NIfTI-1 voxels (ITK turns NaN into 0) by focal itself.
 //
 // World space is the file's own RAS+ space (NIfTI's "scanner/MNI" x = right, y =
 // anterior, z = superior), not ITK's LPS: sform when sform_code > 0, else qform when
@@ -173,11 +174,13 @@ NiftiHeader parse_nifti_header(const std::string& path) {
     throw InputError(path, "datatype",
                      std::to_string(datatype) + " is not supported (expected " + enum_choices<VoxelType>() + ")");
   h.type = *type;
-  if (!std::isfinite(h.slope) || !std::isfinite(h.intercept))
-    throw InputError(path, "scl_slope", "rescale slope/intercept not finite");
-  if (h.slope == 0.0) { // NIfTI: slope 0 means "no scaling"
+  // NIfTI: slope 0 means "no scaling"; so does a NaN/Inf slope for nifti1_io (FIXED_FLOAT)
+  // and nibabel, which then also ignore the intercept.
+  if (h.slope == 0.0 || !std::isfinite(h.slope)) {
     h.slope = 1.0;
     h.intercept = 0.0;
+  } else if (!std::isfinite(h.intercept)) {
+    throw InputError(path, "scl_inter", "not finite with scl_slope " + std::to_string(h.slope));
   }
   // The upper bound (2^53, exact in a double) keeps the cast below defined.
   if (!std::isfinite(vox_offset) || vox_offset < 0 || vox_offset > 9007199254740992.0 ||
@@ -265,8 +268,11 @@ VolumeInfo to_info(const std::string& path, const NiftiHeader& h) {
   return info;
 }
 
-/// NIfTI-2 frames, decoded by focal: ITK 5.2's NiftiImageIO only knows NIfTI-1.
-VoxelBuffer read_nifti2_frame(const std::string& path, const NiftiHeader& h, int frame) {
+/// Frames decoded by focal: NIfTI-2 (ITK 5.2's NiftiImageIO only knows NIfTI-1) and
+/// floating-point NIfTI-1, for which ITK's nifti1_io (nifti_read_buffer) replaces every
+/// NaN/Inf voxel with 0: NaN voxels must stay NaN (transparent, outside the value range;
+/// nibabel's resampled_anat_moved.nii came out with 153 voxels of 0).
+VoxelBuffer read_nifti_frame(const std::string& path, const NiftiHeader& h, int frame) {
   VoxelBuffer out(h.type, h.geometry.voxel_count());
   std::vector<std::byte> scratch;
   std::byte* const bytes = voxel_read_target(out, h.type, scratch);
@@ -301,9 +307,9 @@ Volume read_nifti(const std::string& path, const ReadOptions& options) {
   check_nifti_data(path, h);
   const VolumeInfo info = to_info(path, h);
   const int frame = checked_frame(options, info.frame_count, path);
-  if (h.version == 2) {
+  if (h.version == 2 || h.type == VoxelType::float32 || h.type == VoxelType::float64) {
     check_memory(voxel_read_bytes(h.type, h.geometry.voxel_count(), path, "dim"), options, path);
-    return make_volume(info, frame, read_nifti2_frame(path, h, frame));
+    return make_volume(info, frame, read_nifti_frame(path, h, frame));
   }
   const ItkHeader itk = itk_read_header(ItkFormat::nifti, path);
   for (int axis = 0; axis < 3; ++axis)
