@@ -138,6 +138,24 @@ TEST(DicomReader, RejectsPartialDataElementAtTheEnd) {
                      "ends inside a data element header: 3 bytes after byte 256 (a header needs 8)");
 }
 
+// fuzz_dicom (crash-a0df84e0, 10-minute run): an (FFFE,FFFF) tag after the last element at
+// the data set's top level. GDCM asserts on (FFFE,xxxx) tags that are not items or
+// delimiters of a sequence.
+TEST(DicomReader, RejectsItemTagsOutsideSequences) {
+  const auto tag = [](unsigned element, std::uint32_t length) {
+    std::string t("\xFE\xFF", 2);
+    t += static_cast<char>(element & 0xFF), t += static_cast<char>(element >> 8);
+    for (int k = 0; k < 4; ++k) t += static_cast<char>((length >> (8 * k)) & 0xFF);
+    return t;
+  };
+  test::expect_error([&] { read_volume_info(write_meta_group("fffe", 0, tag(0xFFFF, 0x03002F20)).string()); },
+                     "fffe.dcm:(FFFE,FFFF): not an item or delimiter tag");
+  test::expect_error([&] { read_volume_info(write_meta_group("item", 0, tag(0xE000, 0)).string()); },
+                     "item.dcm:(FFFE,E000): item outside a sequence");
+  test::expect_error([&] { read_volume_info(write_meta_group("delim", 0, tag(0xE0DD, 0)).string()); },
+                     "delim.dcm:(FFFE,E0DD): delimiter outside a sequence");
+}
+
 /// One encoded explicit VR little endian element.
 std::string encoded(unsigned group, unsigned element, const std::string& vr, const std::string& value) {
   std::string out;

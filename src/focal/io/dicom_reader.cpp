@@ -188,6 +188,16 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
     offset += 8;
     if (group == 0xFFFE) { // items and delimiters: 4-byte length, no VR
       const std::uint32_t length = u32(b + 4, le);
+      // only items inside sequences / fragment lists and their delimiters (PS3.5 §7.5);
+      // GDCM asserts on any other (FFFE,xxxx) tag
+      const Kind inside = frames.back().kind;
+      const bool nested = frames.size() > 1;
+      if (element != 0xE000 && element != 0xE00D && element != 0xE0DD)
+        throw InputError(source, tag, fmt::format("not an item or delimiter tag in {}", file));
+      if (element == 0xE000 && inside != Kind::sequence && inside != Kind::fragments)
+        throw InputError(source, tag, fmt::format("item outside a sequence in {}", file));
+      if (element != 0xE000 && !nested)
+        throw InputError(source, tag, fmt::format("delimiter outside a sequence in {}", file));
       if (element == 0xE00D) pop_until(Kind::item);
       if (element == 0xE0DD) pop_until(Kind::sequence);
       if (element != 0xE000) continue;
