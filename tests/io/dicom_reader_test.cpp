@@ -163,6 +163,27 @@ std::string encoded(unsigned group, unsigned element, const std::string& vr, con
   return out;
 }
 
+// fuzz_dicom (crash-c764c32e, 10-minute run): native Pixel Data shorter than Rows × Columns ×
+// BitsAllocated; GDCM's RAW codec copied the image's size out of the shorter buffer (an
+// ASan heap-buffer-overflow inside gdcm::RAWCodec::DecodeBytes).
+TEST(DicomReader, RejectsPixelDataShorterThanTheImage) {
+  const auto image = [](std::size_t pixel_bytes) {
+    return encoded(0x0028, 0x0011, "US", std::string("\3\0", 2)) +   // Columns 3 (Rows 2)
+           encoded(0x0028, 0x0100, "US", std::string("\x10\0", 2)) + // BitsAllocated 16
+           encoded(0x7FE0, 0x0010, "OW", std::string(pixel_bytes, '\0'));
+  };
+  test::expect_error([&] { read_volume_info(write_meta_group("short_pixels", 0, image(10)).string()); },
+                     "short_pixels.dcm:(7FE0,0010): Pixel Data holds 10 bytes but");
+  test::expect_error([&] { read_volume_info(write_meta_group("short_pixels", 0, image(10)).string()); },
+                     "(2 × 3 × 1 × 1 × 16 bits) needs 12");
+  // the right size passes this check (the file still lacks what GDCM needs to read it)
+  try {
+    read_volume_info(write_meta_group("full_pixels", 0, image(12)).string());
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("Pixel Data holds"), std::string::npos) << e.what();
+  }
+}
+
 // fuzz_dicom (crash-6e659331): GDCM's PixelFormat::SetSamplesPerPixel asserts spp <= 4.
 TEST(DicomReader, RejectsSamplesPerPixelGdcmCannotHold) {
   test::expect_error(

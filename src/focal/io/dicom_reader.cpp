@@ -134,6 +134,11 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
   DicomFacts facts;
   // Top-level attributes GDCM combines without checking them (it asserts instead).
   bool number_of_frames = false;
+  struct { // the top-level image's size, for the Pixel Data check
+    unsigned rows = 0, columns = 0, samples = 1, bits = 0;
+    long frames = 1;
+    std::optional<std::uint64_t> pixel_bytes; ///< native (not encapsulated) Pixel Data length
+  } image;
   std::optional<std::size_t> grid_frame_offsets; // values in (3004,000C), when not empty
   std::string sop_class;                         // (0002,0002), else (0008,0016)
   // GDCM's PixelFormat asserts BitsStored <= BitsAllocated and HighBit < BitsStored; its
@@ -308,6 +313,16 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
       (element == 0x0100 ? current.bits_allocated : element == 0x0101 ? current.bits_stored : current.high_bit) = value;
     }
     if (frames.size() == 1) { // the file's own data set
+      const auto us = [&] { return length == 2 && read_at(offset, b + 8, 2) ? u16(b + 8, le) : 0u; };
+      if (tag_number == 0x00280002) image.samples = us();
+      if (tag_number == 0x00280010) image.rows = us();
+      if (tag_number == 0x00280011) image.columns = us();
+      if (tag_number == 0x00280100) image.bits = us();
+      if (tag_number == 0x00280008 && length <= 16) {
+        const std::string v = value_string();
+        image.frames = std::max(1L, std::strtol(v.c_str(), nullptr, 10));
+      }
+      if (tag_number == 0x7FE00010 && !encapsulated) image.pixel_bytes = length;
       if (tag_number == 0x00280008) number_of_frames = true;
       if (tag_number == 0x3004000C && length > 0) {
         const std::string value = value_string();
@@ -332,6 +347,18 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
       frames.push_back({Kind::sequence, offset + length}); // a defined-length sequence: walk into its items
     else
       offset += length;
+  }
+  // Native Pixel Data shorter than the image it describes: GDCM's RAW codec copies the
+  // image's size from it and reads past its buffer (heap overflow, found by fuzz_dicom).
+  if (image.pixel_bytes) {
+    const std::uint64_t bits = static_cast<std::uint64_t>(image.rows) * image.columns * image.samples *
+                               static_cast<std::uint64_t>(image.frames) * image.bits;
+    if (*image.pixel_bytes < (bits + 7) / 8)
+      throw InputError(source, "(7FE0,0010)",
+                       fmt::format("Pixel Data holds {} bytes but Rows × Columns × SamplesPerPixel × "
+                                   "NumberOfFrames × BitsAllocated ({} × {} × {} × {} × {} bits) needs {} in {}",
+                                   *image.pixel_bytes, image.rows, image.columns, image.samples, image.frames,
+                                   image.bits, (bits + 7) / 8, file));
   }
   // A partial data element header at the end (1..7 bytes): GDCM fails to read its VR, retries
   // the data set as VR16 explicit and asserts ("Should not happen", found by fuzz_dicom).
