@@ -163,6 +163,17 @@ std::string encoded(unsigned group, unsigned element, const std::string& vr, con
   return out;
 }
 
+// fuzz_dicom (crash-8542ef81, 10-minute run): PALETTE COLOR without its lookup tables made
+// GDCM's PixmapReader assert; colour is refused by focal's own walk, before GDCM.
+TEST(DicomReader, RejectsColourBeforeGdcmReadsIt) {
+  test::expect_error(
+      [&] {
+        read_volume_info(write_meta_group("palette", 0, {}, encoded(0x0028, 0x0004, "CS", "PALETTE COLOR ")).string());
+      },
+      "palette.dcm:PhotometricInterpretation: colour DICOM images are not supported (expected MONOCHROME, got "
+      "\"PALETTE COLOR\")");
+}
+
 // fuzz_dicom (crash-c764c32e, 10-minute run): native Pixel Data shorter than Rows × Columns ×
 // BitsAllocated; GDCM's RAW codec copied the image's size out of the shorter buffer (an
 // ASan heap-buffer-overflow inside gdcm::RAWCodec::DecodeBytes).

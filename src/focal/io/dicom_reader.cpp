@@ -323,6 +323,15 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
         image.frames = std::max(1L, std::strtol(v.c_str(), nullptr, 10));
       }
       if (tag_number == 0x7FE00010 && !encapsulated) image.pixel_bytes = length;
+      // focal reads scalar images only; GDCM asserts on a PALETTE COLOR image without its
+      // lookup tables (found by fuzz_dicom), so colour is refused before GDCM sees it
+      if (tag_number == 0x00280004 && length <= 64) {
+        const std::string photometric = value_string();
+        if (photometric != "MONOCHROME1" && photometric != "MONOCHROME2")
+          throw InputError(source, "PhotometricInterpretation",
+                           fmt::format("colour DICOM images are not supported (expected MONOCHROME, got \"{}\") in {}",
+                                       photometric, file));
+      }
       if (tag_number == 0x00280008) number_of_frames = true;
       if (tag_number == 0x3004000C && length > 0) {
         const std::string value = value_string();
