@@ -187,6 +187,15 @@ TEST(DicomReader, RejectsPixelDataShorterThanTheImage) {
                      "short_pixels.dcm:(7FE0,0010): Pixel Data holds 10 bytes but");
   test::expect_error([&] { read_volume_info(write_meta_group("short_pixels", 0, image(10)).string()); },
                      "(2 × 3 × 1 × 1 × 16 bits) needs 12");
+  // crash-f1741b2b: a Columns of 18 bytes hid the size from the check; GDCM reads its first two
+  test::expect_error(
+      [&] {
+        read_volume_info(write_meta_group("long_columns", 0,
+                                          encoded(0x0028, 0x0011, "US", std::string("\4\0\0\0", 4)) +
+                                              encoded(0x7FE0, 0x0010, "OW", std::string(4, '\0')))
+                             .string());
+      },
+      "long_columns.dcm:(0028,0011): Columns is not a 2-byte US");
   // the right size passes this check (the file still lacks what GDCM needs to read it)
   try {
     read_volume_info(write_meta_group("full_pixels", 0, image(12)).string());

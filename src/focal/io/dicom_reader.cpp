@@ -315,6 +315,9 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
     if (frames.size() == 1) { // the file's own data set
       const auto us = [&] { return length == 2 && read_at(offset, b + 8, 2) ? u16(b + 8, le) : 0u; };
       if (tag_number == 0x00280002) image.samples = us();
+      if ((tag_number == 0x00280010 || tag_number == 0x00280011) && length != 2) // GDCM reads 2 bytes of any length
+        throw InputError(source, tag,
+                         fmt::format("{} is not a 2-byte US in {}", element == 0x0010 ? "Rows" : "Columns", file));
       if (tag_number == 0x00280010) image.rows = us();
       if (tag_number == 0x00280011) image.columns = us();
       if (tag_number == 0x00280100) image.bits = us();
