@@ -163,6 +163,30 @@ std::string encoded(unsigned group, unsigned element, const std::string& vr, con
   return out;
 }
 
+// fuzz_dicom (crash-502c1a67, 10-minute run): a RescaleIntercept with a control character,
+// and BitsStored 1 of 16 with a slope of 2: ITK asserts that the rescaled type is not
+// narrower than the stored one.
+TEST(DicomReader, RejectsRescalesItkCannotRead) {
+  test::expect_error(
+      [&] {
+        read_volume_info(write_meta_group("bad_ds", 0,
+                                          encoded(0x0028, 0x1052, "DS",
+                                                  std::string("-\x11"
+                                                              "024 ",
+                                                              6)))
+                             .string());
+      },
+      "bad_ds.dcm:(0028,1052): RescaleIntercept \"-\\x11024\" is not a decimal number");
+  const auto narrow = [](const std::string& slope) {
+    return encoded(0x0028, 0x1052, "DS", "0 ") + encoded(0x0028, 0x1053, "DS", slope);
+  };
+  const std::string bits =
+      encoded(0x0028, 0x0100, "US", std::string("\x10\0", 2)) + encoded(0x0028, 0x0101, "US", std::string("\1\0", 2));
+  test::expect_error([&] { read_volume_info(write_meta_group("narrow", 0, bits + narrow("2 ")).string()); },
+                     "narrow.dcm:(0028,1053): RescaleSlope 2 and RescaleIntercept 0 map the 1-bit stored range into "
+                     "8-bit values, narrower than BitsAllocated 16");
+}
+
 // fuzz_dicom (crash-8542ef81, 10-minute run): PALETTE COLOR without its lookup tables made
 // GDCM's PixmapReader assert; colour is refused by focal's own walk, before GDCM.
 TEST(DicomReader, RejectsColourBeforeGdcmReadsIt) {

@@ -138,6 +138,8 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
     unsigned rows = 0, columns = 0, samples = 1, bits = 0;
     long frames = 1;
     std::optional<std::uint64_t> pixel_bytes; ///< native (not encapsulated) Pixel Data length
+    unsigned bits_stored = 0, pixel_representation = 0;
+    double slope = 1.0, intercept = 0.0;
   } image;
   std::optional<std::size_t> grid_frame_offsets; // values in (3004,000C), when not empty
   std::string sop_class;                         // (0002,0002), else (0008,0016)
@@ -326,6 +328,28 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
         image.frames = std::max(1L, std::strtol(v.c_str(), nullptr, 10));
       }
       if (tag_number == 0x7FE00010 && !encapsulated) image.pixel_bytes = length;
+      if (tag_number == 0x00280101) image.bits_stored = us();
+      if (tag_number == 0x00280103) image.pixel_representation = us();
+      if ((tag_number == 0x00281052 || tag_number == 0x00281053) && length <= 64) {
+        // a DS (PS3.5 6.2): a decimal number, blanks around it; GDCM reads garbage as some number
+        const std::string text = value_string();
+        const char* name = element == 0x1052 ? "RescaleIntercept" : "RescaleSlope";
+        std::size_t first = text.find_first_not_of(' ');
+        double v = 0.0;
+        const char* begin = text.c_str() + (first == std::string::npos ? text.size() : first);
+        char* end = nullptr;
+        v = std::strtod(begin, &end);
+        if (end == begin || std::string_view(end).find_first_not_of(' ') != std::string_view::npos ||
+            text.find_first_not_of("0123456789+-.eE ") != std::string::npos || !std::isfinite(v)) {
+          std::string shown; // control characters escaped
+          for (const char c : text)
+            shown += std::isprint(static_cast<unsigned char>(c))
+                         ? std::string(1, c)
+                         : fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+          throw InputError(source, tag, fmt::format("{} \"{}\" is not a decimal number in {}", name, shown, file));
+        }
+        (element == 0x1052 ? image.intercept : image.slope) = v;
+      }
       // focal reads scalar images only; GDCM asserts on a PALETTE COLOR image without its
       // lookup tables (found by fuzz_dicom), so colour is refused before GDCM sees it
       if (tag_number == 0x00280004 && length <= 64) {
@@ -362,6 +386,30 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
   }
   // Native Pixel Data shorter than the image it describes: GDCM's RAW codec copies the
   // image's size from it and reads past its buffer (heap overflow, found by fuzz_dicom).
+  // ITK's GDCMImageIO asserts that the type the rescale maps the stored range into (GDCM's
+  // Rescaler: the smallest integer type holding slope·[min, max] + intercept, float when
+  // slope or intercept is fractional) is not smaller than the stored type (found by
+  // fuzz_dicom: BitsStored 1 of 16 with a slope of 2).
+  if (image.bits && image.bits_stored && (image.slope != 1.0 || image.intercept != 0.0) &&
+      image.slope == std::floor(image.slope) && image.intercept == std::floor(image.intercept) &&
+      image.bits_stored <= 32) {
+    const bool is_signed = image.pixel_representation == 1;
+    const double span = std::ldexp(1.0, static_cast<int>(image.bits_stored) - (is_signed ? 1 : 0));
+    const double lo = is_signed ? -span : 0.0, hi = span - 1.0;
+    const double a = image.slope * lo + image.intercept, b = image.slope * hi + image.intercept;
+    const double out_lo = std::min(a, b), out_hi = std::max(a, b);
+    const unsigned out_bits = out_lo >= 0.0 ? (out_hi <= 255.0     ? 8
+                                               : out_hi <= 65535.0 ? 16
+                                                                   : 32)
+                                            : (out_lo >= -128.0 && out_hi <= 127.0       ? 8
+                                               : out_lo >= -32768.0 && out_hi <= 32767.0 ? 16
+                                                                                         : 32);
+    if (out_bits < image.bits && image.bits <= 32)
+      throw InputError(source, "(0028,1053)",
+                       fmt::format("RescaleSlope {} and RescaleIntercept {} map the {}-bit stored range into {}-bit "
+                                   "values, narrower than BitsAllocated {}: ITK cannot read this rescale in {}",
+                                   image.slope, image.intercept, image.bits_stored, out_bits, image.bits, file));
+  }
   if (image.pixel_bytes) {
     const std::uint64_t bits = static_cast<std::uint64_t>(image.rows) * image.columns * image.samples *
                                static_cast<std::uint64_t>(image.frames) * image.bits;
