@@ -246,6 +246,11 @@ TEST(DicomReader, RejectsImageAttributeWithTheWrongVr) {
   test::expect_error(
       [&] { read_volume_info(write_meta_group("vr", 0, {}, encoded(0x0028, 0x0006, "CS", "MONOCHROME2 ")).string()); },
       "vr.dcm:(0028,0006): value representation CS (expected US)");
+  // fuzz_dicom (crash-7db8468e, 10-minute run): the ACR-NEMA ImageDimensions as text made
+  // GDCM's ReadACRNEMAImage assert in gdcm::Attribute<0028,0005>
+  test::expect_error(
+      [&] { read_volume_info(write_meta_group("vr5", 0, {}, encoded(0x0028, 0x0005, "CS", "MONOCHROME1 ")).string()); },
+      "vr5.dcm:(0028,0005): value representation CS (expected US)");
 }
 
 // fuzz_dicom (crash-458d53ad): Pixel Data without BitsAllocated. GDCM's PixelFormat then has

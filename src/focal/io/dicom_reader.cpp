@@ -71,6 +71,8 @@ std::string_view image_attribute_vr(std::uint32_t tag) {
   case 0x00281051:              // WindowWidth
   case 0x00281052:              // RescaleIntercept
   case 0x00281053: return "DS"; // RescaleSlope
+  case 0x00280005:              // ImageDimensions (ACR-NEMA, read by GDCM's ReadACRNEMAImage)
+  case 0x00280200:              // ImageLocation (ACR-NEMA)
   case 0x00280002:              // SamplesPerPixel
   case 0x00280006:              // PlanarConfiguration
   case 0x00280010:              // Rows
