@@ -170,6 +170,18 @@ TEST(MetaImageReader, RejectsControlCharactersInHeader) {
                      "cr.mha:5: control character 0x0D in the header (expected a text line \"Key = Value\")");
 }
 
+// fuzz_metaimage (crash-74ce8f70, 10-minute run): a 400-byte field name of non-ASCII bytes
+// overflowed MetaIO's 255-byte name buffer (glibc's strcpy check aborted).
+TEST(MetaImageReader, RejectsFieldNamesMetaIoCannotHold) {
+  const auto path = test::temp_dir("meta") / "name.mha";
+  test::write_file(path, "ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementSpa" + std::string(300, '\x86') +
+                             "cing = 1 1 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" +
+                             std::string(24, '\0'));
+  test::expect_error([&] { read_volume_info(path.string()); }, "name.mha:4: \"ElementSpa");
+  test::expect_error([&] { read_volume_info(path.string()); },
+                     "is not a field name (expected up to 64 letters, digits or underscores)");
+}
+
 TEST(MetaImageReader, ReadsCrlfHeader) {
   const auto path = test::temp_dir("meta") / "crlf.mha";
   test::write_file(path, "ObjectType = Image\r\nNDims = 3\r\nDimSize = 4 3 2\r\nElementType = MET_UCHAR\r\n"

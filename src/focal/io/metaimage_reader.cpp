@@ -85,6 +85,13 @@ MetaHeader parse_meta_header(const std::string& path) {
       throw InputError(path, std::to_string(number), "cannot parse \"" + trim(line) + "\" (expected \"Key = Value\")");
     }
     const std::string key = trim(line.substr(0, eq));
+    // MetaIO copies a field name into a 255-byte buffer with strcpy (a 400-byte name of
+    // non-ASCII bytes overflowed it, found by fuzz_metaimage): names are short identifiers
+    if (key.size() > 64 ||
+        key.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+      throw InputError(path, std::to_string(number),
+                       "\"" + (key.size() > 64 ? key.substr(0, 64) + "..." : key) +
+                           "\" is not a field name (expected up to 64 letters, digits or underscores)");
     fields[key] = {trim(line.substr(eq + 1)), number};
     if (key == "ElementDataFile") { // always the last field; LOCAL data starts on the next line
       found_data_file = true;
