@@ -251,6 +251,26 @@ TEST(DicomReader, RejectsImageAttributeWithTheWrongVr) {
   test::expect_error(
       [&] { read_volume_info(write_meta_group("vr5", 0, {}, encoded(0x0028, 0x0005, "CS", "MONOCHROME1 ")).string()); },
       "vr5.dcm:(0028,0005): value representation CS (expected US)");
+  // ImageDimensions 4 with another RecognitionCode: ReadACRNEMAImage asserts
+  test::expect_error(
+      [&] {
+        read_volume_info(
+            write_meta_group("dims4", 0, {}, encoded(0x0028, 0x0005, "US", std::string("\4\0", 2))).string());
+      },
+      "dims4.dcm:(0028,0005): ImageDimensions 4 (expected 2 or 3)");
+  // crash-4b691c61: a RecognitionCode other than ACR-NEMA's two makes ReadACRNEMAImage assert
+  {
+    const auto path = write_meta_group("code", 0);
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    const std::size_t at = bytes.find(std::string("\x08\x00\x60\x00" "CS", 6)); // (0008,0060) Modality
+    ASSERT_NE(at, std::string::npos);
+    bytes.insert(at, encoded(0x0008, 0x0010, "SH", "ACR-NEMA 3.0"));
+    test::write_file(path, bytes);
+    test::expect_error([&] { read_volume_info(path.string()); },
+                       "code.dcm:(0008,0010): RecognitionCode \"ACR-NEMA 3.0\" (expected ACR-NEMA 1.0 or 2.0)");
+  }
 }
 
 // fuzz_dicom (crash-458d53ad): Pixel Data without BitsAllocated. GDCM's PixelFormat then has

@@ -182,6 +182,18 @@ TEST(MetaImageReader, RejectsFieldNamesMetaIoCannotHold) {
                      "is not a field name (expected up to 64 letters, digits or underscores)");
 }
 
+// fuzz_metaimage (timeout-0c6d3526, 10-minute run): "CompressedData = Trre" is true for
+// MetaIO (first character) but was false for focal, so the compressed-data checks did not
+// run and MetaIO's inflate loop never ended.
+TEST(MetaImageReader, RejectsBooleansOtherThanTrueOrFalse) {
+  const auto path = test::temp_dir("meta") / "bool.mha";
+  test::write_file(path, "ObjectType = Image\nNDims = 3\nCompressedData = Trre\nDimSize = 3 3 3\n"
+                         "ElementType = MET_SHORT\nElementDataFile = LOCAL\n" +
+                             std::string(54, '\0'));
+  test::expect_error([&] { read_volume_info(path.string()); },
+                     "bool.mha:3: CompressedData: \"Trre\" (expected True or False)");
+}
+
 TEST(MetaImageReader, ReadsCrlfHeader) {
   const auto path = test::temp_dir("meta") / "crlf.mha";
   test::write_file(path, "ObjectType = Image\r\nNDims = 3\r\nDimSize = 4 3 2\r\nElementType = MET_UCHAR\r\n"

@@ -322,6 +322,21 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
       if ((tag_number == 0x00280010 || tag_number == 0x00280011) && length != 2) // GDCM reads 2 bytes of any length
         throw InputError(source, tag,
                          fmt::format("{} is not a 2-byte US in {}", element == 0x0010 ? "Rows" : "Columns", file));
+      // GDCM's ReadACRNEMAImage handles ImageDimensions 2 and 3 and otherwise asserts on any
+      // RecognitionCode but "ACR-NEMA 1.0/2.0" (found by fuzz_dicom)
+      if (tag_number == 0x00280005 && length == 2 && us() != 2 && us() != 3)
+        throw InputError(source, tag, fmt::format("ImageDimensions {} (expected 2 or 3) in {}", us(), file));
+      if (tag_number == 0x00080010 && length > 0 && length <= 64) { // RecognitionCode (ACR-NEMA, retired)
+        const std::string code = value_string();
+        if (!code.empty() && code != "ACR-NEMA 1.0" && code != "ACR-NEMA 2.0")
+          throw InputError(
+              source, tag,
+              fmt::format("RecognitionCode \"{}\" (expected ACR-NEMA 1.0 or 2.0) in {}",
+                          code.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ-. 0123456789") == std::string::npos
+                              ? code
+                              : std::string("(not text)"),
+                          file));
+      }
       if (tag_number == 0x00280010) image.rows = us();
       if (tag_number == 0x00280011) image.columns = us();
       if (tag_number == 0x00280100) image.bits = us();

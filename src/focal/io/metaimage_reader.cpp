@@ -145,7 +145,14 @@ MetaHeader parse_meta_header(const std::string& path) {
                          "ElementSpacing: expected " + std::to_string(h.ndims) + " numbers");
     validate_spacing(sp, path, where("ElementSpacing"));
   }
-  if (auto c = value("CompressedData")) h.compressed = (*c == "True" || *c == "true" || *c == "1");
+  // MetaIO reads a boolean from its first character ("Trre" is true for it, found by
+  // fuzz_metaimage: the compressed-data checks below were skipped and MetaIO's inflate loop
+  // never ended), so only the spellings both agree on are accepted
+  for (const char* key : {"CompressedData", "BinaryData", "BinaryDataByteOrderMSB", "ElementByteOrderMSB"})
+    if (auto c = value(key); c && *c != "True" && *c != "true" && *c != "TRUE" && *c != "1" && *c != "False" &&
+                             *c != "false" && *c != "FALSE" && *c != "0")
+      throw InputError(path, where(key), std::string(key) + ": \"" + *c + "\" (expected True or False)");
+  if (auto c = value("CompressedData")) h.compressed = (*c == "True" || *c == "true" || *c == "TRUE" || *c == "1");
   if (auto c = value("CompressedDataSize")) {
     char* end = nullptr;
     errno = 0;
