@@ -55,8 +55,10 @@ void BM_Composite(benchmark::State& state) {
   const double slices = static_cast<double>(frame.plan.slice_count());
   state.counters["slices"] = slices;
   state.SetItemsProcessed(static_cast<std::int64_t>(static_cast<double>(state.iterations()) * size * size * slices));
-  state.SetLabel(std::string(mode == no_dof ? "no_dof" : mode == paper ? "paper" : "calibrated") + ", " +
-                 (simd ? simd_target() : "scalar"));
+  state.SetLabel(std::string(mode == no_dof  ? "no_dof"
+                             : mode == paper ? "paper"
+                                             : "calibrated") +
+                 ", " + (simd ? simd_target() : "scalar"));
 }
 BENCHMARK(BM_Composite)
     ->ArgNames({"mode", "size", "threads", "simd"})

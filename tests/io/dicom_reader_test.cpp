@@ -264,7 +264,9 @@ TEST(DicomReader, RejectsImageAttributeWithTheWrongVr) {
     std::ifstream in(path, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     in.close();
-    const std::size_t at = bytes.find(std::string("\x08\x00\x60\x00" "CS", 6)); // (0008,0060) Modality
+    const std::size_t at = bytes.find(std::string("\x08\x00\x60\x00"
+                                                  "CS",
+                                                  6)); // (0008,0060) Modality
     ASSERT_NE(at, std::string::npos);
     bytes.insert(at, encoded(0x0008, 0x0010, "SH", "ACR-NEMA 3.0"));
     test::write_file(path, bytes);

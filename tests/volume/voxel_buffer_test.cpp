@@ -46,8 +46,8 @@ TEST(VoxelBuffer, RangeIsInDataUnitsAndIgnoresNonFinite) {
   EXPECT_DOUBLE_EQ(vol.range.max, 1.0);
   EXPECT_FLOAT_EQ(vol.at(1, 1, 0), -509.0f);
 
-  vol.voxels = VoxelBuffer(std::vector<float>{1.0f, std::numeric_limits<float>::quiet_NaN(),
-                                              std::numeric_limits<float>::infinity(), -3.0f});
+  vol.voxels = VoxelBuffer(
+      std::vector<float>{1.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), -3.0f});
   vol.update_range();
   EXPECT_DOUBLE_EQ(vol.range.min, -3.0);
   EXPECT_DOUBLE_EQ(vol.range.max, 1.0);
