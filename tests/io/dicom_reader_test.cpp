@@ -313,6 +313,17 @@ TEST(DicomReader, RejectsBitsAllocatedStoredAndHighBitGdcmCannotCombine) {
   test::expect_error(
       [&] { read_volume_info(write_meta_group("ba1b", 0, encoded(0x0028, 0x0100, "US", "\x08") + pixels).string()); },
       "ba1b.dcm:(0028,0100): BitsAllocated is not a 2-byte US");
+  // fuzz_dicom (crash-dcd95f63): GDCM masks unused bits only in 16-bit words and asserts
+  // in ImageCodec::DoOverlayCleanup for 32-bit pixels with BitsStored 16.
+  test::expect_error(
+      [&] {
+        read_volume_info(
+            write_meta_group("bs32", 0,
+                             encoded(0x0028, 0x0100, "US", us(32)) + encoded(0x0028, 0x0101, "US", us(16)) + pixels)
+                .string());
+      },
+      "bs32.dcm:(0028,0101): BitsStored 16 with BitsAllocated 32: unused bits in pixels wider than 16 bits are not "
+      "supported");
 }
 
 // Interop (pydicom rtdose_1frame.dcm): an RT Dose with GridFrameOffsetVector but no

@@ -210,5 +210,40 @@ TEST(MetaImageReader, RejectsCorruptCompressedData) {
   test::expect_error([&] { read_volume((dir / "h.mhd").string()); }, "corrupt compressed data");
 }
 
+// fuzz_metaimage (timeout-71a2af39, 10-minute run): a zlib stream whose Adler-32 check
+// value is wrong. focal stopped inflating once it had DimSize's bytes, MetaIO inflates to
+// the end of the stream and looped on zlib's "incorrect data check".
+TEST(MetaImageReader, RejectsCompressedDataWithABadCheckValue) {
+  const auto dir = test::temp_dir("meta");
+  const auto path = write_itk(dir / "adler.mhd", {.dims = {20, 20, 20}, .type = VoxelType::uint16, .compress = true});
+  const auto data = dir / "adler.zraw";
+  std::string bytes = test::read_file(data);
+  ASSERT_GT(bytes.size(), 4U);
+  bytes.back() = static_cast<char>(bytes.back() ^ 0x5a); // the last byte of the Adler-32
+  test::write_file(data, bytes);
+  test::expect_error([&] { read_volume_info(path.string()); }, "adler.mhd:ElementDataFile: corrupt compressed data");
+  test::expect_error([&] { read_volume_info(path.string()); }, "incorrect data check after 16000 bytes");
+  bytes.resize(bytes.size() - 4); // no check value at all (and no CompressedDataSize to catch it)
+  test::write_file(data, bytes);
+  std::string header = test::read_file(path);
+  const auto at = header.find("CompressedDataSize");
+  ASSERT_NE(at, std::string::npos) << header;
+  header.erase(at, header.find('\n', at) + 1 - at);
+  test::write_file(path, header);
+  test::expect_error([&] { read_volume_info(path.string()); }, "the stream does not end after its 16000 bytes");
+}
+
+TEST(MetaImageReader, RejectsCompressedDataLongerThanDimSize) {
+  const auto dir = test::temp_dir("meta");
+  const auto path = write_itk(dir / "long.mhd", {.dims = {20, 20, 20}, .type = VoxelType::uint16, .compress = true});
+  std::string header = test::read_file(path);
+  const auto at = header.find("DimSize = 20 20 20");
+  ASSERT_NE(at, std::string::npos) << header;
+  header.replace(at, 18, "DimSize = 20 20 19");
+  test::write_file(path, header);
+  test::expect_error([&] { read_volume_info(path.string()); },
+                     "long.mhd:ElementDataFile: the compressed data holds more than the 15200 bytes the header gives");
+}
+
 } // namespace
 } // namespace focal

@@ -166,6 +166,13 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
     if (fr.high_bit && *fr.high_bit >= ba)
       throw InputError(source, "(0028,0102)",
                        fmt::format("HighBit {}{} (expected < BitsAllocated {}) in {}", *fr.high_bit, which, ba, file));
+    // GDCM masks unused high bits only in 16-bit words; for wider pixels its RAW codec asserts
+    // in ImageCodec::DoOverlayCleanup (fuzz_dicom, crash-dcd95f63).
+    if (ba > 16 && fr.bits_stored && *fr.bits_stored != ba)
+      throw InputError(source, "(0028,0101)",
+                       fmt::format("BitsStored {}{} with BitsAllocated {}: unused bits in pixels wider than 16 bits "
+                                   "are not supported (GDCM cannot mask them) in {}",
+                                   *fr.bits_stored, which, ba, file));
     if (top) facts.bits_allocated = ba;
   };
   const auto pop = [&] {

@@ -194,7 +194,7 @@ void check_meta_data(const std::string& path, const MetaHeader& h) {
   if (h.compressed && h.compressed_size)
     require_bytes(h.data_file, h.data_offset, *h.compressed_size, path, "CompressedDataSize");
   if (h.compressed)
-    inflate_checked(h.data_file, h.data_offset, bytes, nullptr, path, "ElementDataFile");
+    inflate_checked(h.data_file, h.data_offset, bytes, nullptr, path, "ElementDataFile", StreamEnd::required);
   else if (h.data_at_end)
     require_bytes(h.data_file, 0, bytes, path, "ElementDataFile");
   else

@@ -35,6 +35,36 @@ template <class T> T byte_swapped(T value) {
   return std::bit_cast<T>(bytes);
 }
 
+/// Reads the rest of a zlib stream whose `expected` bytes have all been produced: only the
+/// end of the deflate data and the check value may follow, no further output.
+void finish_stream(z_stream& zs, std::FILE* file, std::vector<unsigned char>& in, std::uintmax_t expected,
+                   const std::string& source, const std::string& location) {
+  unsigned char extra = 0;
+  for (;;) {
+    if (zs.avail_in == 0) {
+      zs.avail_in = static_cast<uInt>(std::fread(in.data(), 1, in.size(), file));
+      zs.next_in = in.data();
+      if (zs.avail_in == 0)
+        throw InputError(source, location,
+                         "truncated compressed data: the stream does not end after its " + std::to_string(expected) +
+                             " bytes (no check value)");
+    }
+    zs.next_out = &extra;
+    zs.avail_out = 1;
+    const int status = inflate(&zs, Z_NO_FLUSH);
+    if (zs.avail_out == 0)
+      throw InputError(source, location,
+                       "the compressed data holds more than the " + std::to_string(expected) +
+                           " bytes the header gives");
+    if (status == Z_STREAM_END) return;
+    if (status != Z_OK && status != Z_BUF_ERROR)
+      throw InputError(source, location,
+                       std::string("corrupt compressed data: ") +
+                           (zs.msg ? zs.msg : "zlib error " + std::to_string(status)) + " after " +
+                           std::to_string(expected) + " bytes");
+  }
+}
+
 } // namespace
 
 Endian native_endian() { return std::endian::native == std::endian::big ? Endian::big : Endian::little; }
@@ -71,7 +101,7 @@ void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::s
 }
 
 void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,
-                     const std::string& source, const std::string& location) {
+                     const std::string& source, const std::string& location, StreamEnd end) {
   const std::uintmax_t size = file_size_checked(path, source, location);
   const std::uintmax_t compressed = offset < size ? size - offset : 0;
   // 1 KiB slack covers the gzip header/trailer of tiny streams.
@@ -118,6 +148,8 @@ void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, s
     throw InputError(source, location,
                      "truncated compressed data: the header needs " + std::to_string(expected) +
                          " bytes but the stream ends after " + std::to_string(produced));
+  if (end == StreamEnd::required && status != Z_STREAM_END)
+    finish_stream(zs, file.get(), in, expected, source, location);
 }
 
 void bunzip2_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,

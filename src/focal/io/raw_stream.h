@@ -32,8 +32,13 @@ void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::s
 /// (ratio bound, before anything is decompressed) and then inflates it through a small
 /// buffer: corrupt data or fewer than `expected` bytes is an InputError. When `out` is
 /// non-null the first `expected` bytes are stored there.
+///
+/// With StreamEnd::required the stream must also end (its check value verified) right
+/// after those bytes: MetaIO inflates a MetaImage's data until zlib reports the end and
+/// loops forever on a stream whose trailer is corrupt (fuzz finding 26).
+enum class StreamEnd { optional, required };
 void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,
-                     const std::string& source, const std::string& location);
+                     const std::string& source, const std::string& location, StreamEnd end = StreamEnd::optional);
 
 /// The same for a bzip2 stream (libbz2; concatenated streams allowed). bzip2 has no useful
 /// expansion bound, so only the decompression is capped at `expected`; the caller's memory
