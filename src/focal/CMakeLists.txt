@@ -21,7 +21,7 @@ target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HW
 
 # readers and writers: volumes (ITK ImageIO), images (libpng, OpenEXR), scene files (JSON)
 focal_module(focal_io DIRS io DEPS focal_core ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR
-             nlohmann_json::nlohmann_json ZLIB::ZLIB BZip2::BZip2)
+             nlohmann_json::nlohmann_json ZLIB::ZLIB BZip2::BZip2 gdcmDICT gdcmDSED)
 target_include_directories(focal_io PRIVATE ${ITK_INCLUDE_DIRS})
 
 # CPU slice renderer and the thin-lens reference

@@ -251,6 +251,19 @@ TEST(DicomReader, RejectsImageAttributeWithTheWrongVr) {
   test::expect_error(
       [&] { read_volume_info(write_meta_group("vr5", 0, {}, encoded(0x0028, 0x0005, "CS", "MONOCHROME1 ")).string()); },
       "vr5.dcm:(0028,0005): value representation CS (expected US)");
+  // fuzz_dicom (crash-9e60dfbe, 10-minute run): FrameIncrementPointer as IS made GDCM's
+  // ImageHelper::GetSpacingValue assert in gdcm::Attribute<0028,0009>; any tag of the image
+  // groups is checked against GDCM's dictionary
+  test::expect_error(
+      [&] { read_volume_info(write_meta_group("vr9", 0, {}, encoded(0x0028, 0x0009, "IS", "1 ")).string()); },
+      "vr9.dcm:(0028,0009): value representation IS (the DICOM dictionary gives AT)");
+  test::expect_error(
+      [&] { read_volume_info(write_meta_group("vr18", 0, {}, encoded(0x0018, 0x1164, "US", "12")).string()); },
+      "vr18.dcm:(0018,1164): value representation US (the DICOM dictionary gives DS)");
+  // UN stays allowed (the walk passes this file on; it has no image, so GDCM refuses it)
+  test::expect_error(
+      [&] { read_volume_info(write_meta_group("vrok", 0, {}, encoded(0x0028, 0x0009, "UN", "1234")).string()); },
+      "vrok.dcm is not a readable DICOM file");
   // ImageDimensions 4 with another RecognitionCode: ReadACRNEMAImage asserts
   test::expect_error(
       [&] {

@@ -23,6 +23,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <gdcmDicts.h>
+#include <gdcmGlobal.h>
+#include <gdcmVR.h>
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
 
@@ -90,6 +93,23 @@ std::string_view image_attribute_vr(std::uint32_t tag) {
   case 0x00281103: return "US/SS";
   default: return {};
   }
+}
+
+/// The VR GDCM's dictionary gives the tag when the file's explicit VR `vr` is not
+/// compatible with it, in the groups whose attributes GDCM's ImageHelper reads through
+/// gdcm::Attribute (image pixel, frame of reference, acquisition, NM/PET, RT image and
+/// dose): gdcm::Attribute asserts that the two are compatible (fuzz_dicom, crash-9e60dfbe:
+/// FrameIncrementPointer (0028,0009) as IS instead of AT). Empty when the VR is allowed,
+/// for tags the dictionary does not know, and for other groups.
+std::string dictionary_vr_mismatch(std::uint16_t group, std::uint16_t element, std::string_view vr) {
+  if (group != 0x0018 && group != 0x0020 && group != 0x0028 && group != 0x0054 && group != 0x3002 && group != 0x3004)
+    return {};
+  const gdcm::VR expected = gdcm::Global::GetInstance().GetDicts().GetDictEntry(gdcm::Tag(group, element)).GetVR();
+  if (expected == gdcm::VR::INVALID || expected == gdcm::VR::VR_END) return {};
+  const std::string code(vr);
+  const gdcm::VR::VRType found = gdcm::VR::GetVRTypeFromFile(code.c_str());
+  if (found == gdcm::VR::INVALID || found == gdcm::VR::VR_END) return {}; // refused as invalid by the walk
+  return expected.Compatible(gdcm::VR(found)) ? std::string() : std::string(gdcm::VR::GetVRString(expected));
 }
 
 /// GDCM allocates each data element's declared length before reading it, so a 100-byte
@@ -250,6 +270,10 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
       if (const std::string_view expected = image_attribute_vr(std::uint32_t{group} << 16 | element);
           !expected.empty() && vr != "UN" && expected.find(vr) == std::string_view::npos)
         throw InputError(source, tag, fmt::format("value representation {} (expected {}) in {}", vr, expected, file));
+      if (const std::string dict_vr = dictionary_vr_mismatch(group, element, vr); !dict_vr.empty())
+        throw InputError(
+            source, tag,
+            fmt::format("value representation {} (the DICOM dictionary gives {}) in {}", vr, dict_vr, file));
       sequence = vr == "SQ";
       long_form = std::find(std::begin(long_vrs), std::end(long_vrs), vr) != std::end(long_vrs);
       if (!long_form && std::find(std::begin(short_vrs), std::end(short_vrs), vr) == std::end(short_vrs))
