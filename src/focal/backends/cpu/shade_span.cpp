@@ -188,26 +188,31 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
   HWY_ALIGN float tail_seg[HWY_MAX_BYTES / sizeof(float)] = {};
   HWY_ALIGN float tail_out[4 * HWY_MAX_BYTES / sizeof(float)];
   bool any = false;
+  // Highway 1.0's Iota builds the vector through the stack (a store-forwarding stall per
+  // call): build it once and add the batch's first index.
+  const VI iota = hn::Iota(di, 0);
   for (int i = 0; i < count; i += lanes) {
     const int n = count - i < lanes ? count - i : lanes;
     float* dst = n == lanes ? out + 4 * i : tail_out;
-    const M valid = hn::FirstN(d, static_cast<std::size_t>(n));
-    const V xf = hn::ConvertTo(d, hn::Iota(di, a.x0 + i));
+    const M valid = hn::RebindMask(d, hn::Lt(iota, hn::Set(di, n))); // FirstN builds an Iota on AVX2
+    const V xf = hn::ConvertTo(d, hn::Add(iota, hn::Set(di, a.x0 + i)));
     V ux = hn::MulAdd(xf, hn::Set(d, a.du[0]), hn::Set(d, a.u0[0]));
     V uy = hn::MulAdd(xf, hn::Set(d, a.du[1]), hn::Set(d, a.u0[1]));
     V uz = hn::MulAdd(xf, hn::Set(d, a.du[2]), hn::Set(d, a.u0[2]));
     M m = hn::And(valid, hn::And(hn::Ge(ux, zero), hn::And(hn::Ge(uy, zero), hn::Ge(uz, zero))));
     m = hn::And(m, hn::And(hn::Le(ux, hn::Set(d, a.hi[0])),
                            hn::And(hn::Le(uy, hn::Set(d, a.hi[1])), hn::Le(uz, hn::Set(d, a.hi[2])))));
-    const VI lane_index = hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Iota(di, i));
     if (skip_values != nullptr) {
+      const VI lane_index = hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Add(iota, hn::Set(di, i)));
       const V skip = hn::GatherIndex(d, skip_values, hn::Mul(lane_index, hn::Set(di, skip_stride)));
       m = hn::And(m, hn::Lt(skip, hn::Set(d, skip_threshold)));
     }
     const auto finish_zero = [&] {
-      for (int k = 0; k < 4 * n; ++k) dst[k] = 0.0f;
-      if (dst == tail_out)
-        for (int k = 0; k < 4 * n; ++k) out[4 * i + k] = 0.0f;
+      if (n == lanes) { // four vector stores (a short `rep stos` costs more)
+        for (int k = 0; k < 4; ++k) hn::StoreU(zero, d, out + 4 * i + k * lanes);
+        return;
+      }
+      for (int k = 0; k < 4 * n; ++k) out[4 * i + k] = 0.0f;
     };
     if (hn::AllFalse(d, m)) {
       finish_zero();
