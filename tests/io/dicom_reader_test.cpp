@@ -436,6 +436,36 @@ TEST(DicomReader, ReadsBigEndian32BitPixelsLikeLittleEndian) {
   }
 }
 
+// fuzz_dicom (crash-f0c499a8, 10-minute run): GDCM inverts MONOCHROME1 to MONOCHROME2 and
+// asserts on signed 16-bit pixels with BitsStored 12 (ImageCodec::DoInvertMonochrome).
+TEST(DicomReader, RejectsSigned12BitMonochrome1) {
+  const std::string pixels(12, '\0');
+  for (bool is_signed : {false, true}) {
+    SCOPED_TRACE(is_signed ? "signed" : "unsigned");
+    const auto path = write_image(is_signed ? "mono1s" : "mono1u", true, 16, 2, 3, pixels);
+    std::string bytes = test::read_file(path);
+    const auto patch = [&](const std::string& from, const std::string& to) {
+      const auto at = bytes.find(from);
+      ASSERT_NE(at, std::string::npos);
+      bytes.replace(at, from.size(), to);
+    };
+    patch("MONOCHROME2", "MONOCHROME1");
+    patch(std::string("\x28\x00\x01\x01US\x02\x00\x10\x00", 10), std::string("\x28\x00\x01\x01US\x02\x00\x0C\x00", 10));
+    patch(std::string("\x28\x00\x02\x01US\x02\x00\x0F\x00", 10), std::string("\x28\x00\x02\x01US\x02\x00\x0B\x00", 10));
+    if (is_signed)
+      patch(std::string("\x28\x00\x03\x01US\x02\x00\x00\x00", 10),
+            std::string("\x28\x00\x03\x01US\x02\x00\x01\x00", 10));
+    test::write_file(path, bytes);
+    if (is_signed) {
+      test::expect_error([&] { read_volume(path.string()); },
+                         "mono1s.dcm:(0028,0101): signed 12-bit MONOCHROME1 pixels are not supported");
+    } else {
+      const Volume v = read_volume(path.string()); // unsigned: GDCM inverts, 0 becomes 4095
+      EXPECT_EQ(v.at(0, 0, 0), 4095.0f);
+    }
+  }
+}
+
 TEST(DicomReader, ReadsBigEndian16BitPixels) {
   const std::string pixels("\x01\x02\x00\x05\xFF\xFE\x00\x00\x12\x34\x00\x01", 12);
   const Volume v = read_volume(write_image("be16", false, 16, 2, 3, pixels).string());

@@ -161,6 +161,7 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
     long frames = 1;
     std::optional<std::uint64_t> pixel_bytes; ///< native (not encapsulated) Pixel Data length
     unsigned bits_stored = 0, pixel_representation = 0;
+    bool monochrome1 = false;
     double slope = 1.0, intercept = 0.0;
   } image;
   std::optional<std::size_t> grid_frame_offsets; // values in (3004,000C), when not empty
@@ -406,6 +407,7 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
           throw InputError(source, "PhotometricInterpretation",
                            fmt::format("colour DICOM images are not supported (expected MONOCHROME, got \"{}\") in {}",
                                        photometric, file));
+        image.monochrome1 = photometric == "MONOCHROME1";
       }
       if (tag_number == 0x00280008) number_of_frames = true;
       if (tag_number == 0x3004000C && length > 0) {
@@ -438,6 +440,12 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
   // Rescaler: the smallest integer type holding slope·[min, max] + intercept, float when
   // slope or intercept is fractional) is not smaller than the stored type (found by
   // fuzz_dicom: BitsStored 1 of 16 with a slope of 2).
+  // GDCM inverts MONOCHROME1 pixels to MONOCHROME2 for ITK and asserts on signed 16-bit
+  // pixels with BitsStored 12 (ImageCodec::DoInvertMonochrome; fuzz_dicom, crash-f0c499a8).
+  if (image.monochrome1 && image.pixel_representation == 1 && image.bits == 16 && image.bits_stored == 12)
+    throw InputError(
+        source, "(0028,0101)",
+        fmt::format("signed 12-bit MONOCHROME1 pixels are not supported (GDCM cannot invert them) in {}", file));
   if (image.bits && image.bits_stored && (image.slope != 1.0 || image.intercept != 0.0) &&
       image.slope == std::floor(image.slope) && image.intercept == std::floor(image.intercept) &&
       image.bits_stored <= 32) {
