@@ -106,7 +106,9 @@ RandomCase random_case(std::mt19937_64& rng) {
   s.shading.model = d.chance(0.5) ? ShadingModel::phong : ShadingModel::emission_absorption;
   const double ka = d.uniform(0, 1), kd = d.uniform(0, 1 - ka), ks = d.uniform(0, 1 - ka - kd);
   s.shading.ambient = float(ka), s.shading.diffuse = float(kd), s.shading.specular = float(ks);
+  // whole exponents half the time: the SIMD kernel raises those by repeated squaring
   s.shading.shininess = float(d.uniform(1, 64));
+  if (d.chance(0.5)) s.shading.shininess = std::round(s.shading.shininess);
   s.shading.gradients = d.chance(0.5) ? GradientMode::precomputed : GradientMode::on_the_fly;
 
   const VolumeGeometry& g = c.volume.geometry;

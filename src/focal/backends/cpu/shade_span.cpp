@@ -7,6 +7,7 @@
 #include <hwy/foreach_target.h>                                // IWYU pragma: keep
 
 #include <algorithm>
+#include <cmath>
 
 #include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
@@ -176,24 +177,142 @@ HWY_INLINE V pow01(V x, V y) {
   return hn::IfThenElseZero(positive, hn::Exp(d, hn::Mul(y, hn::Log(d, safe))));
 }
 
+// x^e for x in [0, 1] and a whole e in [1, 255] by repeated squaring (a handful of
+// multiplies instead of Exp(Log)): shininess is a whole number in most scenes.
+HWY_INLINE V pow_whole(V x, unsigned e) {
+  const D d;
+  V result = hn::Set(d, 1.0f);
+  for (V power = x; e != 0; e >>= 1, power = hn::Mul(power, power))
+    if (e & 1U) result = hn::Mul(result, power);
+  return result;
+}
+
+// Lanes that passed every test but the expensive ones (gradient, colour, opacity
+// correction, lighting), compacted so that stage runs on full vectors: visible samples are
+// sparse along a slice row (about half the lanes of a batch with one).
+struct Queue {
+  static constexpr int k_capacity = 2 * HWY_MAX_BYTES / sizeof(float);
+  HWY_ALIGN std::int32_t index[k_capacity]; ///< pixel, from the span's first
+  HWY_ALIGN float ux[k_capacity], uy[k_capacity], uz[k_capacity];
+  HWY_ALIGN float value[k_capacity], alpha_tf[k_capacity]; ///< alpha_tf: 1D TFs only
+  int size = 0;
+};
+
+struct Shading { // per-span constants of the shading stage
+  const detail::ShadeSpanArgs& a;
+  const float* seg;
+  float* out;
+  bool tf_2d, needs_gradient;
+  unsigned whole_shininess;
+};
+
+// Shades the first `count` (≤ lanes) queued lanes and writes their samples to out.
+// Returns whether any is visible.
+template <VoxelType T> HWY_INLINE bool shade_queued(const Shading& sh, const Queue& q, int count) {
+  const D d;
+  const DI di;
+  const detail::ShadeSpanArgs& a = sh.a;
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  M m = hn::RebindMask(d, hn::Lt(hn::Iota(di, 0), hn::Set(di, count)));
+  const VI index = hn::IfThenElseZero(hn::RebindMask(di, m), hn::Load(di, q.index));
+  const V ux = hn::IfThenElseZero(m, hn::Load(d, q.ux)), uy = hn::IfThenElseZero(m, hn::Load(d, q.uy));
+  const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), v = hn::IfThenElseZero(m, hn::Load(d, q.value));
+  V alpha_tf = hn::IfThenElseZero(m, hn::Load(d, q.alpha_tf));
+  const V xf = hn::ConvertTo(d, hn::Add(index, hn::Set(di, a.x0)));
+  const Cell cell = cell_at(a, ux, uy, uz);
+  VI v0, v1;
+  V tv;
+  lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
+  V gx = zero, gy = zero, gz = zero, grad_len = zero;
+  if (sh.needs_gradient) {
+    V ix, iy, iz;
+    if (a.gradients != nullptr) {
+      precomputed_gradient(a, cell, ix, iy, iz);
+    } else {
+      V corner[8];
+      corners<T>(a, cell, corner);
+      gradient_on_the_fly<T>(a, cell, corner, ix, iy, iz);
+    }
+    const float* t = a.to_world;
+    gx = hn::MulAdd(hn::Set(d, t[0]), ix, hn::MulAdd(hn::Set(d, t[1]), iy, hn::Mul(hn::Set(d, t[2]), iz)));
+    gy = hn::MulAdd(hn::Set(d, t[3]), ix, hn::MulAdd(hn::Set(d, t[4]), iy, hn::Mul(hn::Set(d, t[5]), iz)));
+    gz = hn::MulAdd(hn::Set(d, t[6]), ix, hn::MulAdd(hn::Set(d, t[7]), iy, hn::Mul(hn::Set(d, t[8]), iz)));
+    grad_len = hn::Sqrt(hn::MulAdd(gx, gx, hn::MulAdd(gy, gy, hn::Mul(gz, gz))));
+    const M finite = hn::IsFinite(grad_len);
+    gx = hn::IfThenElseZero(finite, gx), gy = hn::IfThenElseZero(finite, gy), gz = hn::IfThenElseZero(finite, gz);
+    grad_len = hn::IfThenElseZero(finite, grad_len);
+  }
+  V r, g, b;
+  if (sh.tf_2d) {
+    VI g0, g1;
+    V tg;
+    lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, tg);
+    const VI bins = hn::Set(di, a.value_bins);
+    const VI e00 = hn::Add(hn::Mul(g0, bins), v0), e01 = hn::Add(hn::Mul(g0, bins), v1);
+    const VI e10 = hn::Add(hn::Mul(g1, bins), v0), e11 = hn::Add(hn::Mul(g1, bins), v1);
+    const auto channel = [&](int ch) {
+      return lerp(lut_channel(a.lut, e00, e01, tv, ch), lut_channel(a.lut, e10, e11, tv, ch), tg);
+    };
+    alpha_tf = channel(3);
+    m = hn::And(m, hn::Gt(alpha_tf, zero));
+    if (hn::AllFalse(d, m)) return false; // the span's pixels are zero already
+    r = channel(0), g = channel(1), b = channel(2);
+  } else {
+    r = lut_channel(a.lut, v0, v1, tv, 0), g = lut_channel(a.lut, v0, v1, tv, 1);
+    b = lut_channel(a.lut, v0, v1, tv, 2);
+  }
+  // opacity correction: α = 1 − (1 − α_tf)^(ℓ/ℓ_ref)
+  const V ratio = hn::Mul(hn::GatherIndex(d, sh.seg, index), hn::Set(d, a.inv_reference_length));
+  const M opaque = hn::Ge(alpha_tf, one);
+  const V alpha = hn::IfThenElse(opaque, one, hn::Sub(one, pow01(hn::Sub(one, hn::Min(alpha_tf, one)), ratio)));
+  if (a.phong) {
+    const M has_normal = hn::Gt(grad_len, hn::Set(d, a.min_gradient));
+    const V lx = hn::MulAdd(xf, hn::Set(d, a.ddir[0]), hn::Set(d, a.dir0[0]));
+    const V ly = hn::MulAdd(xf, hn::Set(d, a.ddir[1]), hn::Set(d, a.dir0[1]));
+    const V lz = hn::MulAdd(xf, hn::Set(d, a.ddir[2]), hn::Set(d, a.dir0[2]));
+    const V light_len = hn::Sqrt(hn::MulAdd(lx, lx, hn::MulAdd(ly, ly, hn::Mul(lz, lz))));
+    // n·l with l = −dir/|dir|, n = ∇/|∇|; two-sided, so only |n·l| matters
+    const V dot = hn::MulAdd(gx, lx, hn::MulAdd(gy, ly, hn::Mul(gz, lz)));
+    const V safe_len = hn::IfThenElse(has_normal, hn::Mul(grad_len, light_len), one);
+    const V n_dot_l = hn::IfThenElseZero(has_normal, hn::Abs(hn::Div(dot, safe_len)));
+    const V diffuse = hn::IfThenElse(has_normal, hn::MulAdd(hn::Set(d, a.diffuse), n_dot_l, hn::Set(d, a.ambient)),
+                                     hn::Set(d, a.ambient + a.diffuse));
+    V specular = zero;
+    if (a.specular > 0.0f) {
+      const V highlight =
+          sh.whole_shininess != 0 ? pow_whole(n_dot_l, sh.whole_shininess) : pow01(n_dot_l, hn::Set(d, a.shininess));
+      specular = hn::IfThenElseZero(has_normal, hn::Mul(hn::Set(d, a.specular), highlight));
+    }
+    r = hn::MulAdd(r, diffuse, specular), g = hn::MulAdd(g, diffuse, specular);
+    b = hn::MulAdd(b, diffuse, specular);
+  }
+  const V alpha_out = hn::IfThenElseZero(m, alpha);
+  HWY_ALIGN float rgba[4 * HWY_MAX_BYTES / sizeof(float)] = {};
+  hn::StoreInterleaved4(hn::Mul(r, alpha_out), hn::Mul(g, alpha_out), hn::Mul(b, alpha_out), alpha_out, d, rgba);
+  for (int l = 0; l < count; ++l) std::copy_n(rgba + 4 * l, 4, sh.out + 4 * static_cast<std::ptrdiff_t>(q.index[l]));
+  return true;
+}
+
 template <VoxelType T>
 void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
                       int skip_stride, float skip_threshold, float* out, bool* any_visible) {
   const D d;
   const DI di;
   const int lanes = static_cast<int>(hn::Lanes(d));
-  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  const V zero = hn::Zero(d);
   const bool tf_2d = a.gradient_bins > 1;
-  const bool needs_gradient = a.phong || tf_2d;
-  HWY_ALIGN float tail_seg[HWY_MAX_BYTES / sizeof(float)] = {};
-  HWY_ALIGN float tail_out[4 * HWY_MAX_BYTES / sizeof(float)];
+  const unsigned whole_shininess =
+      a.shininess >= 1.0f && a.shininess <= 255.0f && a.shininess == std::floor(a.shininess)
+          ? static_cast<unsigned>(a.shininess)
+          : 0U;
+  const Shading shading{a, seg, out, tf_2d, a.phong || tf_2d, whole_shininess};
+  Queue q;
   bool any = false;
   // Highway 1.0's Iota builds the vector through the stack (a store-forwarding stall per
   // call): build it once and add the batch's first index.
   const VI iota = hn::Iota(di, 0);
   for (int i = 0; i < count; i += lanes) {
     const int n = count - i < lanes ? count - i : lanes;
-    float* dst = n == lanes ? out + 4 * i : tail_out;
     const M valid = hn::RebindMask(d, hn::Lt(iota, hn::Set(di, n))); // FirstN builds an Iota on AVX2
     const V xf = hn::ConvertTo(d, hn::Add(iota, hn::Set(di, a.x0 + i)));
     V ux = hn::MulAdd(xf, hn::Set(d, a.du[0]), hn::Set(d, a.u0[0]));
@@ -241,91 +360,34 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     V v = lerp8(corner, cell);
     m = hn::And(m, hn::IsFinite(v));
     v = hn::IfThenElseZero(m, v); // NaN/Inf data: transparent, and no NaN reaches an index
-    VI v0, v1;
-    V tv;
-    lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
     V alpha_tf = zero;
     if (!tf_2d) {
+      VI v0, v1;
+      V tv;
+      lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
       alpha_tf = lut_channel(a.lut, v0, v1, tv, 3);
       m = hn::And(m, hn::Gt(alpha_tf, zero));
-      if (hn::AllFalse(d, m)) {
-        finish_zero();
-        continue;
-      }
     }
-    V gx = zero, gy = zero, gz = zero, grad_len = zero;
-    if (needs_gradient) {
-      V ix, iy, iz;
-      if (a.gradients != nullptr) {
-        precomputed_gradient(a, cell, ix, iy, iz);
-      } else {
-        gradient_on_the_fly<T>(a, cell, corner, ix, iy, iz);
-      }
-      const float* t = a.to_world;
-      gx = hn::MulAdd(hn::Set(d, t[0]), ix, hn::MulAdd(hn::Set(d, t[1]), iy, hn::Mul(hn::Set(d, t[2]), iz)));
-      gy = hn::MulAdd(hn::Set(d, t[3]), ix, hn::MulAdd(hn::Set(d, t[4]), iy, hn::Mul(hn::Set(d, t[5]), iz)));
-      gz = hn::MulAdd(hn::Set(d, t[6]), ix, hn::MulAdd(hn::Set(d, t[7]), iy, hn::Mul(hn::Set(d, t[8]), iz)));
-      grad_len = hn::Sqrt(hn::MulAdd(gx, gx, hn::MulAdd(gy, gy, hn::Mul(gz, gz))));
-      const M finite = hn::IsFinite(grad_len);
-      gx = hn::IfThenElseZero(finite, gx), gy = hn::IfThenElseZero(finite, gy), gz = hn::IfThenElseZero(finite, gz);
-      grad_len = hn::IfThenElseZero(finite, grad_len);
+    finish_zero(); // the shading stage writes the visible lanes
+    if (hn::AllFalse(d, m)) continue;
+    // queue the lanes left (Compress packs them at the front; the full vector is stored)
+    const VI index = hn::Add(iota, hn::Set(di, i));
+    const auto mi = hn::RebindMask(di, m);
+    hn::StoreU(hn::Compress(index, mi), di, q.index + q.size);
+    hn::StoreU(hn::Compress(ux, m), d, q.ux + q.size);
+    hn::StoreU(hn::Compress(uy, m), d, q.uy + q.size);
+    hn::StoreU(hn::Compress(uz, m), d, q.uz + q.size);
+    hn::StoreU(hn::Compress(v, m), d, q.value + q.size);
+    hn::StoreU(hn::Compress(alpha_tf, m), d, q.alpha_tf + q.size);
+    q.size += static_cast<int>(hn::CountTrue(d, m));
+    if (q.size >= lanes) {
+      any = shade_queued<T>(shading, q, lanes) || any;
+      q.size -= lanes; // move the rest to the front
+      hn::Store(hn::LoadU(di, q.index + lanes), di, q.index);
+      for (float* array : {q.ux, q.uy, q.uz, q.value, q.alpha_tf}) hn::Store(hn::LoadU(d, array + lanes), d, array);
     }
-    V r, g, b;
-    if (tf_2d) {
-      VI g0, g1;
-      V tg;
-      lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, tg);
-      const VI bins = hn::Set(di, a.value_bins);
-      const VI e00 = hn::Add(hn::Mul(g0, bins), v0), e01 = hn::Add(hn::Mul(g0, bins), v1);
-      const VI e10 = hn::Add(hn::Mul(g1, bins), v0), e11 = hn::Add(hn::Mul(g1, bins), v1);
-      const auto channel = [&](int ch) {
-        return lerp(lut_channel(a.lut, e00, e01, tv, ch), lut_channel(a.lut, e10, e11, tv, ch), tg);
-      };
-      alpha_tf = channel(3);
-      m = hn::And(m, hn::Gt(alpha_tf, zero));
-      if (hn::AllFalse(d, m)) {
-        finish_zero();
-        continue;
-      }
-      r = channel(0), g = channel(1), b = channel(2);
-    } else {
-      r = lut_channel(a.lut, v0, v1, tv, 0), g = lut_channel(a.lut, v0, v1, tv, 1);
-      b = lut_channel(a.lut, v0, v1, tv, 2);
-    }
-    // opacity correction: α = 1 − (1 − α_tf)^(ℓ/ℓ_ref)
-    const float* seg_batch = seg + i;
-    if (n < lanes) {
-      std::copy_n(seg + i, n, tail_seg);
-      seg_batch = tail_seg;
-    }
-    const V ratio = hn::Mul(hn::LoadU(d, seg_batch), hn::Set(d, a.inv_reference_length));
-    const M opaque = hn::Ge(alpha_tf, one);
-    const V alpha = hn::IfThenElse(opaque, one, hn::Sub(one, pow01(hn::Sub(one, hn::Min(alpha_tf, one)), ratio)));
-    if (a.phong) {
-      const M has_normal = hn::Gt(grad_len, hn::Set(d, a.min_gradient));
-      const V lx = hn::MulAdd(xf, hn::Set(d, a.ddir[0]), hn::Set(d, a.dir0[0]));
-      const V ly = hn::MulAdd(xf, hn::Set(d, a.ddir[1]), hn::Set(d, a.dir0[1]));
-      const V lz = hn::MulAdd(xf, hn::Set(d, a.ddir[2]), hn::Set(d, a.dir0[2]));
-      const V light_len = hn::Sqrt(hn::MulAdd(lx, lx, hn::MulAdd(ly, ly, hn::Mul(lz, lz))));
-      // n·l with l = −dir/|dir|, n = ∇/|∇|; two-sided, so only |n·l| matters
-      const V dot = hn::MulAdd(gx, lx, hn::MulAdd(gy, ly, hn::Mul(gz, lz)));
-      const V safe_len = hn::IfThenElse(has_normal, hn::Mul(grad_len, light_len), one);
-      const V n_dot_l = hn::IfThenElseZero(has_normal, hn::Abs(hn::Div(dot, safe_len)));
-      const V diffuse = hn::IfThenElse(has_normal, hn::MulAdd(hn::Set(d, a.diffuse), n_dot_l, hn::Set(d, a.ambient)),
-                                       hn::Set(d, a.ambient + a.diffuse));
-      V specular = zero;
-      if (a.specular > 0.0f)
-        specular =
-            hn::IfThenElseZero(has_normal, hn::Mul(hn::Set(d, a.specular), pow01(n_dot_l, hn::Set(d, a.shininess))));
-      r = hn::MulAdd(r, diffuse, specular), g = hn::MulAdd(g, diffuse, specular);
-      b = hn::MulAdd(b, diffuse, specular);
-    }
-    const V alpha_out = hn::IfThenElseZero(m, alpha);
-    hn::StoreInterleaved4(hn::Mul(r, alpha_out), hn::Mul(g, alpha_out), hn::Mul(b, alpha_out), alpha_out, d, dst);
-    if (dst == tail_out)
-      for (int k = 0; k < 4 * n; ++k) out[4 * i + k] = tail_out[k];
-    any = true;
   }
+  if (q.size > 0) any = shade_queued<T>(shading, q, q.size) || any;
   *any_visible = any;
 }
 
