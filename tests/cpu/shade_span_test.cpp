@@ -93,16 +93,21 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
     std::vector<float> seg(static_cast<std::size_t>(width));
     std::vector<glm::vec4> acc(static_cast<std::size_t>(width));
     std::vector<glm::vec4> simd(static_cast<std::size_t>(width)), scalar(simd.size());
+    std::vector<float> acc_alpha(simd.size());
     for (int k = 0; k < frame.plan.slice_count(); k += 3) {
       const int y = static_cast<int>(rng() % static_cast<unsigned>(view.height));
       const cpu::RowWalk walk(view, rc.volume.geometry, frame.plan.depths[k], y);
       for (int x = 0; x < width; ++x) {
         seg[x] = static_cast<float>(frame.plan.delta * pixel_dir_length(view, x, y));
         acc[x].a = (rng() % 4 == 0) ? 0.995f : 0.5f;
+        acc_alpha[x] = acc[x].a;
       }
       const int x0 = static_cast<int>(rng() % static_cast<unsigned>(width));
       const int x1 = x0 + 1 + static_cast<int>(rng() % static_cast<unsigned>(width - x0));
-      const cpu::SkipTest skip{k % 2 == 0 ? &acc[x0].a : nullptr, 4, 0.99f};
+      // termination test on an RGBA row (stride 4, gathered) or an α row (stride 1, loaded)
+      const cpu::SkipTest skip = k % 2 != 0   ? cpu::SkipTest{}
+                                 : k % 4 == 0 ? cpu::SkipTest{&acc[x0].a, 4, 0.99f}
+                                              : cpu::SkipTest{&acc_alpha[x0], 1, 0.99f};
       set_simd_enabled(true);
       const bool any_simd = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, simd.data());
       set_simd_enabled(false);

@@ -322,8 +322,13 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     m = hn::And(m, hn::And(hn::Le(ux, hn::Set(d, a.hi[0])),
                            hn::And(hn::Le(uy, hn::Set(d, a.hi[1])), hn::Le(uz, hn::Set(d, a.hi[2])))));
     if (skip_values != nullptr) {
-      const VI lane_index = hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Add(iota, hn::Set(di, i)));
-      const V skip = hn::GatherIndex(d, skip_values, hn::Mul(lane_index, hn::Set(di, skip_stride)));
+      V skip;
+      if (skip_stride == 1 && n == lanes) {
+        skip = hn::LoadU(d, skip_values + i);
+      } else {
+        const VI lane_index = hn::IfThenElseZero(hn::RebindMask(di, valid), hn::Add(iota, hn::Set(di, i)));
+        skip = hn::GatherIndex(d, skip_values, hn::Mul(lane_index, hn::Set(di, skip_stride)));
+      }
       m = hn::And(m, hn::Lt(skip, hn::Set(d, skip_threshold)));
     }
     const auto finish_zero = [&] {

@@ -157,6 +157,9 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
       int open_lo = 0, open_hi = view.width; // pixels not yet terminated lie in [open_lo, open_hi)
       thread_local std::vector<glm::vec4> span;
       span.resize(static_cast<std::size_t>(view.width));
+      // the row's α on its own, for the kernel's termination test (contiguous loads, no gather)
+      thread_local std::vector<float> alpha;
+      alpha.assign(static_cast<std::size_t>(view.width), 0.0f);
       for (int k = 0; k < count && open_lo < open_hi; ++k) {
         int x0, x1;
         if (!sample_span(footprints[k], y, view.width, x0, x1)) continue;
@@ -164,11 +167,15 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
         if (x0 >= x1) continue;
         const RowWalk walk(view, geometry, frame.plan.depths[k], y);
         // terminated pixels (α ≥ 0.99) get a zero sample, so they stay as they are
-        if (!shade_span(shader, walk, x0, x1, seg + x0, {&row[x0].a, 4, k_early_termination_alpha}, span.data()))
+        if (!shade_span(shader, walk, x0, x1, seg + x0,
+                        {&alpha[static_cast<std::size_t>(x0)], 1, k_early_termination_alpha}, span.data()))
           continue;
         for (int x = x0; x < x1; ++x) {
           const glm::vec4& s = span[static_cast<std::size_t>(x - x0)];
-          if (s.a > 0.0f) row[x] += (1.0f - row[x].a) * s; // A ← A + (1 − A.α)·S
+          if (s.a > 0.0f) {
+            row[x] += (1.0f - row[x].a) * s; // A ← A + (1 − A.α)·S
+            alpha[static_cast<std::size_t>(x)] = row[x].a;
+          }
         }
         while (open_lo < open_hi && row[open_lo].a >= k_early_termination_alpha) ++open_lo;
         while (open_hi > open_lo && row[open_hi - 1].a >= k_early_termination_alpha) --open_hi;
