@@ -109,11 +109,23 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
                                  : k % 4 == 0 ? cpu::SkipTest{&acc[x0].a, 4, 0.99f}
                                               : cpu::SkipTest{&acc_alpha[x0], 1, 0.99f};
       set_simd_enabled(true);
-      const bool any_simd = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, simd.data());
+      const cpu::VisibleRange range_simd = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, simd.data());
       set_simd_enabled(false);
-      const bool any_scalar = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, scalar.data());
+      const cpu::VisibleRange range_scalar = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, scalar.data());
+      for (const cpu::VisibleRange& r : {range_simd, range_scalar}) {
+        if (!r.empty()) {
+          ASSERT_TRUE(x0 <= r.lo && r.hi <= x1) << "case " << c << ": range outside the span";
+        }
+      }
       for (int i = 0; i < x1 - x0; ++i) {
         ++compared;
+        // every non-zero sample lies in the returned range
+        if (simd[i].a > 0.0f) {
+          ASSERT_TRUE(range_simd.lo <= x0 + i && x0 + i < range_simd.hi) << "case " << c;
+        }
+        if (scalar[i].a > 0.0f) {
+          ASSERT_TRUE(range_scalar.lo <= x0 + i && x0 + i < range_scalar.hi) << "case " << c;
+        }
         visible += scalar[i].a > 0.0f;
         ASSERT_TRUE(std::isfinite(simd[i].r + simd[i].g + simd[i].b + simd[i].a));
         ASSERT_TRUE(close(simd[i], scalar[i]))
@@ -122,8 +134,8 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
                            scalar[i].a)
             << rc.description;
       }
-      if (any_scalar) {
-        EXPECT_TRUE(any_simd) << "case " << c;
+      if (!range_scalar.empty()) {
+        EXPECT_FALSE(range_simd.empty()) << "case " << c;
       }
     }
   }

@@ -206,9 +206,9 @@ struct Shading { // per-span constants of the shading stage
   unsigned whole_shininess;
 };
 
-// Shades the first `count` (≤ lanes) queued lanes and writes their samples to out.
-// Returns whether any is visible.
-template <VoxelType T> HWY_INLINE bool shade_queued(const Shading& sh, const Queue& q, int count) {
+// Shades the first `count` (≤ lanes) queued lanes and writes their samples to out; widens
+// visible[0, 1) (span indices) to those that may be visible.
+template <VoxelType T> HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, int* visible) {
   const D d;
   const DI di;
   const detail::ShadeSpanArgs& a = sh.a;
@@ -255,7 +255,7 @@ template <VoxelType T> HWY_INLINE bool shade_queued(const Shading& sh, const Que
     };
     alpha_tf = channel(3);
     m = hn::And(m, hn::Gt(alpha_tf, zero));
-    if (hn::AllFalse(d, m)) return false; // the span's pixels are zero already
+    if (hn::AllFalse(d, m)) return; // the span's pixels are zero already
     r = channel(0), g = channel(1), b = channel(2);
   } else {
     r = lut_channel(a.lut, v0, v1, tv, 0), g = lut_channel(a.lut, v0, v1, tv, 1);
@@ -290,12 +290,13 @@ template <VoxelType T> HWY_INLINE bool shade_queued(const Shading& sh, const Que
   HWY_ALIGN float rgba[4 * HWY_MAX_BYTES / sizeof(float)] = {};
   hn::StoreInterleaved4(hn::Mul(r, alpha_out), hn::Mul(g, alpha_out), hn::Mul(b, alpha_out), alpha_out, d, rgba);
   for (int l = 0; l < count; ++l) std::copy_n(rgba + 4 * l, 4, sh.out + 4 * static_cast<std::ptrdiff_t>(q.index[l]));
-  return true;
+  // the queue keeps the span's order: its first and last lanes bound the visible ones
+  visible[0] = std::min(visible[0], q.index[0]), visible[1] = std::max(visible[1], q.index[count - 1] + 1);
 }
 
 template <VoxelType T>
 void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
-                      int skip_stride, float skip_threshold, float* out, bool* any_visible) {
+                      int skip_stride, float skip_threshold, float* out, int* visible) {
   const D d;
   const DI di;
   const int lanes = static_cast<int>(hn::Lanes(d));
@@ -307,7 +308,7 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
           : 0U;
   const Shading shading{a, seg, out, tf_2d, a.phong || tf_2d, whole_shininess};
   Queue q;
-  bool any = false;
+  visible[0] = count, visible[1] = 0;
   // Highway 1.0's Iota builds the vector through the stack (a store-forwarding stall per
   // call): build it once and add the batch's first index.
   const VI iota = hn::Iota(di, 0);
@@ -386,33 +387,28 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     hn::StoreU(hn::Compress(alpha_tf, m), d, q.alpha_tf + q.size);
     q.size += static_cast<int>(hn::CountTrue(d, m));
     if (q.size >= lanes) {
-      any = shade_queued<T>(shading, q, lanes) || any;
+      shade_queued<T>(shading, q, lanes, visible);
       q.size -= lanes; // move the rest to the front
       hn::Store(hn::LoadU(di, q.index + lanes), di, q.index);
       for (float* array : {q.ux, q.uy, q.uz, q.value, q.alpha_tf}) hn::Store(hn::LoadU(d, array + lanes), d, array);
     }
   }
-  if (q.size > 0) any = shade_queued<T>(shading, q, q.size) || any;
-  *any_visible = any;
+  if (q.size > 0) shade_queued<T>(shading, q, q.size, visible);
 }
 
 void shade_span_simd(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
-                     int skip_stride, float skip_threshold, float* out, bool* any_visible) {
+                     int skip_stride, float skip_threshold, float* out, int* visible) {
   switch (a.voxel_type) {
   case VoxelType::uint8:
-    return shade_span_typed<VoxelType::uint8>(a, count, seg, skip_values, skip_stride, skip_threshold, out,
-                                              any_visible);
+    return shade_span_typed<VoxelType::uint8>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
   case VoxelType::int8:
-    return shade_span_typed<VoxelType::int8>(a, count, seg, skip_values, skip_stride, skip_threshold, out, any_visible);
+    return shade_span_typed<VoxelType::int8>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
   case VoxelType::uint16:
-    return shade_span_typed<VoxelType::uint16>(a, count, seg, skip_values, skip_stride, skip_threshold, out,
-                                               any_visible);
+    return shade_span_typed<VoxelType::uint16>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
   case VoxelType::int16:
-    return shade_span_typed<VoxelType::int16>(a, count, seg, skip_values, skip_stride, skip_threshold, out,
-                                              any_visible);
+    return shade_span_typed<VoxelType::int16>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
   default:
-    return shade_span_typed<VoxelType::float32>(a, count, seg, skip_values, skip_stride, skip_threshold, out,
-                                                any_visible);
+    return shade_span_typed<VoxelType::float32>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
   }
 }
 
@@ -427,15 +423,15 @@ namespace focal::cpu {
 
 HWY_EXPORT(shade_span_simd);
 
-bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip,
-                glm::vec4* out) {
-  if (x1 <= x0) return false;
+VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
+                        SkipTest skip, glm::vec4* out) {
+  if (x1 <= x0) return {};
   const VolumeSampler& sampler = shader.sampler();
   const glm::ivec3 dims = sampler.dims();
   // gather indices and byte offsets are 32-bit: voxels × max(3 gradient floats, voxel bytes)
   const bool fits_32_bits = static_cast<double>(dims.x) * dims.y * dims.z * 4.0 < 2147483647.0;
   if (!simd_enabled() || !fits_32_bits) {
-    bool any = false;
+    VisibleRange visible{x1, x0};
     for (int x = x0; x < x1; ++x) {
       const int i = x - x0;
       if (skip.values != nullptr && skip.values[static_cast<std::ptrdiff_t>(skip.stride) * i] >= skip.threshold) {
@@ -444,9 +440,9 @@ bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1,
       }
       out[i] = shader.shade_lazy(
           walk.index(x), [&] { return walk.to_eye(x); }, seg[i]);
-      any = any || out[i].a > 0.0f;
+      if (out[i].a > 0.0f) visible.lo = std::min(visible.lo, x), visible.hi = x + 1;
     }
-    return any;
+    return visible.empty() ? VisibleRange{} : visible;
   }
   detail::ShadeSpanArgs a{};
   const VoxelBuffer& voxels = sampler.voxels();
@@ -478,9 +474,9 @@ bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1,
   a.x0 = x0;
   for (int k = 0; k < 3; ++k)
     a.u0[k] = walk.u0[k], a.du[k] = walk.du[k], a.dir0[k] = walk.dir0[k], a.ddir[k] = walk.ddir[k];
-  bool any = false;
-  HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, &any);
-  return any;
+  int visible[2];
+  HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, visible);
+  return visible[0] < visible[1] ? VisibleRange{x0 + visible[0], x0 + visible[1]} : VisibleRange{};
 }
 
 } // namespace focal::cpu

@@ -21,11 +21,17 @@ struct SkipTest {
   float threshold = 0.0f;
 };
 
+/// Pixels [lo, hi) of a span: every non-zero sample lies inside (the range may be wider).
+struct VisibleRange {
+  int lo = 0, hi = 0;
+  [[nodiscard]] bool empty() const { return hi <= lo; }
+};
+
 /// Shades pixels [x0, x1) of the slice row `walk`: out[i] is the premultiplied sample of
 /// pixel x0 + i, zero when transparent or skipped. seg[i] is that pixel's segment length.
-/// Returns false when every sample is zero.
-bool shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip,
-                glm::vec4* out);
+/// Returns the pixels (x0 ≤ lo ≤ hi ≤ x1) outside which every sample is zero.
+VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
+                        SkipTest skip, glm::vec4* out);
 
 namespace detail {
 

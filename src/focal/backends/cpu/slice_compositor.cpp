@@ -102,18 +102,17 @@ void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& f
         thread_local std::vector<glm::vec4> span;
         span.resize(static_cast<std::size_t>(s1 - s0));
         const RowWalk walk(view, geometry, depth, y);
-        any_sample =
+        const VisibleRange shaded =
             shade_span(shader, walk, s0, s1, &seg[static_cast<std::size_t>(y) * view.width + s0], {}, span.data());
+        any_sample = !shaded.empty();
+        if (any_sample) vis.x0 = shaded.lo, vis.x1 = shaded.hi;
         samples_row = span.data() - s0;
       }
       glm::vec4* out = &buffer.pixels[static_cast<std::size_t>(y) * view.width];
       const Over over = set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample;
-      if (any_sample)
-        for (int x = s0; x < s1; ++x)
-          if (samples_row[x].a > 0.0f) vis.x0 = std::min(vis.x0, x), vis.x1 = x + 1;
       if (!blur) { // D is the buffer itself; pixels without a sample keep their value
         if (any_sample)
-          for (int x = s0; x < s1; ++x)
+          for (int x = vis.x0; x < vis.x1; ++x)
             out[x] = over == Over::sample_over_buffer ? samples_row[x] + (1.0f - samples_row[x].a) * out[x]
                                                       : out[x] + (1.0f - out[x].a) * samples_row[x];
         continue;
@@ -167,10 +166,10 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
         if (x0 >= x1) continue;
         const RowWalk walk(view, geometry, frame.plan.depths[k], y);
         // terminated pixels (α ≥ 0.99) get a zero sample, so they stay as they are
-        if (!shade_span(shader, walk, x0, x1, seg + x0,
-                        {&alpha[static_cast<std::size_t>(x0)], 1, k_early_termination_alpha}, span.data()))
-          continue;
-        for (int x = x0; x < x1; ++x) {
+        const VisibleRange shaded =
+            shade_span(shader, walk, x0, x1, seg + x0,
+                       {&alpha[static_cast<std::size_t>(x0)], 1, k_early_termination_alpha}, span.data());
+        for (int x = shaded.lo; x < shaded.hi; ++x) {
           const glm::vec4& s = span[static_cast<std::size_t>(x - x0)];
           if (s.a > 0.0f) {
             row[x] += (1.0f - row[x].a) * s; // A ← A + (1 − A.α)·S
