@@ -43,6 +43,7 @@ struct Cell {
   VI x0, y0, z0;       // the first voxel on each axis
   VI x1, ys[2], zs[2]; // the second x voxel; the two rows (·sy) and planes (·sz)
   V fx, fy, fz;
+  M x_clamped; // x1 == x0 (the last voxel of a row)
 };
 
 HWY_INLINE Cell cell_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
@@ -55,6 +56,7 @@ HWY_INLINE Cell cell_at(const detail::ShadeSpanArgs& a, V ux, V uy, V uz) {
   const VI sy = hn::Set(di, a.sy), sz = hn::Set(di, a.sz);
   c.ys[0] = hn::Mul(c.y0, sy), c.ys[1] = hn::Mul(y1, sy), c.zs[0] = hn::Mul(c.z0, sz), c.zs[1] = hn::Mul(z1, sz);
   for (int i = 0; i < 8; ++i) c.r[i] = hn::Add(hn::Add(c.ys[(i >> 1) & 1], c.zs[i >> 2]), (i & 1) ? c.x1 : c.x0);
+  c.x_clamped = hn::RebindMask(D(), hn::Eq(c.x1, c.x0));
   return c;
 }
 
@@ -86,6 +88,39 @@ template <VoxelType T> HWY_INLINE V fetch(const detail::ShadeSpanArgs& a, VI r) 
   return hn::MulAdd(v, hn::Set(d, a.voxel_scale), hn::Set(d, a.voxel_offset));
 }
 
+// Voxels (x, y, z) and (x + 1, y, z) at offsets r0 and r1 = r0 + 1, in data units; where
+// x + 1 is past the row (`clamped`, r1 = r0) both are voxel r0. 8- and 16-bit voxels come from
+// one 32-bit word holding both, so a pair costs one gather instead of two.
+template <VoxelType T>
+HWY_INLINE void fetch_pair(const detail::ShadeSpanArgs& a, VI r0, VI r1, M clamped, V& v0, V& v1) {
+  if constexpr (T == VoxelType::float32) {
+    v0 = fetch<T>(a, r0), v1 = fetch<T>(a, r1);
+  } else {
+    const D d;
+    const DI di;
+    const auto* words = reinterpret_cast<const std::int32_t*>(a.voxels);
+    VI lo, hi;
+    if constexpr (T == VoxelType::uint8 || T == VoxelType::int8) {
+      const VI w = hn::GatherOffset(di, words, r0);
+      if constexpr (T == VoxelType::uint8) {
+        lo = hn::And(w, hn::Set(di, 0xFF)), hi = hn::And(hn::ShiftRight<8>(w), hn::Set(di, 0xFF));
+      } else {
+        lo = hn::ShiftRight<24>(hn::ShiftLeft<24>(w)), hi = hn::ShiftRight<24>(hn::ShiftLeft<16>(w));
+      }
+    } else {
+      const VI w = hn::GatherOffset(di, words, hn::Add(r0, r0));
+      if constexpr (T == VoxelType::uint16) {
+        lo = hn::And(w, hn::Set(di, 0xFFFF)), hi = hn::And(hn::ShiftRight<16>(w), hn::Set(di, 0xFFFF));
+      } else {
+        lo = hn::ShiftRight<16>(hn::ShiftLeft<16>(w)), hi = hn::ShiftRight<16>(w);
+      }
+    }
+    const V scale = hn::Set(d, a.voxel_scale), offset = hn::Set(d, a.voxel_offset);
+    v0 = hn::MulAdd(hn::ConvertTo(d, lo), scale, offset);
+    v1 = hn::IfThenElse(clamped, v0, hn::MulAdd(hn::ConvertTo(d, hi), scale, offset));
+  }
+}
+
 // Trilinear interpolation of the packed precomputed gradients (GradientField): one 32-bit
 // word per corner holds the three 10-bit components.
 HWY_INLINE void precomputed_gradient(const detail::ShadeSpanArgs& a, const Cell& c, V& gx, V& gy, V& gz) {
@@ -104,7 +139,7 @@ HWY_INLINE void precomputed_gradient(const detail::ShadeSpanArgs& a, const Cell&
 }
 
 template <VoxelType T> HWY_INLINE void corners(const detail::ShadeSpanArgs& a, const Cell& c, V* p) {
-  for (int i = 0; i < 8; ++i) p[i] = fetch<T>(a, c.r[i]);
+  for (int i = 0; i < 8; i += 2) fetch_pair<T>(a, c.r[i], c.r[i + 1], c.x_clamped, p[i], p[i + 1]);
 }
 
 // Central differences of trilinear values at u ± one voxel per axis, neighbours clamped to
@@ -132,16 +167,19 @@ HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& 
   const auto yz = [&](const V* rows) { return lerp(lerp(rows[0], rows[1], c.fy), lerp(rows[2], rows[3], c.fy), c.fz); };
   gx = hn::Mul(hn::Sub(yz(plus_x), yz(minus_x)), hn::Set(d, a.inv_2h[0]));
   V below_y[2], above_y[2]; // rows y0−1 and y0+2 in planes z0, z1, lerped along x
-  for (int k = 0; k < 2; ++k) {
-    below_y[k] = lerp(at(c.x0, ym, c.zs[k]), at(c.x1, ym, c.zs[k]), c.fx);
-    above_y[k] = lerp(at(c.x0, yp, c.zs[k]), at(c.x1, yp, c.zs[k]), c.fx);
-  }
+  // voxels x0 and x1 of the row at offset y + z (one gather for 8- and 16-bit voxels)
+  const auto row_pair = [&](VI y, VI z) {
+    const VI r0 = hn::Add(hn::Add(y, z), c.x0);
+    V v0, v1;
+    fetch_pair<T>(a, r0, hn::Add(hn::Add(y, z), c.x1), c.x_clamped, v0, v1);
+    return lerp(v0, v1, c.fx);
+  };
+  for (int k = 0; k < 2; ++k) below_y[k] = row_pair(ym, c.zs[k]), above_y[k] = row_pair(yp, c.zs[k]);
   const V plus_y = lerp(lerp(row[1], above_y[0], c.fy), lerp(row[3], above_y[1], c.fy), c.fz);
   const V minus_y = lerp(lerp(below_y[0], row[0], c.fy), lerp(below_y[1], row[2], c.fy), c.fz);
   gy = hn::Mul(hn::Sub(plus_y, minus_y), hn::Set(d, a.inv_2h[1]));
   const auto plane = [&](VI z) { // planes z0−1 and z0+2, bilinear in x, y
-    return lerp(lerp(at(c.x0, c.ys[0], z), at(c.x1, c.ys[0], z), c.fx),
-                lerp(at(c.x0, c.ys[1], z), at(c.x1, c.ys[1], z), c.fx), c.fy);
+    return lerp(row_pair(c.ys[0], z), row_pair(c.ys[1], z), c.fy);
   };
   const V plus_z = lerp(lerp(row[2], row[3], c.fy), plane(zp), c.fz);
   const V minus_z = lerp(plane(zm), lerp(row[0], row[1], c.fy), c.fz);
