@@ -194,6 +194,16 @@ TEST(MetaImageReader, RejectsBooleansOtherThanTrueOrFalse) {
                      "bool.mha:3: CompressedData: \"Trre\" (expected True or False)");
 }
 
+// fuzz_metaimage (timeout-f79ca476, 10-minute run): NDims = 4 and later NDims = -3; focal
+// took the last, MetaIO read both and looped reading numbers.
+TEST(MetaImageReader, RejectsRepeatedFields) {
+  const auto path = test::temp_dir("meta") / "twice.mha";
+  test::write_file(path, "ObjectType = Image\nNDims = 4\nNDims = 3\nDimSize = 3 3 3\n"
+                         "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n" +
+                             std::string(27, '\0'));
+  test::expect_error([&] { read_volume_info(path.string()); }, "twice.mha:3: field NDims repeated (first on line 2)");
+}
+
 TEST(MetaImageReader, ReadsCrlfHeader) {
   const auto path = test::temp_dir("meta") / "crlf.mha";
   test::write_file(path, "ObjectType = Image\r\nNDims = 3\r\nDimSize = 4 3 2\r\nElementType = MET_UCHAR\r\n"

@@ -92,6 +92,12 @@ MetaHeader parse_meta_header(const std::string& path) {
       throw InputError(path, std::to_string(number),
                        "\"" + (key.size() > 64 ? key.substr(0, 64) + "..." : key) +
                            "\" is not a field name (expected up to 64 letters, digits or underscores)");
+    // MetaIO reads every occurrence of a field in turn, with the sizes of the earlier ones
+    // (a second NDims = -3 after NDims = 4 made it read numbers forever, found by
+    // fuzz_metaimage): a field appears once
+    if (const auto seen = fields.find(key); seen != fields.end())
+      throw InputError(path, std::to_string(number),
+                       "field " + key + " repeated (first on line " + std::to_string(seen->second.second) + ")");
     fields[key] = {trim(line.substr(eq + 1)), number};
     if (key == "ElementDataFile") { // always the last field; LOCAL data starts on the next line
       found_data_file = true;
