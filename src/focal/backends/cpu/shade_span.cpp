@@ -142,27 +142,61 @@ template <VoxelType T> HWY_INLINE void corners(const detail::ShadeSpanArgs& a, c
   for (int i = 0; i < 8; i += 2) fetch_pair<T>(a, c.r[i], c.r[i + 1], c.x_clamped, p[i], p[i + 1]);
 }
 
-// Central differences of trilinear values at u ± one voxel per axis, neighbours clamped to
-// the box (VolumeSampler::gradient), from the cell's corners `p` and 24 more voxels instead
-// of 48: at u + e_x the trilinear fetch reads voxels x0+1, x0+2 with the same weights, and
-// x0+1 is a corner already (clamping the indices to the box is clamping the position).
+// The corners p and, per row of the cell (y0z0 y1z0 y0z1 y1z1), the voxels x0 − 1 and x0 + 2
+// (clamped to the row) that the x central difference reads.
 template <VoxelType T>
-HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& c, const V* p, V& gx, V& gy, V& gz) {
+HWY_INLINE void corners_and_x_neighbours(const detail::ShadeSpanArgs& a, const Cell& c, V* p, V* minus, V* plus) {
+  const D d;
+  const DI di;
+  const VI xm = hn::Max(hn::Sub(c.x0, hn::Set(di, 1)), hn::Zero(di));
+  const M xp_clamped = hn::RebindMask(d, hn::Gt(hn::Add(c.x0, hn::Set(di, 2)), hn::Set(di, a.nx - 1)));
+  if constexpr (T == VoxelType::uint8 || T == VoxelType::int8) {
+    // one 32-bit word from x0 − 1 (x0 at the row's start) holds all four voxels
+    const auto* words = reinterpret_cast<const std::int32_t*>(a.voxels);
+    const VI shift = hn::ShiftLeft<3>(hn::Sub(c.x0, xm)); // x0's byte: 0 or 8 bits
+    const V scale = hn::Set(d, a.voxel_scale), offset = hn::Set(d, a.voxel_offset);
+    for (int r = 0; r < 4; ++r) {
+      const VI w = hn::GatherOffset(di, words, hn::Add(hn::Add(c.ys[r & 1], c.zs[r >> 1]), xm));
+      const auto voxel = [&](VI bits) {
+        const VI byte = hn::ShiftRight<24>(hn::ShiftLeft<24>(hn::operator>>(w, bits)));
+        return hn::MulAdd(hn::ConvertTo(d, T == VoxelType::uint8 ? hn::And(byte, hn::Set(di, 0xFF)) : byte), scale,
+                          offset);
+      };
+      minus[r] = voxel(hn::Zero(di));
+      p[2 * r] = voxel(shift);
+      p[2 * r + 1] = hn::IfThenElse(c.x_clamped, p[2 * r], voxel(hn::Add(shift, hn::Set(di, 8))));
+      plus[r] = hn::IfThenElse(xp_clamped, p[2 * r + 1], voxel(hn::Add(shift, hn::Set(di, 16))));
+    }
+  } else {
+    corners<T>(a, c, p);
+    const VI xp = hn::Min(hn::Add(c.x0, hn::Set(di, 2)), hn::Set(di, a.nx - 1));
+    for (int r = 0; r < 4; ++r) {
+      const VI row = hn::Add(c.ys[r & 1], c.zs[r >> 1]);
+      minus[r] = fetch<T>(a, hn::Add(row, xm)), plus[r] = fetch<T>(a, hn::Add(row, xp));
+    }
+  }
+}
+
+// Central differences of trilinear values at u ± one voxel per axis, neighbours clamped to
+// the box (VolumeSampler::gradient), from the cell's corners `p`, the x neighbours of its
+// rows (corners_and_x_neighbours) and 16 more voxels instead of 48: at u + e_x the trilinear
+// fetch reads voxels x0+1, x0+2 with the same weights, and x0+1 is a corner already
+// (clamping the indices to the box is clamping the position).
+template <VoxelType T>
+HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& c, const V* p, const V* minus,
+                                    const V* plus, V& gx, V& gy, V& gz) {
   const D d;
   const DI di;
   const VI zero = hn::Zero(di), one = hn::Set(di, 1), two = hn::Set(di, 2);
   const auto below = [&](VI i0) { return hn::Max(hn::Sub(i0, one), zero); };
   const auto above = [&](VI i0, int n) { return hn::Min(hn::Add(i0, two), hn::Set(di, n - 1)); };
-  const VI xm = below(c.x0), xp = above(c.x0, a.nx);
   const VI ym = hn::Mul(below(c.y0), hn::Set(di, a.sy)), yp = hn::Mul(above(c.y0, a.ny), hn::Set(di, a.sy));
   const VI zm = hn::Mul(below(c.z0), hn::Set(di, a.sz)), zp = hn::Mul(above(c.z0, a.nz), hn::Set(di, a.sz));
-  const auto at = [&](VI x, VI y, VI z) { return fetch<T>(a, hn::Add(hn::Add(y, z), x)); };
   V row[4], minus_x[4], plus_x[4]; // rows y0z0 y1z0 y0z1 y1z1, lerped along x
   for (int r = 0; r < 4; ++r) {
-    const VI y = c.ys[r & 1], z = c.zs[r >> 1];
     row[r] = lerp(p[2 * r], p[2 * r + 1], c.fx);
-    minus_x[r] = lerp(at(xm, y, z), p[2 * r], c.fx);
-    plus_x[r] = lerp(p[2 * r + 1], at(xp, y, z), c.fx);
+    minus_x[r] = lerp(minus[r], p[2 * r], c.fx);
+    plus_x[r] = lerp(p[2 * r + 1], plus[r], c.fx);
   }
   const auto yz = [&](const V* rows) { return lerp(lerp(rows[0], rows[1], c.fy), lerp(rows[2], rows[3], c.fy), c.fz); };
   gx = hn::Mul(hn::Sub(yz(plus_x), yz(minus_x)), hn::Set(d, a.inv_2h[0]));
@@ -267,9 +301,9 @@ template <VoxelType T> HWY_INLINE void shade_queued(const Shading& sh, const Que
     if (a.gradients != nullptr) {
       precomputed_gradient(a, cell, ix, iy, iz);
     } else {
-      V corner[8];
-      corners<T>(a, cell, corner);
-      gradient_on_the_fly<T>(a, cell, corner, ix, iy, iz);
+      V corner[8], minus[4], plus[4];
+      corners_and_x_neighbours<T>(a, cell, corner, minus, plus);
+      gradient_on_the_fly<T>(a, cell, corner, minus, plus, ix, iy, iz);
     }
     const float* t = a.to_world;
     gx = hn::MulAdd(hn::Set(d, t[0]), ix, hn::MulAdd(hn::Set(d, t[1]), iy, hn::Mul(hn::Set(d, t[2]), iz)));
