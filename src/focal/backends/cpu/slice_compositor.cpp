@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
 
 #include <focal/backends/cpu/grid_blur.h>
 #include <focal/backends/cpu/shade_span.h>
@@ -21,10 +23,64 @@ bool sample_span(const SliceFootprint& fp, int y, int width, int& x0, int& x1) {
 
 enum class Set { front, back };
 
+// Frame-sized buffers kept between frames: allocating them afresh cost page faults every
+// frame (9–15 % of a DOF frame on the 2-core machine, docs/performance.md). A pool, not
+// thread_local: TBB may start another frame on a thread that waits inside this one.
+struct FrameBuffers {
+  Image intermediate, scratch;
+  std::vector<float> seg; ///< segment lengths ℓ_p
+};
+
+class FrameBufferPool {
+public:
+  std::unique_ptr<FrameBuffers> acquire() {
+    const std::lock_guard lock(mutex_);
+    if (free_.empty()) return std::make_unique<FrameBuffers>();
+    std::unique_ptr<FrameBuffers> buffers = std::move(free_.back());
+    free_.pop_back();
+    return buffers;
+  }
+  void release(std::unique_ptr<FrameBuffers> buffers) {
+    const std::lock_guard lock(mutex_);
+    if (free_.size() < k_kept) free_.push_back(std::move(buffers)); // else freed here
+  }
+
+private:
+  static constexpr std::size_t k_kept = 2; // frames rendered at once that keep their buffers
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<FrameBuffers>> free_;
+};
+
+// Borrows a FrameBuffers from the pool for one frame.
+class FrameBuffersLease {
+public:
+  FrameBuffersLease() : buffers_(pool().acquire()) {}
+  ~FrameBuffersLease() { pool().release(std::move(buffers_)); }
+  FrameBuffersLease(const FrameBuffersLease&) = delete;
+  FrameBuffersLease& operator=(const FrameBuffersLease&) = delete;
+  FrameBuffers& operator*() const { return *buffers_; }
+
+private:
+  static FrameBufferPool& pool() {
+    static FrameBufferPool instance;
+    return instance;
+  }
+  std::unique_ptr<FrameBuffers> buffers_;
+};
+
+// Sizes `image` to the view; zero: every pixel 0 (a fresh image is zero already).
+void reuse(Image& image, const View& view, bool zero) {
+  if (image.width != view.width || image.height != view.height) {
+    image = Image(view.width, view.height);
+  } else if (zero) {
+    std::fill(image.pixels.begin(), image.pixels.end(), glm::vec4(0.0f));
+  }
+}
+
 // ℓ_p = Δ·|dir_p| for every pixel (DESIGN §3), computed once per frame.
-std::vector<float> segment_lengths(const FrameSetup& frame) {
+const std::vector<float>& segment_lengths(const FrameSetup& frame, std::vector<float>& seg) {
   const View& view = frame.view;
-  std::vector<float> seg(static_cast<std::size_t>(view.width) * view.height);
+  seg.resize(static_cast<std::size_t>(view.width) * view.height);
   parallel_for(view.height, 16, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t y = a; y < b; ++y)
       for (int x = 0; x < view.width; ++x)
@@ -147,7 +203,8 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
   const int count = frame.plan.slice_count();
   std::vector<SliceFootprint> footprints(count);
   for (int k = 0; k < count; ++k) footprints[k] = slice_footprint(view, geometry, frame.plan.depths[k]);
-  const std::vector<float> seg_all = segment_lengths(frame);
+  const FrameBuffersLease buffers;
+  const std::vector<float>& seg_all = segment_lengths(frame, (*buffers).seg);
   parallel_for(view.height, k_row_grain, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t yy = a; yy < b; ++yy) {
       const int y = static_cast<int>(yy);
@@ -186,10 +243,15 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
 
 Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shader, const VolumeGeometry& geometry) {
   const View& view = frame.view;
-  Image eye(view.width, view.height), intermediate(view.width, view.height), scratch(view.width, view.height);
+  const FrameBuffersLease buffers;
+  Image& intermediate = (*buffers).intermediate;
+  Image& scratch = (*buffers).scratch;
+  reuse(intermediate, view, true);
+  reuse(scratch, view, false); // the x pass writes every scratch pixel the y pass reads
+  Image eye(view.width, view.height);
   const int count = frame.plan.slice_count();
   const int first_back = frame.plan.first_back;
-  const std::vector<float> seg = segment_lengths(frame);
+  const std::vector<float>& seg = segment_lengths(frame, (*buffers).seg);
   Rect eye_content, intermediate_content;
   for (int k = count - 1; k >= first_back; --k)
     dof_slice(eye, scratch, eye_content, frame, k, grid, Set::back, shader, geometry, seg);
