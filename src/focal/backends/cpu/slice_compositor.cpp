@@ -34,38 +34,38 @@ struct FrameBuffers {
 class FrameBufferPool {
 public:
   std::unique_ptr<FrameBuffers> acquire() {
-    const std::lock_guard lock(mutex_);
-    if (free_.empty()) return std::make_unique<FrameBuffers>();
-    std::unique_ptr<FrameBuffers> buffers = std::move(free_.back());
-    free_.pop_back();
+    const std::lock_guard lock(m_mutex);
+    if (m_free.empty()) return std::make_unique<FrameBuffers>();
+    std::unique_ptr<FrameBuffers> buffers = std::move(m_free.back());
+    m_free.pop_back();
     return buffers;
   }
   void release(std::unique_ptr<FrameBuffers> buffers) {
-    const std::lock_guard lock(mutex_);
-    if (free_.size() < k_kept) free_.push_back(std::move(buffers)); // else freed here
+    const std::lock_guard lock(m_mutex);
+    if (m_free.size() < k_kept) m_free.push_back(std::move(buffers)); // else freed here
   }
 
 private:
   static constexpr std::size_t k_kept = 2; // frames rendered at once that keep their buffers
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<FrameBuffers>> free_;
+  std::mutex m_mutex;
+  std::vector<std::unique_ptr<FrameBuffers>> m_free;
 };
 
 // Borrows a FrameBuffers from the pool for one frame.
 class FrameBuffersLease {
 public:
-  FrameBuffersLease() : buffers_(pool().acquire()) {}
-  ~FrameBuffersLease() { pool().release(std::move(buffers_)); }
+  FrameBuffersLease() : m_buffers(pool().acquire()) {}
+  ~FrameBuffersLease() { pool().release(std::move(m_buffers)); }
   FrameBuffersLease(const FrameBuffersLease&) = delete;
   FrameBuffersLease& operator=(const FrameBuffersLease&) = delete;
-  FrameBuffers& operator*() const { return *buffers_; }
+  FrameBuffers& operator*() const { return *m_buffers; }
 
 private:
   static FrameBufferPool& pool() {
     static FrameBufferPool instance;
     return instance;
   }
-  std::unique_ptr<FrameBuffers> buffers_;
+  std::unique_ptr<FrameBuffers> m_buffers;
 };
 
 // Sizes `image` to the view; zero: every pixel 0 (a fresh image is zero already).
