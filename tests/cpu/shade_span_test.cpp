@@ -16,6 +16,7 @@
 #include <focal/core/simd.h>
 
 #include "support/random_scenes.h"
+#include "support/test_volumes.h"
 
 namespace focal {
 
@@ -142,6 +143,50 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
   // the comparison must have covered real samples, not only transparent ones
   EXPECT_GT(compared, 20000);
   EXPECT_GT(visible, 500);
+}
+
+// Rows whose samples sit on the box's x borders (u.x = 0, nx − 2, just below nx − 1 and
+// nx − 1 exactly, for rows 1 to 5 voxels long): the kernel reads voxel pairs and quads from
+// one 32-bit word there and must clamp to the row exactly as the scalar shader does.
+TEST(ShadeSpan, SimdMatchesScalarOnRowBorders) {
+  SimdGuard guard;
+  std::mt19937_64 rng(20261214);
+  int compared = 0, visible = 0;
+  for (int nx = 1; nx <= 5; ++nx) {
+    for (const int c : {0, 1, 2, 4, 7}) { // float32, int8, uint16, uint8, int16 (restore_as_integers)
+      Volume volume = test::make_volume({nx, 6, 5}, {1.0, 0.8, 1.3},
+                                        [&](int, int, int) { return static_cast<float>(rng() % 1000) / 10.0f; });
+      restore_as_integers(volume, c);
+      Scene scene = test::axis_scene(volume, 50.0, 16, test::step_tf(-1.0, 1.0, {0.8f, 0.6f, 0.4f, 0.5f}));
+      scene.shading.model = ShadingModel::phong;
+      scene.shading.gradients = GradientMode::on_the_fly;
+      const FrameSetup frame = prepare_frame(scene, volume);
+      const cpu::SampleShader shader(frame, scene.shading, volume, nullptr, nullptr);
+      const float last = static_cast<float>(nx - 1);
+      for (const float ux : {0.0f, std::max(last - 1.0f, 0.0f), std::nextafter(last, 0.0f), last, 0.5f * last}) {
+        cpu::RowWalk walk;
+        walk.u0 = {std::max(ux, 0.0f), 0.1f, 0.2f};
+        walk.du = {0.0f, 0.29f, 0.19f}; // along the border: x stays put
+        walk.dir0 = {0.3f, -0.2f, -1.0f}, walk.ddir = {0.01f, 0.02f, 0.0f};
+        const int count = 18; // a full 16-lane batch and a tail
+        std::vector<float> seg(count, 0.4f);
+        std::vector<glm::vec4> simd(count), scalar(count);
+        set_simd_enabled(true);
+        cpu::shade_span(shader, walk, 0, count, seg.data(), {}, simd.data());
+        set_simd_enabled(false);
+        cpu::shade_span(shader, walk, 0, count, seg.data(), {}, scalar.data());
+        for (int i = 0; i < count; ++i, ++compared) {
+          visible += scalar[i].a > 0.0f;
+          ASSERT_TRUE(close(simd[i], scalar[i]))
+              << fmt::format("nx {} type {} u.x {} pixel {}: simd ({},{},{},{}) scalar ({},{},{},{})", nx,
+                             to_string(volume.voxels.type()), ux, i, simd[i].r, simd[i].g, simd[i].b, simd[i].a,
+                             scalar[i].r, scalar[i].g, scalar[i].b, scalar[i].a);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 5 * 5 * 5 * 18);
+  EXPECT_GT(visible, compared * 3 / 4); // the TF is opaque everywhere: most samples are inside the box
 }
 
 TEST(ShadeSpan, SimdFramesMatchScalarFrames) {

@@ -440,8 +440,10 @@ TEST(DicomReader, ReadsBigEndian32BitPixelsLikeLittleEndian) {
 // asserts on signed 16-bit pixels with BitsStored 12 (ImageCodec::DoInvertMonochrome).
 TEST(DicomReader, RejectsSigned12BitMonochrome1) {
   const std::string pixels(12, '\0');
-  for (bool is_signed : {false, true}) {
-    SCOPED_TRACE(is_signed ? "signed" : "unsigned");
+  // PixelRepresentation 0 (unsigned), 1 and 2: GDCM takes any non-zero value as signed
+  for (const int representation : {0, 1, 2}) {
+    const bool is_signed = representation != 0;
+    SCOPED_TRACE("PixelRepresentation " + std::to_string(representation));
     const auto path = write_image(is_signed ? "mono1s" : "mono1u", true, 16, 2, 3, pixels);
     std::string bytes = test::read_file(path);
     const auto patch = [&](const std::string& from, const std::string& to) {
@@ -454,7 +456,7 @@ TEST(DicomReader, RejectsSigned12BitMonochrome1) {
     patch(std::string("\x28\x00\x02\x01US\x02\x00\x0F\x00", 10), std::string("\x28\x00\x02\x01US\x02\x00\x0B\x00", 10));
     if (is_signed)
       patch(std::string("\x28\x00\x03\x01US\x02\x00\x00\x00", 10),
-            std::string("\x28\x00\x03\x01US\x02\x00\x01\x00", 10));
+            std::string("\x28\x00\x03\x01US\x02\x00", 8) + static_cast<char>(representation) + '\0');
     test::write_file(path, bytes);
     if (is_signed) {
       test::expect_error([&] { read_volume(path.string()); },

@@ -104,6 +104,9 @@ std::string_view image_attribute_vr(std::uint32_t tag) {
 std::string dictionary_vr_mismatch(std::uint16_t group, std::uint16_t element, std::string_view vr) {
   if (group != 0x0018 && group != 0x0020 && group != 0x0028 && group != 0x0054 && group != 0x3002 && group != 0x3004)
     return {};
+  // group lengths (always UL): GDCM's GetDictEntry answers them from one shared static entry
+  // it rewrites on each call, which concurrent readers would race on
+  if (element == 0x0000) return {};
   const gdcm::VR expected = gdcm::Global::GetInstance().GetDicts().GetDictEntry(gdcm::Tag(group, element)).GetVR();
   if (expected == gdcm::VR::INVALID || expected == gdcm::VR::VR_END) return {};
   const std::string code(vr);
@@ -442,14 +445,14 @@ DicomFacts check_element_lengths(const std::string& file, const std::string& sou
   // fuzz_dicom: BitsStored 1 of 16 with a slope of 2).
   // GDCM inverts MONOCHROME1 pixels to MONOCHROME2 for ITK and asserts on signed 16-bit
   // pixels with BitsStored 12 (ImageCodec::DoInvertMonochrome; fuzz_dicom, crash-f0c499a8).
-  if (image.monochrome1 && image.pixel_representation == 1 && image.bits == 16 && image.bits_stored == 12)
+  if (image.monochrome1 && image.pixel_representation != 0 && image.bits == 16 && image.bits_stored == 12)
     throw InputError(
         source, "(0028,0101)",
         fmt::format("signed 12-bit MONOCHROME1 pixels are not supported (GDCM cannot invert them) in {}", file));
   if (image.bits && image.bits_stored && (image.slope != 1.0 || image.intercept != 0.0) &&
       image.slope == std::floor(image.slope) && image.intercept == std::floor(image.intercept) &&
       image.bits_stored <= 32) {
-    const bool is_signed = image.pixel_representation == 1;
+    const bool is_signed = image.pixel_representation != 0; // GDCM: any non-zero value is signed
     const double span = std::ldexp(1.0, static_cast<int>(image.bits_stored) - (is_signed ? 1 : 0));
     const double lo = is_signed ? -span : 0.0, hi = span - 1.0;
     const double a = image.slope * lo + image.intercept, b = image.slope * hi + image.intercept;

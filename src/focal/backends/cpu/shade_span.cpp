@@ -276,6 +276,7 @@ struct Shading { // per-span constants of the shading stage
   float* out;
   bool tf_2d, needs_gradient;
   unsigned whole_shininess;
+  VI iota; ///< 0, 1, 2, … (Iota once per span: see shade_span_typed)
 };
 
 // Shades the first `count` (≤ lanes) queued lanes and writes their samples to out; widens
@@ -285,7 +286,7 @@ template <VoxelType T> HWY_INLINE void shade_queued(const Shading& sh, const Que
   const DI di;
   const detail::ShadeSpanArgs& a = sh.a;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  M m = hn::RebindMask(d, hn::Lt(hn::Iota(di, 0), hn::Set(di, count)));
+  M m = hn::RebindMask(d, hn::Lt(sh.iota, hn::Set(di, count)));
   const VI index = hn::IfThenElseZero(hn::RebindMask(di, m), hn::Load(di, q.index));
   const V ux = hn::IfThenElseZero(m, hn::Load(d, q.ux)), uy = hn::IfThenElseZero(m, hn::Load(d, q.uy));
   const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), v = hn::IfThenElseZero(m, hn::Load(d, q.value));
@@ -378,12 +379,12 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
       a.shininess >= 1.0f && a.shininess <= 255.0f && a.shininess == std::floor(a.shininess)
           ? static_cast<unsigned>(a.shininess)
           : 0U;
-  const Shading shading{a, seg, out, tf_2d, a.phong || tf_2d, whole_shininess};
-  Queue q;
-  visible[0] = count, visible[1] = 0;
   // Highway 1.0's Iota builds the vector through the stack (a store-forwarding stall per
   // call): build it once and add the batch's first index.
   const VI iota = hn::Iota(di, 0);
+  const Shading shading{a, seg, out, tf_2d, a.phong || tf_2d, whole_shininess, iota};
+  Queue q;
+  visible[0] = count, visible[1] = 0;
   for (int i = 0; i < count; i += lanes) {
     const int n = count - i < lanes ? count - i : lanes;
     const M valid = hn::RebindMask(d, hn::Lt(iota, hn::Set(di, n))); // FirstN builds an Iota on AVX2

@@ -41,12 +41,18 @@ public:
     return buffers;
   }
   void release(std::unique_ptr<FrameBuffers> buffers) {
+    const std::size_t bytes =
+        (buffers->intermediate.pixels.size() + buffers->scratch.pixels.size()) * sizeof(glm::vec4) +
+        buffers->seg.size() * sizeof(float);
     const std::lock_guard lock(m_mutex);
-    if (m_free.size() < k_kept) m_free.push_back(std::move(buffers)); // else freed here
+    if (m_free.size() < k_kept && bytes <= k_max_bytes) m_free.push_back(std::move(buffers)); // else freed here
   }
 
 private:
   static constexpr std::size_t k_kept = 2; // frames rendered at once that keep their buffers
+  // larger frames (above ~2048² with DOF) allocate afresh: their page faults matter less than
+  // holding a quarter gigabyte between renders
+  static constexpr std::size_t k_max_bytes = std::size_t{160} << 20;
   std::mutex m_mutex;
   std::vector<std::unique_ptr<FrameBuffers>> m_free;
 };
