@@ -9,9 +9,13 @@ target_compile_definitions(focal_test_support PUBLIC
   FOCAL_BINARY="$<TARGET_FILE:focal_app>")
 focal_set_warnings(focal_test_support)
 
-# focal_test_module(<dir> LIBS <libs...> [LABELS <labels...>] [TIMEOUT s])
+# focal_test_module(<dir> LIBS <libs...> [LABELS <labels...>] [TIMEOUT s] [MESA])
+# MESA: the tests create OpenGL contexts. Under AddressSanitizer they run without leak
+# detection: Mesa's llvmpipe leaks 112 bytes in 2 allocations per process from a driver it
+# unloads at exit, which LeakSanitizer can neither symbolize nor suppress (every other
+# ASan/UBSan check stays on; docs/robustness.md "Sanitizers").
 function(focal_test_module dir)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "MESA" "TIMEOUT" "LIBS;LABELS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT sources)
     return()
@@ -26,8 +30,12 @@ function(focal_test_module dir)
   # gtest_discover_tests flattens a list-valued property, so the labels travel as one
   # comma-joined label; `ctest -L` takes a regular expression, so `-L gpu` still selects it
   string(JOIN "," labels ${dir} ${ARG_LABELS})
+  set(environment "")
+  if(ARG_MESA AND FOCAL_SANITIZE MATCHES "address")
+    set(environment ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
   gtest_discover_tests(${target} TEST_PREFIX "${dir}." DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT}
+                       PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT} ${environment}
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
@@ -42,7 +50,7 @@ endif()
 focal_test_module(cpu LIBS focal_cpu)
 focal_test_module(reference LIBS focal_cpu focal_io)
 if(FOCAL_BUILD_GL)
-  focal_test_module(gl LIBS focal_gl focal_cpu focal_io LABELS gpu)
+  focal_test_module(gl LIBS focal_gl focal_cpu focal_io LABELS gpu MESA)
 endif()
 focal_test_module(cli LIBS focal_io LABELS cli)
 if(TARGET cli_tests)
@@ -50,7 +58,7 @@ if(TARGET cli_tests)
 endif()
 # focal view under Xvfb + Mesa: script mode end to end
 if(FOCAL_BUILD_VIEWER)
-  focal_test_module(viewer LIBS focal_io focal_cpu LABELS gpu cli)
+  focal_test_module(viewer LIBS focal_io focal_cpu LABELS gpu cli MESA)
   if(TARGET viewer_tests)
     add_dependencies(viewer_tests focal_app)
   endif()
