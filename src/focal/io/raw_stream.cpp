@@ -35,20 +35,32 @@ template <class T> T byte_swapped(T value) {
   return std::bit_cast<T>(bytes);
 }
 
+/// Refills an empty zlib input buffer from `file`; false at the end of the file.
+bool refill(z_stream& zs, std::FILE* file, std::vector<unsigned char>& in) {
+  if (zs.avail_in > 0) return true;
+  zs.avail_in = static_cast<uInt>(std::fread(in.data(), 1, in.size(), file));
+  zs.next_in = in.data();
+  return zs.avail_in > 0;
+}
+
+/// The error for zlib status `status` after `produced` bytes of output.
+InputError corrupt_stream(const z_stream& zs, int status, std::uintmax_t produced, const std::string& source,
+                          const std::string& location) {
+  return {source, location,
+          std::string("corrupt compressed data: ") + (zs.msg ? zs.msg : "zlib error " + std::to_string(status)) +
+              " after " + std::to_string(produced) + " bytes"};
+}
+
 /// Reads the rest of a zlib stream whose `expected` bytes have all been produced: only the
 /// end of the deflate data and the check value may follow, no further output.
 void finish_stream(z_stream& zs, std::FILE* file, std::vector<unsigned char>& in, std::uintmax_t expected,
                    const std::string& source, const std::string& location) {
   unsigned char extra = 0;
   for (;;) {
-    if (zs.avail_in == 0) {
-      zs.avail_in = static_cast<uInt>(std::fread(in.data(), 1, in.size(), file));
-      zs.next_in = in.data();
-      if (zs.avail_in == 0)
-        throw InputError(source, location,
-                         "truncated compressed data: the stream does not end after its " + std::to_string(expected) +
-                             " bytes (no check value)");
-    }
+    if (!refill(zs, file, in))
+      throw InputError(source, location,
+                       "truncated compressed data: the stream does not end after its " + std::to_string(expected) +
+                           " bytes (no check value)");
     zs.next_out = &extra;
     zs.avail_out = 1;
     const int status = inflate(&zs, Z_NO_FLUSH);
@@ -57,11 +69,7 @@ void finish_stream(z_stream& zs, std::FILE* file, std::vector<unsigned char>& in
                        "the compressed data holds more than the " + std::to_string(expected) +
                            " bytes the header gives");
     if (status == Z_STREAM_END) return;
-    if (status != Z_OK && status != Z_BUF_ERROR)
-      throw InputError(source, location,
-                       std::string("corrupt compressed data: ") +
-                           (zs.msg ? zs.msg : "zlib error " + std::to_string(status)) + " after " +
-                           std::to_string(expected) + " bytes");
+    if (status != Z_OK && status != Z_BUF_ERROR) throw corrupt_stream(zs, status, expected, source, location);
   }
 }
 
@@ -119,11 +127,7 @@ void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, s
   std::uintmax_t produced = 0;
   int status = Z_OK;
   while (produced < expected) {
-    if (zs.avail_in == 0) {
-      zs.avail_in = static_cast<uInt>(std::fread(in.data(), 1, in.size(), file.get()));
-      zs.next_in = in.data();
-      if (zs.avail_in == 0) break; // end of file before the stream ended
-    }
+    if (!refill(zs, file.get(), in)) break; // end of file before the stream ended
     const std::uintmax_t want = std::min<std::uintmax_t>(expected - produced, scratch.size());
     unsigned char* dst = out ? reinterpret_cast<unsigned char*>(out) + produced : scratch.data();
     zs.next_out = dst;
@@ -138,11 +142,7 @@ void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, s
       }
       break;
     }
-    if (status != Z_OK && status != Z_BUF_ERROR)
-      throw InputError(source, location,
-                       std::string("corrupt compressed data: ") +
-                           (zs.msg ? zs.msg : "zlib error " + std::to_string(status)) + " after " +
-                           std::to_string(produced) + " bytes");
+    if (status != Z_OK && status != Z_BUF_ERROR) throw corrupt_stream(zs, status, produced, source, location);
   }
   if (produced < expected)
     throw InputError(source, location,

@@ -203,9 +203,9 @@ HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& 
   V below_y[2], above_y[2]; // rows y0−1 and y0+2 in planes z0, z1, lerped along x
   // voxels x0 and x1 of the row at offset y + z (one gather for 8- and 16-bit voxels)
   const auto row_pair = [&](VI y, VI z) {
-    const VI r0 = hn::Add(hn::Add(y, z), c.x0);
+    const VI offset = hn::Add(y, z);
     V v0, v1;
-    fetch_pair<T>(a, r0, hn::Add(hn::Add(y, z), c.x1), c.x_clamped, v0, v1);
+    fetch_pair<T>(a, hn::Add(offset, c.x0), hn::Add(offset, c.x1), c.x_clamped, v0, v1);
     return lerp(v0, v1, c.fx);
   };
   for (int k = 0; k < 2; ++k) below_y[k] = row_pair(ym, c.zs[k]), above_y[k] = row_pair(yp, c.zs[k]);
