@@ -66,7 +66,24 @@ TfLut make_tf_lut(const TransferFunction& tf, double value_min, double value_max
           tf.kind == TfKind::two_d ? tf.tf2d.evaluate(value, gm) : tf.tf1d.evaluate(value);
     }
   }
+  for (int v = 0; v < lut.value_bins; ++v)
+    for (int g = 0; g < lut.gradient_bins; ++g)
+      if (lut.table[static_cast<std::size_t>(g) * lut.value_bins + v].a > 0.0f) {
+        if (lut.last_visible < lut.first_visible) lut.first_visible = v;
+        lut.last_visible = v;
+        break;
+      }
   return lut;
+}
+
+void TfLut::visible_coords(float& lo, float& hi) const {
+  if (last_visible < first_visible) {
+    lo = INFINITY, hi = -INFINITY; // nothing passes
+    return;
+  }
+  // α > 0 needs bin i0 or i1 = i0 + 1 visible, i0 = floor(coord − 0.5): coord ∈ [first − 0.5, last + 1.5)
+  lo = first_visible == 0 ? -INFINITY : static_cast<float>(first_visible) - 0.75f;
+  hi = last_visible == value_bins - 1 ? INFINITY : static_cast<float>(last_visible) + 1.75f;
 }
 
 } // namespace focal

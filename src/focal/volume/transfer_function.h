@@ -75,8 +75,16 @@ struct TfLut {
   std::vector<glm::vec4> table; ///< value fastest
   float value_scale = 1.0f;     ///< value_bins / (value_max − value_min)
   float gradient_scale = 1.0f;  ///< gradient_bins / gradient_max
+  /// The value bins with non-zero opacity at some gradient lie in [first_visible,
+  /// last_visible] (none: last_visible < first_visible); set by make_tf_lut.
+  int first_visible = 0, last_visible = -1;
 
   bool is_2d() const { return gradient_bins > 1; }
+  /// A value whose bin coordinate (value − value_min)·value_scale lies outside [lo, hi]
+  /// looks up zero opacity at every gradient: interpolation reads a bin and the next, so
+  /// [lo, hi] is the visible bins grown by one, with a quarter bin to spare for rounding,
+  /// and unbounded on a side whose edge bin (which clamps) is visible.
+  void visible_coords(float& lo, float& hi) const;
   /// Linear interpolation between bin centres; values outside clamp to the edge bins
   /// (a GL texture with GL_LINEAR and clamp-to-edge at (value − min)/(max − min)).
   glm::vec4 lookup(float value, float gradient_magnitude = 0.0f) const {

@@ -259,14 +259,14 @@ HWY_INLINE V pow_whole(V x, unsigned e) {
   return result;
 }
 
-// Lanes that passed every test but the expensive ones (gradient, colour, opacity
+// Lanes that passed every test but the expensive ones (TF lookup, gradient, colour, opacity
 // correction, lighting), compacted so that stage runs on full vectors: visible samples are
 // sparse along a slice row (about half the lanes of a batch with one).
 struct Queue {
   static constexpr int k_capacity = 2 * HWY_MAX_BYTES / sizeof(float);
   HWY_ALIGN std::int32_t index[k_capacity]; ///< pixel, from the span's first
   HWY_ALIGN float ux[k_capacity], uy[k_capacity], uz[k_capacity];
-  HWY_ALIGN float value[k_capacity], alpha_tf[k_capacity]; ///< alpha_tf: 1D TFs only
+  HWY_ALIGN float value[k_capacity];
   int size = 0;
 };
 
@@ -290,12 +290,17 @@ template <VoxelType T> HWY_INLINE void shade_queued(const Shading& sh, const Que
   const VI index = hn::IfThenElseZero(hn::RebindMask(di, m), hn::Load(di, q.index));
   const V ux = hn::IfThenElseZero(m, hn::Load(d, q.ux)), uy = hn::IfThenElseZero(m, hn::Load(d, q.uy));
   const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), v = hn::IfThenElseZero(m, hn::Load(d, q.value));
-  V alpha_tf = hn::IfThenElseZero(m, hn::Load(d, q.alpha_tf));
   const V xf = hn::ConvertTo(d, hn::Add(index, hn::Set(di, a.x0)));
   const Cell cell = cell_at(a, ux, uy, uz);
   VI v0, v1;
   V tv;
   lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
+  V alpha_tf = zero;
+  if (!sh.tf_2d) { // the 1D opacity before the gradient: a transparent lane needs none
+    alpha_tf = lut_channel(a.lut, v0, v1, tv, 3);
+    m = hn::And(m, hn::Gt(alpha_tf, zero));
+    if (hn::AllFalse(d, m)) return; // the span's pixels are zero already
+  }
   V gx = zero, gy = zero, gz = zero, grad_len = zero;
   if (sh.needs_gradient) {
     V ix, iy, iz;
@@ -439,14 +444,10 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     V v = lerp8(corner, cell);
     m = hn::And(m, hn::IsFinite(v));
     v = hn::IfThenElseZero(m, v); // NaN/Inf data: transparent, and no NaN reaches an index
-    V alpha_tf = zero;
-    if (!tf_2d) {
-      VI v0, v1;
-      V tv;
-      lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
-      alpha_tf = lut_channel(a.lut, v0, v1, tv, 3);
-      m = hn::And(m, hn::Gt(alpha_tf, zero));
-    }
+    // outside the TF's visible value range the opacity is zero at any gradient (the TF
+    // lookup itself waits for the queue: most lanes here are transparent)
+    const V bins_coord = hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale));
+    m = hn::And(m, hn::And(hn::Ge(bins_coord, hn::Set(d, a.visible_lo)), hn::Le(bins_coord, hn::Set(d, a.visible_hi))));
     finish_zero(); // the shading stage writes the visible lanes
     if (hn::AllFalse(d, m)) continue;
     // queue the lanes left (Compress packs them at the front; the full vector is stored)
@@ -457,13 +458,12 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     hn::StoreU(hn::Compress(uy, m), d, q.uy + q.size);
     hn::StoreU(hn::Compress(uz, m), d, q.uz + q.size);
     hn::StoreU(hn::Compress(v, m), d, q.value + q.size);
-    hn::StoreU(hn::Compress(alpha_tf, m), d, q.alpha_tf + q.size);
     q.size += static_cast<int>(hn::CountTrue(d, m));
     if (q.size >= lanes) {
       shade_queued<T>(shading, q, lanes, visible);
       q.size -= lanes; // move the rest to the front
       hn::Store(hn::LoadU(di, q.index + lanes), di, q.index);
-      for (float* array : {q.ux, q.uy, q.uz, q.value, q.alpha_tf}) hn::Store(hn::LoadU(d, array + lanes), d, array);
+      for (float* array : {q.ux, q.uy, q.uz, q.value}) hn::Store(hn::LoadU(d, array + lanes), d, array);
     }
   }
   if (q.size > 0) shade_queued<T>(shading, q, q.size, visible);
@@ -533,6 +533,7 @@ VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0,
   a.value_bins = lut.value_bins, a.gradient_bins = lut.gradient_bins;
   a.value_min = static_cast<float>(lut.value_min), a.value_scale = lut.value_scale;
   a.gradient_scale = lut.gradient_scale;
+  lut.visible_coords(a.visible_lo, a.visible_hi);
   if (const GradientField* g = shader.precomputed(); g != nullptr) {
     a.gradients = g->data();
     for (int k = 0; k < 3; ++k) a.gradient_step[k] = g->step()[k];

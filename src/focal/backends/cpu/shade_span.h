@@ -48,6 +48,7 @@ struct ShadeSpanArgs {
   const float* lut;                ///< RGBA per bin, value fastest
   int value_bins, gradient_bins;   ///< gradient_bins > 1: 2D TF
   float value_min, value_scale, gradient_scale;
+  float visible_lo, visible_hi;  ///< TfLut::visible_coords
   const std::int32_t* gradients; ///< precomputed, packed (GradientField), or nullptr (on the fly)
   float gradient_step[3];        ///< GradientField::step()
   float to_world[9];             ///< index gradient → world, row major
