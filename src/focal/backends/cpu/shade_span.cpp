@@ -270,6 +270,17 @@ struct Queue {
   int size = 0;
 };
 
+// Lanes of a 2D TF with non-zero opacity, waiting for colour and lighting: the 2D lookup
+// needs the gradient, and about two in three lanes that reach it are transparent there, so
+// they are compacted a second time before the rest (12 of the 2D lookup's 16 gathers).
+struct LitQueue {
+  static constexpr int k_capacity = Queue::k_capacity;
+  HWY_ALIGN std::int32_t index[k_capacity];
+  HWY_ALIGN float value[k_capacity], alpha_tf[k_capacity], grad_len[k_capacity];
+  HWY_ALIGN float gx[k_capacity], gy[k_capacity], gz[k_capacity];
+  int size = 0;
+};
+
 struct Shading { // per-span constants of the shading stage
   const detail::ShadeSpanArgs& a;
   const float* seg;
@@ -279,71 +290,65 @@ struct Shading { // per-span constants of the shading stage
   VI iota; ///< 0, 1, 2, … (Iota once per span: see shade_span_typed)
 };
 
-// Shades the first `count` (≤ lanes) queued lanes and writes their samples to out; widens
-// visible[0, 1) (span indices) to those that may be visible.
-template <VoxelType T> HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, int* visible) {
+// The world gradient at the cell's samples (index gradient → world, zero where not finite).
+template <VoxelType T>
+HWY_INLINE void world_gradient(const detail::ShadeSpanArgs& a, const Cell& cell, V& gx, V& gy, V& gz, V& grad_len) {
+  const D d;
+  V ix, iy, iz;
+  if (a.gradients != nullptr) {
+    precomputed_gradient(a, cell, ix, iy, iz);
+  } else {
+    V corner[8], minus[4], plus[4];
+    corners_and_x_neighbours<T>(a, cell, corner, minus, plus);
+    gradient_on_the_fly<T>(a, cell, corner, minus, plus, ix, iy, iz);
+  }
+  const float* t = a.to_world;
+  gx = hn::MulAdd(hn::Set(d, t[0]), ix, hn::MulAdd(hn::Set(d, t[1]), iy, hn::Mul(hn::Set(d, t[2]), iz)));
+  gy = hn::MulAdd(hn::Set(d, t[3]), ix, hn::MulAdd(hn::Set(d, t[4]), iy, hn::Mul(hn::Set(d, t[5]), iz)));
+  gz = hn::MulAdd(hn::Set(d, t[6]), ix, hn::MulAdd(hn::Set(d, t[7]), iy, hn::Mul(hn::Set(d, t[8]), iz)));
+  grad_len = hn::Sqrt(hn::MulAdd(gx, gx, hn::MulAdd(gy, gy, hn::Mul(gz, gz))));
+  const M finite = hn::IsFinite(grad_len);
+  gx = hn::IfThenElseZero(finite, gx), gy = hn::IfThenElseZero(finite, gy), gz = hn::IfThenElseZero(finite, gz);
+  grad_len = hn::IfThenElseZero(finite, grad_len);
+}
+
+// The 2D TF's bins around (value, |∇|): value bins v0, v1 (weight tv) in gradient rows g0, g1 (weight tg).
+struct Bins2D {
+  VI e00, e01, e10, e11;
+  V tv, tg;
+};
+
+HWY_INLINE Bins2D bins_2d(const detail::ShadeSpanArgs& a, V value, V grad_len) {
+  const D d;
+  const DI di;
+  VI v0, v1, g0, g1;
+  Bins2D b;
+  lut_axis(hn::Mul(hn::Sub(value, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, b.tv);
+  lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, b.tg);
+  const VI bins = hn::Set(di, a.value_bins);
+  b.e00 = hn::Add(hn::Mul(g0, bins), v0), b.e01 = hn::Add(hn::Mul(g0, bins), v1);
+  b.e10 = hn::Add(hn::Mul(g1, bins), v0), b.e11 = hn::Add(hn::Mul(g1, bins), v1);
+  return b;
+}
+
+HWY_INLINE V channel_2d(const float* lut, const Bins2D& b, int ch) {
+  return lerp(lut_channel(lut, b.e00, b.e01, b.tv, ch), lut_channel(lut, b.e10, b.e11, b.tv, ch), b.tg);
+}
+
+// The last stage of the lanes `m` (pixels `index` from the span's first): colour, opacity
+// correction and lighting; writes their samples and widens visible[0, 1) to them.
+HWY_INLINE void light(const Shading& sh, VI index, M m, V r, V g, V b, V alpha_tf, V gx, V gy, V gz, V grad_len,
+                      int count, const std::int32_t* indices, int* visible) {
   const D d;
   const DI di;
   const detail::ShadeSpanArgs& a = sh.a;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  M m = hn::RebindMask(d, hn::Lt(sh.iota, hn::Set(di, count)));
-  const VI index = hn::IfThenElseZero(hn::RebindMask(di, m), hn::Load(di, q.index));
-  const V ux = hn::IfThenElseZero(m, hn::Load(d, q.ux)), uy = hn::IfThenElseZero(m, hn::Load(d, q.uy));
-  const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), v = hn::IfThenElseZero(m, hn::Load(d, q.value));
-  const V xf = hn::ConvertTo(d, hn::Add(index, hn::Set(di, a.x0)));
-  const Cell cell = cell_at(a, ux, uy, uz);
-  VI v0, v1;
-  V tv;
-  lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
-  V alpha_tf = zero;
-  if (!sh.tf_2d) { // the 1D opacity before the gradient: a transparent lane needs none
-    alpha_tf = lut_channel(a.lut, v0, v1, tv, 3);
-    m = hn::And(m, hn::Gt(alpha_tf, zero));
-    if (hn::AllFalse(d, m)) return; // the span's pixels are zero already
-  }
-  V gx = zero, gy = zero, gz = zero, grad_len = zero;
-  if (sh.needs_gradient) {
-    V ix, iy, iz;
-    if (a.gradients != nullptr) {
-      precomputed_gradient(a, cell, ix, iy, iz);
-    } else {
-      V corner[8], minus[4], plus[4];
-      corners_and_x_neighbours<T>(a, cell, corner, minus, plus);
-      gradient_on_the_fly<T>(a, cell, corner, minus, plus, ix, iy, iz);
-    }
-    const float* t = a.to_world;
-    gx = hn::MulAdd(hn::Set(d, t[0]), ix, hn::MulAdd(hn::Set(d, t[1]), iy, hn::Mul(hn::Set(d, t[2]), iz)));
-    gy = hn::MulAdd(hn::Set(d, t[3]), ix, hn::MulAdd(hn::Set(d, t[4]), iy, hn::Mul(hn::Set(d, t[5]), iz)));
-    gz = hn::MulAdd(hn::Set(d, t[6]), ix, hn::MulAdd(hn::Set(d, t[7]), iy, hn::Mul(hn::Set(d, t[8]), iz)));
-    grad_len = hn::Sqrt(hn::MulAdd(gx, gx, hn::MulAdd(gy, gy, hn::Mul(gz, gz))));
-    const M finite = hn::IsFinite(grad_len);
-    gx = hn::IfThenElseZero(finite, gx), gy = hn::IfThenElseZero(finite, gy), gz = hn::IfThenElseZero(finite, gz);
-    grad_len = hn::IfThenElseZero(finite, grad_len);
-  }
-  V r, g, b;
-  if (sh.tf_2d) {
-    VI g0, g1;
-    V tg;
-    lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, tg);
-    const VI bins = hn::Set(di, a.value_bins);
-    const VI e00 = hn::Add(hn::Mul(g0, bins), v0), e01 = hn::Add(hn::Mul(g0, bins), v1);
-    const VI e10 = hn::Add(hn::Mul(g1, bins), v0), e11 = hn::Add(hn::Mul(g1, bins), v1);
-    const auto channel = [&](int ch) {
-      return lerp(lut_channel(a.lut, e00, e01, tv, ch), lut_channel(a.lut, e10, e11, tv, ch), tg);
-    };
-    alpha_tf = channel(3);
-    m = hn::And(m, hn::Gt(alpha_tf, zero));
-    if (hn::AllFalse(d, m)) return; // the span's pixels are zero already
-    r = channel(0), g = channel(1), b = channel(2);
-  } else {
-    r = lut_channel(a.lut, v0, v1, tv, 0), g = lut_channel(a.lut, v0, v1, tv, 1);
-    b = lut_channel(a.lut, v0, v1, tv, 2);
-  }
   // opacity correction: α = 1 − (1 − α_tf)^(ℓ/ℓ_ref)
   const V ratio = hn::Mul(hn::GatherIndex(d, sh.seg, index), hn::Set(d, a.inv_reference_length));
   const M opaque = hn::Ge(alpha_tf, one);
   const V alpha = hn::IfThenElse(opaque, one, hn::Sub(one, pow01(hn::Sub(one, hn::Min(alpha_tf, one)), ratio)));
   if (a.phong) {
+    const V xf = hn::ConvertTo(d, hn::Add(index, hn::Set(di, a.x0)));
     const M has_normal = hn::Gt(grad_len, hn::Set(d, a.min_gradient));
     const V lx = hn::MulAdd(xf, hn::Set(d, a.ddir[0]), hn::Set(d, a.dir0[0]));
     const V ly = hn::MulAdd(xf, hn::Set(d, a.ddir[1]), hn::Set(d, a.dir0[1]));
@@ -367,9 +372,90 @@ template <VoxelType T> HWY_INLINE void shade_queued(const Shading& sh, const Que
   const V alpha_out = hn::IfThenElseZero(m, alpha);
   HWY_ALIGN float rgba[4 * HWY_MAX_BYTES / sizeof(float)] = {};
   hn::StoreInterleaved4(hn::Mul(r, alpha_out), hn::Mul(g, alpha_out), hn::Mul(b, alpha_out), alpha_out, d, rgba);
-  for (int l = 0; l < count; ++l) std::copy_n(rgba + 4 * l, 4, sh.out + 4 * static_cast<std::ptrdiff_t>(q.index[l]));
-  // the queue keeps the span's order: its first and last lanes bound the visible ones
-  visible[0] = std::min(visible[0], q.index[0]), visible[1] = std::max(visible[1], q.index[count - 1] + 1);
+  for (int l = 0; l < count; ++l) std::copy_n(rgba + 4 * l, 4, sh.out + 4 * static_cast<std::ptrdiff_t>(indices[l]));
+  // the queues keep the span's order: their first and last lanes bound the visible ones
+  visible[0] = std::min(visible[0], indices[0]), visible[1] = std::max(visible[1], indices[count - 1] + 1);
+}
+
+// The first `count` (≤ lanes) entries of a queue: the mask of those lanes and their pixels.
+struct QueueLanes {
+  M m;
+  VI index;
+};
+
+HWY_INLINE QueueLanes queue_lanes(const Shading& sh, const std::int32_t* index, int count) {
+  const D d;
+  const DI di;
+  const M m = hn::RebindMask(d, hn::Lt(sh.iota, hn::Set(di, count)));
+  return {m, hn::IfThenElseZero(hn::RebindMask(di, m), hn::Load(di, index))};
+}
+
+// Colour and lighting of the first `count` lanes of the 2D TF's lit queue.
+HWY_INLINE void light_queued(const Shading& sh, const LitQueue& q, int count, int* visible) {
+  const D d;
+  const QueueLanes l = queue_lanes(sh, q.index, count);
+  const auto load = [&](const float* array) { return hn::IfThenElseZero(l.m, hn::Load(d, array)); };
+  const V grad_len = load(q.grad_len);
+  const Bins2D bins = bins_2d(sh.a, load(q.value), grad_len);
+  light(sh, l.index, l.m, channel_2d(sh.a.lut, bins, 0), channel_2d(sh.a.lut, bins, 1), channel_2d(sh.a.lut, bins, 2),
+        load(q.alpha_tf), load(q.gx), load(q.gy), load(q.gz), grad_len, count, q.index, visible);
+}
+
+// Moves a queue's entries past the first `lanes` to its front.
+template <class... Arrays> HWY_INLINE void shift_queue(int lanes, std::int32_t* index, Arrays*... arrays) {
+  const D d;
+  const DI di;
+  hn::Store(hn::LoadU(di, index + lanes), di, index);
+  (hn::Store(hn::LoadU(d, arrays + lanes), d, arrays), ...);
+}
+
+// Shades the first `count` (≤ lanes) queued lanes and writes their samples to out; widens
+// visible[0, 1) (span indices) to those that may be visible. With a 2D TF the lanes left
+// after its lookup go on to `lit` instead (light_queued finishes them).
+template <VoxelType T>
+HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQueue& lit, int* visible) {
+  const D d;
+  const DI di;
+  const detail::ShadeSpanArgs& a = sh.a;
+  const V zero = hn::Zero(d);
+  const QueueLanes l = queue_lanes(sh, q.index, count);
+  M m = l.m;
+  const V ux = hn::IfThenElseZero(m, hn::Load(d, q.ux)), uy = hn::IfThenElseZero(m, hn::Load(d, q.uy));
+  const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), v = hn::IfThenElseZero(m, hn::Load(d, q.value));
+  V alpha_tf = zero;
+  VI v0, v1;
+  V tv;
+  if (!sh.tf_2d) { // the 1D opacity before the gradient: a transparent lane needs none
+    lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
+    alpha_tf = lut_channel(a.lut, v0, v1, tv, 3);
+    m = hn::And(m, hn::Gt(alpha_tf, zero));
+    if (hn::AllFalse(d, m)) return; // the span's pixels are zero already
+  }
+  V gx = zero, gy = zero, gz = zero, grad_len = zero;
+  if (sh.needs_gradient) world_gradient<T>(a, cell_at(a, ux, uy, uz), gx, gy, gz, grad_len);
+  if (!sh.tf_2d) {
+    light(sh, l.index, m, lut_channel(a.lut, v0, v1, tv, 0), lut_channel(a.lut, v0, v1, tv, 1),
+          lut_channel(a.lut, v0, v1, tv, 2), alpha_tf, gx, gy, gz, grad_len, count, q.index, visible);
+    return;
+  }
+  alpha_tf = channel_2d(a.lut, bins_2d(a, v, grad_len), 3);
+  m = hn::And(m, hn::Gt(alpha_tf, zero));
+  if (hn::AllFalse(d, m)) return;
+  const auto mi = hn::RebindMask(di, m);
+  hn::StoreU(hn::Compress(l.index, mi), di, lit.index + lit.size);
+  hn::StoreU(hn::Compress(v, m), d, lit.value + lit.size);
+  hn::StoreU(hn::Compress(alpha_tf, m), d, lit.alpha_tf + lit.size);
+  hn::StoreU(hn::Compress(grad_len, m), d, lit.grad_len + lit.size);
+  hn::StoreU(hn::Compress(gx, m), d, lit.gx + lit.size);
+  hn::StoreU(hn::Compress(gy, m), d, lit.gy + lit.size);
+  hn::StoreU(hn::Compress(gz, m), d, lit.gz + lit.size);
+  lit.size += static_cast<int>(hn::CountTrue(d, m));
+  const int lanes = static_cast<int>(hn::Lanes(d));
+  if (lit.size >= lanes) {
+    light_queued(sh, lit, lanes, visible);
+    lit.size -= lanes;
+    shift_queue(lanes, lit.index, lit.value, lit.alpha_tf, lit.grad_len, lit.gx, lit.gy, lit.gz);
+  }
 }
 
 template <VoxelType T>
@@ -389,6 +475,7 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
   const VI iota = hn::Iota(di, 0);
   const Shading shading{a, seg, out, tf_2d, a.phong || tf_2d, whole_shininess, iota};
   Queue q;
+  LitQueue lit;
   visible[0] = count, visible[1] = 0;
   for (int i = 0; i < count; i += lanes) {
     const int n = count - i < lanes ? count - i : lanes;
@@ -460,13 +547,13 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     hn::StoreU(hn::Compress(v, m), d, q.value + q.size);
     q.size += static_cast<int>(hn::CountTrue(d, m));
     if (q.size >= lanes) {
-      shade_queued<T>(shading, q, lanes, visible);
-      q.size -= lanes; // move the rest to the front
-      hn::Store(hn::LoadU(di, q.index + lanes), di, q.index);
-      for (float* array : {q.ux, q.uy, q.uz, q.value}) hn::Store(hn::LoadU(d, array + lanes), d, array);
+      shade_queued<T>(shading, q, lanes, lit, visible);
+      q.size -= lanes;
+      shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.value);
     }
   }
-  if (q.size > 0) shade_queued<T>(shading, q, q.size, visible);
+  if (q.size > 0) shade_queued<T>(shading, q, q.size, lit, visible);
+  if (lit.size > 0) light_queued(shading, lit, lit.size, visible);
 }
 
 void shade_span_simd(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
