@@ -3,6 +3,7 @@
 #   shading_bench.cpp    SampleShader::shade: 1D / 2D TF x emission-absorption / Phong
 #   blur_bench.cpp       one separable DOF filter pass (blur_row_x + blur_at_y), 512x512
 #   composite_bench.cpp  composite_no_dof / composite_dof on a small frame, 1 vs 2 threads
+#   gather_bench.cpp     one vector gather (the shading kernel's building block), per SIMD target
 # Every benchmark reports items per second (samples or pixels). Run:
 #   build/bench/bench/focal_bench_kernels --benchmark_filter=Blur --benchmark_repetitions=3
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
@@ -11,7 +12,8 @@ if(bench_sources)
   # in directly: test_volumes.cpp needs only focal_core, and focal_test_support (GTest) exists
   # only when FOCAL_BUILD_TESTS is ON.
   add_executable(focal_bench_kernels ${bench_sources} ${PROJECT_SOURCE_DIR}/tests/support/test_volumes.cpp)
-  target_include_directories(focal_bench_kernels PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  # the project root too: gather_bench.cpp re-includes itself per SIMD target (Highway)
+  target_include_directories(focal_bench_kernels PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR})
   target_link_libraries(focal_bench_kernels PRIVATE focal benchmark::benchmark benchmark::benchmark_main)
   focal_set_warnings(focal_bench_kernels)
 endif()
