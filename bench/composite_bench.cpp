@@ -27,6 +27,7 @@ const Volume& demo_volume() {
 
 enum Mode { no_dof = 0, paper = 1, calibrated = 2 };
 
+// NOLINTNEXTLINE(readability-identifier-naming): Google Benchmark's BM_ prefix
 void BM_Composite(benchmark::State& state) {
   const auto mode = static_cast<Mode>(state.range(0));
   const int size = static_cast<int>(state.range(1));

@@ -52,6 +52,7 @@ HWY_EXPORT(gathers);
 HWY_EXPORT(lanes);
 HWY_EXPORT(target_name);
 
+// NOLINTNEXTLINE(readability-identifier-naming): Google Benchmark's BM_ prefix
 void BM_Gather(benchmark::State& state) {
   const bool row = state.range(0) == 1;
   std::vector<float> table(4096);
