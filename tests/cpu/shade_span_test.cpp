@@ -189,6 +189,81 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowBorders) {
   EXPECT_GT(visible, compared * 3 / 4); // the TF is opaque everywhere: most samples are inside the box
 }
 
+// The kernel skips the TF lookup outside the TF's visible value range (TfLut::visible_coords):
+// a ramp volume walked in sub-voxel steps puts samples on every bin edge of TFs with one
+// opaque window next to transparent bins, on 2 to 1024 bins, over LUT ranges narrower or
+// wider than the data (values beyond clamp to an edge bin) and windows reaching past either edge.
+TEST(ShadeSpan, SimdMatchesScalarAtTheTfVisibleRangeEdges) {
+  SimdGuard guard;
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Volume volume =
+      test::make_volume({48, 3, 3}, glm::dvec3(1.0), [](int i, int, int) { return static_cast<float>(i) / 47.0f; });
+  Scene scene = test::axis_scene(volume, 50.0, 16, test::step_tf(-1.0, 1.0, {0.8f, 0.6f, 0.4f, 0.5f}));
+  int compared = 0, visible = 0, transparent = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    static constexpr int k_bins[] = {2, 3, 4, 5, 7, 16, 1024};
+    const int bins = k_bins[trial % 7];
+    const double a = -0.3 + 1.4 * unit(rng), b = a + 0.02 + 0.5 * unit(rng); // the opaque window
+    TransferFunction tf;
+    tf.tf1d.points = {
+        {a, {1, 1, 1, 0}}, {a + 1e-6, {1, 0.5f, 0.2f, 1}}, {b, {1, 0.5f, 0.2f, 1}}, {b + 1e-6, {1, 1, 1, 0}}};
+    const double lo = -0.2 + 0.7 * unit(rng), hi = lo + 0.05 + unit(rng);
+    FrameSetup frame = prepare_frame(scene, volume);
+    frame.lut = make_tf_lut(tf, lo, hi, 1.0, bins);
+    const cpu::SampleShader shader(frame, scene.shading, volume, nullptr, nullptr);
+    cpu::RowWalk walk;
+    walk.u0 = {static_cast<float>(0.05 * unit(rng)), 1.0f, 1.0f};
+    walk.du = {0.037f, 0.0f, 0.0f}; // 27 samples per voxel: every bin edge of a 1024-bin LUT gets a few
+    walk.dir0 = {0.0f, 0.0f, -1.0f}, walk.ddir = {0.001f, 0.0f, 0.0f};
+    const int count = 1270; // the whole ramp
+    std::vector<float> seg(count, 0.5f);
+    std::vector<glm::vec4> simd(count), scalar(count);
+    set_simd_enabled(true);
+    cpu::shade_span(shader, walk, 0, count, seg.data(), {}, simd.data());
+    set_simd_enabled(false);
+    cpu::shade_span(shader, walk, 0, count, seg.data(), {}, scalar.data());
+    for (int i = 0; i < count; ++i, ++compared) {
+      (scalar[i].a > 0.0f ? visible : transparent) += 1;
+      // the window's edges are one bin wide: α rises by up to 1 per bin, so the value's last-ulp
+      // differences (FMA in the SIMD lerps) show as up to ~1e-3 there; a lane the range test drops
+      // wrongly is off by a quarter of its α or more
+      for (int ch = 0; ch < 4; ++ch)
+        ASSERT_LE(std::abs(simd[i][ch] - scalar[i][ch]), 2e-3f) << fmt::format(
+            "trial {}: {} bins over [{}, {}], window [{}, {}], pixel {} (u.x {}), channel {}: simd {} scalar {}", trial,
+            bins, lo, hi, a, b, i, walk.index(i).x, ch, simd[i][ch], scalar[i][ch]);
+    }
+  }
+  EXPECT_GT(visible, compared / 10);
+  EXPECT_GT(transparent, compared / 10);
+}
+
+// A data range so narrow that the LUT's value scale overflows to infinity: the value at
+// value_min has a NaN bin coordinate, which both paths send to the first bin.
+TEST(ShadeSpan, SimdMatchesScalarOnAnInfiniteValueScale) {
+  SimdGuard guard;
+  const Volume volume =
+      test::make_volume({4, 4, 4}, glm::dvec3(1.0), [](int i, int, int) { return i % 2 == 0 ? 0.0f : 1e-38f; });
+  Scene scene = test::axis_scene(volume, 50.0, 16, test::step_tf(-1.0, 1.0, {0.8f, 0.6f, 0.4f, 0.5f}));
+  TransferFunction tf;
+  tf.tf1d.points = {{0.0, {1, 1, 1, 1}}};
+  FrameSetup frame = prepare_frame(scene, volume);
+  frame.lut = make_tf_lut(tf, 0.0, 1e-37, 1.0, 1024);
+  ASSERT_TRUE(std::isinf(frame.lut.value_scale));
+  const cpu::SampleShader shader(frame, scene.shading, volume, nullptr, nullptr);
+  cpu::RowWalk walk;
+  walk.u0 = {0.0f, 1.0f, 1.0f}, walk.du = {1.0f, 0.0f, 0.0f}; // voxel centres: x = 0 and 2 hold value_min
+  walk.dir0 = {0.0f, 0.0f, -1.0f};
+  std::vector<float> seg(4, 0.5f);
+  std::vector<glm::vec4> simd(4), scalar(4);
+  set_simd_enabled(true);
+  cpu::shade_span(shader, walk, 0, 4, seg.data(), {}, simd.data());
+  set_simd_enabled(false);
+  cpu::shade_span(shader, walk, 0, 4, seg.data(), {}, scalar.data());
+  EXPECT_GT(scalar[0].a, 0.0f) << "the first bin is opaque";
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(simd[i].a, scalar[i].a) << "pixel " << i;
+}
+
 TEST(ShadeSpan, SimdFramesMatchScalarFrames) {
   SimdGuard guard;
   std::mt19937_64 rng(7);

@@ -81,7 +81,7 @@ struct TfLut {
 
   bool is_2d() const { return gradient_bins > 1; }
   /// A value whose bin coordinate (value − value_min)·value_scale lies outside [lo, hi]
-  /// looks up zero opacity at every gradient: interpolation reads a bin and the next, so
+  /// (NaN is not outside: it looks up the first bin) looks up zero opacity at every gradient: interpolation reads a bin and the next, so
   /// [lo, hi] is the visible bins grown by one, with a quarter bin to spare for rounding,
   /// and unbounded on a side whose edge bin (which clamps) is visible.
   void visible_coords(float& lo, float& hi) const;

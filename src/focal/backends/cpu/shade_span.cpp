@@ -422,9 +422,8 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
   M m = l.m;
   const V ux = hn::IfThenElseZero(m, hn::Load(d, q.ux)), uy = hn::IfThenElseZero(m, hn::Load(d, q.uy));
   const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), v = hn::IfThenElseZero(m, hn::Load(d, q.value));
-  V alpha_tf = zero;
-  VI v0, v1;
-  V tv;
+  V alpha_tf = zero, tv = zero;
+  VI v0 = hn::Zero(di), v1 = v0;
   if (!sh.tf_2d) { // the 1D opacity before the gradient: a transparent lane needs none
     lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
     alpha_tf = lut_channel(a.lut, v0, v1, tv, 3);
@@ -534,7 +533,10 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     // outside the TF's visible value range the opacity is zero at any gradient (the TF
     // lookup itself waits for the queue: most lanes here are transparent)
     const V bins_coord = hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale));
-    m = hn::And(m, hn::And(hn::Ge(bins_coord, hn::Set(d, a.visible_lo)), hn::Le(bins_coord, hn::Set(d, a.visible_hi))));
+    // (written so that a NaN coordinate passes, as lut_axis sends NaN to bin 0: v = value_min
+    // with an infinite value_scale, for a data range narrower than ~1e-36)
+    m = hn::AndNot(hn::Or(hn::Lt(bins_coord, hn::Set(d, a.visible_lo)), hn::Gt(bins_coord, hn::Set(d, a.visible_hi))),
+                   m);
     finish_zero(); // the shading stage writes the visible lanes
     if (hn::AllFalse(d, m)) continue;
     // queue the lanes left (Compress packs them at the front; the full vector is stored)
