@@ -35,6 +35,21 @@ bool close(glm::vec4 a, glm::vec4 b) {
   return true;
 }
 
+// Pixels [0, count) of `walk` through the SIMD kernel and through the scalar shader (segment
+// length `seg` everywhere, no termination).
+struct BothPaths {
+  std::vector<glm::vec4> simd, scalar;
+};
+BothPaths shade_both(const cpu::SampleShader& shader, const cpu::RowWalk& walk, int count, float seg) {
+  const std::vector<float> segments(static_cast<std::size_t>(count), seg);
+  BothPaths out{std::vector<glm::vec4>(segments.size()), std::vector<glm::vec4>(segments.size())};
+  set_simd_enabled(true);
+  cpu::shade_span(shader, walk, 0, count, segments.data(), {}, out.simd.data());
+  set_simd_enabled(false);
+  cpu::shade_span(shader, walk, 0, count, segments.data(), {}, out.scalar.data());
+  return out;
+}
+
 } // namespace
 
 TEST(ShadeSpan, SimdTargetIsNamed) {
@@ -169,12 +184,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowBorders) {
         walk.du = {0.0f, 0.29f, 0.19f}; // along the border: x stays put
         walk.dir0 = {0.3f, -0.2f, -1.0f}, walk.ddir = {0.01f, 0.02f, 0.0f};
         const int count = 18; // a full 16-lane batch and a tail
-        std::vector<float> seg(count, 0.4f);
-        std::vector<glm::vec4> simd(count), scalar(count);
-        set_simd_enabled(true);
-        cpu::shade_span(shader, walk, 0, count, seg.data(), {}, simd.data());
-        set_simd_enabled(false);
-        cpu::shade_span(shader, walk, 0, count, seg.data(), {}, scalar.data());
+        const auto [simd, scalar] = shade_both(shader, walk, count, 0.4f);
         for (int i = 0; i < count; ++i, ++compared) {
           visible += scalar[i].a > 0.0f;
           ASSERT_TRUE(close(simd[i], scalar[i]))
@@ -217,12 +227,7 @@ TEST(ShadeSpan, SimdMatchesScalarAtTheTfVisibleRangeEdges) {
     walk.du = {0.037f, 0.0f, 0.0f}; // 27 samples per voxel: every bin edge of a 1024-bin LUT gets a few
     walk.dir0 = {0.0f, 0.0f, -1.0f}, walk.ddir = {0.001f, 0.0f, 0.0f};
     const int count = 1270; // the whole ramp
-    std::vector<float> seg(count, 0.5f);
-    std::vector<glm::vec4> simd(count), scalar(count);
-    set_simd_enabled(true);
-    cpu::shade_span(shader, walk, 0, count, seg.data(), {}, simd.data());
-    set_simd_enabled(false);
-    cpu::shade_span(shader, walk, 0, count, seg.data(), {}, scalar.data());
+    const auto [simd, scalar] = shade_both(shader, walk, count, 0.5f);
     for (int i = 0; i < count; ++i, ++compared) {
       (scalar[i].a > 0.0f ? visible : transparent) += 1;
       // the window's edges are one bin wide: α rises by up to 1 per bin, so the value's last-ulp
@@ -254,12 +259,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnAnInfiniteValueScale) {
   cpu::RowWalk walk;
   walk.u0 = {0.0f, 1.0f, 1.0f}, walk.du = {1.0f, 0.0f, 0.0f}; // voxel centres: x = 0 and 2 hold value_min
   walk.dir0 = {0.0f, 0.0f, -1.0f};
-  std::vector<float> seg(4, 0.5f);
-  std::vector<glm::vec4> simd(4), scalar(4);
-  set_simd_enabled(true);
-  cpu::shade_span(shader, walk, 0, 4, seg.data(), {}, simd.data());
-  set_simd_enabled(false);
-  cpu::shade_span(shader, walk, 0, 4, seg.data(), {}, scalar.data());
+  const auto [simd, scalar] = shade_both(shader, walk, 4, 0.5f);
   EXPECT_GT(scalar[0].a, 0.0f) << "the first bin is opaque";
   for (int i = 0; i < 4; ++i) EXPECT_EQ(simd[i].a, scalar[i].a) << "pixel " << i;
 }

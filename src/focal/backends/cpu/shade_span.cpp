@@ -401,6 +401,23 @@ HWY_INLINE void light_queued(const Shading& sh, const LitQueue& q, int count, in
         load(q.alpha_tf), load(q.gx), load(q.gy), load(q.gz), grad_len, count, q.index, visible);
 }
 
+// One array of a queue and the vector whose lanes go onto it.
+struct Column {
+  V v;
+  float* array;
+};
+
+// Appends the lanes m of `index` and of each column at position `size` of their queue arrays
+// (Compress packs them at the front; the full vector is stored) and returns how many.
+template <class... Columns>
+HWY_INLINE int push_lanes(M m, int size, VI index, std::int32_t* indices, const Columns&... columns) {
+  const D d;
+  const DI di;
+  hn::StoreU(hn::Compress(index, hn::RebindMask(di, m)), di, indices + size);
+  (hn::StoreU(hn::Compress(columns.v, m), d, columns.array + size), ...);
+  return static_cast<int>(hn::CountTrue(d, m));
+}
+
 // Moves a queue's entries past the first `lanes` to its front.
 template <class... Arrays> HWY_INLINE void shift_queue(int lanes, std::int32_t* index, Arrays*... arrays) {
   const D d;
@@ -440,15 +457,8 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
   alpha_tf = channel_2d(a.lut, bins_2d(a, v, grad_len), 3);
   m = hn::And(m, hn::Gt(alpha_tf, zero));
   if (hn::AllFalse(d, m)) return;
-  const auto mi = hn::RebindMask(di, m);
-  hn::StoreU(hn::Compress(l.index, mi), di, lit.index + lit.size);
-  hn::StoreU(hn::Compress(v, m), d, lit.value + lit.size);
-  hn::StoreU(hn::Compress(alpha_tf, m), d, lit.alpha_tf + lit.size);
-  hn::StoreU(hn::Compress(grad_len, m), d, lit.grad_len + lit.size);
-  hn::StoreU(hn::Compress(gx, m), d, lit.gx + lit.size);
-  hn::StoreU(hn::Compress(gy, m), d, lit.gy + lit.size);
-  hn::StoreU(hn::Compress(gz, m), d, lit.gz + lit.size);
-  lit.size += static_cast<int>(hn::CountTrue(d, m));
+  lit.size += push_lanes(m, lit.size, l.index, lit.index, Column{v, lit.value}, Column{alpha_tf, lit.alpha_tf},
+                         Column{grad_len, lit.grad_len}, Column{gx, lit.gx}, Column{gy, lit.gy}, Column{gz, lit.gz});
   const int lanes = static_cast<int>(hn::Lanes(d));
   if (lit.size >= lanes) {
     light_queued(sh, lit, lanes, visible);
@@ -539,15 +549,9 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
                    m);
     finish_zero(); // the shading stage writes the visible lanes
     if (hn::AllFalse(d, m)) continue;
-    // queue the lanes left (Compress packs them at the front; the full vector is stored)
-    const VI index = hn::Add(iota, hn::Set(di, i));
-    const auto mi = hn::RebindMask(di, m);
-    hn::StoreU(hn::Compress(index, mi), di, q.index + q.size);
-    hn::StoreU(hn::Compress(ux, m), d, q.ux + q.size);
-    hn::StoreU(hn::Compress(uy, m), d, q.uy + q.size);
-    hn::StoreU(hn::Compress(uz, m), d, q.uz + q.size);
-    hn::StoreU(hn::Compress(v, m), d, q.value + q.size);
-    q.size += static_cast<int>(hn::CountTrue(d, m));
+    // queue the lanes left
+    q.size += push_lanes(m, q.size, hn::Add(iota, hn::Set(di, i)), q.index, Column{ux, q.ux}, Column{uy, q.uy},
+                         Column{uz, q.uz}, Column{v, q.value});
     if (q.size >= lanes) {
       shade_queued<T>(shading, q, lanes, lit, visible);
       q.size -= lanes;
