@@ -67,12 +67,10 @@ TfLut make_tf_lut(const TransferFunction& tf, double value_min, double value_max
     }
   }
   for (int v = 0; v < lut.value_bins; ++v)
-    for (int g = 0; g < lut.gradient_bins; ++g)
-      if (lut.table[static_cast<std::size_t>(g) * lut.value_bins + v].a > 0.0f) {
-        if (lut.last_visible < lut.first_visible) lut.first_visible = v;
-        lut.last_visible = v;
-        break;
-      }
+    if (lut.bin_visible(v)) {
+      if (lut.last_visible < lut.first_visible) lut.first_visible = v;
+      lut.last_visible = v;
+    }
   return lut;
 }
 

@@ -80,10 +80,16 @@ struct TfLut {
   int first_visible = 0, last_visible = -1;
 
   bool is_2d() const { return gradient_bins > 1; }
+  /// Whether value bin v has non-zero opacity at some gradient.
+  bool bin_visible(int v) const {
+    for (int g = 0; g < gradient_bins; ++g)
+      if (table[static_cast<std::size_t>(g) * value_bins + v].a > 0.0f) return true;
+    return false;
+  }
   /// A value whose bin coordinate (value − value_min)·value_scale lies outside [lo, hi]
-  /// (NaN is not outside: it looks up the first bin) looks up zero opacity at every gradient: interpolation reads a bin and the next, so
-  /// [lo, hi] is the visible bins grown by one, with a quarter bin to spare for rounding,
-  /// and unbounded on a side whose edge bin (which clamps) is visible.
+  /// (NaN is not outside: it looks up the first bin) looks up zero opacity at every gradient: interpolation reads a bin
+  /// and the next, so [lo, hi] is the visible bins grown by one, with a quarter bin to spare for rounding, and
+  /// unbounded on a side whose edge bin (which clamps) is visible.
   void visible_coords(float& lo, float& hi) const;
   /// Linear interpolation between bin centres; values outside clamp to the edge bins
   /// (a GL texture with GL_LINEAR and clamp-to-edge at (value − min)/(max − min)).

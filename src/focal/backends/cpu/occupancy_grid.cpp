@@ -41,15 +41,11 @@ bool MinMaxGrid::computed_from(const Volume& volume) const {
 }
 
 OccupancyGrid::OccupancyGrid(const MinMaxGrid& minmax, const TfLut& lut) : m_cells(minmax.cells()) {
-  // per value bin, the largest opacity over the gradient axis, then for each bin the next
-  // bin at or after it with non-zero opacity: a cell is visible iff that lies within its range
+  // per value bin, the next bin at or after it with non-zero opacity at some gradient: a
+  // cell is visible iff that lies within its range
   const int bins = lut.value_bins;
   std::vector<int> next_visible(bins + 1, bins);
-  for (int v = bins - 1; v >= 0; --v) {
-    float a = 0.0f;
-    for (int g = 0; g < lut.gradient_bins; ++g) a = std::max(a, lut.table[static_cast<std::size_t>(g) * bins + v].a);
-    next_visible[v] = a > 0.0f ? v : next_visible[v + 1];
-  }
+  for (int v = bins - 1; v >= 0; --v) next_visible[v] = lut.bin_visible(v) ? v : next_visible[v + 1];
   const auto bin = [&](float value) { // the bin holding value, before interpolation
     const float c = static_cast<float>(value - lut.value_min) * lut.value_scale - 0.5f;
     return static_cast<int>(std::clamp(std::floor(c), 0.0f, static_cast<float>(bins - 1)));

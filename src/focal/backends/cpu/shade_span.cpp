@@ -266,7 +266,7 @@ struct Queue {
   static constexpr int k_capacity = 2 * HWY_MAX_BYTES / sizeof(float);
   HWY_ALIGN std::int32_t index[k_capacity]; ///< pixel, from the span's first
   HWY_ALIGN float ux[k_capacity], uy[k_capacity], uz[k_capacity];
-  HWY_ALIGN float value[k_capacity];
+  HWY_ALIGN float coord[k_capacity]; ///< the value's TF bin coordinate, (v − value_min)·value_scale
   int size = 0;
 };
 
@@ -276,7 +276,7 @@ struct Queue {
 struct LitQueue {
   static constexpr int k_capacity = Queue::k_capacity;
   HWY_ALIGN std::int32_t index[k_capacity];
-  HWY_ALIGN float value[k_capacity], alpha_tf[k_capacity], grad_len[k_capacity];
+  HWY_ALIGN float coord[k_capacity], alpha_tf[k_capacity], grad_len[k_capacity];
   HWY_ALIGN float gx[k_capacity], gy[k_capacity], gz[k_capacity];
   int size = 0;
 };
@@ -312,18 +312,19 @@ HWY_INLINE void world_gradient(const detail::ShadeSpanArgs& a, const Cell& cell,
   grad_len = hn::IfThenElseZero(finite, grad_len);
 }
 
-// The 2D TF's bins around (value, |∇|): value bins v0, v1 (weight tv) in gradient rows g0, g1 (weight tg).
+// The 2D TF's bins around (value, |∇|), the value as its bin coordinate: value bins v0, v1
+// (weight tv) in gradient rows g0, g1 (weight tg).
 struct Bins2D {
   VI e00, e01, e10, e11;
   V tv, tg;
 };
 
-HWY_INLINE Bins2D bins_2d(const detail::ShadeSpanArgs& a, V value, V grad_len) {
+HWY_INLINE Bins2D bins_2d(const detail::ShadeSpanArgs& a, V coord, V grad_len) {
   const D d;
   const DI di;
   VI v0, v1, g0, g1;
   Bins2D b;
-  lut_axis(hn::Mul(hn::Sub(value, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, b.tv);
+  lut_axis(coord, a.value_bins, v0, v1, b.tv);
   lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, b.tg);
   const VI bins = hn::Set(di, a.value_bins);
   b.e00 = hn::Add(hn::Mul(g0, bins), v0), b.e01 = hn::Add(hn::Mul(g0, bins), v1);
@@ -396,7 +397,7 @@ HWY_INLINE void light_queued(const Shading& sh, const LitQueue& q, int count, in
   const QueueLanes l = queue_lanes(sh, q.index, count);
   const auto load = [&](const float* array) { return hn::IfThenElseZero(l.m, hn::Load(d, array)); };
   const V grad_len = load(q.grad_len);
-  const Bins2D bins = bins_2d(sh.a, load(q.value), grad_len);
+  const Bins2D bins = bins_2d(sh.a, load(q.coord), grad_len);
   light(sh, l.index, l.m, channel_2d(sh.a.lut, bins, 0), channel_2d(sh.a.lut, bins, 1), channel_2d(sh.a.lut, bins, 2),
         load(q.alpha_tf), load(q.gx), load(q.gy), load(q.gz), grad_len, count, q.index, visible);
 }
@@ -438,11 +439,11 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
   const QueueLanes l = queue_lanes(sh, q.index, count);
   M m = l.m;
   const V ux = hn::IfThenElseZero(m, hn::Load(d, q.ux)), uy = hn::IfThenElseZero(m, hn::Load(d, q.uy));
-  const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), v = hn::IfThenElseZero(m, hn::Load(d, q.value));
+  const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), coord = hn::IfThenElseZero(m, hn::Load(d, q.coord));
   V alpha_tf = zero, tv = zero;
   VI v0 = hn::Zero(di), v1 = v0;
   if (!sh.tf_2d) { // the 1D opacity before the gradient: a transparent lane needs none
-    lut_axis(hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), a.value_bins, v0, v1, tv);
+    lut_axis(coord, a.value_bins, v0, v1, tv);
     alpha_tf = lut_channel(a.lut, v0, v1, tv, 3);
     m = hn::And(m, hn::Gt(alpha_tf, zero));
     if (hn::AllFalse(d, m)) return; // the span's pixels are zero already
@@ -454,16 +455,16 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
           lut_channel(a.lut, v0, v1, tv, 2), alpha_tf, gx, gy, gz, grad_len, count, q.index, visible);
     return;
   }
-  alpha_tf = channel_2d(a.lut, bins_2d(a, v, grad_len), 3);
+  alpha_tf = channel_2d(a.lut, bins_2d(a, coord, grad_len), 3);
   m = hn::And(m, hn::Gt(alpha_tf, zero));
   if (hn::AllFalse(d, m)) return;
-  lit.size += push_lanes(m, lit.size, l.index, lit.index, Column{v, lit.value}, Column{alpha_tf, lit.alpha_tf},
+  lit.size += push_lanes(m, lit.size, l.index, lit.index, Column{coord, lit.coord}, Column{alpha_tf, lit.alpha_tf},
                          Column{grad_len, lit.grad_len}, Column{gx, lit.gx}, Column{gy, lit.gy}, Column{gz, lit.gz});
   const int lanes = static_cast<int>(hn::Lanes(d));
   if (lit.size >= lanes) {
     light_queued(sh, lit, lanes, visible);
     lit.size -= lanes;
-    shift_queue(lanes, lit.index, lit.value, lit.alpha_tf, lit.grad_len, lit.gx, lit.gy, lit.gz);
+    shift_queue(lanes, lit.index, lit.coord, lit.alpha_tf, lit.grad_len, lit.gx, lit.gy, lit.gz);
   }
 }
 
@@ -542,20 +543,19 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     v = hn::IfThenElseZero(m, v); // NaN/Inf data: transparent, and no NaN reaches an index
     // outside the TF's visible value range the opacity is zero at any gradient (the TF
     // lookup itself waits for the queue: most lanes here are transparent)
-    const V bins_coord = hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale));
+    const V coord = hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale));
     // (written so that a NaN coordinate passes, as lut_axis sends NaN to bin 0: v = value_min
     // with an infinite value_scale, for a data range narrower than ~1e-36)
-    m = hn::AndNot(hn::Or(hn::Lt(bins_coord, hn::Set(d, a.visible_lo)), hn::Gt(bins_coord, hn::Set(d, a.visible_hi))),
-                   m);
+    m = hn::AndNot(hn::Or(hn::Lt(coord, hn::Set(d, a.visible_lo)), hn::Gt(coord, hn::Set(d, a.visible_hi))), m);
     finish_zero(); // the shading stage writes the visible lanes
     if (hn::AllFalse(d, m)) continue;
     // queue the lanes left
     q.size += push_lanes(m, q.size, hn::Add(iota, hn::Set(di, i)), q.index, Column{ux, q.ux}, Column{uy, q.uy},
-                         Column{uz, q.uz}, Column{v, q.value});
+                         Column{uz, q.uz}, Column{coord, q.coord});
     if (q.size >= lanes) {
       shade_queued<T>(shading, q, lanes, lit, visible);
       q.size -= lanes;
-      shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.value);
+      shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord);
     }
   }
   if (q.size > 0) shade_queued<T>(shading, q, q.size, lit, visible);
