@@ -130,41 +130,33 @@ glm::vec4 over(glm::vec4 d, glm::vec4 s, Over mode) {
 
 } // namespace
 
-void blur_row_x(const Image& src, Image& dst, int y, int x0, int x1, const BlurTaps& taps) {
-  const glm::vec4* row = &src.pixels[static_cast<std::size_t>(y) * src.width];
-  glm::vec4* out = &dst.pixels[static_cast<std::size_t>(y) * dst.width];
-  if (!simd_enabled()) return blur_row_x_scalar(row, out, src.width, x0, x1, taps);
+void blur_row_x(const glm::vec4* row, int width, glm::vec4* out, int x0, int x1, const BlurTaps& taps) {
+  if (!simd_enabled()) return blur_row_x_scalar(row, out, width, x0, x1, taps);
   // pixels whose every tap lies inside the row: x + reach_lo ≥ 0 and x + reach_hi ≤ width − 1
   const int a = std::clamp(-taps.reach_lo, x0, std::max(x0, x1));
-  const int b = std::clamp(src.width - 1 - taps.reach_hi + 1, a, std::max(a, x1));
-  blur_row_x_scalar(row, out, src.width, x0, a, taps);
+  const int b = std::clamp(width - 1 - taps.reach_hi + 1, a, std::max(a, x1));
+  blur_row_x_scalar(row, out, width, x0, a, taps);
   const int done =
       HWY_DYNAMIC_DISPATCH(blur_row_x_simd)(&row->x, &out->x, a, b - a, taps.offset.data(), taps.frac.data(),
                                             static_cast<int>(taps.offset.size()), taps.inv_n);
-  blur_row_x_scalar(row, out, src.width, a + done, x1, taps);
+  blur_row_x_scalar(row, out, width, a + done, x1, taps);
 }
 
-void blur_y_composite(const Image& src, int y, int x0, int x1, const BlurTaps& taps, const glm::vec4* samples,
-                      Over mode, glm::vec4* out) {
+void blur_y_composite(const TapRows& rows, int x0, int x1, const BlurTaps& taps, const glm::vec4* samples, Over mode,
+                      glm::vec4* out) {
   if (x1 <= x0) return;
   int done = 0;
   if (simd_enabled()) {
-    constexpr int k_taps = 64; // ≥ k_max_grid
-    const float* ra[k_taps];
-    const float* rb[k_taps];
-    const int n = std::min(static_cast<int>(taps.offset.size()), k_taps);
-    const int last = src.height - 1;
-    for (int i = 0; i < n; ++i) {
-      const int y0 = y + taps.offset[i];
-      ra[i] = &src.pixels[static_cast<std::size_t>(std::clamp(y0, 0, last)) * src.width].x;
-      rb[i] = &src.pixels[static_cast<std::size_t>(std::clamp(y0 + 1, 0, last)) * src.width].x;
-    }
-    done = HWY_DYNAMIC_DISPATCH(blur_y_composite_simd)(ra, rb, taps.frac.data(), n, taps.inv_n, x0, x1 - x0,
+    static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+    const float* ra[TapRows::k_max_taps];
+    const float* rb[TapRows::k_max_taps];
+    for (int i = 0; i < rows.n; ++i) ra[i] = &rows.a[i]->x, rb[i] = &rows.b[i]->x;
+    done = HWY_DYNAMIC_DISPATCH(blur_y_composite_simd)(ra, rb, taps.frac.data(), rows.n, taps.inv_n, x0, x1 - x0,
                                                        samples != nullptr ? &samples->x : nullptr,
                                                        mode == Over::sample_over_buffer, &out->x);
   }
   for (int x = x0 + done; x < x1; ++x) {
-    const glm::vec4 d = blur_at_y(src, x, y, taps);
+    const glm::vec4 d = blur_at_y(rows, x, taps);
     out[x] = samples != nullptr ? over(d, samples[x], mode) : d;
   }
 }

@@ -5,7 +5,9 @@
 #include <memory>
 #include <mutex>
 
+#include <focal/backends/cpu/banded_blur.h>
 #include <focal/backends/cpu/grid_blur.h>
+#include <focal/backends/cpu/pixel_rect.h>
 #include <focal/backends/cpu/shade_span.h>
 #include <focal/core/parallel.h>
 
@@ -27,8 +29,9 @@ enum class Set { front, back };
 // frame (9–15 % of a DOF frame on the 2-core machine, docs/performance.md). A pool, not
 // thread_local: TBB may start another frame on a thread that waits inside this one.
 struct FrameBuffers {
-  Image intermediate, scratch;
-  std::vector<float> seg; ///< segment lengths ℓ_p
+  Image intermediate;
+  std::vector<glm::vec4> halo; ///< for_each_blurred_row's
+  std::vector<float> seg;      ///< segment lengths ℓ_p
 };
 
 class FrameBufferPool {
@@ -41,9 +44,8 @@ public:
     return buffers;
   }
   void release(std::unique_ptr<FrameBuffers> buffers) {
-    const std::size_t bytes =
-        (buffers->intermediate.pixels.size() + buffers->scratch.pixels.size()) * sizeof(glm::vec4) +
-        buffers->seg.size() * sizeof(float);
+    const std::size_t bytes = (buffers->intermediate.pixels.size() + buffers->halo.size()) * sizeof(glm::vec4) +
+                              buffers->seg.size() * sizeof(float);
     const std::lock_guard lock(m_mutex);
     if (m_free.size() < k_kept && bytes <= k_max_bytes) m_free.push_back(std::move(buffers)); // else freed here
   }
@@ -96,27 +98,12 @@ const std::vector<float>& segment_lengths(const FrameSetup& frame, std::vector<f
   return seg;
 }
 
-// A pixel rectangle [x0, x1) × [y0, y1).
-struct Rect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x0 >= x1 || y0 >= y1; }
-  bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
-};
-Rect intersect(Rect a, Rect b) {
-  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
-}
-Rect unite(Rect a, Rect b) {
-  if (a.empty()) return b;
-  if (b.empty()) return a;
-  return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
-}
-
 // One slice of a DOF set: D = blur(buffer) over the dilated footprint, then composite S.
 // `content` bounds the buffer's non-zero pixels. Work is limited to the pixels that can
 // change: those whose blur reads content, and those with a non-zero sample; every other
 // pixel of the footprint has D = 0 and S = 0 and stays 0 (exact, no approximation).
-void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& frame, int k, int grid, Set set,
-               const SampleShader& shader, const VolumeGeometry& geometry, const std::vector<float>& seg) {
+void dof_slice(Image& buffer, std::vector<glm::vec4>& halo, Rect& content, const FrameSetup& frame, int k, int grid,
+               Set set, const SampleShader& shader, const VolumeGeometry& geometry, const std::vector<float>& seg) {
   const View& view = frame.view;
   const double depth = frame.plan.depths[k];
   const SliceFootprint fp = slice_footprint(view, geometry, depth);
@@ -137,66 +124,64 @@ void dof_slice(Image& buffer, Image& scratch, Rect& content, const FrameSetup& f
   samples = intersect(samples, footprint);
   const Rect work = unite(active, samples);
   if (work.empty()) return;
-  if (blur && !active.empty()) { // x pass over every row the y pass reads
-    const int ry0 = std::max(active.y0 + taps.reach_lo, 0), ry1 = std::min(active.y1 + taps.reach_hi, view.height);
-    parallel_for(ry1 - ry0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
-      for (std::int64_t r = a; r < b; ++r)
-        blur_row_x(buffer, scratch, ry0 + static_cast<int>(r), active.x0, active.x1, taps);
+  std::vector<Rect> visible(static_cast<std::size_t>(work.y1 - work.y0)); // non-zero samples per row
+  const Over over = set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample;
+  // row y: its samples first, as one span, then the y pass (tap rows: x-filtered, where the
+  // row is active) composited with them
+  const auto row = [&](int y, const TapRows* tap_rows) {
+    int x0, x1;
+    if (!fp.row_span(y + 0.5, dilation, view.width, x0, x1)) return;
+    x0 = std::max(x0, work.x0), x1 = std::min(x1, work.x1);
+    int s0 = 0, s1 = 0;
+    const bool row_samples = y >= samples.y0 && y < samples.y1 && sample_span(fp, y, view.width, s0, s1);
+    const glm::vec4* samples_row = nullptr; // indexed by x over [s0, s1)
+    Rect& vis = visible[static_cast<std::size_t>(y - work.y0)];
+    vis = {view.width, y, 0, y + 1};
+    if (row_samples) s0 = std::max(s0, x0), s1 = std::min(s1, x1);
+    bool any_sample = false;
+    if (row_samples && s0 < s1) {
+      thread_local std::vector<glm::vec4> span;
+      span.resize(static_cast<std::size_t>(s1 - s0));
+      const RowWalk walk(view, geometry, depth, y);
+      const VisibleRange shaded =
+          shade_span(shader, walk, s0, s1, &seg[static_cast<std::size_t>(y) * view.width + s0], {}, span.data());
+      any_sample = !shaded.empty();
+      if (any_sample) vis.x0 = shaded.lo, vis.x1 = shaded.hi;
+      samples_row = span.data() - s0;
+    }
+    glm::vec4* out = &buffer.pixels[static_cast<std::size_t>(y) * view.width];
+    if (!blur) { // D is the buffer itself; pixels without a sample keep their value
+      if (any_sample)
+        for (int x = vis.x0; x < vis.x1; ++x)
+          out[x] = over == Over::sample_over_buffer ? samples_row[x] + (1.0f - samples_row[x].a) * out[x]
+                                                    : out[x] + (1.0f - out[x].a) * samples_row[x];
+      return;
+    }
+    // D is the blurred buffer over the active range and zero elsewhere (nothing reaches it)
+    int a0 = tap_rows != nullptr ? std::max(x0, active.x0) : x1,
+        a1 = tap_rows != nullptr ? std::min(x1, active.x1) : x1;
+    if (a0 >= a1) a0 = a1 = any_sample ? s1 : x1;
+    const auto blurred = [&](int p, int q, bool with_samples) {
+      if (p < q) blur_y_composite(*tap_rows, p, q, taps, with_samples ? samples_row : nullptr, over, out);
+    };
+    const int lo = any_sample ? std::max(a0, s0) : a1, hi = any_sample ? std::min(a1, s1) : a1;
+    if (lo < hi) {
+      blurred(a0, lo, false), blurred(lo, hi, true), blurred(hi, a1, false);
+    } else {
+      blurred(a0, a1, false);
+    }
+    if (any_sample) { // samples outside the active range: D = 0, so the pixel becomes S
+      for (int x = s0; x < std::min(s1, a0); ++x) out[x] = samples_row[x];
+      for (int x = std::max(s0, a1); x < s1; ++x) out[x] = samples_row[x];
+    }
+  };
+  if (blur && !active.empty()) {
+    for_each_blurred_row(buffer, work, active, taps, halo, row);
+  } else {
+    parallel_for(work.y1 - work.y0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
+      for (std::int64_t r = a; r < b; ++r) row(work.y0 + static_cast<int>(r), nullptr);
     });
   }
-  std::vector<Rect> visible(static_cast<std::size_t>(work.y1 - work.y0)); // non-zero samples per row
-  parallel_for(work.y1 - work.y0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
-    for (std::int64_t r = a; r < b; ++r) {
-      const int y = work.y0 + static_cast<int>(r);
-      int x0, x1;
-      if (!fp.row_span(y + 0.5, dilation, view.width, x0, x1)) continue;
-      x0 = std::max(x0, work.x0), x1 = std::min(x1, work.x1);
-      int s0 = 0, s1 = 0;
-      const bool row_samples = y >= samples.y0 && y < samples.y1 && sample_span(fp, y, view.width, s0, s1);
-      const bool row_active = y >= active.y0 && y < active.y1;
-      const glm::vec4* samples_row = nullptr; // indexed by x over [s0, s1)
-      Rect& vis = visible[static_cast<std::size_t>(r)];
-      vis = {view.width, y, 0, y + 1};
-      // the row's samples first, as one span, then the y pass composited with them
-      if (row_samples) s0 = std::max(s0, x0), s1 = std::min(s1, x1);
-      bool any_sample = false;
-      if (row_samples && s0 < s1) {
-        thread_local std::vector<glm::vec4> span;
-        span.resize(static_cast<std::size_t>(s1 - s0));
-        const RowWalk walk(view, geometry, depth, y);
-        const VisibleRange shaded =
-            shade_span(shader, walk, s0, s1, &seg[static_cast<std::size_t>(y) * view.width + s0], {}, span.data());
-        any_sample = !shaded.empty();
-        if (any_sample) vis.x0 = shaded.lo, vis.x1 = shaded.hi;
-        samples_row = span.data() - s0;
-      }
-      glm::vec4* out = &buffer.pixels[static_cast<std::size_t>(y) * view.width];
-      const Over over = set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample;
-      if (!blur) { // D is the buffer itself; pixels without a sample keep their value
-        if (any_sample)
-          for (int x = vis.x0; x < vis.x1; ++x)
-            out[x] = over == Over::sample_over_buffer ? samples_row[x] + (1.0f - samples_row[x].a) * out[x]
-                                                      : out[x] + (1.0f - out[x].a) * samples_row[x];
-        continue;
-      }
-      // D is the blurred buffer over the active range and zero elsewhere (nothing reaches it)
-      int a0 = row_active ? std::max(x0, active.x0) : x1, a1 = row_active ? std::min(x1, active.x1) : x1;
-      if (a0 >= a1) a0 = a1 = any_sample ? s1 : x1;
-      const auto blurred = [&](int p, int q, bool with_samples) {
-        if (p < q) blur_y_composite(scratch, y, p, q, taps, with_samples ? samples_row : nullptr, over, out);
-      };
-      const int lo = any_sample ? std::max(a0, s0) : a1, hi = any_sample ? std::min(a1, s1) : a1;
-      if (lo < hi) {
-        blurred(a0, lo, false), blurred(lo, hi, true), blurred(hi, a1, false);
-      } else {
-        blurred(a0, a1, false);
-      }
-      if (any_sample) { // samples outside the active range: D = 0, so the pixel becomes S
-        for (int x = s0; x < std::min(s1, a0); ++x) out[x] = samples_row[x];
-        for (int x = std::max(s0, a1); x < s1; ++x) out[x] = samples_row[x];
-      }
-    }
-  });
   content = unite(content, active);
   for (const Rect& v : visible) content = unite(content, v);
 }
@@ -251,18 +236,17 @@ Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shade
   const View& view = frame.view;
   const FrameBuffersLease buffers;
   Image& intermediate = (*buffers).intermediate;
-  Image& scratch = (*buffers).scratch;
+  std::vector<glm::vec4>& halo = (*buffers).halo;
   reuse(intermediate, view, true);
-  reuse(scratch, view, false); // the x pass writes every scratch pixel the y pass reads
   Image eye(view.width, view.height);
   const int count = frame.plan.slice_count();
   const int first_back = frame.plan.first_back;
   const std::vector<float>& seg = segment_lengths(frame, (*buffers).seg);
   Rect eye_content, intermediate_content;
   for (int k = count - 1; k >= first_back; --k)
-    dof_slice(eye, scratch, eye_content, frame, k, grid, Set::back, shader, geometry, seg);
+    dof_slice(eye, halo, eye_content, frame, k, grid, Set::back, shader, geometry, seg);
   for (int k = 0; k < first_back; ++k)
-    dof_slice(intermediate, scratch, intermediate_content, frame, k, grid, Set::front, shader, geometry, seg);
+    dof_slice(intermediate, halo, intermediate_content, frame, k, grid, Set::front, shader, geometry, seg);
   // F = I + (1 − I.α)·E
   for (std::size_t i = 0; i < eye.pixels.size(); ++i)
     eye.pixels[i] = intermediate.pixels[i] + (1.0f - intermediate.pixels[i].a) * eye.pixels[i];
