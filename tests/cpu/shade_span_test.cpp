@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -197,6 +198,48 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowBorders) {
   }
   EXPECT_EQ(compared, 5 * 5 * 5 * 18);
   EXPECT_GT(visible, compared * 3 / 4); // the TF is opaque everywhere: most samples are inside the box
+}
+
+// Rows along the volume's x axis, as in the axis-aligned views: 8-bit voxels then come from
+// one 16-byte load per cell row and a byte shuffle instead of gathers (RowRun) wherever a batch
+// stays in one row — for the value, the x neighbours and the gradient's other rows — forwards
+// and backwards, at sub-voxel and whole-voxel steps, on the first and last rows and planes
+// (clamped neighbours), across the row's ends, and drifting across rows (some batches not in one).
+TEST(ShadeSpan, SimdMatchesScalarOnRowsAlongTheXAxis) {
+  SimdGuard guard;
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  int compared = 0, visible = 0;
+  for (int c = 0; c < 160; ++c) {
+    const int nx = std::array{3, 17, 40, 70}[c % 4];
+    Volume volume = test::make_volume({nx, 5, 4}, {0.9, 1.1, 1.3},
+                                      [&](int, int, int) { return static_cast<float>(rng() % 1000) / 10.0f; });
+    restore_as_integers(volume, c % 2 == 0 ? 1 : 4); // int8, uint8
+    Scene scene = test::axis_scene(volume, 50.0, 16, test::step_tf(-1.0, 1.0, {0.8f, 0.6f, 0.4f, 0.5f}));
+    scene.shading.model = ShadingModel::phong;
+    scene.shading.gradients = GradientMode::on_the_fly;
+    const FrameSetup frame = prepare_frame(scene, volume);
+    const cpu::SampleShader shader(frame, scene.shading, volume, nullptr, nullptr);
+    const float step = std::array{0.3f, 0.7f, 0.93f, 1.0f}[(c / 4) % 4] * (c % 8 < 4 ? 1.0f : -1.0f);
+    const float drift = (c / 16) % 3 == 0 ? 0.004f : 0.0f; // across rows every ~250 pixels
+    const float y = std::array{0.0f, 4.0f, 2.0f, 1.5f}[(c / 2) % 4], z = std::array{0.0f, 3.0f, 1.2f}[c % 3];
+    const int count = static_cast<int>(std::ceil((static_cast<float>(nx) + 6.0f) / std::abs(step)));
+    cpu::RowWalk walk;
+    walk.u0 = {step > 0.0f ? -3.0f + unit(rng) : static_cast<float>(nx) + 2.0f - unit(rng), y, z};
+    walk.du = {step, drift * (y > 2.0f ? -1.0f : 1.0f), 0.0f};
+    walk.dir0 = {0.1f, -0.3f, -1.0f}, walk.ddir = {0.01f, 0.0f, 0.002f};
+    const auto [simd, scalar] = shade_both(shader, walk, count, 0.4f);
+    for (int i = 0; i < count; ++i, ++compared) {
+      visible += scalar[i].a > 0.0f;
+      ASSERT_TRUE(close(simd[i], scalar[i])) << fmt::format(
+          "case {}: nx {} {} step {} drift {} row y {} z {}, pixel {} (u {}, {}, {}): simd ({},{},{},{}) "
+          "scalar ({},{},{},{})",
+          c, nx, to_string(volume.voxels.type()), step, drift, y, z, i, walk.index(i).x, walk.index(i).y,
+          walk.index(i).z, simd[i].r, simd[i].g, simd[i].b, simd[i].a, scalar[i].r, scalar[i].g, scalar[i].b,
+          scalar[i].a);
+    }
+  }
+  EXPECT_GT(visible, compared / 2); // the TF is opaque everywhere: most samples are inside the box
 }
 
 // The kernel skips the TF lookup outside the TF's visible value range (TfLut::visible_coords):

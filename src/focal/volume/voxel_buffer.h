@@ -14,8 +14,8 @@ namespace focal {
 
 class VoxelBuffer {
 public:
-  /// Bytes allocated past the last voxel, so SIMD kernels may load 4 bytes at any voxel.
-  static constexpr std::size_t k_padding = 4;
+  /// Bytes allocated past the last voxel, so SIMD kernels may load 16 bytes at any voxel.
+  static constexpr std::size_t k_padding = 16;
 
   VoxelBuffer() = default;
   /// float32 data units.

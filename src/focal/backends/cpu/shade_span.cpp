@@ -88,6 +88,26 @@ template <VoxelType T> HWY_INLINE V fetch(const detail::ShadeSpanArgs& a, VI r) 
   return hn::MulAdd(v, hn::Set(d, a.voxel_scale), hn::Set(d, a.voxel_offset));
 }
 
+// Voxels x0 and x0 + 1 of the 8- or 16-bit word w holding both (the first in the low bits), in
+// data units; where x0 + 1 is past the row (`clamped`) both are voxel x0.
+template <VoxelType T> HWY_INLINE void split_pair(const detail::ShadeSpanArgs& a, VI w, M clamped, V& v0, V& v1) {
+  const D d;
+  const DI di;
+  VI lo, hi;
+  if constexpr (T == VoxelType::uint8) {
+    lo = hn::And(w, hn::Set(di, 0xFF)), hi = hn::And(hn::ShiftRight<8>(w), hn::Set(di, 0xFF));
+  } else if constexpr (T == VoxelType::int8) {
+    lo = hn::ShiftRight<24>(hn::ShiftLeft<24>(w)), hi = hn::ShiftRight<24>(hn::ShiftLeft<16>(w));
+  } else if constexpr (T == VoxelType::uint16) {
+    lo = hn::And(w, hn::Set(di, 0xFFFF)), hi = hn::And(hn::ShiftRight<16>(w), hn::Set(di, 0xFFFF));
+  } else {
+    lo = hn::ShiftRight<16>(hn::ShiftLeft<16>(w)), hi = hn::ShiftRight<16>(w);
+  }
+  const V scale = hn::Set(d, a.voxel_scale), offset = hn::Set(d, a.voxel_offset);
+  v0 = hn::MulAdd(hn::ConvertTo(d, lo), scale, offset);
+  v1 = hn::IfThenElse(clamped, v0, hn::MulAdd(hn::ConvertTo(d, hi), scale, offset));
+}
+
 // Voxels (x, y, z) and (x + 1, y, z) at offsets r0 and r1 = r0 + 1, in data units; where
 // x + 1 is past the row (`clamped`, r1 = r0) both are voxel r0. 8- and 16-bit voxels come from
 // one 32-bit word holding both, so a pair costs one gather instead of two.
@@ -96,28 +116,10 @@ HWY_INLINE void fetch_pair(const detail::ShadeSpanArgs& a, VI r0, VI r1, M clamp
   if constexpr (T == VoxelType::float32) {
     v0 = fetch<T>(a, r0), v1 = fetch<T>(a, r1);
   } else {
-    const D d;
     const DI di;
     const auto* words = reinterpret_cast<const std::int32_t*>(a.voxels);
-    VI lo, hi;
-    if constexpr (T == VoxelType::uint8 || T == VoxelType::int8) {
-      const VI w = hn::GatherOffset(di, words, r0);
-      if constexpr (T == VoxelType::uint8) {
-        lo = hn::And(w, hn::Set(di, 0xFF)), hi = hn::And(hn::ShiftRight<8>(w), hn::Set(di, 0xFF));
-      } else {
-        lo = hn::ShiftRight<24>(hn::ShiftLeft<24>(w)), hi = hn::ShiftRight<24>(hn::ShiftLeft<16>(w));
-      }
-    } else {
-      const VI w = hn::GatherOffset(di, words, hn::Add(r0, r0));
-      if constexpr (T == VoxelType::uint16) {
-        lo = hn::And(w, hn::Set(di, 0xFFFF)), hi = hn::And(hn::ShiftRight<16>(w), hn::Set(di, 0xFFFF));
-      } else {
-        lo = hn::ShiftRight<16>(hn::ShiftLeft<16>(w)), hi = hn::ShiftRight<16>(w);
-      }
-    }
-    const V scale = hn::Set(d, a.voxel_scale), offset = hn::Set(d, a.voxel_offset);
-    v0 = hn::MulAdd(hn::ConvertTo(d, lo), scale, offset);
-    v1 = hn::IfThenElse(clamped, v0, hn::MulAdd(hn::ConvertTo(d, hi), scale, offset));
+    constexpr bool bytes = T == VoxelType::uint8 || T == VoxelType::int8;
+    split_pair<T>(a, hn::GatherOffset(di, words, bytes ? r0 : hn::Add(r0, r0)), clamped, v0, v1);
   }
 }
 
@@ -142,10 +144,79 @@ template <VoxelType T> HWY_INLINE void corners(const detail::ShadeSpanArgs& a, c
   for (int i = 0; i < 8; i += 2) fetch_pair<T>(a, c.r[i], c.r[i + 1], c.x_clamped, p[i], p[i + 1]);
 }
 
+// A batch of 8-bit voxels whose lanes share their cell's rows — the slice row runs along the
+// volume's x axis, as in the axis-aligned views — and whose voxels lie within 16 bytes of
+// `base`: each row's voxels then come from one 16-byte load at `base` and a byte shuffle
+// instead of a gather. `pairs` puts voxels x0 and x0 + 1 in each 32-bit lane's low bytes,
+// `quads` voxels x0 − 1 … x0 + 2 (from max(x0 − 1, 0), as corners_and_x_neighbours' gather).
+struct RowRun {
+  bool ok = false;
+  int base = 0;
+  VI pairs, quads;
+};
+
+// The RowRun of the lanes `all_lanes` (it is ok only if that is every lane); with_quads: the
+// x neighbours too (the gradient on the fly).
+template <VoxelType T>
+HWY_INLINE RowRun row_run(const detail::ShadeSpanArgs& a, const Cell& c, M all_lanes, bool with_quads) {
+  RowRun run;
+#if HWY_TARGET != HWY_SCALAR // one lane: no 16-byte shuffle
+  if constexpr (T == VoxelType::uint8 || T == VoxelType::int8) {
+    const D d;
+    const DI di;
+    if (!hn::AllTrue(d, all_lanes)) return run;
+    const VI row = hn::Add(c.ys[0], c.zs[0]);
+    const VI one = hn::Set(di, 1);
+    // the first byte each lane reads and how many after it (x0, x0 + 1 or x0 − 1 … x0 + 2)
+    const VI first = with_quads ? hn::Max(hn::Sub(c.x0, one), hn::Zero(di)) : c.x0;
+    const int span = with_quads ? 3 : 1;
+    const int lane0 = hn::GetLane(first);
+    run.base = a.du[0] >= 0.0f ? lane0 : lane0 - (15 - span); // x runs up or down the lanes
+    const VI i = hn::Sub(first, hn::Set(di, run.base));
+    const auto in_run = hn::And(hn::Eq(row, hn::Set(di, hn::GetLane(row))),
+                                hn::And(hn::Gt(i, hn::Set(di, -1)), hn::Lt(i, hn::Set(di, 16 - span))));
+    run.ok = run.base >= 0 && hn::AllTrue(di, in_run);
+    // byte k of a lane's word is byte i + k of the 16 loaded; 0x80 selects zero
+    const auto word = [&](VI b0, int bytes) {
+      VI w = b0;
+      for (int k = 1; k < 4; ++k)
+        w = hn::Or(w, hn::ShiftLeftSame(k < bytes ? hn::Add(b0, hn::Set(di, k)) : hn::Set(di, 0x80), 8 * k));
+      return w;
+    };
+    run.pairs = word(hn::Sub(c.x0, hn::Set(di, run.base)), 2);
+    if (with_quads) run.quads = word(i, 4);
+  }
+#endif
+  (void)a, (void)c, (void)all_lanes, (void)with_quads;
+  return run;
+}
+
+// The word of each lane's pair (or quad) in the row starting at byte offset `row` (RowRun).
+HWY_INLINE VI run_word(const detail::ShadeSpanArgs& a, const RowRun& run, int row, VI shuffle) {
+#if HWY_TARGET == HWY_SCALAR
+  (void)a, (void)run, (void)row;
+  return shuffle; // never called: row_run is never ok
+#else
+  const hn::Repartition<std::uint8_t, DI> du8;
+  const DI di;
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(a.voxels) + row + run.base;
+  return hn::BitCast(di, hn::TableLookupBytesOr0(hn::LoadDup128(du8, bytes), hn::BitCast(du8, shuffle)));
+#endif
+}
+
+template <VoxelType T>
+HWY_INLINE void corners_of_run(const detail::ShadeSpanArgs& a, const Cell& c, const RowRun& run, V* p) {
+  for (int r = 0; r < 4; ++r) {
+    const int row = hn::GetLane(c.ys[r & 1]) + hn::GetLane(c.zs[r >> 1]);
+    split_pair<T>(a, run_word(a, run, row, run.pairs), c.x_clamped, p[2 * r], p[2 * r + 1]);
+  }
+}
+
 // The corners p and, per row of the cell (y0z0 y1z0 y0z1 y1z1), the voxels x0 − 1 and x0 + 2
 // (clamped to the row) that the x central difference reads.
 template <VoxelType T>
-HWY_INLINE void corners_and_x_neighbours(const detail::ShadeSpanArgs& a, const Cell& c, V* p, V* minus, V* plus) {
+HWY_INLINE void corners_and_x_neighbours(const detail::ShadeSpanArgs& a, const Cell& c, const RowRun& run, V* p,
+                                         V* minus, V* plus) {
   const D d;
   const DI di;
   const VI xm = hn::Max(hn::Sub(c.x0, hn::Set(di, 1)), hn::Zero(di));
@@ -156,7 +227,9 @@ HWY_INLINE void corners_and_x_neighbours(const detail::ShadeSpanArgs& a, const C
     const VI shift = hn::ShiftLeft<3>(hn::Sub(c.x0, xm)); // x0's byte: 0 or 8 bits
     const V scale = hn::Set(d, a.voxel_scale), offset = hn::Set(d, a.voxel_offset);
     for (int r = 0; r < 4; ++r) {
-      const VI w = hn::GatherOffset(di, words, hn::Add(hn::Add(c.ys[r & 1], c.zs[r >> 1]), xm));
+      const VI row = hn::Add(c.ys[r & 1], c.zs[r >> 1]);
+      const VI w =
+          run.ok ? run_word(a, run, hn::GetLane(row), run.quads) : hn::GatherOffset(di, words, hn::Add(row, xm));
       const auto voxel = [&](VI bits) {
         const VI byte = hn::ShiftRight<24>(hn::ShiftLeft<24>(hn::operator>>(w, bits)));
         return hn::MulAdd(hn::ConvertTo(d, T == VoxelType::uint8 ? hn::And(byte, hn::Set(di, 0xFF)) : byte), scale,
@@ -183,8 +256,8 @@ HWY_INLINE void corners_and_x_neighbours(const detail::ShadeSpanArgs& a, const C
 // fetch reads voxels x0+1, x0+2 with the same weights, and x0+1 is a corner already
 // (clamping the indices to the box is clamping the position).
 template <VoxelType T>
-HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& c, const V* p, const V* minus,
-                                    const V* plus, V& gx, V& gy, V& gz) {
+HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& c, const RowRun& run, const V* p,
+                                    const V* minus, const V* plus, V& gx, V& gy, V& gz) {
   const D d;
   const DI di;
   const VI zero = hn::Zero(di), one = hn::Set(di, 1), two = hn::Set(di, 2);
@@ -205,7 +278,11 @@ HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& 
   const auto row_pair = [&](VI y, VI z) {
     const VI offset = hn::Add(y, z);
     V v0, v1;
-    fetch_pair<T>(a, hn::Add(offset, c.x0), hn::Add(offset, c.x1), c.x_clamped, v0, v1);
+    if (run.ok) {
+      split_pair<T>(a, run_word(a, run, hn::GetLane(offset), run.pairs), c.x_clamped, v0, v1);
+    } else {
+      fetch_pair<T>(a, hn::Add(offset, c.x0), hn::Add(offset, c.x1), c.x_clamped, v0, v1);
+    }
     return lerp(v0, v1, c.fx);
   };
   for (int k = 0; k < 2; ++k) below_y[k] = row_pair(ym, c.zs[k]), above_y[k] = row_pair(yp, c.zs[k]);
@@ -292,15 +369,17 @@ struct Shading { // per-span constants of the shading stage
 
 // The world gradient at the cell's samples (index gradient → world, zero where not finite).
 template <VoxelType T>
-HWY_INLINE void world_gradient(const detail::ShadeSpanArgs& a, const Cell& cell, V& gx, V& gy, V& gz, V& grad_len) {
+HWY_INLINE void world_gradient(const detail::ShadeSpanArgs& a, const Cell& cell, M lanes, V& gx, V& gy, V& gz,
+                               V& grad_len) {
   const D d;
   V ix, iy, iz;
   if (a.gradients != nullptr) {
     precomputed_gradient(a, cell, ix, iy, iz);
   } else {
     V corner[8], minus[4], plus[4];
-    corners_and_x_neighbours<T>(a, cell, corner, minus, plus);
-    gradient_on_the_fly<T>(a, cell, corner, minus, plus, ix, iy, iz);
+    const RowRun run = row_run<T>(a, cell, lanes, true);
+    corners_and_x_neighbours<T>(a, cell, run, corner, minus, plus);
+    gradient_on_the_fly<T>(a, cell, run, corner, minus, plus, ix, iy, iz);
   }
   const float* t = a.to_world;
   gx = hn::MulAdd(hn::Set(d, t[0]), ix, hn::MulAdd(hn::Set(d, t[1]), iy, hn::Mul(hn::Set(d, t[2]), iz)));
@@ -449,7 +528,7 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
     if (hn::AllFalse(d, m)) return; // the span's pixels are zero already
   }
   V gx = zero, gy = zero, gz = zero, grad_len = zero;
-  if (sh.needs_gradient) world_gradient<T>(a, cell_at(a, ux, uy, uz), gx, gy, gz, grad_len);
+  if (sh.needs_gradient) world_gradient<T>(a, cell_at(a, ux, uy, uz), l.m, gx, gy, gz, grad_len);
   if (!sh.tf_2d) {
     light(sh, l.index, m, lut_channel(a.lut, v0, v1, tv, 0), lut_channel(a.lut, v0, v1, tv, 1),
           lut_channel(a.lut, v0, v1, tv, 2), alpha_tf, gx, gy, gz, grad_len, count, q.index, visible);
@@ -497,6 +576,7 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     M m = hn::And(valid, hn::And(hn::Ge(ux, zero), hn::And(hn::Ge(uy, zero), hn::Ge(uz, zero))));
     m = hn::And(m, hn::And(hn::Le(ux, hn::Set(d, a.hi[0])),
                            hn::And(hn::Le(uy, hn::Set(d, a.hi[1])), hn::Le(uz, hn::Set(d, a.hi[2])))));
+    const M m_box = m;
     if (skip_values != nullptr) {
       V skip;
       if (skip_stride == 1 && n == lanes) {
@@ -518,8 +598,8 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
       finish_zero();
       continue;
     }
-    // every lane from here on reads memory: park the inactive ones on voxel 0
-    ux = hn::IfThenElseZero(m, ux), uy = hn::IfThenElseZero(m, uy), uz = hn::IfThenElseZero(m, uz);
+    // every lane from here on reads memory: park those outside the box on voxel 0
+    ux = hn::IfThenElseZero(m_box, ux), uy = hn::IfThenElseZero(m_box, uy), uz = hn::IfThenElseZero(m_box, uz);
     if (a.occupancy != nullptr) {
       const auto cell_axis = [&](V u, int cells) {
         return hn::Min(hn::ShiftRight<MinMaxGrid::k_cell_shift>(hn::ConvertTo(di, u)), hn::Set(di, cells - 1));
@@ -537,7 +617,11 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     }
     const Cell cell = cell_at(a, ux, uy, uz);
     V corner[8];
-    corners<T>(a, cell, corner);
+    if (const RowRun run = row_run<T>(a, cell, m_box, false); run.ok) {
+      corners_of_run<T>(a, cell, run, corner);
+    } else {
+      corners<T>(a, cell, corner);
+    }
     V v = lerp8(corner, cell);
     m = hn::And(m, hn::IsFinite(v));
     v = hn::IfThenElseZero(m, v); // NaN/Inf data: transparent, and no NaN reaches an index
