@@ -23,58 +23,51 @@ inline constexpr int k_band_rows = 32;
 /// least `band_rows` rows, where tap_rows (a `const TapRows*`) holds the x-filtered rows of
 /// `buffer` that row y's y pass reads, filtered over the pixels [active.x0, active.x1), or is
 /// null where y is outside [active.y0, active.y1). Row y may overwrite buffer row y: every row
-/// is x-filtered from the buffer as it was before the call. Each band filters its own rows into
-/// a per-thread scratch just before its y pass; the rows around it that other bands own are
-/// filtered first, for every band, into `halo` (resized here). `rows` must hold `active`'s rows.
+/// is x-filtered from the buffer as it was before the call, exactly once. The rows around each
+/// boundary between bands, which the bands on both sides read, are filtered first into `halo`
+/// (resized here); then each band filters the rest of its own rows into a per-thread scratch
+/// just before its y pass. `rows` must hold `active`'s rows.
 template <class Row>
 void for_each_blurred_row(Image& buffer, Rect rows, Rect active, const BlurTaps& taps, std::vector<glm::vec4>& halo,
                           const Row& row, int band_rows = k_band_rows) {
   const int width = buffer.width, height = buffer.height;
-  const int top = -taps.reach_lo, bottom = taps.reach_hi; // halo rows above and below a band, at most
+  const int top = -taps.reach_lo, bottom = taps.reach_hi; // rows a y pass reads above and below its row
+  // zones [B − top, B + bottom) around the boundaries B must not overlap: band ≥ top + bottom
   const int band = std::max(band_rows, 2 * (top + bottom));
-  // every row a band reads or writes: its y-pass rows and the x-filtered rows they read
-  const int u0 = std::min(rows.y0, std::max(active.y0 - top, 0));
-  const int u1 = std::max(rows.y1, std::min(active.y1 + bottom, height));
+  const int f0 = std::max(active.y0 - top, 0), f1 = std::min(active.y1 + bottom, height); // rows filtered
+  const int u0 = std::min(rows.y0, f0), u1 = std::max(rows.y1, f1);                       // every row read or written
   const int bands = (u1 - u0 + band - 1) / band;
-  const auto halo_rows = static_cast<std::size_t>(top) + static_cast<std::size_t>(bottom);
-  halo.resize(static_cast<std::size_t>(bands) * halo_rows * width);
-  struct Band {
-    int b0, b1; // its rows
-    int n0, n1; // the x-filtered rows its y pass reads (empty: none)
-  };
-  const auto band_at = [&](std::int64_t b) {
-    Band r{u0 + static_cast<int>(b) * band, 0, 0, 0};
-    r.b1 = std::min(r.b0 + band, u1);
-    const int a0 = std::max(r.b0, active.y0), a1 = std::min(r.b1, active.y1);
-    if (a0 < a1) r.n0 = std::max(a0 - top, 0), r.n1 = std::min(a1 + bottom, height);
-    return r;
-  };
-  // halo row r of band b: rows [b0 − top, b0) then [b1, b1 + bottom)
-  const auto halo_row = [&](std::int64_t b, const Band& r, int y) {
-    const std::size_t slot = y < r.b0 ? static_cast<std::size_t>(y - (r.b0 - top)) : top + (y - r.b1);
-    return &halo[(static_cast<std::size_t>(b) * halo_rows + slot) * width];
+  const auto zone_rows = static_cast<std::size_t>(top) + static_cast<std::size_t>(bottom);
+  halo.resize(static_cast<std::size_t>(std::max(bands - 1, 0)) * zone_rows * width);
+  // row y of the zone around the start of band b ≥ 1
+  const auto zone_row = [&](int b, int y) {
+    const auto slot = static_cast<std::size_t>(y - (u0 + b * band - top));
+    return &halo[(static_cast<std::size_t>(b - 1) * zone_rows + slot) * width];
   };
   const auto filter = [&](int y, glm::vec4* out) {
     blur_row_x(&buffer.pixels[static_cast<std::size_t>(y) * width], width, out, active.x0, active.x1, taps);
   };
-  parallel_for(bands, 1, [&](std::int64_t lo, std::int64_t hi) {
-    for (std::int64_t b = lo; b < hi; ++b) {
-      const Band r = band_at(b);
-      for (int y = r.n0; y < std::min(r.b0, r.n1); ++y) filter(y, halo_row(b, r, y));
-      for (int y = std::max(r.b1, r.n0); y < r.n1; ++y) filter(y, halo_row(b, r, y));
+  parallel_for(bands - 1, 1, [&](std::int64_t lo, std::int64_t hi) {
+    for (auto b = static_cast<int>(lo) + 1; b <= hi; ++b) {
+      const int boundary = u0 + b * band;
+      for (int y = std::max(boundary - top, f0); y < std::min(boundary + bottom, f1); ++y) filter(y, zone_row(b, y));
     }
   });
   parallel_for(bands, 1, [&](std::int64_t lo, std::int64_t hi) {
     thread_local std::vector<glm::vec4> own; // the band's own x-filtered rows
     own.resize(static_cast<std::size_t>(band) * width);
-    for (std::int64_t b = lo; b < hi; ++b) {
-      const Band r = band_at(b);
-      for (int y = std::max(r.b0, r.n0); y < std::min(r.b1, r.n1); ++y)
-        filter(y, &own[static_cast<std::size_t>(y - r.b0) * width]);
+    for (auto b = static_cast<int>(lo); b < hi; ++b) {
+      const int b0 = u0 + b * band, b1 = std::min(b0 + band, u1);
+      // its rows outside the zones: [own0, own1)
+      const int own0 = b > 0 ? b0 + bottom : b0, own1 = b < bands - 1 ? b1 - top : b1;
+      for (int y = std::max(own0, f0); y < std::min(own1, f1); ++y)
+        filter(y, &own[static_cast<std::size_t>(y - b0) * width]);
       const auto row_of = [&](int y) -> const glm::vec4* {
-        return y >= r.b0 && y < r.b1 ? &own[static_cast<std::size_t>(y - r.b0) * width] : halo_row(b, r, y);
+        if (y < own0) return zone_row(b, y);
+        if (y >= own1) return zone_row(b + 1, y);
+        return &own[static_cast<std::size_t>(y - b0) * width];
       };
-      for (int y = std::max(r.b0, rows.y0); y < std::min(r.b1, rows.y1); ++y) {
+      for (int y = std::max(b0, rows.y0); y < std::min(b1, rows.y1); ++y) {
         if (y < active.y0 || y >= active.y1) {
           row(y, static_cast<const TapRows*>(nullptr));
           continue;
