@@ -98,71 +98,137 @@ const std::vector<float>& segment_lengths(const FrameSetup& frame, std::vector<f
   return seg;
 }
 
-// One slice of a DOF set: D = blur(buffer) over the dilated footprint, then composite S.
-// `content` bounds the buffer's non-zero pixels. Work is limited to the pixels that can
-// change: those whose blur reads content, and those with a non-zero sample; every other
-// pixel of the footprint has D = 0 and S = 0 and stays 0 (exact, no approximation).
-void dof_slice(Image& buffer, std::vector<glm::vec4>& halo, Rect& content, const FrameSetup& frame, int k, int grid,
-               Set set, const SampleShader& shader, const VolumeGeometry& geometry, const std::vector<float>& seg) {
-  const View& view = frame.view;
-  const double depth = frame.plan.depths[k];
-  const SliceFootprint fp = slice_footprint(view, geometry, depth);
-  if (fp.empty()) return;
-  const double dilation = frame.filters.dilation[k];
-  const double radius = frame.filters.radius[k];
-  Rect footprint;
-  fp.bounds(dilation, view.width, view.height, footprint.x0, footprint.y0, footprint.x1, footprint.y1);
-  const bool blur = radius > 0.0 && grid > 1;
-  const BlurTaps taps = make_blur_taps(radius, grid);
-  // content at q reaches p = q − offset for offsets in [reach_lo, reach_hi]; without a blur
-  // a pixel with no sample keeps its value, so only the samples need work
-  const Rect reached{content.x0 - taps.reach_hi, content.y0 - taps.reach_hi, content.x1 - taps.reach_lo,
-                     content.y1 - taps.reach_lo};
-  const Rect active = blur && !content.empty() ? intersect(reached, footprint) : Rect{};
-  Rect samples;
-  fp.bounds(1.0, view.width, view.height, samples.x0, samples.y0, samples.x1, samples.y1);
-  samples = intersect(samples, footprint);
-  const Rect work = unite(active, samples);
-  if (work.empty()) return;
-  std::vector<Rect> visible(static_cast<std::size_t>(work.y1 - work.y0)); // non-zero samples per row
-  const Over over = set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample;
-  // row y: its samples first, as one span, then the y pass (tap rows: x-filtered, where the
-  // row is active) composited with them
-  const auto row = [&](int y, const TapRows* tap_rows) {
+// Where one slice of a DOF set works: D = blur(buffer) over the dilated footprint, then
+// composite S. Work is limited to the pixels that can change: those whose blur reads the
+// buffer's content, and those with a non-zero sample; every other pixel of the footprint has
+// D = 0 and S = 0 and stays 0 (exact, no approximation).
+struct SliceWork {
+  double depth = 0.0, dilation = 0.0;
+  SliceFootprint fp;
+  bool blur = false;
+  BlurTaps taps;
+  Rect active;  ///< pixels whose blur reads content (empty without a blur)
+  Rect samples; ///< pixels that may have a sample
+  Rect work;    ///< both
+};
+
+// One set's slices, in compositing order, into its buffer (the eye buffer for the back set,
+// the intermediate buffer for the front set).
+class SetTraversal {
+public:
+  SetTraversal(const FrameSetup& frame, int grid, Set set, const SampleShader& shader, const VolumeGeometry& geometry,
+               const std::vector<float>& seg, Image& buffer, std::vector<glm::vec4>& halo)
+      : m_frame(frame), m_grid(grid), m_over(set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample),
+        m_shader(shader), m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_halo(halo) {}
+
+  // Slices first, first + step, … up to (not including) end. Consecutive slices without a
+  // blur go through one row loop together, each row through all of them in order: without a
+  // blur a pixel depends on nothing but itself, and the row stays in the cache.
+  void run(int first, int end, int step) {
+    std::vector<SliceWork> unblurred;
+    for (int k = first; k != end; k += step) {
+      SliceWork s;
+      if (!blurs(k)) {
+        if (plan(k, s)) unblurred.push_back(s);
+        continue;
+      }
+      composite(unblurred); // a blur reads the content they leave
+      unblurred.clear();
+      if (!plan(k, s)) continue;
+      if (s.active.empty()) {
+        composite({s});
+        continue;
+      }
+      std::vector<Rect> visible(static_cast<std::size_t>(s.work.y1 - s.work.y0));
+      for_each_blurred_row(m_buffer, s.work, s.active, s.taps, m_halo, [&](int y, const TapRows* tap_rows) {
+        visible[static_cast<std::size_t>(y - s.work.y0)] = row(s, y, tap_rows);
+      });
+      m_content = unite(m_content, s.active);
+      for (const Rect& v : visible) m_content = unite(m_content, v);
+    }
+    composite(unblurred);
+  }
+
+private:
+  bool blurs(int k) const { return m_frame.filters.radius[k] > 0.0 && m_grid > 1; }
+
+  // Slice k's work given the buffer's content; false: it has none.
+  bool plan(int k, SliceWork& s) const {
+    const View& view = m_frame.view;
+    s.depth = m_frame.plan.depths[k];
+    s.fp = slice_footprint(view, m_geometry, s.depth);
+    if (s.fp.empty()) return false;
+    s.dilation = m_frame.filters.dilation[k];
+    Rect footprint;
+    s.fp.bounds(s.dilation, view.width, view.height, footprint.x0, footprint.y0, footprint.x1, footprint.y1);
+    s.blur = blurs(k);
+    s.taps = make_blur_taps(m_frame.filters.radius[k], m_grid);
+    // content at q reaches p = q − offset for offsets in [reach_lo, reach_hi]; without a blur
+    // a pixel with no sample keeps its value, so only the samples need work
+    const Rect& c = m_content;
+    const Rect reached{c.x0 - s.taps.reach_hi, c.y0 - s.taps.reach_hi, c.x1 - s.taps.reach_lo, c.y1 - s.taps.reach_lo};
+    s.active = s.blur && !c.empty() ? intersect(reached, footprint) : Rect{};
+    s.fp.bounds(1.0, view.width, view.height, s.samples.x0, s.samples.y0, s.samples.x1, s.samples.y1);
+    s.samples = intersect(s.samples, footprint);
+    s.work = unite(s.active, s.samples);
+    return !s.work.empty();
+  }
+
+  // Slices with no blur reaching content (in order): one row loop, each row through all.
+  void composite(const std::vector<SliceWork>& slices) {
+    if (slices.empty()) return;
+    Rect rows;
+    for (const SliceWork& s : slices) rows = unite(rows, s.work);
+    std::vector<Rect> visible(static_cast<std::size_t>(rows.y1 - rows.y0));
+    parallel_for(rows.y1 - rows.y0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
+      for (std::int64_t r = a; r < b; ++r) {
+        const int y = rows.y0 + static_cast<int>(r);
+        Rect vis;
+        for (const SliceWork& s : slices)
+          if (y >= s.work.y0 && y < s.work.y1) vis = unite(vis, row(s, y, nullptr));
+        visible[static_cast<std::size_t>(r)] = vis;
+      }
+    });
+    for (const Rect& v : visible) m_content = unite(m_content, v);
+  }
+
+  // Row y of slice s: its samples first, as one span, then the y pass (tap rows: x-filtered,
+  // where the row is active) composited with them. Returns the row's non-zero samples.
+  Rect row(const SliceWork& s, int y, const TapRows* tap_rows) {
+    const View& view = m_frame.view;
+    Rect vis{view.width, y, 0, y + 1};
     int x0, x1;
-    if (!fp.row_span(y + 0.5, dilation, view.width, x0, x1)) return;
-    x0 = std::max(x0, work.x0), x1 = std::min(x1, work.x1);
+    if (!s.fp.row_span(y + 0.5, s.dilation, view.width, x0, x1)) return {};
+    x0 = std::max(x0, s.work.x0), x1 = std::min(x1, s.work.x1);
     int s0 = 0, s1 = 0;
-    const bool row_samples = y >= samples.y0 && y < samples.y1 && sample_span(fp, y, view.width, s0, s1);
+    const bool row_samples = y >= s.samples.y0 && y < s.samples.y1 && sample_span(s.fp, y, view.width, s0, s1);
     const glm::vec4* samples_row = nullptr; // indexed by x over [s0, s1)
-    Rect& vis = visible[static_cast<std::size_t>(y - work.y0)];
-    vis = {view.width, y, 0, y + 1};
     if (row_samples) s0 = std::max(s0, x0), s1 = std::min(s1, x1);
     bool any_sample = false;
     if (row_samples && s0 < s1) {
       thread_local std::vector<glm::vec4> span;
       span.resize(static_cast<std::size_t>(s1 - s0));
-      const RowWalk walk(view, geometry, depth, y);
+      const RowWalk walk(view, m_geometry, s.depth, y);
       const VisibleRange shaded =
-          shade_span(shader, walk, s0, s1, &seg[static_cast<std::size_t>(y) * view.width + s0], {}, span.data());
+          shade_span(m_shader, walk, s0, s1, &m_seg[static_cast<std::size_t>(y) * view.width + s0], {}, span.data());
       any_sample = !shaded.empty();
       if (any_sample) vis.x0 = shaded.lo, vis.x1 = shaded.hi;
       samples_row = span.data() - s0;
     }
-    glm::vec4* out = &buffer.pixels[static_cast<std::size_t>(y) * view.width];
-    if (!blur) { // D is the buffer itself; pixels without a sample keep their value
+    glm::vec4* out = &m_buffer.pixels[static_cast<std::size_t>(y) * view.width];
+    if (!s.blur) { // D is the buffer itself; pixels without a sample keep their value
       if (any_sample)
         for (int x = vis.x0; x < vis.x1; ++x)
-          out[x] = over == Over::sample_over_buffer ? samples_row[x] + (1.0f - samples_row[x].a) * out[x]
-                                                    : out[x] + (1.0f - out[x].a) * samples_row[x];
-      return;
+          out[x] = m_over == Over::sample_over_buffer ? samples_row[x] + (1.0f - samples_row[x].a) * out[x]
+                                                      : out[x] + (1.0f - out[x].a) * samples_row[x];
+      return any_sample ? vis : Rect{};
     }
     // D is the blurred buffer over the active range and zero elsewhere (nothing reaches it)
-    int a0 = tap_rows != nullptr ? std::max(x0, active.x0) : x1,
-        a1 = tap_rows != nullptr ? std::min(x1, active.x1) : x1;
+    int a0 = tap_rows != nullptr ? std::max(x0, s.active.x0) : x1,
+        a1 = tap_rows != nullptr ? std::min(x1, s.active.x1) : x1;
     if (a0 >= a1) a0 = a1 = any_sample ? s1 : x1;
     const auto blurred = [&](int p, int q, bool with_samples) {
-      if (p < q) blur_y_composite(*tap_rows, p, q, taps, with_samples ? samples_row : nullptr, over, out);
+      if (p < q) blur_y_composite(*tap_rows, p, q, s.taps, with_samples ? samples_row : nullptr, m_over, out);
     };
     const int lo = any_sample ? std::max(a0, s0) : a1, hi = any_sample ? std::min(a1, s1) : a1;
     if (lo < hi) {
@@ -174,17 +240,19 @@ void dof_slice(Image& buffer, std::vector<glm::vec4>& halo, Rect& content, const
       for (int x = s0; x < std::min(s1, a0); ++x) out[x] = samples_row[x];
       for (int x = std::max(s0, a1); x < s1; ++x) out[x] = samples_row[x];
     }
-  };
-  if (blur && !active.empty()) {
-    for_each_blurred_row(buffer, work, active, taps, halo, row);
-  } else {
-    parallel_for(work.y1 - work.y0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
-      for (std::int64_t r = a; r < b; ++r) row(work.y0 + static_cast<int>(r), nullptr);
-    });
+    return any_sample ? vis : Rect{};
   }
-  content = unite(content, active);
-  for (const Rect& v : visible) content = unite(content, v);
-}
+
+  const FrameSetup& m_frame;
+  int m_grid;
+  Over m_over;
+  const SampleShader& m_shader;
+  const VolumeGeometry& m_geometry;
+  const std::vector<float>& m_seg;
+  Image& m_buffer;
+  std::vector<glm::vec4>& m_halo;
+  Rect m_content; ///< bounds the buffer's non-zero pixels
+};
 
 } // namespace
 
@@ -242,11 +310,8 @@ Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shade
   const int count = frame.plan.slice_count();
   const int first_back = frame.plan.first_back;
   const std::vector<float>& seg = segment_lengths(frame, (*buffers).seg);
-  Rect eye_content, intermediate_content;
-  for (int k = count - 1; k >= first_back; --k)
-    dof_slice(eye, halo, eye_content, frame, k, grid, Set::back, shader, geometry, seg);
-  for (int k = 0; k < first_back; ++k)
-    dof_slice(intermediate, halo, intermediate_content, frame, k, grid, Set::front, shader, geometry, seg);
+  SetTraversal(frame, grid, Set::back, shader, geometry, seg, eye, halo).run(count - 1, first_back - 1, -1);
+  SetTraversal(frame, grid, Set::front, shader, geometry, seg, intermediate, halo).run(0, first_back, 1);
   // F = I + (1 − I.α)·E
   for (std::size_t i = 0; i < eye.pixels.size(); ++i)
     eye.pixels[i] = intermediate.pixels[i] + (1.0f - intermediate.pixels[i].a) * eye.pixels[i];
