@@ -164,7 +164,7 @@ HWY_INLINE RowRun row_run(const detail::ShadeSpanArgs& a, const Cell& c, M all_l
   if constexpr (T == VoxelType::uint8 || T == VoxelType::int8) {
     const D d;
     const DI di;
-    if (!hn::AllTrue(d, all_lanes)) return run;
+    if (!a.row_runs || !hn::AllTrue(d, all_lanes)) return run;
     const VI row = hn::Add(c.ys[0], c.zs[0]);
     const VI one = hn::Set(di, 1);
     // the first byte each lane reads and how many after it (x0, x0 + 1 or x0 − 1 … x0 + 2)
@@ -725,6 +725,11 @@ VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0,
   a.x0 = x0;
   for (int k = 0; k < 3; ++k)
     a.u0[k] = walk.u0[k], a.du[k] = walk.du[k], a.dir0[k] = walk.dir0[k], a.ddir[k] = walk.ddir[k];
+  // a batch of 16 pixels moves less than a voxel across rows and fits 16 bytes along them:
+  // most batches lie in one row (otherwise the test per batch costs more than it finds)
+  const bool bytes = a.voxel_type == VoxelType::uint8 || a.voxel_type == VoxelType::int8;
+  a.row_runs =
+      bytes && std::abs(walk.du.x) < 0.95f && 16.0f * std::max(std::abs(walk.du.y), std::abs(walk.du.z)) < 1.0f;
   int visible[2];
   HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, visible);
   return visible[0] < visible[1] ? VisibleRange{x0 + visible[0], x0 + visible[1]} : VisibleRange{};
