@@ -200,21 +200,22 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowBorders) {
   EXPECT_GT(visible, compared * 3 / 4); // the TF is opaque everywhere: most samples are inside the box
 }
 
-// Rows along the volume's x axis, as in the axis-aligned views: 8-bit voxels then come from
-// one 16-byte load per cell row and a byte shuffle instead of gathers (RowRun) wherever a batch
-// stays in one row — for the value, the x neighbours and the gradient's other rows — forwards
-// and backwards, at sub-voxel and whole-voxel steps, on the first and last rows and planes
-// (clamped neighbours), across the row's ends, and drifting across rows (some batches not in one).
+// Rows along the volume's x axis, as in the axis-aligned views: 8- and 16-bit voxels then
+// come from one or two 16-byte loads per cell row and a byte shuffle instead of gathers
+// (RowRun) wherever a batch stays in one row — for the value, the x neighbours and the
+// gradient's other rows — forwards and backwards, at sub-voxel and whole-voxel steps, on the
+// first and last rows and planes (clamped neighbours), across the row's ends, and drifting
+// across rows (some batches not in one).
 TEST(ShadeSpan, SimdMatchesScalarOnRowsAlongTheXAxis) {
   SimdGuard guard;
   std::mt19937_64 rng(20261217);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   int compared = 0, visible = 0;
-  for (int c = 0; c < 160; ++c) {
+  for (int c = 0; c < 640; ++c) {
     const int nx = std::array{3, 17, 40, 70}[c % 4];
     Volume volume = test::make_volume({nx, 5, 4}, {0.9, 1.1, 1.3},
                                       [&](int, int, int) { return static_cast<float>(rng() % 1000) / 10.0f; });
-    restore_as_integers(volume, c % 2 == 0 ? 1 : 4); // int8, uint8
+    restore_as_integers(volume, std::array{1, 4, 2, 7}[c / 160]); // int8, uint8, uint16, int16
     Scene scene = test::axis_scene(volume, 50.0, 16, test::step_tf(-1.0, 1.0, {0.8f, 0.6f, 0.4f, 0.5f}));
     scene.shading.model = ShadingModel::phong;
     scene.shading.gradients = GradientMode::on_the_fly;

@@ -14,8 +14,8 @@ namespace focal {
 
 class VoxelBuffer {
 public:
-  /// Bytes allocated past the last voxel, so SIMD kernels may load 16 bytes at any voxel.
-  static constexpr std::size_t k_padding = 16;
+  /// Bytes allocated past the last voxel, so SIMD kernels may load 32 bytes at any voxel.
+  static constexpr std::size_t k_padding = 32;
 
   VoxelBuffer() = default;
   /// float32 data units.

@@ -144,15 +144,18 @@ template <VoxelType T> HWY_INLINE void corners(const detail::ShadeSpanArgs& a, c
   for (int i = 0; i < 8; i += 2) fetch_pair<T>(a, c.r[i], c.r[i + 1], c.x_clamped, p[i], p[i + 1]);
 }
 
-// A batch of 8-bit voxels whose lanes share their cell's rows — the slice row runs along the
-// volume's x axis, as in the axis-aligned views — and whose voxels lie within 16 bytes of
-// `base`: each row's voxels then come from one 16-byte load at `base` and a byte shuffle
-// instead of a gather. `pairs` puts voxels x0 and x0 + 1 in each 32-bit lane's low bytes,
-// `quads` voxels x0 − 1 … x0 + 2 (from max(x0 − 1, 0), as corners_and_x_neighbours' gather).
+// A batch of 8- or 16-bit voxels whose lanes share their cell's rows — the slice row runs
+// along the volume's x axis, as in the axis-aligned views — and whose voxels lie within a
+// few bytes of each other: each row's voxels then come from one 16-byte load at byte `base`
+// of the row (8-bit; two overlapping loads, at base and base + 12, for 16-bit voxels) and a
+// byte shuffle instead of a gather. The shuffles put voxels x0 and x0 + 1 in each 32-bit
+// lane, as fetch_pair's gathered word (`pairs` from the first load, `pairs_b` from the
+// second), and for 8-bit voxels `quads` the voxels x0 − 1 … x0 + 2 from max(x0 − 1, 0), as
+// corners_and_x_neighbours' gathered word.
 struct RowRun {
   bool ok = false;
   int base = 0;
-  VI pairs, quads;
+  VI pairs, pairs_b, quads;
 };
 
 // The RowRun of the lanes `all_lanes` (it is ok only if that is every lane); with_quads: the
@@ -161,55 +164,85 @@ template <VoxelType T>
 HWY_INLINE RowRun row_run(const detail::ShadeSpanArgs& a, const Cell& c, M all_lanes, bool with_quads) {
   RowRun run;
 #if HWY_TARGET != HWY_SCALAR // one lane: no 16-byte shuffle
-  if constexpr (T == VoxelType::uint8 || T == VoxelType::int8) {
+  if constexpr (T != VoxelType::float32) {
     const D d;
     const DI di;
     if (!a.row_runs || !hn::AllTrue(d, all_lanes)) return run;
     const VI row = hn::Add(c.ys[0], c.zs[0]);
-    const VI one = hn::Set(di, 1);
-    // the first byte each lane reads and how many after it (x0, x0 + 1 or x0 − 1 … x0 + 2)
-    const VI first = with_quads ? hn::Max(hn::Sub(c.x0, one), hn::Zero(di)) : c.x0;
-    const int span = with_quads ? 3 : 1;
-    const int lane0 = hn::GetLane(first);
-    run.base = a.du[0] >= 0.0f ? lane0 : lane0 - (15 - span); // x runs up or down the lanes
-    const VI i = hn::Sub(first, hn::Set(di, run.base));
-    const auto in_run = hn::And(hn::Eq(row, hn::Set(di, hn::GetLane(row))),
-                                hn::And(hn::Gt(i, hn::Set(di, -1)), hn::Lt(i, hn::Set(di, 16 - span))));
-    run.ok = run.base >= 0 && hn::AllTrue(di, in_run);
-    // byte k of a lane's word is byte i + k of the 16 loaded; 0x80 selects zero
+    // byte k of a lane's word is byte b0 + k of a load; 0x80 selects zero
     const auto word = [&](VI b0, int bytes) {
       VI w = b0;
       for (int k = 1; k < 4; ++k)
         w = hn::Or(w, hn::ShiftLeftSame(k < bytes ? hn::Add(b0, hn::Set(di, k)) : hn::Set(di, 0x80), 8 * k));
       return w;
     };
-    run.pairs = word(hn::Sub(c.x0, hn::Set(di, run.base)), 2);
-    if (with_quads) run.quads = word(i, 4);
+    const auto in_run = [&](VI i, int last) { // every lane in one row, its first byte in [0, last]
+      return hn::AllTrue(di, hn::And(hn::Eq(row, hn::Set(di, hn::GetLane(row))),
+                                     hn::And(hn::Gt(i, hn::Set(di, -1)), hn::Lt(i, hn::Set(di, last + 1)))));
+    };
+    if constexpr (T == VoxelType::uint8 || T == VoxelType::int8) {
+      // the first byte each lane reads and how many after it (x0, x0 + 1 or x0 − 1 … x0 + 2)
+      const VI first = with_quads ? hn::Max(hn::Sub(c.x0, hn::Set(di, 1)), hn::Zero(di)) : c.x0;
+      const int span = with_quads ? 3 : 1;
+      const int lane0 = hn::GetLane(first);
+      run.base = a.du[0] >= 0.0f ? lane0 : lane0 - (15 - span); // x runs up or down the lanes
+      const VI i = hn::Sub(first, hn::Set(di, run.base));
+      run.ok = run.base >= 0 && in_run(i, 15 - span);
+      run.pairs = word(hn::Sub(c.x0, hn::Set(di, run.base)), 2);
+      if (with_quads) run.quads = word(i, 4);
+    } else {
+      // a pair is 4 bytes at 2·x0: from the first load where it starts at byte ≤ 12, else
+      // from the second (which starts 12 bytes later), so its first byte lies in [0, 24]
+      const int lane0 = hn::GetLane(c.x0);
+      const int base = a.du[0] >= 0.0f ? lane0 : lane0 - 12;
+      const VI i = hn::ShiftLeft<1>(hn::Sub(c.x0, hn::Set(di, base)));
+      run.base = 2 * base;
+      run.ok = base >= 0 && in_run(i, 24);
+      const auto first_load = hn::Lt(i, hn::Set(di, 13));
+      const VI none = hn::Set(di, static_cast<std::int32_t>(0x80808080U));
+      run.pairs = hn::IfThenElse(first_load, word(i, 4), none);
+      run.pairs_b = hn::IfThenElse(first_load, none, word(hn::Sub(i, hn::Set(di, 12)), 4));
+    }
   }
 #endif
   (void)a, (void)c, (void)all_lanes, (void)with_quads;
   return run;
 }
 
-// The word of each lane's pair (or quad) in the row starting at byte offset `row` (RowRun).
-HWY_INLINE VI run_word(const detail::ShadeSpanArgs& a, const RowRun& run, int row, VI shuffle) {
+// The word of each lane's pair (or 8-bit quad) in the row that starts at voxel offset `row`
+// (RowRun): `shuffle` picks from the first load, `shuffle_b` (16-bit pairs) from the second.
+template <VoxelType T>
+HWY_INLINE VI run_word(const detail::ShadeSpanArgs& a, const RowRun& run, int row, VI shuffle, VI shuffle_b) {
 #if HWY_TARGET == HWY_SCALAR
-  (void)a, (void)run, (void)row;
+  (void)a, (void)run, (void)row, (void)shuffle_b;
   return shuffle; // never called: row_run is never ok
 #else
   const hn::Repartition<std::uint8_t, DI> du8;
   const DI di;
-  const auto* bytes = reinterpret_cast<const std::uint8_t*>(a.voxels) + row + run.base;
-  return hn::BitCast(di, hn::TableLookupBytesOr0(hn::LoadDup128(du8, bytes), hn::BitCast(du8, shuffle)));
+  constexpr bool bytes = T == VoxelType::uint8 || T == VoxelType::int8;
+  const auto* p = reinterpret_cast<const std::uint8_t*>(a.voxels) + (bytes ? row : 2 * row) + run.base;
+  const auto lookup = [&](const std::uint8_t* q, VI s) {
+    return hn::BitCast(di, hn::TableLookupBytesOr0(hn::LoadDup128(du8, q), hn::BitCast(du8, s)));
+  };
+  if constexpr (bytes) {
+    (void)shuffle_b;
+    return lookup(p, shuffle);
+  } else {
+    return hn::Or(lookup(p, shuffle), lookup(p + 12, shuffle_b));
+  }
 #endif
+}
+
+// Voxels x0 and x0 + 1 of the row at voxel offset `row` for every lane of a RowRun.
+template <VoxelType T>
+HWY_INLINE void run_pair(const detail::ShadeSpanArgs& a, const Cell& c, const RowRun& run, int row, V& v0, V& v1) {
+  split_pair<T>(a, run_word<T>(a, run, row, run.pairs, run.pairs_b), c.x_clamped, v0, v1);
 }
 
 template <VoxelType T>
 HWY_INLINE void corners_of_run(const detail::ShadeSpanArgs& a, const Cell& c, const RowRun& run, V* p) {
-  for (int r = 0; r < 4; ++r) {
-    const int row = hn::GetLane(c.ys[r & 1]) + hn::GetLane(c.zs[r >> 1]);
-    split_pair<T>(a, run_word(a, run, row, run.pairs), c.x_clamped, p[2 * r], p[2 * r + 1]);
-  }
+  for (int r = 0; r < 4; ++r)
+    run_pair<T>(a, c, run, hn::GetLane(c.ys[r & 1]) + hn::GetLane(c.zs[r >> 1]), p[2 * r], p[2 * r + 1]);
 }
 
 // The corners p and, per row of the cell (y0z0 y1z0 y0z1 y1z1), the voxels x0 − 1 and x0 + 2
@@ -228,8 +261,8 @@ HWY_INLINE void corners_and_x_neighbours(const detail::ShadeSpanArgs& a, const C
     const V scale = hn::Set(d, a.voxel_scale), offset = hn::Set(d, a.voxel_offset);
     for (int r = 0; r < 4; ++r) {
       const VI row = hn::Add(c.ys[r & 1], c.zs[r >> 1]);
-      const VI w =
-          run.ok ? run_word(a, run, hn::GetLane(row), run.quads) : hn::GatherOffset(di, words, hn::Add(row, xm));
+      const VI w = run.ok ? run_word<T>(a, run, hn::GetLane(row), run.quads, run.quads)
+                          : hn::GatherOffset(di, words, hn::Add(row, xm));
       const auto voxel = [&](VI bits) {
         const VI byte = hn::ShiftRight<24>(hn::ShiftLeft<24>(hn::operator>>(w, bits)));
         return hn::MulAdd(hn::ConvertTo(d, T == VoxelType::uint8 ? hn::And(byte, hn::Set(di, 0xFF)) : byte), scale,
@@ -241,7 +274,11 @@ HWY_INLINE void corners_and_x_neighbours(const detail::ShadeSpanArgs& a, const C
       plus[r] = hn::IfThenElse(xp_clamped, p[2 * r + 1], voxel(hn::Add(shift, hn::Set(di, 16))));
     }
   } else {
-    corners<T>(a, c, p);
+    if (run.ok) {
+      corners_of_run<T>(a, c, run, p);
+    } else {
+      corners<T>(a, c, p);
+    }
     const VI xp = hn::Min(hn::Add(c.x0, hn::Set(di, 2)), hn::Set(di, a.nx - 1));
     for (int r = 0; r < 4; ++r) {
       const VI row = hn::Add(c.ys[r & 1], c.zs[r >> 1]);
@@ -279,7 +316,7 @@ HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& 
     const VI offset = hn::Add(y, z);
     V v0, v1;
     if (run.ok) {
-      split_pair<T>(a, run_word(a, run, hn::GetLane(offset), run.pairs), c.x_clamped, v0, v1);
+      run_pair<T>(a, c, run, hn::GetLane(offset), v0, v1);
     } else {
       fetch_pair<T>(a, hn::Add(offset, c.x0), hn::Add(offset, c.x1), c.x_clamped, v0, v1);
     }
@@ -725,11 +762,12 @@ VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0,
   a.x0 = x0;
   for (int k = 0; k < 3; ++k)
     a.u0[k] = walk.u0[k], a.du[k] = walk.du[k], a.dir0[k] = walk.dir0[k], a.ddir[k] = walk.ddir[k];
-  // a batch of 16 pixels moves less than a voxel across rows and fits 16 bytes along them:
-  // most batches lie in one row (otherwise the test per batch costs more than it finds)
+  // a batch of 16 pixels moves less than a voxel across rows and its voxels fit the loads
+  // along them (14 voxels of 8 bits, 12 of 16): most batches lie in one row (otherwise the
+  // test per batch costs more than it finds)
   const bool bytes = a.voxel_type == VoxelType::uint8 || a.voxel_type == VoxelType::int8;
-  a.row_runs =
-      bytes && std::abs(walk.du.x) < 0.95f && 16.0f * std::max(std::abs(walk.du.y), std::abs(walk.du.z)) < 1.0f;
+  const float fits = bytes ? 0.95f : (a.voxel_type == VoxelType::float32 ? 0.0f : 0.8f);
+  a.row_runs = std::abs(walk.du.x) < fits && 16.0f * std::max(std::abs(walk.du.y), std::abs(walk.du.z)) < 1.0f;
   int visible[2];
   HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, visible);
   return visible[0] < visible[1] ? VisibleRange{x0 + visible[0], x0 + visible[1]} : VisibleRange{};

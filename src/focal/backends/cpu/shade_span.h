@@ -55,7 +55,7 @@ struct ShadeSpanArgs {
   float min_gradient, inv_reference_length;
   bool phong;
   float ambient, diffuse, specular, shininess;
-  bool row_runs;          ///< 8-bit voxels and a walk along x: batches may lie in one voxel row (RowRun)
+  bool row_runs;          ///< 8- or 16-bit voxels and a walk along x: batches may lie in one voxel row (RowRun)
   int x0;                 ///< first pixel of the span
   float u0[3], du[3];     ///< index coordinates at pixel x = 0 and per pixel
   float dir0[3], ddir[3]; ///< world ray direction at pixel x = 0 and per pixel
