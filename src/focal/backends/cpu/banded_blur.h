@@ -19,8 +19,8 @@ namespace focal::cpu {
 /// 256 KiB, which stay in a core's L2 cache between the two passes.
 inline constexpr int k_band_rows = 32;
 
-/// Calls row(y, tap_rows) once for every row y in [rows.y0, rows.y1), in parallel bands of at
-/// least `band_rows` rows, where tap_rows (a `const TapRows*`) holds the x-filtered rows of
+/// Calls row(y, tap_rows) once for every row y in [rows.y0, rows.y1), in parallel bands of up
+/// to `band_rows` rows, where tap_rows (a `const TapRows*`) holds the x-filtered rows of
 /// `buffer` that row y's y pass reads, filtered over the pixels [active.x0, active.x1), or is
 /// null where y is outside [active.y0, active.y1). Row y may overwrite buffer row y: every row
 /// is x-filtered from the buffer as it was before the call, exactly once. The rows around each
@@ -32,10 +32,13 @@ void for_each_blurred_row(Image& buffer, Rect rows, Rect active, const BlurTaps&
                           const Row& row, int band_rows = k_band_rows) {
   const int width = buffer.width, height = buffer.height;
   const int top = -taps.reach_lo, bottom = taps.reach_hi; // rows a y pass reads above and below its row
-  // zones [B − top, B + bottom) around the boundaries B must not overlap: band ≥ top + bottom
-  const int band = std::max(band_rows, 2 * (top + bottom));
   const int f0 = std::max(active.y0 - top, 0), f1 = std::min(active.y1 + bottom, height); // rows filtered
   const int u0 = std::min(rows.y0, f0), u1 = std::max(rows.y1, f1);                       // every row read or written
+  // at most band_rows, but 8 bands per thread where there are fewer rows (the bands' work
+  // differs: few bands leave a thread idle); zones [B − top, B + bottom) around the
+  // boundaries B must not overlap: band ≥ top + bottom
+  const int per_thread = (u1 - u0 + 8 * thread_count() - 1) / (8 * thread_count());
+  const int band = std::max(std::min(band_rows, per_thread), std::max(top + bottom, 1));
   const int bands = (u1 - u0 + band - 1) / band;
   const auto zone_rows = static_cast<std::size_t>(top) + static_cast<std::size_t>(bottom);
   halo.resize(static_cast<std::size_t>(std::max(bands - 1, 0)) * zone_rows * width);

@@ -635,8 +635,11 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
       finish_zero();
       continue;
     }
-    // every lane from here on reads memory: park those outside the box on voxel 0
-    ux = hn::IfThenElseZero(m_box, ux), uy = hn::IfThenElseZero(m_box, uy), uz = hn::IfThenElseZero(m_box, uz);
+    // every lane from here on reads memory: park the inactive ones on voxel 0 (a terminated
+    // lane's voxel is a cache miss in a large volume), but where a RowRun may load the batch's
+    // row only those outside the box (a run needs every lane's position)
+    const M keep = a.row_runs ? m_box : m;
+    ux = hn::IfThenElseZero(keep, ux), uy = hn::IfThenElseZero(keep, uy), uz = hn::IfThenElseZero(keep, uz);
     if (a.occupancy != nullptr) {
       const auto cell_axis = [&](V u, int cells) {
         return hn::Min(hn::ShiftRight<MinMaxGrid::k_cell_shift>(hn::ConvertTo(di, u)), hn::Set(di, cells - 1));
