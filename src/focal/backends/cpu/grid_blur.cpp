@@ -43,8 +43,8 @@ int blur_row_x_simd(const float* row, float* out, int x, int count, const int* o
 
 // Pixels [x0, x0 + count) of the y pass from rows ra[i]/rb[i] (tap i's two rows), over or
 // under the samples; returns the pixels done.
-int blur_y_composite_simd(const float* const* ra, const float* const* rb, const float* frac, int n, float inv_n, int x0,
-                          int count, const float* samples, bool sample_over_buffer, float* out) {
+int blur_y_composite_simd(const glm::vec4* const* ra, const glm::vec4* const* rb, const float* frac, int n, float inv_n,
+                          int x0, int count, const float* samples, bool sample_over_buffer, float* out) {
 #if HWY_TARGET == HWY_SCALAR // one float per vector: not even one pixel; the scalar code does it all
   (void)ra, (void)rb, (void)frac, (void)n, (void)inv_n, (void)x0, (void)count, (void)samples, (void)sample_over_buffer,
       (void)out;
@@ -55,10 +55,10 @@ int blur_y_composite_simd(const float* const* ra, const float* const* rb, const 
   const V scale = hn::Set(d, inv_n), one = hn::Set(d, 1.0f);
   int done = 0;
   for (; done + per <= count; done += per) {
-    const std::ptrdiff_t f = 4 * static_cast<std::ptrdiff_t>(x0 + done);
+    const std::ptrdiff_t x = x0 + done, f = 4 * x;
     V sum = hn::Zero(d);
     for (int i = 0; i < n; ++i) {
-      const V a = hn::LoadU(d, ra[i] + f), b = hn::LoadU(d, rb[i] + f);
+      const V a = hn::LoadU(d, &ra[i][x].x), b = hn::LoadU(d, &rb[i][x].x);
       sum = hn::Add(sum, hn::MulAdd(hn::Set(d, frac[i]), hn::Sub(b, a), a));
     }
     V result = hn::Mul(sum, scale);
@@ -148,11 +148,8 @@ void blur_y_composite(const TapRows& rows, int x0, int x1, const BlurTaps& taps,
   int done = 0;
   if (simd_enabled()) {
     static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
-    const float* ra[TapRows::k_max_taps];
-    const float* rb[TapRows::k_max_taps];
-    for (int i = 0; i < rows.n; ++i) ra[i] = &rows.a[i]->x, rb[i] = &rows.b[i]->x;
-    done = HWY_DYNAMIC_DISPATCH(blur_y_composite_simd)(ra, rb, taps.frac.data(), rows.n, taps.inv_n, x0, x1 - x0,
-                                                       samples != nullptr ? &samples->x : nullptr,
+    done = HWY_DYNAMIC_DISPATCH(blur_y_composite_simd)(rows.a, rows.b, taps.frac.data(), rows.n, taps.inv_n, x0,
+                                                       x1 - x0, samples != nullptr ? &samples->x : nullptr,
                                                        mode == Over::sample_over_buffer, &out->x);
   }
   for (int x = x0 + done; x < x1; ++x) {

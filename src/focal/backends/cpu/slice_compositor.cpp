@@ -162,12 +162,15 @@ private:
     Rect footprint;
     s.fp.bounds(s.dilation, view.width, view.height, footprint.x0, footprint.y0, footprint.x1, footprint.y1);
     s.blur = blurs(k);
-    s.taps = make_blur_taps(m_frame.filters.radius[k], m_grid);
     // content at q reaches p = q − offset for offsets in [reach_lo, reach_hi]; without a blur
     // a pixel with no sample keeps its value, so only the samples need work
     const Rect& c = m_content;
-    const Rect reached{c.x0 - s.taps.reach_hi, c.y0 - s.taps.reach_hi, c.x1 - s.taps.reach_lo, c.y1 - s.taps.reach_lo};
-    s.active = s.blur && !c.empty() ? intersect(reached, footprint) : Rect{};
+    if (s.blur) {
+      s.taps = make_blur_taps(m_frame.filters.radius[k], m_grid);
+      const Rect reached{c.x0 - s.taps.reach_hi, c.y0 - s.taps.reach_hi, c.x1 - s.taps.reach_lo,
+                         c.y1 - s.taps.reach_lo};
+      if (!c.empty()) s.active = intersect(reached, footprint);
+    }
     s.fp.bounds(1.0, view.width, view.height, s.samples.x0, s.samples.y0, s.samples.x1, s.samples.y1);
     s.samples = intersect(s.samples, footprint);
     s.work = unite(s.active, s.samples);

@@ -10,6 +10,7 @@
 #define FOCAL_BACKENDS_CPU_VOXEL_FETCH_INL_H_
 #endif
 
+#include <cstddef>
 #include <cstdint>
 
 #include <hwy/highway.h>
@@ -211,34 +212,30 @@ HWY_INLINE RowRun row_run(const detail::ShadeSpanArgs& a, const Cell& c, M all_l
   return run;
 }
 
-// The word of each lane's pair (or 8-bit quad) in the row that starts at voxel offset `row`
-// (RowRun): `shuffle` picks from the first load, `shuffle_b` (16-bit pairs) from the second.
-template <VoxelType T>
-HWY_INLINE VI run_word(const detail::ShadeSpanArgs& a, const RowRun& run, int row, VI shuffle, VI shuffle_b) {
+// The word that `shuffle` picks for each lane (RowRun) from the 16 bytes at byte `offset` of
+// the voxels.
+HWY_INLINE VI run_lookup(const detail::ShadeSpanArgs& a, std::ptrdiff_t offset, VI shuffle) {
 #if HWY_TARGET == HWY_SCALAR
-  (void)a, (void)run, (void)row, (void)shuffle_b;
+  (void)a, (void)offset;
   return shuffle; // never called: row_run is never ok
 #else
   const hn::Repartition<std::uint8_t, DI> du8;
-  const DI di;
-  constexpr bool bytes = T == VoxelType::uint8 || T == VoxelType::int8;
-  const auto* p = reinterpret_cast<const std::uint8_t*>(a.voxels) + (bytes ? row : 2 * row) + run.base;
-  const auto lookup = [&](const std::uint8_t* q, VI s) {
-    return hn::BitCast(di, hn::TableLookupBytesOr0(hn::LoadDup128(du8, q), hn::BitCast(du8, s)));
-  };
-  if constexpr (bytes) {
-    (void)shuffle_b;
-    return lookup(p, shuffle);
-  } else {
-    return hn::Or(lookup(p, shuffle), lookup(p + 12, shuffle_b));
-  }
+  const auto* p = reinterpret_cast<const std::uint8_t*>(a.voxels) + offset;
+  return hn::BitCast(DI(), hn::TableLookupBytesOr0(hn::LoadDup128(du8, p), hn::BitCast(du8, shuffle)));
 #endif
 }
 
 // Voxels x0 and x0 + 1 of the row at voxel offset `row` for every lane of a RowRun.
 template <VoxelType T>
 HWY_INLINE void run_pair(const detail::ShadeSpanArgs& a, const Cell& c, const RowRun& run, int row, V& v0, V& v1) {
-  split_pair<T>(a, run_word<T>(a, run, row, run.pairs, run.pairs_b), c.x_clamped, v0, v1);
+  VI w;
+  if constexpr (T == VoxelType::uint8 || T == VoxelType::int8) {
+    w = run_lookup(a, std::ptrdiff_t{row} + run.base, run.pairs);
+  } else {
+    const std::ptrdiff_t offset = 2 * std::ptrdiff_t{row} + run.base;
+    w = hn::Or(run_lookup(a, offset, run.pairs), run_lookup(a, offset + 12, run.pairs_b));
+  }
+  split_pair<T>(a, w, c.x_clamped, v0, v1);
 }
 
 template <VoxelType T>
@@ -263,7 +260,7 @@ HWY_INLINE void corners_and_x_neighbours(const detail::ShadeSpanArgs& a, const C
     const V scale = hn::Set(d, a.voxel_scale), offset = hn::Set(d, a.voxel_offset);
     for (int r = 0; r < 4; ++r) {
       const VI row = hn::Add(c.ys[r & 1], c.zs[r >> 1]);
-      const VI w = run.ok ? run_word<T>(a, run, hn::GetLane(row), run.quads, run.quads)
+      const VI w = run.ok ? run_lookup(a, std::ptrdiff_t{hn::GetLane(row)} + run.base, run.quads)
                           : hn::GatherOffset(di, words, hn::Add(row, xm));
       const auto voxel = [&](VI bits) {
         const VI byte = hn::ShiftRight<24>(hn::ShiftLeft<24>(hn::operator>>(w, bits)));
