@@ -113,7 +113,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
     std::vector<float> acc_alpha(simd.size());
     for (int k = 0; k < frame.plan.slice_count(); k += 3) {
       const int y = static_cast<int>(rng() % static_cast<unsigned>(view.height));
-      const cpu::RowWalk walk(view, rc.volume.geometry, frame.plan.depths[k], y);
+      const cpu::RowWalk walk = cpu::SliceWalk(view, rc.volume.geometry, frame.plan.depths[k]).row(y);
       for (int x = 0; x < width; ++x) {
         seg[x] = static_cast<float>(frame.plan.delta * pixel_dir_length(view, x, y));
         acc[x].a = (rng() % 4 == 0) ? 0.995f : 0.5f;

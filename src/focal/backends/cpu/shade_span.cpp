@@ -400,28 +400,12 @@ namespace focal::cpu {
 
 HWY_EXPORT(shade_span_simd);
 
-VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
-                        SkipTest skip, glm::vec4* out) {
-  if (x1 <= x0) return {};
+SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
   const VolumeSampler& sampler = shader.sampler();
   const glm::ivec3 dims = sampler.dims();
   // gather indices and byte offsets are 32-bit: voxels × max(3 gradient floats, voxel bytes)
-  const bool fits_32_bits = static_cast<double>(dims.x) * dims.y * dims.z * 4.0 < 2147483647.0;
-  if (!simd_enabled() || !fits_32_bits) {
-    VisibleRange visible{x1, x0};
-    for (int x = x0; x < x1; ++x) {
-      const int i = x - x0;
-      if (skip.values != nullptr && skip.values[static_cast<std::ptrdiff_t>(skip.stride) * i] >= skip.threshold) {
-        out[i] = glm::vec4(0.0f);
-        continue;
-      }
-      out[i] = shader.shade_lazy(
-          walk.index(x), [&] { return walk.to_eye(x); }, seg[i]);
-      if (out[i].a > 0.0f) visible.lo = std::min(visible.lo, x), visible.hi = x + 1;
-    }
-    return visible.empty() ? VisibleRange{} : visible;
-  }
-  detail::ShadeSpanArgs a{};
+  m_fits_32_bits = static_cast<double>(dims.x) * dims.y * dims.z * 4.0 < 2147483647.0;
+  detail::ShadeSpanArgs& a = m_args;
   const VoxelBuffer& voxels = sampler.voxels();
   a.voxels = voxels.bytes(), a.voxel_type = voxels.type();
   a.voxel_scale = voxels.scale(), a.voxel_offset = voxels.offset();
@@ -449,14 +433,34 @@ VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0,
   a.phong = shader.phong();
   const ShadingSettings& s = shader.shading();
   a.ambient = s.ambient, a.diffuse = s.diffuse, a.specular = s.specular, a.shininess = s.shininess;
+  m_bytes = a.voxel_type == VoxelType::uint8 || a.voxel_type == VoxelType::int8;
+}
+
+VisibleRange SpanShader::operator()(const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip,
+                                    glm::vec4* out) const {
+  if (x1 <= x0) return {};
+  if (!simd_enabled() || !m_fits_32_bits) {
+    VisibleRange visible{x1, x0};
+    for (int x = x0; x < x1; ++x) {
+      const int i = x - x0;
+      if (skip.values != nullptr && skip.values[static_cast<std::ptrdiff_t>(skip.stride) * i] >= skip.threshold) {
+        out[i] = glm::vec4(0.0f);
+        continue;
+      }
+      out[i] = m_shader.shade_lazy(
+          walk.index(x), [&] { return walk.to_eye(x); }, seg[i]);
+      if (out[i].a > 0.0f) visible.lo = std::min(visible.lo, x), visible.hi = x + 1;
+    }
+    return visible.empty() ? VisibleRange{} : visible;
+  }
+  detail::ShadeSpanArgs a = m_args;
   a.x0 = x0;
   for (int k = 0; k < 3; ++k)
     a.u0[k] = walk.u0[k], a.du[k] = walk.du[k], a.dir0[k] = walk.dir0[k], a.ddir[k] = walk.ddir[k];
   // a batch of 16 pixels moves less than a voxel across rows and its voxels fit the loads
   // along them (14 voxels of 8 bits, 12 of 16): most batches lie in one row (otherwise the
   // test per batch costs more than it finds)
-  const bool bytes = a.voxel_type == VoxelType::uint8 || a.voxel_type == VoxelType::int8;
-  const float fits = bytes ? 0.95f : (a.voxel_type == VoxelType::float32 ? 0.0f : 0.8f);
+  const float fits = m_bytes ? 0.95f : (a.voxel_type == VoxelType::float32 ? 0.0f : 0.8f);
   a.row_runs = std::abs(walk.du.x) < fits && 16.0f * std::max(std::abs(walk.du.y), std::abs(walk.du.z)) < 1.0f;
   int visible[2];
   HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, visible);

@@ -27,12 +27,6 @@ struct VisibleRange {
   [[nodiscard]] bool empty() const { return hi <= lo; }
 };
 
-/// Shades pixels [x0, x1) of the slice row `walk`: out[i] is the premultiplied sample of
-/// pixel x0 + i, zero when transparent or skipped. seg[i] is that pixel's segment length.
-/// Returns the pixels (x0 ≤ lo ≤ hi ≤ x1) outside which every sample is zero.
-VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
-                        SkipTest skip, glm::vec4* out);
-
 namespace detail {
 
 /// Everything the SIMD kernel reads, as plain values (built from a SampleShader and a RowWalk).
@@ -62,5 +56,29 @@ struct ShadeSpanArgs {
 };
 
 } // namespace detail
+
+/// shade_span for one shader, whose constants (volume, TF, lighting) go into the kernel's
+/// arguments once: a frame shades ~10⁵ spans.
+class SpanShader {
+public:
+  explicit SpanShader(const SampleShader& shader);
+
+  /// Shades pixels [x0, x1) of the slice row `walk`: out[i] is the premultiplied sample of
+  /// pixel x0 + i, zero when transparent or skipped. seg[i] is that pixel's segment length.
+  /// Returns the pixels (x0 ≤ lo ≤ hi ≤ x1) outside which every sample is zero.
+  VisibleRange operator()(const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip, glm::vec4* out) const;
+
+private:
+  const SampleShader& m_shader;
+  detail::ShadeSpanArgs m_args{};
+  bool m_fits_32_bits = false; ///< gather indices and byte offsets fit 32 bits (else the scalar path)
+  bool m_bytes = false;        ///< 8-bit voxels
+};
+
+/// SpanShader(shader)(walk, x0, x1, seg, skip, out), for a single span.
+inline VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
+                               SkipTest skip, glm::vec4* out) {
+  return SpanShader(shader)(walk, x0, x1, seg, skip, out);
+}
 
 } // namespace focal::cpu

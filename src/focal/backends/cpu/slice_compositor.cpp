@@ -105,6 +105,7 @@ const std::vector<float>& segment_lengths(const FrameSetup& frame, std::vector<f
 struct SliceWork {
   double depth = 0.0, dilation = 0.0;
   SliceFootprint fp;
+  SliceWalk walk;
   bool blur = false;
   BlurTaps taps;
   Rect active;  ///< pixels whose blur reads content (empty without a blur)
@@ -119,7 +120,7 @@ public:
   SetTraversal(const FrameSetup& frame, int grid, Set set, const SampleShader& shader, const VolumeGeometry& geometry,
                const std::vector<float>& seg, Image& buffer, std::vector<glm::vec4>& halo)
       : m_frame(frame), m_grid(grid), m_over(set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample),
-        m_shader(shader), m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_halo(halo) {}
+        m_span(shader), m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_halo(halo) {}
 
   // Slices first, first + step, … up to (not including) end. Consecutive slices without a
   // blur go through one row loop together, each row through all of them in order: without a
@@ -158,6 +159,7 @@ private:
     s.depth = m_frame.plan.depths[k];
     s.fp = slice_footprint(view, m_geometry, s.depth);
     if (s.fp.empty()) return false;
+    s.walk = SliceWalk(view, m_geometry, s.depth);
     s.dilation = m_frame.filters.dilation[k];
     Rect footprint;
     s.fp.bounds(s.dilation, view.width, view.height, footprint.x0, footprint.y0, footprint.x1, footprint.y1);
@@ -211,9 +213,8 @@ private:
     if (row_samples && s0 < s1) {
       thread_local std::vector<glm::vec4> span;
       span.resize(static_cast<std::size_t>(s1 - s0));
-      const RowWalk walk(view, m_geometry, s.depth, y);
       const VisibleRange shaded =
-          shade_span(m_shader, walk, s0, s1, &m_seg[static_cast<std::size_t>(y) * view.width + s0], {}, span.data());
+          m_span(s.walk.row(y), s0, s1, &m_seg[static_cast<std::size_t>(y) * view.width + s0], {}, span.data());
       any_sample = !shaded.empty();
       if (any_sample) vis.x0 = shaded.lo, vis.x1 = shaded.hi;
       samples_row = span.data() - s0;
@@ -249,7 +250,7 @@ private:
   const FrameSetup& m_frame;
   int m_grid;
   Over m_over;
-  const SampleShader& m_shader;
+  SpanShader m_span;
   const VolumeGeometry& m_geometry;
   const std::vector<float>& m_seg;
   Image& m_buffer;
@@ -264,7 +265,12 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
   Image out(view.width, view.height);
   const int count = frame.plan.slice_count();
   std::vector<SliceFootprint> footprints(count);
-  for (int k = 0; k < count; ++k) footprints[k] = slice_footprint(view, geometry, frame.plan.depths[k]);
+  std::vector<SliceWalk> walks(count);
+  for (int k = 0; k < count; ++k) {
+    footprints[k] = slice_footprint(view, geometry, frame.plan.depths[k]);
+    walks[k] = SliceWalk(view, geometry, frame.plan.depths[k]);
+  }
+  const SpanShader span_shader(shader);
   const FrameBuffersLease buffers;
   const std::vector<float>& seg_all = segment_lengths(frame, (*buffers).seg);
   parallel_for(view.height, k_row_grain, [&](std::int64_t a, std::int64_t b) {
@@ -283,11 +289,10 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
         if (!sample_span(footprints[k], y, view.width, x0, x1)) continue;
         x0 = std::max(x0, open_lo), x1 = std::min(x1, open_hi);
         if (x0 >= x1) continue;
-        const RowWalk walk(view, geometry, frame.plan.depths[k], y);
         // terminated pixels (α ≥ 0.99) get a zero sample, so they stay as they are
         const VisibleRange shaded =
-            shade_span(shader, walk, x0, x1, seg + x0,
-                       {&alpha[static_cast<std::size_t>(x0)], 1, k_early_termination_alpha}, span.data());
+            span_shader(walks[k].row(y), x0, x1, seg + x0,
+                        {&alpha[static_cast<std::size_t>(x0)], 1, k_early_termination_alpha}, span.data());
         for (int x = shaded.lo; x < shaded.hi; ++x) {
           const glm::vec4& s = span[static_cast<std::size_t>(x - x0)];
           if (s.a > 0.0f) {
