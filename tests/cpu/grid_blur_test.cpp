@@ -86,4 +86,28 @@ TEST(GridBlur, IsTheMeanOfBilinearTaps) {
   }
 }
 
+// The compositing of a slice without a blur: S over D (back set) and D over S (front set) with
+// D the buffer, in both paths, for every span length (the SIMD loop's tail included).
+TEST(GridBlur, CompositeSpanIsTheOverOperator) {
+  SimdGuard guard;
+  std::mt19937_64 rng(5);
+  for (int c = 0; c < 100; ++c) {
+    const int w = 1 + static_cast<int>(rng() % 40);
+    const Image samples = random_image(w, 1, rng), buffer = random_image(w, 1, rng);
+    for (cpu::Over over : {cpu::Over::sample_over_buffer, cpu::Over::buffer_over_sample})
+      for (bool simd : {false, true}) {
+        set_simd_enabled(simd);
+        Image out = buffer;
+        cpu::composite_span(samples.pixels.data(), w, over, out.pixels.data());
+        for (int x = 0; x < w; ++x) {
+          const glm::vec4 s = samples.pixels[x], d = buffer.pixels[x];
+          const glm::vec4 expected =
+              over == cpu::Over::sample_over_buffer ? s + (1.0f - s.a) * d : d + (1.0f - d.a) * s;
+          for (int k = 0; k < 4; ++k)
+            ASSERT_NEAR(out.pixels[x][k], expected[k], 1e-6f) << "case " << c << " pixel " << x << " simd " << simd;
+        }
+      }
+  }
+}
+
 } // namespace focal

@@ -74,6 +74,27 @@ int blur_y_composite_simd(const glm::vec4* const* ra, const glm::vec4* const* rb
 #endif
 }
 
+// out[i] = out[i] over/under samples[i] for i in [0, count); returns the pixels done.
+int composite_span_simd(const float* samples, int count, bool sample_over_buffer, float* out) {
+#if HWY_TARGET == HWY_SCALAR
+  (void)samples, (void)count, (void)sample_over_buffer, (void)out;
+  return 0;
+#else
+  const D d;
+  const int per = static_cast<int>(hn::Lanes(d)) / 4;
+  const V one = hn::Set(d, 1.0f);
+  int done = 0;
+  for (; done + per <= count; done += per) {
+    const std::ptrdiff_t f = 4 * static_cast<std::ptrdiff_t>(done);
+    const V s = hn::LoadU(d, samples + f), o = hn::LoadU(d, out + f);
+    const V result = sample_over_buffer ? hn::MulAdd(hn::Sub(one, hn::Broadcast<3>(s)), o, s)
+                                        : hn::MulAdd(hn::Sub(one, hn::Broadcast<3>(o)), s, o);
+    hn::StoreU(result, d, out + f);
+  }
+  return done;
+#endif
+}
+
 } // namespace
 } // namespace focal::cpu::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
@@ -89,6 +110,7 @@ namespace focal::cpu {
 
 HWY_EXPORT(blur_row_x_simd);
 HWY_EXPORT(blur_y_composite_simd);
+HWY_EXPORT(composite_span_simd);
 
 BlurTaps make_blur_taps(double radius, int n) {
   BlurTaps taps;
@@ -156,6 +178,13 @@ void blur_y_composite(const TapRows& rows, int x0, int x1, const BlurTaps& taps,
     const glm::vec4 d = blur_at_y(rows, x, taps);
     out[x] = samples != nullptr ? over(d, samples[x], mode) : d;
   }
+}
+
+void composite_span(const glm::vec4* samples, int count, Over mode, glm::vec4* out) {
+  int done = 0;
+  if (simd_enabled())
+    done = HWY_DYNAMIC_DISPATCH(composite_span_simd)(&samples->x, count, mode == Over::sample_over_buffer, &out->x);
+  for (int i = done; i < count; ++i) out[i] = over(out[i], samples[i], mode);
 }
 
 } // namespace focal::cpu

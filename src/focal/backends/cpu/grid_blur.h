@@ -70,6 +70,10 @@ enum class Over {
 void blur_y_composite(const TapRows& rows, int x0, int x1, const BlurTaps& taps, const glm::vec4* samples, Over over,
                       glm::vec4* out);
 
+/// out[i] = out[i] over/under samples[i] for i in [0, count): a slice without a blur, whose
+/// D is the buffer itself.
+void composite_span(const glm::vec4* samples, int count, Over over, glm::vec4* out);
+
 /// The same for row y of `src` (already x-filtered).
 inline void blur_y_composite(const Image& src, int y, int x0, int x1, const BlurTaps& taps, const glm::vec4* samples,
                              Over over, glm::vec4* out) {

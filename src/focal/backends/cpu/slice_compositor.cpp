@@ -221,10 +221,7 @@ private:
     }
     glm::vec4* out = &m_buffer.pixels[static_cast<std::size_t>(y) * view.width];
     if (!s.blur) { // D is the buffer itself; pixels without a sample keep their value
-      if (any_sample)
-        for (int x = vis.x0; x < vis.x1; ++x)
-          out[x] = m_over == Over::sample_over_buffer ? samples_row[x] + (1.0f - samples_row[x].a) * out[x]
-                                                      : out[x] + (1.0f - out[x].a) * samples_row[x];
+      if (any_sample) composite_span(samples_row + vis.x0, vis.x1 - vis.x0, m_over, out + vis.x0);
       return any_sample ? vis : Rect{};
     }
     // D is the blurred buffer over the active range and zero elsewhere (nothing reaches it)
@@ -293,13 +290,10 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
         const VisibleRange shaded =
             span_shader(walks[k].row(y), x0, x1, seg + x0,
                         {&alpha[static_cast<std::size_t>(x0)], 1, k_early_termination_alpha}, span.data());
-        for (int x = shaded.lo; x < shaded.hi; ++x) {
-          const glm::vec4& s = span[static_cast<std::size_t>(x - x0)];
-          if (s.a > 0.0f) {
-            row[x] += (1.0f - row[x].a) * s; // A ← A + (1 − A.α)·S
-            alpha[static_cast<std::size_t>(x)] = row[x].a;
-          }
-        }
+        // A ← A + (1 − A.α)·S (A unchanged where S = 0)
+        composite_span(&span[static_cast<std::size_t>(shaded.lo - x0)], shaded.hi - shaded.lo, Over::buffer_over_sample,
+                       row + shaded.lo);
+        for (int x = shaded.lo; x < shaded.hi; ++x) alpha[static_cast<std::size_t>(x)] = row[x].a;
         while (open_lo < open_hi && row[open_lo].a >= k_early_termination_alpha) ++open_lo;
         while (open_hi > open_lo && row[open_hi - 1].a >= k_early_termination_alpha) --open_hi;
       }
