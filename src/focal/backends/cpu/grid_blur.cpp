@@ -19,6 +19,11 @@ namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::ScalableTag<float>;
 using V = hn::Vec<D>;
 
+// Vectors of pixels per block of the passes' loops: each tap's offset and weight are read once
+// per block and its vectors are independent sums (a tap loop per vector was bound by its
+// bookkeeping and the sum's latency, not by the loads: docs/performance.md).
+constexpr int k_block = 4;
+
 // Pixels [x, x + count) of the x pass, every tap inside the row; returns the pixels done
 // (a multiple of the pixels per vector).
 int blur_row_x_simd(const float* row, float* out, int x, int count, const int* offset, const float* frac, int n,
@@ -28,6 +33,20 @@ int blur_row_x_simd(const float* row, float* out, int x, int count, const int* o
   if (per == 0) return 0; // a one-lane target: the scalar code does it all
   const V scale = hn::Set(d, inv_n);
   int done = 0;
+  for (; done + k_block * per <= count; done += k_block * per) {
+    const float* base = row + 4 * static_cast<std::ptrdiff_t>(x + done);
+    V sum[k_block];
+    for (V& v : sum) v = hn::Zero(d);
+    for (int i = 0; i < n; ++i) {
+      const float* p = base + 4 * static_cast<std::ptrdiff_t>(offset[i]);
+      const V f = hn::Set(d, frac[i]);
+      for (int k = 0; k < k_block; ++k) {
+        const V a = hn::LoadU(d, p + 4 * per * k), b = hn::LoadU(d, p + 4 * per * k + 4);
+        sum[k] = hn::Add(sum[k], hn::MulAdd(f, hn::Sub(b, a), a));
+      }
+    }
+    for (int k = 0; k < k_block; ++k) hn::StoreU(hn::Mul(sum[k], scale), d, out + 4 * (x + done + per * k));
+  }
   for (; done + per <= count; done += per) {
     const int px = x + done;
     V sum = hn::Zero(d);
@@ -53,14 +72,9 @@ int blur_y_composite_simd(const glm::vec4* const* ra, const glm::vec4* const* rb
   const D d;
   const int per = static_cast<int>(hn::Lanes(d)) / 4;
   const V scale = hn::Set(d, inv_n), one = hn::Set(d, 1.0f);
-  int done = 0;
-  for (; done + per <= count; done += per) {
-    const std::ptrdiff_t x = x0 + done, f = 4 * x;
-    V sum = hn::Zero(d);
-    for (int i = 0; i < n; ++i) {
-      const V a = hn::LoadU(d, &ra[i][x].x), b = hn::LoadU(d, &rb[i][x].x);
-      sum = hn::Add(sum, hn::MulAdd(hn::Set(d, frac[i]), hn::Sub(b, a), a));
-    }
+  // the pixels from x: the sum of their taps to D, composited with their samples
+  const auto finish = [&](V sum, std::ptrdiff_t x) {
+    const std::ptrdiff_t f = 4 * x;
     V result = hn::Mul(sum, scale);
     if (samples != nullptr) {
       const V s = hn::LoadU(d, samples + f);
@@ -69,6 +83,30 @@ int blur_y_composite_simd(const glm::vec4* const* ra, const glm::vec4* const* rb
                                   : hn::MulAdd(hn::Sub(one, hn::Broadcast<3>(result)), s, result);
     }
     hn::StoreU(result, d, out + f);
+  };
+  int done = 0;
+  for (; done + k_block * per <= count; done += k_block * per) {
+    const std::ptrdiff_t x = x0 + done;
+    V sum[k_block];
+    for (V& v : sum) v = hn::Zero(d);
+    for (int i = 0; i < n; ++i) {
+      const float *pa = &ra[i][x].x, *pb = &rb[i][x].x;
+      const V f = hn::Set(d, frac[i]);
+      for (int k = 0; k < k_block; ++k) {
+        const V a = hn::LoadU(d, pa + 4 * per * k), b = hn::LoadU(d, pb + 4 * per * k);
+        sum[k] = hn::Add(sum[k], hn::MulAdd(f, hn::Sub(b, a), a));
+      }
+    }
+    for (int k = 0; k < k_block; ++k) finish(sum[k], x + per * k);
+  }
+  for (; done + per <= count; done += per) {
+    const std::ptrdiff_t x = x0 + done;
+    V sum = hn::Zero(d);
+    for (int i = 0; i < n; ++i) {
+      const V a = hn::LoadU(d, &ra[i][x].x), b = hn::LoadU(d, &rb[i][x].x);
+      sum = hn::Add(sum, hn::MulAdd(hn::Set(d, frac[i]), hn::Sub(b, a), a));
+    }
+    finish(sum, x);
   }
   return done;
 #endif
