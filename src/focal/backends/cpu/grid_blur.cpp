@@ -7,6 +7,8 @@
 #define HWY_TARGET_INCLUDE "focal/backends/cpu/grid_blur.cpp" // NOLINT
 #include <hwy/foreach_target.h>                               // IWYU pragma: keep
 
+#include <type_traits>
+
 #include <hwy/highway.h>
 
 #include <focal/backends/cpu/grid_blur.h>
@@ -21,8 +23,11 @@ using V = hn::Vec<D>;
 
 // Vectors of pixels per block of the passes' loops: each tap's offset and weight are read once
 // per block and its vectors are independent sums (a tap loop per vector was bound by its
-// bookkeeping and the sum's latency, not by the loads: docs/performance.md).
+// bookkeeping and the sum's latency, not by the loads: docs/performance.md). Each pass runs
+// blocks of k_block vectors, then of one.
 constexpr int k_block = 4;
+using Block = std::integral_constant<int, k_block>;
+using One = std::integral_constant<int, 1>;
 
 // Pixels [x, x + count) of the x pass, every tap inside the row; returns the pixels done
 // (a multiple of the pixels per vector).
@@ -33,30 +38,25 @@ int blur_row_x_simd(const float* row, float* out, int x, int count, const int* o
   if (per == 0) return 0; // a one-lane target: the scalar code does it all
   const V scale = hn::Set(d, inv_n);
   int done = 0;
-  for (; done + k_block * per <= count; done += k_block * per) {
-    const float* base = row + 4 * static_cast<std::ptrdiff_t>(x + done);
-    V sum[k_block];
-    for (V& v : sum) v = hn::Zero(d);
-    for (int i = 0; i < n; ++i) {
-      const float* p = base + 4 * static_cast<std::ptrdiff_t>(offset[i]);
-      const V f = hn::Set(d, frac[i]);
-      for (int k = 0; k < k_block; ++k) {
-        const V a = hn::LoadU(d, p + 4 * per * k), b = hn::LoadU(d, p + 4 * per * k + 4);
-        sum[k] = hn::Add(sum[k], hn::MulAdd(f, hn::Sub(b, a), a));
+  const auto blocks = [&](auto vectors) {
+    constexpr int k = decltype(vectors)::value;
+    for (; done + k * per <= count; done += k * per) {
+      const float* base = row + 4 * static_cast<std::ptrdiff_t>(x + done);
+      V sum[k];
+      for (V& v : sum) v = hn::Zero(d);
+      for (int i = 0; i < n; ++i) {
+        const float* p = base + 4 * static_cast<std::ptrdiff_t>(offset[i]);
+        const V f = hn::Set(d, frac[i]);
+        for (int j = 0; j < k; ++j) {
+          const V a = hn::LoadU(d, p + 4 * per * j), b = hn::LoadU(d, p + 4 * per * j + 4);
+          sum[j] = hn::Add(sum[j], hn::MulAdd(f, hn::Sub(b, a), a));
+        }
       }
+      for (int j = 0; j < k; ++j) hn::StoreU(hn::Mul(sum[j], scale), d, out + 4 * (x + done + per * j));
     }
-    for (int k = 0; k < k_block; ++k) hn::StoreU(hn::Mul(sum[k], scale), d, out + 4 * (x + done + per * k));
-  }
-  for (; done + per <= count; done += per) {
-    const int px = x + done;
-    V sum = hn::Zero(d);
-    for (int i = 0; i < n; ++i) {
-      const float* p = row + 4 * (px + offset[i]);
-      const V a = hn::LoadU(d, p), b = hn::LoadU(d, p + 4);
-      sum = hn::Add(sum, hn::MulAdd(hn::Set(d, frac[i]), hn::Sub(b, a), a));
-    }
-    hn::StoreU(hn::Mul(sum, scale), d, out + 4 * px);
-  }
+  };
+  blocks(Block{});
+  blocks(One{});
   return done;
 }
 
@@ -85,29 +85,25 @@ int blur_y_composite_simd(const glm::vec4* const* ra, const glm::vec4* const* rb
     hn::StoreU(result, d, out + f);
   };
   int done = 0;
-  for (; done + k_block * per <= count; done += k_block * per) {
-    const std::ptrdiff_t x = x0 + done;
-    V sum[k_block];
-    for (V& v : sum) v = hn::Zero(d);
-    for (int i = 0; i < n; ++i) {
-      const float *pa = &ra[i][x].x, *pb = &rb[i][x].x;
-      const V f = hn::Set(d, frac[i]);
-      for (int k = 0; k < k_block; ++k) {
-        const V a = hn::LoadU(d, pa + 4 * per * k), b = hn::LoadU(d, pb + 4 * per * k);
-        sum[k] = hn::Add(sum[k], hn::MulAdd(f, hn::Sub(b, a), a));
+  const auto blocks = [&](auto vectors) {
+    constexpr int k = decltype(vectors)::value;
+    for (; done + k * per <= count; done += k * per) {
+      const std::ptrdiff_t x = x0 + done;
+      V sum[k];
+      for (V& v : sum) v = hn::Zero(d);
+      for (int i = 0; i < n; ++i) {
+        const float *pa = &ra[i][x].x, *pb = &rb[i][x].x;
+        const V f = hn::Set(d, frac[i]);
+        for (int j = 0; j < k; ++j) {
+          const V a = hn::LoadU(d, pa + 4 * per * j), b = hn::LoadU(d, pb + 4 * per * j);
+          sum[j] = hn::Add(sum[j], hn::MulAdd(f, hn::Sub(b, a), a));
+        }
       }
+      for (int j = 0; j < k; ++j) finish(sum[j], x + per * j);
     }
-    for (int k = 0; k < k_block; ++k) finish(sum[k], x + per * k);
-  }
-  for (; done + per <= count; done += per) {
-    const std::ptrdiff_t x = x0 + done;
-    V sum = hn::Zero(d);
-    for (int i = 0; i < n; ++i) {
-      const V a = hn::LoadU(d, &ra[i][x].x), b = hn::LoadU(d, &rb[i][x].x);
-      sum = hn::Add(sum, hn::MulAdd(hn::Set(d, frac[i]), hn::Sub(b, a), a));
-    }
-    finish(sum, x);
-  }
+  };
+  blocks(Block{});
+  blocks(One{});
   return done;
 #endif
 }

@@ -5,7 +5,6 @@
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
-#include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
 #include <focal/backends/cpu/occupancy_grid.h>
@@ -114,11 +113,10 @@ struct SliceWalk {
 
   SliceWalk() = default;
   SliceWalk(const View& view, const VolumeGeometry& geometry, double depth) {
-    const glm::dmat3 to_index = glm::inverse(geometry.direction);
     const auto at = [&](double x, double y) { return view.to_world(depth * view.pixel_dir(x, y)); };
     const glm::dvec3 w00 = at(0.0, 0.0), w10 = at(1.0, 0.0), w01 = at(0.0, 1.0);
-    const auto index = [&](glm::dvec3 w) { return (to_index * (w - geometry.origin)) / geometry.spacing; };
-    u00 = index(w00), du = index(w10) - u00, dv = index(w01) - u00;
+    u00 = geometry.world_to_index(w00);
+    du = geometry.world_to_index(w10) - u00, dv = geometry.world_to_index(w01) - u00;
     dir00 = w00 - view.eye, ddir_x = w10 - w00, ddir_y = w01 - w00;
   }
   RowWalk row(int y) const {

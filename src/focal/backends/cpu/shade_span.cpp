@@ -433,7 +433,8 @@ SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
   a.phong = shader.phong();
   const ShadingSettings& s = shader.shading();
   a.ambient = s.ambient, a.diffuse = s.diffuse, a.specular = s.specular, a.shininess = s.shininess;
-  m_bytes = a.voxel_type == VoxelType::uint8 || a.voxel_type == VoxelType::int8;
+  const bool bytes = a.voxel_type == VoxelType::uint8 || a.voxel_type == VoxelType::int8;
+  m_run_step = bytes ? 0.95f : (a.voxel_type == VoxelType::float32 ? 0.0f : 0.8f);
 }
 
 VisibleRange SpanShader::operator()(const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip,
@@ -460,8 +461,7 @@ VisibleRange SpanShader::operator()(const RowWalk& walk, int x0, int x1, const f
   // a batch of 16 pixels moves less than a voxel across rows and its voxels fit the loads
   // along them (14 voxels of 8 bits, 12 of 16): most batches lie in one row (otherwise the
   // test per batch costs more than it finds)
-  const float fits = m_bytes ? 0.95f : (a.voxel_type == VoxelType::float32 ? 0.0f : 0.8f);
-  a.row_runs = std::abs(walk.du.x) < fits && 16.0f * std::max(std::abs(walk.du.y), std::abs(walk.du.z)) < 1.0f;
+  a.row_runs = std::abs(walk.du.x) < m_run_step && 16.0f * std::max(std::abs(walk.du.y), std::abs(walk.du.z)) < 1.0f;
   int visible[2];
   HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, visible);
   return visible[0] < visible[1] ? VisibleRange{x0 + visible[0], x0 + visible[1]} : VisibleRange{};

@@ -72,7 +72,7 @@ private:
   const SampleShader& m_shader;
   detail::ShadeSpanArgs m_args{};
   bool m_fits_32_bits = false; ///< gather indices and byte offsets fit 32 bits (else the scalar path)
-  bool m_bytes = false;        ///< 8-bit voxels
+  float m_run_step = 0.0f;     ///< RowRun needs |du.x| below this (its load holds 14 8-bit or 12 16-bit voxels)
 };
 
 /// SpanShader(shader)(walk, x0, x1, seg, skip, out), for a single span.
