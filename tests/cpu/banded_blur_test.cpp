@@ -1,11 +1,13 @@
 // The banded in-place blur against the two plain passes (x-filter every row into a scratch
 // image, then the y pass of each row): the same values, whatever the band height, the taps'
-// reach and the rows, while each row overwrites its own buffer row as the bands run.
+// reach, the rows and the thread count, while each row overwrites its own buffer row as the
+// bands run.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include <focal/backends/cpu/banded_blur.h>
+#include <focal/core/parallel.h>
 
 namespace focal {
 
@@ -26,8 +28,10 @@ glm::vec4 marker(int y) { return glm::vec4(-1.0f, static_cast<float>(y), 0.0f, 0
 
 TEST(BandedBlur, MatchesTwoWholeBufferPassesInPlace) {
   std::mt19937_64 rng(11);
-  for (int c = 0; c < 300; ++c) {
-    const int w = uniform(rng, 1, 40), h = uniform(rng, 1, 90);
+  for (int c = 0; c < 600; ++c) {
+    // the bands race for the zones between them: one thread, as many as the cores, more
+    set_thread_count(c % 3 == 0 ? 1 : c % 3 == 1 ? 2 : 5);
+    const int w = c % 4 == 3 ? uniform(rng, 200, 600) : uniform(rng, 1, 40), h = uniform(rng, 1, 90);
     const cpu::BlurTaps taps =
         cpu::make_blur_taps(std::uniform_real_distribution<double>(0.0, 14.0)(rng), uniform(rng, 2, 5));
     cpu::Rect active{uniform(rng, 0, w - 1), uniform(rng, 0, h - 1), 0, 0};
@@ -74,8 +78,9 @@ TEST(BandedBlur, MatchesTwoWholeBufferPassesInPlace) {
     for (std::size_t i = 0; i < banded.pixels.size(); ++i)
       ASSERT_EQ(banded.pixels[i], expected.pixels[i])
           << "case " << c << ", pixel " << i % w << ", " << i / w << ", " << w << "x" << h << ", band " << band_rows
-          << ", reach " << taps.reach_lo << ".." << taps.reach_hi;
+          << ", reach " << taps.reach_lo << ".." << taps.reach_hi << ", " << thread_count() << " threads";
   }
+  set_thread_count(0);
 }
 
 } // namespace focal

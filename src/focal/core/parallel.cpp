@@ -1,5 +1,7 @@
 #include <focal/core/parallel.h>
 
+#include <algorithm>
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <tbb/blocked_range.h>
@@ -39,6 +41,35 @@ void parallel_for(std::int64_t count, std::int64_t grain, const std::function<vo
   arena().execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, count, static_cast<std::size_t>(grain)),
                       [&](const tbb::blocked_range<std::int64_t>& r) { body(r.begin(), r.end()); });
+  });
+}
+
+void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t)>& body) {
+  if (count <= 0) return;
+  const std::int64_t workers = std::min<std::int64_t>(thread_count(), count);
+  const std::unique_ptr<std::atomic<bool>[]> taken(new std::atomic<bool>[static_cast<std::size_t>(count)]());
+  const auto take = [&](std::int64_t i) {
+    return !taken[i].load(std::memory_order_relaxed) && !taken[i].exchange(true, std::memory_order_relaxed);
+  };
+  // Worker w first takes its own share, from the end nearest the range's middle outward; then
+  // what is left anywhere, from the range's two ends inward. Work tends to gather in the
+  // middle (the volume's image does), so the last items taken, which decide how long one
+  // worker waits for the other, tend to be small ones.
+  arena().execute([&] {
+    tbb::parallel_for(std::int64_t{0}, workers, [&](std::int64_t w) {
+      const std::int64_t lo = count * w / workers, hi = count * (w + 1) / workers;
+      if (lo + hi < count) { // above the middle: walk up
+        for (std::int64_t i = hi - 1; i >= lo; --i)
+          if (take(i)) body(i);
+      } else {
+        for (std::int64_t i = lo; i < hi; ++i)
+          if (take(i)) body(i);
+      }
+      for (std::int64_t step = 0; step < count; ++step) {
+        const std::int64_t i = step % 2 == 0 ? step / 2 : count - 1 - step / 2;
+        if (take(i)) body(i);
+      }
+    });
   });
 }
 

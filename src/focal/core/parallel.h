@@ -18,4 +18,13 @@ int thread_count();
 void parallel_for(std::int64_t count, std::int64_t grain,
                   const std::function<void(std::int64_t begin, std::int64_t end)>& body);
 
+/// Calls body(i) once for every i in [0, count), in parallel, one item at a time. Worker w of
+/// thread_count() starts on its own share of the range (with two: the top half and the bottom
+/// half), so that, called again on a similar range, each thread takes much the same items and
+/// the data they touch stays in its core's cache (the DOF traversal's rows, slice after slice:
+/// docs/performance.md), which parallel_for does not promise. A worker that runs out takes
+/// what is left from the range's two ends. A body may wait for an item that another body has
+/// started, never for one that has not started.
+void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t item)>& body);
+
 } // namespace focal

@@ -4,8 +4,11 @@
 // band's x-filtered rows in the cache for its y pass, where a whole-buffer x pass into a
 // frame-sized scratch buffer sent them out to L3 and back (docs/performance.md).
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <thread>
 #include <vector>
 
 #include <focal/backends/cpu/grid_blur.h>
@@ -24,9 +27,11 @@ inline constexpr int k_band_rows = 32;
 /// `buffer` that row y's y pass reads, filtered over the pixels [active.x0, active.x1), or is
 /// null where y is outside [active.y0, active.y1). Row y may overwrite buffer row y: every row
 /// is x-filtered from the buffer as it was before the call, exactly once. The rows around each
-/// boundary between bands, which the bands on both sides read, are filtered first into `halo`
-/// (resized here); then each band filters the rest of its own rows into a per-thread scratch
-/// just before its y pass. `rows` must hold `active`'s rows.
+/// boundary between bands (a zone), which the bands on both sides read, are filtered into
+/// `halo` (resized here) by whichever of the two bands starts first; each band filters the
+/// rest of its own rows into a per-thread scratch, and waits for both its zones before its y
+/// pass. One parallel loop: a pass over the zones first was a second fork-join per slice
+/// (docs/performance.md). `rows` must hold `active`'s rows.
 template <class Row>
 void for_each_blurred_row(Image& buffer, Rect rows, Rect active, const BlurTaps& taps, std::vector<glm::vec4>& halo,
                           const Row& row, int band_rows = k_band_rows) {
@@ -50,36 +55,47 @@ void for_each_blurred_row(Image& buffer, Rect rows, Rect active, const BlurTaps&
   const auto filter = [&](int y, glm::vec4* out) {
     blur_row_x(&buffer.pixels[static_cast<std::size_t>(y) * width], width, out, active.x0, active.x1, taps);
   };
-  parallel_for(bands - 1, 1, [&](std::int64_t lo, std::int64_t hi) {
-    for (auto b = static_cast<int>(lo) + 1; b <= hi; ++b) {
-      const int boundary = u0 + b * band;
-      for (int y = std::max(boundary - top, f0); y < std::min(boundary + bottom, f1); ++y) filter(y, zone_row(b, y));
-    }
-  });
-  parallel_for(bands, 1, [&](std::int64_t lo, std::int64_t hi) {
+  // zone b (around the start of band b ≥ 1): 0 not started, 1 being filtered, 2 filtered.
+  // Both bands beside it read it and write rows it reads, so each claims it if no one has,
+  // and waits for it before its first write: a zone claimed is being filtered by a running
+  // thread that waits on nothing, so no wait can deadlock.
+  const std::unique_ptr<std::atomic<int>[]> zone_state(new std::atomic<int>[static_cast<std::size_t>(bands)]());
+  const auto claim = [&](int b) {
+    int expected = 0;
+    if (b < 1 || b >= bands || !zone_state[b].compare_exchange_strong(expected, 1, std::memory_order_acquire)) return;
+    const int boundary = u0 + b * band;
+    for (int y = std::max(boundary - top, f0); y < std::min(boundary + bottom, f1); ++y) filter(y, zone_row(b, y));
+    zone_state[b].store(2, std::memory_order_release);
+  };
+  const auto wait = [&](int b) {
+    if (b < 1 || b >= bands) return;
+    while (zone_state[b].load(std::memory_order_acquire) != 2) std::this_thread::yield();
+  };
+  const auto run_band = [&](int b) {
     thread_local std::vector<glm::vec4> own; // the band's own x-filtered rows
     own.resize(static_cast<std::size_t>(band) * width);
-    for (auto b = static_cast<int>(lo); b < hi; ++b) {
-      const int b0 = u0 + b * band, b1 = std::min(b0 + band, u1);
-      // its rows outside the zones: [own0, own1)
-      const int own0 = b > 0 ? b0 + bottom : b0, own1 = b < bands - 1 ? b1 - top : b1;
-      for (int y = std::max(own0, f0); y < std::min(own1, f1); ++y)
-        filter(y, &own[static_cast<std::size_t>(y - b0) * width]);
-      const auto row_of = [&](int y) -> const glm::vec4* {
-        if (y < own0) return zone_row(b, y);
-        if (y >= own1) return zone_row(b + 1, y);
-        return &own[static_cast<std::size_t>(y - b0) * width];
-      };
-      for (int y = std::max(b0, rows.y0); y < std::min(b1, rows.y1); ++y) {
-        if (y < active.y0 || y >= active.y1) {
-          row(y, static_cast<const TapRows*>(nullptr));
-          continue;
-        }
-        const TapRows taps_y = tap_rows(y, height, taps, row_of);
-        row(y, &taps_y);
+    const int b0 = u0 + b * band, b1 = std::min(b0 + band, u1);
+    claim(b), claim(b + 1);
+    // its rows outside the zones: [own0, own1)
+    const int own0 = b > 0 ? b0 + bottom : b0, own1 = b < bands - 1 ? b1 - top : b1;
+    for (int y = std::max(own0, f0); y < std::min(own1, f1); ++y)
+      filter(y, &own[static_cast<std::size_t>(y - b0) * width]);
+    wait(b), wait(b + 1);
+    const auto row_of = [&](int y) -> const glm::vec4* {
+      if (y < own0) return zone_row(b, y);
+      if (y >= own1) return zone_row(b + 1, y);
+      return &own[static_cast<std::size_t>(y - b0) * width];
+    };
+    for (int y = std::max(b0, rows.y0); y < std::min(b1, rows.y1); ++y) {
+      if (y < active.y0 || y >= active.y1) {
+        row(y, static_cast<const TapRows*>(nullptr));
+        continue;
       }
+      const TapRows taps_y = tap_rows(y, height, taps, row_of);
+      row(y, &taps_y);
     }
-  });
+  };
+  parallel_for_each(bands, [&](std::int64_t b) { run_band(static_cast<int>(b)); });
 }
 
 } // namespace focal::cpu

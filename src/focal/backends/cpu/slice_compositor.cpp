@@ -185,8 +185,10 @@ private:
     Rect rows;
     for (const SliceWork& s : slices) rows = unite(rows, s.work);
     std::vector<Rect> visible(static_cast<std::size_t>(rows.y1 - rows.y0));
-    parallel_for(rows.y1 - rows.y0, k_row_grain, [&](std::int64_t a, std::int64_t b) {
-      for (std::int64_t r = a; r < b; ++r) {
+    const int chunks = (rows.y1 - rows.y0 + k_row_grain - 1) / k_row_grain;
+    parallel_for_each(chunks, [&](std::int64_t c) {
+      for (std::int64_t r = c * k_row_grain; r < std::min<std::int64_t>((c + 1) * k_row_grain, rows.y1 - rows.y0);
+           ++r) {
         const int y = rows.y0 + static_cast<int>(r);
         Rect vis;
         for (const SliceWork& s : slices)

@@ -1,0 +1,71 @@
+// The thread pool's loops: every index or item exactly once, whatever the thread count (more
+// threads than cores included) and the count (none, fewer than the threads, many).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include <focal/core/parallel.h>
+
+namespace focal {
+
+namespace {
+
+constexpr int k_thread_counts[] = {1, 2, 3, 5};
+constexpr std::int64_t k_counts[] = {0, 1, 2, 3, 7, 64, 1001};
+
+// Restores the default pool when a test ends, passed or not.
+struct ThreadCountGuard {
+  ~ThreadCountGuard() { set_thread_count(0); }
+};
+
+std::unique_ptr<std::atomic<int>[]> zero_counters(std::int64_t count) {
+  return std::unique_ptr<std::atomic<int>[]>(new std::atomic<int>[static_cast<std::size_t>(count) + 1]());
+}
+
+} // namespace
+
+TEST(Parallel, ForCoversTheRangeOnce) {
+  const ThreadCountGuard guard;
+  for (const int threads : k_thread_counts) {
+    set_thread_count(threads);
+    ASSERT_EQ(thread_count(), threads);
+    for (const std::int64_t count : k_counts) {
+      const auto calls = zero_counters(count);
+      parallel_for(count, 3, [&](std::int64_t a, std::int64_t b) {
+        ASSERT_LE(0, a);
+        ASSERT_LT(a, b);
+        ASSERT_LE(b, count);
+        for (std::int64_t i = a; i < b; ++i) ++calls[i];
+      });
+      for (std::int64_t i = 0; i < count; ++i)
+        ASSERT_EQ(calls[i].load(), 1) << threads << " threads, count " << count << ", index " << i;
+    }
+  }
+}
+
+TEST(Parallel, ForEachCallsEveryItemOnce) {
+  const ThreadCountGuard guard;
+  for (const int threads : k_thread_counts) {
+    set_thread_count(threads);
+    for (const std::int64_t count : k_counts) {
+      for (int repeat = 0; repeat < 20; ++repeat) { // the workers race for the items
+        const auto calls = zero_counters(count);
+        std::atomic<bool> out_of_range{false};
+        parallel_for_each(count, [&](std::int64_t i) {
+          if (i < 0 || i >= count) {
+            out_of_range = true;
+            return;
+          }
+          ++calls[i];
+        });
+        ASSERT_FALSE(out_of_range) << threads << " threads, count " << count;
+        for (std::int64_t i = 0; i < count; ++i)
+          ASSERT_EQ(calls[i].load(), 1) << threads << " threads, count " << count << ", item " << i;
+      }
+    }
+  }
+}
+
+} // namespace focal
