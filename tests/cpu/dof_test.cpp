@@ -86,10 +86,14 @@ TEST_P(DofModes, OutputDoesNotDependOnThreadCount) {
   auto renderer = cpu::make_cpu_renderer();
   set_thread_count(1);
   const Image one = renderer->render(scene, v);
+  for (const int threads : {2, 3}) { // 3: more workers than this machine's cores
+    set_thread_count(threads);
+    const Image many = renderer->render(scene, v);
+    ASSERT_EQ(one.pixels.size(), many.pixels.size());
+    for (std::size_t i = 0; i < one.pixels.size(); ++i)
+      ASSERT_EQ(one.pixels[i], many.pixels[i]) << threads << " threads, pixel " << i;
+  }
   set_thread_count(0);
-  const Image all = renderer->render(scene, v);
-  ASSERT_EQ(one.pixels.size(), all.pixels.size());
-  for (std::size_t i = 0; i < one.pixels.size(); ++i) ASSERT_EQ(one.pixels[i], all.pixels[i]) << "pixel " << i;
 }
 
 TEST_P(DofModes, ForegroundBlurSpreadsOverInFocusBackground) {

@@ -8,6 +8,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 namespace focal {
@@ -71,6 +72,10 @@ void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t
       }
     });
   });
+}
+
+void parallel_invoke(const std::function<void()>& a, const std::function<void()>& b) {
+  arena().execute([&] { tbb::parallel_invoke(a, b); });
 }
 
 } // namespace focal

@@ -27,4 +27,8 @@ void parallel_for(std::int64_t count, std::int64_t grain,
 /// started, never for one that has not started.
 void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t item)>& body);
 
+/// Runs a() and b() in parallel, each free to call the loops above: a thread that finishes its
+/// own function helps with the other's loops.
+void parallel_invoke(const std::function<void()>& a, const std::function<void()>& b);
+
 } // namespace focal

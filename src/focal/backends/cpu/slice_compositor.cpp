@@ -30,8 +30,8 @@ enum class Set { front, back };
 // thread_local: TBB may start another frame on a thread that waits inside this one.
 struct FrameBuffers {
   Image intermediate;
-  std::vector<glm::vec4> halo; ///< for_each_blurred_row's
-  std::vector<float> seg;      ///< segment lengths ℓ_p
+  std::vector<glm::vec4> back_halo, front_halo; ///< for_each_blurred_row's, one per set
+  std::vector<float> seg;                       ///< segment lengths ℓ_p
 };
 
 class FrameBufferPool {
@@ -44,8 +44,10 @@ public:
     return buffers;
   }
   void release(std::unique_ptr<FrameBuffers> buffers) {
-    const std::size_t bytes = (buffers->intermediate.pixels.size() + buffers->halo.size()) * sizeof(glm::vec4) +
-                              buffers->seg.size() * sizeof(float);
+    const std::size_t bytes =
+        (buffers->intermediate.pixels.size() + buffers->back_halo.size() + buffers->front_halo.size()) *
+            sizeof(glm::vec4) +
+        buffers->seg.size() * sizeof(float);
     const std::lock_guard lock(m_mutex);
     if (m_free.size() < k_kept && bytes <= k_max_bytes) m_free.push_back(std::move(buffers)); // else freed here
   }
@@ -308,17 +310,26 @@ Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shade
   const View& view = frame.view;
   const FrameBuffersLease buffers;
   Image& intermediate = (*buffers).intermediate;
-  std::vector<glm::vec4>& halo = (*buffers).halo;
+  std::vector<glm::vec4>&back_halo = (*buffers).back_halo, &front_halo = (*buffers).front_halo;
   reuse(intermediate, view, true);
   Image eye(view.width, view.height);
   const int count = frame.plan.slice_count();
   const int first_back = frame.plan.first_back;
   const std::vector<float>& seg = segment_lengths(frame, (*buffers).seg);
-  SetTraversal(frame, grid, Set::back, shader, geometry, seg, eye, halo).run(count - 1, first_back - 1, -1);
-  SetTraversal(frame, grid, Set::front, shader, geometry, seg, intermediate, halo).run(0, first_back, 1);
+  // the two sets write different buffers: each runs on its own thread, the two helping
+  // each other's loops once one is done (one thread per set has no band or zone to share)
+  parallel_invoke(
+      [&] {
+        SetTraversal(frame, grid, Set::back, shader, geometry, seg, eye, back_halo).run(count - 1, first_back - 1, -1);
+      },
+      [&] {
+        SetTraversal(frame, grid, Set::front, shader, geometry, seg, intermediate, front_halo).run(0, first_back, 1);
+      });
   // F = I + (1 − I.α)·E
-  for (std::size_t i = 0; i < eye.pixels.size(); ++i)
-    eye.pixels[i] = intermediate.pixels[i] + (1.0f - intermediate.pixels[i].a) * eye.pixels[i];
+  parallel_for(static_cast<std::int64_t>(eye.pixels.size()), 4096, [&](std::int64_t a, std::int64_t b) {
+    for (std::int64_t i = a; i < b; ++i)
+      eye.pixels[i] = intermediate.pixels[i] + (1.0f - intermediate.pixels[i].a) * eye.pixels[i];
+  });
   return eye;
 }
 
