@@ -30,7 +30,7 @@ enum class Set { front, back };
 // thread_local: TBB may start another frame on a thread that waits inside this one.
 struct FrameBuffers {
   Image intermediate;
-  std::vector<glm::vec4> back_halo, front_halo; ///< for_each_blurred_row's, one per set
+  std::vector<glm::vec4> back_halo, front_halo; ///< for_each_blurred_row's, one per set (they run in parallel)
   std::vector<float> seg;                       ///< segment lengths ℓ_p
 };
 
@@ -316,8 +316,9 @@ Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shade
   const int count = frame.plan.slice_count();
   const int first_back = frame.plan.first_back;
   const std::vector<float>& seg = segment_lengths(frame, (*buffers).seg);
-  // the two sets write different buffers: each runs on its own thread, the two helping
-  // each other's loops once one is done (one thread per set has no band or zone to share)
+  // The two sets write different buffers, so they run in parallel: while both run, each
+  // thread sweeps its own set's slices mostly alone (no band boundary, no rows shared with
+  // the other core); the one done first joins the other's loops (docs/performance.md).
   parallel_invoke(
       [&] {
         SetTraversal(frame, grid, Set::back, shader, geometry, seg, eye, back_halo).run(count - 1, first_back - 1, -1);
