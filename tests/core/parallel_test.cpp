@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include <focal/core/parallel.h>
@@ -50,22 +51,45 @@ TEST(Parallel, ForEachCallsEveryItemOnce) {
   for (const int threads : k_thread_counts) {
     set_thread_count(threads);
     for (const std::int64_t count : k_counts) {
-      for (int repeat = 0; repeat < 20; ++repeat) { // the workers race for the items
-        const auto calls = zero_counters(count);
-        std::atomic<bool> out_of_range{false};
-        parallel_for_each(count, [&](std::int64_t i) {
-          if (i < 0 || i >= count) {
-            out_of_range = true;
-            return;
-          }
-          ++calls[i];
-        });
-        ASSERT_FALSE(out_of_range) << threads << " threads, count " << count;
-        for (std::int64_t i = 0; i < count; ++i)
-          ASSERT_EQ(calls[i].load(), 1) << threads << " threads, count " << count << ", item " << i;
-      }
+      for (const int workers : {0, 1, 2, 7})
+        for (int repeat = 0; repeat < 10; ++repeat) { // the workers race for the items
+          const auto calls = zero_counters(count);
+          std::atomic<bool> out_of_range{false};
+          parallel_for_each(
+              count,
+              [&](std::int64_t i) {
+                if (i < 0 || i >= count) {
+                  out_of_range = true;
+                  return;
+                }
+                ++calls[i];
+              },
+              workers);
+          ASSERT_FALSE(out_of_range) << threads << " threads, count " << count;
+          for (std::int64_t i = 0; i < count; ++i)
+            ASSERT_EQ(calls[i].load(), 1)
+                << threads << " threads, " << workers << " workers, count " << count << ", item " << i;
+        }
     }
   }
+}
+
+TEST(Parallel, ForEachOnOneWorkerRunsInOrderOnTheCallingThread) {
+  const ThreadCountGuard guard;
+  set_thread_count(2);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<std::int64_t> order;
+  bool elsewhere = false;
+  parallel_for_each(
+      50,
+      [&](std::int64_t i) {
+        order.push_back(i);
+        elsewhere = elsewhere || std::this_thread::get_id() != caller;
+      },
+      1);
+  ASSERT_EQ(order.size(), 50U);
+  for (std::int64_t i = 0; i < 50; ++i) EXPECT_EQ(order[static_cast<std::size_t>(i)], i);
+  EXPECT_FALSE(elsewhere);
 }
 
 } // namespace focal

@@ -45,9 +45,14 @@ void parallel_for(std::int64_t count, std::int64_t grain, const std::function<vo
   });
 }
 
-void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t)>& body) {
+void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t)>& body, int max_workers) {
   if (count <= 0) return;
-  const std::int64_t workers = std::min<std::int64_t>(thread_count(), count);
+  const std::int64_t workers =
+      std::min<std::int64_t>(max_workers > 0 ? std::min(max_workers, thread_count()) : thread_count(), count);
+  if (workers == 1) { // no task to spawn, none for this thread to wait on
+    for (std::int64_t i = 0; i < count; ++i) body(i);
+    return;
+  }
   const std::unique_ptr<std::atomic<bool>[]> taken(new std::atomic<bool>[static_cast<std::size_t>(count)]());
   const auto take = [&](std::int64_t i) {
     return !taken[i].load(std::memory_order_relaxed) && !taken[i].exchange(true, std::memory_order_relaxed);

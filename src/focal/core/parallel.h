@@ -24,8 +24,9 @@ void parallel_for(std::int64_t count, std::int64_t grain,
 /// the data they touch stays in its core's cache (the DOF traversal's rows, slice after slice:
 /// docs/performance.md), which parallel_for does not promise. A worker that runs out takes
 /// what is left from the range's two ends. A body may wait for an item that another body has
-/// started, never for one that has not started.
-void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t item)>& body);
+/// started, never for one that has not started. `workers` > 0 caps the workers (1: the calling
+/// thread alone, in order).
+void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t item)>& body, int workers = 0);
 
 /// Runs a() and b() in parallel, each free to call the loops above: a thread that finishes its
 /// own function helps with the other's loops.

@@ -30,11 +30,11 @@ inline constexpr int k_band_rows = 32;
 /// boundary between bands (a zone), which the bands on both sides read, are filtered into
 /// `halo` (resized here) by whichever of the two bands starts first; each band filters the
 /// rest of its own rows into a per-thread scratch, and waits for both its zones before its y
-/// pass. One parallel loop: a pass over the zones first was a second fork-join per slice
-/// (docs/performance.md). `rows` must hold `active`'s rows.
+/// pass. One parallel loop (on at most `workers` threads, 0: all): a pass over the zones first
+/// was a second fork-join per slice (docs/performance.md). `rows` must hold `active`'s rows.
 template <class Row>
 void for_each_blurred_row(Image& buffer, Rect rows, Rect active, const BlurTaps& taps, std::vector<glm::vec4>& halo,
-                          const Row& row, int band_rows = k_band_rows) {
+                          const Row& row, int band_rows = k_band_rows, int workers = 0) {
   const int width = buffer.width, height = buffer.height;
   const int top = -taps.reach_lo, bottom = taps.reach_hi; // rows a y pass reads above and below its row
   const int f0 = std::max(active.y0 - top, 0), f1 = std::min(active.y1 + bottom, height); // rows filtered
@@ -42,7 +42,8 @@ void for_each_blurred_row(Image& buffer, Rect rows, Rect active, const BlurTaps&
   // at most band_rows, but 8 bands per thread where there are fewer rows (the bands' work
   // differs: few bands leave a thread idle); zones [B − top, B + bottom) around the
   // boundaries B must not overlap: band ≥ top + bottom
-  const int per_thread = (u1 - u0 + 8 * thread_count() - 1) / (8 * thread_count());
+  const int threads = workers > 0 ? std::min(workers, thread_count()) : thread_count();
+  const int per_thread = (u1 - u0 + 8 * threads - 1) / (8 * threads);
   const int band = std::max(std::min(band_rows, per_thread), std::max(top + bottom, 1));
   const int bands = (u1 - u0 + band - 1) / band;
   const auto zone_rows = static_cast<std::size_t>(top) + static_cast<std::size_t>(bottom);
@@ -95,7 +96,8 @@ void for_each_blurred_row(Image& buffer, Rect rows, Rect active, const BlurTaps&
       row(y, &taps_y);
     }
   };
-  parallel_for_each(bands, [&](std::int64_t b) { run_band(static_cast<int>(b)); });
+  parallel_for_each(
+      bands, [&](std::int64_t b) { run_band(static_cast<int>(b)); }, threads);
 }
 
 } // namespace focal::cpu

@@ -1,6 +1,7 @@
 #include <focal/backends/cpu/slice_compositor.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -119,10 +120,13 @@ struct SliceWork {
 // the intermediate buffer for the front set).
 class SetTraversal {
 public:
+  // sets_running: how many of the frame's two traversals have not finished yet
   SetTraversal(const FrameSetup& frame, int grid, Set set, const SampleShader& shader, const VolumeGeometry& geometry,
-               const std::vector<float>& seg, Image& buffer, std::vector<glm::vec4>& halo)
+               const std::vector<float>& seg, Image& buffer, std::vector<glm::vec4>& halo,
+               const std::atomic<int>& sets_running)
       : m_frame(frame), m_grid(grid), m_over(set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample),
-        m_span(shader), m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_halo(halo) {}
+        m_span(shader), m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_halo(halo), m_sets_running(sets_running) {
+  }
 
   // Slices first, first + step, … up to (not including) end. Consecutive slices without a
   // blur go through one row loop together, each row through all of them in order: without a
@@ -143,9 +147,12 @@ public:
         continue;
       }
       std::vector<Rect> visible(static_cast<std::size_t>(s.work.y1 - s.work.y0));
-      for_each_blurred_row(m_buffer, s.work, s.active, s.taps, m_halo, [&](int y, const TapRows* tap_rows) {
-        visible[static_cast<std::size_t>(y - s.work.y0)] = row(s, y, tap_rows);
-      });
+      for_each_blurred_row(
+          m_buffer, s.work, s.active, s.taps, m_halo,
+          [&](int y, const TapRows* tap_rows) {
+            visible[static_cast<std::size_t>(y - s.work.y0)] = row(s, y, tap_rows);
+          },
+          k_band_rows, workers());
       m_content = unite(m_content, s.active);
       for (const Rect& v : visible) m_content = unite(m_content, v);
     }
@@ -154,6 +161,14 @@ public:
 
 private:
   bool blurs(int k) const { return m_frame.filters.radius[k] > 0.0 && m_grid > 1; }
+
+  // The threads for one of this set's loops: a share of the pool while the other set runs
+  // (on two threads: this one alone, so that neither set's loops wait on or take work from
+  // the other thread), all of it once the other set is done.
+  int workers() const {
+    const int running = std::max(m_sets_running.load(std::memory_order_relaxed), 1);
+    return (thread_count() + running - 1) / running;
+  }
 
   // Slice k's work given the buffer's content; false: it has none.
   bool plan(int k, SliceWork& s) const {
@@ -188,16 +203,19 @@ private:
     for (const SliceWork& s : slices) rows = unite(rows, s.work);
     std::vector<Rect> visible(static_cast<std::size_t>(rows.y1 - rows.y0));
     const int chunks = (rows.y1 - rows.y0 + k_row_grain - 1) / k_row_grain;
-    parallel_for_each(chunks, [&](std::int64_t c) {
-      for (std::int64_t r = c * k_row_grain; r < std::min<std::int64_t>((c + 1) * k_row_grain, rows.y1 - rows.y0);
-           ++r) {
-        const int y = rows.y0 + static_cast<int>(r);
-        Rect vis;
-        for (const SliceWork& s : slices)
-          if (y >= s.work.y0 && y < s.work.y1) vis = unite(vis, row(s, y, nullptr));
-        visible[static_cast<std::size_t>(r)] = vis;
-      }
-    });
+    parallel_for_each(
+        chunks,
+        [&](std::int64_t c) {
+          for (std::int64_t r = c * k_row_grain; r < std::min<std::int64_t>((c + 1) * k_row_grain, rows.y1 - rows.y0);
+               ++r) {
+            const int y = rows.y0 + static_cast<int>(r);
+            Rect vis;
+            for (const SliceWork& s : slices)
+              if (y >= s.work.y0 && y < s.work.y1) vis = unite(vis, row(s, y, nullptr));
+            visible[static_cast<std::size_t>(r)] = vis;
+          }
+        },
+        workers());
     for (const Rect& v : visible) m_content = unite(m_content, v);
   }
 
@@ -256,6 +274,7 @@ private:
   const std::vector<float>& m_seg;
   Image& m_buffer;
   std::vector<glm::vec4>& m_halo;
+  const std::atomic<int>& m_sets_running;
   Rect m_content; ///< bounds the buffer's non-zero pixels
 };
 
@@ -319,12 +338,17 @@ Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shade
   // The two sets write different buffers, so they run in parallel: while both run, each
   // thread sweeps its own set's slices mostly alone (no band boundary, no rows shared with
   // the other core); the one done first joins the other's loops (docs/performance.md).
+  std::atomic<int> sets_running{2};
   parallel_invoke(
       [&] {
-        SetTraversal(frame, grid, Set::back, shader, geometry, seg, eye, back_halo).run(count - 1, first_back - 1, -1);
+        SetTraversal(frame, grid, Set::back, shader, geometry, seg, eye, back_halo, sets_running)
+            .run(count - 1, first_back - 1, -1);
+        sets_running.fetch_sub(1, std::memory_order_relaxed);
       },
       [&] {
-        SetTraversal(frame, grid, Set::front, shader, geometry, seg, intermediate, front_halo).run(0, first_back, 1);
+        SetTraversal(frame, grid, Set::front, shader, geometry, seg, intermediate, front_halo, sets_running)
+            .run(0, first_back, 1);
+        sets_running.fetch_sub(1, std::memory_order_relaxed);
       });
   // F = I + (1 − I.α)·E
   parallel_for(static_cast<std::int64_t>(eye.pixels.size()), 4096, [&](std::int64_t a, std::int64_t b) {
