@@ -17,6 +17,7 @@ namespace focal::cpu {
 namespace {
 
 constexpr int k_row_grain = 2;
+constexpr int k_serial_rows = 4; // rows between two looks at whether the other DOF set is done
 
 // The undilated footprint's span of row y, grown by one pixel: samples outside it are
 // outside the box (and shade() checks the box exactly).
@@ -201,19 +202,26 @@ private:
     if (slices.empty()) return;
     Rect rows;
     for (const SliceWork& s : slices) rows = unite(rows, s.work);
-    std::vector<Rect> visible(static_cast<std::size_t>(rows.y1 - rows.y0));
-    const int chunks = (rows.y1 - rows.y0 + k_row_grain - 1) / k_row_grain;
+    const int count = rows.y1 - rows.y0;
+    std::vector<Rect> visible(static_cast<std::size_t>(count));
+    const auto composite_row = [&](int r) {
+      const int y = rows.y0 + r;
+      Rect vis;
+      for (const SliceWork& s : slices)
+        if (y >= s.work.y0 && y < s.work.y1) vis = unite(vis, row(s, y, nullptr));
+      visible[static_cast<std::size_t>(r)] = vis;
+    };
+    // Alone on this thread while the other set runs, a few rows at a time, so that whatever is
+    // left when it is done goes to the whole pool (a run of unblurred slices can be most of a set)
+    int r = 0;
+    while (r < count && workers() == 1)
+      for (const int end = std::min(r + k_serial_rows, count); r < end; ++r) composite_row(r);
+    const int first = r, chunks = (count - first + k_row_grain - 1) / k_row_grain;
     parallel_for_each(
         chunks,
         [&](std::int64_t c) {
-          for (std::int64_t r = c * k_row_grain; r < std::min<std::int64_t>((c + 1) * k_row_grain, rows.y1 - rows.y0);
-               ++r) {
-            const int y = rows.y0 + static_cast<int>(r);
-            Rect vis;
-            for (const SliceWork& s : slices)
-              if (y >= s.work.y0 && y < s.work.y1) vis = unite(vis, row(s, y, nullptr));
-            visible[static_cast<std::size_t>(r)] = vis;
-          }
+          const int r0 = first + static_cast<int>(c) * k_row_grain;
+          for (int rr = r0; rr < std::min(r0 + k_row_grain, count); ++rr) composite_row(rr);
         },
         workers());
     for (const Rect& v : visible) m_content = unite(m_content, v);
