@@ -337,7 +337,8 @@ Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shade
   const View& view = frame.view;
   const FrameBuffersLease buffers;
   Image& intermediate = (*buffers).intermediate;
-  std::vector<glm::vec4>&back_halo = (*buffers).back_halo, &front_halo = (*buffers).front_halo;
+  std::vector<glm::vec4>& back_halo = (*buffers).back_halo;
+  std::vector<glm::vec4>& front_halo = (*buffers).front_halo;
   reuse(intermediate, view, true);
   Image eye(view.width, view.height);
   const int count = frame.plan.slice_count();
