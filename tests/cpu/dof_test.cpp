@@ -125,7 +125,7 @@ TEST_P(DofModes, ForegroundBlurSpreadsOverInFocusBackground) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModes, DofModes, ::testing::Values(DofMode::paper, DofMode::calibrated),
-                         [](const auto& info) { return std::string(to_string(info.param)); });
+                         [](const auto& mode) { return std::string(to_string(mode.param)); });
 
 TEST(CalibratedDof, BlurSecondMomentMatchesCircleOfConfusion) {
   for (double rate : {0.1, 0.2}) {

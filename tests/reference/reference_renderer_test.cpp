@@ -118,8 +118,8 @@ TEST_P(RealScene, CalibratedIsCloserThanPaper) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ExampleScenes, RealScene, ::testing::Values("chest-ct.json", "mri-head.json"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& scene) {
+                           std::string n = scene.param;
                            return n.substr(0, n.find('-'));
                          });
 
