@@ -9,17 +9,14 @@
 
 #include <focal/core/parallel.h>
 
+#include "support/thread_count_guard.h"
+
 namespace focal {
 
 namespace {
 
 constexpr int k_thread_counts[] = {1, 2, 3, 5};
 constexpr std::int64_t k_counts[] = {0, 1, 2, 3, 7, 64, 1001};
-
-// Restores the default pool when a test ends, passed or not.
-struct ThreadCountGuard {
-  ~ThreadCountGuard() { set_thread_count(0); }
-};
 
 std::unique_ptr<std::atomic<int>[]> zero_counters(std::int64_t count) {
   return std::unique_ptr<std::atomic<int>[]>(new std::atomic<int>[static_cast<std::size_t>(count) + 1]());
@@ -28,7 +25,7 @@ std::unique_ptr<std::atomic<int>[]> zero_counters(std::int64_t count) {
 } // namespace
 
 TEST(Parallel, ForCoversTheRangeOnce) {
-  const ThreadCountGuard guard;
+  const test::ThreadCountGuard guard;
   for (const int threads : k_thread_counts) {
     set_thread_count(threads);
     ASSERT_EQ(thread_count(), threads);
@@ -47,7 +44,7 @@ TEST(Parallel, ForCoversTheRangeOnce) {
 }
 
 TEST(Parallel, ForEachCallsEveryItemOnce) {
-  const ThreadCountGuard guard;
+  const test::ThreadCountGuard guard;
   for (const int threads : k_thread_counts) {
     set_thread_count(threads);
     for (const std::int64_t count : k_counts) {
@@ -75,7 +72,7 @@ TEST(Parallel, ForEachCallsEveryItemOnce) {
 }
 
 TEST(Parallel, ForEachOnOneWorkerRunsInOrderOnTheCallingThread) {
-  const ThreadCountGuard guard;
+  const test::ThreadCountGuard guard;
   set_thread_count(2);
   const std::thread::id caller = std::this_thread::get_id();
   std::vector<std::int64_t> order;
@@ -90,6 +87,24 @@ TEST(Parallel, ForEachOnOneWorkerRunsInOrderOnTheCallingThread) {
   ASSERT_EQ(order.size(), 50U);
   for (std::int64_t i = 0; i < 50; ++i) EXPECT_EQ(order[static_cast<std::size_t>(i)], i);
   EXPECT_FALSE(elsewhere);
+}
+
+// The two functions run, each with loops of its own, whatever the thread count.
+TEST(Parallel, InvokeRunsBothFunctionsAndTheirLoops) {
+  const test::ThreadCountGuard guard;
+  for (const int threads : k_thread_counts) {
+    set_thread_count(threads);
+    const std::int64_t count = 300;
+    const auto a = zero_counters(count), b = zero_counters(count);
+    const auto loops = [&](std::atomic<int>* calls) {
+      for (int pass = 0; pass < 5; ++pass) parallel_for_each(count, [&](std::int64_t i) { ++calls[i]; });
+    };
+    parallel_invoke([&] { loops(a.get()); }, [&] { loops(b.get()); });
+    for (std::int64_t i = 0; i < count; ++i) {
+      ASSERT_EQ(a[i].load(), 5) << threads << " threads, item " << i;
+      ASSERT_EQ(b[i].load(), 5) << threads << " threads, item " << i;
+    }
+  }
 }
 
 } // namespace focal

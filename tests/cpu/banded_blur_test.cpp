@@ -9,6 +9,8 @@
 #include <focal/backends/cpu/banded_blur.h>
 #include <focal/core/parallel.h>
 
+#include "support/thread_count_guard.h"
+
 namespace focal {
 
 namespace {
@@ -27,9 +29,11 @@ glm::vec4 marker(int y) { return glm::vec4(-1.0f, static_cast<float>(y), 0.0f, 0
 } // namespace
 
 TEST(BandedBlur, MatchesTwoWholeBufferPassesInPlace) {
+  const test::ThreadCountGuard guard;
   std::mt19937_64 rng(11);
   for (int c = 0; c < 600; ++c) {
-    // the bands race for the zones between them: one thread, as many as the cores, more
+    // the bands race for the zones between them: one thread, two, and five workers (which on
+    // a two-core machine share its two threads)
     set_thread_count(c % 3 == 0 ? 1 : c % 3 == 1 ? 2 : 5);
     const int w = c % 4 == 3 ? uniform(rng, 200, 600) : uniform(rng, 1, 40), h = uniform(rng, 1, 90);
     const cpu::BlurTaps taps =
@@ -80,7 +84,6 @@ TEST(BandedBlur, MatchesTwoWholeBufferPassesInPlace) {
           << "case " << c << ", pixel " << i % w << ", " << i / w << ", " << w << "x" << h << ", band " << band_rows
           << ", reach " << taps.reach_lo << ".." << taps.reach_hi << ", " << thread_count() << " threads";
   }
-  set_thread_count(0);
 }
 
 } // namespace focal

@@ -12,6 +12,7 @@
 
 #include "support/image_asserts.h"
 #include "support/test_volumes.h"
+#include "support/thread_count_guard.h"
 
 namespace focal {
 
@@ -84,16 +85,18 @@ TEST_P(DofModes, OutputDoesNotDependOnThreadCount) {
   Scene scene = demo_scene_for(v, 64);
   scene.dof.mode = GetParam();
   auto renderer = cpu::make_cpu_renderer();
+  const test::ThreadCountGuard guard;
   set_thread_count(1);
   const Image one = renderer->render(scene, v);
-  for (const int threads : {2, 3}) { // 3: more workers than this machine's cores
+  // 2 and 3: both sets on one thread each, then on two each (an odd count splits unevenly);
+  // 0: all hardware threads
+  for (const int threads : {2, 3, 0}) {
     set_thread_count(threads);
     const Image many = renderer->render(scene, v);
     ASSERT_EQ(one.pixels.size(), many.pixels.size());
     for (std::size_t i = 0; i < one.pixels.size(); ++i)
-      ASSERT_EQ(one.pixels[i], many.pixels[i]) << threads << " threads, pixel " << i;
+      ASSERT_EQ(one.pixels[i], many.pixels[i]) << thread_count() << " threads, pixel " << i;
   }
-  set_thread_count(0);
 }
 
 TEST_P(DofModes, ForegroundBlurSpreadsOverInFocusBackground) {

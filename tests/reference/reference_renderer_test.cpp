@@ -15,6 +15,7 @@
 
 #include "support/image_asserts.h"
 #include "support/test_data.h"
+#include "support/thread_count_guard.h"
 
 namespace focal {
 
@@ -87,6 +88,7 @@ TEST(ReferenceRenderer, OutputDoesNotDependOnThreadCount) {
   scene.dof.enabled = true;
   scene.render.lens_samples = 9;
   auto ref = reference::make_reference_renderer();
+  const test::ThreadCountGuard guard;
   set_thread_count(1);
   const Image one = ref->render(scene, demo_volume());
   set_thread_count(0);

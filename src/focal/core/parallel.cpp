@@ -92,7 +92,12 @@ void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t
 }
 
 void parallel_invoke(const std::function<void()>& a, const std::function<void()>& b) {
-  arena().execute([&] { tbb::parallel_invoke(a, b); });
+  // each function isolated: a thread waiting inside one of them for its own loop takes only
+  // that function's tasks, never the other's (which could hold it until all of those are
+  // done); a thread done with its function waits outside both and helps either
+  arena().execute([&] {
+    tbb::parallel_invoke([&] { tbb::this_task_arena::isolate(a); }, [&] { tbb::this_task_arena::isolate(b); });
+  });
 }
 
 } // namespace focal
