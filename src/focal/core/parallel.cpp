@@ -17,10 +17,9 @@ namespace {
 std::mutex g_mutex;
 std::unique_ptr<tbb::task_arena> g_arena;
 int g_threads = 0;
-// the arena and its concurrency once made, read without the lock: the DOF traversal asks for
-// them every few rows, from two threads at once
+// the arena once made, read without the lock: the DOF traversal asks for the thread count
+// every few rows, from two threads at once
 std::atomic<tbb::task_arena*> g_current{nullptr};
-std::atomic<int> g_concurrency{0};
 
 tbb::task_arena& arena() {
   if (tbb::task_arena* current = g_current.load(std::memory_order_acquire)) return *current;
@@ -28,7 +27,6 @@ tbb::task_arena& arena() {
   if (!g_arena) {
     int n = g_threads > 0 ? g_threads : tbb::info::default_concurrency();
     g_arena = std::make_unique<tbb::task_arena>(n);
-    g_concurrency.store(n, std::memory_order_relaxed);
     g_current.store(g_arena.get(), std::memory_order_release);
   }
   return *g_arena;
@@ -39,14 +37,12 @@ void set_thread_count(int threads) {
   std::lock_guard lock(g_mutex);
   g_threads = threads;
   g_current.store(nullptr, std::memory_order_release);
-  g_concurrency.store(0, std::memory_order_relaxed);
   g_arena.reset();
 }
 
-int thread_count() {
-  const int n = g_concurrency.load(std::memory_order_relaxed);
-  return n > 0 ? n : arena().max_concurrency();
-}
+int thread_count() { return arena().max_concurrency(); }
+
+int worker_count(int cap) { return cap > 0 ? std::min(cap, thread_count()) : thread_count(); }
 
 void parallel_for(std::int64_t count, std::int64_t grain, const std::function<void(std::int64_t, std::int64_t)>& body) {
   if (count <= 0) return;
@@ -59,8 +55,7 @@ void parallel_for(std::int64_t count, std::int64_t grain, const std::function<vo
 
 void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t)>& body, int max_workers) {
   if (count <= 0) return;
-  const std::int64_t workers =
-      std::min<std::int64_t>(max_workers > 0 ? std::min(max_workers, thread_count()) : thread_count(), count);
+  const std::int64_t workers = std::min<std::int64_t>(worker_count(max_workers), count);
   if (workers == 1) { // no task to spawn, none for this thread to wait on
     for (std::int64_t i = 0; i < count; ++i) body(i);
     return;

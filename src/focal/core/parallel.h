@@ -12,6 +12,8 @@ namespace focal {
 void set_thread_count(int threads);
 /// The current limit.
 int thread_count();
+/// The threads a loop capped at `cap` runs on: thread_count(), or fewer where 0 < cap.
+int worker_count(int cap);
 
 /// Calls body(begin, end) on disjoint sub-ranges covering [0, count), in parallel.
 /// `grain` is the smallest sub-range worth a task.

@@ -42,7 +42,7 @@ void for_each_blurred_row(Image& buffer, Rect rows, Rect active, const BlurTaps&
   // at most band_rows, but 8 bands per thread where there are fewer rows (the bands' work
   // differs: few bands leave a thread idle); zones [B − top, B + bottom) around the
   // boundaries B must not overlap: band ≥ top + bottom
-  const int threads = workers > 0 ? std::min(workers, thread_count()) : thread_count();
+  const int threads = worker_count(workers);
   const int per_thread = (u1 - u0 + 8 * threads - 1) / (8 * threads);
   const int band = std::max(std::min(band_rows, per_thread), std::max(top + bottom, 1));
   const int bands = (u1 - u0 + band - 1) / band;

@@ -348,17 +348,12 @@ Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shade
   // thread sweeps its own set's slices mostly alone (no band boundary, no rows shared with
   // the other core); the one done first joins the other's loops (docs/performance.md).
   std::atomic<int> sets_running{2};
-  parallel_invoke(
-      [&] {
-        SetTraversal(frame, grid, Set::back, shader, geometry, seg, eye, back_halo, sets_running)
-            .run(count - 1, first_back - 1, -1);
-        sets_running.fetch_sub(1, std::memory_order_relaxed);
-      },
-      [&] {
-        SetTraversal(frame, grid, Set::front, shader, geometry, seg, intermediate, front_halo, sets_running)
-            .run(0, first_back, 1);
-        sets_running.fetch_sub(1, std::memory_order_relaxed);
-      });
+  const auto traverse = [&](Set set, Image& buffer, std::vector<glm::vec4>& halo, int first, int end, int step) {
+    SetTraversal(frame, grid, set, shader, geometry, seg, buffer, halo, sets_running).run(first, end, step);
+    sets_running.fetch_sub(1, std::memory_order_relaxed);
+  };
+  parallel_invoke([&] { traverse(Set::back, eye, back_halo, count - 1, first_back - 1, -1); },
+                  [&] { traverse(Set::front, intermediate, front_halo, 0, first_back, 1); });
   // F = I + (1 − I.α)·E
   parallel_for(static_cast<std::int64_t>(eye.pixels.size()), 4096, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t i = a; i < b; ++i)
