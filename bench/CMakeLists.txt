@@ -1,4 +1,4 @@
-# Google Benchmark micro-benchmarks of the kernels (issue 7: performance), one file per area:
+# Google Benchmark micro-benchmarks of the kernels (docs/performance.md), one file per area:
 #   sampling_bench.cpp   trilinear value / central-difference gradient / precomputed gradient
 #   shading_bench.cpp    SampleShader::shade: 1D / 2D TF x emission-absorption / Phong
 #   blur_bench.cpp       one separable DOF filter pass (blur_row_x + blur_at_y), 512x512
@@ -9,7 +9,7 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 if(bench_sources)
   # The procedural volumes of tests/support (make_volume, step_tf, axis_scene) are compiled
-  # in directly: test_volumes.cpp needs only focal_core, and focal_test_support (GTest) exists
+  # in directly: test_volumes.cpp needs only focal_render, and focal_test_support (GTest) exists
   # only when FOCAL_BUILD_TESTS is ON.
   add_executable(focal_bench_kernels ${bench_sources} ${PROJECT_SOURCE_DIR}/tests/support/test_volumes.cpp)
   # the project root too: gather_bench.cpp re-includes itself per SIMD target (Highway)

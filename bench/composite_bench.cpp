@@ -8,13 +8,13 @@
 
 #include <string>
 
-#include <focal/backends/cpu/occupancy_grid.h>
-#include <focal/backends/cpu/sample_shader.h>
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/core/parallel.h>
 #include <focal/core/simd.h>
+#include <focal/render/demo_scene.h>
 #include <focal/render/frame_setup.h>
-#include <focal/volume/procedural.h>
+#include <focal/render/sample_shader.h>
+#include <focal/volume/occupancy_grid.h>
 
 namespace {
 
@@ -43,12 +43,12 @@ void BM_Composite(benchmark::State& state) {
   scene.dof.enabled = mode != no_dof;
   scene.dof.mode = mode == paper ? DofMode::paper : DofMode::calibrated;
   const FrameSetup frame = prepare_frame(scene, volume);
-  const cpu::MinMaxGrid minmax(volume);
-  const cpu::OccupancyGrid occupancy(minmax, frame.lut);
-  const cpu::SampleShader shader(frame, scene.shading, volume, nullptr, &occupancy);
+  const MinMaxGrid minmax(volume);
+  const OccupancyGrid occupancy(minmax, frame.lut);
+  const SampleShader shader(frame, volume, nullptr, &occupancy);
   for (auto _ : state) {
     Image img = mode == no_dof ? cpu::composite_no_dof(frame, shader, volume.geometry)
-                               : cpu::composite_dof(frame, scene.dof.grid, shader, volume.geometry);
+                               : cpu::composite_dof(frame, shader, volume.geometry);
     benchmark::DoNotOptimize(img.pixels.data());
   }
   set_thread_count(0);

@@ -15,15 +15,16 @@
 #include <string>
 #include <vector>
 
-#include <focal/backends/cpu/volume_sampler.h>
+#include <focal/volume/gradient_field.h>
+#include <focal/volume/volume_sampler.h>
 
 #include "support/test_volumes.h"
 
 namespace {
 
+using focal::GradientField;
 using focal::Volume;
-using focal::cpu::GradientField;
-using focal::cpu::VolumeSampler;
+using focal::VolumeSampler;
 
 // A smooth field with structure at several scales, values in [0, 1].
 float field(int i, int j, int k) {

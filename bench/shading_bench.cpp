@@ -12,18 +12,18 @@
 #include <string>
 #include <vector>
 
-#include <focal/backends/cpu/sample_shader.h>
 #include <focal/backends/cpu/shade_span.h>
 #include <focal/core/simd.h>
 #include <focal/render/frame_setup.h>
+#include <focal/render/sample_shader.h>
 
 #include "support/test_volumes.h"
 
 namespace {
 
 using namespace focal;
-using focal::cpu::GradientField;
-using focal::cpu::SampleShader;
+using focal::GradientField;
+using focal::SampleShader;
 
 constexpr int k_n = 128;
 constexpr std::size_t k_batch = 1 << 15;
@@ -109,7 +109,7 @@ void run(benchmark::State& state, Kernel kernel) {
   const FrameSetup frame = prepare_frame(scene, v);
   static GradientField field_cache;
   if (precomputed && !field_cache.computed_from(v)) field_cache = GradientField(v);
-  const SampleShader shader(frame, scene.shading, v, precomputed ? &field_cache : nullptr);
+  const SampleShader shader(frame, v, precomputed ? &field_cache : nullptr);
   const auto pos = positions();
   std::vector<glm::vec4> out(pos.size());
   const glm::vec3 to_light = glm::normalize(glm::vec3(0.2f, 0.3f, 1.0f));

@@ -59,9 +59,8 @@ Timing run_mode(Renderer& renderer, Scene scene, const Volume& volume, const std
   renderer.render(scene, volume); // warm-up: caches, gradients, GL uploads
   for (int f = 0; f < frames; ++f) {
     scene.camera = orbit(start, orbit_degrees * (f + 1));
-    slices += prepare_frame(scene, volume).plan.slice_count();
     const auto t0 = std::chrono::steady_clock::now();
-    renderer.render(scene, volume);
+    slices += renderer.render(scene, volume).stats.slices;
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
@@ -91,7 +90,7 @@ Action add_bench_command(CLI::App& app) {
     set_thread_count(options->threads);
     LoadedScene loaded = load_scene(options->scene);
     Scene& scene = loaded.scene;
-    auto renderer = make_renderer(scene.render.backend, scene.render.renderer);
+    auto renderer = make_renderer(scene.render.renderer);
     std::vector<Timing> timings;
     const auto mode = [&](const char* name, bool dof, DofMode dof_mode) {
       Scene s = scene;
@@ -106,7 +105,7 @@ Action add_bench_command(CLI::App& app) {
     const std::string input = options->scene.demo ? "demo" : options->scene.input;
     if (options->json) {
       nlohmann::json out = {{"input", input},
-                            {"backend", std::string(renderer->name())},
+                            {"renderer", std::string(renderer->name())},
                             {"width", scene.render.width},
                             {"height", scene.render.height},
                             {"threads", thread_count()},
@@ -126,7 +125,7 @@ Action add_bench_command(CLI::App& app) {
       std::printf("%s\n", out.dump(2).c_str());
       return 0;
     }
-    std::printf("%s: %dx%d, backend %s, %d threads, SIMD %s, %d frames per mode, R=%g, grid %d\n", input.c_str(),
+    std::printf("%s: %dx%d, renderer %s, %d threads, SIMD %s, %d frames per mode, R=%g, grid %d\n", input.c_str(),
                 scene.render.width, scene.render.height, std::string(renderer->name()).c_str(), thread_count(),
                 simd_target().c_str(), options->frames, scene.dof.rate, scene.dof.grid);
     std::printf("%-11s %10s %10s %7s %9s %8s %14s\n", "mode", "median ms", "min ms", "fps", "vs no-DOF", "slices",

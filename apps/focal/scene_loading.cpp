@@ -3,11 +3,12 @@
 #include <filesystem>
 #include <fmt/format.h>
 
-#include <focal/backends/cpu/cpu_renderer.h>
 #include <focal/core/error.h>
 #include <focal/io/scene_file.h>
 #include <focal/io/volume_reader.h>
-#include <focal/volume/procedural.h>
+#include <focal/render/demo_scene.h>
+#include <focal/render/pick_focus.h>
+#include <focal/render/renderer.h>
 
 namespace focal::app {
 
@@ -36,14 +37,39 @@ std::string numbers_json(const std::string& option, const std::string& text, int
 
 bool is_scene_file(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
 
+std::string renderer_help() {
+  std::string help = "Renderer:";
+  for (const RendererInfo& r : renderer_infos()) help += fmt::format(" {} ({});", r.name, r.description);
+  help.back() = '.';
+  return help;
+}
+
+// The one renderer name --renderer and --backend give. Before renderers had one name,
+// --backend cpu|gl chose where --renderer slice|reference ran; both forms still work.
+std::string renderer_name(const SceneOptions& o, const std::string& scene_renderer) {
+  if (o.backend && *o.backend != "cpu" && *o.backend != "gl")
+    throw InputError("command line", "--backend", fmt::format("expected cpu or gl, got \"{}\"", *o.backend));
+  if (!o.renderer || *o.renderer == "slice") {
+    if (o.backend) return *o.backend;
+    return scene_renderer == "reference" ? "cpu" : scene_renderer;
+  }
+  check_renderer_name(*o.renderer, "command line", "--renderer");
+  if (o.backend && *o.backend != *o.renderer && !(*o.renderer == "reference" && *o.backend == "cpu"))
+    throw InputError("command line", "--backend",
+                     *o.renderer == "reference"
+                         ? "the reference renderer runs on the CPU only (give --renderer alone)"
+                         : fmt::format("conflicts with --renderer {} (give --renderer alone)", *o.renderer));
+  return *o.renderer;
+}
+
 } // namespace
 
 void add_scene_options(CLI::App& cmd, SceneOptions& o) {
   cmd.add_option("input", o.input, "Scene file (.json) or volume (NRRD, NIfTI, MetaImage, DICOM folder, raw)");
   cmd.add_flag("--demo", o.demo, "Use the built-in procedural demo scene");
   cmd.add_option("--set", o.sets, "Override any scene key: --set dof.R=0.6 (repeatable; value is JSON)");
-  cmd.add_option("--backend", o.backend, "cpu|gl");
-  cmd.add_option("--renderer", o.renderer, "slice|reference (thin-lens Monte Carlo ground truth)");
+  cmd.add_option("--renderer", o.renderer, renderer_help());
+  cmd.add_option("--backend", o.backend, "cpu|gl: the same as --renderer (older scripts)");
   cmd.add_flag("--dof", o.dof_on, "Enable depth of field");
   cmd.add_flag("--no-dof", o.dof_off, "Disable depth of field");
   cmd.add_option("--dof-mode", o.dof_mode, "paper|calibrated");
@@ -96,8 +122,7 @@ LoadedScene load_scene(const SceneOptions& o) {
   }
   std::vector<std::string> sets;
   const auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
-  if (o.backend) sets.push_back("render.backend=" + quoted(*o.backend));
-  if (o.renderer) sets.push_back("render.renderer=" + quoted(*o.renderer));
+  if (o.renderer || o.backend) sets.push_back("render.renderer=" + quoted(renderer_name(o, scene.render.renderer)));
   if (o.dof_on) sets.push_back("dof.enabled=true");
   if (o.dof_off) sets.push_back("dof.enabled=false");
   if (o.dof_mode) sets.push_back("dof.mode=" + quoted(*o.dof_mode));
@@ -134,7 +159,7 @@ LoadedScene load_scene(const SceneOptions& o) {
     if (x < 0 || y < 0 || x >= scene.render.width || y >= scene.render.height)
       throw InputError("command line", "--focus-pixel",
                        fmt::format("{},{} is outside the {}x{} image", x, y, scene.render.width, scene.render.height));
-    const auto hit = cpu::pick_focus(scene, out.volume, x, y);
+    const auto hit = pick_focus(scene, out.volume, x, y);
     if (!hit)
       throw InputError("command line", "--focus-pixel",
                        fmt::format("the ray of pixel {},{} never reaches opacity 0.5: nothing to focus on", x, y));

@@ -13,23 +13,30 @@ function(focal_module name)
   focal_set_warnings(${name})
 endfunction()
 
-# core maths, volume model, camera, renderer interface and shared render maths
-focal_module(focal_core DIRS core volume camera render DEPS glm::glm TBB::tbb fmt::fmt hwy::hwy)
+# The pipeline's stages as layers, each linking only the ones below it, so an upward include
+# fails to link: core (errors, threads, images, SIMD) ← volume (volume model, TFs, derived
+# grids) and camera ← render (the frame description, sample shading, slicing, the renderer
+# interface).
+focal_module(focal_core DIRS core DEPS glm::glm TBB::tbb fmt::fmt hwy::hwy)
+focal_module(focal_volume DIRS volume DEPS focal_core)
+focal_module(focal_camera DIRS camera DEPS focal_core)
+focal_module(focal_render DIRS render DEPS focal_volume focal_camera)
 # SIMD kernels are compiled for SSE4, AVX2 and AVX-512 (plus Highway's portable fallback);
 # SSSE3 and AVX3_DL would only lengthen the build (no float instructions they add are used)
 target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
 
 # readers and writers: volumes (ITK ImageIO), images (libpng, OpenEXR), scene files (JSON)
-focal_module(focal_io DIRS io DEPS focal_core ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR
+focal_module(focal_io DIRS io DEPS focal_render ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR
              nlohmann_json::nlohmann_json ZLIB::ZLIB BZip2::BZip2 gdcmDICT gdcmDSED)
 target_include_directories(focal_io PRIVATE ${ITK_INCLUDE_DIRS})
 
-# CPU slice renderer and the thin-lens reference
-focal_module(focal_cpu DIRS backends/cpu backends/reference DEPS focal_core)
+# the CPU slice renderer; the thin-lens reference
+focal_module(focal_cpu DIRS backends/cpu DEPS focal_render)
+focal_module(focal_reference DIRS backends/reference DEPS focal_render)
 
-set(backend_deps focal_cpu)
+set(backend_deps focal_cpu focal_reference)
 if(FOCAL_BUILD_GL)
-  focal_module(focal_gl DIRS backends/gl DEPS focal_core PkgConfig::EPOXY OpenGL::EGL)
+  focal_module(focal_gl DIRS backends/gl DEPS focal_render PkgConfig::EPOXY OpenGL::EGL)
   file(GLOB shaders CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.vert
        ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.frag)
   if(shaders)

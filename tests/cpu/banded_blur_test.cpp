@@ -38,9 +38,9 @@ TEST(BandedBlur, MatchesTwoWholeBufferPassesInPlace) {
     const int w = c % 4 == 3 ? uniform(rng, 200, 600) : uniform(rng, 1, 40), h = uniform(rng, 1, 90);
     const cpu::BlurTaps taps =
         cpu::make_blur_taps(std::uniform_real_distribution<double>(0.0, 14.0)(rng), uniform(rng, 2, 5));
-    cpu::Rect active{uniform(rng, 0, w - 1), uniform(rng, 0, h - 1), 0, 0};
+    PixelRect active{uniform(rng, 0, w - 1), uniform(rng, 0, h - 1), 0, 0};
     active.x1 = uniform(rng, active.x0 + 1, w), active.y1 = uniform(rng, active.y0 + 1, h);
-    const cpu::Rect rows{0, uniform(rng, 0, active.y0), w, uniform(rng, active.y1, h)};
+    const PixelRect rows{0, uniform(rng, 0, active.y0), w, uniform(rng, active.y1, h)};
     const int band_rows = uniform(rng, 1, 40);
     const Image original = random_image(w, h, rng);
     const cpu::Over over = c % 2 == 0 ? cpu::Over::sample_over_buffer : cpu::Over::buffer_over_sample;

@@ -5,10 +5,10 @@
 
 #include <focal/backends/cpu/cpu_renderer.h>
 #include <focal/core/parallel.h>
+#include <focal/render/demo_scene.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/metrics.h>
 #include <focal/render/post_process.h>
-#include <focal/volume/procedural.h>
 
 #include "support/image_asserts.h"
 #include "support/test_volumes.h"
@@ -57,8 +57,8 @@ double blur_variance(Dot& dot) {
   auto renderer = cpu::make_cpu_renderer();
   Scene sharp = dot.scene;
   sharp.dof.enabled = false;
-  const auto m0 = test::alpha_moments(renderer->render(sharp, dot.volume));
-  const auto m1 = test::alpha_moments(renderer->render(dot.scene, dot.volume));
+  const auto m0 = test::alpha_moments(renderer->render(sharp, dot.volume).image);
+  const auto m1 = test::alpha_moments(renderer->render(dot.scene, dot.volume).image);
   EXPECT_NEAR(m1.mass, m0.mass, 1e-3 * m0.mass) << "blur must conserve the dot's opacity";
   return 0.5 * ((m1.var_x - m0.var_x) + (m1.var_y - m0.var_y));
 }
@@ -72,11 +72,11 @@ TEST_P(DofModes, ZeroRateEqualsNoDof) {
   Scene scene = demo_scene_for(v, 96);
   auto renderer = cpu::make_cpu_renderer();
   scene.dof.enabled = false;
-  const Image sharp = finish_image(renderer->render(scene, v), scene.render);
+  const Image sharp = finish_image(renderer->render(scene, v).image, scene.render);
   scene.dof.enabled = true;
   scene.dof.mode = GetParam();
   scene.dof.rate = 0.0;
-  const Image zero = finish_image(renderer->render(scene, v), scene.render);
+  const Image zero = finish_image(renderer->render(scene, v).image, scene.render);
   EXPECT_PSNR_AT_LEAST(zero, sharp, 60.0);
 }
 
@@ -87,12 +87,12 @@ TEST_P(DofModes, OutputDoesNotDependOnThreadCount) {
   auto renderer = cpu::make_cpu_renderer();
   const test::ThreadCountGuard guard;
   set_thread_count(1);
-  const Image one = renderer->render(scene, v);
+  const Image one = renderer->render(scene, v).image;
   // 2 and 3: both sets on one thread each, then on two each (an odd count splits unevenly);
   // 0: all hardware threads
   for (const int threads : {2, 3, 0}) {
     set_thread_count(threads);
-    const Image many = renderer->render(scene, v);
+    const Image many = renderer->render(scene, v).image;
     ASSERT_EQ(one.pixels.size(), many.pixels.size());
     for (std::size_t i = 0; i < one.pixels.size(); ++i)
       ASSERT_EQ(one.pixels[i], many.pixels[i]) << thread_count() << " threads, pixel " << i;
@@ -111,11 +111,11 @@ TEST_P(DofModes, ForegroundBlurSpreadsOverInFocusBackground) {
                     {0.50, {1, 0, 0, 0}}, {0.90, {1, 0, 0, 0}}, {0.95, {1, 0, 0, 1}}};
   Scene scene = test::axis_scene(v, 70.0, 129, tf);
   auto renderer = cpu::make_cpu_renderer();
-  const Image sharp = renderer->render(scene, v);
+  const Image sharp = renderer->render(scene, v).image;
   scene.dof.enabled = true;
   scene.dof.mode = GetParam();
   scene.dof.rate = 0.1; // ρ ≈ 6.7 px at the plate
-  const Image blurred = renderer->render(scene, v);
+  const Image blurred = renderer->render(scene, v).image;
   // the plate's silhouette in the sharp image
   int edge = 64;
   while (edge < 128 && sharp.at(edge + 1, 64).r > 0.5f) ++edge;
@@ -165,15 +165,15 @@ TEST(CalibratedDof, HalvingSliceDistanceBarelyChangesTheDemo) {
   Scene scene = demo_scene_for(v, 96);
   scene.dof.mode = DofMode::calibrated;
   auto renderer = cpu::make_cpu_renderer();
-  const Image coarse = finish_image(renderer->render(scene, v), scene.render);
+  const Image coarse = finish_image(renderer->render(scene, v).image, scene.render);
   scene.render.slice_distance = 0.25;
-  const Image fine = finish_image(renderer->render(scene, v), scene.render);
+  const Image fine = finish_image(renderer->render(scene, v).image, scene.render);
   EXPECT_PSNR_AT_LEAST(fine, coarse, 35.0);
   scene.dof.mode = DofMode::paper;
   scene.render.slice_distance = 0.0;
-  const Image paper_coarse = finish_image(renderer->render(scene, v), scene.render);
+  const Image paper_coarse = finish_image(renderer->render(scene, v).image, scene.render);
   scene.render.slice_distance = 0.25;
-  const Image paper_fine = finish_image(renderer->render(scene, v), scene.render);
+  const Image paper_fine = finish_image(renderer->render(scene, v).image, scene.render);
   const double calibrated_db = psnr_db(fine, coarse), paper_db = psnr_db(paper_fine, paper_coarse);
   std::printf("Δ vs Δ/2 on the demo: calibrated %.2f dB, paper %.2f dB\n", calibrated_db, paper_db);
   EXPECT_GT(calibrated_db, paper_db + 5.0);
@@ -188,7 +188,7 @@ TEST(SliceRenderer, HalvingSliceDistanceWithoutDofBarelyChangesTheDemo) {
   auto renderer = cpu::make_cpu_renderer();
   const auto at = [&](double delta) {
     scene.render.slice_distance = delta;
-    return finish_image(renderer->render(scene, v), scene.render);
+    return finish_image(renderer->render(scene, v).image, scene.render);
   };
   const Image d1 = at(0.5), d2 = at(0.25), d4 = at(0.125);
   EXPECT_PSNR_AT_LEAST(d2, d1, 33.0);

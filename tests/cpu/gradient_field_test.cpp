@@ -2,8 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/cpu/cpu_renderer.h>
-#include <focal/backends/cpu/volume_sampler.h>
-#include <focal/volume/procedural.h>
+#include <focal/render/demo_scene.h>
+#include <focal/volume/gradient_field.h>
+#include <focal/volume/volume_sampler.h>
 
 #include "support/test_volumes.h"
 
@@ -12,8 +13,8 @@ namespace focal {
 TEST(GradientField, MatchesOnTheFlyGradientsAtVoxelCentresWithinHalfAStep) {
   const Volume v = test::make_volume({9, 7, 5}, {0.5, 1.0, 2.0},
                                      [](int i, int j, int k) { return static_cast<float>(i * i + 3 * j - k * j); });
-  const cpu::GradientField field(v);
-  const cpu::VolumeSampler sampler(v);
+  const GradientField field(v);
+  const VolumeSampler sampler(v);
   for (int k = 0; k < 5; ++k)
     for (int j = 0; j < 7; ++j)
       for (int i = 0; i < 9; ++i) {
@@ -23,7 +24,7 @@ TEST(GradientField, MatchesOnTheFlyGradientsAtVoxelCentresWithinHalfAStep) {
           ASSERT_NEAR(a[c], b[c], 0.5f * field.step()[c] + 1e-4f * (1.0f + std::abs(b[c]))) << i << j << k;
       }
   // float data: 10-bit levels over the largest component (x: (8² − 6²) / (2·0.5) = 28)
-  EXPECT_NEAR(field.step().x, 28.0f / cpu::GradientField::k_max_level, 1e-6f);
+  EXPECT_NEAR(field.step().x, 28.0f / GradientField::k_max_level, 1e-6f);
   // interior: the analytic derivative of i² in index units, divided by spacing 0.5
   EXPECT_NEAR(field.gradient({4, 3, 2}).x, 2.0f * 4.0f / 0.5f, 0.5f * field.step().x);
 }
@@ -35,8 +36,8 @@ TEST(GradientField, EightBitDifferencesAreExact) {
   for (std::size_t i = 0; i < v.voxels.size(); ++i) p[i] = static_cast<std::uint8_t>((i * 97 + (i >> 3) * 31) & 0xFF);
   v.voxels.set_mapping(2.0f, -100.0f); // a rescale: still one level per stored unit
   v.update_range();
-  const cpu::GradientField field(v);
-  const cpu::VolumeSampler sampler(v);
+  const GradientField field(v);
+  const VolumeSampler sampler(v);
   for (int k = 0; k < 5; ++k)
     for (int j = 0; j < 6; ++j)
       for (int i = 0; i < 11; ++i) {
@@ -52,9 +53,9 @@ TEST(GradientField, PrecomputedAndOnTheFlyRenderTheSameImage) {
   scene.render.width = scene.render.height = 48;
   scene.dof.focus = v.geometry.world_center();
   auto renderer = cpu::make_cpu_renderer();
-  const Image fly = renderer->render(scene, v);
+  const Image fly = renderer->render(scene, v).image;
   scene.shading.gradients = GradientMode::precomputed;
-  const Image pre = renderer->render(scene, v);
+  const Image pre = renderer->render(scene, v).image;
   double max_diff = 0.0;
   for (std::size_t i = 0; i < fly.pixels.size(); ++i)
     for (int c = 0; c < 4; ++c)

@@ -1,10 +1,10 @@
 // Empty-space skipping must change no pixel.
 #include <gtest/gtest.h>
 
-#include <focal/backends/cpu/occupancy_grid.h>
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/core/rng.h>
-#include <focal/volume/procedural.h>
+#include <focal/render/demo_scene.h>
+#include <focal/volume/occupancy_grid.h>
 
 #include "support/test_volumes.h"
 
@@ -14,7 +14,7 @@ TEST(MinMaxGrid, CellsBoundEveryVoxelTheirSamplesRead) {
   const Volume v = test::make_volume({19, 17, 9}, glm::dvec3(1.0), [](int i, int j, int k) {
     return hash_to_unit(3, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j), static_cast<std::uint64_t>(k));
   });
-  const cpu::MinMaxGrid grid(v);
+  const MinMaxGrid grid(v);
   EXPECT_EQ(grid.cells(), glm::ivec3(3, 2, 1));
   for (int k = 0; k < 9; ++k)
     for (int j = 0; j < 17; ++j)
@@ -35,7 +35,7 @@ TEST(OccupancyGrid, CellIsEmptyOnlyWhereTheTfIsTransparent) {
   const Volume v = test::make_volume({17, 9, 9}, glm::dvec3(1.0), [](int i, int, int) { return i <= 8 ? 0.1f : 0.9f; });
   const TransferFunction tf = test::step_tf(0.5, 0.1, {1, 1, 1, 1});
   const TfLut lut = make_tf_lut(tf, 0.1, 0.9, 1.0);
-  const cpu::OccupancyGrid occupancy(cpu::MinMaxGrid(v), lut);
+  const OccupancyGrid occupancy(MinMaxGrid(v), lut);
   EXPECT_FALSE(occupancy.occupied({2.0f, 2.0f, 2.0f})); // cell 0 reads voxels 0..8, all 0.1
   EXPECT_FALSE(occupancy.occupied({7.9f, 2.0f, 2.0f}));
   EXPECT_TRUE(occupancy.occupied({8.0f, 2.0f, 2.0f})); // cell 1 reads voxels 8..16: 0.1 and 0.9
@@ -48,18 +48,19 @@ TEST(OccupancyGrid, SkippingChangesNoPixel) {
   Scene scene = make_demo_scene();
   scene.render.width = scene.render.height = 64;
   scene.dof.focus = v.geometry.world_center();
-  const cpu::MinMaxGrid minmax(v);
+  scene.dof.grid = 2;
+  const MinMaxGrid minmax(v);
   for (bool dof : {false, true}) {
     scene.dof.enabled = dof;
     const FrameSetup frame = prepare_frame(scene, v);
-    const cpu::OccupancyGrid occupancy(minmax, frame.lut);
+    const OccupancyGrid occupancy(minmax, frame.lut);
     EXPECT_LT(occupancy.occupied_fraction(), 0.9) << "the demo has empty space to skip";
-    const cpu::SampleShader plain(frame, scene.shading, v, nullptr, nullptr);
-    const cpu::SampleShader skipping(frame, scene.shading, v, nullptr, &occupancy);
+    const SampleShader plain(frame, v, nullptr, nullptr);
+    const SampleShader skipping(frame, v, nullptr, &occupancy);
     const Image a =
-        dof ? cpu::composite_dof(frame, 2, plain, v.geometry) : cpu::composite_no_dof(frame, plain, v.geometry);
+        dof ? cpu::composite_dof(frame, plain, v.geometry) : cpu::composite_no_dof(frame, plain, v.geometry);
     const Image b =
-        dof ? cpu::composite_dof(frame, 2, skipping, v.geometry) : cpu::composite_no_dof(frame, skipping, v.geometry);
+        dof ? cpu::composite_dof(frame, skipping, v.geometry) : cpu::composite_no_dof(frame, skipping, v.geometry);
     for (std::size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << "pixel " << i;
   }
 }

@@ -11,8 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include <focal/backends/cpu/cpu_renderer.h>
-#include <focal/backends/reference/reference_renderer.h>
+#include <focal/render/renderer.h>
 
 #include "support/random_scenes.h"
 
@@ -21,8 +20,8 @@ namespace focal {
 TEST(RandomRenderProperty, CpuAndReferenceOutputsAreFinitePremultipliedAndInRange) {
   constexpr int k_cases = 1000;
   std::mt19937_64 rng(20240601);
-  auto slice = cpu::make_cpu_renderer();
-  auto reference = reference::make_reference_renderer();
+  auto slice = make_renderer("cpu");
+  auto reference = make_renderer("reference");
   int failures = 0, dof_cases = 0, inside_cases = 0;
   for (int n = 0; n < k_cases && failures < 5; ++n) {
     const test::RandomCase c = test::random_case(rng);
@@ -31,13 +30,13 @@ TEST(RandomRenderProperty, CpuAndReferenceOutputsAreFinitePremultipliedAndInRang
     const bool use_reference = n % 5 == 0;
     Scene scene = c.scene;
     if (use_reference) {
-      scene.render.renderer = RendererKind::reference;
+      scene.render.renderer = "reference";
       scene.render.lens_samples = 3;
       scene.render.seed = static_cast<std::uint64_t>(n);
     }
     Image image;
     try {
-      image = (use_reference ? reference : slice)->render(scene, c.volume);
+      image = (use_reference ? reference : slice)->render(scene, c.volume).image;
     } catch (const std::exception& e) {
       ADD_FAILURE() << "case " << n << " threw: " << e.what() << "\n" << c.description;
       ++failures;

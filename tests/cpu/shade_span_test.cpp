@@ -12,9 +12,9 @@
 #include <fmt/format.h>
 
 #include <focal/backends/cpu/cpu_renderer.h>
-#include <focal/backends/cpu/occupancy_grid.h>
 #include <focal/backends/cpu/shade_span.h>
 #include <focal/core/simd.h>
+#include <focal/volume/occupancy_grid.h>
 
 #include "support/random_scenes.h"
 #include "support/test_volumes.h"
@@ -41,7 +41,7 @@ bool close(glm::vec4 a, glm::vec4 b) {
 struct BothPaths {
   std::vector<glm::vec4> simd, scalar;
 };
-BothPaths shade_both(const cpu::SampleShader& shader, const cpu::RowWalk& walk, int count, float seg) {
+BothPaths shade_both(const SampleShader& shader, const cpu::RowWalk& walk, int count, float seg) {
   const std::vector<float> segments(static_cast<std::size_t>(count), seg);
   BothPaths out{std::vector<glm::vec4>(segments.size()), std::vector<glm::vec4>(segments.size())};
   set_simd_enabled(true);
@@ -98,13 +98,12 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
     rc.scene.render.height = 5;
     rc.scene.dof.enabled = false;
     const FrameSetup frame = prepare_frame(rc.scene, rc.volume);
-    const cpu::GradientField field(rc.volume);
-    const cpu::MinMaxGrid minmax(rc.volume);
-    const cpu::OccupancyGrid occupancy(minmax, frame.lut);
+    const GradientField field(rc.volume);
+    const MinMaxGrid minmax(rc.volume);
+    const OccupancyGrid occupancy(minmax, frame.lut);
     const bool precomputed = rc.scene.shading.gradients == GradientMode::precomputed;
     const bool skipping = c % 2 == 0;
-    const cpu::SampleShader shader(frame, rc.scene.shading, rc.volume, precomputed ? &field : nullptr,
-                                   skipping ? &occupancy : nullptr);
+    const SampleShader shader(frame, rc.volume, precomputed ? &field : nullptr, skipping ? &occupancy : nullptr);
     const View& view = frame.view;
     const int width = view.width;
     std::vector<float> seg(static_cast<std::size_t>(width));
@@ -177,7 +176,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowBorders) {
       scene.shading.model = ShadingModel::phong;
       scene.shading.gradients = GradientMode::on_the_fly;
       const FrameSetup frame = prepare_frame(scene, volume);
-      const cpu::SampleShader shader(frame, scene.shading, volume, nullptr, nullptr);
+      const SampleShader shader(frame, volume, nullptr, nullptr);
       const float last = static_cast<float>(nx - 1);
       for (const float ux : {0.0f, std::max(last - 1.0f, 0.0f), std::nextafter(last, 0.0f), last, 0.5f * last}) {
         cpu::RowWalk walk;
@@ -220,7 +219,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowsAlongTheXAxis) {
     scene.shading.model = ShadingModel::phong;
     scene.shading.gradients = GradientMode::on_the_fly;
     const FrameSetup frame = prepare_frame(scene, volume);
-    const cpu::SampleShader shader(frame, scene.shading, volume, nullptr, nullptr);
+    const SampleShader shader(frame, volume, nullptr, nullptr);
     const float step = std::array{0.3f, 0.7f, 0.93f, 1.0f}[(c / 4) % 4] * (c % 8 < 4 ? 1.0f : -1.0f);
     const float drift = (c / 16) % 3 == 0 ? 0.004f : 0.0f; // across rows every ~250 pixels
     const float y = std::array{0.0f, 4.0f, 2.0f, 1.5f}[(c / 2) % 4], z = std::array{0.0f, 3.0f, 1.2f}[c % 3];
@@ -265,7 +264,7 @@ TEST(ShadeSpan, SimdMatchesScalarAtTheTfVisibleRangeEdges) {
     const double lo = -0.2 + 0.7 * unit(rng), hi = lo + 0.05 + unit(rng);
     FrameSetup frame = prepare_frame(scene, volume);
     frame.lut = make_tf_lut(tf, lo, hi, 1.0, bins);
-    const cpu::SampleShader shader(frame, scene.shading, volume, nullptr, nullptr);
+    const SampleShader shader(frame, volume, nullptr, nullptr);
     cpu::RowWalk walk;
     walk.u0 = {static_cast<float>(0.05 * unit(rng)), 1.0f, 1.0f};
     walk.du = {0.037f, 0.0f, 0.0f}; // 27 samples per voxel: every bin edge of a 1024-bin LUT gets a few
@@ -299,7 +298,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnAnInfiniteValueScale) {
   FrameSetup frame = prepare_frame(scene, volume);
   frame.lut = make_tf_lut(tf, 0.0, 1e-37, 1.0, 1024);
   ASSERT_TRUE(std::isinf(frame.lut.value_scale));
-  const cpu::SampleShader shader(frame, scene.shading, volume, nullptr, nullptr);
+  const SampleShader shader(frame, volume, nullptr, nullptr);
   cpu::RowWalk walk;
   walk.u0 = {0.0f, 1.0f, 1.0f}, walk.du = {1.0f, 0.0f, 0.0f}; // voxel centres: x = 0 and 2 hold value_min
   walk.dir0 = {0.0f, 0.0f, -1.0f};
@@ -316,9 +315,9 @@ TEST(ShadeSpan, SimdFramesMatchScalarFrames) {
     rc.scene.render.width = rc.scene.render.height = 23;
     auto renderer = cpu::make_cpu_renderer();
     set_simd_enabled(true);
-    const Image a = renderer->render(rc.scene, rc.volume);
+    const Image a = renderer->render(rc.scene, rc.volume).image;
     set_simd_enabled(false);
-    const Image b = renderer->render(rc.scene, rc.volume);
+    const Image b = renderer->render(rc.scene, rc.volume).image;
     for (std::size_t i = 0; i < a.pixels.size(); ++i)
       ASSERT_TRUE(close(a.pixels[i], b.pixels[i]) ||
                   glm::length(a.pixels[i] - b.pixels[i]) < 1e-4f) // compositing adds up rounding over slices

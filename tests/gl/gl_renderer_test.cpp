@@ -2,6 +2,7 @@
 // invariants of DESIGN §7, caching across frames.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 
 #include "gl_test_scenes.h"
 #include "gl_test_support.h"
+#include "support/blob_frames.h"
 
 namespace focal::test {
 namespace {
@@ -25,7 +27,7 @@ double slab_alpha(const Scene& scene, const Volume& volume, int x, int y, double
     const glm::dvec3 u = volume.geometry.world_to_index(f.view.to_world(z * dir));
     if (glm::all(glm::greaterThanEqual(u, glm::dvec3(0.0))) && glm::all(glm::lessThanEqual(u, hi))) ++inside;
   }
-  const double exponent = f.plan.delta * glm::length(dir) / f.reference_length;
+  const double exponent = f.plan.delta * glm::length(dir) / f.shading.reference_length;
   return 1.0 - std::pow(1.0 - alpha_tf, inside * exponent);
 }
 
@@ -46,7 +48,7 @@ TEST_F(GlRendererTest, HomogeneousSlabMatchesAnalyticTransmittance) {
     scene.render.slice_distance = 0.3; // no slice on a face of the box: the count is exact
     scene.dof.enabled = dof;
     scene.dof.rate = 0.01; // uniform interior: blur must not change it
-    const Image image = renderer->render(scene, slab);
+    const Image image = renderer->render(scene, slab).image;
     const double expected = slab_alpha(scene, slab, 32, 32, rgba.a);
     const glm::vec4 p = image.at(32, 32);
     EXPECT_NEAR(p.a, expected, 2e-4) << (dof ? "dof" : "no dof");
@@ -61,7 +63,7 @@ TEST_F(GlRendererTest, ImageIsTopRowFirst) {
   // opaque only in the upper half of the box (world +z is up in the anterior view)
   const Volume top = procedural_volume(24, [](int, int, int k) { return k >= 12 ? 1.0f : 0.0f; });
   const Scene scene = analytic_scene({1.0f, 1.0f, 1.0f, 1.0f}, 48);
-  const Image image = renderer->render(scene, top);
+  const Image image = renderer->render(scene, top).image;
   EXPECT_GT(image.at(24, 16).a, 0.9f);
   EXPECT_LT(image.at(24, 31).a, 0.1f);
 }
@@ -69,13 +71,13 @@ TEST_F(GlRendererTest, ImageIsTopRowFirst) {
 TEST_F(GlRendererTest, ZeroRateEqualsNoDof) {
   TestCase c = demo_case(48, 96);
   c.scene.dof.enabled = false;
-  const Image reference = renderer->render(c.scene, *c.volume);
+  const Image reference = renderer->render(c.scene, *c.volume).image;
   for (DofMode mode : {DofMode::paper, DofMode::calibrated}) {
     Scene s = c.scene;
     s.dof.enabled = true;
     s.dof.mode = mode;
     s.dof.rate = 0.0;
-    const double psnr = finished_psnr(renderer->render(s, *c.volume), reference, s.render);
+    const double psnr = finished_psnr(renderer->render(s, *c.volume).image, reference, s.render);
     std::printf("R = 0 %s vs no DOF: %.1f dB\n", mode == DofMode::paper ? "paper" : "calibrated", psnr);
     EXPECT_GE(psnr, 60.0);
   }
@@ -84,9 +86,9 @@ TEST_F(GlRendererTest, ZeroRateEqualsNoDof) {
 TEST_F(GlRendererTest, PrecomputedGradientsMatchOnTheFly) {
   TestCase c = demo_case(48, 96);
   c.scene.dof.enabled = false;
-  const Image on_the_fly = renderer->render(c.scene, *c.volume);
+  const Image on_the_fly = renderer->render(c.scene, *c.volume).image;
   c.scene.shading.gradients = GradientMode::precomputed;
-  const Image precomputed = renderer->render(c.scene, *c.volume);
+  const Image precomputed = renderer->render(c.scene, *c.volume).image;
   float largest = 0.0f;
   for (std::size_t i = 0; i < precomputed.pixels.size(); ++i)
     for (int ch = 0; ch < 4; ++ch)
@@ -101,7 +103,7 @@ TEST_F(GlRendererTest, HalfFloatBuffersStayClose) {
   const TestCase c = demo_case(48, 96);
   auto half = gl::make_gl_renderer({.half_float_buffers = true});
   const double psnr =
-      finished_psnr(half->render(c.scene, *c.volume), renderer->render(c.scene, *c.volume), c.scene.render);
+      finished_psnr(half->render(c.scene, *c.volume).image, renderer->render(c.scene, *c.volume).image, c.scene.render);
   std::printf("RGBA16F vs RGBA32F buffers: %.1f dB\n", psnr);
   EXPECT_GE(psnr, 35.0);
 }
@@ -109,8 +111,8 @@ TEST_F(GlRendererTest, HalfFloatBuffersStayClose) {
 TEST_F(GlRendererTest, HardwareFilteringStaysClose) {
   const TestCase c = demo_case(48, 96);
   auto hardware = gl::make_gl_renderer({.hardware_filtering = true});
-  const double psnr =
-      finished_psnr(hardware->render(c.scene, *c.volume), renderer->render(c.scene, *c.volume), c.scene.render);
+  const double psnr = finished_psnr(hardware->render(c.scene, *c.volume).image,
+                                    renderer->render(c.scene, *c.volume).image, c.scene.render);
   std::printf("hardware vs exact bilinear taps: %.1f dB\n", psnr);
   EXPECT_GE(psnr, 35.0);
 }
@@ -120,17 +122,32 @@ TEST_F(GlRendererTest, ReusedAcrossFramesAndNoticesEditedVolumes) {
   Scene scene = analytic_scene({1.0f, 0.8f, 0.6f, 0.2f}, 40);
   scene.shading.model = ShadingModel::phong;
   scene.shading.gradients = GradientMode::precomputed;
-  const Image first = renderer->render(scene, volume);
-  const Image again = renderer->render(scene, volume);
+  const Image first = renderer->render(scene, volume).image;
+  const Image again = renderer->render(scene, volume).image;
   EXPECT_EQ(first.pixels, again.pixels);
   float* voxels = volume.voxels.data<float>();
   for (std::size_t i = 0; i < volume.voxels.size(); ++i)
     voxels[i] = 1.0f - voxels[i]; // edited in place: same pointer, new contents
-  const Image edited = renderer->render(scene, volume);
+  const Image edited = renderer->render(scene, volume).image;
   EXPECT_NE(first.pixels, edited.pixels);
   scene.transfer_function.tf1d.points.back().rgba.a = 0.6f; // new TF, same volume
-  const Image denser = renderer->render(scene, volume);
+  const Image denser = renderer->render(scene, volume).image;
   EXPECT_GT(denser.at(20, 20).a, edited.at(20, 20).a);
+}
+
+// The textures key on Volume::key(): a second frame written into the first one's buffer (same
+// address, same size) is uploaded, even where a sampled hash of the voxels would not change.
+TEST_F(GlRendererTest, ASecondFrameInTheFirstOnesBufferIsUploaded) {
+  Volume frame = blob_frame(k_blob_left);
+  const Scene scene = blob_scene(frame);
+  const Image first = renderer->render(scene, frame).image;
+  ASSERT_GT(alpha_in_columns(first, 0, 16), 10.0);
+  const std::byte* address = std::as_const(frame).voxels.bytes();
+  write_blob_frame(frame, k_blob_right);
+  ASSERT_EQ(std::as_const(frame).voxels.bytes(), address);
+  const Image second = renderer->render(scene, frame).image;
+  EXPECT_GT(alpha_in_columns(second, 16, 32), 10.0) << "rendered the first frame's texture";
+  EXPECT_LT(alpha_in_columns(second, 0, 16), 1e-3);
 }
 
 } // namespace

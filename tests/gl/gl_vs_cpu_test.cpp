@@ -46,8 +46,8 @@ TEST_P(GlVsCpu, MatchesTheCpuBackend) {
 
   static std::unique_ptr<Renderer> gl = gl::make_gl_renderer(); // reused: also exercises the caches
   static std::unique_ptr<Renderer> cpu = cpu::make_cpu_renderer();
-  const Image gpu_image = gl->render(c->scene, *c->volume);
-  const Image cpu_image = cpu->render(c->scene, *c->volume);
+  const Image gpu_image = gl->render(c->scene, *c->volume).image;
+  const Image cpu_image = cpu->render(c->scene, *c->volume).image;
   const ImageMetrics m =
       compare_images(finish_image(gpu_image, c->scene.render), finish_image(cpu_image, c->scene.render));
   std::printf("GL vs CPU, %s, %s: PSNR %.1f dB, SSIM %.5f\n", source.name,

@@ -25,7 +25,7 @@ TEST(RandomRenderProperty, GlOutputsAreFinitePremultipliedAndInRange) {
     two_d += c.scene.transfer_function.kind == TfKind::two_d;
     Image image;
     try {
-      image = gl->render(c.scene, c.volume);
+      image = gl->render(c.scene, c.volume).image;
     } catch (const std::exception& e) {
       ADD_FAILURE() << "case " << n << " threw: " << e.what() << "\n" << c.description;
       ++failures;

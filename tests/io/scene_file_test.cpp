@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/error.h>
-#include <focal/volume/procedural.h>
+#include <focal/render/demo_scene.h>
 
 #include "support/test_data.h"
 
@@ -44,7 +44,7 @@ TEST(SceneFile, ParsesEverySection) {
     "camera": {"eye": [0, -500, 0], "target": [1, 2, 3], "up": [0, 0, 1], "fov_y": 40},
     "dof": {"enabled": true, "mode": "calibrated", "focus": [4, 5, 6], "R": 0.08, "grid": 3},
     "render": {"width": 640, "height": 480, "slice_distance": 0.7, "background": [0.1, 0.2, 0.3, 0.5],
-               "backend": "gl", "renderer": "reference", "lens_samples": 256, "seed": 18446744073709551615,
+               "renderer": "reference", "lens_samples": 256, "seed": 18446744073709551615,
                "tonemap": "aces", "exposure": 1.5}})");
   EXPECT_EQ(s.volume.path, "/data/chest.nhdr");
   EXPECT_EQ(s.volume.frame, 2);
@@ -75,8 +75,7 @@ TEST(SceneFile, ParsesEverySection) {
   EXPECT_EQ(s.render.height, 480);
   EXPECT_EQ(s.render.slice_distance, 0.7);
   EXPECT_EQ(s.render.background, glm::vec4(0.1f, 0.2f, 0.3f, 0.5f));
-  EXPECT_EQ(s.render.backend, Backend::gl);
-  EXPECT_EQ(s.render.renderer, RendererKind::reference);
+  EXPECT_EQ(s.render.renderer, "reference");
   EXPECT_EQ(s.render.lens_samples, 256);
   EXPECT_EQ(s.render.seed, 18446744073709551615ull);
   EXPECT_EQ(s.render.tonemap, Tonemap::aces);
@@ -215,7 +214,11 @@ const BadScene k_bad_scenes[] = {
     {"BackgroundSize", R"({"render": {"background": [0, 0, 0, 1, 1]}})", "render.background",
      "expected an array of 3 or 4 numbers"},
     {"Backend", R"({"render": {"backend": "vulkan"}})", "render.backend", "expected one of cpu, gl"},
-    {"Renderer", R"({"render": {"renderer": "path"}})", "render.renderer", "expected one of slice, reference"},
+    {"Renderer", R"({"render": {"renderer": "path"}})", "render.renderer", "expected one of cpu, gl, reference"},
+    {"ReferenceOnGl", R"({"render": {"backend": "gl", "renderer": "reference"}})", "render.backend",
+     "the reference renderer runs on the CPU only"},
+    {"BackendConflicts", R"({"render": {"backend": "cpu", "renderer": "gl"}})", "render.backend",
+     "conflicts with render.renderer \"gl\""},
     {"LensSamples", R"({"render": {"lens_samples": 0}})", "render.lens_samples", "must be >= 1, got 0"},
     {"NegativeSeed", R"({"render": {"seed": -1}})", "render.seed", "must be >= 0, got -1"},
     {"Tonemap", R"({"render": {"tonemap": "filmic"}})", "render.tonemap", "expected one of none, reinhard, aces"},
@@ -224,6 +227,21 @@ const BadScene k_bad_scenes[] = {
 
 INSTANTIATE_TEST_SUITE_P(SceneFile, SceneFileValidation, ::testing::ValuesIn(k_bad_scenes),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// Scene files from before the renderer was one name: "backend" with "renderer": "slice" or
+// "reference".
+TEST(SceneFile, ReadsTheOlderBackendAndRendererPair) {
+  const auto renderer = [](const char* render) {
+    return parse_scene(json::parse(std::string(R"({"render": )") + render + "}"), "test").render.renderer;
+  };
+  EXPECT_EQ(renderer(R"({"backend": "gl", "renderer": "slice"})"), "gl");
+  EXPECT_EQ(renderer(R"({"backend": "cpu", "renderer": "slice"})"), "cpu");
+  EXPECT_EQ(renderer(R"({"backend": "gl"})"), "gl");
+  EXPECT_EQ(renderer(R"({"renderer": "slice"})"), "cpu");
+  EXPECT_EQ(renderer(R"({"backend": "cpu", "renderer": "reference"})"), "reference");
+  EXPECT_EQ(renderer(R"({"renderer": "gl"})"), "gl");
+  EXPECT_EQ(renderer(R"({})"), "cpu");
+}
 
 TEST(SceneFile, ReportsMalformedJsonWithLineAndColumn) {
   const auto dir = test::temp_dir("scene_file");

@@ -3,15 +3,14 @@
 
 #include <gtest/gtest.h>
 
-#include <focal/backends/cpu/cpu_renderer.h>
-#include <focal/backends/reference/reference_renderer.h>
 #include <focal/core/error.h>
 #include <focal/core/parallel.h>
 #include <focal/io/scene_file.h>
 #include <focal/io/volume_reader.h>
+#include <focal/render/demo_scene.h>
 #include <focal/render/metrics.h>
 #include <focal/render/post_process.h>
-#include <focal/volume/procedural.h>
+#include <focal/render/renderer.h>
 
 #include "support/image_asserts.h"
 #include "support/test_data.h"
@@ -34,12 +33,12 @@ Scene demo_scene(int size) {
   return s;
 }
 
-Image finished(Renderer& r, const Scene& s, const Volume& v) { return finish_image(r.render(s, v), s.render); }
+Image finished(Renderer& r, const Scene& s, const Volume& v) { return finish_image(r.render(s, v).image, s.render); }
 
 // paper and calibrated against a converged reference; prints the figures
 void expect_calibrated_closer(const char* name, Scene scene, const Volume& volume, int lens_samples) {
-  auto cpu = cpu::make_cpu_renderer();
-  auto ref = reference::make_reference_renderer();
+  auto cpu = make_renderer("cpu");
+  auto ref = make_renderer("reference");
   scene.dof.enabled = true;
   scene.render.lens_samples = lens_samples;
   const Image truth = finished(*ref, scene, volume);
@@ -57,8 +56,8 @@ void expect_calibrated_closer(const char* name, Scene scene, const Volume& volum
 
 TEST(ReferenceRenderer, ZeroRateEqualsNoDof) {
   Scene scene = demo_scene(64);
-  auto cpu = cpu::make_cpu_renderer();
-  auto ref = reference::make_reference_renderer();
+  auto cpu = make_renderer("cpu");
+  auto ref = make_renderer("reference");
   scene.dof.enabled = false;
   const Image sharp = finished(*cpu, scene, demo_volume());
   scene.dof.enabled = true;
@@ -69,7 +68,7 @@ TEST(ReferenceRenderer, ZeroRateEqualsNoDof) {
 TEST(ReferenceRenderer, ErrorFallsAsLensSamplesGrow) {
   Scene scene = demo_scene(48);
   scene.dof.enabled = true;
-  auto ref = reference::make_reference_renderer();
+  auto ref = make_renderer("reference");
   scene.render.lens_samples = 256;
   const Image truth = finished(*ref, scene, demo_volume());
   double previous = 0.0;
@@ -87,12 +86,12 @@ TEST(ReferenceRenderer, OutputDoesNotDependOnThreadCount) {
   Scene scene = demo_scene(32);
   scene.dof.enabled = true;
   scene.render.lens_samples = 9;
-  auto ref = reference::make_reference_renderer();
+  auto ref = make_renderer("reference");
   const test::ThreadCountGuard guard;
   set_thread_count(1);
-  const Image one = ref->render(scene, demo_volume());
+  const Image one = ref->render(scene, demo_volume()).image;
   set_thread_count(0);
-  const Image all = ref->render(scene, demo_volume());
+  const Image all = ref->render(scene, demo_volume()).image;
   for (std::size_t i = 0; i < one.pixels.size(); ++i) ASSERT_EQ(one.pixels[i], all.pixels[i]) << "pixel " << i;
 }
 
@@ -100,7 +99,7 @@ TEST(ReferenceRenderer, RejectsZeroLensSamples) {
   Scene scene = demo_scene(8);
   scene.dof.enabled = true;
   scene.render.lens_samples = 0;
-  EXPECT_THROW(reference::make_reference_renderer()->render(scene, demo_volume()), InputError);
+  EXPECT_THROW(make_renderer("reference")->render(scene, demo_volume()).image, InputError);
 }
 
 TEST(ReferenceQuality, CalibratedIsCloserThanPaperOnTheDemo) {

@@ -68,8 +68,8 @@ TEST(SliceFootprint, AxisAlignedSliceIsTheProjectedSquare) {
   int x0, x1;
   ASSERT_TRUE(fp.row_span(32.5, 0.0, 64, x0, x1));
   for (int x = 0; x < 64; ++x) EXPECT_EQ(x >= x0 && x < x1, fp.contains(x + 0.5, 32.5, 0.0)) << x;
-  int bx0, by0, bx1, by1;
-  fp.bounds(3.0, 64, 64, bx0, by0, bx1, by1);
+  const PixelRect b = fp.bounds(3.0, 64, 64);
+  const int bx0 = b.x0, by0 = b.y0, bx1 = b.x1, by1 = b.y1;
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x)
       if (fp.contains(x + 0.5, y + 0.5, 3.0)) ASSERT_TRUE(x >= bx0 && x < bx1 && y >= by0 && y < by1);

@@ -1,13 +1,13 @@
-// Click to focus in the viewer (issue 5 item 3): the clicked pixel's cpu::pick_focus point
+// Click to focus in the viewer (issue 5 item 3): the clicked pixel's pick_focus point
 // becomes the focus, and the focus keeps its world point when the camera moves (paper §4).
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
-#include <focal/backends/cpu/cpu_renderer.h>
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
 #include <focal/render/metrics.h>
+#include <focal/render/pick_focus.h>
 #include <focal/volume/procedural.h>
 
 #include "support/test_data.h"
@@ -38,7 +38,7 @@ TEST(ViewerFocus, ClickMovesTheFocusToPickFocusOfThatPixel) {
   const Scene before = load_scene_file((dir / "before.json").string());
   const Scene after = load_scene_file((dir / "after.json").string());
   const Volume volume = make_demo_volume();
-  const auto expected = cpu::pick_focus(before, volume, 66, 57);
+  const auto expected = pick_focus(before, volume, 66, 57);
   ASSERT_TRUE(expected.has_value());
   ASSERT_TRUE(after.dof.focus.has_value());
   EXPECT_LT(glm::length(*after.dof.focus - *expected), 1e-9);
@@ -55,7 +55,7 @@ TEST(ViewerFocus, ExpectFocusDepthChecksTheViewDepth) {
     return load_scene_file((dir / "s.json").string());
   }();
   const Volume volume = make_demo_volume();
-  const auto hit = cpu::pick_focus(probe, volume, 62, 40);
+  const auto hit = pick_focus(probe, volume, 62, 40);
   ASSERT_TRUE(hit.has_value());
   const double z = View::make(probe.camera, probe.render.width, probe.render.height).depth(*hit);
   const auto ok = test::write_script(dir, "click 62 40\nexpect-focus-depth " + std::to_string(z) + " 0.01\n");

@@ -67,7 +67,7 @@ TEST(ViewerImage, GlBackendOnTheWindowContextMatchesTheCpu) {
   const auto script = test::write_script(dir, "backend gl\nscreenshot " + path(dir / "gl.png") +
                                                   "\nbackend cpu\nscreenshot " + path(dir / "cpu.png") + "\n");
   const auto run = run_viewer_script(k_demo, script);
-  if (run.exit_code != 0 && run.output.find("viewer:backend") != std::string::npos)
+  if (run.exit_code != 0 && run.output.find("viewer:renderer") != std::string::npos)
     GTEST_SKIP() << "no GL 3.3 core on this X server: " << run.output;
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_GE(psnr_db(read_image(path(dir / "gl.png")), read_image(path(dir / "cpu.png"))), 40.0); // DESIGN §7

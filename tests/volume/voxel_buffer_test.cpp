@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <initializer_list>
 #include <limits>
+#include <utility>
 
 #include <focal/volume/volume.h>
 
@@ -51,6 +54,57 @@ TEST(VoxelBuffer, RangeIsInDataUnitsAndIgnoresNonFinite) {
   vol.update_range();
   EXPECT_DOUBLE_EQ(vol.range.min, -3.0);
   EXPECT_DOUBLE_EQ(vol.range.max, 1.0);
+}
+
+} // namespace focal
+
+namespace focal {
+
+// VoxelBuffer::id identifies the contents for caches: new wherever the voxels can change.
+TEST(VoxelBufferId, IsNewOnEveryMutableAccessAndCopyAndMovesWithTheVoxels) {
+  VoxelBuffer a(VoxelType::uint8, 8);
+  const VoxelBuffer b(VoxelType::uint8, 8);
+  EXPECT_NE(a.id(), b.id()) << "two buffers, even of the same size and contents";
+
+  std::uint64_t id = a.id();
+  (void)std::as_const(a).bytes();
+  (void)std::as_const(a).value(3);
+  (void)std::as_const(a).data<std::uint8_t>();
+  EXPECT_EQ(a.id(), id) << "reading leaves it";
+  for (const auto& write : std::initializer_list<std::function<void(VoxelBuffer&)>>{
+           [](VoxelBuffer& v) { v.bytes()[0] = std::byte{1}; },
+           [](VoxelBuffer& v) { v.data<std::uint8_t>()[1] = 2; },
+           [](VoxelBuffer& v) { v.set_mapping(2.0f, 1.0f); },
+       }) {
+    write(a);
+    EXPECT_NE(a.id(), id) << "a mutable access may change the voxels";
+    id = a.id();
+  }
+
+  const VoxelBuffer copy = a;
+  EXPECT_NE(copy.id(), a.id()) << "a copy can be edited apart from its original";
+  VoxelBuffer assigned;
+  assigned = a;
+  EXPECT_NE(assigned.id(), a.id());
+
+  const std::uint64_t moved_id = a.id();
+  VoxelBuffer moved = std::move(a);
+  EXPECT_EQ(moved.id(), moved_id) << "moving keeps the same voxels";
+  EXPECT_NE(a.id(), moved_id); // NOLINT(bugprone-use-after-move): the moved-from buffer is another one
+  VoxelBuffer target;
+  target = std::move(moved);
+  EXPECT_EQ(target.id(), moved_id);
+}
+
+TEST(VoxelBufferId, VolumeKeyFollowsTheVoxelsAndTheGeometry) {
+  Volume v;
+  v.geometry.dims = {2, 2, 2};
+  v.voxels = VoxelBuffer(VoxelType::float32, 8);
+  const VolumeKey key = v.key();
+  EXPECT_EQ(v.key(), key);
+  EXPECT_EQ(key.voxels, v.id());
+  v.geometry.spacing.x = 2.0;
+  EXPECT_NE(v.key(), key) << "gradients depend on the spacing";
 }
 
 } // namespace focal

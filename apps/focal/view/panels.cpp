@@ -65,16 +65,19 @@ void Viewer::draw_view_panel() {
     ImGui::TextDisabled("%s %dx%dx%d [%.4g, %.4g]", m_volume->format.c_str(), d.x, d.y, d.z, m_volume->range.min,
                         m_volume->range.max);
   }
-  int backend = m_use_gl ? 1 : 0;
-  if (ImGui::RadioButton("CPU", &backend, 0)) set_backend(Backend::cpu);
-  ImGui::SameLine();
-  if (ImGui::RadioButton("GL", &backend, 1)) {
-    try {
-      set_backend(Backend::gl);
-    } catch (const std::exception& e) {
-      m_message = e.what();
-      m_message_until = m_now + 8.0;
+  for (const RendererInfo& info : renderer_infos()) {
+    if (info.name != renderer_infos().front().name) ImGui::SameLine();
+    const std::string name(info.name);
+    if (ImGui::RadioButton(name.c_str(), m_scene.render.renderer == name)) {
+      try {
+        set_renderer(name);
+      } catch (const std::exception& e) {
+        m_message = e.what();
+        m_message_until = m_now + 8.0;
+      }
     }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%.*s", static_cast<int>(info.description.size()), info.description.data());
   }
   ImGui::SameLine();
   ImGui::Checkbox("autofocus (F)", &m_autofocus);
@@ -140,8 +143,7 @@ void Viewer::draw_render_panel() {
   ImGui::ColorEdit3("background", &r.background.r, ImGuiColorEditFlags_Float);
   enum_combo("tone map", r.tonemap);
   ImGui::SliderFloat("exposure", &r.exposure, 0.05f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-  enum_combo("renderer", r.renderer);
-  if (r.renderer == RendererKind::reference) ImGui::SliderInt("lens samples", &r.lens_samples, 1, 1024);
+  if (r.renderer == "reference") ImGui::SliderInt("lens samples", &r.lens_samples, 1, 1024);
 }
 
 void Viewer::draw_series_panel() {

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <exception>
+#include <map>
+#include <string>
 
 #include <focal/render/post_process.h>
 #ifdef FOCAL_HAS_GL
@@ -16,7 +18,7 @@ RenderOutput run_job(Renderer& renderer, const RenderJob& job) {
   out.backend = std::string(renderer.name());
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    out.finished = finish_image(renderer.render(job.scene, *job.volume), job.scene.render);
+    out.finished = finish_image(renderer.render(job.scene, *job.volume).image, job.scene.render);
   } catch (const std::exception& e) {
     out.error = e.what();
   }
@@ -36,8 +38,9 @@ RenderService::~RenderService() {
 }
 
 void RenderService::worker_loop() {
-  // renderers live on this thread: the CPU renderer caches its gradient field across frames
-  std::unique_ptr<Renderer> slice, reference;
+  // renderers live on this thread, one per name: the CPU renderer caches its gradient field
+  // and min/max grid across frames
+  std::map<std::string, std::unique_ptr<Renderer>, std::less<>> renderers;
   for (;;) {
     RenderJob job;
     {
@@ -50,8 +53,10 @@ void RenderService::worker_loop() {
     }
     RenderOutput out;
     try {
-      auto& renderer = job.scene.render.renderer == RendererKind::reference ? reference : slice;
-      if (!renderer) renderer = make_renderer(Backend::cpu, job.scene.render.renderer);
+      // the GL renderer runs in the UI thread (submit); a job here runs on the CPU
+      const std::string& name = job.scene.render.renderer == "reference" ? job.scene.render.renderer : "cpu";
+      auto& renderer = renderers[name];
+      if (!renderer) renderer = make_renderer(name);
       out = run_job(*renderer, job);
     } catch (const std::exception& e) {
       out.id = job.id;
@@ -73,7 +78,7 @@ std::optional<std::string> RenderService::ensure_gl() {
     }
   }
 #else
-  m_gl_error = "this build of focal has no GL backend (use the CPU backend)";
+  m_gl_error = "this build of focal has no GL renderer (use the CPU)";
 #endif
   return m_gl_error;
 }
@@ -88,7 +93,7 @@ RenderOutput RenderService::render_on_gl(const RenderJob& job) {
 
 void RenderService::submit(RenderJob job) {
   // the thin-lens reference runs on the CPU only
-  if (job.use_gl && job.scene.render.renderer == RendererKind::slice) {
+  if (job.use_gl && job.scene.render.renderer != "reference") {
     RenderOutput out = render_on_gl(job);
     std::lock_guard lock(m_mutex);
     m_queued.reset(); // an older CPU job is superseded

@@ -61,11 +61,9 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
                                              s.number(0), s.number(1)));
   } else if (verb == "set")
     v.set(s.args[0], s.args[1]);
-  else if (verb == "backend") {
-    const auto backend = parse_enum<Backend>(s.args[0]);
-    if (!backend) throw InputError("script", fmt::format("expected cpu or gl, got \"{}\"", s.args[0]));
-    v.set_backend(*backend);
-  } else if (verb == "autofocus")
+  else if (verb == "renderer" || verb == "backend") // "backend cpu|gl": older scripts
+    v.set_renderer(s.args[0]);
+  else if (verb == "autofocus")
     v.set_autofocus(on_off(s));
   else if (verb == "frame")
     v.show_frame(static_cast<int>(s.number(0)));

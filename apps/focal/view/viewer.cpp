@@ -13,10 +13,10 @@
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 
-#include <focal/backends/cpu/cpu_renderer.h>
 #include <focal/core/error.h>
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
+#include <focal/render/pick_focus.h>
 
 namespace focal::view {
 
@@ -52,13 +52,13 @@ void Viewer::install(OpenedScene opened) {
         glm::ivec2(std::min(m_scene.render.width + (show_panels ? static_cast<int>(k_panel_width) : 0), 1800),
                    std::min(std::max(m_scene.render.height, show_panels ? 760 : 1), 1100));
   m_window_sized = true;
-  if (m_scene.render.backend == Backend::gl) {
+  if (m_scene.render.renderer == "gl") {
     try {
-      set_backend(Backend::gl);
+      set_renderer("gl");
     } catch (const InputError& e) {
       m_use_gl = false;
-      m_scene.render.backend = Backend::cpu;
-      m_message = fmt::format("GL backend unavailable, using the CPU: {}", e.message());
+      m_scene.render.renderer = "cpu";
+      m_message = fmt::format("GL renderer unavailable, using the CPU: {}", e.message());
       m_message_until = m_now + 8.0;
     }
   }
@@ -128,7 +128,7 @@ void Viewer::standard_view(NamedView view) {
 
 bool Viewer::click_focus(glm::dvec2 px) {
   if (!m_volume) return false;
-  const auto hit = cpu::pick_focus(m_scene, *m_volume, px.x, px.y);
+  const auto hit = pick_focus(m_scene, *m_volume, px.x, px.y);
   const glm::dvec3 from = m_focus_animation.value(m_now).value_or(resolve_focus(m_scene, *m_volume));
   m_marker.shown_at = m_now;
   m_marker.hit = hit.has_value();
@@ -155,10 +155,10 @@ void Viewer::set(const std::string& key, const std::string& value) {
     if (!m_scene.dof.focus) m_scene.dof.focus = resolve_focus(m_scene, *m_volume);
   }
   if (key.rfind("dof.focus", 0) == 0) m_focus_animation.cancel();
-  if (m_scene.render.backend != before.render.backend) {
-    const Backend wanted = m_scene.render.backend;
-    m_scene.render.backend = before.render.backend;
-    set_backend(wanted);
+  if (m_scene.render.renderer != before.render.renderer) {
+    const std::string wanted = m_scene.render.renderer;
+    m_scene.render.renderer = before.render.renderer;
+    set_renderer(wanted);
   }
   const VolumeSource &a = before.volume, &b = m_scene.volume;
   if (a.path != b.path || a.demo != b.demo) {
@@ -169,12 +169,13 @@ void Viewer::set(const std::string& key, const std::string& value) {
   }
 }
 
-void Viewer::set_backend(Backend backend) {
-  if (backend == Backend::gl) {
-    if (const auto error = m_renders.ensure_gl()) throw InputError("viewer", "backend", *error);
+void Viewer::set_renderer(const std::string& name) {
+  check_renderer_name(name, "viewer", "renderer");
+  if (name == "gl") {
+    if (const auto error = m_renders.ensure_gl()) throw InputError("viewer", "renderer", *error);
   }
-  m_use_gl = backend == Backend::gl;
-  m_scene.render.backend = backend;
+  m_use_gl = name == "gl";
+  m_scene.render.renderer = name;
 }
 
 void Viewer::open(const std::string& path) {

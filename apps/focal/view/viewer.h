@@ -45,13 +45,14 @@ public:
   void zoom(double factor);
   void reset_camera();
   void standard_view(NamedView view);
-  /// Click to focus at a pixel of the full-size image: cpu::pick_focus, animated. Returns
+  /// Click to focus at a pixel of the full-size image: pick_focus, animated. Returns
   /// false when the ray never reaches opacity 0.5 (the focus stays).
   bool click_focus(glm::dvec2 image_pixel);
   /// `set KEY VALUE`: apply_override on the scene (InputError on a bad key or value).
   void set(const std::string& key, const std::string& value);
-  /// Switches backend; InputError saying why when GL cannot run on this window.
-  void set_backend(Backend backend);
+  /// Switches the renderer by name ("cpu", "gl", "reference"); InputError saying why when
+  /// GL cannot run on this window.
+  void set_renderer(const std::string& name);
   void set_autofocus(bool on) { m_autofocus = on; }
   void open(const std::string& path);
   void show_frame(int frame);

@@ -9,22 +9,15 @@
 
 namespace focal {
 
-std::unique_ptr<Renderer> make_renderer(Backend backend, RendererKind kind) {
-  if (kind == RendererKind::reference) {
-    if (backend != Backend::cpu)
-      throw InputError("render", "backend", "the reference renderer runs on the CPU only (use --backend cpu)");
-    return reference::make_reference_renderer();
-  }
-  switch (backend) {
-  case Backend::cpu: return cpu::make_cpu_renderer();
-  case Backend::gl:
+std::unique_ptr<Renderer> make_renderer(std::string_view name) {
+  check_renderer_name(name, "render", "render.renderer");
+  if (name == "cpu") return cpu::make_cpu_renderer();
+  if (name == "reference") return reference::make_reference_renderer();
 #ifdef FOCAL_HAS_GL
-    return gl::make_gl_renderer();
+  return gl::make_gl_renderer();
 #else
-    throw InputError("render", "backend", "this build of focal has no GL backend (use --backend cpu)");
+  throw InputError("render", "render.renderer", "this build of focal has no GL renderer (use --renderer cpu)");
 #endif
-  }
-  throw InputError("render", "backend", "unknown backend");
 }
 
 } // namespace focal

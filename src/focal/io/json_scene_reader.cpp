@@ -11,6 +11,7 @@
 #include <focal/io/json_fields.h>
 #include <focal/io/json_scene_schema.h>
 #include <focal/io/scene_file.h>
+#include <focal/render/renderer.h>
 
 namespace focal {
 
@@ -172,6 +173,25 @@ DofSettings parse_dof(const json& j, const JsonPath& at) {
   return d;
 }
 
+// render.renderer names the renderer (make_renderer). Files written before it was one name
+// said "backend": "cpu" | "gl" with "renderer": "slice" | "reference"; both still read.
+std::string parse_renderer_name(const JsonObject& obj, const std::string& fallback) {
+  std::string name = obj.get_string("renderer", "");
+  std::string backend;
+  if (obj.has("backend")) {
+    backend = obj.get_string("backend", "");
+    if (backend != "cpu" && backend != "gl")
+      obj.at("backend").fail("expected one of cpu, gl, got \"" + backend + "\" (or give render.renderer alone)");
+  }
+  if (name.empty() || name == "slice") return !backend.empty() ? backend : name.empty() ? fallback : "cpu";
+  check_renderer_name(name, obj.at("renderer").source, obj.at("renderer").path);
+  if (!backend.empty() && backend != name && !(name == "reference" && backend == "cpu"))
+    obj.at("backend").fail(name == "reference"
+                               ? "the reference renderer runs on the CPU only (give render.renderer alone)"
+                               : "conflicts with render.renderer \"" + name + "\" (give render.renderer alone)");
+  return name;
+}
+
 RenderSettings parse_render(const json& j, const JsonPath& at) {
   const JsonObject obj(j, at,
                        {"width", "height", "slice_distance", "background", "backend", "renderer", "lens_samples",
@@ -182,8 +202,7 @@ RenderSettings parse_render(const json& j, const JsonPath& at) {
   r.slice_distance = obj.get_double("slice_distance", r.slice_distance, NumberRange::at_least(0.0));
   r.background = obj.get("background", r.background,
                          [](const json& v, const JsonPath& a) { return detail::json_to_color(v, a, true); });
-  r.backend = obj.get_enum("backend", r.backend);
-  r.renderer = obj.get_enum("renderer", r.renderer);
+  r.renderer = parse_renderer_name(obj, r.renderer);
   r.lens_samples = obj.get_int("lens_samples", r.lens_samples, 1, k_int_max);
   r.seed = obj.get("seed", r.seed, detail::json_to_uint64);
   r.tonemap = obj.get_enum("tonemap", r.tonemap);

@@ -24,6 +24,22 @@ double gradient_magnitude_limit(const Volume& volume) {
 
 double pixel_dir_length(const View& view, double x, double y) { return glm::length(view.pixel_dir(x, y)); }
 
+namespace {
+SampleShading sample_shading(const Scene& scene, const Volume& volume, const TfLut& lut) {
+  SampleShading s;
+  s.settings = scene.shading;
+  s.phong = scene.shading.model == ShadingModel::phong;
+  s.tf_2d = lut.is_2d();
+  s.needs_gradient = s.phong || s.tf_2d;
+  s.precomputed_gradients = s.needs_gradient && scene.shading.gradients == GradientMode::precomputed;
+  s.reference_length = resolve_reference_length(scene, volume);
+  const double span = volume.range.max - volume.range.min;
+  s.min_gradient = k_min_gradient_fraction * (span > 0.0 ? span : 1.0) / volume.geometry.min_spacing();
+  s.gradient_to_world = glm::inverse(glm::transpose(volume.geometry.direction));
+  return s;
+}
+} // namespace
+
 FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   const auto& r = scene.render;
   require(r.width >= 1 && r.width <= k_max_image_size, "render.width",
@@ -79,12 +95,9 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
                                        "({:.0f} pixels) and is clamped to it",
                                        diagonal));
   }
-  f.needs_gradient = scene.shading.model == ShadingModel::phong || scene.transfer_function.kind == TfKind::two_d;
+  f.grid = dof.grid;
   f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
-  f.reference_length = resolve_reference_length(scene, volume);
-  const double span = volume.range.max - volume.range.min;
-  f.min_gradient = k_min_gradient_fraction * (span > 0.0 ? span : 1.0) / volume.geometry.min_spacing();
-  f.gradient_to_world = glm::inverse(glm::transpose(volume.geometry.direction));
+  f.shading = sample_shading(scene, volume, f.lut);
   return f;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// What every backend derives from (scene, volume) before drawing a frame: the view, the
-// slices, the rasterised TF, the per-slice filters. Computed once here so the CPU and GL
-// backends cannot disagree.
+// The one per-frame description: what every renderer derives from (scene, volume) before
+// drawing: the view, the slices, the rasterised TF, the per-slice filters, the shading
+// constants and the light. Plain data, computed once here, read by the CPU kernels, the
+// thin-lens reference and the GL uniform packer, so the backends cannot disagree.
 #include <string>
 #include <vector>
 
@@ -9,10 +10,27 @@
 
 #include <focal/render/circle_of_confusion.h>
 #include <focal/render/scene.h>
+#include <focal/render/shading.h>
 #include <focal/render/slicing.h>
 #include <focal/volume/transfer_function.h>
 
 namespace focal {
+
+/// How a sample is classified and shaded (docs/design.md §2). The light is a headlight: at
+/// the eye (or, in the reference, at the lens sample), two-sided Blinn-Phong with h = l.
+struct SampleShading {
+  ShadingSettings settings;           ///< model, k_a, k_d, k_s, shininess, gradient source
+  bool phong = false;                 ///< Blinn-Phong; otherwise emission-absorption
+  bool tf_2d = false;                 ///< the TF reads (value, |∇v|)
+  bool needs_gradient = false;        ///< phong or a 2D TF
+  bool precomputed_gradients = false; ///< needs_gradient and settings.gradients == precomputed
+  double reference_length = 1.0;      ///< ℓ_ref of the opacity correction, world units
+  /// |∇v| at or below this has no normal: shaded with k_a + k_d.
+  double min_gradient = 0.0;
+  /// Maps an index-space gradient in data units per world unit along each index axis
+  /// (central differences divided by spacing) to world space: inverse(transpose(D)).
+  glm::dmat3 gradient_to_world{1.0};
+};
 
 struct FrameSetup {
   View view;
@@ -20,14 +38,9 @@ struct FrameSetup {
   SlicePlan plan;        ///< z_k near → far, anchored on the focal plane
   SliceFilters filters;  ///< per-slice grid radius and footprint dilation (DOF only)
   TfLut lut;
-  double reference_length = 1.0; ///< ℓ_ref, world units
-  /// |∇v| at or below this has no normal: shaded with k_a + k_d (DESIGN §2).
-  double min_gradient = 0.0;
-  /// Maps an index-space gradient in data units per world unit along each index axis
-  /// (central differences divided by spacing) to world space: inverse(transpose(D)).
-  glm::dmat3 gradient_to_world{1.0};
-  bool dof = false;            ///< DOF compositing (front/back sets) instead of one front-to-back pass
-  bool needs_gradient = false; ///< phong or a 2D TF
+  SampleShading shading;
+  bool dof = false; ///< DOF compositing (front/back sets) instead of one front-to-back pass
+  int grid = 1;     ///< n of the n×n filter grid (DOF only)
   /// Parameters clamped rather than rejected ("dof.R: ... clamped"), for the caller to show.
   std::vector<std::string> warnings;
 };
@@ -39,7 +52,7 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume);
 /// gradient the data range allows, √3·(max − min)/(2·min spacing).
 double gradient_magnitude_limit(const Volume& volume);
 
-/// Segment length factor |dir_p| of pixel (x,y): ℓ_p = Δ·|dir_p| (DESIGN §3).
+/// Segment length factor |dir_p| of pixel (x,y): ℓ_p = Δ·|dir_p| (docs/design.md §3).
 double pixel_dir_length(const View& view, double x, double y);
 
 } // namespace focal

@@ -1,7 +1,8 @@
 #pragma once
-// Image and sampling settings of a render (DESIGN §3, §7).
+// Image and sampling settings of a render (docs/design.md §3, §7).
 #include <array>
 #include <cstdint>
+#include <string>
 #include <utility>
 
 #include <glm/vec4.hpp>
@@ -9,18 +10,6 @@
 #include <focal/core/enum_labels.h>
 
 namespace focal {
-
-enum class Backend { cpu, gl };
-template <> struct EnumLabels<Backend> {
-  static constexpr std::array<std::pair<Backend, std::string_view>, 2> table{
-      {{Backend::cpu, "cpu"}, {Backend::gl, "gl"}}};
-};
-
-enum class RendererKind { slice, reference };
-template <> struct EnumLabels<RendererKind> {
-  static constexpr std::array<std::pair<RendererKind, std::string_view>, 2> table{
-      {{RendererKind::slice, "slice"}, {RendererKind::reference, "reference"}}};
-};
 
 enum class Tonemap { none, reinhard, aces };
 template <> struct EnumLabels<Tonemap> {
@@ -34,16 +23,15 @@ struct RenderSettings {
   /// Distance between view-aligned slices, world units; 0: half the smallest spacing.
   double slice_distance = 0.0;
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f}; ///< straight RGBA
-  Backend backend = Backend::cpu;
-  RendererKind renderer = RendererKind::slice;
+  /// The renderer to draw with, by name (make_renderer: "cpu", "gl", "reference").
+  std::string renderer = "cpu";
   int lens_samples = 64;  ///< reference renderer: Monte Carlo lens samples per pixel
   std::uint64_t seed = 1; ///< reference renderer: fixed seed
   Tonemap tonemap = Tonemap::none;
   float exposure = 1.0f;
-  bool progress = false; ///< print a progress bar on stderr (long renders)
 };
 
-/// Limits that keep a render bounded (issue: robustness).
+/// Limits that keep a render bounded (docs/robustness.md).
 inline constexpr int k_max_image_size = 16384;
 inline constexpr int k_max_slices = 20000;
 inline constexpr int k_max_grid = 16;

@@ -1,26 +1,67 @@
 #pragma once
-// The one backend interface (CONVENTIONS "Layout"): CPU, GL and the reference sit behind it.
+// The one renderer interface (CONVENTIONS "Layout"): CPU, GL and the reference sit behind
+// it, each made by name through make_renderer.
 #include <memory>
+#include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include <focal/core/image.h>
+#include <focal/core/progress.h>
+#include <focal/render/frame_setup.h>
 #include <focal/render/scene.h>
 #include <focal/volume/volume.h>
 
 namespace focal {
 
+/// What a frame did, besides its image.
+struct FrameStats {
+  std::string renderer;              ///< the renderer's name
+  int slices = 0;                    ///< view-aligned slices of the frame's plan
+  std::vector<std::string> warnings; ///< parameters clamped rather than rejected, for the caller to show
+  double setup_ms = 0.0;             ///< validating the scene and preparing the frame
+  double draw_ms = 0.0;              ///< drawing it, up to the image in memory
+  double total_ms() const { return setup_ms + draw_ms; }
+};
+
+struct RenderResult {
+  /// Linear premultiplied RGBA, row 0 at the top, before the background and tone mapping
+  /// (finish_image).
+  Image image;
+  FrameStats stats;
+};
+
 class Renderer {
 public:
   virtual ~Renderer() = default;
-  /// Renders `scene` with `volume`: linear premultiplied RGBA, before the background and
-  /// tone mapping (see finish_image). Throws InputError for parameters it cannot honour.
-  virtual Image render(const Scene& scene, const Volume& volume) = 0;
-  /// "cpu", "gl", "reference".
+  /// Renders `scene` with `volume`. Throws InputError for parameters it cannot honour
+  /// (before any drawing) and ResourceLimitError for limits. `progress`, when given, hears
+  /// how much of the frame is drawn (core/progress.h); quick renderers report only the end.
+  RenderResult render(const Scene& scene, const Volume& volume, const ProgressCallback& progress = {});
+  /// The name make_renderer knows it by.
   virtual std::string_view name() const = 0;
+
+protected:
+  /// Draws the frame prepare_frame built from (scene, volume).
+  virtual Image draw(const FrameSetup& frame, const Scene& scene, const Volume& volume,
+                     const ProgressCallback& progress) = 0;
 };
 
-/// The explicit factory over the backends. Throws InputError when the backend is not
-/// available (e.g. no GL context can be made), saying why and what to use instead.
-std::unique_ptr<Renderer> make_renderer(Backend backend, RendererKind kind = RendererKind::slice);
+/// The renderers focal knows, in the order `--help` lists them.
+struct RendererInfo {
+  std::string_view name;
+  std::string_view description;
+};
+std::span<const RendererInfo> renderer_infos();
+/// "cpu, gl, reference": for messages.
+std::string renderer_name_list();
+/// Throws InputError at (`source`, `field`) unless `name` is one of renderer_infos().
+void check_renderer_name(std::string_view name, const std::string& source, const std::string& field);
+
+/// The one factory over the backends (backends/make_renderer.cpp). Throws InputError naming
+/// render.renderer when `name` is unknown or this build or machine cannot make it (no GL
+/// context, say), saying why and what to use instead.
+std::unique_ptr<Renderer> make_renderer(std::string_view name);
 
 } // namespace focal

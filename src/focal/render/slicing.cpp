@@ -45,11 +45,8 @@ bool SliceFootprint::contains(double px, double py, double dilation) const {
   return true;
 }
 
-void SliceFootprint::bounds(double dilation, int width, int height, int& x0, int& y0, int& x1, int& y1) const {
-  if (empty()) {
-    x0 = y0 = x1 = y1 = 0;
-    return;
-  }
+PixelRect SliceFootprint::bounds(double dilation, int width, int height) const {
+  if (empty()) return {};
   double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
   for (const auto& v : vertices) {
     lo_x = std::min(lo_x, v.x), lo_y = std::min(lo_y, v.y);
@@ -62,10 +59,8 @@ void SliceFootprint::bounds(double dilation, int width, int height, int& x0, int
   const auto clampi = [](double v, int lo, int hi) {
     return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi)));
   };
-  x0 = clampi(std::floor(lo_x - grow), 0, width);
-  y0 = clampi(std::floor(lo_y - grow), 0, height);
-  x1 = clampi(std::ceil(hi_x + grow), 0, width);
-  y1 = clampi(std::ceil(hi_y + grow), 0, height);
+  return {clampi(std::floor(lo_x - grow), 0, width), clampi(std::floor(lo_y - grow), 0, height),
+          clampi(std::ceil(hi_x + grow), 0, width), clampi(std::ceil(hi_y + grow), 0, height)};
 }
 
 bool SliceFootprint::row_span(double py, double dilation, int width, int& x0, int& x1) const {

@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include <focal/camera/camera.h>
+#include <focal/render/pixel_rect.h>
 #include <focal/volume/volume.h>
 
 namespace focal {
@@ -37,7 +38,7 @@ struct SliceFootprint {
   bool contains(double px, double py, double dilation) const;
   /// Pixel rectangle [x0,x1)×[y0,y1) covering the polygon dilated by `dilation`, clipped
   /// to the image.
-  void bounds(double dilation, int width, int height, int& x0, int& y0, int& x1, int& y1) const;
+  PixelRect bounds(double dilation, int width, int height) const;
   /// The pixels [x0, x1) of the row whose centres lie at `py` (= y + 0.5) that contains()
   /// accepts; false (and x0 = x1) when none.
   bool row_span(double py, double dilation, int width, int& x0, int& x1) const;

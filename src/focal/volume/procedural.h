@@ -1,6 +1,5 @@
 #pragma once
 // Procedural volumes with closed-form values (Open VKL style): the built-in demo.
-#include <focal/render/scene.h>
 #include <focal/volume/volume.h>
 
 namespace focal {
@@ -10,9 +9,5 @@ namespace focal {
 /// fine-checkered plate at the back, and a semi-transparent cloud (value ≈ 0.3) off-centre —
 /// objects at clearly different depths so depth of field shows.
 Volume make_demo_volume(int size = 160);
-
-/// The demo's scene: its TF (cloud semi-transparent blue, solids opaque), Phong shading,
-/// anterior view, DOF on (calibrated) focused on the torus.
-Scene make_demo_scene();
 
 } // namespace focal

@@ -2,6 +2,7 @@
 // The volume model (DESIGN §1): a 3D scalar grid in data units with its geometry.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,15 @@ struct VolumeGeometry {
   double min_spacing() const;
 };
 
+/// What a cache of data derived from a volume keys on: the voxels' id (VoxelBuffer::id) and
+/// the geometry the derived data depends on.
+struct VolumeKey {
+  std::uint64_t voxels = 0;
+  glm::ivec3 dims{0};
+  glm::dvec3 spacing{0.0};
+  bool operator==(const VolumeKey&) const = default;
+};
+
 struct ValueRange {
   double min = 0.0;
   double max = 0.0;
@@ -47,6 +57,9 @@ struct Volume {
   int frame_count = 1; ///< frames in the file (4D files)
 
   const glm::ivec3& dims() const { return geometry.dims; }
+  /// Changes whenever the voxels can have changed (every frame of a time series has its own).
+  std::uint64_t id() const { return voxels.id(); }
+  VolumeKey key() const { return {voxels.id(), geometry.dims, geometry.spacing}; }
   /// Voxel (i,j,k) in data units.
   float at(int i, int j, int k) const {
     return voxels.value((static_cast<std::size_t>(k) * geometry.dims.y + j) * geometry.dims.x + i);

@@ -22,6 +22,13 @@ public:
   explicit VoxelBuffer(const std::vector<float>& values);
   /// `count` zero voxels of the type that holds a file's `file_type` (storage_type()).
   VoxelBuffer(VoxelType file_type, std::size_t count);
+  /// A copy is new contents as far as caches go: it gets its own id().
+  VoxelBuffer(const VoxelBuffer& other);
+  VoxelBuffer& operator=(const VoxelBuffer& other);
+  /// Moving carries the id along; the moved-from buffer gets a new one.
+  VoxelBuffer(VoxelBuffer&& other) noexcept;
+  VoxelBuffer& operator=(VoxelBuffer&& other) noexcept;
+  ~VoxelBuffer() = default;
 
   /// The type voxels of `file_type` are kept in: itself for 8- and 16-bit integers and
   /// float32, float32 for the rest.
@@ -31,17 +38,29 @@ public:
   std::size_t size() const { return m_count; }
   bool empty() const { return m_count == 0; }
   std::size_t byte_size() const { return m_count * voxel_size(m_type); }
-  std::byte* bytes() { return m_bytes.data(); }
+  /// Identifies the contents: unique within the process, and replaced on construction, copy
+  /// and every mutable access (bytes(), data<T>(), set_mapping()), so that a cache of data
+  /// derived from the voxels (min/max grid, gradients, GPU textures) that keys on it never
+  /// serves another frame's data, even one whose buffer reuses the same address.
+  std::uint64_t id() const { return m_id; }
+  std::byte* bytes() {
+    touch();
+    return m_bytes.data();
+  }
   const std::byte* bytes() const { return m_bytes.data(); }
 
   /// Data units per stored unit and at stored 0.
   float scale() const { return m_scale; }
   float offset() const { return m_offset; }
-  void set_mapping(float scale, float offset) { m_scale = scale, m_offset = offset; }
+  void set_mapping(float scale, float offset) {
+    touch();
+    m_scale = scale, m_offset = offset;
+  }
 
   /// The typed voxels; T must be type()'s C++ type.
   template <class T> T* data() {
     FOCAL_CHECK(sizeof(T) == voxel_size(m_type));
+    touch();
     return reinterpret_cast<T*>(m_bytes.data());
   }
   template <class T> const T* data() const {
@@ -49,26 +68,15 @@ public:
     return reinterpret_cast<const T*>(m_bytes.data());
   }
 
-  /// Voxel i in data units.
-  float value(std::size_t i) const {
-    switch (m_type) {
-    case VoxelType::uint8: return load<std::uint8_t>(i);
-    case VoxelType::int8: return load<std::int8_t>(i);
-    case VoxelType::uint16: return load<std::uint16_t>(i);
-    case VoxelType::int16: return load<std::int16_t>(i);
-    default: return reinterpret_cast<const float*>(m_bytes.data())[i] * m_scale + m_offset;
-    }
-  }
-
   /// Calls f(const T* voxels) with the stored type (one dispatch for a whole loop).
   template <class F> decltype(auto) visit(F&& f) const {
-    switch (m_type) {
-    case VoxelType::uint8: return f(reinterpret_cast<const std::uint8_t*>(m_bytes.data()));
-    case VoxelType::int8: return f(reinterpret_cast<const std::int8_t*>(m_bytes.data()));
-    case VoxelType::uint16: return f(reinterpret_cast<const std::uint16_t*>(m_bytes.data()));
-    case VoxelType::int16: return f(reinterpret_cast<const std::int16_t*>(m_bytes.data()));
-    default: return f(reinterpret_cast<const float*>(m_bytes.data()));
-    }
+    return visit_stored_type(
+        m_type, [&](auto tag) { return f(reinterpret_cast<const typename decltype(tag)::type*>(m_bytes.data())); });
+  }
+
+  /// Voxel i in data units.
+  float value(std::size_t i) const {
+    return visit([&](const auto* p) { return static_cast<float>(p[i]) * m_scale + m_offset; });
   }
 
   /// Calls f(float value) for every voxel in order, in data units.
@@ -79,14 +87,14 @@ public:
   }
 
 private:
-  template <class T> float load(std::size_t i) const {
-    return static_cast<float>(reinterpret_cast<const T*>(m_bytes.data())[i]) * m_scale + m_offset;
-  }
+  static std::uint64_t next_id();
+  void touch() { m_id = next_id(); }
 
   VoxelType m_type = VoxelType::float32;
   std::size_t m_count = 0;
   std::vector<std::byte> m_bytes; ///< byte_size() + k_padding
   float m_scale = 1.0f, m_offset = 0.0f;
+  std::uint64_t m_id = next_id();
 };
 
 } // namespace focal

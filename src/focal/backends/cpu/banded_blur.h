@@ -12,9 +12,9 @@
 #include <vector>
 
 #include <focal/backends/cpu/grid_blur.h>
-#include <focal/backends/cpu/pixel_rect.h>
 #include <focal/core/image.h>
 #include <focal/core/parallel.h>
+#include <focal/render/pixel_rect.h>
 
 namespace focal::cpu {
 
@@ -33,8 +33,8 @@ inline constexpr int k_band_rows = 32;
 /// pass. One parallel loop (on at most `workers` threads, 0: all): a pass over the zones first
 /// was a second fork-join per slice (docs/performance.md). `rows` must hold `active`'s rows.
 template <class Row>
-void for_each_blurred_row(Image& buffer, Rect rows, Rect active, const BlurTaps& taps, std::vector<glm::vec4>& halo,
-                          const Row& row, int band_rows = k_band_rows, int workers = 0) {
+void for_each_blurred_row(Image& buffer, PixelRect rows, PixelRect active, const BlurTaps& taps,
+                          std::vector<glm::vec4>& halo, const Row& row, int band_rows = k_band_rows, int workers = 0) {
   const int width = buffer.width, height = buffer.height;
   const int top = -taps.reach_lo, bottom = taps.reach_hi; // rows a y pass reads above and below its row
   const int f0 = std::max(active.y0 - top, 0), f1 = std::min(active.y1 + bottom, height); // rows filtered

@@ -428,10 +428,10 @@ SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
   }
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 3; ++col)
-      a.to_world[row * 3 + col] = static_cast<float>(shader.gradient_to_world()[col][row]);
+      a.to_world[row * 3 + col] = static_cast<float>(shader.shading().gradient_to_world[col][row]);
   a.min_gradient = shader.min_gradient(), a.inv_reference_length = shader.inv_reference_length();
-  a.phong = shader.phong();
-  const ShadingSettings& s = shader.shading();
+  a.phong = shader.shading().phong;
+  const ShadingSettings& s = shader.shading().settings;
   a.ambient = s.ambient, a.diffuse = s.diffuse, a.specular = s.specular, a.shininess = s.shininess;
   const bool bytes = a.voxel_type == VoxelType::uint8 || a.voxel_type == VoxelType::int8;
   m_run_step = bytes ? 0.95f : (a.voxel_type == VoxelType::float32 ? 0.0f : 0.8f);

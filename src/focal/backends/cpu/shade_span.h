@@ -8,7 +8,8 @@
 
 #include <glm/vec4.hpp>
 
-#include <focal/backends/cpu/sample_shader.h>
+#include <focal/backends/cpu/slice_walk.h>
+#include <focal/render/sample_shader.h>
 
 namespace focal::cpu {
 

@@ -8,9 +8,10 @@
 
 #include <focal/backends/cpu/banded_blur.h>
 #include <focal/backends/cpu/grid_blur.h>
-#include <focal/backends/cpu/pixel_rect.h>
 #include <focal/backends/cpu/shade_span.h>
 #include <focal/core/parallel.h>
+#include <focal/render/compositing.h>
+#include <focal/render/pixel_rect.h>
 
 namespace focal::cpu {
 
@@ -112,9 +113,9 @@ struct SliceWork {
   SliceWalk walk;
   bool blur = false;
   BlurTaps taps;
-  Rect active;  ///< pixels whose blur reads content (empty without a blur)
-  Rect samples; ///< pixels that may have a sample
-  Rect work;    ///< both
+  PixelRect active;  ///< pixels whose blur reads content (empty without a blur)
+  PixelRect samples; ///< pixels that may have a sample
+  PixelRect work;    ///< both
 };
 
 // One set's slices, in compositing order, into its buffer (the eye buffer for the back set,
@@ -147,7 +148,7 @@ public:
         composite({s});
         continue;
       }
-      std::vector<Rect> visible(static_cast<std::size_t>(s.work.y1 - s.work.y0));
+      std::vector<PixelRect> visible(static_cast<std::size_t>(s.work.y1 - s.work.y0));
       for_each_blurred_row(
           m_buffer, s.work, s.active, s.taps, m_halo,
           [&](int y, const TapRows* tap_rows) {
@@ -155,7 +156,7 @@ public:
           },
           k_band_rows, workers());
       m_content = unite(m_content, s.active);
-      for (const Rect& v : visible) m_content = unite(m_content, v);
+      for (const PixelRect& v : visible) m_content = unite(m_content, v);
     }
     composite(unblurred);
   }
@@ -179,19 +180,19 @@ private:
     if (s.fp.empty()) return false;
     s.walk = SliceWalk(view, m_geometry, s.depth);
     s.dilation = m_frame.filters.dilation[k];
-    Rect footprint;
-    s.fp.bounds(s.dilation, view.width, view.height, footprint.x0, footprint.y0, footprint.x1, footprint.y1);
+    PixelRect footprint;
+    footprint = s.fp.bounds(s.dilation, view.width, view.height);
     s.blur = blurs(k);
     // content at q reaches p = q − offset for offsets in [reach_lo, reach_hi]; without a blur
     // a pixel with no sample keeps its value, so only the samples need work
-    const Rect& c = m_content;
+    const PixelRect& c = m_content;
     if (s.blur) {
       s.taps = make_blur_taps(m_frame.filters.radius[k], m_grid);
-      const Rect reached{c.x0 - s.taps.reach_hi, c.y0 - s.taps.reach_hi, c.x1 - s.taps.reach_lo,
-                         c.y1 - s.taps.reach_lo};
+      const PixelRect reached{c.x0 - s.taps.reach_hi, c.y0 - s.taps.reach_hi, c.x1 - s.taps.reach_lo,
+                              c.y1 - s.taps.reach_lo};
       if (!c.empty()) s.active = intersect(reached, footprint);
     }
-    s.fp.bounds(1.0, view.width, view.height, s.samples.x0, s.samples.y0, s.samples.x1, s.samples.y1);
+    s.samples = s.fp.bounds(1.0, view.width, view.height);
     s.samples = intersect(s.samples, footprint);
     s.work = unite(s.active, s.samples);
     return !s.work.empty();
@@ -200,13 +201,13 @@ private:
   // Slices with no blur reaching content (in order): one row loop, each row through all.
   void composite(const std::vector<SliceWork>& slices) {
     if (slices.empty()) return;
-    Rect rows;
+    PixelRect rows;
     for (const SliceWork& s : slices) rows = unite(rows, s.work);
     const int count = rows.y1 - rows.y0;
-    std::vector<Rect> visible(static_cast<std::size_t>(count));
+    std::vector<PixelRect> visible(static_cast<std::size_t>(count));
     const auto composite_row = [&](int r) {
       const int y = rows.y0 + r;
-      Rect vis;
+      PixelRect vis;
       for (const SliceWork& s : slices)
         if (y >= s.work.y0 && y < s.work.y1) vis = unite(vis, row(s, y, nullptr));
       visible[static_cast<std::size_t>(r)] = vis;
@@ -224,14 +225,14 @@ private:
           for (int rr = r0; rr < std::min(r0 + k_row_grain, count); ++rr) composite_row(rr);
         },
         workers());
-    for (const Rect& v : visible) m_content = unite(m_content, v);
+    for (const PixelRect& v : visible) m_content = unite(m_content, v);
   }
 
   // Row y of slice s: its samples first, as one span, then the y pass (tap rows: x-filtered,
   // where the row is active) composited with them. Returns the row's non-zero samples.
-  Rect row(const SliceWork& s, int y, const TapRows* tap_rows) {
+  PixelRect row(const SliceWork& s, int y, const TapRows* tap_rows) {
     const View& view = m_frame.view;
-    Rect vis{view.width, y, 0, y + 1};
+    PixelRect vis{view.width, y, 0, y + 1};
     int x0, x1;
     if (!s.fp.row_span(y + 0.5, s.dilation, view.width, x0, x1)) return {};
     x0 = std::max(x0, s.work.x0), x1 = std::min(x1, s.work.x1);
@@ -252,7 +253,7 @@ private:
     glm::vec4* out = &m_buffer.pixels[static_cast<std::size_t>(y) * view.width];
     if (!s.blur) { // D is the buffer itself; pixels without a sample keep their value
       if (any_sample) composite_span(samples_row + vis.x0, vis.x1 - vis.x0, m_over, out + vis.x0);
-      return any_sample ? vis : Rect{};
+      return any_sample ? vis : PixelRect{};
     }
     // D is the blurred buffer over the active range and zero elsewhere (nothing reaches it)
     int a0 = tap_rows != nullptr ? std::max(x0, s.active.x0) : x1,
@@ -271,7 +272,7 @@ private:
       for (int x = s0; x < std::min(s1, a0); ++x) out[x] = samples_row[x];
       for (int x = std::max(s0, a1); x < s1; ++x) out[x] = samples_row[x];
     }
-    return any_sample ? vis : Rect{};
+    return any_sample ? vis : PixelRect{};
   }
 
   const FrameSetup& m_frame;
@@ -283,7 +284,7 @@ private:
   Image& m_buffer;
   std::vector<glm::vec4>& m_halo;
   const std::atomic<int>& m_sets_running;
-  Rect m_content; ///< bounds the buffer's non-zero pixels
+  PixelRect m_content; ///< bounds the buffer's non-zero pixels
 };
 
 } // namespace
@@ -333,7 +334,8 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
   return out;
 }
 
-Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shader, const VolumeGeometry& geometry) {
+Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry) {
+  const int grid = frame.grid;
   const View& view = frame.view;
   const FrameBuffersLease buffers;
   Image& intermediate = (*buffers).intermediate;

@@ -1,9 +1,9 @@
 #pragma once
-// The slice traversals of the CPU backend: plain front-to-back (DESIGN §3) and the
-// paper's two-set depth-of-field traversal with incremental filtering (DESIGN §4–5).
-#include <focal/backends/cpu/sample_shader.h>
+// The slice traversals of the CPU backend: plain front-to-back (docs/design.md §3) and the
+// paper's two-set depth-of-field traversal with incremental filtering (docs/design.md §4–5).
 #include <focal/core/image.h>
 #include <focal/render/frame_setup.h>
+#include <focal/render/sample_shader.h>
 
 namespace focal::cpu {
 
@@ -13,9 +13,6 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
 /// Back set far→near into the eye buffer, front set near→far into the intermediate
 /// buffer, each slice blurring the buffer with its grid over its dilated footprint;
 /// returns intermediate over eye.
-Image composite_dof(const FrameSetup& frame, int grid, const SampleShader& shader, const VolumeGeometry& geometry);
-
-/// Opacity at which a ray counts as opaque (DESIGN §3).
-inline constexpr float k_early_termination_alpha = 0.99f;
+Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
 
 } // namespace focal::cpu

@@ -104,7 +104,7 @@ public:
   void make_current() override {
     if (eglGetCurrentContext() == m_context) return;
     if (!eglMakeCurrent(m_display, m_surface, m_surface, m_context))
-      throw InputError("gl", "context", fmt::format("eglMakeCurrent failed ({}) (use --backend cpu)", egl_error()));
+      throw InputError("gl", "context", fmt::format("eglMakeCurrent failed ({}) (use --renderer cpu)", egl_error()));
   }
   std::string description() const override { return m_description; }
 
@@ -187,7 +187,7 @@ std::unique_ptr<GlContext> try_display(const Candidate& candidate, std::string& 
 
 std::unique_ptr<GlContext> make_egl_context() {
   if (!epoxy_has_egl())
-    throw InputError("gl", "context", "libEGL is not available, so no headless OpenGL context (use --backend cpu)");
+    throw InputError("gl", "context", "libEGL is not available, so no headless OpenGL context (use --renderer cpu)");
   std::string reasons;
   for (const auto& candidate : candidate_displays()) {
     std::string why;
@@ -196,7 +196,7 @@ std::unique_ptr<GlContext> make_egl_context() {
   }
   if (reasons.empty()) reasons = "; no EGL display at all";
   throw InputError("gl", "context",
-                   fmt::format("no OpenGL 3.3 core context could be made{} (use --backend cpu)", reasons));
+                   fmt::format("no OpenGL 3.3 core context could be made{} (use --renderer cpu)", reasons));
 }
 
 } // namespace focal::gl

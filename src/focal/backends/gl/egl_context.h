@@ -13,7 +13,7 @@ namespace focal::gl {
 /// surfaceless platform, software EGL devices, the default display. Without
 /// EGL_KHR_surfaceless_context it renders into a 1×1 pbuffer (the renderer draws into its
 /// own framebuffers anyway). The context is current on the calling thread on return.
-/// Throws InputError listing why each display failed, ending "(use --backend cpu)".
+/// Throws InputError listing why each display failed, ending "(use --renderer cpu)".
 std::unique_ptr<GlContext> make_egl_context();
 
 } // namespace focal::gl

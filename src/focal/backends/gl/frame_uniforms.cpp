@@ -16,29 +16,29 @@ namespace {
 glm::vec4 v4(glm::dvec3 v, double w = 0.0) { return glm::vec4(glm::dvec4(v, w)); }
 } // namespace
 
-shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const Scene& scene, const Volume& volume) {
+shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const VolumeGeometry& g) {
   const View& view = frame.view;
-  const VolumeGeometry& g = volume.geometry;
+  const SampleShading& sh = frame.shading;
   shared::FrameUniforms u{};
   // index-space gradient → world (inverse(transpose(D))) → view (rotation; lengths kept)
-  u.gradient_to_view = glm::mat4(glm::mat3(view.world_to_view_rot * frame.gradient_to_world));
+  u.gradient_to_view = glm::mat4(glm::mat3(view.world_to_view_rot * sh.gradient_to_world));
   u.volume_dims = v4(glm::dvec3(g.dims));
   u.volume_hi = v4(glm::dvec3(glm::max(g.dims - 1, glm::ivec3(0))));
   u.volume_inv_2h = v4(0.5 / g.spacing);
-  // dir_p with p = (x + 0.5, y + 0.5): ndc = (2p.x/W − 1, 1 − 2p.y/H) (DESIGN §1)
+  // dir_p with p = (x + 0.5, y + 0.5): ndc = (2p.x/W − 1, 1 − 2p.y/H) (docs/design.md §1)
   const double sx = view.tan_half_fov * view.aspect, sy = view.tan_half_fov;
   u.ray = glm::vec4(glm::dvec4(2.0 * sx / view.width, -sx, -2.0 * sy / view.height, sy));
   const TfLut& lut = frame.lut;
   u.tf_map = glm::vec4(glm::dvec4(lut.value_min, lut.value_bins / (lut.value_max - lut.value_min),
                                   lut.gradient_bins / lut.gradient_max, 0.0));
   u.tf_size = glm::ivec4(lut.value_bins, lut.gradient_bins, 0, 0);
-  u.opacity = glm::vec4(glm::dvec4(frame.plan.delta / frame.reference_length, frame.min_gradient, 0.0, 0.0));
-  const ShadingSettings& s = scene.shading;
+  u.opacity = glm::vec4(glm::dvec4(frame.plan.delta / sh.reference_length, sh.min_gradient, 0.0, 0.0));
+  const ShadingSettings& s = sh.settings;
   u.phong = glm::vec4(s.ambient, s.diffuse, s.specular, s.shininess);
   u.modes =
-      glm::ivec4(s.model == ShadingModel::phong ? FOCAL_SHADING_PHONG : FOCAL_SHADING_EMISSION_ABSORPTION,
+      glm::ivec4(sh.phong ? FOCAL_SHADING_PHONG : FOCAL_SHADING_EMISSION_ABSORPTION,
                  s.gradients == GradientMode::precomputed ? FOCAL_GRADIENTS_PRECOMPUTED : FOCAL_GRADIENTS_ON_THE_FLY,
-                 frame.needs_gradient ? 1 : 0, scene.dof.grid);
+                 sh.needs_gradient ? 1 : 0, frame.grid);
   return u;
 }
 

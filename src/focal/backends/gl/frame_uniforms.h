@@ -9,8 +9,9 @@
 
 namespace focal::gl {
 
-/// Per-render constants: gradient frame, ray directions, TF mapping, opacity, shading.
-shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const Scene& scene, const Volume& volume);
+/// Per-render constants: gradient frame, ray directions, TF mapping, opacity, shading (all
+/// from FrameSetup, the description the CPU kernels and the reference read too).
+shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const VolumeGeometry& geometry);
 
 /// Slice k: index coordinates as an affine function of the pixel coordinate, the grid
 /// radius, the dilation and the footprint's half-planes.

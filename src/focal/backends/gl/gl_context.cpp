@@ -31,7 +31,7 @@ std::shared_ptr<GlContext> borrow_current_context(std::string description) {
   if (!epoxy_is_desktop_gl() || version < 33)
     throw InputError("gl", "context",
                      fmt::format("the current context is {} {}.{}; the GL backend needs desktop OpenGL 3.3 core "
-                                 "(use --backend cpu)",
+                                 "(use --renderer cpu)",
                                  epoxy_is_desktop_gl() ? "OpenGL" : "OpenGL ES", version / 10, version % 10));
   return std::make_shared<BorrowedContext>(std::move(description));
 }

@@ -55,18 +55,19 @@ public:
 
   std::string_view name() const override { return "gl"; }
 
-  Image render(const Scene& scene, const Volume& volume) override {
+protected:
+  Image draw(const FrameSetup& frame, const Scene& /*scene*/, const Volume& volume,
+             const ProgressCallback& progress) override {
     m_context->make_current();
-    const FrameSetup frame = prepare_frame(scene, volume);
     const View& view = frame.view;
     m_targets.resize(view.width, view.height, m_options.half_float_buffers);
     m_volume.update(volume);
     m_tf.update(frame.lut);
-    m_frame_block.upload(make_frame_uniforms(frame, scene, volume));
+    m_frame_block.upload(make_frame_uniforms(frame, volume.geometry));
 
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_VOLUME);
     glBindTexture(GL_TEXTURE_3D, m_volume.values());
-    if (frame.needs_gradient && scene.shading.gradients == GradientMode::precomputed) {
+    if (frame.shading.precomputed_gradients) {
       const GLuint gradients = m_volume.gradients(m_gradient, m_vertex_array.id());
       glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_GRADIENTS);
       glBindTexture(GL_TEXTURE_3D, gradients);
@@ -83,8 +84,7 @@ public:
       draws[k].k = k;
       if (fp.empty()) continue;
       const double dilation = frame.dof ? frame.filters.dilation[k] : 0.0;
-      PixelRect& r = draws[k].rect;
-      fp.bounds(dilation, view.width, view.height, r.x0, r.y0, r.x1, r.y1);
+      draws[k].rect = fp.bounds(dilation, view.width, view.height);
       blocks[k] = make_slice_uniforms(frame, volume.geometry, k, fp);
     }
     m_slice_blocks.upload(blocks);
@@ -99,6 +99,7 @@ public:
     m_targets.read(result, &image.pixels[0].x);
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (progress) progress(1.0);
     return image;
   }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The OpenGL 3.3 slice renderer (DESIGN §2–5 on the GPU), behind the Renderer interface.
+// The OpenGL 3.3 slice renderer (docs/design.md §2–5 on the GPU), behind the Renderer interface.
 // It produces the CPU backend's images (same FrameSetup, same sampling, classification,
 // shading, filtering and compositing); docs/gpu-backend.md explains how.
 #include <memory>
@@ -19,8 +19,8 @@ struct GlRendererOptions {
 };
 
 /// A GL renderer on a headless EGL context of its own (FOCAL_GL_VERBOSE=1 prints which one
-/// on stderr). Throws InputError saying why when
-/// no context can be made, and which backend to use instead.
+/// on stderr). Throws InputError saying why when no context can be made, and which renderer
+/// to use instead.
 std::unique_ptr<Renderer> make_gl_renderer(const GlRendererOptions& options = {});
 
 /// A GL renderer on `context` (e.g. the viewer's window, see borrow_current_context). The

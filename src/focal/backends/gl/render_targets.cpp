@@ -19,7 +19,7 @@ void RenderTargets::resize(int width, int height, bool half_float) {
   if (width > limit || height > limit)
     throw InputError(
         "gl", "render.width",
-        fmt::format("{}×{} exceeds the GPU's image size limit of {} (use --backend cpu)", width, height, limit));
+        fmt::format("{}×{} exceeds the GPU's image size limit of {} (use --renderer cpu)", width, height, limit));
   m_width = m_height = 0;
   for (auto& t : m_targets) {
     t.framebuffer.reset();

@@ -4,14 +4,9 @@
 #include <array>
 
 #include <focal/backends/gl/gl_objects.h>
+#include <focal/render/pixel_rect.h>
 
 namespace focal::gl {
-
-/// A pixel rectangle [x0, x1) × [y0, y1) in image coordinates (== GL window coordinates).
-struct PixelRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x0 >= x1 || y0 >= y1; }
-};
 
 class RenderTargets {
 public:
@@ -27,7 +22,8 @@ public:
   GLuint framebuffer(int i) const { return m_targets[i].framebuffer.id(); }
   /// Clears target i to transparent black.
   void clear(int i) const;
-  /// Copies `rect` of target `src` into target `dst` (glBlitFramebuffer, nearest).
+  /// Copies `rect` (image coordinates == GL window coordinates) of target `src` into target `dst` (glBlitFramebuffer,
+  /// nearest).
   void copy(int src, int dst, PixelRect rect) const;
   /// Reads target i back as float RGBA, GL row 0 first (== image top row first).
   void read(int i, float* rgba) const;

@@ -64,7 +64,7 @@ GLuint compile(GLenum stage, std::string_view file, std::string_view defines) {
     const std::string log = info_log(shader, false);
     glDeleteShader(shader);
     throw InputError("gl", std::string(file),
-                     fmt::format("the driver rejected the shader{}:\n{}\n(use --backend cpu)",
+                     fmt::format("the driver rejected the shader{}:\n{}\n(use --renderer cpu)",
                                  defines.empty() ? "" : fmt::format(" with {}", defines), log));
   }
   return shader;
@@ -111,8 +111,9 @@ ShaderProgram::ShaderProgram(std::string_view vertex_file, std::string_view frag
   GLint ok = GL_FALSE;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
   if (!ok)
-    throw InputError("gl", fmt::format("{} + {}", vertex_file, fragment_file),
-                     fmt::format("the driver could not link the program:\n{}\n(use --backend cpu)", info_log(p, true)));
+    throw InputError(
+        "gl", fmt::format("{} + {}", vertex_file, fragment_file),
+        fmt::format("the driver could not link the program:\n{}\n(use --renderer cpu)", info_log(p, true)));
   glUseProgram(p);
   for (const auto& s : k_samplers)
     if (const GLint location = glGetUniformLocation(p, s.name); location >= 0) glUniform1i(location, s.unit);

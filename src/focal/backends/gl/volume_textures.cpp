@@ -1,7 +1,6 @@
 #include <focal/backends/gl/volume_textures.h>
 
 #include <algorithm>
-#include <cstring>
 #include <vector>
 
 #include <fmt/format.h>
@@ -29,35 +28,17 @@ Texture make_3d_texture(GLint internal_format, glm::ivec3 dims, GLenum format, c
 
 } // namespace
 
-VolumeKey volume_key(const Volume& volume) {
-  VolumeKey key;
-  key.data = volume.voxels.bytes();
-  key.size = volume.voxels.size();
-  key.dims = volume.geometry.dims;
-  key.spacing = volume.geometry.spacing;
-  std::uint64_t h = 1469598103934665603ull; // FNV-1a over the sampled voxels' bits
-  const std::size_t n = volume.voxels.size();
-  const std::size_t step = std::max<std::size_t>(1, n / 4096);
-  for (std::size_t i = 0; i < n; i += step) {
-    std::uint32_t bits = 0;
-    const float v = volume.voxels.value(i);
-    std::memcpy(&bits, &v, sizeof bits);
-    h = (h ^ bits) * 1099511628211ull;
-  }
-  key.hash = h;
-  return key;
-}
-
 void VolumeTextures::update(const Volume& volume) {
-  const VolumeKey key = volume_key(volume);
+  const VolumeKey key = volume.key();
   if (m_values && key == m_key) return;
   const glm::ivec3 dims = volume.geometry.dims;
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_size);
   if (dims.x > max_size || dims.y > max_size || dims.z > max_size)
-    throw InputError("gl", "volume",
-                     fmt::format("{}×{}×{} voxels exceed the GPU's 3D texture limit of {} per axis (use --backend cpu)",
-                                 dims.x, dims.y, dims.z, max_size));
+    throw InputError(
+        "gl", "volume",
+        fmt::format("{}×{}×{} voxels exceed the GPU's 3D texture limit of {} per axis (use --renderer cpu)", dims.x,
+                    dims.y, dims.z, max_size));
   FOCAL_CHECK_EQ(volume.voxels.size(), volume.geometry.voxel_count());
   m_values.reset();
   m_gradients.reset();

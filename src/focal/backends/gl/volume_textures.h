@@ -2,7 +2,7 @@
 // The volume's GPU resources (DESIGN §2): the data as an R32F 3D texture and, on first
 // use, the precomputed gradients as an RGBA32F 3D texture. Kept across render() calls for
 // the same volume, so a renderer reused frame after frame uploads once.
-#include <cstdint>
+#include <cstddef>
 
 #include <glm/vec3.hpp>
 
@@ -12,21 +12,10 @@
 
 namespace focal::gl {
 
-/// Identifies a volume's contents cheaply: the data pointer and size, the geometry and a
-/// hash of up to 4096 evenly spread voxels (the same Volume edited in place changes it).
-struct VolumeKey {
-  const void* data = nullptr;
-  std::size_t size = 0;
-  glm::ivec3 dims{0};
-  glm::dvec3 spacing{0.0};
-  std::uint64_t hash = 0;
-  bool operator==(const VolumeKey&) const = default;
-};
-VolumeKey volume_key(const Volume& volume);
-
 class VolumeTextures {
 public:
-  /// Uploads `volume` unless it is already resident (the gradients are then dropped).
+  /// Uploads `volume` unless it is already resident (Volume::key: the voxels' id and the
+  /// geometry; the gradients are dropped on upload).
   /// Throws InputError when a dimension exceeds GL_MAX_3D_TEXTURE_SIZE and
   /// ResourceLimitError when the GPU is out of memory.
   void update(const Volume& volume);

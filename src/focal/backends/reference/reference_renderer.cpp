@@ -1,17 +1,14 @@
 #include <focal/backends/reference/reference_renderer.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdio>
-#include <mutex>
 
-#include <focal/backends/cpu/sample_shader.h>
-#include <focal/backends/cpu/slice_compositor.h>
 #include <focal/backends/reference/lens_sampling.h>
 #include <focal/core/error.h>
 #include <focal/core/parallel.h>
-#include <focal/render/frame_setup.h>
+#include <focal/core/progress.h>
+#include <focal/render/compositing.h>
+#include <focal/render/sample_shader.h>
 
 namespace focal::reference {
 
@@ -32,37 +29,15 @@ bool clip_to_box(glm::dvec3 a, glm::dvec3 b, glm::dvec3 hi, double& z0, double& 
   return z0 <= z1;
 }
 
-class ProgressBar {
-public:
-  ProgressBar(bool enabled, int total) : m_enabled(enabled), m_total(total) {}
-  void advance() {
-    const int done = ++m_done;
-    if (!m_enabled) return;
-    const int percent = done * 100 / m_total;
-    std::lock_guard lock(m_mutex);
-    if (percent == m_last) return;
-    m_last = percent;
-    const int bar = percent / 2;
-    std::fprintf(stderr, "\rreference [%.*s%*s] %3d%%", bar, "##################################################",
-                 50 - bar, "", percent);
-    if (done == m_total) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-
-private:
-  bool m_enabled;
-  int m_total;
-  std::atomic<int> m_done{0};
-  std::mutex m_mutex;
-  int m_last = -1;
-};
-
 class ReferenceRenderer final : public Renderer {
 public:
-  Image render(const Scene& scene, const Volume& volume) override {
-    const FrameSetup frame = prepare_frame(scene, volume);
+  std::string_view name() const override { return "reference"; }
+
+protected:
+  Image draw(const FrameSetup& frame, const Scene& scene, const Volume& volume,
+             const ProgressCallback& progress_callback) override {
     if (scene.render.lens_samples < 1) throw InputError("render", "render.lens_samples", "must be >= 1");
-    const cpu::SampleShader shader(frame, scene.shading, volume, nullptr);
+    const SampleShader shader(frame, volume, nullptr);
     const View& view = frame.view;
     const VolumeGeometry& geometry = volume.geometry;
     const double zf = frame.plan.focus_depth;
@@ -72,7 +47,7 @@ public:
     const glm::dvec3 hi = glm::dvec3(glm::max(geometry.dims - 1, glm::ivec3(0)));
     const auto& depths = frame.plan.depths;
     Image out(view.width, view.height);
-    ProgressBar progress(scene.render.progress, view.height);
+    ProgressCounter progress(progress_callback, view.height);
     parallel_for(view.height, 1, [&](std::int64_t a, std::int64_t b) {
       for (std::int64_t yy = a; yy < b; ++yy) {
         const int y = static_cast<int>(yy);
@@ -96,7 +71,7 @@ public:
               const auto to_light = [&] { return glm::vec3(-glm::normalize(view.to_world(ray.at(depth)) - view.eye)); };
               const glm::vec4 smp = shader.shade_lazy(glm::vec3(ua + depth * ub), to_light, segment);
               acc += (1.0f - acc.a) * smp;
-              if (acc.a >= cpu::k_early_termination_alpha) break;
+              if (acc.a >= k_early_termination_alpha) break;
             }
             sum += acc;
           }
@@ -107,7 +82,6 @@ public:
     });
     return out;
   }
-  std::string_view name() const override { return "reference"; }
 };
 
 } // namespace

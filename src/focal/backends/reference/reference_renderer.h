@@ -1,5 +1,5 @@
 #pragma once
-// Thin-lens Monte Carlo reference (DESIGN §6): ground truth for both DOF modes.
+// Thin-lens Monte Carlo reference (docs/design.md §6): ground truth for both DOF modes.
 #include <memory>
 
 #include <focal/render/renderer.h>

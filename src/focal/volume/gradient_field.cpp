@@ -1,4 +1,5 @@
-#include <focal/backends/cpu/volume_sampler.h>
+#include <focal/volume/gradient_field.h>
+#include <focal/volume/volume_sampler.h>
 
 #include <algorithm>
 #include <atomic>
@@ -7,7 +8,7 @@
 
 #include <focal/core/parallel.h>
 
-namespace focal::cpu {
+namespace focal {
 
 namespace {
 
@@ -37,8 +38,7 @@ template <class F> void for_each_difference(const Volume& volume, F&& f) {
 
 GradientField::GradientField(const Volume& volume)
     : m_dims(volume.geometry.dims), m_sy(static_cast<std::size_t>(m_dims.x)),
-      m_sz(static_cast<std::size_t>(m_dims.x) * m_dims.y), m_key(volume.voxels.bytes()),
-      m_key_size(volume.voxels.size()) {
+      m_sz(static_cast<std::size_t>(m_dims.x) * m_dims.y), m_key(volume.key()) {
   const glm::vec3 inv_2h(0.5 / volume.geometry.spacing);
   const VoxelType type = volume.voxels.type();
   if (type == VoxelType::uint8 || type == VoxelType::int8) {
@@ -80,9 +80,7 @@ GradientField::GradientField(const Volume& volume)
   });
 }
 
-bool GradientField::computed_from(const Volume& volume) const {
-  return m_key == volume.voxels.bytes() && m_key_size == volume.voxels.size() && m_dims == volume.geometry.dims;
-}
+bool GradientField::computed_from(const Volume& volume) const { return m_key == volume.key(); }
 
 glm::vec3 GradientField::gradient(glm::vec3 u) const {
   int x0, x1, y0, y1, z0, z1;
@@ -99,4 +97,4 @@ glm::vec3 GradientField::gradient(glm::vec3 u) const {
   return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz) * m_step;
 }
 
-} // namespace focal::cpu
+} // namespace focal

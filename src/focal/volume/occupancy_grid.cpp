@@ -1,13 +1,13 @@
-#include <focal/backends/cpu/occupancy_grid.h>
+#include <focal/volume/occupancy_grid.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include <focal/core/parallel.h>
 
-namespace focal::cpu {
+namespace focal {
 
-MinMaxGrid::MinMaxGrid(const Volume& volume) : m_key(volume.voxels.bytes()), m_key_size(volume.voxels.size()) {
+MinMaxGrid::MinMaxGrid(const Volume& volume) : m_key(volume.key()) {
   const glm::ivec3 d = volume.geometry.dims;
   // the last voxel index d−1 must fall in a cell: cells = ceil((d − 1) / k) (at least 1)
   m_cells = glm::max((d - 1 + (k_cell - 1)) / k_cell, glm::ivec3(1));
@@ -36,9 +36,7 @@ MinMaxGrid::MinMaxGrid(const Volume& volume) : m_key(volume.voxels.bytes()), m_k
   });
 }
 
-bool MinMaxGrid::computed_from(const Volume& volume) const {
-  return m_key == volume.voxels.bytes() && m_key_size == volume.voxels.size();
-}
+bool MinMaxGrid::computed_from(const Volume& volume) const { return m_key == volume.key(); }
 
 OccupancyGrid::OccupancyGrid(const MinMaxGrid& minmax, const TfLut& lut) : m_cells(minmax.cells()) {
   // per value bin, the next bin at or after it with non-zero opacity at some gradient: a
@@ -71,4 +69,4 @@ double OccupancyGrid::occupied_fraction() const {
   return static_cast<double>(n) / m_flags.size();
 }
 
-} // namespace focal::cpu
+} // namespace focal

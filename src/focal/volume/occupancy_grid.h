@@ -1,5 +1,5 @@
 #pragma once
-// Empty-space skipping (issue: performance): a min/max grid over macro cells of the
+// Empty-space skipping: a min/max grid over macro cells of the
 // volume, and per frame the cells whose value range the TF makes visible. A sample in an
 // empty cell is transparent for certain, so skipping it changes no pixel.
 #include <algorithm>
@@ -11,7 +11,7 @@
 #include <focal/volume/transfer_function.h>
 #include <focal/volume/volume.h>
 
-namespace focal::cpu {
+namespace focal {
 
 /// Min/max of the voxels each macro cell's trilinear samples can read: cell c covers
 /// voxels [c·k_cell, c·k_cell + k_cell] on each axis (one voxel of overlap).
@@ -29,8 +29,7 @@ public:
 private:
   glm::ivec3 m_cells{0};
   std::vector<float> m_min, m_max;
-  const void* m_key = nullptr;
-  std::size_t m_key_size = 0;
+  VolumeKey m_key; ///< the volume this was computed from
 };
 
 /// Which cells hold anything visible under a TF; rebuilt per frame in microseconds.
@@ -57,4 +56,4 @@ private:
   std::vector<std::int32_t> m_flags;
 };
 
-} // namespace focal::cpu
+} // namespace focal

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <focal/backends/cpu/sample_shader.h>
+#include <focal/backends/cpu/slice_walk.h>
 #include <focal/camera/camera.h>
 #include <focal/volume/volume.h>
 
