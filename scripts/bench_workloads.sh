@@ -6,7 +6,7 @@
 #   mri-head-x2   the MRI resampled x2 per axis (362x434x362), same scene
 #   rm-1024       synthetic Richtmyer-Meshkov-like 1024x1024x384 uint8 (focal_make_rm),
 #                 bench/workloads/rm-1024x1024x384.json, BIG_FRAMES frames
-# each at SIZE x SIZE with the slice distance of DESIGN §3 (half the smallest spacing), under
+# each at SIZE x SIZE with the slice distance of docs/design.md §3 (half the smallest spacing), under
 # /usr/bin/time -v for the peak RSS; prints one table (and keeps the JSON in $WORK).
 #
 # Generated volumes go to $WORK (default /tmp/focal-bench) and /tmp/rm_1024x1024x384_uint8.raw

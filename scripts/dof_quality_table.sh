@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # PSNR / SSIM of the paper and calibrated depth-of-field modes against the thin-lens reference
-# (DESIGN §4-7), printed as a markdown table. See docs/depth-of-field.md.
+# (docs/design.md §4-7), printed as a markdown table. See docs/depth-of-field.md.
 #
 # usage: scripts/dof_quality_table.sh [options]
 #   --size N            image size N x N (default 128)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Interop check (issue 6): what focal reads from every public test volume shipped in Debian's
+"""Interop check: what focal reads from every public test volume shipped in Debian's
 python3-nibabel and python3-pydicom packages against what nibabel / pydicom report.
 
 For NIfTI-1/2 (.nii, .nii.gz, .hdr/.img): dims, voxel spacing, the index-to-world affine

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Interop check (issue 6): focal's readers against nibabel and pydicom on every public test
+# Interop check: focal's readers against nibabel and pydicom on every public test
 # volume in Debian's python3-nibabel and python3-pydicom packages (scripts/interop_check.py).
 # Installs the two packages with apt-get when `/usr/bin/python3 -c "import nibabel, pydicom"`
 # fails, and says so: they are not in scripts/debian-packages.txt because nibabel pulls in

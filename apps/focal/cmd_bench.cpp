@@ -1,5 +1,5 @@
 // focal bench: frame times without DOF, with paper DOF and with calibrated DOF, the camera
-// orbiting a little between frames (DESIGN §8).
+// orbiting a little between frames (docs/design.md §8).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

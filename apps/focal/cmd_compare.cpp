@@ -1,4 +1,4 @@
-// focal compare A B: PSNR and SSIM of two images (DESIGN §7), optionally a difference image.
+// focal compare A B: PSNR and SSIM of two images (docs/design.md §7), optionally a difference image.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -62,7 +62,7 @@ int run_compare(const CompareOptions& opt) {
 
 Action add_compare_command(CLI::App& app) {
   auto opt = std::make_shared<CompareOptions>();
-  CLI::App* cmd = app.add_subcommand("compare", "PSNR and SSIM of two PNG/EXR images (8-bit sRGB, DESIGN §7)");
+  CLI::App* cmd = app.add_subcommand("compare", "PSNR and SSIM of two PNG/EXR images (8-bit sRGB, docs/design.md §7)");
   cmd->add_option("A", opt->a, "first image (.png or .exr)")->required();
   cmd->add_option("B", opt->b, "second image, same size")->required();
   cmd->add_option("--diff", opt->diff, "write |A−B| × scale of the 8-bit sRGB values to this .png/.exr");

@@ -6,7 +6,7 @@ Same volume, image size, sample distance, transfer function, shading and camera 
 camera eye/target/up/fov_y and render size; the volume is read from an uncompressed NRRD
 written by focal_resample (FACTOR 1), so VTK sees exactly the voxels focal reads, placed in
 the same world space (index -> world through the volume's user matrix). Sample distance =
-focal's slice distance (render.slice_distance or half the smallest spacing, DESIGN §3).
+focal's slice distance (render.slice_distance or half the smallest spacing, docs/design.md §3).
 Opacity unit distance = focal's reference length (transfer_function.reference_length or the
 smallest spacing), so both apply the same opacity correction. Light: VTK's headlight (at
 the eye), as focal lights from the eye. Frames: one warm-up render (VTK computes its

@@ -1,4 +1,4 @@
-// Depth of field in the slice renderer (DESIGN §4–5): invariants and measured blur.
+// Depth of field in the slice renderer (docs/design.md §4–5): invariants and measured blur.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -135,7 +135,7 @@ TEST(CalibratedDof, BlurSecondMomentMatchesCircleOfConfusion) {
     Dot dot(DofMode::calibrated, rate);
     const double rho = dot.rho();
     const double measured = blur_variance(dot);
-    // ρ_T of the last front slice (depth 69.5) is subtracted by construction (DESIGN §5)
+    // ρ_T of the last front slice (depth 69.5) is subtracted by construction (docs/design.md §5)
     const FrameSetup f = prepare_frame(dot.scene, dot.volume);
     const double rho_last = f.filters.dilation[f.plan.first_back - 1];
     const double expected = (rho * rho - rho_last * rho_last) / 4.0;

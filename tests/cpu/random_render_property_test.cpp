@@ -1,4 +1,4 @@
-// Property test (issue 6): ≥ 1000 random valid combinations of volume (4–12³ voxels,
+// Property test: ≥ 1000 random valid combinations of volume (4–12³ voxels,
 // random spacing, direction, origin, value scale, some NaN/Inf voxels), transfer function
 // (1D or 2D), shading, camera (inside the volume too), focus and depth of field, rendered
 // at 8×8 by the CPU slice renderer and, every fifth, by the thin-lens reference. Every

@@ -1,4 +1,4 @@
-// Analytic oracles for the slice renderer without depth of field (DESIGN §2–3).
+// Analytic oracles for the slice renderer without depth of field (docs/design.md §2–3).
 #include <algorithm>
 #include <cmath>
 #include <limits>

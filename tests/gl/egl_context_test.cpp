@@ -1,4 +1,4 @@
-// The headless context (issue 4): EGL surfaceless / device platforms on llvmpipe and NVIDIA.
+// The headless context: EGL surfaceless / device platforms on llvmpipe and NVIDIA.
 #include <gtest/gtest.h>
 
 #include <epoxy/gl.h>

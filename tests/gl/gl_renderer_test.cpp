@@ -1,5 +1,5 @@
 // GL renderer properties that need no CPU image: analytic slabs, image orientation,
-// invariants of DESIGN §7, caching across frames.
+// invariants of docs/design.md §7, caching across frames.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -17,7 +17,7 @@ namespace focal::test {
 namespace {
 
 // Alpha of the centre pixel of a homogeneous slab: every slice whose sample lies in the box
-// contributes α = 1 − (1 − α_tf)^(Δ·|dir|/ℓ_ref) (DESIGN §2–3).
+// contributes α = 1 − (1 − α_tf)^(Δ·|dir|/ℓ_ref) (docs/design.md §2–3).
 double slab_alpha(const Scene& scene, const Volume& volume, int x, int y, double alpha_tf) {
   const FrameSetup f = prepare_frame(scene, volume);
   const glm::dvec3 dir = f.view.pixel_dir(x, y);

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers of the GL tests: a GL renderer or a clear skip, and image comparison as DESIGN §7
+// Helpers of the GL tests: a GL renderer or a clear skip, and image comparison as docs/design.md §7
 // prescribes (finished 8-bit sRGB images, PSNR).
 #include <cstdlib>
 #include <memory>

@@ -1,4 +1,4 @@
-// The GL backend renders the CPU backend's images (DESIGN §7: GPU vs CPU ≥ 40 dB), on the
+// The GL backend renders the CPU backend's images (docs/design.md §7: GPU vs CPU ≥ 40 dB), on the
 // demo and on both real scenes, without DOF and in both DOF modes.
 #include <string>
 #include <tuple>

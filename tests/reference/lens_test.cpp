@@ -1,4 +1,4 @@
-// Thin-lens geometry of the reference renderer (DESIGN §6).
+// Thin-lens geometry of the reference renderer (docs/design.md §6).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ TEST(LensRay, SpreadAtDepthIsTheCircleOfConfusion) {
   const double zf = 80.0, rate = 0.3, aperture = rate * zf;
   const glm::dvec3 q = zf * view.pixel_dir(32, 32);
   for (double z : {40.0, 70.0, 120.0}) {
-    // a ray from the lens rim lands R·|z − z_f| from the pinhole ray (DESIGN §6)
+    // a ray from the lens rim lands R·|z − z_f| from the pinhole ray (docs/design.md §6)
     const reference::LensRay rim(q, zf, {aperture, 0.0});
     const reference::LensRay centre(q, zf, {0.0, 0.0});
     const double spread = glm::length(rim.at(z) - centre.at(z));

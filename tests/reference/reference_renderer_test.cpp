@@ -1,4 +1,4 @@
-// The thin-lens reference as ground truth (DESIGN §6–7).
+// The thin-lens reference as ground truth (docs/design.md §6–7).
 #include <cstdio>
 
 #include <gtest/gtest.h>

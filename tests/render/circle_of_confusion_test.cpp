@@ -1,4 +1,4 @@
-// Circle of confusion and the calibrated filter radii (DESIGN §4–5).
+// Circle of confusion and the calibrated filter radii (docs/design.md §4–5).
 #include <cmath>
 
 #include <gtest/gtest.h>

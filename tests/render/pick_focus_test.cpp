@@ -1,4 +1,4 @@
-// The focus rule of --focus-pixel and click-to-focus (issue 3 item 5).
+// The focus rule of --focus-pixel and click-to-focus.
 #include <gtest/gtest.h>
 
 #include <focal/render/pick_focus.h>

@@ -6,7 +6,7 @@
 
 namespace focal::test {
 
-/// gtest predicate-formatter: PSNR(a, b) ≥ min_db (DESIGN §7, 8-bit sRGB).
+/// gtest predicate-formatter: PSNR(a, b) ≥ min_db (docs/design.md §7, 8-bit sRGB).
 ::testing::AssertionResult psnr_at_least(const char* a_expr, const char* b_expr, const char* min_expr, const Image& a,
                                          const Image& b, double min_db);
 /// gtest predicate-formatter: SSIM(a, b) ≥ min_ssim.

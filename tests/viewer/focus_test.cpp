@@ -1,4 +1,4 @@
-// Click to focus in the viewer (issue 5 item 3): the clicked pixel's pick_focus point
+// Click to focus in the viewer: the clicked pixel's pick_focus point
 // becomes the focus, and the focus keeps its world point when the camera moves (paper §4).
 #include <gtest/gtest.h>
 

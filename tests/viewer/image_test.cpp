@@ -1,4 +1,4 @@
-// What the viewer shows (issue 5 item 7): the camera changes the image, the scene it saves
+// What the viewer shows: the camera changes the image, the scene it saves
 // renders the same image in `focal render`, GL on the window's context matches the CPU, and
 // screenshot-window captures the whole window.
 #include <limits>
@@ -70,7 +70,7 @@ TEST(ViewerImage, GlBackendOnTheWindowContextMatchesTheCpu) {
   if (run.exit_code != 0 && run.output.find("viewer:renderer") != std::string::npos)
     GTEST_SKIP() << "no GL 3.3 core on this X server: " << run.output;
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_GE(psnr_db(read_image(path(dir / "gl.png")), read_image(path(dir / "cpu.png"))), 40.0); // DESIGN §7
+  EXPECT_GE(psnr_db(read_image(path(dir / "gl.png")), read_image(path(dir / "cpu.png"))), 40.0); // docs/design.md §7
 }
 
 TEST(ViewerImage, ScreenshotWindowCapturesTheWholeWindow) {

@@ -1,4 +1,4 @@
-// Script mode's errors (issue 5 item 7): a bad step fails with its line before any window
+// Script mode's errors: a bad step fails with its line before any window
 // opens, a failing step exits non-zero naming its line, and no display means a clear message.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Time series in the viewer (issue 5 item 6): a numbered file sequence is detected, frames
+// Time series in the viewer: a numbered file sequence is detected, frames
 // are shown on request and while playing, and the file names come from the sequence.
 #include <fstream>
 

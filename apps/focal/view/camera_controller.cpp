@@ -42,7 +42,7 @@ Camera orbit(const Camera& camera, double yaw_deg, double pitch_deg) {
 Camera pan(const Camera& camera, glm::dvec2 pixels, int image_height) {
   const double distance = glm::length(camera.target - camera.eye);
   const double tan_half = std::tan(camera.fov_y * std::numbers::pi / 360.0);
-  // world length of one pixel on the target plane (DESIGN §1: pixels = length·s/z)
+  // world length of one pixel on the target plane (docs/design.md §1: pixels = length·s/z)
   const double per_pixel = distance * tan_half / (0.5 * std::max(image_height, 1));
   const glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
   const glm::dvec3 right = glm::normalize(glm::cross(forward, camera.up));

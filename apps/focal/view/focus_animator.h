@@ -1,5 +1,5 @@
 #pragma once
-// Smooth focus changes (issue 5): the world-space focus point is interpolated over ~0.3 s
+// Smooth focus changes: the world-space focus point is interpolated over ~0.3 s
 // with smoothstep easing, so the focal plane glides to the clicked object instead of
 // jumping; a marker shows where the click landed for a moment.
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Volumes off the UI thread (issue 5): the first scene and volume, and the frames of a time
+// Volumes off the UI thread: the first scene and volume, and the frames of a time
 // series — a 4D file (VolumeInfo::frame_count > 1, read with ReadOptions::frame) or a
 // numbered file sequence (name_000.nrrd, name_001.nrrd, ...). The frame after the current
 // one is loaded in the background; at most a few frames are kept.

@@ -1,5 +1,5 @@
 #pragma once
-// Pinhole camera and its view transform (DESIGN §1).
+// Pinhole camera and its view transform (docs/design.md §1).
 #include <array>
 #include <utility>
 
@@ -33,7 +33,7 @@ struct View {
   glm::dvec3 to_world(glm::dvec3 view) const;
   /// View depth of a world point (distance along the optical axis).
   double depth(glm::dvec3 world) const { return -to_view(world).z; }
-  /// The ray direction of pixel (x,y) in view space, with z = −1 (DESIGN §1).
+  /// The ray direction of pixel (x,y) in view space, with z = −1 (docs/design.md §1).
   glm::dvec3 pixel_dir(double x, double y) const;
   /// Projects a view-space point to continuous pixel coordinates (centres at +0.5).
   glm::dvec2 project(glm::dvec3 view_point) const;

@@ -1,5 +1,5 @@
 #pragma once
-// Depth-of-field parameters (DESIGN §4–5; paper eqs. 7–8).
+// Depth-of-field parameters (docs/design.md §4–5; paper eqs. 7–8).
 #include <array>
 #include <optional>
 #include <utility>

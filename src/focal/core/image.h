@@ -1,5 +1,5 @@
 #pragma once
-// Image buffers: linear, premultiplied RGBA in 32-bit float (DESIGN §1).
+// Image buffers: linear, premultiplied RGBA in 32-bit float (docs/design.md §1).
 #include <cstddef>
 #include <cstdint>
 #include <vector>

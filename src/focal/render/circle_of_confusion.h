@@ -1,5 +1,5 @@
 #pragma once
-// Circle of confusion and per-slice filter radii (DESIGN §4–5; paper eqs. 4–7).
+// Circle of confusion and per-slice filter radii (docs/design.md §4–5; paper eqs. 4–7).
 #include <vector>
 
 #include <focal/camera/dof_settings.h>
@@ -12,11 +12,11 @@ inline double coc_pixels(double z, double focus_depth, double rate, double pixel
   return rate * (z > focus_depth ? z - focus_depth : focus_depth - z) * pixels_per_unit / z;
 }
 
-/// Offset factor g_i = −1 + (2i+1)/n of grid tap i (DESIGN §4).
+/// Offset factor g_i = −1 + (2i+1)/n of grid tap i (docs/design.md §4).
 inline double grid_factor(int i, int n) { return -1.0 + (2.0 * i + 1.0) / n; }
 
 /// Per-axis variance of one bilinear fetch at offset |o| = i + f about 0:
-/// v = i² + (2i+1)·f (DESIGN §5).
+/// v = i² + (2i+1)·f (docs/design.md §5).
 double bilinear_tap_variance(double offset);
 
 /// Per-axis variance of the n×n grid of bilinear taps with radius r (offsets r·g_i).
@@ -36,7 +36,7 @@ struct SliceFilters {
 /// Calibrated mode merges consecutive slices' blurs into one pass while their summed
 /// variance stays below this (pixels², σ = 0.5 px): a feature composited inside a merged
 /// run gets at most this much variance too much or too little, and the run costs one blur
-/// pass instead of one per slice (issue: performance). Paper mode never merges.
+/// pass instead of one per slice. Paper mode never merges.
 inline constexpr double k_calibrated_merge_variance = 0.25;
 
 /// paper: radius = ρ_k. calibrated: radius chosen so the filter's variance (bilinear

@@ -1,5 +1,5 @@
 #pragma once
-// Image quality figures (DESIGN §7): images are compared as 8-bit sRGB, quantised exactly
+// Image quality figures (docs/design.md §7): images are compared as 8-bit sRGB, quantised exactly
 // as the PNG writer does (linear_to_srgb8), after compositing over the background.
 #include <focal/core/image.h>
 

@@ -35,7 +35,7 @@ struct Scene {
 Camera resolve_camera(const Scene& scene, const Volume& volume);
 /// The focus point in world space: dof.focus, or the volume's centre.
 glm::dvec3 resolve_focus(const Scene& scene, const Volume& volume);
-/// Slice distance in world units: render.slice_distance or half the smallest spacing (DESIGN §3).
+/// Slice distance in world units: render.slice_distance or half the smallest spacing (docs/design.md §3).
 double resolve_slice_distance(const Scene& scene, const Volume& volume);
 /// Reference length ℓ_ref: transfer_function.reference_length or the smallest spacing.
 double resolve_reference_length(const Scene& scene, const Volume& volume);

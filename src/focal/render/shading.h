@@ -1,5 +1,5 @@
 #pragma once
-// Shading models (DESIGN §2).
+// Shading models (docs/design.md §2).
 #include <array>
 #include <cmath>
 #include <utility>
@@ -30,7 +30,7 @@ struct ShadingSettings {
 };
 
 /// |∇v| below this (data units per world unit, relative to the data range per smallest
-/// spacing) counts as "no gradient": shaded with k_a + k_d, no specular (DESIGN §2).
+/// spacing) counts as "no gradient": shaded with k_a + k_d, no specular (docs/design.md §2).
 inline constexpr float k_min_gradient_fraction = 1e-4f;
 
 /// Blinn-Phong factor pair for a unit normal n and the unit light/view direction l

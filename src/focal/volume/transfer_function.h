@@ -1,5 +1,5 @@
 #pragma once
-// Transfer functions (DESIGN §2): data value (and gradient magnitude) → colour, opacity.
+// Transfer functions (docs/design.md §2): data value (and gradient magnitude) → colour, opacity.
 #include <array>
 #include <optional>
 #include <utility>

@@ -1,5 +1,5 @@
 #pragma once
-// The volume model (DESIGN §1): a 3D scalar grid in data units with its geometry.
+// The volume model (docs/design.md §1): a 3D scalar grid in data units with its geometry.
 #include <array>
 #include <cstddef>
 #include <cstdint>

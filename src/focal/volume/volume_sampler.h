@@ -1,5 +1,5 @@
 #pragma once
-// Trilinear sampling and central-difference gradients of a float volume (DESIGN §2), in
+// Trilinear sampling and central-difference gradients of a float volume (docs/design.md §2), in
 // continuous index coordinates (voxel centres at integers).
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// The voxels of one frame as the file stores them (DESIGN §1: values are data units): a
+// The voxels of one frame as the file stores them (docs/design.md §1: values are data units): a
 // uint8 CT stays 1 byte per voxel in memory, and value(i) = stored·scale + offset maps to
 // data units (the file's rescale slope and intercept). Types wider than 16 bits and
 // float64 are stored as float32 data units (scale 1, offset 0).

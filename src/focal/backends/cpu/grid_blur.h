@@ -1,5 +1,5 @@
 #pragma once
-// The paper's incremental filter (DESIGN §4): the mean of n×n bilinear fetches of the
+// The paper's incremental filter (docs/design.md §4): the mean of n×n bilinear fetches of the
 // previous buffer at offsets r·(g_i, g_j), clamp-to-edge. The grid and bilinear
 // interpolation are both separable, so it is computed exactly as an x pass then a y pass
 // of n linear taps each (4n fetches per pixel instead of 4n²). Both passes have a SIMD
@@ -58,7 +58,7 @@ inline glm::vec4 blur_at_y(const TapRows& rows, int x, const BlurTaps& taps) {
   return sum * taps.inv_n;
 }
 
-/// How a slice's sample S goes onto the blurred buffer D (DESIGN §4).
+/// How a slice's sample S goes onto the blurred buffer D (docs/design.md §4).
 enum class Over {
   sample_over_buffer, ///< back set: E' = S + (1 − α_S)·D
   buffer_over_sample  ///< front set: I' = D + (1 − α_D)·S

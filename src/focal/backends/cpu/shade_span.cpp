@@ -1,6 +1,6 @@
 // shade_span: SampleShader::shade_lazy for a run of pixels, as one Highway kernel compiled
 // for each x86 target (foreach_target re-includes this file once per target) and
-// dispatched at run time. Same steps and order as SampleShader (DESIGN §2); every lane
+// dispatched at run time. Same steps and order as SampleShader (docs/design.md §2); every lane
 // whose sample is known to be zero is masked off, and a batch stops as soon as all are.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "focal/backends/cpu/shade_span.cpp" // NOLINT

@@ -28,8 +28,8 @@ bool sample_span(const SliceFootprint& fp, int y, int width, int& x0, int& x1) {
 
 enum class Set { front, back };
 
-// Frame-sized buffers kept between frames: allocating them afresh cost page faults every
-// frame (9–15 % of a DOF frame on the 2-core machine, docs/performance.md). A pool, not
+// Frame-sized buffers kept between frames: allocating them afresh costs page faults every
+// frame (docs/performance.md). A pool, not
 // thread_local: TBB may start another frame on a thread that waits inside this one.
 struct FrameBuffers {
   Image intermediate;
@@ -90,7 +90,7 @@ void reuse(Image& image, const View& view, bool zero) {
   }
 }
 
-// ℓ_p = Δ·|dir_p| for every pixel (DESIGN §3), computed once per frame.
+// ℓ_p = Δ·|dir_p| for every pixel (docs/design.md §3), computed once per frame.
 const std::vector<float>& segment_lengths(const FrameSetup& frame, std::vector<float>& seg) {
   const View& view = frame.view;
   seg.resize(static_cast<std::size_t>(view.width) * view.height);

@@ -1,5 +1,5 @@
 #pragma once
-// The library's headless context: EGL without a window system (DESIGN: the GL backend runs
+// The library's headless context: EGL without a window system (docs/design.md: the GL backend runs
 // in CI on Mesa llvmpipe and on NVIDIA servers without X).
 #include <memory>
 #include <string>

@@ -113,7 +113,7 @@ private:
                 static_cast<float>(m_targets.height()));
   }
 
-  // DESIGN §3: every slice front to back, A ← A + (1 − A.α)·S, by blending.
+  // docs/design.md §3: every slice front to back, A ← A + (1 − A.α)·S, by blending.
   int draw_no_dof(const std::vector<SliceDraw>& draws) {
     m_targets.clear(0);
     glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(0));
@@ -133,7 +133,7 @@ private:
     return 0;
   }
 
-  // One DOF set (DESIGN §4.2–4.3) ping-ponging between targets a and b, visiting `order`:
+  // One DOF set (docs/design.md §4.2–4.3) ping-ponging between targets a and b, visiting `order`:
   // each slice reads the buffer from one and writes the other over its dilated footprint.
   // Invariant: after each slice the two targets differ only inside the rectangle just
   // drawn, so copying that rectangle before the next slice makes pixels the next slice
@@ -172,7 +172,7 @@ private:
     const int spare = 1 - eye;
     const int intermediate = draw_set(m_front, draws, front, 2, spare);
     const int out = intermediate == 2 ? spare : 2;
-    // F = I + (1 − I.α)·E (DESIGN §4.4)
+    // F = I + (1 − I.α)·E (docs/design.md §4.4)
     glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(out));
     m_combine.use();
     set_target_size(m_combine);

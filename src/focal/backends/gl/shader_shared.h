@@ -41,9 +41,9 @@ namespace focal::gl::shared {
 #define FOCAL_GRADIENTS_PRECOMPUTED 1
 
 // Compile-time variants of slice.frag (FOCAL_COMPOSITE is defined by the loader).
-#define FOCAL_COMPOSITE_SOURCE 0 // output S; blended A += (1 - A.alpha)*S (no DOF, DESIGN sec. 3)
-#define FOCAL_COMPOSITE_BACK 1   // E' = S + (1 - S.alpha)*D (DESIGN sec. 4.2)
-#define FOCAL_COMPOSITE_FRONT 2  // I' = D + (1 - D.alpha)*S (DESIGN sec. 4.3)
+#define FOCAL_COMPOSITE_SOURCE 0 // output S; blended A += (1 - A.alpha)*S (no DOF, docs/design.md sec. 3)
+#define FOCAL_COMPOSITE_BACK 1   // E' = S + (1 - S.alpha)*D (docs/design.md sec. 4.2)
+#define FOCAL_COMPOSITE_FRONT 2  // I' = D + (1 - D.alpha)*S (docs/design.md sec. 4.3)
 
 // A plane cuts a box in at most 6 edges; 8 leaves room.
 #define FOCAL_MAX_EDGES 8

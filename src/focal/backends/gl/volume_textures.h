@@ -1,5 +1,5 @@
 #pragma once
-// The volume's GPU resources (DESIGN §2): the data as an R32F 3D texture and, on first
+// The volume's GPU resources (docs/design.md §2): the data as an R32F 3D texture and, on first
 // use, the precomputed gradients as an RGBA32F 3D texture. Kept across render() calls for
 // the same volume, so a renderer reused frame after frame uploads once.
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// Stratified samples on the thin lens (DESIGN §6).
+// Stratified samples on the thin lens (docs/design.md §6).
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -46,7 +46,7 @@ struct LensGrid {
   }
 };
 
-/// A thin-lens ray in view space (DESIGN §6): from lens point l (plane z = 0) through the
+/// A thin-lens ray in view space (docs/design.md §6): from lens point l (plane z = 0) through the
 /// pixel's focal point q = z_f·dir_p; `at(z)` is its point at view depth z.
 struct LensRay {
   glm::dvec3 lens{0.0};

@@ -1,4 +1,4 @@
-// The end of the DOF traversal (DESIGN sec. 4.4): F = I + (1 - I.alpha) * E.
+// The end of the DOF traversal (docs/design.md sec. 4.4): F = I + (1 - I.alpha) * E.
 
 uniform sampler2D u_buffer; // I
 uniform sampler2D u_eye;    // E

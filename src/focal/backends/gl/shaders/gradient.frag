@@ -1,4 +1,4 @@
-// Precomputed gradients (DESIGN sec. 2, the paper's alternative to on-the-fly): one z layer of
+// Precomputed gradients (docs/design.md sec. 2, the paper's alternative to on-the-fly): one z layer of
 // central differences at voxel centres, neighbours clamped, divided by 2*spacing.
 
 uniform sampler3D u_volume;

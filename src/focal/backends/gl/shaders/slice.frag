@@ -1,4 +1,4 @@
-// One view-aligned slice (DESIGN sec. 2-4): sample, classify, shade and, for the DOF
+// One view-aligned slice (docs/design.md sec. 2-4): sample, classify, shade and, for the DOF
 // variants, filter the previous buffer and composite. FOCAL_COMPOSITE selects the variant;
 // FOCAL_HARDWARE_FILTER, when defined, uses the texture unit's bilinear filter for the
 // grid taps instead of exact float interpolation.
@@ -71,7 +71,7 @@ vec4 source_sample(vec2 p) {
     if (tf.a <= 0.0) return vec4(0.0);
   }
   vec3 dir = vec3(ray.x * p.x + ray.y, ray.z * p.y + ray.w, -1.0);
-  // opacity correction alpha = 1 - (1 - alpha_tf)^(l/l_ref), l = delta*|dir_p| (DESIGN sec. 2-3)
+  // opacity correction alpha = 1 - (1 - alpha_tf)^(l/l_ref), l = delta*|dir_p| (docs/design.md sec. 2-3)
   float alpha = tf.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - tf.a, opacity.x * length(dir));
   vec3 colour = tf.rgb;
   if (modes.x == FOCAL_SHADING_PHONG) {
@@ -104,7 +104,7 @@ vec4 buffer_bilinear(vec2 p) {
 #endif
 }
 
-// D = (1/n^2) sum_ij buffer(p + r*(g_i, g_j)), g_i = -1 + (2i+1)/n (DESIGN sec. 4).
+// D = (1/n^2) sum_ij buffer(p + r*(g_i, g_j)), g_i = -1 + (2i+1)/n (docs/design.md sec. 4).
 vec4 filtered_buffer(vec2 p) {
   int n = modes.w;
   float r = taps.x;
@@ -126,7 +126,7 @@ void main() {
 #if FOCAL_COMPOSITE == FOCAL_COMPOSITE_SOURCE
   o_colour = source_sample(p);
 #else
-  // the slice polygon dilated by rho_k (the paper's scaled proxy geometry, DESIGN sec. 4.5);
+  // the slice polygon dilated by rho_k (the paper's scaled proxy geometry, docs/design.md sec. 4.5);
   // pixels outside keep their value (the target already holds it)
   int edge_count = int(taps.z);
   for (int e = 0; e < edge_count; ++e)
