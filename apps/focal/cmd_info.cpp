@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/io/volume_reader.h>
+#include <focal/volume/histogram.h>
 
 #include "commands.h"
 #include "raw_options.h"
@@ -19,18 +20,6 @@
 namespace focal::app {
 
 namespace {
-
-/// Counts of finite voxels in `bins` equal bins over [range.min, range.max].
-std::vector<std::size_t> histogram(const Volume& volume, int bins) {
-  std::vector<std::size_t> counts(static_cast<std::size_t>(bins), 0);
-  const double lo = volume.range.min, width = volume.range.max - volume.range.min;
-  volume.voxels.for_each_value([&](float v) {
-    if (!std::isfinite(v)) return;
-    int bin = width > 0 ? static_cast<int>((v - lo) / width * bins) : 0;
-    counts[static_cast<std::size_t>(std::clamp(bin, 0, bins - 1))]++;
-  });
-  return counts;
-}
 
 /// Per-bin count and smallest value over 65536 bins: percentiles from it are exact for
 /// data with fewer distinct values than bins (all 8/16-bit data) and within range/65536
@@ -44,10 +33,9 @@ struct FineHistogram {
 FineHistogram fine_histogram(const Volume& volume) {
   constexpr int bins = 65536;
   FineHistogram h{std::vector<std::size_t>(bins, 0), std::vector<float>(bins, INFINITY), 0};
-  const double lo = volume.range.min, width = volume.range.max - volume.range.min;
   volume.voxels.for_each_value([&](float v) {
     if (!std::isfinite(v)) return;
-    const int bin = std::clamp(width > 0 ? static_cast<int>((v - lo) / width * bins) : 0, 0, bins - 1);
+    const int bin = value_bin(volume.range, v, bins);
     h.counts[static_cast<std::size_t>(bin)]++;
     h.lowest[static_cast<std::size_t>(bin)] = std::min(h.lowest[static_cast<std::size_t>(bin)], v);
     ++h.total;
@@ -92,7 +80,7 @@ Summary summarise(const std::string& path, const ReadOptions& options) {
   s.p1 = percentile(fine, 1);
   s.p50 = percentile(fine, 50);
   s.p99 = percentile(fine, 99);
-  s.bins = histogram(s.volume, 16);
+  s.bins = value_histogram(s.volume, 16);
   return s;
 }
 

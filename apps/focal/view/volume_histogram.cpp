@@ -6,6 +6,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <focal/volume/gradient_field.h>
+#include <focal/volume/histogram.h>
+
 namespace focal::view {
 
 namespace {
@@ -30,8 +33,8 @@ VolumeHistogram compute_histogram(const Volume& volume) {
   // a stride per axis that keeps the visited voxels near 2M
   const double total = static_cast<double>(volume.geometry.voxel_count());
   const int stride = std::max(1, static_cast<int>(std::ceil(std::cbrt(total / 2.0e6))));
-  const glm::dvec3 sp = volume.geometry.spacing;
-  const double inv_range = 1.0 / (h.value_max - h.value_min);
+  const glm::vec3 inv_2h(0.5 / volume.geometry.spacing);
+  const ValueRange range{h.value_min, h.value_max};
 
   struct Sample {
     float value, gradient;
@@ -43,17 +46,9 @@ VolumeHistogram compute_histogram(const Volume& volume) {
       for (int i = 0; i < d.x; i += stride) {
         const float v = volume.at(i, j, k);
         if (!std::isfinite(v)) continue;
-        // central differences in index space / spacing; |∇v| does not depend on the
-        // (orthonormal) direction matrix
-        const auto diff = [&](int a0, int a1, double h_step) { return (a1 == a0) ? 0.0 : 1.0 / (h_step * (a1 - a0)); };
-        const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, d.x - 1);
-        const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, d.y - 1);
-        const int k0 = std::max(k - 1, 0), k1 = std::min(k + 1, d.z - 1);
-        const glm::dvec3 g{(volume.at(i1, j, k) - volume.at(i0, j, k)) * diff(i0, i1, sp.x),
-                           (volume.at(i, j1, k) - volume.at(i, j0, k)) * diff(j0, j1, sp.y),
-                           (volume.at(i, j, k1) - volume.at(i, j, k0)) * diff(k0, k1, sp.z)};
-        const double gm = glm::length(g);
-        samples.push_back({v, std::isfinite(gm) ? static_cast<float>(gm) : 0.0f});
+        // the renderer's gradient (|∇v| does not depend on the orthonormal direction matrix)
+        const float gm = glm::length(voxel_gradient(volume, inv_2h, i, j, k));
+        samples.push_back({v, std::isfinite(gm) ? gm : 0.0f});
       }
   if (samples.empty()) return h;
 
@@ -64,10 +59,8 @@ VolumeHistogram compute_histogram(const Volume& volume) {
   h.gradient_max = *nth > 0.0f ? *nth : 1.0;
 
   for (const Sample& s : samples) {
-    const double t = (s.value - h.value_min) * inv_range;
-    const int b = std::clamp(static_cast<int>(t * h.value_bins), 0, h.value_bins - 1);
-    h.counts[static_cast<std::size_t>(b)] += 1.0f;
-    const int bx = std::clamp(static_cast<int>(t * h.value_bins_2d), 0, h.value_bins_2d - 1);
+    h.counts[static_cast<std::size_t>(value_bin(range, s.value, h.value_bins))] += 1.0f;
+    const int bx = value_bin(range, s.value, h.value_bins_2d);
     const int by = std::clamp(static_cast<int>(s.gradient / h.gradient_max * h.gradient_bins), 0, h.gradient_bins - 1);
     h.counts_2d[static_cast<std::size_t>(by) * h.value_bins_2d + bx] += 1.0f;
   }

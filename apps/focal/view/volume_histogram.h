@@ -11,7 +11,8 @@ struct VolumeHistogram {
   double value_min = 0.0, value_max = 1.0;
   int value_bins = 256;
   std::vector<float> counts; ///< value_bins, log(1 + n) / log(1 + max n)
-  /// 2D: value (fastest) × gradient magnitude, |∇v| in data units per world unit over
+  /// 2D: value (fastest) × gradient magnitude, |∇v| as the renderer computes it
+  /// (voxel_gradient), in data units per world unit over
   /// [0, gradient_max] where gradient_max is the 99.5th percentile of the sampled |∇v|.
   int gradient_bins = 64, value_bins_2d = 128;
   double gradient_max = 1.0;

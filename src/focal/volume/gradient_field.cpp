@@ -12,24 +12,15 @@ namespace focal {
 
 namespace {
 
-// Central differences between voxel centres, neighbours clamped to the box: the same values
-// VolumeSampler::gradient gives at integer coordinates, in data units per world unit.
+// voxel_gradient at every voxel, in parallel over z.
 template <class F> void for_each_difference(const Volume& volume, F&& f) {
   const glm::ivec3 d = volume.geometry.dims;
   const glm::vec3 inv_2h(0.5 / volume.geometry.spacing);
   parallel_for(d.z, 1, [&](std::int64_t k0, std::int64_t k1) {
     for (std::int64_t kk = k0; kk < k1; ++kk) {
       const int k = static_cast<int>(kk);
-      const int kp = std::min(k + 1, d.z - 1), km = std::max(k - 1, 0);
-      for (int j = 0; j < d.y; ++j) {
-        const int jp = std::min(j + 1, d.y - 1), jm = std::max(j - 1, 0);
-        for (int i = 0; i < d.x; ++i) {
-          const int ip = std::min(i + 1, d.x - 1), im = std::max(i - 1, 0);
-          const glm::vec3 g(volume.at(ip, j, k) - volume.at(im, j, k), volume.at(i, jp, k) - volume.at(i, jm, k),
-                            volume.at(i, j, kp) - volume.at(i, j, km));
-          f((static_cast<std::size_t>(k) * d.y + j) * d.x + i, g * inv_2h);
-        }
-      }
+      for (int j = 0; j < d.y; ++j)
+        for (int i = 0; i < d.x; ++i) f((static_cast<std::size_t>(k) * d.y + j) * d.x + i, voxel_gradient(volume, inv_2h, i, j, k));
     }
   });
 }

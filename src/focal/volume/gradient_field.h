@@ -1,6 +1,7 @@
 #pragma once
 // Precomputed gradients (docs/design.md §2): central differences at the voxel centres,
 // packed 10 bits per component, fetched trilinearly.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -10,6 +11,20 @@
 #include <focal/volume/volume.h>
 
 namespace focal {
+
+/// The gradient at voxel (i,j,k): central differences between voxel centres, neighbours
+/// clamped to the box, times inv_2h = 1 / (2·spacing): data units per world unit along each
+/// index axis. The values VolumeSampler::gradient gives at integer coordinates, and the ones
+/// the precomputed field and the viewer's value × |∇v| histogram are built from.
+inline glm::vec3 voxel_gradient(const Volume& volume, glm::vec3 inv_2h, int i, int j, int k) {
+  const glm::ivec3 d = volume.geometry.dims;
+  const int ip = std::min(i + 1, d.x - 1), im = std::max(i - 1, 0);
+  const int jp = std::min(j + 1, d.y - 1), jm = std::max(j - 1, 0);
+  const int kp = std::min(k + 1, d.z - 1), km = std::max(k - 1, 0);
+  const glm::vec3 g(volume.at(ip, j, k) - volume.at(im, j, k), volume.at(i, jp, k) - volume.at(i, jm, k),
+                    volume.at(i, j, kp) - volume.at(i, j, km));
+  return g * inv_2h;
+}
 
 /// Gradients precomputed at voxel centres (same central differences), fetched
 /// trilinearly: the paper's alternative to on-the-fly gradients. Stored in 4 bytes per

@@ -375,18 +375,10 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
 
 void shade_span_simd(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
                      int skip_stride, float skip_threshold, float* out, int* visible) {
-  switch (a.voxel_type) {
-  case VoxelType::uint8:
-    return shade_span_typed<VoxelType::uint8>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
-  case VoxelType::int8:
-    return shade_span_typed<VoxelType::int8>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
-  case VoxelType::uint16:
-    return shade_span_typed<VoxelType::uint16>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
-  case VoxelType::int16:
-    return shade_span_typed<VoxelType::int16>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
-  default:
-    return shade_span_typed<VoxelType::float32>(a, count, seg, skip_values, skip_stride, skip_threshold, out, visible);
-  }
+  visit_stored_type(a.voxel_type, [&](auto tag) {
+    shade_span_typed<voxel_type_of<typename decltype(tag)::type>()>(a, count, seg, skip_values, skip_stride,
+                                                                   skip_threshold, out, visible);
+  });
 }
 
 } // namespace
