@@ -22,6 +22,7 @@
 #include <png.h>
 
 #include <focal/core/error.h>
+#include <focal/io/io_helpers.h>
 
 namespace focal {
 namespace {
@@ -89,10 +90,6 @@ template <class WriteTo> void write_atomically(const std::string& path, WriteTo&
   }
 }
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
 /// libpng's simplified API (png_image_*) does its setjmp/longjmp inside libpng and reports
 /// failure as a return value plus png_image::message, so no longjmp crosses our C++ frames.
 struct PngImage {
@@ -104,7 +101,7 @@ struct PngImage {
 };
 
 void write_png_to(const std::string& temp, const std::string& path, const Image8& bytes) {
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(temp.c_str(), "wb"));
+  detail::File file = detail::open_file(temp, "wb");
   if (!file) throw InputError(path, fmt::format("cannot create a file in its folder: {}", std::strerror(errno)));
   PngImage png;
   png.image.width = static_cast<png_uint_32>(bytes.width);

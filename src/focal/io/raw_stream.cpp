@@ -10,19 +10,15 @@
 #include <system_error>
 
 #include <focal/core/error.h>
+#include <focal/io/io_helpers.h>
 #include <focal/io/memory_limits.h>
 
 namespace focal::detail {
 
 namespace {
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-using File = std::unique_ptr<std::FILE, FileCloser>;
-
 File open_at(const std::filesystem::path& path, std::uintmax_t offset, const std::string& source) {
-  File file(std::fopen(path.c_str(), "rb"));
+  File file = open_file(path);
   if (!file) throw InputError(source, "cannot open " + path.string() + ": " + std::strerror(errno));
   if (fseeko(file.get(), static_cast<off_t>(offset), SEEK_SET) != 0)
     throw InputError(source, "cannot seek to byte " + std::to_string(offset) + " of " + path.string());
