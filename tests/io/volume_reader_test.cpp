@@ -1,6 +1,7 @@
 // The dispatcher and shared limits: format detection, unknown files, the default memory
 // cap, and the size helpers every reader uses.
 #include <focal/io/memory_limits.h>
+#include <focal/io/volume_format.h>
 #include <focal/io/volume_reader.h>
 
 #include <unistd.h>
@@ -33,6 +34,35 @@ TEST(VolumeReader, DetectsNrrdByMagicWithoutExtension) {
   const Volume v = read_volume(path.string());
   EXPECT_EQ(v.format, "NRRD");
   EXPECT_EQ(v.range.max, 7.0);
+}
+
+TEST(VolumeFormats, EachFormatHasEntryPointsAndExtensionsOfItsOwn) {
+  const auto formats = detail::volume_formats();
+  for (const detail::VolumeFormat& format : formats) {
+    SCOPED_TRACE(std::string(format.name));
+    EXPECT_TRUE(format.read_info && format.read);
+    EXPECT_FALSE(format.extensions.empty());
+    for (const std::string_view extension : format.extensions) {
+      EXPECT_TRUE(extension.starts_with('.')) << extension;
+      for (const detail::VolumeFormat& other : formats)
+        for (const std::string_view other_extension : other.extensions)
+          if (&other != &format) EXPECT_FALSE(extension.ends_with(other_extension)) << extension;
+    }
+  }
+}
+
+TEST(VolumeFormats, DetectsEachFormatByExtensionAndFolders) {
+  const auto dir = test::temp_dir("dispatch");
+  for (const detail::VolumeFormat& format : detail::volume_formats())
+    for (const std::string_view extension : format.extensions) {
+      const auto path = dir / ("Volume" + std::string(extension));
+      test::write_file(path, std::string("x"));
+      EXPECT_EQ(detail::detect_volume_format(path.string(), {}).name, format.name) << extension;
+    }
+  EXPECT_EQ(detail::detect_volume_format(dir.string(), {}).name, "DICOM");
+  ReadOptions raw;
+  raw.raw = RawLayout{};
+  EXPECT_EQ(detail::detect_volume_format((dir / "Volume.nrrd").string(), raw).name, "raw");
 }
 
 TEST(MemoryLimits, CheckedMultiplicationRejectsOverflow) {
