@@ -27,7 +27,8 @@ target_compile_options(focal_io PRIVATE "SHELL:-include ${itk_shim}")
 # The volume harness is compiled once (its ITK headers are slow) and linked per format.
 add_library(focal_volume_fuzzer OBJECT volume_fuzzer.cpp)
 target_link_libraries(focal_volume_fuzzer PRIVATE focal_io)
-target_include_directories(focal_volume_fuzzer PRIVATE ${ITK_INCLUDE_DIRS})
+# tests/support/gzip_bytes.h: the gzip writer the reader tests use too
+target_include_directories(focal_volume_fuzzer PRIVATE ${ITK_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(focal_volume_fuzzer PRIVATE "SHELL:-include ${itk_shim}")
 focal_set_warnings(focal_volume_fuzzer)
 

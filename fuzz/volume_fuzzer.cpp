@@ -6,8 +6,6 @@
 //
 // InputError (ResourceLimitError included) is the expected answer to a bad file; any other
 // exception, a crash or a sanitizer report is a finding.
-#include <zlib.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +20,7 @@
 #include <focal/io/volume_reader.h>
 
 #include "fuzz_files.h"
+#include "support/gzip_bytes.h"
 
 namespace {
 
@@ -47,26 +46,11 @@ void check_volume(const Volume& v, const VolumeInfo& info) {
     if (!(v.geometry.spacing[axis] > 0.0) || !std::isfinite(v.geometry.spacing[axis])) finding("bad spacing");
 }
 
-/// gzip (windowBits 15 + 16) of `size` bytes.
-std::vector<unsigned char> gzip(const std::uint8_t* data, std::size_t size) {
-  z_stream zs{};
-  deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-  std::vector<unsigned char> out(deflateBound(&zs, size) + 64);
-  zs.next_in = const_cast<std::uint8_t*>(data);
-  zs.avail_in = static_cast<uInt>(size);
-  zs.next_out = out.data();
-  zs.avail_out = static_cast<uInt>(out.size());
-  deflate(&zs, Z_FINISH);
-  out.resize(zs.total_out);
-  deflateEnd(&zs);
-  return out;
-}
-
 /// Writes the input the way the target's format wants it; returns the path to read.
 std::string write_for_target(const std::uint8_t* data, std::size_t size) {
   if (k_target == "nifti_gz") {
     if (size >= 2 && data[0] == 0x1f && data[1] == 0x8b) return fuzz::write_input("input.nii.gz", data, size);
-    const auto gz = gzip(data, size);
+    const auto gz = test::gzip(data, size);
     return fuzz::write_input("input.nii.gz", gz.data(), gz.size());
   }
   if (k_target == "raw") {
@@ -108,7 +92,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char*** argv) {
     std::vector<std::uint8_t> voxels(4096);
     for (std::size_t i = 0; i < voxels.size(); ++i) voxels[i] = static_cast<std::uint8_t>(i * 7 + (i >> 8));
     fuzz::write_bytes(fuzz::scratch_dir() / "data.raw", voxels.data(), voxels.size());
-    const auto gz = gzip(voxels.data(), voxels.size());
+    const auto gz = test::gzip(voxels.data(), voxels.size());
     fuzz::write_bytes(fuzz::scratch_dir() / "data.raw.gz", gz.data(), gz.size());
   }
   return 0;

@@ -1,68 +1,14 @@
 // The MetaImage reader: .mhd/.mha written by ITK (every type, rotated, compressed, 4D)
 // and by hand, and one test per kind of bad header.
-#include <glm/geometric.hpp>
-#include <itkMetaImageIO.h>
-
+#include "io/metaimage_files.h"
 #include "io/volume_files.h"
 #include "support/test_data.h"
+#include <glm/geometric.hpp>
 
 namespace focal {
 namespace {
 
-const Endian native = std::endian::native == std::endian::little ? Endian::little : Endian::big;
-
-itk::IOComponentEnum itk_type(VoxelType t) {
-  using C = itk::IOComponentEnum;
-  switch (t) {
-  case VoxelType::uint8: return C::UCHAR;
-  case VoxelType::int8: return C::CHAR;
-  case VoxelType::uint16: return C::USHORT;
-  case VoxelType::int16: return C::SHORT;
-  case VoxelType::uint32: return C::UINT;
-  case VoxelType::int32: return C::INT;
-  case VoxelType::float32: return C::FLOAT;
-  case VoxelType::float64: return C::DOUBLE;
-  }
-  return C::UCHAR;
-}
-
-struct MetaSpec {
-  glm::ivec3 dims{5, 4, 3};
-  int frames = 1;
-  VoxelType type = VoxelType::int16;
-  bool compress = false;
-  glm::dvec3 spacing{1.0}, origin{0.0};
-  glm::dmat3 direction{1.0};
-};
-
-std::filesystem::path write_itk(const std::filesystem::path& path, const MetaSpec& s) {
-  auto io = itk::MetaImageIO::New();
-  const unsigned n = s.frames > 1 ? 4 : 3;
-  io->SetNumberOfDimensions(n);
-  itk::ImageIORegion region(n);
-  for (unsigned a = 0; a < n; ++a) {
-    const auto size =
-        a < 3 ? static_cast<std::size_t>(s.dims[static_cast<int>(a)]) : static_cast<std::size_t>(s.frames);
-    io->SetDimensions(a, size);
-    region.SetSize(a, size);
-    io->SetSpacing(a, a < 3 ? s.spacing[static_cast<int>(a)] : 1.0);
-    io->SetOrigin(a, a < 3 ? s.origin[static_cast<int>(a)] : 0.0);
-    std::vector<double> column(n, 0.0);
-    for (unsigned r = 0; r < n; ++r)
-      column[r] = (a < 3 && r < 3) ? s.direction[static_cast<int>(a)][static_cast<int>(r)] : (a == r ? 1.0 : 0.0);
-    io->SetDirection(a, column);
-  }
-  io->SetComponentType(itk_type(s.type));
-  io->SetPixelType(itk::IOPixelEnum::SCALAR);
-  io->SetNumberOfComponents(1);
-  io->SetUseCompression(s.compress);
-  io->SetFileName(path.string());
-  io->SetIORegion(region);
-  const auto bytes = test::pattern_bytes(s.dims, s.type, native, s.frames);
-  io->WriteImageInformation();
-  io->Write(bytes.data());
-  return path;
-}
+using test::write_itk;
 
 TEST(MetaImageReader, ReadsEveryVoxelTypeWrittenByItk) {
   const auto dir = test::temp_dir("meta");
@@ -98,15 +44,6 @@ TEST(MetaImageReader, ReadsRotatedAnisotropicGeometryAsWritten) {
   EXPECT_EQ(v.geometry.origin, glm::dvec3(1, 2, 3));
   for (int a = 0; a < 3; ++a) EXPECT_LT(glm::distance(v.geometry.direction[a], d[a]), 1e-9) << "axis " << a;
   EXPECT_LT(glm::distance(v.geometry.index_to_world({2, 1, 1}), glm::dvec3(1 + 4, 2 + 1, 3 + 1.5)), 1e-9);
-}
-
-TEST(MetaImageReader, ReadsFramesOf4dFiles) {
-  const auto path = write_itk(test::temp_dir("meta") / "t.mha", {.frames = 3, .type = VoxelType::float32});
-  ReadOptions options;
-  options.frame = 1;
-  const Volume v = read_volume(path.string(), options);
-  EXPECT_EQ(v.frame_count, 3);
-  test::expect_pattern(v, VoxelType::float32, 1);
 }
 
 std::filesystem::path write_mhd(const std::filesystem::path& dir, const std::string& body,

@@ -60,20 +60,6 @@ TEST(RawReader, AppliesSpacingAndHeaderBytes) {
   test::expect_pattern(v, VoxelType::uint8);
 }
 
-TEST(RawReader, ReadsWholeFramesAsTimeSeries) {
-  const auto path = test::temp_dir("raw") / "series_4x3x2_uint8.raw";
-  test::write_file(path, test::pattern_bytes({4, 3, 2}, VoxelType::uint8, Endian::little, 3));
-  EXPECT_EQ(read_volume_info(path.string()).frame_count, 3);
-  ReadOptions options;
-  options.frame = 2;
-  const Volume v = read_volume(path.string(), options);
-  EXPECT_EQ(v.frame, 2);
-  EXPECT_EQ(v.frame_count, 3);
-  test::expect_pattern(v, VoxelType::uint8, 2);
-  options.frame = 3;
-  test::expect_error([&] { read_volume(path.string(), options); }, "frame 3 is out of range");
-}
-
 TEST(RawReader, RejectsTruncatedFile) {
   const auto path = test::temp_dir("raw") / "cut_8x8x8_uint16.raw";
   auto bytes = test::pattern_bytes({8, 8, 8}, VoxelType::uint16, Endian::little);

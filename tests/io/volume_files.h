@@ -2,7 +2,6 @@
 // Writers for the volume files the reader tests make themselves: a closed-form voxel
 // pattern in every type and byte order, raw bytes, gzip, and hand-written headers.
 #include <bzlib.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <bit>
@@ -19,6 +18,8 @@
 
 #include <focal/core/error.h>
 #include <focal/io/volume_reader.h>
+
+#include "support/gzip_bytes.h"
 
 namespace focal::test {
 
@@ -86,21 +87,6 @@ inline std::vector<unsigned char> bzip2(const std::vector<unsigned char>& bytes)
   BZ2_bzBuffToBuffCompress(reinterpret_cast<char*>(out.data()), &size, reinterpret_cast<char*>(in.data()),
                            static_cast<unsigned int>(in.size()), 9, 0, 0);
   out.resize(size);
-  return out;
-}
-
-/// gzip-compressed copy of `bytes` (deflate with a gzip wrapper, windowBits 15 + 16).
-inline std::vector<unsigned char> gzip(const std::vector<unsigned char>& bytes) {
-  z_stream zs{};
-  deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
-  std::vector<unsigned char> out(deflateBound(&zs, bytes.size()) + 64);
-  zs.next_in = const_cast<unsigned char*>(bytes.data());
-  zs.avail_in = static_cast<uInt>(bytes.size());
-  zs.next_out = out.data();
-  zs.avail_out = static_cast<uInt>(out.size());
-  deflate(&zs, Z_FINISH);
-  out.resize(zs.total_out);
-  deflateEnd(&zs);
   return out;
 }
 
