@@ -1,6 +1,6 @@
 // The MetaImage header: "Key = Value" lines up to ElementDataFile, checked as text, then
-// the fields focal reads, each by the parser of its entry in one table (name, what its
-// absence means, parser). The parsers run in table order, so the first error a header has
+// the fields focal reads, each by the parser of its entry in one table (header_fields.h:
+// name, what its absence means, parser). The parsers run in table order, so the first error a header has
 // is the one reported; fields not in the table are left to MetaIO.
 #include <focal/io/metaimage_header.h>
 
@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include <focal/core/error.h>
+#include <focal/io/header_fields.h>
 #include <focal/io/io_helpers.h>
 #include <focal/io/memory_limits.h>
 #include <focal/io/volume_reader_detail.h>
@@ -24,34 +25,16 @@ namespace focal::detail {
 
 namespace {
 
-/// A field's value with its key and 1-based line, for "file:line: message" errors.
-struct Field {
-  std::string key, value;
-  int line = 0;
-  std::string where() const { return std::to_string(line); }
-};
-
 /// What the parsers share: the file, the fields read, where the header ended, the result.
 struct MetaParse {
   const std::string& path;
-  const std::map<std::string, Field>& fields;
+  const HeaderValues& fields;
   std::uintmax_t after_header = 0; ///< byte after the ElementDataFile line (LOCAL data)
   MetaHeader h;
-  const Field* get(const std::string& key) const {
-    const auto it = fields.find(key);
-    return it == fields.end() ? nullptr : &it->second;
-  }
 };
 
-/// What a header without the field gets: nothing, "missing required field", or its parser
-/// called with nullptr (a default).
-enum class Absent { skip, error, parse };
-
-struct MetaField {
-  std::string_view name;
-  Absent absent;
-  void (*parse)(const Field* field, MetaParse& p);
-};
+using Field = HeaderValue;
+using MetaField = FieldRule<MetaParse>;
 
 std::optional<VoxelType> meta_type(const std::string& t) {
   static const std::map<std::string, VoxelType> types{
@@ -163,18 +146,18 @@ void parse_header_size(const Field* f, MetaParse& p) {
 
 /// The fields focal reads, in the order they are checked.
 constexpr MetaField k_fields[] = {
-    {"NDims", Absent::error, parse_ndims},
-    {"DimSize", Absent::error, parse_dim_size},
-    {"ElementType", Absent::error, parse_element_type},
-    {"ElementNumberOfChannels", Absent::skip, parse_channels},
-    {"ElementSpacing", Absent::skip, parse_element_spacing},
-    {"CompressedData", Absent::skip, parse_compressed_data},
-    {"BinaryData", Absent::skip, check_boolean},
-    {"BinaryDataByteOrderMSB", Absent::skip, check_boolean},
-    {"ElementByteOrderMSB", Absent::skip, check_boolean},
-    {"CompressedDataSize", Absent::skip, parse_compressed_size},
-    {"ElementDataFile", Absent::error, parse_data_file},
-    {"HeaderSize", Absent::parse, parse_header_size},
+    {"NDims", {}, Absent::error, parse_ndims},
+    {"DimSize", {}, Absent::error, parse_dim_size},
+    {"ElementType", {}, Absent::error, parse_element_type},
+    {"ElementNumberOfChannels", {}, Absent::skip, parse_channels},
+    {"ElementSpacing", {}, Absent::skip, parse_element_spacing},
+    {"CompressedData", {}, Absent::skip, parse_compressed_data},
+    {"BinaryData", {}, Absent::skip, check_boolean},
+    {"BinaryDataByteOrderMSB", {}, Absent::skip, check_boolean},
+    {"ElementByteOrderMSB", {}, Absent::skip, check_boolean},
+    {"CompressedDataSize", {}, Absent::skip, parse_compressed_size},
+    {"ElementDataFile", {}, Absent::error, parse_data_file},
+    {"HeaderSize", {}, Absent::parse, parse_header_size},
 };
 
 /// Header lines are text. MetaIO skips blanks differently from trim() (it keeps a leading
@@ -206,8 +189,8 @@ void check_key(const std::string& key, const std::string& path, int number) {
 
 /// The header's fields by key, up to and including ElementDataFile (always the last field;
 /// LOCAL data starts on the next line, where `in` is left).
-std::map<std::string, Field> read_fields(std::ifstream& in, const std::string& path) {
-  std::map<std::string, Field> fields;
+HeaderValues read_fields(std::ifstream& in, const std::string& path) {
+  HeaderValues fields;
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
@@ -237,14 +220,9 @@ std::map<std::string, Field> read_fields(std::ifstream& in, const std::string& p
 MetaHeader parse_meta_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot open the file");
-  const std::map<std::string, Field> fields = read_fields(in, path);
+  const HeaderValues fields = read_fields(in, path);
   MetaParse p{path, fields, static_cast<std::uintmax_t>(in.tellg())};
-  for (const MetaField& field : k_fields) {
-    const Field* value = p.get(std::string(field.name));
-    if (!value && field.absent == Absent::error)
-      throw InputError(path, std::string(field.name), "missing required field");
-    if (value || field.absent == Absent::parse) field.parse(value, p);
-  }
+  run_rules<MetaParse>(k_fields, fields, p, path);
   const std::size_t voxels = checked_voxel_count(p.h.dims, path, "DimSize");
   p.h.frame_bytes = checked_mul(voxels, voxel_size(p.h.type), path, "DimSize", "byte count");
   return p.h;

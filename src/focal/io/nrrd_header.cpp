@@ -1,7 +1,7 @@
-// The NRRD header: its lines are read into the fields of one table (name, spellings,
-// whether required, the parser that checks it and fills NrrdHeader), which also lists the
-// fields focal knowingly ignores; anything else is a misspelling. The parsers run in table
-// order, so the first error a header has is the one reported.
+// The NRRD header: its lines are read into the fields of one table (header_fields.h: name,
+// spelling without spaces, what absence means, the parser that checks it and fills
+// NrrdHeader), which also lists the fields focal knowingly ignores; anything else is a
+// misspelling. The parsers run in table order, so the first error is the one reported.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include <focal/core/error.h>
+#include <focal/io/header_fields.h>
 #include <focal/io/io_helpers.h>
 #include <focal/io/memory_limits.h>
 #include <focal/io/nrrd_reader.h>
@@ -27,41 +28,19 @@ namespace {
 /// arithmetic on offsets (a double beyond 2^63 cannot be cast to an integer).
 constexpr double k_max_skip = 1099511627776.0;
 
-/// A field with its 1-based header line, for "file:line: message" errors.
-struct Field {
-  std::string value;
-  int line = 0;
-  std::string where() const { return std::to_string(line); }
-};
-
-struct NrrdParse;
-
-/// What a header without the field gets: nothing, "missing required field", or its parser
-/// called with nullptr (a default, or a check that needs the field).
-enum class Absent { skip, error, parse };
-
-/// One header field: its name, the other spelling NRRD allows (without spaces), what its
-/// absence means, and what checks and stores it (null: known but ignored).
-struct NrrdField {
-  std::string_view name;
-  std::string_view alias = {};
-  Absent absent = Absent::skip;
-  void (*parse)(const Field* field, NrrdParse& p) = nullptr;
-};
-
 /// What the parsers share: the file, the fields read, where the header ended, the result.
 struct NrrdParse {
   const std::string& path;
-  const std::map<std::string_view, Field>& fields; ///< by table name
-  bool blank = false;                              ///< the header ended with a blank line (attached data follows)
-  int last_line = 0;                               ///< the last header line read
-  std::uintmax_t after_header = 0;                 ///< byte after the header
+  const HeaderValues& fields;      ///< by table name
+  bool blank = false;              ///< the header ended with a blank line (attached data follows)
+  int last_line = 0;               ///< the last header line read
+  std::uintmax_t after_header = 0; ///< byte after the header
   NrrdHeader h;
-  const Field* get(std::string_view name) const {
-    const auto it = fields.find(name);
-    return it == fields.end() ? nullptr : &it->second;
-  }
+  const HeaderValue* get(std::string_view name) const { return find_value(fields, name); }
 };
+
+using Field = HeaderValue;
+using NrrdField = FieldRule<NrrdParse>;
 
 std::optional<VoxelType> parse_nrrd_type(const std::string& t) {
   static const std::map<std::string, VoxelType> types{{"uchar", VoxelType::uint8},
@@ -301,12 +280,6 @@ constexpr NrrdField k_fields[] = {
     {"block size", "blocksize"},
 };
 
-const NrrdField* find_field(std::string_view key) {
-  for (const NrrdField& field : k_fields)
-    if (key == field.name || (!field.alias.empty() && key == field.alias)) return &field;
-  return nullptr;
-}
-
 } // namespace
 
 NrrdHeader parse_nrrd_header(const std::string& path) {
@@ -316,7 +289,7 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
   std::getline(in, line);
   if (line.rfind("NRRD000", 0) != 0)
     throw InputError(path, "1", "not a NRRD file (expected a first line like NRRD0004)");
-  std::map<std::string_view, Field> fields;
+  HeaderValues fields;
   NrrdParse p{path, fields};
   int number = 1;
   while (std::getline(in, line)) {
@@ -332,11 +305,12 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
     if (colon == std::string::npos)
       throw InputError(path, std::to_string(number), "cannot parse \"" + t + "\" (expected \"field: value\")");
     const std::string key = t.substr(0, colon);
-    const NrrdField* field = find_field(key);
+    const NrrdField* field = find_rule<NrrdParse>(k_fields, key);
     if (!field) throw InputError(path, std::to_string(number), "unknown field \"" + key + "\"");
     // A field may appear once (NRRD spec; "datafile" is "data file"). Teem refuses a repeat
     // ("already set") and leaks on that path, so it must not see one (fuzz_nrrd/fuzz_nhdr).
-    if (const auto [it, inserted] = fields.try_emplace(field->name, Field{trim(t.substr(colon + 2)), number});
+    if (const auto [it, inserted] =
+            fields.try_emplace(std::string(field->name), Field{key, trim(t.substr(colon + 2)), number});
         !inserted)
       throw InputError(path, std::to_string(number),
                        "field \"" + key + "\" is repeated (first given on line " + std::to_string(it->second.line) +
@@ -344,12 +318,7 @@ NrrdHeader parse_nrrd_header(const std::string& path) {
   }
   p.last_line = number;
   if (p.blank) p.after_header = static_cast<std::uintmax_t>(in.tellg());
-  for (const NrrdField& field : k_fields) {
-    const Field* value = p.get(field.name);
-    if (!value && field.absent == Absent::error)
-      throw InputError(path, std::string(field.name), "missing required field");
-    if (field.parse && (value || field.absent == Absent::parse)) field.parse(value, p);
-  }
+  run_rules<NrrdParse>(k_fields, fields, p, path);
   const std::size_t voxels = checked_voxel_count(p.h.geometry.dims, path, "sizes");
   p.h.stored_bytes = checked_mul(voxels, voxel_size(p.h.type), path, "sizes", "byte count");
   return p.h;
