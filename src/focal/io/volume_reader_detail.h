@@ -1,6 +1,6 @@
 #pragma once
-// Internals shared by the per-format readers (one .cpp per format) and the dispatcher in
-// volume_reader.cpp. Every reader validates its header with these before allocating.
+// Internals shared by the per-format readers (one .cpp per format) and the format table in
+// volume_formats.cpp. Every reader validates its header with these before allocating.
 #include <string>
 #include <vector>
 
@@ -19,8 +19,9 @@ int checked_frame(const ReadOptions& options, int frame_count, const std::string
 /// Builds the Volume from a header and one decoded frame (float data units); computes range.
 Volume make_volume(const VolumeInfo& info, int frame, VoxelBuffer voxels);
 
-// Per-format entry points. Each info function reads only the header (and checks that the
-// voxel bytes are present); each read function also decodes one frame.
+// Per-format entry points (the table in volume_formats.cpp lists them). Each info function
+// reads only the header (and checks that the voxel bytes are present); each read function
+// also decodes one frame.
 VolumeInfo read_nrrd_info(const std::string& path, const ReadOptions& options);
 Volume read_nrrd(const std::string& path, const ReadOptions& options);
 VolumeInfo read_nifti_info(const std::string& path, const ReadOptions& options);
