@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -34,11 +33,7 @@ static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "Image pixels must be 4 pa
 /// Largest image read or written: 2^28 pixels (4 GiB of float RGBA).
 constexpr std::uint64_t max_pixels = std::uint64_t{1} << 28;
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
+std::string lower_extension(const std::string& path) { return detail::to_lower(fs::path(path).extension().string()); }
 
 void check_size(const std::string& path, std::uint64_t width, std::uint64_t height) {
   if (width == 0 || height == 0) throw InputError(path, fmt::format("empty image ({}x{})", width, height));

@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers the io module shares (internal): a FILE that closes itself, the gzip
-// magic, and the trimming of header text.
+// magic, lower case, and the trimming of header text.
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -25,6 +26,12 @@ inline bool is_gzip(const std::filesystem::path& path) {
   unsigned char magic[2] = {0, 0};
   const File f = open_file(path);
   return f && std::fread(magic, 1, 2, f.get()) == 2 && magic[0] == 0x1f && magic[1] == 0x8b;
+}
+
+/// `s` in lower case (ASCII), for comparing file extensions.
+inline std::string to_lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
 /// `s` without the characters of `blanks` at either end.

@@ -10,6 +10,7 @@
 #include <itkNrrdImageIO.h>
 
 #include <focal/core/error.h>
+#include <focal/io/io_helpers.h>
 #include <focal/io/itk_voxel_type.h>
 #include <focal/io/memory_limits.h>
 #include <focal/io/raw_stream.h>
@@ -44,9 +45,7 @@ itk::ImageIOBase::Pointer make_io(ItkFormat format) {
 
 /// ITK's descriptions start with the source location; keep only the message.
 std::string itk_message(const itk::ExceptionObject& e) {
-  std::string text = e.GetDescription();
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  return "ITK could not read the file: " + text;
+  return "ITK could not read the file: " + trim_end(e.GetDescription(), "\n ");
 }
 
 } // namespace

@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 
 #include <focal/core/error.h>
+#include <focal/io/io_helpers.h>
 #include <focal/io/volume_reader_detail.h>
 
 namespace focal::detail {
@@ -43,11 +43,6 @@ const std::array<VolumeFormat, 5> formats{{
     {"raw", raw_extensions, nullptr, read_raw_info, read_raw, false, true},
 }};
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 /// First 132 bytes, for magic numbers (NRRD, NIfTI sizeof_hdr, DICOM "DICM" at 128).
 std::string head_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -74,7 +69,7 @@ const VolumeFormat& detect_volume_format(const std::string& path, const ReadOpti
   if (options.raw)
     if (const VolumeFormat* f = find_format([](const VolumeFormat& entry) { return entry.reads_raw_layout; }))
       return *f;
-  const std::string name = lower(std::filesystem::path(path).filename().string());
+  const std::string name = to_lower(std::filesystem::path(path).filename().string());
   const auto has_extension = [&](const VolumeFormat& f) {
     return std::any_of(f.extensions.begin(), f.extensions.end(),
                        [&](std::string_view extension) { return std::string_view(name).ends_with(extension); });
