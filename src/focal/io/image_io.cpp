@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -22,6 +21,7 @@
 #include <png.h>
 
 #include <focal/core/error.h>
+#include <focal/io/io_helpers.h>
 
 namespace focal {
 namespace {
@@ -33,11 +33,7 @@ static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "Image pixels must be 4 pa
 /// Largest image read or written: 2^28 pixels (4 GiB of float RGBA).
 constexpr std::uint64_t max_pixels = std::uint64_t{1} << 28;
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
+std::string lower_extension(const std::string& path) { return detail::to_lower(fs::path(path).extension().string()); }
 
 void check_size(const std::string& path, std::uint64_t width, std::uint64_t height) {
   if (width == 0 || height == 0) throw InputError(path, fmt::format("empty image ({}x{})", width, height));
@@ -89,10 +85,6 @@ template <class WriteTo> void write_atomically(const std::string& path, WriteTo&
   }
 }
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
 /// libpng's simplified API (png_image_*) does its setjmp/longjmp inside libpng and reports
 /// failure as a return value plus png_image::message, so no longjmp crosses our C++ frames.
 struct PngImage {
@@ -104,7 +96,7 @@ struct PngImage {
 };
 
 void write_png_to(const std::string& temp, const std::string& path, const Image8& bytes) {
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(temp.c_str(), "wb"));
+  detail::File file = detail::open_file(temp, "wb");
   if (!file) throw InputError(path, fmt::format("cannot create a file in its folder: {}", std::strerror(errno)));
   PngImage png;
   png.image.width = static_cast<png_uint_32>(bytes.width);
