@@ -16,6 +16,7 @@
 
 #include "commands.h"
 #include "raw_options.h"
+#include "terminal_progress.h"
 
 namespace focal::app {
 
@@ -165,7 +166,9 @@ Action add_info_command(CLI::App& app) {
   command->add_flag("--json", state->json, "print JSON instead of text");
   add_read_options(*command, state->read);
   return [state] {
-    const Summary s = summarise(state->path, to_read_options(state->read));
+    ReadOptions read = to_read_options(state->read);
+    read.progress = terminal_progress("loading");
+    const Summary s = summarise(state->path, read);
     if (state->json)
       print_json(s);
     else

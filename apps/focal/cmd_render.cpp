@@ -32,6 +32,7 @@ Action add_render_command(CLI::App& app) {
   cmd->add_option("--save-scene", options->save_scene, "Also write the resolved scene as JSON");
   cmd->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
   return [options] {
+    options->scene.load_progress = terminal_progress("loading", !options->quiet);
     LoadedScene loaded = load_scene(options->scene);
     const Scene& scene = loaded.scene;
     auto renderer = make_renderer(scene.render.renderer);

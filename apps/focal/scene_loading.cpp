@@ -147,7 +147,9 @@ LoadedScene load_scene(const SceneOptions& o) {
   sets.insert(sets.end(), o.sets.begin(), o.sets.end());
   for (const auto& s : sets) apply_override(scene, s);
 
-  out.volume = load_volume(scene, to_read_options(o.read));
+  ReadOptions read = to_read_options(o.read);
+  read.progress = o.load_progress;
+  out.volume = load_volume(scene, read);
   if (bare_volume) { // a grey ramp over the upper 75 % of the value range
     const double lo = out.volume.range.min, hi = out.volume.range.max;
     scene.transfer_function.tf1d.points = {{lo + 0.25 * (hi - lo), {1, 1, 1, 0}}, {hi, {1, 1, 1, 0.6f}}};

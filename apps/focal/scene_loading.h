@@ -27,6 +27,7 @@ struct SceneOptions {
   bool dof_on = false, dof_off = false;
   ReadCliOptions read;                       ///< --frame, --max-memory, raw layout
   const CLI::Option* frame_option = nullptr; ///< to tell whether --frame was given
+  ProgressCallback load_progress;            ///< hears the volume load (not a command-line option)
 };
 
 /// Declares the options above on a subcommand.

@@ -100,7 +100,7 @@ TEST(NrrdReader, ReadsRotatedSpaceDirectionsInFileSpace) {
   EXPECT_EQ(v.geometry.direction[0], glm::dvec3(0, 1, 0));
   EXPECT_EQ(v.geometry.direction[1], glm::dvec3(-1, 0, 0));
   EXPECT_EQ(v.geometry.origin, glm::dvec3(10, -20, 30));
-  // DESIGN §1: voxel (i,j,k) at origin + D·((i,j,k)∘spacing).
+  // docs/design.md §1: voxel (i,j,k) at origin + D·((i,j,k)∘spacing).
   EXPECT_EQ(v.geometry.index_to_world({2, 1, 1}), glm::dvec3(10 - 2, -20 + 1, 33));
 }
 

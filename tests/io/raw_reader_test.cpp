@@ -154,3 +154,26 @@ TEST(RawReader, RejectsOverflowingByteCount) {
 
 } // namespace
 } // namespace focal
+
+namespace focal {
+namespace {
+
+// read_volume reports its progress: chunk by chunk for raw data, increasing, ending at 1.
+TEST(RawReader, ReportsProgressChunkByChunk) {
+  const auto path = test::temp_dir("raw_progress") / "big.bin";
+  const glm::ivec3 dims{256, 256, 520}; // 34 MB of uint8: three 16 MiB chunks
+  test::write_file(path, std::vector<unsigned char>(static_cast<std::size_t>(dims.x) * dims.y * dims.z, 7));
+  ReadOptions options = raw_options(dims, VoxelType::uint8);
+  std::vector<double> heard;
+  options.progress = [&](double f) { heard.push_back(f); };
+  const Volume v = read_volume(path.string(), options);
+  EXPECT_EQ(v.at(255, 255, 519), 7.0f);
+  ASSERT_GE(heard.size(), 3u) << "one report per chunk";
+  for (std::size_t i = 1; i < heard.size(); ++i) EXPECT_GE(heard[i], heard[i - 1]);
+  EXPECT_GT(heard.front(), 0.0);
+  EXPECT_LT(heard.front(), 0.6);
+  EXPECT_EQ(heard.back(), 1.0);
+}
+
+} // namespace
+} // namespace focal

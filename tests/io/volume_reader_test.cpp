@@ -46,7 +46,9 @@ TEST(VolumeFormats, EachFormatHasEntryPointsAndExtensionsOfItsOwn) {
       EXPECT_TRUE(extension.starts_with('.')) << extension;
       for (const detail::VolumeFormat& other : formats)
         for (const std::string_view other_extension : other.extensions)
-          if (&other != &format) EXPECT_FALSE(extension.ends_with(other_extension)) << extension;
+          if (&other != &format) {
+            EXPECT_FALSE(extension.ends_with(other_extension)) << extension;
+          }
     }
   }
 }

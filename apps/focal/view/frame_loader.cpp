@@ -97,10 +97,17 @@ FrameLoader::~FrameLoader() {
   // futures of std::async wait in their destructors; nothing else to do
 }
 
+ProgressCallback FrameLoader::track_progress() {
+  m_progress = std::make_shared<std::atomic<double>>(0.0);
+  return [progress = m_progress](double fraction) { progress->store(fraction); };
+}
+
 void FrameLoader::open(const app::SceneOptions& options) {
   m_busy_since = std::chrono::steady_clock::now();
   m_busy_label = options.demo ? std::string("demo volume") : fs::path(options.input).filename().string();
-  m_open = std::async(std::launch::async, [options] {
+  app::SceneOptions tracked = options;
+  tracked.load_progress = track_progress();
+  m_open = std::async(std::launch::async, [options = std::move(tracked)] {
     OpenedScene out;
     out.loaded = app::load_scene(options);
     out.histogram = std::make_shared<VolumeHistogram>(compute_histogram(out.loaded.volume));
@@ -112,7 +119,9 @@ void FrameLoader::open(const app::SceneOptions& options) {
 void FrameLoader::open(const Scene& scene) {
   m_busy_since = std::chrono::steady_clock::now();
   m_busy_label = scene.volume.demo ? std::string("demo volume") : fs::path(scene.volume.path).filename().string();
-  m_open = std::async(std::launch::async, [scene, read = m_read] {
+  ReadOptions read = m_read;
+  read.progress = track_progress();
+  m_open = std::async(std::launch::async, [scene, read = std::move(read)] {
     OpenedScene out;
     out.loaded.scene = scene;
     out.loaded.volume = app::load_volume(scene, read);
@@ -139,8 +148,10 @@ void FrameLoader::start(int f) {
   if (f < 0 || f >= m_series.frame_count || m_frames.count(f) || m_loading.count(f)) return;
   if (m_loading.empty()) m_busy_since = std::chrono::steady_clock::now();
   m_busy_label = fmt::format("frame {}", f);
-  m_loading[f] =
-      std::async(std::launch::async, [source = m_series.source(f), read = m_read] { return read_frame(source, read); });
+  ReadOptions read = m_read;
+  read.progress = track_progress();
+  m_loading[f] = std::async(std::launch::async,
+                            [source = m_series.source(f), read = std::move(read)] { return read_frame(source, read); });
 }
 
 void FrameLoader::evict(int keep) {

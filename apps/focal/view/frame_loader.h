@@ -3,6 +3,7 @@
 // series — a 4D file (VolumeInfo::frame_count > 1, read with ReadOptions::frame) or a
 // numbered file sequence (name_000.nrrd, name_001.nrrd, ...). The frame after the current
 // one is loaded in the background; at most a few frames are kept.
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <future>
@@ -78,6 +79,8 @@ public:
   std::optional<double> busy_seconds() const;
   /// "frame 3", "chest.nhdr": what is being loaded.
   std::string busy_label() const { return m_busy_label; }
+  /// How much of the latest load is done, in [0, 1] (the reader's progress callback).
+  double busy_fraction() const { return m_progress ? m_progress->load() : 0.0; }
 
 private:
   void start(int f);
@@ -90,6 +93,9 @@ private:
   std::map<int, std::future<LoadedFrame>> m_loading;
   std::chrono::steady_clock::time_point m_busy_since{};
   std::string m_busy_label;
+  std::shared_ptr<std::atomic<double>> m_progress; ///< written by the latest load's reader
+  /// A fresh m_progress and the callback that fills it.
+  ProgressCallback track_progress();
 };
 
 } // namespace focal::view

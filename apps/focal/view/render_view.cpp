@@ -120,10 +120,16 @@ void Viewer::draw_overlays() {
     at.y += ImGui::GetTextLineHeightWithSpacing();
   };
   if (const auto seconds = m_loader.busy_seconds()) {
-    static const char spin[] = "|/-\\";
-    line(fmt::format("{} loading {} ... {:.1f} s", spin[static_cast<int>(m_now * 8) % 4], m_loader.busy_label(),
-                     *seconds),
+    // a loading bar filled by the reader's progress callback
+    const float fraction = static_cast<float>(std::clamp(m_loader.busy_fraction(), 0.0, 1.0));
+    const ImVec2 bar(at.x, at.y + 2.0f), size(160.0f, ImGui::GetTextLineHeight() - 4.0f);
+    dl->AddRectFilled(bar, ImVec2(bar.x + size.x, bar.y + size.y), IM_COL32(0, 0, 0, 160));
+    dl->AddRectFilled(bar, ImVec2(bar.x + size.x * fraction, bar.y + size.y), IM_COL32(90, 160, 255, 230));
+    dl->AddRect(bar, ImVec2(bar.x + size.x, bar.y + size.y), IM_COL32(255, 255, 255, 200));
+    at.x += size.x + 8.0f;
+    line(fmt::format("loading {} {:3.0f} % ({:.1f} s)", m_loader.busy_label(), fraction * 100.0f, *seconds),
          IM_COL32(255, 255, 255, 255));
+    at.x -= size.x + 8.0f;
   }
   if (ready() && m_shown_key != m_full_key) line("refining ...", IM_COL32(200, 200, 200, 200));
   if (m_loader.frame_count() > 1)

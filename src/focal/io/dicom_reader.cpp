@@ -5,7 +5,7 @@
 // World space is DICOM's patient space (LPS: +x left, +y posterior, +z superior, mm) as
 // the file states it: origin = ImagePositionPatient of the first slice, direction columns
 // = ImageOrientationPatient row/column cosines and the slice normal, slice spacing = the
-// distance between consecutive positions along that normal (DESIGN §1).
+// distance between consecutive positions along that normal (docs/design.md §1).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -249,12 +249,13 @@ Volume read_dicom(const std::string& path, const ReadOptions& options) {
       if (out.type() == s.read_type) { // straight into the volume
         io->Read(out.bytes() + k * kept_slice_bytes);
         fix_pixels(out.bytes() + k * kept_slice_bytes, slice_voxels, s.read_type, header.facts);
-        continue;
+      } else {
+        io->Read(buffer.data());
+        fix_pixels(buffer.data(), slice_voxels, s.read_type, header.facts);
+        convert_to_float(buffer.data(), s.read_type, native_endian(), slice_voxels, 1.0, 0.0,
+                         out.data<float>() + k * slice_voxels);
       }
-      io->Read(buffer.data());
-      fix_pixels(buffer.data(), slice_voxels, s.read_type, header.facts);
-      convert_to_float(buffer.data(), s.read_type, native_endian(), slice_voxels, 1.0, 0.0,
-                       out.data<float>() + k * slice_voxels);
+      if (options.progress) options.progress(static_cast<double>(k + 1) / static_cast<double>(s.slices.size() + 1));
     }
     return make_volume(s.info, frame, std::move(out));
   } catch (const itk::ExceptionObject& e) {

@@ -4,7 +4,7 @@
 //
 // World space is the file's own: Offset and TransformMatrix as ITK's MetaImageIO reports
 // them (MetaImage has no space field; ITK and 3D Slicer treat it as LPS, focal does not
-// convert anything), DESIGN §1.
+// convert anything), docs/design.md §1.
 #include <focal/core/error.h>
 #include <focal/io/itk_image_io.h>
 #include <focal/io/memory_limits.h>

@@ -4,7 +4,7 @@
 // them (bzip2: focal).
 //
 // World space is the file's own: `space directions` columns and `space origin` as
-// written (not converted to LPS as ITK does for RAS files), DESIGN §1.
+// written (not converted to LPS as ITK does for RAS files), docs/design.md §1.
 #include <cstring>
 #include <vector>
 

@@ -89,7 +89,7 @@ Volume read_raw(const std::string& path, const ReadOptions& options) {
   std::vector<std::byte> scratch;
   std::byte* const bytes = voxel_read_target(out, info.stored_type, scratch);
   const std::uintmax_t offset = layout.header_bytes + static_cast<std::uintmax_t>(frame) * info.stored_bytes;
-  read_bytes(path, offset, info.stored_bytes, bytes, path);
+  read_bytes(path, offset, info.stored_bytes, bytes, path, options.progress);
   finish_voxels(bytes, info.stored_type, layout.endian, 1.0, 0.0, out);
   return make_volume(info, frame, std::move(out));
 }

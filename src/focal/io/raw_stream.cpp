@@ -97,11 +97,17 @@ void require_bytes(const std::filesystem::path& path, std::uintmax_t offset, std
 }
 
 void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::size_t count, std::byte* out,
-                const std::string& source) {
+                const std::string& source, const ProgressCallback& progress) {
   File file = open_at(path, offset, source);
-  if (std::fread(out, 1, count, file.get()) != count)
-    throw InputError(source, "truncated data: could not read " + std::to_string(count) + " bytes from byte " +
-                                 std::to_string(offset) + " of " + path.string());
+  constexpr std::size_t k_chunk = std::size_t{16} << 20; // a progress report per 16 MiB
+  for (std::size_t done = 0; done < count;) {
+    const std::size_t n = std::min(k_chunk, count - done);
+    if (std::fread(out + done, 1, n, file.get()) != n)
+      throw InputError(source, "truncated data: could not read " + std::to_string(count) + " bytes from byte " +
+                                   std::to_string(offset) + " of " + path.string());
+    done += n;
+    if (progress) progress(static_cast<double>(done) / static_cast<double>(count));
+  }
 }
 
 void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,

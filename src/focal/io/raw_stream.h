@@ -25,8 +25,9 @@ void require_bytes(const std::filesystem::path& path, std::uintmax_t offset, std
                    const std::string& source, const std::string& location);
 
 /// Reads `count` bytes at `offset` into `out` (plain fread, checked).
+/// `progress` (optional) hears the fraction read, chunk by chunk.
 void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::size_t count, std::byte* out,
-                const std::string& source);
+                const std::string& source, const ProgressCallback& progress = {});
 
 /// Checks that the gzip or zlib stream starting at `offset` can hold `expected` bytes
 /// (ratio bound, before anything is decompressed) and then inflates it through a small

@@ -67,7 +67,9 @@ VolumeInfo read_volume_info(const std::string& path, const ReadOptions& options)
 }
 
 Volume read_volume(const std::string& path, const ReadOptions& options) {
-  return detail::detect_volume_format(path, options).read(path, options);
+  Volume volume = detail::detect_volume_format(path, options).read(path, options);
+  if (options.progress) options.progress(1.0);
+  return volume;
 }
 
 } // namespace focal

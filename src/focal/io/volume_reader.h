@@ -3,6 +3,8 @@
 // series, raw). Headers are checked before anything is allocated.
 #include <cstddef>
 #include <optional>
+
+#include <focal/core/progress.h>
 #include <string>
 
 #include <glm/vec3.hpp>
@@ -31,6 +33,9 @@ struct ReadOptions {
   int frame = 0;                ///< frame of a 4D file / time series
   std::size_t max_memory = 0;   ///< bytes the decoded frame may take; 0: default_max_memory()
   std::optional<RawLayout> raw; ///< force the raw reader with this layout
+  /// Hears how much of read_volume is done (core/progress.h): per slice for DICOM series, per
+  /// chunk for raw data, and at the end for the formats ITK reads in one call.
+  ProgressCallback progress;
 };
 
 /// Default memory cap: half the physical RAM (documented; `--max-memory` raises it).
