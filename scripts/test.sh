@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# One command from a fresh Debian 12 machine: install what is missing, build (release),
+# One command from a fresh Debian 12 machine: check the C++ formatting (seconds: a formatting
+# difference fails before the long build), install what is missing, build (release),
 # render the demo and run every test (CTest, all labels, GPU tests on Mesa llvmpipe); then
 # the core, volume, render, io and cpu modules again under ASan + UBSan and a short fuzz
 # smoke run of every libFuzzer target (docs/robustness.md).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+# first, before anything slow (only a machine without clang-format installs the packages first)
+if ! command -v clang-format > /dev/null; then bash scripts/install-deps.sh; fi
+bash scripts/check-format.sh
 bash scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release
