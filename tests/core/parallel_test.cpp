@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include <tbb/global_control.h>
+
 #include <focal/core/parallel.h>
 
 #include "support/thread_count_guard.h"
@@ -104,6 +106,76 @@ TEST(Parallel, InvokeRunsBothFunctionsAndTheirLoops) {
       ASSERT_EQ(a[i].load(), 5) << threads << " threads, item " << i;
       ASSERT_EQ(b[i].load(), 5) << threads << " threads, item " << i;
     }
+  }
+}
+
+namespace {
+
+// Which parallel_invoke function the calling thread is inside, if any: set for the whole of
+// a function on the thread that runs it, and for each loop item on the thread that runs it.
+thread_local int t_inside = 0;
+// The function this thread called (not one whose loop items it helps with).
+thread_local int t_running = 0;
+
+class Inside {
+public:
+  explicit Inside(int& slot, int function) : m_slot(slot), m_previous(slot) { slot = function; }
+  Inside(const Inside&) = delete;
+  Inside& operator=(const Inside&) = delete;
+  ~Inside() { m_slot = m_previous; }
+  int previous() const { return m_previous; }
+
+private:
+  int& m_slot;
+  int m_previous;
+};
+
+double busy_work(std::int64_t steps) {
+  volatile double sink = 0.0;
+  for (std::int64_t k = 0; k < steps; ++k) sink = sink + static_cast<double>(k);
+  return sink;
+}
+
+} // namespace
+
+// parallel_invoke's promise: a thread waiting inside one function's loop (for the items other
+// threads hold) takes none of the other function's work. Each loop item records which function
+// the thread running it was inside; an item of b on a thread inside a, or the reverse, is the
+// promise broken. The items a helping thread runs are slow, so the thread that called the
+// function finishes its own share first and waits inside it, while the other function's
+// loop still has tasks to take: without the isolation it takes some at once.
+// Three or more threads are needed (a thread waits inside a function only for a helper
+// outside both), so TBB may start more workers than this machine has cores.
+TEST(Parallel, InvokeKeepsEachFunctionsWorkToItself) {
+  const test::ThreadCountGuard guard;
+  const tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 8);
+  constexpr int k_rounds = 4, k_passes = 4;
+  constexpr std::int64_t k_items = 24;
+  for (const int threads : {3, 4, 8}) {
+    set_thread_count(threads);
+    std::atomic<int> crossed{0}, a_items{0}, b_items{0};
+    const auto function = [&](int self, std::atomic<int>& items) {
+      const Inside inside(t_inside, self);
+      const Inside running(t_running, self);
+      if (inside.previous() != 0) ++crossed; // the whole function taken up inside the other
+      const auto item = [&](std::int64_t) {
+        const Inside inside_item(t_inside, self);
+        if (inside_item.previous() != 0 && inside_item.previous() != self) ++crossed;
+        busy_work(t_running == self ? 20'000 : 400'000);
+        ++items;
+      };
+      for (int pass = 0; pass < k_passes; ++pass) {
+        parallel_for(k_items, 1, [&](std::int64_t begin, std::int64_t end) {
+          for (std::int64_t i = begin; i < end; ++i) item(i);
+        });
+      }
+    };
+    for (int round = 0; round < k_rounds; ++round) {
+      parallel_invoke([&] { function(1, a_items); }, [&] { function(2, b_items); });
+    }
+    EXPECT_EQ(a_items.load(), k_rounds * k_passes * k_items);
+    EXPECT_EQ(b_items.load(), k_rounds * k_passes * k_items);
+    EXPECT_EQ(crossed.load(), 0) << threads << " threads: a thread inside one function ran the other's work";
   }
 }
 

@@ -31,6 +31,32 @@ tbb::task_arena& arena() {
   }
   return *g_arena;
 }
+
+// > 0 while this thread runs inside the arena: in a call below or in a task of one. A loop
+// called there runs on the spot rather than through task_arena::execute, which, even for the
+// arena the thread is already in, clears the isolation the thread runs under (oneTBB 2021's
+// nested_arena_context starts with no_isolation): the loops of a parallel_invoke function would
+// no longer be isolated, and a thread waiting in one would take the other function's tasks.
+thread_local int t_in_arena = 0;
+
+class InArena {
+public:
+  InArena() { ++t_in_arena; }
+  InArena(const InArena&) = delete;
+  InArena& operator=(const InArena&) = delete;
+  ~InArena() { --t_in_arena; }
+};
+
+template <class F> void in_arena(const F& f) {
+  if (t_in_arena > 0) {
+    f();
+    return;
+  }
+  arena().execute([&] {
+    const InArena inside;
+    f();
+  });
+}
 } // namespace
 
 void set_thread_count(int threads) {
@@ -47,9 +73,12 @@ int worker_count(int cap) { return cap > 0 ? std::min(cap, thread_count()) : thr
 void parallel_for(std::int64_t count, std::int64_t grain, const std::function<void(std::int64_t, std::int64_t)>& body) {
   if (count <= 0) return;
   if (grain < 1) grain = 1;
-  arena().execute([&] {
+  in_arena([&] {
     tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, count, static_cast<std::size_t>(grain)),
-                      [&](const tbb::blocked_range<std::int64_t>& r) { body(r.begin(), r.end()); });
+                      [&](const tbb::blocked_range<std::int64_t>& r) {
+                        const InArena inside;
+                        body(r.begin(), r.end());
+                      });
   });
 }
 
@@ -68,8 +97,9 @@ void parallel_for_each(std::int64_t count, const std::function<void(std::int64_t
   // what is left anywhere, from the range's two ends inward. Work tends to gather in the
   // middle (the volume's image does), so the last items taken, which decide how long one
   // worker waits for the other, tend to be small ones.
-  arena().execute([&] {
+  in_arena([&] {
     tbb::parallel_for(std::int64_t{0}, workers, [&](std::int64_t w) {
+      const InArena inside;
       const std::int64_t lo = count * w / workers, hi = count * (w + 1) / workers;
       if (lo + hi < count) { // above the middle: walk up
         for (std::int64_t i = hi - 1; i >= lo; --i)
@@ -90,8 +120,16 @@ void parallel_invoke(const std::function<void()>& a, const std::function<void()>
   // each function isolated: a thread waiting inside one of them for its own loop takes only
   // that function's tasks, never the other's (which could hold it until all of those are
   // done); a thread done with its function waits outside both and helps either
-  arena().execute([&] {
-    tbb::parallel_invoke([&] { tbb::this_task_arena::isolate(a); }, [&] { tbb::this_task_arena::isolate(b); });
+  in_arena([&] {
+    tbb::parallel_invoke(
+        [&] {
+          const InArena inside;
+          tbb::this_task_arena::isolate(a);
+        },
+        [&] {
+          const InArena inside;
+          tbb::this_task_arena::isolate(b);
+        });
   });
 }
 
