@@ -40,6 +40,7 @@ function(focal_test_module dir)
 endfunction()
 
 focal_test_module(core LIBS focal_core)
+focal_test_module(camera LIBS focal_core)
 focal_test_module(volume LIBS focal_core)
 focal_test_module(render LIBS focal_core)
 focal_test_module(io LIBS focal_io)
