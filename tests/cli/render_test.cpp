@@ -1,11 +1,17 @@
 // `focal render` end to end: outputs, overrides, errors and exit codes.
 #include <filesystem>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <focal/io/image_io.h>
+#include <focal/io/scene_file.h>
 #include <focal/render/metrics.h>
+#include <focal/volume/procedural.h>
 
 #include "support/cli_runner.h"
 #include "support/test_data.h"
@@ -58,10 +64,30 @@ TEST(RenderCli, SaveSceneRoundTripsToTheSameImage) {
 }
 
 TEST(RenderCli, FocusPixelRefocuses) {
+  // The demo seen from the front at 64 x 64: the centre pixel's ray meets the volume deep
+  // inside it, pixel 44,32's near its front, and the demo's own focus lies in between. The
+  // flag must move the focus to the picked point, and the picture with it.
   const auto dir = test::temp_dir("render");
-  const auto run = focal_cli("render --demo --size 64 -q --focus-pixel 32,32 --save-scene " +
-                             shell_quote(dir / "s.json") + " -o " + shell_quote(dir / "a.png"));
-  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto render = [&](const std::string& name, const std::string& options) {
+    const auto run = focal_cli("render --demo --size 64 -q " + options + " --save-scene " +
+                               shell_quote(dir / (name + ".json")) + " -o " + shell_quote(dir / (name + ".png")));
+    EXPECT_EQ(run.exit_code, 0) << options << ": " << run.output;
+    const Scene scene = load_scene_file((dir / (name + ".json")).string());
+    EXPECT_TRUE(scene.dof.enabled);
+    return std::pair{scene.dof.focus.value_or(glm::dvec3(-1.0)), read_image((dir / (name + ".png")).string())};
+  };
+  const auto [own_focus, own] = render("own", "");
+  const auto [centre_focus, centre] = render("centre", "--focus-pixel 32,32");
+  const auto [near_focus, near] = render("near", "--focus-pixel 44,32");
+  EXPECT_EQ(own_focus, *make_demo_scene().dof.focus);
+  // the picked points: far from the demo's focus and from each other (the demo volume is 160 wide)
+  EXPECT_GT(glm::distance(centre_focus, own_focus), 20.0);
+  EXPECT_GT(glm::distance(near_focus, centre_focus), 20.0);
+  EXPECT_GT(glm::distance(near_focus, own_focus), 20.0);
+  // and the pictures: refocusing blurs what was sharp and sharpens what was blurred (about
+  // 31-33 dB apart here; two renders of one scene are identical)
+  EXPECT_LT(psnr_db(own, centre), 40.0) << "--focus-pixel 32,32 left the picture as it was";
+  EXPECT_LT(psnr_db(centre, near), 40.0) << "--focus-pixel 44,32 gave the picture of 32,32";
 }
 
 TEST(RenderCli, FocusPixelOnEmptyBackgroundIsAnError) {
