@@ -181,12 +181,14 @@ TEST(View, PixelDirHasUnitDepthAndCentresTheImage) {
 TEST(View, ProjectInvertsPixelDir) {
   for (const auto& [w, h] : {std::pair{64, 64}, std::pair{100, 40}, std::pair{30, 90}}) {
     const View v = View::make(oblique_camera(), w, h);
-    for (const double x : {0.0, 3.0, w / 2.0, w - 1.0})
-      for (const double y : {0.0, 5.0, h / 3.0, h - 1.0})
+    for (const double x : {0.0, 3.0, w / 2.0, w - 1.0}) {
+      for (const double y : {0.0, 5.0, h / 3.0, h - 1.0}) {
         for (const double z : {0.1, 1.0, 25.0}) {
           // every point on pixel (x,y)'s ray projects onto the pixel's centre
           expect_near(v.project(z * v.pixel_dir(x, y)), {x + 0.5, y + 0.5}, 1e-9, "project(pixel ray)");
         }
+      }
+    }
   }
 }
 
@@ -253,8 +255,8 @@ TEST(FitCamera, BoxFillsTheImageWithAFivePercentMargin) {
   const auto corners = box_corners({-5.0, 2.0, 10.0}, {35.0, 22.0, 90.0});
   const NamedView views[] = {NamedView::anterior, NamedView::posterior, NamedView::left,
                              NamedView::right,    NamedView::superior,  NamedView::inferior};
-  for (const auto& [w, h] : {std::pair{64, 64}, std::pair{200, 50}, std::pair{50, 200}})
-    for (const double fov : {20.0, 45.0})
+  for (const auto& [w, h] : {std::pair{64, 64}, std::pair{200, 50}, std::pair{50, 200}}) {
+    for (const double fov : {20.0, 45.0}) {
       for (const NamedView view : views) {
         const Camera c = fit_camera(corners, view, fov, static_cast<double>(w) / h);
         const View v = View::make(c, w, h);
@@ -270,6 +272,8 @@ TEST(FitCamera, BoxFillsTheImageWithAFivePercentMargin) {
         }
         EXPECT_NEAR(widest, 0.95, 1e-9) << to_string(view) << " " << w << "x" << h << ", fov " << fov;
       }
+    }
+  }
 }
 
 TEST(FitCamera, AnteriorViewShowsSuperiorUp) {

@@ -50,7 +50,7 @@ TEST(Parallel, ForEachCallsEveryItemOnce) {
   for (const int threads : k_thread_counts) {
     set_thread_count(threads);
     for (const std::int64_t count : k_counts) {
-      for (const int workers : {0, 1, 2, 7})
+      for (const int workers : {0, 1, 2, 7}) {
         for (int repeat = 0; repeat < 10; ++repeat) { // the workers race for the items
           const auto calls = zero_counters(count);
           std::atomic<bool> out_of_range{false};
@@ -65,10 +65,12 @@ TEST(Parallel, ForEachCallsEveryItemOnce) {
               },
               workers);
           ASSERT_FALSE(out_of_range) << threads << " threads, count " << count;
-          for (std::int64_t i = 0; i < count; ++i)
+          for (std::int64_t i = 0; i < count; ++i) {
             ASSERT_EQ(calls[i].load(), 1)
                 << threads << " threads, " << workers << " workers, count " << count << ", item " << i;
+          }
         }
+      }
     }
   }
 }
