@@ -9,6 +9,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # first, before anything slow (only a machine without clang-format installs the packages first)
 if ! command -v clang-format > /dev/null; then bash scripts/install-deps.sh; fi
 bash scripts/check-format.sh
+bash scripts/check-layers.sh
 bash scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release

@@ -1,5 +1,5 @@
-// The property test of tests/cpu/random_render_property_test.cpp on the GL backend: ≥ 1000 random valid volume/TF/shading/camera/DOF
-// combinations at 8×8 (sometimes 5–9 px), every output pixel finite, in [0, 1] and
+// The property test of tests/cpu/random_render_property_test.cpp on the GL backend: ≥ 1000 random valid
+// volume/TF/shading/camera/DOF combinations at 8×8 (sometimes 5–9 px), every output pixel finite, in [0, 1] and
 // premultiplied. One renderer for all cases, so its texture and buffer caches are exercised
 // across changing volume sizes, TF kinds and image sizes too.
 #include <random>

@@ -20,7 +20,8 @@ template <class F> void for_each_difference(const Volume& volume, F&& f) {
     for (std::int64_t kk = k0; kk < k1; ++kk) {
       const int k = static_cast<int>(kk);
       for (int j = 0; j < d.y; ++j)
-        for (int i = 0; i < d.x; ++i) f((static_cast<std::size_t>(k) * d.y + j) * d.x + i, voxel_gradient(volume, inv_2h, i, j, k));
+        for (int i = 0; i < d.x; ++i)
+          f((static_cast<std::size_t>(k) * d.y + j) * d.x + i, voxel_gradient(volume, inv_2h, i, j, k));
     }
   });
 }

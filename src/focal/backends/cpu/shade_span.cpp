@@ -377,7 +377,7 @@ void shade_span_simd(const detail::ShadeSpanArgs& a, int count, const float* seg
                      int skip_stride, float skip_threshold, float* out, int* visible) {
   visit_stored_type(a.voxel_type, [&](auto tag) {
     shade_span_typed<voxel_type_of<typename decltype(tag)::type>()>(a, count, seg, skip_values, skip_stride,
-                                                                   skip_threshold, out, visible);
+                                                                    skip_threshold, out, visible);
   });
 }
 
