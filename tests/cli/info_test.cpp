@@ -69,25 +69,6 @@ TEST(InfoCli, ReadsRawLayoutFromFileName) {
   EXPECT_TRUE(contains(run.output, "range        0 .. 9"));
 }
 
-TEST(InfoCli, TruncatedFileExitsWithCode2) {
-  const auto run = focal_cli("info " + shell_quote(write_raw("cut_8x8x8_uint8.raw", 100)));
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(contains(run.output, "focal: error:")) << run.output;
-  EXPECT_TRUE(contains(run.output, "truncated data")) << run.output;
-}
-
-TEST(InfoCli, MissingFileExitsWithCode2) {
-  const auto run = focal_cli("info /nonexistent/head.nrrd");
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(contains(run.output, "/nonexistent/head.nrrd: file not found")) << run.output;
-}
-
-TEST(InfoCli, BadDimsOptionExitsWithCode2) {
-  const auto run = focal_cli("info " + shell_quote(write_raw("x.bin", 8)) + " --dims 2x2 --type uint8");
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(contains(run.output, "command line:--dims")) << run.output;
-}
-
 TEST(InfoCli, MemoryLimitExitsWithCode3AndSaysHowToRaiseIt) {
   const auto path = write_raw("big_64x64x64_uint8.raw", 64 * 64 * 64);
   const auto run = focal_cli("info " + shell_quote(path) + " --max-memory 100k");
@@ -95,12 +76,6 @@ TEST(InfoCli, MemoryLimitExitsWithCode3AndSaysHowToRaiseIt) {
   EXPECT_TRUE(contains(run.output, "memory limit of 100.0 KB")) << run.output;
   EXPECT_TRUE(contains(run.output, "--max-memory")) << run.output;
   EXPECT_EQ(focal_cli("info " + shell_quote(path) + " --max-memory 2M").exit_code, 0);
-}
-
-TEST(InfoCli, FrameOutOfRangeExitsWithCode2) {
-  const auto run = focal_cli("info " + shell_quote(write_raw("f_2x2x2_uint8.raw", 16)) + " --frame 2");
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(contains(run.output, "frame 2 is out of range (the file has 2 frames: 0..1)")) << run.output;
 }
 
 } // namespace

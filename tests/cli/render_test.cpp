@@ -10,8 +10,8 @@
 
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
+#include <focal/render/demo_scene.h>
 #include <focal/render/metrics.h>
-#include <focal/volume/procedural.h>
 
 #include "support/cli_runner.h"
 #include "support/test_data.h"
@@ -90,54 +90,12 @@ TEST(RenderCli, FocusPixelRefocuses) {
   EXPECT_LT(psnr_db(centre, near), 40.0) << "--focus-pixel 44,32 gave the picture of 32,32";
 }
 
-TEST(RenderCli, FocusPixelOnEmptyBackgroundIsAnError) {
-  const auto run = focal_cli("render --demo --size 64 --focus-pixel 0,0 -o " +
-                             shell_quote(test::temp_dir("render") / "focal_never.png"));
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("--focus-pixel"), std::string::npos) << run.output;
-}
-
-TEST(RenderCli, OutOfRangeOverrideNamesTheKey) {
-  const auto run =
-      focal_cli("render --demo --set dof.R=-1 -o " + shell_quote(test::temp_dir("render") / "focal_never.png"));
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("dof.R: must be >= 0, got -1"), std::string::npos) << run.output;
-}
-
-TEST(RenderCli, UnknownKeyIsAnError) {
-  const auto run =
-      focal_cli("render --demo --set dof.aperture=2 -o " + shell_quote(test::temp_dir("render") / "focal_never.png"));
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("dof.aperture"), std::string::npos) << run.output;
-}
-
 TEST(RenderCli, UnknownImageExtensionIsAnError) {
   const auto out = test::temp_dir("render") / "focal_never.bmp";
   const auto run = focal_cli("render --demo --size 16 -o " + shell_quote(out));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("focal_never.bmp"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(out));
-}
-
-TEST(RenderCli, MissingVolumeNamesTheFile) {
-  const auto run =
-      focal_cli("render /nonexistent/head.nii.gz -o " + shell_quote(test::temp_dir("render") / "focal_never.png"));
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("/nonexistent/head.nii.gz"), std::string::npos) << run.output;
-}
-
-TEST(RenderCli, ReferenceOnGlIsAnError) {
-  const auto run = focal_cli("render --demo --size 16 --renderer reference --backend gl -o " +
-                             shell_quote(test::temp_dir("render") / "focal_never.png"));
-  EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("reference"), std::string::npos) << run.output;
-}
-
-TEST(RenderCli, TooManySlicesIsAResourceLimit) {
-  const auto run = focal_cli("render --demo --size 16 --slice-distance 0.0001 -o " +
-                             shell_quote(test::temp_dir("render") / "focal_never.png"));
-  EXPECT_EQ(run.exit_code, 3) << run.output;
-  EXPECT_NE(run.output.find("slice_distance"), std::string::npos) << run.output;
 }
 
 TEST(RenderCli, HelpListsTheDepthOfFieldOptions) {

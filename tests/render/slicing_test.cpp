@@ -70,9 +70,13 @@ TEST(SliceFootprint, AxisAlignedSliceIsTheProjectedSquare) {
   for (int x = 0; x < 64; ++x) EXPECT_EQ(x >= x0 && x < x1, fp.contains(x + 0.5, 32.5, 0.0)) << x;
   const PixelRect b = fp.bounds(3.0, 64, 64);
   const int bx0 = b.x0, by0 = b.y0, bx1 = b.x1, by1 = b.y1;
-  for (int y = 0; y < 64; ++y)
-    for (int x = 0; x < 64; ++x)
-      if (fp.contains(x + 0.5, y + 0.5, 3.0)) ASSERT_TRUE(x >= bx0 && x < bx1 && y >= by0 && y < by1);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      if (fp.contains(x + 0.5, y + 0.5, 3.0)) {
+        ASSERT_TRUE(x >= bx0 && x < bx1 && y >= by0 && y < by1);
+      }
+    }
+  }
 }
 
 TEST(SliceFootprint, ObliqueSliceIsAHexagonInsideTheImage) {

@@ -1,0 +1,90 @@
+// The command line's errors, one table: each bad input exits with its code (2 bad input or
+// usage, 3 a resource limit) and a message naming the file, field or parameter.
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/cli_runner.h"
+#include "support/test_data.h"
+
+namespace focal {
+namespace {
+
+namespace fs = std::filesystem;
+using test::focal_cli;
+using test::shell_quote;
+
+/// A raw file of `bytes` bytes in `dir`, for the readers' checks.
+std::string raw(const fs::path& dir, const std::string& name, std::size_t bytes) {
+  const fs::path path = dir / name;
+  std::ofstream out(path, std::ios::binary);
+  for (std::size_t n = 0; n < bytes; ++n) out.put(static_cast<char>(n % 10));
+  return shell_quote(path);
+}
+
+struct CliError {
+  const char* name;
+  std::function<std::string(const fs::path& dir)> args; ///< the command line, given a folder of the test's own
+  int exit_code;
+  const char* message; ///< a part of the output
+};
+
+std::string never(const fs::path& dir) { return " -o " + shell_quote(dir / "focal_never.png"); }
+
+const std::vector<CliError> k_errors = {
+    {"NoInput", [](const fs::path& d) { return "render" + never(d); }, 2,
+     "command line:input: give a scene file or a volume, or --demo"},
+    {"MissingVolume", [](const fs::path& d) { return "render /nonexistent/head.nii.gz" + never(d); }, 2,
+     "/nonexistent/head.nii.gz"},
+    {"OutOfRangeOverride", [](const fs::path& d) { return "render --demo --set dof.R=-1" + never(d); }, 2,
+     "dof.R: must be >= 0, got -1"},
+    {"UnknownKey", [](const fs::path& d) { return "render --demo --set dof.aperture=2" + never(d); }, 2,
+     "dof.aperture"},
+    {"UnknownRenderer", [](const fs::path& d) { return "render --demo --renderer vulkan" + never(d); }, 2,
+     "--renderer: unknown renderer \"vulkan\" (expected one of cpu, gl, reference)"},
+    {"UnknownBackend", [](const fs::path& d) { return "render --demo --backend vulkan" + never(d); }, 2,
+     "--backend: expected cpu or gl, got \"vulkan\""},
+    {"ReferenceOnGl",
+     [](const fs::path& d) { return "render --demo --size 16 --renderer reference --backend gl" + never(d); }, 2,
+     "the reference renderer runs on the CPU only"},
+    {"FocusPixelOnEmptyBackground",
+     [](const fs::path& d) { return "render --demo --size 64 --focus-pixel 0,0" + never(d); }, 2,
+     "--focus-pixel: the ray of pixel 0,0 never reaches opacity 0.5"},
+    {"FocusPixelOutsideTheImage",
+     [](const fs::path& d) { return "render --demo --size 64 --focus-pixel 64,3" + never(d); }, 2,
+     "--focus-pixel: 64,3 is outside the 64x64 image"},
+    {"FocusPixelNotTwoNumbers", [](const fs::path& d) { return "render --demo --size 64 --focus-pixel 3" + never(d); },
+     2, "--focus-pixel: expected 2 comma-separated numbers"},
+    {"TooManySlices", [](const fs::path& d) { return "render --demo --size 16 --slice-distance 0.0001" + never(d); }, 3,
+     "slice_distance"},
+    {"InfoMissingFile", [](const fs::path&) { return std::string("info /nonexistent/head.nrrd"); }, 2,
+     "/nonexistent/head.nrrd: file not found"},
+    {"InfoTruncatedFile", [](const fs::path& d) { return "info " + raw(d, "cut_8x8x8_uint8.raw", 100); }, 2,
+     "truncated data"},
+    {"InfoBadDims", [](const fs::path& d) { return "info " + raw(d, "x.bin", 8) + " --dims 2x2 --type uint8"; }, 2,
+     "command line:--dims"},
+    {"InfoFrameOutOfRange", [](const fs::path& d) { return "info " + raw(d, "f_2x2x2_uint8.raw", 16) + " --frame 2"; },
+     2, "frame 2 is out of range (the file has 2 frames: 0..1)"},
+};
+
+class CliErrors : public ::testing::TestWithParam<CliError> {};
+
+TEST_P(CliErrors, ExitWithTheirCodeAndNameTheProblem) {
+  const CliError& e = GetParam();
+  const fs::path dir = test::temp_dir(std::string("cli_error_") + e.name);
+  const auto run = focal_cli(e.args(dir));
+  EXPECT_EQ(run.exit_code, e.exit_code) << run.output;
+  EXPECT_NE(run.output.find("focal: error:"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(e.message), std::string::npos) << "expected \"" << e.message << "\" in:\n" << run.output;
+  EXPECT_FALSE(fs::exists(dir / "focal_never.png")) << "no image is written on an error";
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, CliErrors, ::testing::ValuesIn(k_errors),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
+
+} // namespace
+} // namespace focal
