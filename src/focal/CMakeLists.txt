@@ -18,6 +18,17 @@ focal_module(focal_core DIRS core volume camera render DEPS glm::glm TBB::tbb fm
 # SIMD kernels are compiled for SSE4, AVX2 and AVX-512 (plus Highway's portable fallback);
 # SSSE3 and AVX3_DL would only lengthen the build (no float instructions they add are used)
 target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
+# FOCAL_SIMD_STATIC_ONLY (the asan preset): the kernels for Highway's static target alone, no
+# run-time dispatch (HWY_COMPILE_ONLY_STATIC). Under ASan + UBSan backends/cpu/shade_span.cpp
+# took 27 min for its four targets on the shared 2-core machine, 5 min for one. With GCC 12.2
+# and the default x86-64 flags the static target is HWY_SCALAR (Highway 1.0.3 takes EMU128 for
+# broken before GCC 12.3): the sanitizers then see the kernels' one-lane instance, not the
+# wider vectors' loads and stores.
+option(FOCAL_SIMD_STATIC_ONLY "Compile the SIMD kernels for the baseline target only" OFF)
+if(FOCAL_SIMD_STATIC_ONLY)
+  # PUBLIC: every file that includes Highway must agree on the targets
+  target_compile_definitions(focal_core PUBLIC HWY_COMPILE_ONLY_STATIC=1)
+endif()
 
 # readers and writers: volumes (ITK ImageIO), images (libpng, OpenEXR), scene files (JSON)
 focal_module(focal_io DIRS io DEPS focal_core ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR
