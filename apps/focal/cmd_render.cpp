@@ -42,8 +42,8 @@ Action add_render_command(CLI::App& app) {
     write_image(options->output, finish_image(result.image, scene.render));
     if (!options->save_scene.empty()) save_scene_file(scene, options->save_scene);
     if (!options->quiet) {
-      const std::string dof = scene.dof.enabled ? fmt::format("{} DOF R={:g} n={}", to_string(scene.dof.mode),
-                                                              scene.dof.rate, scene.dof.grid)
+      const std::string dof = scene.dof.enabled ? fmt::format("{} DOF {}, n={}", to_string(scene.dof.mode),
+                                                              to_string(result.stats.lens), scene.dof.grid)
                                                 : std::string("no DOF");
       std::printf("wrote %s (%dx%d, %s renderer, %s, %d slices, %.2f s)\n", options->output.c_str(), scene.render.width,
                   scene.render.height, result.stats.renderer.c_str(), dof.c_str(), result.stats.slices,

@@ -74,6 +74,9 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
   cmd.add_flag("--no-dof", o.dof_off, "Disable depth of field");
   cmd.add_option("--dof-mode", o.dof_mode, "paper|calibrated");
   cmd.add_option("-R,--rate", o.rate, "Circle-of-confusion rate R (paper eq. 7), >= 0");
+  cmd.add_option("--f-number", o.f_number, "Aperture as an f-number N (instead of -R): A = f/N, R = A/(2 z_f)");
+  cmd.add_option("--focal-length", o.focal_length,
+                 "Focal length in mm (default: the camera's vertical field of view on a 24 mm sensor)");
   cmd.add_option("--grid", o.grid, "Filter sample grid n (n x n taps)");
   cmd.add_option("--focus", o.focus, "Focus point in world space: x,y,z");
   cmd.add_option("--focus-pixel", o.focus_pixel,
@@ -126,7 +129,11 @@ LoadedScene load_scene(const SceneOptions& o) {
   if (o.dof_on) sets.push_back("dof.enabled=true");
   if (o.dof_off) sets.push_back("dof.enabled=false");
   if (o.dof_mode) sets.push_back("dof.mode=" + quoted(*o.dof_mode));
+  if (o.rate && o.f_number)
+    throw InputError("command line", "--f-number", "give the aperture once: -R or --f-number, not both");
   if (o.rate) sets.push_back(fmt::format("dof.R={}", *o.rate));
+  if (o.f_number) sets.push_back(fmt::format("dof.f_number={}", *o.f_number));
+  if (o.focal_length) sets.push_back(fmt::format("dof.focal_length={}", *o.focal_length));
   if (o.grid) sets.push_back(fmt::format("dof.grid={}", *o.grid));
   if (o.focus) sets.push_back("dof.focus=" + numbers_json("--focus", *o.focus, 3));
   if (o.slice_distance) sets.push_back(fmt::format("render.slice_distance={}", *o.slice_distance));

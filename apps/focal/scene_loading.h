@@ -21,7 +21,7 @@ struct SceneOptions {
   bool demo = false;             ///< the built-in demo instead of `input`
   std::vector<std::string> sets; ///< --set key.path=value
   std::optional<std::string> backend, renderer, dof_mode, tonemap, view;
-  std::optional<double> rate, slice_distance, exposure, fov;
+  std::optional<double> rate, f_number, focal_length, slice_distance, exposure, fov;
   std::optional<int> grid, lens_samples, width, height;
   std::optional<std::string> focus, focus_pixel, size;
   bool dof_on = false, dof_off = false;

@@ -117,7 +117,8 @@ TEST(SceneFile, RejectsNegativeRateNamingThePath) {
 TEST(SceneFile, RejectsUnknownKeyListingTheExpectedKeys) {
   const InputError e = parse_error(R"({"dof": {"aperture": 1}})");
   EXPECT_EQ(e.location(), "dof.aperture");
-  EXPECT_EQ(e.message(), "unknown key (expected one of enabled, mode, focus, R, grid)");
+  EXPECT_EQ(e.message(),
+            "unknown key (expected one of enabled, mode, focus, R, f_number, focal_length, world_unit_mm, grid)");
 }
 
 TEST(SceneFile, RejectsQuotedIntegerShowingTheValue) {
@@ -214,6 +215,9 @@ const BadScene k_bad_scenes[] = {
     {"BackgroundSize", R"({"render": {"background": [0, 0, 0, 1, 1]}})", "render.background",
      "expected an array of 3 or 4 numbers"},
     {"Backend", R"({"render": {"backend": "vulkan"}})", "render.backend", "expected one of cpu, gl"},
+    {"FNumberWithRate", R"({"dof": {"R": 0.1, "f_number": 2.8}})", "dof.R", "not allowed together with dof.f_number"},
+    {"FNumberZero", R"({"dof": {"f_number": 0}})", "dof.f_number", "must be > 0, got 0"},
+    {"FocalLengthNegative", R"({"dof": {"focal_length": -50}})", "dof.focal_length", "must be > 0, got -50"},
     {"Renderer", R"({"render": {"renderer": "path"}})", "render.renderer", "expected one of cpu, gl, reference"},
     {"ReferenceOnGl", R"({"render": {"backend": "gl", "renderer": "reference"}})", "render.backend",
      "the reference renderer runs on the CPU only"},
@@ -227,6 +231,20 @@ const BadScene k_bad_scenes[] = {
 
 INSTANTIATE_TEST_SUITE_P(SceneFile, SceneFileValidation, ::testing::ValuesIn(k_bad_scenes),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(SceneFile, ALensGivenByItsFNumberRoundTrips) {
+  const Scene s = parse(R"({"dof": {"enabled": true, "f_number": 2.8, "focal_length": 85, "world_unit_mm": 10}})");
+  EXPECT_EQ(s.dof.f_number, 2.8);
+  EXPECT_EQ(s.dof.focal_length, 85.0);
+  EXPECT_EQ(s.dof.world_unit_mm, 10.0);
+  const json j = scene_to_json(s);
+  EXPECT_FALSE(j["dof"].contains("R")) << "R follows from the f-number";
+  EXPECT_EQ(scene_to_json(parse_scene(j, "again")), j);
+  Scene overridden = s;
+  apply_override(overridden, "dof.R=0.02"); // the other form replaces it
+  EXPECT_FALSE(overridden.dof.f_number.has_value());
+  EXPECT_EQ(overridden.dof.rate, 0.02);
+}
 
 // Scene files from before the renderer was one name: "backend" with "renderer": "slice" or
 // "reference".

@@ -92,7 +92,8 @@ TEST(SceneOverride, RejectsNegativeRateNamingTheKeyAndCommandLine) {
 TEST(SceneOverride, RejectsAnUnknownKey) {
   const InputError e = override_error(Scene{}, "dof.aperture=0.5");
   EXPECT_EQ(e.location(), "dof.aperture");
-  EXPECT_EQ(e.message(), "unknown key (expected one of enabled, mode, focus, R, grid)");
+  EXPECT_EQ(e.message(),
+            "unknown key (expected one of enabled, mode, focus, R, f_number, focal_length, world_unit_mm, grid)");
 }
 
 TEST(SceneOverride, RejectsAQuotedInteger) {

@@ -97,14 +97,32 @@ void Viewer::draw_dof_panel() {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120.0f);
   enum_combo("mode", dof.mode);
-  drag_double("R (CoC rate)", dof.rate, 0.0005, 0.0, 1.0, "%.4f");
-  ImGui::SliderInt("grid n", &dof.grid, 1, 8);
   glm::dvec3 focus = resolve_focus(m_scene, *m_volume);
+  const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
+  const LensDescription lens = describe_lens(dof, std::max(view.depth(focus), 1e-9), m_scene.camera.fov_y);
+  bool by_stop = dof.f_number.has_value();
+  if (ImGui::Checkbox("f-stop", &by_stop)) { // switch forms, keeping the aperture
+    if (by_stop)
+      dof.f_number = std::isfinite(lens.f_number) ? std::clamp(lens.f_number, 1.4, 22.0) : 22.0;
+    else
+      dof.rate = lens.rate, dof.f_number.reset();
+  }
+  ImGui::SameLine();
+  if (by_stop) {
+    // the usual scale, f/1.4 … f/22, continuous in between (logarithmic: one stop per step)
+    float n = static_cast<float>(*dof.f_number);
+    ImGui::SetNextItemWidth(140.0f);
+    if (ImGui::SliderFloat("##fstop", &n, 1.4f, 22.0f, "f/%.1f", ImGuiSliderFlags_Logarithmic)) dof.f_number = n;
+  } else {
+    ImGui::SetNextItemWidth(140.0f);
+    drag_double("R (CoC rate)", dof.rate, 0.0005, 0.0, 1.0, "%.4f");
+  }
+  ImGui::TextDisabled("%s", to_string(lens).c_str());
+  ImGui::SliderInt("grid n", &dof.grid, 1, 8);
   if (ImGui::DragScalarN("focus (world)", ImGuiDataType_Double, &focus.x, 3, 0.5f, nullptr, nullptr, "%.1f")) {
     dof.focus = focus;
     m_focus_animation.cancel();
   }
-  const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
   ImGui::Text("focal depth z_f = %.2f", view.depth(focus));
   ImGui::SameLine();
   ImGui::TextDisabled("(right click: focus)");

@@ -22,9 +22,18 @@ struct DofSettings {
   /// Focus point in world space; unset: the volume's centre. Its view depth is z_f.
   std::optional<glm::dvec3> focus;
   /// Rate of growth of the view-space circle of confusion: C = R·|z − z_f| (paper eq. 7).
+  /// Ignored when f_number is set.
   double rate = 0.0;
   /// Sample grid n × n for the incremental filter (paper: 2 × 2).
   int grid = 2;
+  /// The lens as a photographer gives it (docs/design.md §4): aperture diameter A = f/N, so
+  /// R = A / (2·z_f) at the focus depth z_f. Unset: `rate` is the aperture.
+  std::optional<double> f_number;
+  /// Focal length f in mm; unset: the focal length giving the camera's vertical field of
+  /// view on a 36 × 24 mm sensor.
+  std::optional<double> focal_length;
+  /// Millimetres per world unit (the lens is in mm, the volume in world units).
+  double world_unit_mm = 1.0;
 };
 
 } // namespace focal

@@ -163,12 +163,16 @@ void parse_camera(const json& j, const JsonPath& at, Scene& scene) {
 }
 
 DofSettings parse_dof(const json& j, const JsonPath& at) {
-  const JsonObject obj(j, at, {"enabled", "mode", "focus", "R", "grid"});
+  const JsonObject obj(j, at, {"enabled", "mode", "focus", "R", "f_number", "focal_length", "world_unit_mm", "grid"});
+  check_exclusive(obj, "dof");
   DofSettings d;
   d.enabled = obj.get_bool("enabled", d.enabled);
   d.mode = obj.get_enum("mode", d.mode);
   if (const auto* f = obj.find("focus")) d.focus = detail::json_to_dvec3(*f, obj.at("focus"));
   d.rate = obj.get_double("R", d.rate, NumberRange::at_least(0.0));
+  if (obj.has("f_number")) d.f_number = obj.get_double("f_number", 0.0, NumberRange::above(0.0));
+  if (obj.has("focal_length")) d.focal_length = obj.get_double("focal_length", 0.0, NumberRange::above(0.0));
+  d.world_unit_mm = obj.get_double("world_unit_mm", d.world_unit_mm, NumberRange::above(0.0));
   d.grid = obj.get_int("grid", d.grid, 1, k_max_grid);
   return d;
 }

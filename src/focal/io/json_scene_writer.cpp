@@ -68,7 +68,13 @@ json camera_json(const Scene& scene) {
 }
 
 json dof_json(const DofSettings& d) {
-  json out = {{"enabled", d.enabled}, {"mode", enum_json(d.mode)}, {"R", d.rate}, {"grid", d.grid}};
+  json out = {{"enabled", d.enabled}, {"mode", enum_json(d.mode)}, {"grid", d.grid}};
+  if (d.f_number)
+    out["f_number"] = *d.f_number; // R follows from it
+  else
+    out["R"] = d.rate;
+  if (d.focal_length) out["focal_length"] = *d.focal_length;
+  if (d.world_unit_mm != 1.0) out["world_unit_mm"] = d.world_unit_mm;
   if (d.focus) out["focus"] = dvec_json(*d.focus);
   return out;
 }

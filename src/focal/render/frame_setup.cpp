@@ -15,6 +15,18 @@ void require(bool ok, const char* parameter, const std::string& message) {
   if (!ok) throw InputError("render", parameter, message);
 }
 bool finite3(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+void validate_lens(const DofSettings& dof) {
+  require(std::isfinite(dof.rate) && dof.rate >= 0.0, "dof.R", fmt::format("must be >= 0, got {}", dof.rate));
+  if (dof.f_number)
+    require(std::isfinite(*dof.f_number) && *dof.f_number > 0.0, "dof.f_number",
+            fmt::format("must be > 0, got {}", *dof.f_number));
+  if (dof.focal_length)
+    require(std::isfinite(*dof.focal_length) && *dof.focal_length > 0.0, "dof.focal_length",
+            fmt::format("must be > 0 mm, got {}", *dof.focal_length));
+  require(std::isfinite(dof.world_unit_mm) && dof.world_unit_mm > 0.0, "dof.world_unit_mm",
+          fmt::format("must be > 0, got {}", dof.world_unit_mm));
+}
 } // namespace
 
 double gradient_magnitude_limit(const Volume& volume) {
@@ -59,7 +71,7 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   require(camera.fov_y > 0.0 && camera.fov_y < 180.0, "camera.fov_y",
           fmt::format("must be in (0, 180) degrees, got {}", camera.fov_y));
   const auto& dof = scene.dof;
-  require(std::isfinite(dof.rate) && dof.rate >= 0.0, "dof.R", fmt::format("must be >= 0, got {}", dof.rate));
+  validate_lens(dof);
   require(dof.grid >= 1 && dof.grid <= k_max_grid, "dof.grid",
           fmt::format("must be in [1, {}], got {}", k_max_grid, dof.grid));
 
@@ -79,8 +91,11 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   const double delta = resolve_slice_distance(scene, volume);
   f.plan = plan_slices(f.view, volume.geometry, focus_depth, delta, k_max_slices);
   f.dof = dof.enabled;
+  f.lens = describe_lens(dof, f.plan.focus_depth, camera.fov_y);
   if (f.dof) {
-    f.filters = slice_filters(f.plan, dof, f.view.pixels_per_unit);
+    DofSettings lens_dof = dof;
+    lens_dof.rate = f.lens.rate;
+    f.filters = slice_filters(f.plan, lens_dof, f.view.pixels_per_unit);
     // A CoC wider than the image blurs a slice over all of it already; clamping ρ_k and the
     // grid radius at the image diagonal changes no visible result but keeps the filter
     // offsets finite (a huge R, or slices just in front of a camera inside the volume,

@@ -9,6 +9,7 @@
 #include <glm/mat3x3.hpp>
 
 #include <focal/render/circle_of_confusion.h>
+#include <focal/render/lens.h>
 #include <focal/render/scene.h>
 #include <focal/render/shading.h>
 #include <focal/render/slicing.h>
@@ -37,6 +38,7 @@ struct FrameSetup {
   glm::dvec3 focus{0.0}; ///< world space
   SlicePlan plan;        ///< z_k near → far, anchored on the focal plane
   SliceFilters filters;  ///< per-slice grid radius and footprint dilation (DOF only)
+  LensDescription lens;  ///< the rate R the frame uses and its focal length and f-number
   TfLut lut;
   SampleShading shading;
   bool dof = false; ///< DOF compositing (front/back sets) instead of one front-to-back pass

@@ -30,6 +30,7 @@ RenderResult Renderer::render(const Scene& scene, const Volume& volume, const Pr
   result.stats.renderer = std::string(name());
   result.stats.slices = frame.plan.slice_count();
   result.stats.warnings = frame.warnings;
+  result.stats.lens = frame.lens;
   return result;
 }
 

@@ -20,6 +20,7 @@ struct FrameStats {
   std::string renderer;              ///< the renderer's name
   int slices = 0;                    ///< view-aligned slices of the frame's plan
   std::vector<std::string> warnings; ///< parameters clamped rather than rejected, for the caller to show
+  LensDescription lens;              ///< the aperture as R and as focal length and f-number
   double setup_ms = 0.0;             ///< validating the scene and preparing the frame
   double draw_ms = 0.0;              ///< drawing it, up to the image in memory
   double total_ms() const { return setup_ms + draw_ms; }

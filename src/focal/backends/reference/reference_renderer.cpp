@@ -42,7 +42,7 @@ protected:
     const VolumeGeometry& geometry = volume.geometry;
     const double zf = frame.plan.focus_depth;
     // thin lens: aperture radius a = R·z_f (paper eq. 8 gives the diameter); without DOF a pinhole
-    const double aperture = frame.dof ? scene.dof.rate * zf : 0.0;
+    const double aperture = frame.dof ? frame.lens.rate * zf : 0.0;
     const LensGrid grid(aperture > 0.0 ? scene.render.lens_samples : 1);
     const glm::dvec3 hi = glm::dvec3(glm::max(geometry.dims - 1, glm::ivec3(0)));
     const auto& depths = frame.plan.depths;
