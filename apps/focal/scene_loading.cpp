@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <focal/core/error.h>
 #include <focal/io/scene_file.h>
@@ -78,6 +79,12 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
   cmd.add_option("--focal-length", o.focal_length,
                  "Focal length in mm (default: the camera's vertical field of view on a 24 mm sensor)");
   cmd.add_option("--grid", o.grid, "Filter sample grid n (n x n taps)");
+  cmd.add_option("--tilt", o.tilt,
+                 "Tilt the plane of focus X,Y degrees about the image's horizontal and vertical axes (Scheimpflug)");
+  cmd.add_option("--focal-plane", o.focal_plane, "Plane of focus through three world points: x1,y1,z1,x2,y2,z2,x3,y3,z3");
+  cmd.add_option("--shift", o.shift, "Lens shift X,Y as fractions of the image width and height");
+  cmd.add_option("--axial-ca", o.axial_ca, "Axial chromatic aberration: red focus x(1+d), blue x(1-d)");
+  cmd.add_option("--lateral-ca", o.lateral_ca, "Lateral chromatic aberration: red image scaled by 1+l, blue by 1-l");
   cmd.add_option("--focus", o.focus, "Focus point in world space: x,y,z");
   cmd.add_option("--focus-pixel", o.focus_pixel,
                  "Focus on the first point along pixel X,Y's ray where accumulated opacity reaches 0.5");
@@ -136,6 +143,24 @@ LoadedScene load_scene(const SceneOptions& o) {
   if (o.focal_length) sets.push_back(fmt::format("dof.focal_length={}", *o.focal_length));
   if (o.grid) sets.push_back(fmt::format("dof.grid={}", *o.grid));
   if (o.focus) sets.push_back("dof.focus=" + numbers_json("--focus", *o.focus, 3));
+  if (o.tilt) {
+    const nlohmann::json t = nlohmann::json::parse(numbers_json("--tilt", *o.tilt, 2));
+    sets.push_back(fmt::format("dof.tilt_x={}", t[0].dump()));
+    sets.push_back(fmt::format("dof.tilt_y={}", t[1].dump()));
+  }
+  if (o.focal_plane) {
+    const nlohmann::json p = nlohmann::json::parse(numbers_json("--focal-plane", *o.focal_plane, 9));
+    sets.push_back(fmt::format("dof.focal_plane=[[{},{},{}],[{},{},{}],[{},{},{}]]", p[0].dump(), p[1].dump(),
+                               p[2].dump(), p[3].dump(), p[4].dump(), p[5].dump(), p[6].dump(), p[7].dump(),
+                               p[8].dump()));
+  }
+  if (o.shift) {
+    const nlohmann::json t = nlohmann::json::parse(numbers_json("--shift", *o.shift, 2));
+    sets.push_back(fmt::format("camera.shift_x={}", t[0].dump()));
+    sets.push_back(fmt::format("camera.shift_y={}", t[1].dump()));
+  }
+  if (o.axial_ca) sets.push_back(fmt::format("dof.axial_ca={}", *o.axial_ca));
+  if (o.lateral_ca) sets.push_back(fmt::format("dof.lateral_ca={}", *o.lateral_ca));
   if (o.slice_distance) sets.push_back(fmt::format("render.slice_distance={}", *o.slice_distance));
   if (o.lens_samples) sets.push_back(fmt::format("render.lens_samples={}", *o.lens_samples));
   if (o.tonemap) sets.push_back("render.tonemap=" + quoted(*o.tonemap));

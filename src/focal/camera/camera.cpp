@@ -22,24 +22,29 @@ View View::make(const Camera& camera, int width, int height) {
   v.tan_half_fov = std::tan(camera.fov_y * std::numbers::pi / 360.0);
   v.aspect = static_cast<double>(width) / static_cast<double>(height);
   v.pixels_per_unit = (height * 0.5) / v.tan_half_fov;
+  v.shift_x = camera.shift_x;
+  v.shift_y = camera.shift_y;
   return v;
 }
 
 glm::dvec3 View::to_world(glm::dvec3 view) const { return eye + glm::transpose(world_to_view_rot) * view; }
 
 glm::dvec3 View::pixel_dir(double x, double y) const {
-  const double ndc_x = 2.0 * (x + 0.5) / width - 1.0;
-  const double ndc_y = 1.0 - 2.0 * (y + 0.5) / height;
+  // a shift of s image widths moves the window by 2s in normalised device coordinates
+  const double ndc_x = 2.0 * (x + 0.5) / width - 1.0 + 2.0 * shift_x;
+  const double ndc_y = 1.0 - 2.0 * (y + 0.5) / height + 2.0 * shift_y;
   return {ndc_x * tan_half_fov * aspect, ndc_y * tan_half_fov, -1.0};
 }
 
 glm::dvec2 View::project(glm::dvec3 p) const {
   const double z = -p.z;
-  const double ndc_x = p.x / (z * tan_half_fov * aspect);
-  const double ndc_y = p.y / (z * tan_half_fov);
+  const double ndc_x = p.x / (z * tan_half_fov * aspect) - 2.0 * shift_x;
+  const double ndc_y = p.y / (z * tan_half_fov) - 2.0 * shift_y;
   // inverse of pixel_dir with the +0.5 centre convention: continuous coordinate of centres
   return {(ndc_x + 1.0) * 0.5 * width, (1.0 - ndc_y) * 0.5 * height};
 }
+
+glm::dvec2 View::optical_centre() const { return project({0.0, 0.0, -1.0}); }
 
 Camera fit_camera(const std::array<glm::dvec3, 8>& corners, NamedView view, double fov_y, double aspect) {
   glm::dvec3 center(0.0);

@@ -10,11 +10,17 @@
 
 namespace focal {
 
+/// Largest |shift_x|, |shift_y| (Camera): a window a whole image width off the axis.
+inline constexpr double k_max_shift = 1.0;
+
 struct Camera {
   glm::dvec3 eye{0.0, 0.0, 1.0};
   glm::dvec3 target{0.0};
   glm::dvec3 up{0.0, 1.0, 0.0};
   double fov_y = 30.0; ///< vertical field of view, degrees
+  /// Lens shift (an off-centre frustum): the image window moves right / up by these
+  /// fractions of the image width / height, the optical axis stays (docs/design.md §1).
+  double shift_x = 0.0, shift_y = 0.0;
 };
 
 /// The camera turned into a right-handed view frame for a W×H image: camera at the origin
@@ -25,6 +31,7 @@ struct View {
   int width = 1, height = 1;
   double tan_half_fov = 1.0;
   double aspect = 1.0;
+  double shift_x = 0.0, shift_y = 0.0; ///< Camera::shift_x, shift_y
   double pixels_per_unit = 1.0; ///< s = (H/2) / tan(fov_y/2): pixels = length · s / z
 
   static View make(const Camera& camera, int width, int height);
@@ -37,6 +44,9 @@ struct View {
   glm::dvec3 pixel_dir(double x, double y) const;
   /// Projects a view-space point to continuous pixel coordinates (centres at +0.5).
   glm::dvec2 project(glm::dvec3 view_point) const;
+  /// The optical centre (where the optical axis meets the image) in continuous pixel
+  /// coordinates: the image centre unless the lens is shifted.
+  glm::dvec2 optical_centre() const;
 };
 
 /// Named standard views for an automatic fit of a volume (patient axes: +x left→right is

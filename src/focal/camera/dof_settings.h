@@ -16,6 +16,11 @@ template <> struct EnumLabels<DofMode> {
       {{DofMode::paper, "paper"}, {DofMode::calibrated, "calibrated"}}};
 };
 
+/// Largest |axial_ca| and |lateral_ca| (DofSettings): beyond them the channels no longer
+/// look like one image.
+inline constexpr double k_max_axial_ca = 0.5;
+inline constexpr double k_max_lateral_ca = 0.1;
+
 struct DofSettings {
   bool enabled = false;
   DofMode mode = DofMode::paper;
@@ -34,6 +39,22 @@ struct DofSettings {
   std::optional<double> focal_length;
   /// Millimetres per world unit (the lens is in mm, the volume in world units).
   double world_unit_mm = 1.0;
+  /// Tilt of the plane of sharp focus (Scheimpflug, docs/design.md §4.6), degrees in (−90, 90):
+  /// about the image's horizontal axis (positive: the plane recedes towards the top of the
+  /// image) and its vertical axis (positive: it recedes towards the right). The plane passes
+  /// through the focus point.
+  double tilt_x = 0.0, tilt_y = 0.0;
+  /// The plane of sharp focus through three world points, instead of focus and tilt.
+  std::optional<std::array<glm::dvec3, 3>> focal_plane;
+  /// Axial (longitudinal) chromatic aberration: the red focus lies at (1 + axial_ca) times
+  /// the green focus depth, the blue at (1 − axial_ca) (docs/design.md §4.7).
+  double axial_ca = 0.0;
+  /// Lateral chromatic aberration: the red image is scaled by (1 + lateral_ca) about the
+  /// optical centre, the blue by (1 − lateral_ca).
+  double lateral_ca = 0.0;
+
+  bool tilted() const { return tilt_x != 0.0 || tilt_y != 0.0 || focal_plane.has_value(); }
+  bool chromatic() const { return axial_ca != 0.0 || lateral_ca != 0.0; }
 };
 
 } // namespace focal

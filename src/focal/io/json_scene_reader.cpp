@@ -144,10 +144,12 @@ ShadingSettings parse_shading(const json& j, const JsonPath& at) {
 }
 
 void parse_camera(const json& j, const JsonPath& at, Scene& scene) {
-  const JsonObject obj(j, at, {"eye", "target", "up", "fov_y", "view"});
+  const JsonObject obj(j, at, {"eye", "target", "up", "fov_y", "view", "shift_x", "shift_y"});
   check_exclusive(obj, "camera");
   Camera& c = scene.camera;
   c.fov_y = obj.get_double("fov_y", c.fov_y, NumberRange::open(0.0, 180.0));
+  c.shift_x = obj.get_double("shift_x", c.shift_x, NumberRange::closed(-k_max_shift, k_max_shift));
+  c.shift_y = obj.get_double("shift_y", c.shift_y, NumberRange::closed(-k_max_shift, k_max_shift));
   if (obj.has("view")) {
     scene.camera_fit = obj.get_enum("view", NamedView::anterior);
     return;
@@ -163,7 +165,9 @@ void parse_camera(const json& j, const JsonPath& at, Scene& scene) {
 }
 
 DofSettings parse_dof(const json& j, const JsonPath& at) {
-  const JsonObject obj(j, at, {"enabled", "mode", "focus", "R", "f_number", "focal_length", "world_unit_mm", "grid"});
+  const JsonObject obj(j, at,
+                       {"enabled", "mode", "focus", "R", "f_number", "focal_length", "world_unit_mm", "grid", "tilt_x",
+                        "tilt_y", "focal_plane", "axial_ca", "lateral_ca"});
   check_exclusive(obj, "dof");
   DofSettings d;
   d.enabled = obj.get_bool("enabled", d.enabled);
@@ -174,6 +178,18 @@ DofSettings parse_dof(const json& j, const JsonPath& at) {
   if (obj.has("focal_length")) d.focal_length = obj.get_double("focal_length", 0.0, NumberRange::above(0.0));
   d.world_unit_mm = obj.get_double("world_unit_mm", d.world_unit_mm, NumberRange::above(0.0));
   d.grid = obj.get_int("grid", d.grid, 1, k_max_grid);
+  d.tilt_x = obj.get_double("tilt_x", d.tilt_x, NumberRange::open(-90.0, 90.0));
+  d.tilt_y = obj.get_double("tilt_y", d.tilt_y, NumberRange::open(-90.0, 90.0));
+  if (const auto* v = obj.find("focal_plane")) {
+    const JsonPath& path = obj.at("focal_plane");
+    detail::json_expect_array(*v, path);
+    if (v->size() != 3) path.fail(fmt::format("expected three points [[x, y, z], …], got {} entries", v->size()));
+    std::array<glm::dvec3, 3> points;
+    for (std::size_t i = 0; i < 3; ++i) points[i] = detail::json_to_dvec3((*v)[i], path.index(i));
+    d.focal_plane = points;
+  }
+  d.axial_ca = obj.get_double("axial_ca", d.axial_ca, NumberRange::closed(-k_max_axial_ca, k_max_axial_ca));
+  d.lateral_ca = obj.get_double("lateral_ca", d.lateral_ca, NumberRange::closed(-k_max_lateral_ca, k_max_lateral_ca));
   return d;
 }
 

@@ -21,11 +21,12 @@ struct ExclusiveKeys {
   std::array<std::string_view, 3> second; ///< unused slots are empty
 };
 
-inline constexpr std::array<ExclusiveKeys, 4> k_exclusive_scene_keys{{
+inline constexpr std::array<ExclusiveKeys, 5> k_exclusive_scene_keys{{
     {"volume", {"demo"}, {"path", "frame"}},
     {"camera", {"view"}, {"eye", "target", "up"}},
     {"transfer_function", {"paraview_preset", "preset_name", "preset_range"}, {"points"}},
     {"dof", {"f_number"}, {"R"}},
+    {"dof", {"focal_plane"}, {"focus", "tilt_x", "tilt_y"}},
 }};
 
 inline bool contains_key(const std::array<std::string_view, 3>& keys, std::string_view key) {

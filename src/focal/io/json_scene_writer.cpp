@@ -63,8 +63,14 @@ json shading_json(const ShadingSettings& s) {
 
 json camera_json(const Scene& scene) {
   const Camera& c = scene.camera;
-  if (scene.camera_fit) return {{"view", enum_json(*scene.camera_fit)}, {"fov_y", c.fov_y}};
-  return {{"eye", dvec_json(c.eye)}, {"target", dvec_json(c.target)}, {"up", dvec_json(c.up)}, {"fov_y", c.fov_y}};
+  json out = scene.camera_fit ? json{{"view", enum_json(*scene.camera_fit)}, {"fov_y", c.fov_y}}
+                              : json{{"eye", dvec_json(c.eye)},
+                                     {"target", dvec_json(c.target)},
+                                     {"up", dvec_json(c.up)},
+                                     {"fov_y", c.fov_y}};
+  if (c.shift_x != 0.0) out["shift_x"] = c.shift_x;
+  if (c.shift_y != 0.0) out["shift_y"] = c.shift_y;
+  return out;
 }
 
 json dof_json(const DofSettings& d) {
@@ -75,7 +81,16 @@ json dof_json(const DofSettings& d) {
     out["R"] = d.rate;
   if (d.focal_length) out["focal_length"] = *d.focal_length;
   if (d.world_unit_mm != 1.0) out["world_unit_mm"] = d.world_unit_mm;
-  if (d.focus) out["focus"] = dvec_json(*d.focus);
+  if (d.focal_plane) {
+    out["focal_plane"] = json::array();
+    for (const glm::dvec3& p : *d.focal_plane) out["focal_plane"].push_back(dvec_json(p));
+  } else {
+    if (d.focus) out["focus"] = dvec_json(*d.focus);
+    if (d.tilt_x != 0.0) out["tilt_x"] = d.tilt_x;
+    if (d.tilt_y != 0.0) out["tilt_y"] = d.tilt_y;
+  }
+  if (d.axial_ca != 0.0) out["axial_ca"] = d.axial_ca;
+  if (d.lateral_ca != 0.0) out["lateral_ca"] = d.lateral_ca;
   return out;
 }
 

@@ -29,6 +29,31 @@ double grid_radius_for_variance(double variance, int n) {
   return 0.5 * (lo + hi);
 }
 
+GridRadiusTable::GridRadiusTable(int n, double max_radius) : m_n(n) {
+  if (n == 2 || n < 2) return;
+  constexpr int k_entries = 4096;
+  const double top = std::sqrt(grid_filter_variance(max_radius, n));
+  m_step = top / k_entries;
+  m_radius.resize(k_entries + 1);
+  for (int i = 0; i <= k_entries; ++i) m_radius[i] = grid_radius_for_variance(std::pow(i * m_step, 2), n);
+}
+
+double GridRadiusTable::operator()(double variance) const {
+  if (!(variance > 0.0) || m_n < 2) return 0.0;
+  if (m_n == 2) {
+    auto i = static_cast<double>(static_cast<long long>(std::sqrt(variance)));
+    while ((i + 1.0) * (i + 1.0) <= variance) i += 1.0;
+    while (i > 0.0 && i * i > variance) i -= 1.0;
+    return 2.0 * (i + (variance - i * i) / (2.0 * i + 1.0));
+  }
+  const double u = std::sqrt(variance) / m_step;
+  const auto last = static_cast<double>(m_radius.size() - 1);
+  if (!(u < last)) return grid_radius_for_variance(variance, m_n);
+  const auto i = static_cast<std::size_t>(u);
+  const double t = u - static_cast<double>(i);
+  return m_radius[i] + t * (m_radius[i + 1] - m_radius[i]);
+}
+
 SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit,
                            double merge_variance) {
   const int count = plan.slice_count();

@@ -26,6 +26,21 @@ double grid_filter_variance(double radius, int n);
 /// grid_filter_variance; monotone, found by bisection).
 double grid_radius_for_variance(double variance, int n);
 
+/// grid_radius_for_variance for many calls per frame: closed form for n = 2 (one bilinear
+/// tap per side at r/2, so v = i² + (2i+1)·f for r/2 = i + f), otherwise a table over √v up
+/// to the variance of `max_radius`, interpolated linearly (beyond it: the bisection).
+class GridRadiusTable {
+public:
+  GridRadiusTable() = default;
+  GridRadiusTable(int n, double max_radius);
+  double operator()(double variance) const;
+
+private:
+  int m_n = 2;
+  double m_step = 0.0;           ///< √v between entries
+  std::vector<double> m_radius;  ///< radius at √v = i·step
+};
+
 /// For every slice of `plan`, the radius (pixels) of the grid that blurs the buffer before
 /// the slice is composited, and the footprint dilation ρ_k.
 struct SliceFilters {

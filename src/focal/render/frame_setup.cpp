@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include <focal/core/check.h>
 #include <focal/core/error.h>
 
 namespace focal {
@@ -26,6 +27,36 @@ void validate_lens(const DofSettings& dof) {
             fmt::format("must be > 0 mm, got {}", *dof.focal_length));
   require(std::isfinite(dof.world_unit_mm) && dof.world_unit_mm > 0.0, "dof.world_unit_mm",
           fmt::format("must be > 0, got {}", dof.world_unit_mm));
+  require(std::isfinite(dof.axial_ca) && std::abs(dof.axial_ca) <= k_max_axial_ca, "dof.axial_ca",
+          fmt::format("must be in [-{0}, {0}], got {1}", k_max_axial_ca, dof.axial_ca));
+  require(std::isfinite(dof.lateral_ca) && std::abs(dof.lateral_ca) <= k_max_lateral_ca, "dof.lateral_ca",
+          fmt::format("must be in [-{0}, {0}], got {1}", k_max_lateral_ca, dof.lateral_ca));
+}
+
+// The DOF filters of a frame whose view, plan, plane and lens rate are set: the per-slice
+// radii (fronto-parallel plane) or the tilted schedule.
+void set_dof_filters(FrameSetup& f, const DofSettings& dof, int width, int height) {
+  const double aperture = f.lens.rate * f.plan.focus_depth; // a = R·z_f
+  if (f.plane.tilted()) {
+    f.tilted = tilted_filters(f.plan, f.view, f.plane, aperture, dof.mode, dof.grid, k_calibrated_merge_variance);
+    return;
+  }
+  DofSettings lens_dof = dof;
+  lens_dof.rate = f.lens.rate;
+  f.filters = slice_filters(f.plan, lens_dof, f.view.pixels_per_unit);
+  // A CoC wider than the image blurs a slice over all of it already; clamping ρ_k and the
+  // grid radius at the image diagonal changes no visible result but keeps the filter
+  // offsets finite (a huge R, or slices just in front of a camera inside the volume,
+  // where ρ = R·|z − z_f|·s/z grows without bound).
+  const double diagonal = std::hypot(double(width), double(height));
+  bool clamped = false;
+  for (auto* list : {&f.filters.radius, &f.filters.dilation})
+    for (double& rho : *list)
+      if (!(rho <= diagonal)) rho = diagonal, clamped = true;
+  if (clamped)
+    f.warnings.push_back(fmt::format("dof.R: the circle of confusion of some slices exceeds the image diagonal "
+                                     "({:.0f} pixels) and is clamped to it",
+                                     diagonal));
 }
 } // namespace
 
@@ -79,6 +110,7 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   f.view = View::make(camera, r.width, r.height);
   f.focus = resolve_focus(scene, volume);
   require(finite3(f.focus), "dof.focus", "must be finite");
+  if (dof.enabled) f.plane = resolve_focal_plane(dof, f.view, f.focus); // three points move the focus
   double focus_depth = f.view.depth(f.focus);
   if (!(focus_depth > 0.0) && !dof.enabled) {
     // without DOF the focus only anchors the slices: anchor them at the view depth of the
@@ -88,31 +120,35 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   }
   require(focus_depth > 0.0, "dof.focus",
           fmt::format("is behind the camera (view depth {:.4g}); focus on a point in front of it", focus_depth));
+  if (!f.plane.tilted()) f.plane = FocalPlane{focus_depth, 0.0, 0.0};
   const double delta = resolve_slice_distance(scene, volume);
   f.plan = plan_slices(f.view, volume.geometry, focus_depth, delta, k_max_slices);
   f.dof = dof.enabled;
   f.lens = describe_lens(dof, f.plan.focus_depth, camera.fov_y);
-  if (f.dof) {
-    DofSettings lens_dof = dof;
-    lens_dof.rate = f.lens.rate;
-    f.filters = slice_filters(f.plan, lens_dof, f.view.pixels_per_unit);
-    // A CoC wider than the image blurs a slice over all of it already; clamping ρ_k and the
-    // grid radius at the image diagonal changes no visible result but keeps the filter
-    // offsets finite (a huge R, or slices just in front of a camera inside the volume,
-    // where ρ = R·|z − z_f|·s/z grows without bound).
-    const double diagonal = std::hypot(double(r.width), double(r.height));
-    bool clamped = false;
-    for (auto* list : {&f.filters.radius, &f.filters.dilation})
-      for (double& rho : *list)
-        if (!(rho <= diagonal)) rho = diagonal, clamped = true;
-    if (clamped)
-      f.warnings.push_back(fmt::format("dof.R: the circle of confusion of some slices exceeds the image diagonal "
-                                       "({:.0f} pixels) and is clamped to it",
-                                       diagonal));
-  }
+  if (f.dof) set_dof_filters(f, dof, r.width, r.height);
+  f.chromatic = f.dof && dof.chromatic();
   f.grid = dof.grid;
   f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
   f.shading = sample_shading(scene, volume, f.lut);
+  return f;
+}
+
+FrameSetup channel_frame(const Scene& scene, const Volume& volume, const FrameSetup& frame, int channel) {
+  FOCAL_CHECK(channel >= 0 && channel < 3);
+  const auto& dof = scene.dof;
+  const double sign = 1.0 - channel; // red +1, green 0, blue −1
+  const double scale = 1.0 + sign * dof.axial_ca;
+  FrameSetup f = frame;
+  f.channel = channel;
+  f.lateral_scale = 1.0 + sign * dof.lateral_ca;
+  if (scale == 1.0) return f;
+  const double aperture = frame.lens.rate * frame.plan.focus_depth;
+  f.focus = f.view.eye + scale * (frame.focus - f.view.eye);
+  f.plane = frame.plane.scaled(scale);
+  f.plan = plan_slices(f.view, volume.geometry, frame.plan.focus_depth * scale, frame.plan.delta, k_max_slices);
+  f.lens.rate = aperture / f.plan.focus_depth; // the same aperture focused elsewhere
+  f.warnings.clear();
+  set_dof_filters(f, dof, f.view.width, f.view.height);
   return f;
 }
 

@@ -9,10 +9,12 @@
 #include <glm/mat3x3.hpp>
 
 #include <focal/render/circle_of_confusion.h>
+#include <focal/render/focal_plane.h>
 #include <focal/render/lens.h>
 #include <focal/render/scene.h>
 #include <focal/render/shading.h>
 #include <focal/render/slicing.h>
+#include <focal/render/tilted_filters.h>
 #include <focal/volume/transfer_function.h>
 
 namespace focal {
@@ -37,18 +39,34 @@ struct FrameSetup {
   View view;
   glm::dvec3 focus{0.0}; ///< world space
   SlicePlan plan;        ///< z_k near → far, anchored on the focal plane
-  SliceFilters filters;  ///< per-slice grid radius and footprint dilation (DOF only)
+  SliceFilters filters;  ///< per-slice grid radius and footprint dilation (DOF, untilted)
+  FocalPlane plane;      ///< the plane of sharp focus (fronto-parallel at z_f unless tilted)
+  TiltedFilters tilted;  ///< DOF with a tilted plane: the per-pixel split and blur of both sets
   LensDescription lens;  ///< the rate R the frame uses and its focal length and f-number
   TfLut lut;
   SampleShading shading;
   bool dof = false; ///< DOF compositing (front/back sets) instead of one front-to-back pass
   int grid = 1;     ///< n of the n×n filter grid (DOF only)
+  /// Chromatic aberration: Renderer::render draws one frame per colour channel
+  /// (channel_frame) and keeps that channel of each.
+  bool chromatic = false;
+  int channel = -1;           ///< the colour channel of a channel frame (0 red, 1 green, 2 blue)
+  double lateral_scale = 1.0; ///< the channel's image scale about the optical centre
   /// Parameters clamped rather than rejected ("dof.R: ... clamped"), for the caller to show.
   std::vector<std::string> warnings;
 };
 
 /// Validates the render parameters (InputError naming the parameter) and derives the frame.
 FrameSetup prepare_frame(const Scene& scene, const Volume& volume);
+
+/// Does the frame composite with the per-pixel split of a tilted plane (tilted_filters.h)?
+inline bool tilted_dof(const FrameSetup& frame) { return frame.dof && frame.plane.tilted(); }
+
+/// The frame of colour `channel` (0 red, 1 green, 2 blue) under chromatic aberration
+/// (docs/design.md §4.7): the plane of focus scaled about the eye by 1 + axial_ca (red), 1,
+/// 1 − axial_ca (blue) with the same aperture, the slices anchored on that focus, and the
+/// channel's lateral scale 1 + lateral_ca, 1, 1 − lateral_ca.
+FrameSetup channel_frame(const Scene& scene, const Volume& volume, const FrameSetup& frame, int channel);
 
 /// Upper end of the 2D TF's gradient-magnitude axis: the largest central-difference
 /// gradient the data range allows, √3·(max − min)/(2·min spacing).

@@ -44,9 +44,16 @@ public:
   virtual std::string_view name() const = 0;
 
 protected:
-  /// Draws the frame prepare_frame built from (scene, volume).
+  /// Does draw() trace a channel frame's lateral scale itself (FrameSetup::lateral_scale)?
+  /// Otherwise render() scales the drawn channel (chromatic.h).
+  virtual bool traces_lateral_ca() const { return false; }
+  /// Draws the frame prepare_frame built from (scene, volume), or one channel frame of it.
   virtual Image draw(const FrameSetup& frame, const Scene& scene, const Volume& volume,
                      const ProgressCallback& progress) = 0;
+
+private:
+  Image draw_channels(const FrameSetup& frame, const Scene& scene, const Volume& volume,
+                      const ProgressCallback& progress);
 };
 
 /// The renderers focal knows, in the order `--help` lists them.

@@ -22,21 +22,18 @@ namespace focal::cpu {
 /// 256 KiB, which stay in a core's L2 cache between the two passes.
 inline constexpr int k_band_rows = 32;
 
-/// Calls row(y, tap_rows) once for every row y in [rows.y0, rows.y1), in parallel bands of up
-/// to `band_rows` rows, where tap_rows (a `const TapRows*`) holds the x-filtered rows of
-/// `buffer` that row y's y pass reads, filtered over the pixels [active.x0, active.x1), or is
-/// null where y is outside [active.y0, active.y1). Row y may overwrite buffer row y: every row
-/// is x-filtered from the buffer as it was before the call, exactly once. The rows around each
-/// boundary between bands (a zone), which the bands on both sides read, are filtered into
-/// `halo` (resized here) by whichever of the two bands starts first; each band filters the
-/// rest of its own rows into a per-thread scratch, and waits for both its zones before its y
-/// pass. One parallel loop (on at most `workers` threads, 0: all): a pass over the zones first
-/// was a second fork-join per slice (docs/performance.md). `rows` must hold `active`'s rows.
-template <class Row>
-void for_each_blurred_row(Image& buffer, PixelRect rows, PixelRect active, const BlurTaps& taps,
-                          std::vector<glm::vec4>& halo, const Row& row, int band_rows = k_band_rows, int workers = 0) {
+/// The band loop of for_each_blurred_row with the x pass and the taps left to the caller:
+/// filter(y, out) writes buffer row y x-filtered over the pixels it needs into `out` (a row
+/// of `width` pixels, indexed by x); row(y, row_of) is called once for every row y in
+/// [rows.y0, rows.y1), where row_of (a `const RowOf*`, RowOf callable as row_of(r) → the
+/// x-filtered row r, `const glm::vec4*`) serves the rows [y − top, y + bottom] that row y's y
+/// pass reads, or is null where y is outside [active.y0, active.y1). Bands, zones and threads
+/// as for_each_blurred_row describes.
+template <class Filter, class Row>
+void for_each_filtered_row(Image& buffer, PixelRect rows, PixelRect active, int top, int bottom,
+                           std::vector<glm::vec4>& halo, const Filter& filter, const Row& row,
+                           int band_rows = k_band_rows, int workers = 0) {
   const int width = buffer.width, height = buffer.height;
-  const int top = -taps.reach_lo, bottom = taps.reach_hi; // rows a y pass reads above and below its row
   const int f0 = std::max(active.y0 - top, 0), f1 = std::min(active.y1 + bottom, height); // rows filtered
   const int u0 = std::min(rows.y0, f0), u1 = std::max(rows.y1, f1);                       // every row read or written
   // at most band_rows, but 8 bands per thread where there are fewer rows (the bands' work
@@ -52,9 +49,6 @@ void for_each_blurred_row(Image& buffer, PixelRect rows, PixelRect active, const
   const auto zone_row = [&](int b, int y) {
     const auto slot = static_cast<std::size_t>(y - (u0 + b * band - top));
     return &halo[(static_cast<std::size_t>(b - 1) * zone_rows + slot) * width];
-  };
-  const auto filter = [&](int y, glm::vec4* out) {
-    blur_row_x(&buffer.pixels[static_cast<std::size_t>(y) * width], width, out, active.x0, active.x1, taps);
   };
   // zone b (around the start of band b ≥ 1): 0 not started, 1 being filtered, 2 filtered.
   // Both bands beside it read it and write rows it reads, so each claims it if no one has,
@@ -87,17 +81,38 @@ void for_each_blurred_row(Image& buffer, PixelRect rows, PixelRect active, const
       if (y >= own1) return zone_row(b + 1, y);
       return &own[static_cast<std::size_t>(y - b0) * width];
     };
-    for (int y = std::max(b0, rows.y0); y < std::min(b1, rows.y1); ++y) {
-      if (y < active.y0 || y >= active.y1) {
-        row(y, static_cast<const TapRows*>(nullptr));
-        continue;
-      }
-      const TapRows taps_y = tap_rows(y, height, taps, row_of);
-      row(y, &taps_y);
-    }
+    using RowOf = decltype(row_of);
+    for (int y = std::max(b0, rows.y0); y < std::min(b1, rows.y1); ++y)
+      row(y, y < active.y0 || y >= active.y1 ? static_cast<const RowOf*>(nullptr) : &row_of);
   };
   parallel_for_each(
       bands, [&](std::int64_t b) { run_band(static_cast<int>(b)); }, threads);
+}
+
+/// Calls row(y, tap_rows) once for every row y in [rows.y0, rows.y1), in parallel bands of up
+/// to `band_rows` rows, where tap_rows (a `const TapRows*`) holds the x-filtered rows of
+/// `buffer` that row y's y pass reads, filtered over the pixels [active.x0, active.x1), or is
+/// null where y is outside [active.y0, active.y1). Row y may overwrite buffer row y: every row
+/// is x-filtered from the buffer as it was before the call, exactly once. The rows around each
+/// boundary between bands (a zone), which the bands on both sides read, are filtered into
+/// `halo` (resized here) by whichever of the two bands starts first; each band filters the
+/// rest of its own rows into a per-thread scratch, and waits for both its zones before its y
+/// pass. One parallel loop (on at most `workers` threads, 0: all): a pass over the zones first
+/// was a second fork-join per slice (docs/performance.md). `rows` must hold `active`'s rows.
+template <class Row>
+void for_each_blurred_row(Image& buffer, PixelRect rows, PixelRect active, const BlurTaps& taps,
+                          std::vector<glm::vec4>& halo, const Row& row, int band_rows = k_band_rows, int workers = 0) {
+  const int width = buffer.width, height = buffer.height;
+  const auto filter = [&](int y, glm::vec4* out) {
+    blur_row_x(&buffer.pixels[static_cast<std::size_t>(y) * width], width, out, active.x0, active.x1, taps);
+  };
+  const auto filtered_row = [&](int y, const auto* row_of) {
+    if (row_of == nullptr) return row(y, static_cast<const TapRows*>(nullptr));
+    const TapRows taps_y = tap_rows(y, height, taps, *row_of);
+    row(y, &taps_y);
+  };
+  for_each_filtered_row(buffer, rows, active, -taps.reach_lo, taps.reach_hi, halo, filter, filtered_row, band_rows,
+                        workers);
 }
 
 } // namespace focal::cpu

@@ -148,6 +148,13 @@ HWY_EXPORT(composite_span_simd);
 
 BlurTaps make_blur_taps(double radius, int n) {
   BlurTaps taps;
+  set_blur_taps(taps, radius, n);
+  return taps;
+}
+
+void set_blur_taps(BlurTaps& taps, double radius, int n) {
+  taps.offset.clear();
+  taps.frac.clear();
   taps.inv_n = 1.0f / static_cast<float>(n);
   taps.reach_lo = 0;
   taps.reach_hi = 0;
@@ -159,7 +166,6 @@ BlurTaps make_blur_taps(double radius, int n) {
     taps.reach_lo = std::min(taps.reach_lo, static_cast<int>(fl));
     taps.reach_hi = std::max(taps.reach_hi, static_cast<int>(fl) + 1);
   }
-  return taps;
 }
 
 namespace {

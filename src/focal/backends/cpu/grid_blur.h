@@ -20,6 +20,8 @@ struct BlurTaps {
 };
 
 BlurTaps make_blur_taps(double radius, int n);
+/// The same into `taps`, reusing its storage (for taps that change along a row).
+void set_blur_taps(BlurTaps& taps, double radius, int n);
 
 /// dst[x] = the x-filtered row[x] for x in [x0, x1): `row` has `width` pixels, the taps clamp to it.
 void blur_row_x(const glm::vec4* row, int width, glm::vec4* dst, int x0, int x1, const BlurTaps& taps);

@@ -8,6 +8,7 @@
 
 #include <focal/backends/cpu/banded_blur.h>
 #include <focal/backends/cpu/grid_blur.h>
+#include <focal/backends/cpu/segment_lengths.h>
 #include <focal/backends/cpu/shade_span.h>
 #include <focal/core/parallel.h>
 #include <focal/render/compositing.h>
@@ -88,19 +89,6 @@ void reuse(Image& image, const View& view, bool zero) {
   } else if (zero) {
     std::fill(image.pixels.begin(), image.pixels.end(), glm::vec4(0.0f));
   }
-}
-
-// ℓ_p = Δ·|dir_p| for every pixel (docs/design.md §3), computed once per frame.
-const std::vector<float>& segment_lengths(const FrameSetup& frame, std::vector<float>& seg) {
-  const View& view = frame.view;
-  seg.resize(static_cast<std::size_t>(view.width) * view.height);
-  parallel_for(view.height, 16, [&](std::int64_t a, std::int64_t b) {
-    for (std::int64_t y = a; y < b; ++y)
-      for (int x = 0; x < view.width; ++x)
-        seg[y * view.width + x] =
-            static_cast<float>(frame.plan.delta * pixel_dir_length(view, x, static_cast<double>(y)));
-  });
-  return seg;
 }
 
 // Where one slice of a DOF set works: D = blur(buffer) over the dilated footprint, then

@@ -15,4 +15,8 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
 /// returns intermediate over eye.
 Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
 
+/// The same under a tilted plane of focus (frame.tilted): each slice's samples split between
+/// the sets along a line, the blur radius varying across the image (tilted_compositor.cpp).
+Image composite_dof_tilted(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
+
 } // namespace focal::cpu

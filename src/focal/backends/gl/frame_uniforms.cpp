@@ -25,9 +25,11 @@ shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const VolumeG
   u.volume_dims = v4(glm::dvec3(g.dims));
   u.volume_hi = v4(glm::dvec3(glm::max(g.dims - 1, glm::ivec3(0))));
   u.volume_inv_2h = v4(0.5 / g.spacing);
-  // dir_p with p = (x + 0.5, y + 0.5): ndc = (2p.x/W − 1, 1 − 2p.y/H) (docs/design.md §1)
+  // dir_p with p = (x + 0.5, y + 0.5): ndc = (2p.x/W − 1 + 2 shift_x, 1 − 2p.y/H + 2 shift_y)
+  // (docs/design.md §1)
   const double sx = view.tan_half_fov * view.aspect, sy = view.tan_half_fov;
-  u.ray = glm::vec4(glm::dvec4(2.0 * sx / view.width, -sx, -2.0 * sy / view.height, sy));
+  u.ray = glm::vec4(glm::dvec4(2.0 * sx / view.width, sx * (2.0 * view.shift_x - 1.0), -2.0 * sy / view.height,
+                               sy * (1.0 + 2.0 * view.shift_y)));
   const TfLut& lut = frame.lut;
   u.tf_map = glm::vec4(glm::dvec4(lut.value_min, lut.value_bins / (lut.value_max - lut.value_min),
                                   lut.gradient_bins / lut.gradient_max, 0.0));

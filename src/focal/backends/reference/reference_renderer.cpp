@@ -34,6 +34,8 @@ public:
   std::string_view name() const override { return "reference"; }
 
 protected:
+  bool traces_lateral_ca() const override { return true; }
+
   Image draw(const FrameSetup& frame, const Scene& scene, const Volume& volume,
              const ProgressCallback& progress_callback) override {
     if (scene.render.lens_samples < 1) throw InputError("render", "render.lens_samples", "must be >= 1");
@@ -45,6 +47,10 @@ protected:
     const double aperture = frame.dof ? frame.lens.rate * zf : 0.0;
     const LensGrid grid(aperture > 0.0 ? scene.render.lens_samples : 1);
     const glm::dvec3 hi = glm::dvec3(glm::max(geometry.dims - 1, glm::ivec3(0)));
+    // a channel frame's image is scaled about the optical centre: pixel p shows the ray of
+    // the point centre + (p − centre)/scale (continuous coordinates, centres at +0.5)
+    const glm::dvec2 centre = view.optical_centre();
+    const double inv_scale = 1.0 / frame.lateral_scale;
     const auto& depths = frame.plan.depths;
     Image out(view.width, view.height);
     ProgressCounter progress(progress_callback, view.height);
@@ -52,12 +58,18 @@ protected:
       for (std::int64_t yy = a; yy < b; ++yy) {
         const int y = static_cast<int>(yy);
         for (int x = 0; x < view.width; ++x) {
-          const glm::dvec3 q = zf * view.pixel_dir(x, y); // focal point of the pixel, view space
+          const glm::dvec2 at = frame.lateral_scale == 1.0
+                                    ? glm::dvec2(x, y)
+                                    : centre + (glm::dvec2(x + 0.5, y + 0.5) - centre) * inv_scale - 0.5;
+          const glm::dvec3 dir = view.pixel_dir(at.x, at.y);
+          // the pixel's point on the plane of focus (docs/design.md §4.6), view space
+          const double zp = frame.plane.tilted() ? frame.plane.depth_along(dir) : zf;
+          const glm::dvec3 q = zp * dir;
           const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view.width + x;
           glm::vec4 sum(0.0f);
           for (int s = 0; s < grid.count(); ++s) {
             const glm::dvec2 d = grid.sample(scene.render.seed, pixel, s) * aperture;
-            const LensRay ray(q, zf, d);
+            const LensRay ray(q, zp, d);
             // in index space the ray is affine in the view depth z: u(z) = ua + z·ub
             const glm::dvec3 ua = geometry.world_to_index(view.to_world(ray.at(0.0)));
             const glm::dvec3 ub = geometry.world_to_index(view.to_world(ray.at(1.0))) - ua;

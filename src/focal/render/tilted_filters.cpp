@@ -1,0 +1,88 @@
+#include <focal/render/tilted_filters.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <focal/render/circle_of_confusion.h>
+
+namespace focal {
+
+namespace {
+double squared(double x) { return x * x; }
+} // namespace
+
+double TiltedFilters::coc(const TiltedSet& set, double l, double inv_depth) const {
+  return rate_pixels * std::max(set.reach(l, inv_depth), 0.0);
+}
+
+double TiltedFilters::radius(const TiltedSet& set, const TiltedSlice& slice, double l) const {
+  if (!slice.blur) return 0.0;
+  if (mode == DofMode::paper) return std::min(coc(set, l, slice.inv_depth), radius_limit);
+  const double owed = (squared(coc(set, l, slice.blur_inv_depth)) - squared(coc(set, l, slice.inv_depth))) / 4.0;
+  return std::min(table(owed), radius_limit);
+}
+
+double TiltedFilters::max_radius(const TiltedSet& set, const TiltedSlice& slice, PixelRect rect) const {
+  if (!slice.blur || rect.empty()) return 0.0;
+  double best = 0.0;
+  for (const int x : {rect.x0, rect.x1 - 1})
+    for (const int y : {rect.y0, rect.y1 - 1}) best = std::max(best, radius(set, slice, field.at(x, y)));
+  return best;
+}
+
+TiltedFilters tilted_filters(const SlicePlan& plan, const View& view, const FocalPlane& plane, double aperture,
+                             DofMode mode, int grid, double merge_variance) {
+  TiltedFilters f;
+  f.field = inverse_depth_field(plane, view);
+  f.rate_pixels = aperture * view.pixels_per_unit;
+  f.mode = mode;
+  f.grid = grid;
+  const double diagonal = std::hypot(double(view.width), double(view.height));
+  f.table = GridRadiusTable(grid, diagonal);
+  f.radius_limit = diagonal;
+  // L over the image: its extremes are at the corners
+  double l_lo = INFINITY, l_hi = -INFINITY;
+  for (const double x : {0.0, view.width - 1.0})
+    for (const double y : {0.0, view.height - 1.0}) {
+      l_lo = std::min(l_lo, f.field.at(x, y));
+      l_hi = std::max(l_hi, f.field.at(x, y));
+    }
+  const int count = plan.slice_count();
+  const auto build = [&](TiltedSet& set, int side, int begin, int end, int step) {
+    set.side = side;
+    // g = side·(L − 1/z) is largest at the corner with the largest side·L
+    const double l_far = side > 0 ? l_hi : l_lo;
+    double from = 0.0; // 1/z_j of the last blur (or the set's first slice)
+    bool first = true;
+    for (int k = begin; k != end; k += step) {
+      TiltedSlice s;
+      s.k = k;
+      s.inv_depth = 1.0 / plan.depths[k];
+      s.samples = set.takes(set.reach(l_far, s.inv_depth));
+      if (first) {
+        if (!s.samples) continue; // nothing reaches this set yet
+        from = s.inv_depth, first = false;
+      }
+      if (mode == DofMode::paper) {
+        s.blur_inv_depth = s.inv_depth;
+        s.blur = f.coc(set, l_far, s.inv_depth) > 0.0;
+      } else {
+        // the most any pixel is owed since the last blur (at the corner with the largest CoC);
+        // once no pixel takes samples any more, what is owed is applied at once
+        const double owed = (squared(f.coc(set, l_far, from)) - squared(f.coc(set, l_far, s.inv_depth))) / 4.0;
+        s.blur_inv_depth = from;
+        if (owed > 0.0 && (owed >= merge_variance || k + step == end || !s.samples)) {
+          s.blur = true;
+          from = s.inv_depth;
+        }
+      }
+      if (s.samples || s.blur) set.slices.push_back(s);
+      if (!s.samples) break; // no pixel takes a nearer (back) or farther (front) slice either
+    }
+  };
+  build(f.back, +1, count - 1, -1, -1);
+  build(f.front, -1, 0, count, +1);
+  return f;
+}
+
+} // namespace focal
