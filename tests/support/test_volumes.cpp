@@ -39,11 +39,13 @@ Scene axis_scene(const Volume& volume, double distance, int size, const Transfer
   return s;
 }
 
-Moments alpha_moments(const Image& image) {
+Moments alpha_moments(const Image& image) { return channel_moments(image, 3); }
+
+Moments channel_moments(const Image& image, int channel) {
   Moments m;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
-      const double a = image.at(x, y).a;
+      const double a = image.at(x, y)[channel];
       m.mass += a;
       m.mean_x += a * x;
       m.mean_y += a * y;
@@ -53,7 +55,7 @@ Moments alpha_moments(const Image& image) {
   m.mean_y /= m.mass;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
-      const double a = image.at(x, y).a;
+      const double a = image.at(x, y)[channel];
       m.var_x += a * (x - m.mean_x) * (x - m.mean_x);
       m.var_y += a * (y - m.mean_y) * (y - m.mean_y);
     }

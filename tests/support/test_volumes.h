@@ -24,5 +24,7 @@ struct Moments {
   double mass = 0.0, mean_x = 0.0, mean_y = 0.0, var_x = 0.0, var_y = 0.0;
 };
 Moments alpha_moments(const focal::Image& image);
+/// The same for one channel (0 red, 1 green, 2 blue, 3 alpha).
+Moments channel_moments(const focal::Image& image, int channel);
 
 } // namespace focal::test

@@ -30,12 +30,17 @@ double grid_radius_for_variance(double variance, int n) {
 }
 
 GridRadiusTable::GridRadiusTable(int n, double max_radius) : m_n(n) {
-  if (n == 2 || n < 2) return;
-  constexpr int k_entries = 4096;
-  const double top = std::sqrt(grid_filter_variance(max_radius, n));
-  m_step = top / k_entries;
-  m_radius.resize(k_entries + 1);
-  for (int i = 0; i <= k_entries; ++i) m_radius[i] = grid_radius_for_variance(std::pow(i * m_step, 2), n);
+  if (n <= 2) return;
+  m_radius.push_back(0.0);
+  for (int i = 0; i < n; ++i) {
+    const double g = std::abs(grid_factor(i, n));
+    if (g == 0.0) continue;
+    for (int m = 1; m / g <= max_radius; ++m) m_radius.push_back(m / g);
+  }
+  std::sort(m_radius.begin(), m_radius.end());
+  m_radius.erase(std::unique(m_radius.begin(), m_radius.end()), m_radius.end());
+  m_variance.reserve(m_radius.size());
+  for (const double r : m_radius) m_variance.push_back(grid_filter_variance(r, n));
 }
 
 double GridRadiusTable::operator()(double variance) const {
@@ -46,12 +51,11 @@ double GridRadiusTable::operator()(double variance) const {
     while (i > 0.0 && i * i > variance) i -= 1.0;
     return 2.0 * (i + (variance - i * i) / (2.0 * i + 1.0));
   }
-  const double u = std::sqrt(variance) / m_step;
-  const auto last = static_cast<double>(m_radius.size() - 1);
-  if (!(u < last)) return grid_radius_for_variance(variance, m_n);
-  const auto i = static_cast<std::size_t>(u);
-  const double t = u - static_cast<double>(i);
-  return m_radius[i] + t * (m_radius[i + 1] - m_radius[i]);
+  const auto hi = std::upper_bound(m_variance.begin(), m_variance.end(), variance);
+  if (hi == m_variance.end() || hi == m_variance.begin()) return grid_radius_for_variance(variance, m_n);
+  const auto i = static_cast<std::size_t>(hi - m_variance.begin());
+  const double t = (variance - m_variance[i - 1]) / (m_variance[i] - m_variance[i - 1]);
+  return m_radius[i - 1] + t * (m_radius[i] - m_radius[i - 1]);
 }
 
 SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit,

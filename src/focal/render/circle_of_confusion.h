@@ -27,8 +27,10 @@ double grid_filter_variance(double radius, int n);
 double grid_radius_for_variance(double variance, int n);
 
 /// grid_radius_for_variance for many calls per frame: closed form for n = 2 (one bilinear
-/// tap per side at r/2, so v = i² + (2i+1)·f for r/2 = i + f), otherwise a table over √v up
-/// to the variance of `max_radius`, interpolated linearly (beyond it: the bisection).
+/// tap per side at r/2, so v = i² + (2i+1)·f for r/2 = i + f); otherwise exact too: the
+/// variance is piecewise linear in r, with a break where a tap's offset r·|g_i| crosses an
+/// integer, so the breaks up to `max_radius` and their variances are tabulated and v is
+/// interpolated between the two around it (beyond them: the bisection).
 class GridRadiusTable {
 public:
   GridRadiusTable() = default;
@@ -37,8 +39,8 @@ public:
 
 private:
   int m_n = 2;
-  double m_step = 0.0;           ///< √v between entries
-  std::vector<double> m_radius;  ///< radius at √v = i·step
+  std::vector<double> m_radius;   ///< the breaks, ascending, from 0
+  std::vector<double> m_variance; ///< the variance at each
 };
 
 /// For every slice of `plan`, the radius (pixels) of the grid that blurs the buffer before

@@ -45,8 +45,8 @@ Image Renderer::draw_channels(const FrameSetup& frame, const Scene& scene, const
   for (int c = 0; c < 3; ++c) {
     const FrameSetup channel = channel_frame(scene, volume, frame, c);
     if (!shared || c == 0) {
-      const ProgressCallback part = progress ? ProgressCallback([&, c](double f) { progress((c + f) / 3.0); })
-                                             : ProgressCallback{};
+      const ProgressCallback part =
+          progress ? ProgressCallback([&, c](double f) { progress((c + f) / 3.0); }) : ProgressCallback{};
       drawn = draw(channel, scene, volume, part);
     }
     if (traces_lateral_ca() || channel.lateral_scale == 1.0) {

@@ -5,7 +5,10 @@ namespace focal {
 Camera resolve_camera(const Scene& scene, const Volume& volume) {
   if (!scene.camera_fit) return scene.camera;
   const double aspect = static_cast<double>(scene.render.width) / scene.render.height;
-  return fit_camera(volume.geometry.world_corners(), *scene.camera_fit, scene.camera.fov_y, aspect);
+  Camera fitted = fit_camera(volume.geometry.world_corners(), *scene.camera_fit, scene.camera.fov_y, aspect);
+  fitted.shift_x = scene.camera.shift_x;
+  fitted.shift_y = scene.camera.shift_y;
+  return fitted;
 }
 
 glm::dvec3 resolve_focus(const Scene& scene, const Volume& volume) {

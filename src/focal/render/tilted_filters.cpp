@@ -30,6 +30,18 @@ double TiltedFilters::max_radius(const TiltedSet& set, const TiltedSlice& slice,
   return best;
 }
 
+double TiltedFilters::dilation(const TiltedSet& set, const TiltedSlice& slice, const SliceFootprint& footprint,
+                               int width, int height) const {
+  const auto largest = [&](PixelRect r) {
+    double best = 0.0;
+    if (r.empty()) return best;
+    for (const int x : {r.x0, r.x1 - 1})
+      for (const int y : {r.y0, r.y1 - 1}) best = std::max(best, coc(set, field.at(x, y), slice.inv_depth));
+    return std::min(best, radius_limit);
+  };
+  return largest(footprint.bounds(largest(footprint.bounds(0.0, width, height)), width, height));
+}
+
 TiltedFilters tilted_filters(const SlicePlan& plan, const View& view, const FocalPlane& plane, double aperture,
                              DofMode mode, int grid, double merge_variance) {
   TiltedFilters f;

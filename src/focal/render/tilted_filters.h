@@ -35,7 +35,7 @@ struct TiltedSet {
 };
 
 struct TiltedFilters {
-  InverseDepthField field; ///< L(x, y)
+  InverseDepthField field;  ///< L(x, y)
   double rate_pixels = 0.0; ///< a·s: ρ = a·s·|1/z − L(p)| pixels
   DofMode mode = DofMode::paper;
   int grid = 2;
@@ -50,6 +50,10 @@ struct TiltedFilters {
   double max_radius(const TiltedSet& set, const TiltedSlice& slice, PixelRect rect) const;
   /// CoC radius ρ (pixels) at inverse depth `inv_depth` for a pixel with inverse focus depth `l`.
   double coc(const TiltedSet& set, double l, double inv_depth) const;
+  /// How far the slice's footprint is dilated (the paper's scaled proxy geometry): the largest
+  /// CoC of the slice over the footprint's bounds dilated by the largest CoC over its own.
+  double dilation(const TiltedSet& set, const TiltedSlice& slice, const SliceFootprint& footprint, int width,
+                  int height) const;
 };
 
 /// The schedule of both sets for `plan` seen by `view` with the plane `plane` and aperture

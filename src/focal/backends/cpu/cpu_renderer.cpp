@@ -22,7 +22,7 @@ protected:
     if (!m_minmax.computed_from(volume)) m_minmax = MinMaxGrid(volume);
     const OccupancyGrid occupancy(m_minmax, frame.lut);
     const SampleShader shader(frame, volume, gradients, &occupancy);
-    Image image = !frame.dof           ? composite_no_dof(frame, shader, volume.geometry)
+    Image image = !frame.dof          ? composite_no_dof(frame, shader, volume.geometry)
                   : tilted_dof(frame) ? composite_dof_tilted(frame, shader, volume.geometry)
                                       : composite_dof(frame, shader, volume.geometry);
     if (progress) progress(1.0);

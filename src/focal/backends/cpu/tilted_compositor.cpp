@@ -50,15 +50,6 @@ public:
   }
 
 private:
-  double coc_max(const TiltedSlice& t, PixelRect r) const {
-    double best = 0.0;
-    if (r.empty()) return best;
-    for (const int x : {r.x0, r.x1 - 1})
-      for (const int y : {r.y0, r.y1 - 1})
-        best = std::max(best, m_filters.coc(m_set, m_filters.field.at(x, y), t.inv_depth));
-    return std::min(best, m_filters.radius_limit);
-  }
-
   double radius_at(const TiltedSlice& t, int x, int y) const {
     return m_filters.radius(m_set, t, m_filters.field.at(x + 0.5 * (k_segment - 1), y));
   }
@@ -71,8 +62,7 @@ private:
     if (fp.empty()) return;
     const SliceWalk walk(view, m_geometry, depth);
     // the footprint dilated by the largest CoC over it (the paper's scaled proxy geometry)
-    double dilation = coc_max(t, fp.bounds(0.0, width, height));
-    dilation = coc_max(t, fp.bounds(dilation, width, height));
+    const double dilation = m_filters.dilation(m_set, t, fp, width, height);
     const PixelRect area = fp.bounds(dilation, width, height);
     if (area.empty()) return;
     const bool strict = m_set.side < 0;

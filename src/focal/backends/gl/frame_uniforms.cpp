@@ -41,6 +41,12 @@ shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const VolumeG
       glm::ivec4(sh.phong ? FOCAL_SHADING_PHONG : FOCAL_SHADING_EMISSION_ABSORPTION,
                  s.gradients == GradientMode::precomputed ? FOCAL_GRADIENTS_PRECOMPUTED : FOCAL_GRADIENTS_ON_THE_FLY,
                  sh.needs_gradient ? 1 : 0, frame.grid);
+  if (tilted_dof(frame)) {
+    // L(x, y) over pixel indices; gl_FragCoord p = (x, y) + 0.5
+    const InverseDepthField& l = frame.tilted.field;
+    u.focal_plane = glm::vec4(glm::dvec4(l.lx, l.ly, l.l00 - 0.5 * (l.lx + l.ly), frame.tilted.rate_pixels));
+    u.lens_modes = glm::ivec4(1, frame.tilted.mode == DofMode::calibrated ? 1 : 0, 0, 0);
+  }
   return u;
 }
 

@@ -24,10 +24,12 @@ std::string composite_define(int composite, bool hardware_filtering) {
   return d;
 }
 
-// One slice to draw: its index k and the pixels it covers.
+// One slice to draw: its index k, the pixels it covers and, under a tilted plane, its
+// u_tilted for the set it is drawn in.
 struct SliceDraw {
   int k = 0;
   PixelRect rect;
+  glm::vec4 tilted{0.0f};
 };
 
 class GlRenderer final : public Renderer {
@@ -83,7 +85,7 @@ protected:
       const SliceFootprint fp = slice_footprint(view, volume.geometry, frame.plan.depths[k]);
       draws[k].k = k;
       if (fp.empty()) continue;
-      const double dilation = frame.dof ? frame.filters.dilation[k] : 0.0;
+      const double dilation = frame.dof && !tilted_dof(frame) ? frame.filters.dilation[k] : 0.0;
       draws[k].rect = fp.bounds(dilation, view.width, view.height);
       blocks[k] = make_slice_uniforms(frame, volume.geometry, k, fp);
     }
@@ -93,7 +95,9 @@ protected:
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(m_vertex_array.id());
-    const int result = frame.dof ? draw_dof(frame, draws) : draw_no_dof(draws);
+    const int result = !frame.dof          ? draw_no_dof(draws)
+                       : tilted_dof(frame) ? draw_dof_tilted(frame, volume.geometry, draws)
+                                           : draw_dof(frame, draws);
 
     Image image(view.width, view.height);
     m_targets.read(result, &image.pixels[0].x);
@@ -138,16 +142,16 @@ private:
   // Invariant: after each slice the two targets differ only inside the rectangle just
   // drawn, so copying that rectangle before the next slice makes pixels the next slice
   // does not write keep their value. Returns the target holding the result.
-  int draw_set(const ShaderProgram& program, const std::vector<SliceDraw>& draws, const std::vector<int>& order, int a,
-               int b) {
+  int draw_set(const ShaderProgram& program, const std::vector<SliceDraw>& order, int a, int b) {
     m_targets.clear(a);
     m_targets.clear(b);
     program.use();
     set_target_size(program);
     int current = a, next = b;
     PixelRect last;
-    for (int k : order) {
-      const SliceDraw& d = draws[k];
+    const GLint tilted = program.uniform("u_tilted");
+    for (const SliceDraw& d : order) {
+      const int k = d.k;
       if (d.rect.empty()) continue;
       m_targets.copy(current, next, last);
       glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(next));
@@ -155,6 +159,7 @@ private:
       glBindTexture(GL_TEXTURE_2D, m_targets.texture(current));
       m_slice_blocks.bind(k);
       set_rect(program, d.rect);
+      glUniform4f(tilted, d.tilted.x, d.tilted.y, d.tilted.z, d.tilted.w);
       glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
       FOCAL_GL_DCHECK("DOF slice");
       last = d.rect;
@@ -165,12 +170,36 @@ private:
 
   int draw_dof(const FrameSetup& frame, const std::vector<SliceDraw>& draws) {
     const int count = frame.plan.slice_count(), first_back = frame.plan.first_back;
-    std::vector<int> back, front;
-    for (int k = count - 1; k >= first_back; --k) back.push_back(k); // far → near
-    for (int k = 0; k < first_back; ++k) front.push_back(k);         // near → far
-    const int eye = draw_set(m_back, draws, back, 0, 1);
+    std::vector<SliceDraw> back, front;
+    for (int k = count - 1; k >= first_back; --k) back.push_back(draws[k]); // far → near
+    for (int k = 0; k < first_back; ++k) front.push_back(draws[k]);         // near → far
+    return combine(draw_set(m_back, back, 0, 1), front);
+  }
+
+  // docs/design.md §4.6: each set's slices in its order, each with its own dilation and side.
+  int draw_dof_tilted(const FrameSetup& frame, const VolumeGeometry& geometry, const std::vector<SliceDraw>& draws) {
+    const View& view = frame.view;
+    const TiltedFilters& filters = frame.tilted;
+    const auto order = [&](const TiltedSet& set) {
+      std::vector<SliceDraw> out;
+      for (const TiltedSlice& t : set.slices) {
+        if (draws[t.k].rect.empty()) continue;
+        const SliceFootprint fp = slice_footprint(view, geometry, frame.plan.depths[t.k]);
+        const double dilation = filters.dilation(set, t, fp, view.width, view.height);
+        const double from = filters.mode == DofMode::paper ? t.inv_depth : t.blur_inv_depth;
+        out.push_back({t.k, fp.bounds(dilation, view.width, view.height),
+                       glm::vec4(glm::dvec4(set.side * t.inv_depth, set.side * from, t.blur ? 1.0 : 0.0, dilation))});
+      }
+      return out;
+    };
+    const std::vector<SliceDraw> back = order(filters.back);
+    return combine(draw_set(m_back, back, 0, 1), order(filters.front));
+  }
+
+  // The front set into target 2 or the one the eye buffer is not in, then F = I + (1 − I.α)·E.
+  int combine(int eye, const std::vector<SliceDraw>& front) {
     const int spare = 1 - eye;
-    const int intermediate = draw_set(m_front, draws, front, 2, spare);
+    const int intermediate = draw_set(m_front, front, 2, spare);
     const int out = intermediate == 2 ? spare : 2;
     // F = I + (1 − I.α)·E (docs/design.md §4.4)
     glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(out));

@@ -64,7 +64,13 @@ FOCAL_UNIFORM_BLOCK(FrameUniforms) {
   FOCAL_VEC4 opacity;          // x: delta / l_ref, y: |grad v| at or below which there is no normal
   FOCAL_VEC4 phong;            // k_a, k_d, k_s, shininess
   FOCAL_IVEC4 modes;           // x: shading model, y: gradient mode, z: needs gradient, w: grid n
+  FOCAL_VEC4 focal_plane;      // tilted plane of focus: 1/z_f(p) = x*p.x + y*p.y + z; w: a*s (pixels per unit 1/z)
+  FOCAL_IVEC4 lens_modes;      // x: 1 with a tilted plane (u_tilted per slice), y: 1 in calibrated mode
 };
+
+// Under a tilted plane a slice belongs to both sets, so its per-set values are a plain
+// uniform set per draw: vec4 u_tilted = (side * 1/z_k, side * 1/z_j of the owed variance,
+// blur (0 or 1), footprint dilation); side +1 in the back set, -1 in the front set.
 
 // Per slice k: the sample of pixel p is at index coordinates u = origin + p.x*dx + p.y*dy
 // (affine in p on a view-aligned plane).

@@ -8,6 +8,7 @@ uniform sampler3D u_gradients;
 uniform sampler2D u_tf;
 #if FOCAL_COMPOSITE != FOCAL_COMPOSITE_SOURCE
 uniform sampler2D u_buffer;
+uniform vec4 u_tilted; // tilted plane: see shader_shared.h
 #endif
 
 layout(location = 0) out vec4 o_colour;
@@ -104,10 +105,39 @@ vec4 buffer_bilinear(vec2 p) {
 #endif
 }
 
+// Per-axis variance of one bilinear tap at offset o and of the n-tap grid of radius r
+// (circle_of_confusion.h).
+float tap_variance(float o) {
+  float a = abs(o);
+  float i = floor(a);
+  return i * i + (2.0 * i + 1.0) * (a - i);
+}
+float grid_variance(float r, int n) {
+  float sum = 0.0;
+  for (int i = 0; i < n; ++i) sum += tap_variance(r * (-1.0 + float(2 * i + 1) / float(n)));
+  return sum / float(n);
+}
+// The grid radius of per-axis variance v (GridRadiusTable): closed form for n = 2, else bisection.
+float radius_for_variance(float v, int n) {
+  if (v <= 0.0 || n < 2) return 0.0;
+  if (n == 2) {
+    float i = floor(sqrt(v));
+    if ((i + 1.0) * (i + 1.0) <= v) i += 1.0;
+    if (i > 0.0 && i * i > v) i -= 1.0;
+    return 2.0 * (i + (v - i * i) / (2.0 * i + 1.0));
+  }
+  float lo = 0.0, hi = 1.0;
+  for (int it = 0; it < 24 && grid_variance(hi, n) < v; ++it) hi *= 2.0;
+  for (int it = 0; it < 32; ++it) {
+    float mid = 0.5 * (lo + hi);
+    if (grid_variance(mid, n) < v) lo = mid; else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 // D = (1/n^2) sum_ij buffer(p + r*(g_i, g_j)), g_i = -1 + (2i+1)/n (docs/design.md sec. 4).
-vec4 filtered_buffer(vec2 p) {
+vec4 filtered_buffer(vec2 p, float r) {
   int n = modes.w;
-  float r = taps.x;
   if (r <= 0.0 || n <= 1) return texelFetch(u_buffer, ivec2(p), 0);
   vec4 sum = vec4(0.0);
   for (int j = 0; j < n; ++j) {
@@ -128,11 +158,32 @@ void main() {
 #else
   // the slice polygon dilated by rho_k (the paper's scaled proxy geometry, docs/design.md sec. 4.5);
   // pixels outside keep their value (the target already holds it)
+  bool tilted = lens_modes.x != 0;
+  float dilation = tilted ? u_tilted.w : taps.y;
   int edge_count = int(taps.z);
   for (int e = 0; e < edge_count; ++e)
-    if (edges[e].x * p.x + edges[e].y * p.y + edges[e].z > taps.y) discard;
-  vec4 d = filtered_buffer(p);
-  vec4 s = source_sample(p);
+    if (edges[e].x * p.x + edges[e].y * p.y + edges[e].z > dilation) discard;
+  float r = taps.x;
+  bool with_sample = true;
+  if (tilted) {
+    // docs/design.md sec. 4.6: g = side*(L(p) - 1/z) >= 0 (back) or > 0 (front) on this set's side
+    float side = FOCAL_COMPOSITE == FOCAL_COMPOSITE_BACK ? 1.0 : -1.0;
+    float l = side * (focal_plane.x * p.x + focal_plane.y * p.y + focal_plane.z);
+    float g_k = l - u_tilted.x, g_j = l - u_tilted.y;
+    with_sample = FOCAL_COMPOSITE == FOCAL_COMPOSITE_BACK ? g_k >= 0.0 : g_k > 0.0;
+    if (!with_sample && !(u_tilted.z > 0.0 && g_j > 0.0)) discard;
+    float rho_k = focal_plane.w * max(g_k, 0.0);
+    if (u_tilted.z <= 0.0) {
+      r = 0.0;
+    } else if (lens_modes.y == 0) {
+      r = rho_k;
+    } else {
+      float rho_j = focal_plane.w * max(g_j, 0.0);
+      r = radius_for_variance((rho_j * rho_j - rho_k * rho_k) / 4.0, modes.w);
+    }
+  }
+  vec4 d = filtered_buffer(p, r);
+  vec4 s = with_sample ? source_sample(p) : vec4(0.0);
 #if FOCAL_COMPOSITE == FOCAL_COMPOSITE_BACK
   o_colour = s + (1.0 - s.a) * d;
 #else
