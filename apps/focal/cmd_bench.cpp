@@ -27,6 +27,7 @@ struct BenchOptions {
   int threads = 0;
   double orbit_degrees = 0.5;
   bool json = false;
+  bool lens_modes = false;
 };
 
 struct Timing {
@@ -86,21 +87,34 @@ Action add_bench_command(CLI::App& app) {
       ->check(CLI::Range(0, 4096));
   cmd->add_option("--orbit", options->orbit_degrees, "Degrees the camera orbits between frames");
   cmd->add_flag("--json", options->json, "Print JSON instead of a table");
+  cmd->add_flag("--lens-modes", options->lens_modes,
+                "Also time calibrated DOF with a tilted plane (the scene's tilt, or 30 degrees about the image's "
+                "horizontal axis) and with axial chromatic aberration (the scene's, or 0.03)");
   return [options] {
     set_thread_count(options->threads);
     LoadedScene loaded = load_scene(options->scene);
     Scene& scene = loaded.scene;
     auto renderer = make_renderer(scene.render.renderer);
     std::vector<Timing> timings;
-    const auto mode = [&](const char* name, bool dof, DofMode dof_mode) {
+    const auto mode = [&](const char* name, bool dof, DofMode dof_mode, const auto& lens) {
       Scene s = scene;
       s.dof.enabled = dof;
       s.dof.mode = dof_mode;
+      lens(s.dof);
       timings.push_back(run_mode(*renderer, s, loaded.volume, name, options->frames, options->orbit_degrees));
     };
-    mode("no_dof", false, scene.dof.mode);
-    mode("paper", true, DofMode::paper);
-    mode("calibrated", true, DofMode::calibrated);
+    const auto as_given = [](DofSettings&) {};
+    mode("no_dof", false, scene.dof.mode, as_given);
+    mode("paper", true, DofMode::paper, as_given);
+    mode("calibrated", true, DofMode::calibrated, as_given);
+    if (options->lens_modes) {
+      mode("tilted", true, DofMode::calibrated, [](DofSettings& d) {
+        if (!d.tilted()) d.tilt_x = 30.0;
+      });
+      mode("axial_ca", true, DofMode::calibrated, [](DofSettings& d) {
+        if (d.axial_ca == 0.0) d.axial_ca = 0.03;
+      });
+    }
     const double base = timings.front().median_ms;
     const std::string input = options->scene.demo ? "demo" : options->scene.input;
     if (options->json) {

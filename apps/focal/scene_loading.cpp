@@ -81,7 +81,8 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
   cmd.add_option("--grid", o.grid, "Filter sample grid n (n x n taps)");
   cmd.add_option("--tilt", o.tilt,
                  "Tilt the plane of focus X,Y degrees about the image's horizontal and vertical axes (Scheimpflug)");
-  cmd.add_option("--focal-plane", o.focal_plane, "Plane of focus through three world points: x1,y1,z1,x2,y2,z2,x3,y3,z3");
+  cmd.add_option("--focal-plane", o.focal_plane,
+                 "Plane of focus through three world points: x1,y1,z1,x2,y2,z2,x3,y3,z3");
   cmd.add_option("--shift", o.shift, "Lens shift X,Y as fractions of the image width and height");
   cmd.add_option("--axial-ca", o.axial_ca, "Axial chromatic aberration: red focus x(1+d), blue x(1-d)");
   cmd.add_option("--lateral-ca", o.lateral_ca, "Lateral chromatic aberration: red image scaled by 1+l, blue by 1-l");

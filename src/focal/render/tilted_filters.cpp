@@ -9,6 +9,8 @@ namespace focal {
 
 namespace {
 double squared(double x) { return x * x; }
+constexpr int k_merge_checks = 16; // steps of L over the image for the merge test
+
 } // namespace
 
 double TiltedFilters::coc(const TiltedSet& set, double l, double inv_depth) const {
@@ -79,11 +81,20 @@ TiltedFilters tilted_filters(const SlicePlan& plan, const View& view, const Foca
         s.blur_inv_depth = s.inv_depth;
         s.blur = f.coc(set, l_far, s.inv_depth) > 0.0;
       } else {
-        // the most any pixel is owed since the last blur (at the corner with the largest CoC);
-        // once no pixel takes samples any more, what is owed is applied at once
+        // Merged while every pixel is owed less than merge_variance or, where its CoC is wide,
+        // k_tilted_merge_fraction of the CoC's variance: content composited in a merged run
+        // gets at most that much too much (L over the image in steps, the corners included).
+        // Once no pixel takes samples any more, what is owed is applied at once.
         const double owed = (squared(f.coc(set, l_far, from)) - squared(f.coc(set, l_far, s.inv_depth))) / 4.0;
+        bool due = false;
+        for (int i = 0; i <= k_merge_checks && !due; ++i) {
+          const double l = l_lo + (l_hi - l_lo) * i / k_merge_checks;
+          const double rho = f.coc(set, l, s.inv_depth);
+          const double owed_here = (squared(f.coc(set, l, from)) - squared(rho)) / 4.0;
+          due = owed_here >= std::max(merge_variance, k_tilted_merge_fraction * rho * rho / 4.0);
+        }
         s.blur_inv_depth = from;
-        if (owed > 0.0 && (owed >= merge_variance || k + step == end || !s.samples)) {
+        if (owed > 0.0 && (due || k + step == end || !s.samples)) {
           s.blur = true;
           from = s.inv_depth;
         }

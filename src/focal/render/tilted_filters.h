@@ -15,6 +15,10 @@
 
 namespace focal {
 
+/// Calibrated mode under a tilted plane merges blurs while each pixel is owed less than
+/// the merge variance or this fraction of its CoC's variance (ρ²/4), whichever is larger.
+inline constexpr double k_tilted_merge_fraction = 0.05;
+
 /// One slice of a DOF set, in the set's compositing order.
 struct TiltedSlice {
   int k = 0;                   ///< index into the plan

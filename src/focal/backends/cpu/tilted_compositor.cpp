@@ -37,6 +37,17 @@ void clip_to_side(const InverseDepthField& l, int side, double inv, bool strict,
   if (x1 < x0) x1 = x0;
 }
 
+// The bounds of the pixels of `r` on the side where side·(L − inv) ≥ 0 (> 0 where strict).
+PixelRect side_bounds(const InverseDepthField& l, int side, double inv, bool strict, PixelRect r) {
+  PixelRect out;
+  for (int y = r.y0; y < r.y1; ++y) {
+    int x0 = r.x0, x1 = r.x1;
+    clip_to_side(l, side, inv, strict, y, x0, x1);
+    if (x0 < x1) out = unite(out, {x0, y, x1, y + 1});
+  }
+  return out;
+}
+
 class TiltedTraversal {
 public:
   TiltedTraversal(const FrameSetup& frame, const TiltedSet& set, const SampleShader& shader,
@@ -45,60 +56,150 @@ public:
         m_over(set.side > 0 ? Over::sample_over_buffer : Over::buffer_over_sample), m_span(shader),
         m_geometry(geometry), m_seg(seg), m_buffer(buffer) {}
 
+  // The set's slices in order. Consecutive slices whose blur reaches no content go through
+  // one row loop together, each row through all of them in order (as in slice_compositor.cpp).
   void run() {
-    for (const TiltedSlice& t : m_set.slices) slice(t);
+    std::vector<SliceWork> run;
+    for (const TiltedSlice& t : m_set.slices) {
+      if (t.blur) { // a blur reads the content the run leaves
+        composite(run);
+        run.clear();
+      }
+      SliceWork w;
+      if (!plan(t, w)) continue;
+      if (w.active.empty()) {
+        run.push_back(std::move(w));
+      } else {
+        blur(w);
+      }
+    }
+    composite(run);
   }
 
 private:
+  struct SliceWork {
+    TiltedSlice t;
+    SliceFootprint fp;
+    SliceWalk walk;
+    double dilation = 0.0;
+    PixelRect area;    ///< the dilated footprint's bounds
+    PixelRect samples; ///< rows and columns that may take a sample
+    PixelRect active;  ///< where the blur reads content (empty: no blur to do)
+  };
+
+  bool plan(const TiltedSlice& t, SliceWork& w) const {
+    const View& view = m_frame.view;
+    const double depth = m_frame.plan.depths[t.k];
+    w.t = t;
+    w.fp = slice_footprint(view, m_geometry, depth);
+    if (w.fp.empty()) return false;
+    w.walk = SliceWalk(view, m_geometry, depth);
+    // the footprint dilated by the largest CoC over it (the paper's scaled proxy geometry)
+    w.dilation = m_filters.dilation(m_set, t, w.fp, view.width, view.height);
+    // only the pixels on this set's side of the split (the samples) or of the blur's side change
+    const double blur_side_inv = m_filters.mode == DofMode::paper ? t.inv_depth : t.blur_inv_depth;
+    w.area = w.fp.bounds(w.dilation, view.width, view.height);
+    w.area = t.blur ? side_bounds(m_filters.field, m_set.side, blur_side_inv, false, w.area)
+                    : side_bounds(m_filters.field, m_set.side, t.inv_depth, m_set.side < 0, w.area);
+    w.samples = t.samples ? side_bounds(m_filters.field, m_set.side, t.inv_depth, m_set.side < 0,
+                                        intersect(w.fp.bounds(1.0, view.width, view.height), w.area))
+                          : PixelRect{};
+    if (t.blur && !m_content.empty()) {
+      BlurTaps reach;
+      set_blur_taps(reach, m_filters.max_radius(m_set, t, w.area), m_filters.grid);
+      // content at q reaches p = q − offset for offsets in [reach_lo, reach_hi]
+      const PixelRect& c = m_content;
+      w.active = intersect({c.x0 - reach.reach_hi, c.y0 - reach.reach_hi, c.x1 - reach.reach_lo, c.y1 - reach.reach_lo},
+                           w.area);
+    }
+    return !w.area.empty() && (!w.samples.empty() || !w.active.empty());
+  }
+
   double radius_at(const TiltedSlice& t, int x, int y) const {
     return m_filters.radius(m_set, t, m_filters.field.at(x + 0.5 * (k_segment - 1), y));
   }
 
-  void slice(const TiltedSlice& t) {
+  // The samples of row y of slice w on this set's side within [x0, x1) into `span`, whose
+  // first pixel is x = base; returns the pixels that may be non-zero (empty: none).
+  PixelRect shade_row(const SliceWork& w, int y, int x0, int x1, std::vector<glm::vec4>& span, int& base) const {
+    const int width = m_frame.view.width;
+    if (w.samples.empty() || y < w.samples.y0 || y >= w.samples.y1) return {};
+    int s0 = 0, s1 = 0;
+    if (!w.fp.row_span(y + 0.5, 1.0, width, s0, s1)) return {};
+    s0 = std::max(s0, x0), s1 = std::min(s1, x1);
+    clip_to_side(m_filters.field, m_set.side, w.t.inv_depth, m_set.side < 0, y, s0, s1);
+    if (s0 >= s1) return {};
+    span.resize(static_cast<std::size_t>(s1 - s0));
+    base = s0;
+    const VisibleRange shaded =
+        m_span(w.walk.row(y), s0, s1, &m_seg[static_cast<std::size_t>(y) * width + s0], {}, span.data());
+    if (shaded.empty()) return {};
+    return {std::max(s0, shaded.lo), y, std::min(s1, shaded.hi), y + 1};
+  }
+
+  // Slices without a blur reaching content: D is the buffer itself, so a row only takes the samples.
+  void composite(const std::vector<SliceWork>& run) {
+    if (run.empty()) return;
+    PixelRect rows;
+    for (const SliceWork& w : run) rows = unite(rows, w.samples);
+    if (rows.empty()) return;
+    const int width = m_frame.view.width;
+    std::vector<PixelRect> visible(static_cast<std::size_t>(rows.y1 - rows.y0));
+    parallel_for(rows.y1 - rows.y0, 2, [&](std::int64_t lo, std::int64_t hi) {
+      thread_local std::vector<glm::vec4> span;
+      for (std::int64_t r = lo; r < hi; ++r) {
+        const int y = rows.y0 + static_cast<int>(r);
+        glm::vec4* out = &m_buffer.pixels[static_cast<std::size_t>(y) * width];
+        PixelRect vis;
+        for (const SliceWork& w : run) {
+          int x0 = 0, x1 = 0;
+          if (!w.fp.row_span(y + 0.5, w.dilation, width, x0, x1)) continue;
+          int base = 0;
+          const PixelRect v = shade_row(w, y, x0, x1, span, base);
+          if (v.empty()) continue;
+          composite_span(span.data() + (v.x0 - base), v.x1 - v.x0, m_over, out + v.x0);
+          vis = unite(vis, v);
+        }
+        visible[static_cast<std::size_t>(r)] = vis;
+      }
+    });
+    for (const PixelRect& v : visible) m_content = unite(m_content, v);
+  }
+
+  // A slice whose blur reaches content: banded x and y passes over its active pixels with the
+  // radius of each segment, composited with its samples.
+  void blur(const SliceWork& w) {
     const View& view = m_frame.view;
     const int width = view.width, height = view.height;
-    const double depth = m_frame.plan.depths[t.k];
-    const SliceFootprint fp = slice_footprint(view, m_geometry, depth);
-    if (fp.empty()) return;
-    const SliceWalk walk(view, m_geometry, depth);
-    // the footprint dilated by the largest CoC over it (the paper's scaled proxy geometry)
-    const double dilation = m_filters.dilation(m_set, t, fp, width, height);
-    const PixelRect area = fp.bounds(dilation, width, height);
-    if (area.empty()) return;
-    const bool strict = m_set.side < 0;
+    const TiltedSlice& t = w.t;
     const double blur_side_inv = m_filters.mode == DofMode::paper ? t.inv_depth : t.blur_inv_depth;
-    // Row y of the slice: samples on this set's side, then, where it blurs, D from the tap
-    // rows; pixels outside the dilated footprint or beyond the blur's side keep their value.
+    const PixelRect active = w.active;
+    const PixelRect rows = unite(active, w.samples);
+    std::vector<PixelRect> visible(static_cast<std::size_t>(rows.y1 - rows.y0));
+    // Row y: samples on this set's side; D from the tap rows over the active pixels on the
+    // blur's side; pixels outside the dilated footprint or beyond that side keep their value.
     const auto composite_row = [&](int y, const auto* row_of) {
       int x0 = 0, x1 = 0;
-      if (!fp.row_span(y + 0.5, dilation, width, x0, x1)) return;
-      int s0 = x0, s1 = x1;
-      if (!fp.row_span(y + 0.5, 1.0, width, s0, s1)) s0 = s1 = x0;
-      s0 = std::max(s0, x0), s1 = std::min(s1, x1);
-      clip_to_side(m_filters.field, m_set.side, t.inv_depth, strict, y, s0, s1);
+      if (!w.fp.row_span(y + 0.5, w.dilation, width, x0, x1)) return;
       thread_local std::vector<glm::vec4> span;
-      const glm::vec4* samples = nullptr; // indexed by x over [s0, s1)
-      if (s0 < s1) {
-        span.resize(static_cast<std::size_t>(s1 - s0));
-        const VisibleRange shaded =
-            m_span(walk.row(y), s0, s1, &m_seg[static_cast<std::size_t>(y) * width + s0], {}, span.data());
-        if (shaded.empty()) {
-          s0 = s1 = x0;
-        } else {
-          samples = span.data() - s0;
-          s0 = std::max(s0, shaded.lo), s1 = std::min(s1, shaded.hi);
-        }
-      }
+      int base = 0;
+      const PixelRect vis = shade_row(w, y, x0, x1, span, base);
+      int s0 = vis.x0, s1 = vis.x1;
+      if (vis.empty()) s0 = s1 = x0;
+      const glm::vec4* samples = vis.empty() ? nullptr : span.data() - base; // indexed by x over [s0, s1)
+      visible[static_cast<std::size_t>(y - rows.y0)] = vis;
       glm::vec4* out = &m_buffer.pixels[static_cast<std::size_t>(y) * width];
-      if (row_of == nullptr) { // no blur: D is the buffer itself
-        if (s0 < s1) composite_span(samples + s0, s1 - s0, m_over, out + s0);
-        return;
-      }
-      clip_to_side(m_filters.field, m_set.side, blur_side_inv, false, y, x0, x1);
-      x0 = std::min(x0, s0 < s1 ? s0 : x0), x1 = std::max(x1, s0 < s1 ? s1 : x1);
+      int b0 = std::max(x0, active.x0), b1 = std::min(x1, active.x1);
+      if (row_of != nullptr) clip_to_side(m_filters.field, m_set.side, blur_side_inv, false, y, b0, b1);
+      if (row_of == nullptr || b0 >= b1) b0 = b1 = s1;
+      // samples outside the blurred pixels: D is the buffer
+      if (s0 < std::min(s1, b0)) composite_span(samples + s0, std::min(s1, b0) - s0, m_over, out + s0);
+      if (std::max(s0, b1) < s1)
+        composite_span(samples + std::max(s0, b1), s1 - std::max(s0, b1), m_over, out + std::max(s0, b1));
+      if (b0 >= b1) return;
       thread_local BlurTaps taps;
-      for (int a = x0; a < x1; a += k_segment) {
-        const int b = std::min(a + k_segment, x1);
+      for (int a = b0; a < b1; a += k_segment) {
+        const int b = std::min(a + k_segment, b1);
         const int p = std::clamp(s0, a, b), q = std::clamp(s1, p, b); // the samples in [a, b)
         const double r = radius_at(t, a, y);
         if (r <= 0.0) {
@@ -106,29 +207,19 @@ private:
           continue;
         }
         set_blur_taps(taps, r, m_filters.grid);
-        const TapRows rows = tap_rows(y, height, taps, *row_of);
-        blur_y_composite(rows, a, p, taps, nullptr, m_over, out);
-        blur_y_composite(rows, p, q, taps, samples, m_over, out);
-        blur_y_composite(rows, q, b, taps, nullptr, m_over, out);
+        const TapRows tap = tap_rows(y, height, taps, *row_of);
+        blur_y_composite(tap, a, p, taps, nullptr, m_over, out);
+        blur_y_composite(tap, p, q, taps, samples, m_over, out);
+        blur_y_composite(tap, q, b, taps, nullptr, m_over, out);
       }
     };
-    if (!t.blur) {
-      const PixelRect rows = fp.bounds(1.0, width, height);
-      parallel_for(rows.y1 - rows.y0, 2, [&](std::int64_t lo, std::int64_t hi) {
-        for (std::int64_t r = lo; r < hi; ++r) {
-          using None = const glm::vec4* (*)(int);
-          composite_row(rows.y0 + static_cast<int>(r), static_cast<const None*>(nullptr));
-        }
-      });
-      return;
-    }
     BlurTaps reach;
-    set_blur_taps(reach, m_filters.max_radius(m_set, t, area), m_filters.grid);
+    set_blur_taps(reach, m_filters.max_radius(m_set, t, w.area), m_filters.grid);
     const auto filter = [&](int y, glm::vec4* out) {
       const glm::vec4* row = &m_buffer.pixels[static_cast<std::size_t>(y) * width];
       thread_local BlurTaps taps;
-      for (int a = area.x0; a < area.x1; a += k_segment) {
-        const int b = std::min(a + k_segment, area.x1);
+      for (int a = active.x0; a < active.x1; a += k_segment) {
+        const int b = std::min(a + k_segment, active.x1);
         const double r = radius_at(t, a, y);
         if (r <= 0.0) {
           std::copy(row + a, row + b, out + a);
@@ -138,8 +229,9 @@ private:
         blur_row_x(row, width, out, a, b, taps);
       }
     };
-    std::vector<glm::vec4>& halo = m_halo;
-    for_each_filtered_row(m_buffer, area, area, -reach.reach_lo, reach.reach_hi, halo, filter, composite_row);
+    for_each_filtered_row(m_buffer, rows, active, -reach.reach_lo, reach.reach_hi, m_halo, filter, composite_row);
+    m_content = unite(m_content, active);
+    for (const PixelRect& v : visible) m_content = unite(m_content, v);
   }
 
   const FrameSetup& m_frame;
@@ -151,6 +243,7 @@ private:
   const std::vector<float>& m_seg;
   Image& m_buffer;
   std::vector<glm::vec4> m_halo;
+  PixelRect m_content; ///< bounds the buffer's non-zero pixels
 };
 
 } // namespace
