@@ -69,5 +69,57 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GlVsCpu,
                                             ::testing::Values(Dof::none, Dof::paper, Dof::calibrated)),
                          case_name);
 
+// The lens of docs/design.md §1 and §4.6–4.7: a tilted plane (both modes), a shifted and
+// tilted view, axial and lateral chromatic aberration.
+struct LensCase {
+  const char* name;
+  DofMode mode;
+  double tilt_x, tilt_y, shift_x, shift_y, axial_ca, lateral_ca;
+};
+
+constexpr LensCase k_lens_cases[] = {
+    {"tilt_paper", DofMode::paper, 30.0, -15.0, 0.0, 0.0, 0.0, 0.0},
+    {"tilt_calibrated", DofMode::calibrated, 30.0, -15.0, 0.0, 0.0, 0.0, 0.0},
+    {"shift_tilt", DofMode::calibrated, -20.0, 0.0, 0.1, -0.15, 0.0, 0.0},
+    {"axial_ca", DofMode::calibrated, 0.0, 0.0, 0.0, 0.0, 0.04, 0.0},
+    {"lateral_ca", DofMode::calibrated, 0.0, 0.0, 0.0, 0.0, 0.0, 0.01},
+};
+
+class GlLensVsCpu : public ::testing::TestWithParam<std::tuple<Source, LensCase>> {};
+
+TEST_P(GlLensVsCpu, MatchesTheCpuBackend) {
+  FOCAL_REQUIRE_GL();
+  const auto [source, lens] = GetParam();
+  std::optional<TestCase> c;
+  if (source.data_file) {
+    c = real_case(source.name, source.data_file, k_image);
+    if (!c) GTEST_SKIP() << "../shared/data/" << source.data_file << " is absent: skipping the real-data test";
+  } else {
+    c = demo_case(64, k_image);
+  }
+  DofSettings& dof = c->scene.dof;
+  dof.enabled = true;
+  dof.mode = lens.mode;
+  dof.tilt_x = lens.tilt_x, dof.tilt_y = lens.tilt_y;
+  dof.axial_ca = lens.axial_ca, dof.lateral_ca = lens.lateral_ca;
+  c->scene.camera.shift_x = lens.shift_x, c->scene.camera.shift_y = lens.shift_y;
+  static std::unique_ptr<Renderer> gl = gl::make_gl_renderer();
+  static std::unique_ptr<Renderer> cpu = cpu::make_cpu_renderer();
+  const ImageMetrics m = compare_images(finish_image(gl->render(c->scene, *c->volume).image, c->scene.render),
+                                        finish_image(cpu->render(c->scene, *c->volume).image, c->scene.render));
+  std::printf("GL vs CPU, %s, %s: PSNR %.1f dB, SSIM %.5f\n", source.name, lens.name, m.psnr_db, m.ssim);
+  RecordProperty("psnr_db", std::to_string(m.psnr_db));
+  EXPECT_GE(m.psnr_db, 40.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Lens, GlLensVsCpu,
+                         ::testing::Combine(::testing::ValuesIn(k_sources), ::testing::ValuesIn(k_lens_cases)),
+                         [](const ::testing::TestParamInfo<std::tuple<Source, LensCase>>& info) {
+                           std::string name = std::get<0>(info.param).name;
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
+                           return name + "_" + std::get<1>(info.param).name;
+                         });
+
 } // namespace
 } // namespace focal::test

@@ -118,7 +118,8 @@ TEST(SceneFile, RejectsUnknownKeyListingTheExpectedKeys) {
   const InputError e = parse_error(R"({"dof": {"aperture": 1}})");
   EXPECT_EQ(e.location(), "dof.aperture");
   EXPECT_EQ(e.message(),
-            "unknown key (expected one of enabled, mode, focus, R, f_number, focal_length, world_unit_mm, grid)");
+            "unknown key (expected one of enabled, mode, focus, R, f_number, focal_length, world_unit_mm, grid, "
+            "tilt_x, tilt_y, focal_plane, axial_ca, lateral_ca)");
 }
 
 TEST(SceneFile, RejectsQuotedIntegerShowingTheValue) {
@@ -218,6 +219,19 @@ const BadScene k_bad_scenes[] = {
     {"FNumberWithRate", R"({"dof": {"R": 0.1, "f_number": 2.8}})", "dof.R", "not allowed together with dof.f_number"},
     {"FNumberZero", R"({"dof": {"f_number": 0}})", "dof.f_number", "must be > 0, got 0"},
     {"FocalLengthNegative", R"({"dof": {"focal_length": -50}})", "dof.focal_length", "must be > 0, got -50"},
+    {"Tilt90", R"({"dof": {"tilt_x": 90}})", "dof.tilt_x", "must be in (-90, 90), got 90"},
+    {"TiltNotANumber", R"({"dof": {"tilt_y": "10"}})", "dof.tilt_y", "expected a number"},
+    {"FocalPlaneTwoPoints", R"({"dof": {"focal_plane": [[0, 0, 0], [1, 0, 0]]}})", "dof.focal_plane",
+     "expected three points"},
+    {"FocalPlanePointSize", R"({"dof": {"focal_plane": [[0, 0, 0], [1, 0], [0, 1, 0]]}})", "dof.focal_plane[1]",
+     "expected an array of 3 numbers"},
+    {"FocalPlaneWithFocus", R"({"dof": {"focus": [0, 0, 0], "focal_plane": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}})",
+     "dof.focus", "not allowed together with dof.focal_plane"},
+    {"FocalPlaneWithTilt", R"({"dof": {"tilt_x": 5, "focal_plane": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}})", "dof.tilt_x",
+     "not allowed together with dof.focal_plane"},
+    {"AxialCa", R"({"dof": {"axial_ca": 0.6}})", "dof.axial_ca", "must be in [-0.5, 0.5], got 0.6"},
+    {"LateralCa", R"({"dof": {"lateral_ca": -0.2}})", "dof.lateral_ca", "must be in [-0.1, 0.1], got -0.2"},
+    {"Shift", R"({"camera": {"shift_x": 1.5}})", "camera.shift_x", "must be in [-1, 1], got 1.5"},
     {"Renderer", R"({"render": {"renderer": "path"}})", "render.renderer", "expected one of cpu, gl, reference"},
     {"ReferenceOnGl", R"({"render": {"backend": "gl", "renderer": "reference"}})", "render.backend",
      "the reference renderer runs on the CPU only"},
@@ -309,16 +323,33 @@ Scene rich_scene() {
   s.render.seed = 12345678901234567ull;
   s.render.exposure = 0.7f;
   s.render.background = {0.3f, 0.1f, 0.9f, 0.25f};
+  s.camera.shift_x = 0.125, s.camera.shift_y = -1.0 / 3.0;
+  s.dof.tilt_x = 33.3, s.dof.tilt_y = -0.1;
+  s.dof.axial_ca = 0.07, s.dof.lateral_ca = -0.003;
+  return s;
+}
+
+Scene three_point_scene() {
+  Scene s = make_demo_scene();
+  s.dof.focus.reset();
+  s.dof.focal_plane = std::array<glm::dvec3, 3>{glm::dvec3{0.1, 0.2, 0.3}, {10.0, -2.0, 1.0 / 7.0}, {0.0, 5.0, 9.0}};
   return s;
 }
 
 TEST(SceneFile, RoundTripsExactly) {
-  for (const Scene& s : {make_demo_scene(), rich_scene(), Scene{}}) {
+  for (const Scene& s : {make_demo_scene(), rich_scene(), three_point_scene(), Scene{}}) {
     const json j = scene_to_json(s);
     const Scene back = parse_scene(j, "round trip");
     EXPECT_EQ(scene_to_json(back), j);
     EXPECT_EQ(back.render.background, s.render.background);
     EXPECT_EQ(back.camera.eye, s.camera.eye);
+    EXPECT_EQ(back.camera.shift_x, s.camera.shift_x);
+    EXPECT_EQ(back.camera.shift_y, s.camera.shift_y);
+    EXPECT_EQ(back.dof.tilt_x, s.dof.tilt_x);
+    EXPECT_EQ(back.dof.tilt_y, s.dof.tilt_y);
+    EXPECT_EQ(back.dof.focal_plane, s.dof.focal_plane);
+    EXPECT_EQ(back.dof.axial_ca, s.dof.axial_ca);
+    EXPECT_EQ(back.dof.lateral_ca, s.dof.lateral_ca);
     EXPECT_EQ(back.transfer_function.tf1d.points.size(), s.transfer_function.tf1d.points.size());
     for (std::size_t i = 0; i < s.transfer_function.tf1d.points.size(); ++i) {
       EXPECT_EQ(back.transfer_function.tf1d.points[i].value, s.transfer_function.tf1d.points[i].value);

@@ -6,6 +6,7 @@
 #include <focal/backends/reference/lens_sampling.h>
 #include <focal/camera/camera.h>
 #include <focal/render/circle_of_confusion.h>
+#include <focal/render/focal_plane.h>
 
 namespace focal {
 
@@ -33,6 +34,29 @@ TEST(LensRay, SpreadAtDepthIsTheCircleOfConfusion) {
     EXPECT_NEAR(spread, rate * std::abs(z - zf), 1e-9);
     // in pixels it is the slice renderer's ρ
     EXPECT_NEAR(spread * view.pixels_per_unit / z, coc_pixels(z, zf, rate, view.pixels_per_unit), 1e-9);
+  }
+}
+
+// docs/design.md §4.6: the reference aims pixel p's rays at its point on the tilted plane,
+// q = z_f(p)·dir_p; at depth z they spread over a disk of radius a·|z − z_f(p)| / z_f(p).
+TEST(LensRay, RaysMeetOnTheTiltedPlaneAndSpreadByThePixelsOwnFocus) {
+  const View view = View::make(Camera{{0, 0, 100}, {0, 0, 0}, {0, 1, 0}, 40.0}, 64, 48);
+  const FocalPlane plane{90.0, 0.6, -0.25};
+  const double aperture = 5.0;
+  const reference::LensGrid grid(64);
+  for (const auto& [x, y] : {std::pair{3, 40}, {60, 2}, {32, 24}}) {
+    const glm::dvec3 dir = view.pixel_dir(x, y);
+    const double zp = plane.depth_along(dir);
+    const glm::dvec3 q = zp * dir;
+    EXPECT_NEAR(zp, 90.0 + q.y * 0.6 - q.x * 0.25, 1e-9) << "q lies on the plane";
+    for (int s = 0; s < grid.count(); ++s) {
+      const reference::LensRay ray(q, zp, grid.sample(3, 77, s) * aperture);
+      EXPECT_NEAR(glm::length(ray.at(zp) - q), 0.0, 1e-9);
+    }
+    for (const double z : {50.0, 85.0, 140.0}) {
+      const reference::LensRay rim(q, zp, {0.0, aperture});
+      EXPECT_NEAR(glm::length(rim.at(z) - z / zp * q), aperture * std::abs(z - zp) / zp, 1e-9);
+    }
   }
 }
 

@@ -35,6 +35,25 @@ Scene demo_scene(int size) {
 
 Image finished(Renderer& r, const Scene& s, const Volume& v) { return finish_image(r.render(s, v).image, s.render); }
 
+struct ModeMetrics {
+  ImageMetrics paper, calibrated;
+};
+
+// paper and calibrated against the reference, the lens as the scene gives it
+ModeMetrics against_reference(Scene scene, const Volume& volume, int lens_samples) {
+  auto cpu = make_renderer("cpu");
+  auto ref = make_renderer("reference");
+  scene.dof.enabled = true;
+  scene.render.lens_samples = lens_samples;
+  const Image truth = finished(*ref, scene, volume);
+  ModeMetrics m;
+  scene.dof.mode = DofMode::paper;
+  m.paper = compare_images(finished(*cpu, scene, volume), truth);
+  scene.dof.mode = DofMode::calibrated;
+  m.calibrated = compare_images(finished(*cpu, scene, volume), truth);
+  return m;
+}
+
 // paper and calibrated against a converged reference; prints the figures
 void expect_calibrated_closer(const char* name, Scene scene, const Volume& volume, int lens_samples) {
   auto cpu = make_renderer("cpu");
@@ -53,6 +72,24 @@ void expect_calibrated_closer(const char* name, Scene scene, const Volume& volum
 }
 
 } // namespace
+
+// docs/design.md §4.6–4.7: under a tilted plane and with axial CA the slice modes stay as close
+// to the reference as with the plain lens (within 2 dB), calibrated closer than paper.
+TEST(ReferenceRenderer, TiltAndAxialCaKeepTheSliceModesAsClose) {
+  const Scene plain = demo_scene(64);
+  const ModeMetrics base = against_reference(plain, demo_volume(), 64);
+  Scene tilted = plain;
+  tilted.dof.tilt_x = 25.0, tilted.dof.tilt_y = -20.0;
+  Scene axial = plain;
+  axial.dof.axial_ca = 0.04;
+  for (const auto& [name, scene] : {std::pair{"tilted", tilted}, {"axial CA", axial}}) {
+    const ModeMetrics m = against_reference(scene, demo_volume(), 64);
+    std::printf("%s vs reference: paper %.2f dB, calibrated %.2f dB (plain lens: %.2f, %.2f)\n", name, m.paper.psnr_db,
+                m.calibrated.psnr_db, base.paper.psnr_db, base.calibrated.psnr_db);
+    EXPECT_GT(m.calibrated.psnr_db, base.calibrated.psnr_db - 2.0) << name;
+    EXPECT_GT(m.calibrated.psnr_db, m.paper.psnr_db) << name;
+  }
+}
 
 TEST(ReferenceRenderer, ZeroRateEqualsNoDof) {
   Scene scene = demo_scene(64);
