@@ -32,7 +32,7 @@ struct View {
   double tan_half_fov = 1.0;
   double aspect = 1.0;
   double shift_x = 0.0, shift_y = 0.0; ///< Camera::shift_x, shift_y
-  double pixels_per_unit = 1.0; ///< s = (H/2) / tan(fov_y/2): pixels = length · s / z
+  double pixels_per_unit = 1.0;        ///< s = (H/2) / tan(fov_y/2): pixels = length · s / z
 
   static View make(const Camera& camera, int width, int height);
 
