@@ -143,3 +143,32 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.name); });
 
 } // namespace focal
+
+namespace focal {
+
+TEST(FocalPlane, BoxSectionLiesOnThePlaneInsideTheBox) {
+  Camera c;
+  c.eye = {0.0, 0.0, 100.0};
+  const View view = View::make(c, 64, 64);
+  std::array<glm::dvec3, 8> corners;
+  for (int i = 0; i < 8; ++i) corners[i] = {(i & 1) ? 10.0 : -10.0, (i & 2) ? 10.0 : -10.0, (i & 4) ? 10.0 : -10.0};
+  const FocalPlane flat{100.0, 0.0, 0.0}; // through the centre, facing the camera: a square
+  const std::vector<glm::dvec3> square = plane_box_section(flat, view, corners);
+  ASSERT_EQ(square.size(), 4u);
+  for (const glm::dvec3& p : square) {
+    EXPECT_NEAR(-p.z, 100.0, 1e-9);
+    EXPECT_NEAR(std::abs(p.x), 10.0, 1e-9);
+    EXPECT_NEAR(std::abs(p.y), 10.0, 1e-9);
+  }
+  const FocalPlane tilted{100.0, 0.5, 0.2};
+  const std::vector<glm::dvec3> section = plane_box_section(tilted, view, corners);
+  ASSERT_GE(section.size(), 3u);
+  for (const glm::dvec3& p : section) {
+    EXPECT_NEAR(-p.z, 100.0 + 0.5 * p.y + 0.2 * p.x, 1e-9);
+    const glm::dvec3 w = view.to_world(p);
+    for (int a = 0; a < 3; ++a) EXPECT_LE(std::abs(w[a]), 10.0 + 1e-9);
+  }
+  EXPECT_TRUE(plane_box_section({300.0, 0.0, 0.0}, view, corners).empty()) << "a plane behind the box misses it";
+}
+
+} // namespace focal

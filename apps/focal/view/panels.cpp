@@ -127,6 +127,36 @@ void Viewer::draw_dof_panel() {
   ImGui::SameLine();
   ImGui::TextDisabled("(right click: focus)");
   if (ImGui::Button("focus on image centre")) click_focus({0.5 * m_scene.render.width, 0.5 * m_scene.render.height});
+  draw_lens_panel();
+}
+
+// Tilt, shift and chromatic aberration (docs/design.md §1, §4.6–4.7; docs/viewer.md).
+void Viewer::draw_lens_panel() {
+  DofSettings& dof = m_scene.dof;
+  ImGui::Separator();
+  ImGui::TextUnformatted("lens");
+  if (dof.focal_plane) {
+    ImGui::TextUnformatted("plane of focus through 3 points");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("untilt")) {
+      dof.focal_plane.reset();
+      dof.focus = resolve_focus(m_scene, *m_volume);
+    }
+  } else {
+    float tilt[2] = {static_cast<float>(dof.tilt_x), static_cast<float>(dof.tilt_y)};
+    if (ImGui::SliderFloat2("tilt x, y (deg)", tilt, -75.0f, 75.0f, "%.1f")) dof.tilt_x = tilt[0], dof.tilt_y = tilt[1];
+  }
+  if (ImGui::Button(m_picking_plane ? "cancel (right click 3 points)" : "tilt onto 3 clicked points")) {
+    m_picking_plane = !m_picking_plane;
+    m_plane_clicks.clear();
+  }
+  if (m_picking_plane) ImGui::Text("%zu of 3 points", m_plane_clicks.size());
+  float shift[2] = {static_cast<float>(m_scene.camera.shift_x), static_cast<float>(m_scene.camera.shift_y)};
+  if (ImGui::SliderFloat2("shift x, y", shift, -0.5f, 0.5f, "%.3f"))
+    m_scene.camera.shift_x = shift[0], m_scene.camera.shift_y = shift[1];
+  float ca[2] = {static_cast<float>(dof.axial_ca), static_cast<float>(dof.lateral_ca)};
+  if (ImGui::SliderFloat2("axial, lateral CA", ca, -0.1f, 0.1f, "%.3f")) dof.axial_ca = ca[0], dof.lateral_ca = ca[1];
+  ImGui::Checkbox("show plane of focus", &m_show_focal_plane);
 }
 
 void Viewer::draw_shading_panel() {

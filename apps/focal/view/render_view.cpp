@@ -9,6 +9,8 @@
 #include <imgui.h>
 
 #include <focal/core/error.h>
+#include <focal/render/focal_plane.h>
+#include <focal/render/scene.h>
 
 #include "viewer.h"
 
@@ -91,7 +93,36 @@ void Viewer::draw_image() {
   draw_overlays();
 }
 
+// The plane of focus where it cuts the volume's box, translucent over the image.
+void Viewer::draw_focal_plane() {
+  if (!m_show_focal_plane || !ready()) return;
+  const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
+  glm::dvec3 focus = resolve_focus(m_scene, *m_volume);
+  FocalPlane plane;
+  try {
+    DofSettings dof = m_scene.dof;
+    dof.enabled = true;
+    plane = resolve_focal_plane(dof, view, focus);
+    if (!plane.tilted()) plane.depth0 = view.depth(focus);
+  } catch (const InputError&) {
+    return; // the render reports it
+  }
+  const std::vector<glm::dvec3> section = plane_box_section(plane, view, m_volume->geometry.world_corners());
+  std::vector<ImVec2> points;
+  for (const glm::dvec3& p : section) {
+    if (!(-p.z > 0.0)) return;
+    const glm::dvec2 px = view.project(p) / glm::dvec2(m_scene.render.width, m_scene.render.height);
+    points.push_back(im(m_rect.origin + px * m_rect.size));
+  }
+  if (points.size() < 3) return;
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  dl->AddConvexPolyFilled(points.data(), static_cast<int>(points.size()), IM_COL32(80, 200, 255, 60));
+  dl->AddPolyline(points.data(), static_cast<int>(points.size()), IM_COL32(80, 200, 255, 200), ImDrawFlags_Closed,
+                  1.5f);
+}
+
 void Viewer::draw_overlays() {
+  draw_focal_plane();
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   // focus marker: where the click landed, fading out
   if (const float fade = m_marker.fade(m_now); fade > 0.0f && ready()) {

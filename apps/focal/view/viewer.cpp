@@ -16,6 +16,7 @@
 #include <focal/core/error.h>
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
+#include <focal/render/focal_plane.h>
 #include <focal/render/pick_focus.h>
 
 namespace focal::view {
@@ -95,7 +96,7 @@ void Viewer::update_frames() {
 
 void Viewer::camera_moved() {
   m_last_motion = m_now;
-  m_motion_pending_autofocus = m_autofocus;
+  m_motion_pending_autofocus = m_autofocus && !m_picking_plane;
 }
 
 void Viewer::orbit(double yaw_deg, double pitch_deg) {
@@ -138,8 +139,36 @@ bool Viewer::click_focus(glm::dvec2 px) {
     return false;
   }
   m_marker.world = *hit;
+  DofSettings& dof = m_scene.dof;
+  if (m_picking_plane) { // the third point tilts the plane onto the three
+    m_plane_clicks.push_back(*hit);
+    if (m_plane_clicks.size() < 3) return true;
+    m_picking_plane = false;
+    const std::array<glm::dvec3, 3> points{m_plane_clicks[0], m_plane_clicks[1], m_plane_clicks[2]};
+    m_plane_clicks.clear();
+    DofSettings trial = dof;
+    trial.enabled = true;
+    trial.focal_plane = points;
+    try {
+      glm::dvec3 focus = *hit;
+      resolve_focal_plane(trial, View::make(m_scene.camera, m_scene.render.width, m_scene.render.height), focus);
+    } catch (const InputError& e) {
+      show_message(e.what());
+      return false;
+    }
+    m_focus_animation.cancel();
+    dof.focal_plane = points, dof.focus.reset(), dof.tilt_x = dof.tilt_y = 0.0;
+    return true;
+  }
+  if (dof.focal_plane) { // move the three-point plane along its normal through the click
+    auto& p = *dof.focal_plane;
+    const glm::dvec3 n = glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0]));
+    const glm::dvec3 offset = glm::dot(*hit - p[0], n) * n;
+    for (glm::dvec3& q : p) q += offset;
+    return true;
+  }
   m_focus_animation.start(from, *hit, m_now);
-  m_scene.dof.focus = *hit;
+  dof.focus = *hit;
   return true;
 }
 

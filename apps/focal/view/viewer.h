@@ -99,6 +99,8 @@ private:
   void draw_panels();
   void draw_view_panel();
   void draw_dof_panel();
+  void draw_lens_panel();
+  void draw_focal_plane();
   void draw_shading_panel();
   void draw_render_panel();
   void draw_series_panel();
@@ -126,6 +128,9 @@ private:
   double m_fps = 10.0, m_next_frame_time = 0.0;
   bool m_use_gl = false;
   bool m_autofocus = false;
+  bool m_show_focal_plane = false;        ///< the plane of focus drawn over the image
+  std::vector<glm::dvec3> m_plane_clicks; ///< picking a plane through three clicked points
+  bool m_picking_plane = false;
   double m_image_scale = 1.0;
 
   double m_now = 0.0, m_last_motion = -1e9;

@@ -80,4 +80,30 @@ FocalPlane resolve_focal_plane(const DofSettings& dof, const View& view, glm::dv
   return plane;
 }
 
+std::vector<glm::dvec3> plane_box_section(const FocalPlane& plane, const View& view,
+                                          const std::array<glm::dvec3, 8>& world_corners) {
+  // signed distance-like value: zero on the plane (−Z = depth0 + Y·tan_x + X·tan_y)
+  const auto side = [&](glm::dvec3 v) { return -v.z - plane.depth0 - v.y * plane.tan_x - v.x * plane.tan_y; };
+  std::array<glm::dvec3, 8> c;
+  std::array<double, 8> d;
+  for (int i = 0; i < 8; ++i) c[i] = view.to_view(world_corners[i]), d[i] = side(c[i]);
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i < 8; ++i)
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      const int j = i | bit;
+      if (j == i || (d[i] > 0.0) == (d[j] > 0.0)) continue; // an edge (i, j) the plane crosses
+      const double t = d[i] / (d[i] - d[j]);
+      points.push_back(c[i] + t * (c[j] - c[i]));
+    }
+  if (points.size() < 3) return {};
+  // order by angle about the centroid, in the image plane (x right, y up)
+  glm::dvec3 centre(0.0);
+  for (const glm::dvec3& p : points) centre += p / static_cast<double>(points.size());
+  const auto angle = [&](glm::dvec3 p) {
+    return std::atan2(p.y / -p.z - centre.y / -centre.z, p.x / -p.z - centre.x / -centre.z);
+  };
+  std::sort(points.begin(), points.end(), [&](glm::dvec3 a, glm::dvec3 b) { return angle(a) < angle(b); });
+  return points;
+}
+
 } // namespace focal

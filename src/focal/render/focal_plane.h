@@ -2,6 +2,7 @@
 // The plane of sharp focus (docs/design.md §4.6): fronto-parallel through the focus point, or
 // tilted (Scheimpflug) by angles about the image axes or through three world points.
 #include <array>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -40,5 +41,11 @@ InverseDepthField inverse_depth_field(const FocalPlane& plane, const View& view)
 /// dof.focal_plane) for a tilt of 90° or more, collinear points, a plane through or behind
 /// the eye, or one that some pixel's ray meets behind the camera.
 FocalPlane resolve_focal_plane(const DofSettings& dof, const View& view, glm::dvec3& focus);
+
+/// Where the plane cuts the box of `world_corners` (VolumeGeometry::world_corners order:
+/// corner i has bit 0, 1, 2 set for the far x, y, z end), in view space, counter-clockwise
+/// as seen from the eye; empty when the plane misses the box. For the viewer's overlay.
+std::vector<glm::dvec3> plane_box_section(const FocalPlane& plane, const View& view,
+                                          const std::array<glm::dvec3, 8>& world_corners);
 
 } // namespace focal
