@@ -93,7 +93,8 @@ TEST(SceneOverride, RejectsAnUnknownKey) {
   const InputError e = override_error(Scene{}, "dof.aperture=0.5");
   EXPECT_EQ(e.location(), "dof.aperture");
   EXPECT_EQ(e.message(),
-            "unknown key (expected one of enabled, mode, focus, R, f_number, focal_length, world_unit_mm, grid)");
+            "unknown key (expected one of enabled, mode, focus, R, f_number, focal_length, world_unit_mm, grid, "
+            "tilt_x, tilt_y, focal_plane, axial_ca, lateral_ca)");
 }
 
 TEST(SceneOverride, RejectsAQuotedInteger) {
