@@ -94,3 +94,46 @@ TEST(ViewerFocus, FocusChangeChangesTheImage) {
 }
 
 } // namespace focal
+
+namespace focal {
+
+// docs/viewer.md "Lens": three clicks after pick-plane make the plane of focus through their
+// pick_focus points; a click with a tilted plane moves the plane through the clicked point.
+TEST(ViewerFocus, ThreeClicksTiltThePlaneOntoTheirPoints) {
+  FOCAL_REQUIRE_XVFB();
+  const auto dir = test::temp_dir("viewer_plane");
+  const auto script = test::write_script(dir, "save-scene " + (dir / "before.json").string() +
+                                                  "\npick-plane\nclick 40 66\nclick 62 40\nclick 50 30\nwait-idle\n"
+                                                  "save-scene " +
+                                                  (dir / "after.json").string() + "\n");
+  const auto run = test::run_viewer_script("--demo --size 96 --window 480x320", script);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Scene before = load_scene_file((dir / "before.json").string());
+  const Scene after = load_scene_file((dir / "after.json").string());
+  const Volume volume = make_demo_volume();
+  ASSERT_TRUE(after.dof.focal_plane.has_value());
+  const std::array<std::pair<int, int>, 3> pixels{{{40, 66}, {62, 40}, {50, 30}}};
+  for (int i = 0; i < 3; ++i) {
+    const auto hit = pick_focus(before, volume, pixels[i].first, pixels[i].second);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_LT(glm::length((*after.dof.focal_plane)[i] - *hit), 1e-9) << i;
+  }
+}
+
+TEST(ViewerFocus, ClickWithATiltedPlaneKeepsTheTilt) {
+  FOCAL_REQUIRE_XVFB();
+  const auto dir = test::temp_dir("viewer_tilt");
+  const auto script = test::write_script(dir, "set dof.tilt_x 20\nclick 66 57\nwait-idle\nsave-scene " +
+                                                  (dir / "after.json").string() + "\n");
+  const auto run = test::run_viewer_script("--demo --size 96 --window 480x320", script);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Scene after = load_scene_file((dir / "after.json").string());
+  EXPECT_EQ(after.dof.tilt_x, 20.0);
+  ASSERT_TRUE(after.dof.focus.has_value());
+  Scene probe = after;
+  const auto hit = pick_focus(probe, make_demo_volume(), 66, 57);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_LT(glm::length(*after.dof.focus - *hit), 1e-6) << "the plane passes through the clicked point";
+}
+
+} // namespace focal

@@ -147,8 +147,11 @@ void Viewer::draw_lens_panel() {
     if (ImGui::SliderFloat2("tilt x, y (deg)", tilt, -75.0f, 75.0f, "%.1f")) dof.tilt_x = tilt[0], dof.tilt_y = tilt[1];
   }
   if (ImGui::Button(m_picking_plane ? "cancel (right click 3 points)" : "tilt onto 3 clicked points")) {
-    m_picking_plane = !m_picking_plane;
-    m_plane_clicks.clear();
+    if (m_picking_plane) {
+      m_picking_plane = false;
+    } else {
+      pick_plane();
+    }
   }
   if (m_picking_plane) ImGui::Text("%zu of 3 points", m_plane_clicks.size());
   float shift[2] = {static_cast<float>(m_scene.camera.shift_x), static_cast<float>(m_scene.camera.shift_y)};

@@ -59,6 +59,8 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
     if (!v.click_focus({s.number(0), s.number(1)}))
       throw InputError("script", fmt::format("the ray of pixel {},{} never reaches opacity 0.5: nothing to focus on",
                                              s.number(0), s.number(1)));
+  } else if (verb == "pick-plane") {
+    v.pick_plane();
   } else if (verb == "set")
     v.set(s.args[0], s.args[1]);
   else if (verb == "renderer" || verb == "backend") // "backend cpu|gl": older scripts

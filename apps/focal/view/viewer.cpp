@@ -152,9 +152,9 @@ bool Viewer::click_focus(glm::dvec2 px) {
     try {
       glm::dvec3 focus = *hit;
       resolve_focal_plane(trial, View::make(m_scene.camera, m_scene.render.width, m_scene.render.height), focus);
-    } catch (const InputError& e) {
+    } catch (const InputError& e) { // the click hit; the plane it completes is refused
       show_message(e.what());
-      return false;
+      return true;
     }
     m_focus_animation.cancel();
     dof.focal_plane = points, dof.focus.reset(), dof.tilt_x = dof.tilt_y = 0.0;

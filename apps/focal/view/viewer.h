@@ -48,6 +48,12 @@ public:
   /// Click to focus at a pixel of the full-size image: pick_focus, animated. Returns
   /// false when the ray never reaches opacity 0.5 (the focus stays).
   bool click_focus(glm::dvec2 image_pixel);
+  /// The next three click_focus calls tilt the plane of focus onto their three points
+  /// (dof.focal_plane) instead of moving the focus.
+  void pick_plane() {
+    m_picking_plane = true;
+    m_plane_clicks.clear();
+  }
   /// `set KEY VALUE`: apply_override on the scene (InputError on a bad key or value).
   void set(const std::string& key, const std::string& value);
   /// Switches the renderer by name ("cpu", "gl", "reference"); InputError saying why when
