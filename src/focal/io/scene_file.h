@@ -25,6 +25,11 @@ nlohmann::json scene_to_json(const Scene& scene);
 /// or a bare string. Errors name the key path and "command line".
 void apply_override(Scene& scene, std::string_view assignment);
 
+/// Sets one key of the scene (`key_path` as in apply_override) to a JSON value and validates
+/// the result like a file: errors name `source` and the key path. Setting a key of an
+/// exclusive pair drops the other side; null restores the default.
+void set_scene_key(Scene& scene, std::string_view key_path, nlohmann::json value, const std::string& source);
+
 /// Imports a ParaView colour-map/opacity preset JSON (first preset, or the one named).
 TransferFunction import_paraview_preset(const std::string& path, const std::string& name = {});
 

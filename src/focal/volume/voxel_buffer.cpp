@@ -11,13 +11,21 @@ std::uint64_t VoxelBuffer::next_id() {
   return counter.fetch_add(1, std::memory_order_relaxed) + 1;
 }
 
+std::vector<std::byte> VoxelBuffer::owned_copy(const VoxelBuffer& other) {
+  if (!other.m_view) return other.m_bytes;
+  std::vector<std::byte> bytes(other.byte_size() + k_padding);
+  if (other.m_count > 0) std::memcpy(bytes.data(), other.m_view, other.byte_size());
+  return bytes;
+}
+
 VoxelBuffer::VoxelBuffer(const VoxelBuffer& other)
-    : m_type(other.m_type), m_count(other.m_count), m_bytes(other.m_bytes), m_scale(other.m_scale),
+    : m_type(other.m_type), m_count(other.m_count), m_bytes(owned_copy(other)), m_scale(other.m_scale),
       m_offset(other.m_offset) {}
 
 VoxelBuffer& VoxelBuffer::operator=(const VoxelBuffer& other) {
   if (this != &other) {
-    m_type = other.m_type, m_count = other.m_count, m_bytes = other.m_bytes;
+    m_type = other.m_type, m_count = other.m_count, m_bytes = owned_copy(other);
+    m_view = nullptr, m_owner.reset();
     m_scale = other.m_scale, m_offset = other.m_offset;
     touch();
   }
@@ -26,15 +34,26 @@ VoxelBuffer& VoxelBuffer::operator=(const VoxelBuffer& other) {
 
 VoxelBuffer::VoxelBuffer(VoxelBuffer&& other) noexcept
     : m_type(other.m_type), m_count(std::exchange(other.m_count, 0)), m_bytes(std::move(other.m_bytes)),
-      m_scale(other.m_scale), m_offset(other.m_offset), m_id(std::exchange(other.m_id, next_id())) {}
+      m_view(std::exchange(other.m_view, nullptr)), m_owner(std::move(other.m_owner)), m_scale(other.m_scale),
+      m_offset(other.m_offset), m_id(std::exchange(other.m_id, next_id())) {}
 
 VoxelBuffer& VoxelBuffer::operator=(VoxelBuffer&& other) noexcept {
   if (this != &other) {
     m_type = other.m_type, m_count = std::exchange(other.m_count, 0), m_bytes = std::move(other.m_bytes);
+    m_view = std::exchange(other.m_view, nullptr), m_owner = std::move(other.m_owner);
     m_scale = other.m_scale, m_offset = other.m_offset;
     m_id = std::exchange(other.m_id, next_id());
   }
   return *this;
+}
+
+VoxelBuffer VoxelBuffer::view(VoxelType type, std::size_t count, const std::byte* data,
+                              std::shared_ptr<const void> owner) {
+  FOCAL_CHECK(storage_type(type) == type);
+  FOCAL_CHECK(data != nullptr);
+  VoxelBuffer out;
+  out.m_type = type, out.m_count = count, out.m_view = data, out.m_owner = std::move(owner);
+  return out;
 }
 
 VoxelType VoxelBuffer::storage_type(VoxelType file_type) {

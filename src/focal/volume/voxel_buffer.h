@@ -5,6 +5,7 @@
 // float64 are stored as float32 data units (scale 1, offset 0).
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <focal/core/check.h>
@@ -30,6 +31,18 @@ public:
   VoxelBuffer& operator=(VoxelBuffer&& other) noexcept;
   ~VoxelBuffer() = default;
 
+  /// A read-only view of `count` voxels of `type` (a type kept as stored: storage_type(type)
+  /// == type) at `data`, without a copy; `owner` keeps the memory alive. The caller promises
+  /// that the k_padding bytes past the last voxel can be read (the SIMD kernels' loads reach
+  /// them; their values are never used) and calls mark_changed() after writing the memory.
+  /// Copying a view makes an owned buffer.
+  static VoxelBuffer view(VoxelType type, std::size_t count, const std::byte* data, std::shared_ptr<const void> owner);
+  /// Whether the voxels are a view of memory the buffer does not own.
+  bool is_view() const { return m_view != nullptr; }
+  /// The voxels were changed through memory the buffer does not control (a view's owner):
+  /// gives a new id(), so caches of derived data rebuild.
+  void mark_changed() { touch(); }
+
   /// The type voxels of `file_type` are kept in: itself for 8- and 16-bit integers and
   /// float32, float32 for the rest.
   static VoxelType storage_type(VoxelType file_type);
@@ -43,11 +56,13 @@ public:
   /// derived from the voxels (min/max grid, gradients, GPU textures) that keys on it never
   /// serves another frame's data, even one whose buffer reuses the same address.
   std::uint64_t id() const { return m_id; }
+  /// Writable voxels; not for a view.
   std::byte* bytes() {
+    FOCAL_CHECK(m_view == nullptr);
     touch();
     return m_bytes.data();
   }
-  const std::byte* bytes() const { return m_bytes.data(); }
+  const std::byte* bytes() const { return storage(); }
 
   /// Data units per stored unit and at stored 0.
   float scale() const { return m_scale; }
@@ -60,18 +75,19 @@ public:
   /// The typed voxels; T must be type()'s C++ type.
   template <class T> T* data() {
     FOCAL_CHECK(sizeof(T) == voxel_size(m_type));
+    FOCAL_CHECK(m_view == nullptr);
     touch();
     return reinterpret_cast<T*>(m_bytes.data());
   }
   template <class T> const T* data() const {
     FOCAL_CHECK(sizeof(T) == voxel_size(m_type));
-    return reinterpret_cast<const T*>(m_bytes.data());
+    return reinterpret_cast<const T*>(storage());
   }
 
   /// Calls f(const T* voxels) with the stored type (one dispatch for a whole loop).
   template <class F> decltype(auto) visit(F&& f) const {
     return visit_stored_type(
-        m_type, [&](auto tag) { return f(reinterpret_cast<const typename decltype(tag)::type*>(m_bytes.data())); });
+        m_type, [&](auto tag) { return f(reinterpret_cast<const typename decltype(tag)::type*>(storage())); });
   }
 
   /// Voxel i in data units.
@@ -89,10 +105,15 @@ public:
 private:
   static std::uint64_t next_id();
   void touch() { m_id = next_id(); }
+  const std::byte* storage() const { return m_view ? m_view : m_bytes.data(); }
+  /// The voxels and padding of `other`, owned.
+  static std::vector<std::byte> owned_copy(const VoxelBuffer& other);
 
   VoxelType m_type = VoxelType::float32;
   std::size_t m_count = 0;
-  std::vector<std::byte> m_bytes; ///< byte_size() + k_padding
+  std::vector<std::byte> m_bytes;      ///< byte_size() + k_padding; empty for a view
+  const std::byte* m_view = nullptr;   ///< a view's voxels
+  std::shared_ptr<const void> m_owner; ///< keeps a view's memory alive
   float m_scale = 1.0f, m_offset = 0.0f;
   std::uint64_t m_id = next_id();
 };

@@ -1,0 +1,35 @@
+# focal_find_python(): finds the Python interpreter, its headers and pybind11 for the module in
+# python/, and sets FOCAL_PYTHON_FOUND. A macro, so that the variables find_package sets reach
+# pybind11_add_module. Without -DPython_EXECUTABLE it takes the first python3 on PATH that
+# imports numpy: a pyenv or conda python3 ahead of Debian's often has no numpy, and the
+# module's tests and its pure-Python layer need it.
+macro(focal_find_python)
+  if(NOT DEFINED Python_EXECUTABLE)
+    string(REPLACE ":" ";" _focal_path_dirs "$ENV{PATH}")
+    foreach(_focal_dir ${_focal_path_dirs})
+      find_program(_focal_python NAMES python3 PATHS ${_focal_dir} NO_DEFAULT_PATH NO_CACHE)
+      if(_focal_python AND NOT DEFINED Python_EXECUTABLE)
+        execute_process(COMMAND ${_focal_python} -c "import numpy" RESULT_VARIABLE _focal_rc OUTPUT_QUIET
+                        ERROR_QUIET)
+        if(_focal_rc EQUAL 0)
+          set(Python_EXECUTABLE ${_focal_python} CACHE FILEPATH "Python interpreter of the focal module")
+        endif()
+      endif()
+      unset(_focal_python)
+    endforeach()
+  endif()
+  set(FOCAL_PYTHON_FOUND FALSE)
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(NOT Python_FOUND)
+    message(STATUS "focal: no Python module (no Python interpreter with headers found)")
+  elseif(NOT pybind11_FOUND)
+    message(STATUS "focal: no Python module (pybind11 not found; Debian: pybind11-dev)")
+  else()
+    message(STATUS "focal: Python module for ${Python_EXECUTABLE} (${Python_VERSION}, pybind11 ${pybind11_VERSION})")
+    set(FOCAL_PYTHON_FOUND TRUE)
+  endif()
+endmacro()

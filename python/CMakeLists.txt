@@ -1,0 +1,29 @@
+# The Python package `focal` (docs/python.md): the extension focal._core (src/, pybind11 over
+# the library) and the pure-Python layer (focal/). Both land in ${CMAKE_CURRENT_BINARY_DIR}/focal,
+# so PYTHONPATH=build/release/python imports the build tree; `cmake --install` puts the
+# package into FOCAL_PYTHON_INSTALL_DIR.
+file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+pybind11_add_module(focal_python MODULE ${binding_sources})
+set_target_properties(focal_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
+                                                                ${CMAKE_CURRENT_BINARY_DIR}/focal)
+target_link_libraries(focal_python PRIVATE focal)
+focal_set_warnings(focal_python)
+
+# the .py files beside the extension, copied again whenever one changes
+file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/focal/*.py)
+set(package_copies)
+foreach(source ${package_sources})
+  get_filename_component(name ${source} NAME)
+  set(copy ${CMAKE_CURRENT_BINARY_DIR}/focal/${name})
+  add_custom_command(OUTPUT ${copy} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${copy}
+                     DEPENDS ${source} COMMENT "focal package: ${name}")
+  list(APPEND package_copies ${copy})
+endforeach()
+add_custom_target(focal_python_package ALL DEPENDS ${package_copies})
+add_dependencies(focal_python focal_python_package)
+
+# site-packages of the interpreter the module was built for (Debian: /usr/local/lib/python3/dist-packages
+# when installed under /usr/local)
+set(FOCAL_PYTHON_INSTALL_DIR "${Python_SITEARCH}" CACHE PATH "Where cmake --install puts the focal package")
+install(TARGETS focal_python LIBRARY DESTINATION ${FOCAL_PYTHON_INSTALL_DIR}/focal COMPONENT python)
+install(FILES ${package_sources} DESTINATION ${FOCAL_PYTHON_INSTALL_DIR}/focal COMPONENT python)

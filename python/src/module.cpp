@@ -1,0 +1,13 @@
+// focal._core: the C++ side of `import focal` (docs/python.md).
+#include <pybind11/pybind11.h>
+
+#include "bindings.h"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "focal's C++ library: scenes, volumes, renderers and images (use the focal package, not this module)";
+  focal::python::bind_errors(m);
+  focal::python::bind_scene(m);
+  focal::python::bind_volume(m);
+  focal::python::bind_image(m);
+  focal::python::bind_render(m);
+}

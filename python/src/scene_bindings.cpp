@@ -1,0 +1,50 @@
+// focal::Scene through the JSON reader and writer (io/scene_file.h): every scene key works,
+// checked and reported exactly as in a scene file, without a binding per field. The Python
+// class focal.Scene (python/focal/scene.py) adds attribute access over these.
+#include <pybind11/pybind11.h>
+
+#include <nlohmann/json.hpp>
+
+#include <focal/io/json_document.h>
+#include <focal/io/scene_file.h>
+#include <focal/render/demo_scene.h>
+#include <focal/render/scene.h>
+
+#include "bindings.h"
+#include "json_convert.h"
+
+namespace py = pybind11;
+
+namespace focal::python {
+
+void bind_scene(py::module_& m) {
+  py::class_<Scene>(m, "Scene", "A validated scene (the C++ side of focal.Scene)")
+      .def(py::init<>())
+      .def_static(
+          "from_value", [](py::handle value, const std::string& source) { return parse_scene(to_json(value), source); },
+          py::arg("value"), py::arg("source"), "Scene from a dict of scene keys; errors name `source`")
+      .def_static(
+          "from_json",
+          [](const std::string& text, const std::string& source) {
+            return parse_scene(detail::parse_json_text(text, source), source);
+          },
+          py::arg("text"), py::arg("source"), "Scene from JSON text (comments allowed); errors name `source`")
+      .def_static("from_file", &load_scene_file, py::arg("path"),
+                  "Scene from a file; relative volume paths are resolved against its folder")
+      .def_static("demo", &make_demo_scene, "The built-in demo's scene")
+      .def(
+          "to_value", [](const Scene& s) { return from_json(scene_to_json(s)); }, "Every key, as a dict")
+      .def(
+          "to_json", [](const Scene& s, int indent) { return scene_to_json(s).dump(indent); }, py::arg("indent") = 2)
+      .def("save", &save_scene_file, py::arg("path"), "Writes the scene as JSON (atomically)")
+      .def(
+          "set",
+          [](Scene& s, const std::string& key_path, py::handle value, const std::string& source) {
+            set_scene_key(s, key_path, to_json(value, key_path), source);
+          },
+          py::arg("key_path"), py::arg("value"), py::arg("source"),
+          "Sets one key (\"dof.R\", \"camera.eye[2]\"); validated as a file is; errors name `source`")
+      .def("copy", [](const Scene& s) { return Scene(s); });
+}
+
+} // namespace focal::python
