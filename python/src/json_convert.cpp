@@ -11,11 +11,9 @@ nlohmann::json to_json(py::handle value, const std::string& where) {
   if (value.is_none()) return nullptr;
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
   if (py::isinstance<py::int_>(value)) {
-    try {
-      return value.cast<std::int64_t>();
-    } catch (const py::cast_error&) {
-      return value.cast<std::uint64_t>(); // a seed above 2^63
-    }
+    // as the JSON parser reads integers: unsigned unless negative (render.seed takes 64 bits)
+    if (PyObject_RichCompareBool(value.ptr(), py::int_(0).ptr(), Py_LT) == 1) return value.cast<std::int64_t>();
+    return value.cast<std::uint64_t>();
   }
   if (py::isinstance<py::float_>(value)) return value.cast<double>();
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
