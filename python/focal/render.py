@@ -6,7 +6,7 @@ import numpy as np
 
 from . import _core
 from .scene import Scene
-from .volume import Volume
+from .volume import Volume, read_volume
 
 
 class RenderWarning(UserWarning):
@@ -21,7 +21,7 @@ def _as_scene(scene):
 def _volume_for(scene, volume, max_memory=None, progress=None):
     """The volume to render `scene` with: `volume`, an array made into one, or the scene's own."""
     if volume is None:
-        return Volume._wrap(_core.load_scene_volume(scene._impl, max_memory, progress))
+        return read_volume(scene, max_memory=max_memory, progress=progress)
     if isinstance(volume, Volume):
         return volume
     return Volume(np.asarray(volume))

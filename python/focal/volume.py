@@ -147,9 +147,10 @@ class Volume:
 
 def read_volume(path, frame=0, max_memory=None, progress=None):
     """Reads a volume file or DICOM folder: NRRD, NIfTI, MetaImage, DICOM series, raw
-    (docs/volume-io.md).
+    (docs/volume-io.md). Given a focal.Scene instead of a path, reads the scene's volume
+    (volume.path and volume.frame, or the built-in demo), as `focal render scene.json` does.
 
-    frame       frame of a 4D file or time series
+    frame       frame of a 4D file or time series (not with a scene)
     max_memory  bytes the decoded frame may take (default: half the physical memory); more
                 raises focal.ResourceLimitError
     progress    callable(fraction) hearing the load's progress, or None
@@ -157,6 +158,10 @@ def read_volume(path, frame=0, max_memory=None, progress=None):
     Errors in the file raise focal.InputError with the CLI's message (file and field). The
     GIL is released while reading; Ctrl-C interrupts it.
     """
+    from .scene import Scene
+
+    if isinstance(path, Scene):
+        return Volume._wrap(_core.load_scene_volume(path._impl, max_memory, progress))
     return Volume._wrap(_core.read_volume(os.fspath(path), int(frame), max_memory, progress))
 
 

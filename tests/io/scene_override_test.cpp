@@ -122,5 +122,26 @@ TEST(SceneOverride, LeavesTheSceneUnchangedOnError) {
   EXPECT_EQ(scene_to_json(s), scene_to_json(make_demo_scene()));
 }
 
+TEST(SetSceneKey, SetsAJsonValueAndNamesItsSourceInErrors) {
+  Scene s = make_demo_scene();
+  set_scene_key(s, "camera.view", "left", "python");
+  EXPECT_EQ(s.camera_fit, NamedView::left);
+  set_scene_key(s, "dof.R", 0.25, "python");
+  EXPECT_EQ(s.dof.rate, 0.25);
+  try {
+    set_scene_key(s, "dof.R", -1, "python");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "python:dof.R: must be >= 0, got -1");
+  }
+  try {
+    set_scene_key(s, "dof..R", 1, "python");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "python");
+  }
+  EXPECT_EQ(s.dof.rate, 0.25) << "a failed change leaves the scene as it was";
+}
+
 } // namespace
 } // namespace focal

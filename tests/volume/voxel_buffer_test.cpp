@@ -5,7 +5,9 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <memory>
 #include <utility>
+#include <vector>
 
 #include <focal/volume/volume.h>
 
@@ -105,6 +107,40 @@ TEST(VoxelBufferId, VolumeKeyFollowsTheVoxelsAndTheGeometry) {
   EXPECT_EQ(key.voxels, v.id());
   v.geometry.spacing.x = 2.0;
   EXPECT_NE(v.key(), key) << "gradients depend on the spacing";
+}
+
+TEST(VoxelBufferView, ReadsExternalMemoryWithoutACopyAndKeepsItsOwnerAlive) {
+  auto owner = std::make_shared<std::vector<std::int16_t>>(std::vector<std::int16_t>{-3, 0, 7, 100});
+  const std::weak_ptr<std::vector<std::int16_t>> alive = owner;
+  const auto* data = reinterpret_cast<const std::byte*>(owner->data());
+  VoxelBuffer view = VoxelBuffer::view(VoxelType::int16, 4, data, owner);
+  owner.reset();
+  EXPECT_FALSE(alive.expired()) << "the view holds its owner";
+  EXPECT_TRUE(view.is_view());
+  EXPECT_EQ(std::as_const(view).bytes(), data) << "no copy";
+  EXPECT_EQ(view.value(0), -3.0f);
+  EXPECT_EQ(view.value(3), 100.0f);
+  const std::uint64_t id = view.id();
+  view.mark_changed();
+  EXPECT_NE(view.id(), id) << "a write through the owner gives a new id";
+  view = VoxelBuffer();
+  EXPECT_TRUE(alive.expired()) << "released with the view";
+}
+
+TEST(VoxelBufferView, CopyingAViewMakesAnOwnedPaddedBuffer) {
+  const std::vector<float> values{1.0f, 2.0f, 3.0f};
+  const VoxelBuffer view =
+      VoxelBuffer::view(VoxelType::float32, 3, reinterpret_cast<const std::byte*>(values.data()), nullptr);
+  const VoxelBuffer copy = view; // NOLINT(performance-unnecessary-copy-initialization): the copy is the test
+  EXPECT_FALSE(copy.is_view());
+  EXPECT_NE(copy.bytes(), view.bytes());
+  EXPECT_NE(copy.id(), view.id());
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(copy.value(i), values[i]);
+  for (std::size_t i = copy.byte_size(); i < copy.byte_size() + VoxelBuffer::k_padding; ++i)
+    ASSERT_EQ(copy.bytes()[i], std::byte{0}) << "padded";
+  VoxelBuffer moved = VoxelBuffer::view(VoxelType::float32, 3, view.bytes(), nullptr);
+  const VoxelBuffer target = std::move(moved);
+  EXPECT_TRUE(target.is_view()) << "moving keeps the view";
 }
 
 } // namespace focal
