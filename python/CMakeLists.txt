@@ -22,8 +22,11 @@ endforeach()
 add_custom_target(focal_python_package ALL DEPENDS ${package_copies})
 add_dependencies(focal_python focal_python_package)
 
-# site-packages of the interpreter the module was built for (Debian: /usr/local/lib/python3/dist-packages
-# when installed under /usr/local)
-set(FOCAL_PYTHON_INSTALL_DIR "${Python_SITEARCH}" CACHE PATH "Where cmake --install puts the focal package")
+# the interpreter's own folder for packages installed outside its package manager
+# (sysconfig's platlib: on Debian /usr/local/lib/python3.X/dist-packages, in a venv its
+# site-packages), not Python_SITEARCH, which on Debian is dpkg's /usr/lib/python3/dist-packages
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(FOCAL_PYTHON_INSTALL_DIR "${platlib}" CACHE PATH "Where cmake --install puts the focal package")
 install(TARGETS focal_python LIBRARY DESTINATION ${FOCAL_PYTHON_INSTALL_DIR}/focal COMPONENT python)
 install(FILES ${package_sources} DESTINATION ${FOCAL_PYTHON_INSTALL_DIR}/focal COMPONENT python)
