@@ -23,8 +23,9 @@ class Volume:
     direction  3x3 matrix whose columns are the world directions of the x, y and z index
                axes (default: identity).
     copy       None: share the array's memory when it can (the dtype is kept as stored, the
-               array is C-contiguous and aligned), copy otherwise; True: always copy; False:
-               never copy (ValueError saying why when it cannot share).
+               array is C-contiguous and aligned, and it does not end within 32 bytes of a
+               memory page's end, which focal's SIMD loads may read), copy otherwise; True:
+               always copy; False: never copy (ValueError saying why when it cannot share).
 
     A volume that shares memory keeps the array alive; np.shares_memory(volume.array, array)
     tells. After writing into a shared array, call volume.modified(): renderers key their
