@@ -218,3 +218,17 @@ def test_read_volume_memory_limit_is_a_resource_limit_error(tmp_path):
     nib.save(nib.Nifti1Image(ball(16, np.float32), np.eye(4)), str(path))
     with pytest.raises(focal.ResourceLimitError):
         focal.read_volume(path, max_memory=100)
+
+
+def test_an_array_ending_at_a_page_end_is_copied_not_overread():
+    import mmap
+
+    page = mmap.mmap(-1, mmap.PAGESIZE)  # one page; the next one is not ours
+    at_end = np.frombuffer(page, np.uint8, count=64, offset=mmap.PAGESIZE - 64).reshape(4, 4, 4)
+    volume = focal.Volume(at_end)
+    assert not volume.is_view, "focal's SIMD loads read 32 bytes past the last voxel"
+    with pytest.raises(ValueError, match="memory page"):
+        focal.Volume(at_end, copy=False)
+    mid_page = np.frombuffer(page, np.uint8, count=64, offset=0).reshape(4, 4, 4)
+    assert focal.Volume(mid_page).is_view
+    del volume, at_end, mid_page
