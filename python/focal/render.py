@@ -66,12 +66,15 @@ class Renderer:
         reference render. Invalid parameters raise focal.InputError, limits
         focal.ResourceLimitError; clamped ones warn (RenderWarning).
         """
-        scene = _as_scene(scene)
+        return self._render(_as_scene(scene), volume, progress)
+
+    def _render(self, scene, volume, progress):
+        """render() for a Scene; warnings point at the caller of render() or focal.render()."""
         volume = _volume_for(scene, volume)
         image, stats = self._impl.render(scene._impl, volume._impl, progress)
         self.last_stats = stats
         for message in stats["warnings"]:
-            warnings.warn(message, RenderWarning, stacklevel=2)
+            warnings.warn(message, RenderWarning, stacklevel=3)
         return image
 
     def __repr__(self):
@@ -158,7 +161,7 @@ def render(
     if threads is not None and threads != _requested_threads:
         set_threads(threads)
     volume = _volume_for(scene, volume, max_memory, progress)
-    return Renderer(scene["render.renderer"]).render(scene, volume, progress)
+    return Renderer(scene["render.renderer"])._render(scene, volume, progress)
 
 
 def pick_focus(scene, volume, x, y):

@@ -192,3 +192,13 @@ def test_renders_in_two_threads_at_once_match(small_demo):
 def test_a_scene_without_volume_needs_one():
     with pytest.raises(focal.InputError, match="names no volume"):
         focal.render(focal.Scene())
+
+
+def test_clamped_parameters_warn_as_the_cli_does(tmp_path, cli, small_demo):
+    small_demo.update({"dof.R": 50.0, "dof.mode": "paper"})  # a circle of confusion wider than the image
+    small_demo.save(tmp_path / "scene.json")
+    stderr = cli("render", tmp_path / "scene.json", "-q", "-o", tmp_path / "x.png").stderr
+    with pytest.warns(focal.RenderWarning) as heard:
+        focal.render(small_demo)
+    assert heard[0].filename == __file__, "the warning points at the caller"
+    assert f"focal: warning: {heard[0].message}" in stderr.splitlines()
