@@ -1,10 +1,18 @@
-# pytest suites of the Python module, one CTest entry per file (label `python`), run against
-# the build tree's package (PYTHONPATH) and the focal command beside it.
+# pytest suites of the Python module: one CTest entry per test function (label `python`; the
+# cases of a parametrised test run in its entry), against the build tree's package
+# (PYTHONPATH) and the focal command beside it. Test functions are found by their
+# `def test_` lines, so a new test needs no CMake change.
 file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
-foreach(test ${python_tests})
-  get_filename_component(name ${test} NAME_WE)
-  add_test(NAME python.${name} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
-           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT
-    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FOCAL_BINARY=$<TARGET_FILE:focal_app>;FOCAL_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${python_tests})
+foreach(test_file ${python_tests})
+  get_filename_component(module ${test_file} NAME_WE)
+  file(STRINGS ${test_file} definitions REGEX "^def test_[A-Za-z0-9_]+\\(")
+  foreach(definition ${definitions})
+    string(REGEX REPLACE "^def (test_[A-Za-z0-9_]+)\\(.*" "\\1" name "${definition}")
+    add_test(NAME python.${module}.${name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}::${name}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python.${module}.${name} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FOCAL_BINARY=$<TARGET_FILE:focal_app>;FOCAL_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+  endforeach()
 endforeach()
