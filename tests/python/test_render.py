@@ -4,6 +4,8 @@ caches, errors."""
 import json
 import os
 import signal
+import subprocess
+import sys
 import threading
 import time
 
@@ -202,3 +204,30 @@ def test_clamped_parameters_warn_as_the_cli_does(tmp_path, cli, small_demo):
         focal.render(small_demo)
     assert heard[0].filename == __file__, "the warning points at the caller"
     assert f"focal: warning: {heard[0].message}" in stderr.splitlines()
+
+
+def test_ctrl_c_from_outside_interrupts_a_reference_render(tmp_path):
+    script = tmp_path / "long_render.py"
+    script.write_text(
+        "import sys, focal\n"
+        "scene = focal.Scene.demo()\n"
+        "scene.update({'render.width': 256, 'render.height': 256, 'render.lens_samples': 256})\n"
+        "heard = []\n"
+        "def progress(f):\n"
+        "    if not heard: print('rendering', flush=True)\n"
+        "    heard.append(f)\n"
+        "try:\n"
+        "    focal.render(scene, renderer='reference', progress=progress)\n"
+        "except KeyboardInterrupt:\n"
+        "    print(f'interrupted at {heard[-1]:.2f}', flush=True)\n"
+        "    sys.exit(130)\n"
+    )
+    child = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
+    try:
+        assert child.stdout.readline().strip() == "rendering"
+        child.send_signal(signal.SIGINT)  # as the terminal does on Ctrl-C
+        out, _ = child.communicate(timeout=120)
+    finally:
+        child.kill()
+    assert child.returncode == 130
+    assert out.startswith("interrupted at 0.")
