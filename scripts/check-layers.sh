@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fails when a library header or source includes a stage above its own: the layers are
-# core < volume, camera < render < io, backends (README "Layout"). The CMake targets catch
+# core < volume, camera < render < io, backends; io < animation (README "Layout"). The CMake targets catch
 # an upward call at link time; this catches an upward include, which may link anyway.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -11,6 +11,7 @@ declare -A allowed=(
   [render]="core volume camera render"
   [io]="core volume camera render io"
   [backends]="core volume camera render backends"
+  [animation]="core volume camera render io animation"
 )
 status=0
 while IFS= read -r file; do

@@ -13,5 +13,6 @@ Action add_render_command(CLI::App& app);
 Action add_compare_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_view_command(CLI::App& app);
+Action add_animate_command(CLI::App& app);
 
 } // namespace focal::app

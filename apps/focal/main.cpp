@@ -8,6 +8,7 @@
 #include <focal/core/error.h>
 
 #include "commands.h"
+#include "parallel_run.h"
 
 int main(int argc, char** argv) {
   using focal::ExitCode;
@@ -25,27 +26,30 @@ int main(int argc, char** argv) {
   add(focal::app::add_compare_command);
   add(focal::app::add_bench_command);
   add(focal::app::add_view_command);
+  add(focal::app::add_animate_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
   }
+  // an error ends a parallel run on every rank (MPI_Abort), with the same exit code
+  const auto fail = [](const char* message, ExitCode code) {
+    std::fprintf(stderr, "focal: error: %s\n", message);
+    focal::app::abort_parallel_run(static_cast<int>(code));
+    return static_cast<int>(code);
+  };
   try {
     for (auto& [sub, action] : commands)
       if (sub->parsed()) return action();
     return static_cast<int>(ExitCode::bad_input);
   } catch (const focal::ResourceLimitError& e) {
-    std::fprintf(stderr, "focal: error: %s\n", e.what());
-    return static_cast<int>(ExitCode::resource_limit);
+    return fail(e.what(), ExitCode::resource_limit);
   } catch (const focal::InputError& e) {
-    std::fprintf(stderr, "focal: error: %s\n", e.what());
-    return static_cast<int>(ExitCode::bad_input);
+    return fail(e.what(), ExitCode::bad_input);
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "focal: error: out of memory\n");
-    return static_cast<int>(ExitCode::resource_limit);
+    return fail("out of memory", ExitCode::resource_limit);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "focal: error: %s\n", e.what());
-    return static_cast<int>(ExitCode::failure);
+    return fail(e.what(), ExitCode::failure);
   }
 }

@@ -33,7 +33,12 @@ ProgressCallback terminal_progress(std::string label, bool enabled) {
     const int filled = percent * k_bar_width / 100;
     std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", state->label.c_str(), filled,
                  "########################################", k_bar_width - filled, "", percent);
-    if (percent >= 100) std::fprintf(stderr, "\n");
+    if (percent >= 100) {
+      std::fprintf(stderr, "  %5.1f s\n", elapsed);
+    } else if (fraction > 0.0) { // time left if the rest goes at the pace so far
+      const int eta = static_cast<int>(elapsed * (1.0 - fraction) / fraction + 0.5);
+      std::fprintf(stderr, "  ETA %d:%02d ", eta / 60, eta % 60);
+    }
     std::fflush(stderr);
   };
 }

@@ -7,7 +7,7 @@
 
 namespace focal::app {
 
-/// A callback drawing "LABEL [#####     ]  42%" on stderr. Silent when `enabled` is false or
+/// A callback drawing "LABEL [#####     ]  42%  ETA 0:31" on stderr. Silent when `enabled` is false or
 /// stderr is not a terminal. The bar ends with a newline once it reaches 100 %.
 ProgressCallback terminal_progress(std::string label, bool enabled = true);
 

@@ -61,5 +61,8 @@ endif()
 # make_renderer(): the one factory over the backends
 focal_module(focal_backends DIRS backends DEPS ${backend_deps})
 
+# animation: keyframed scenes over time, focus pulls, video through the ffmpeg program
+focal_module(focal_animation DIRS animation DEPS focal_io)
+
 add_library(focal INTERFACE)
-target_link_libraries(focal INTERFACE focal_backends focal_io)
+target_link_libraries(focal INTERFACE focal_backends focal_io focal_animation)

@@ -33,9 +33,9 @@ struct PathStep {
 };
 
 /// "transfer_function.points[1].alpha" → transfer_function, points, [1], alpha.
-std::vector<PathStep> parse_key_path(std::string_view path) {
+std::vector<PathStep> parse_key_path(std::string_view path, const std::string& source) {
   const auto bad = [&] {
-    throw InputError(k_command_line, std::string(path), "invalid key path (expected e.g. dof.R or camera.eye[0])");
+    throw InputError(source, std::string(path), "invalid key path (expected e.g. dof.R or camera.eye[0])");
   };
   std::vector<PathStep> steps;
   std::size_t i = 0;
@@ -63,20 +63,20 @@ std::vector<PathStep> parse_key_path(std::string_view path) {
 }
 
 /// Sets `value` at `steps` in `root`, creating missing objects on the way.
-void set_at_path(json& root, const std::vector<PathStep>& steps, json value) {
+void set_at_path(json& root, const std::vector<PathStep>& steps, json value, const std::string& source) {
   json* node = &root;
   std::string walked;
   for (const auto& step : steps) {
     if (step.index) {
       if (!node->is_array() || *step.index >= node->size())
-        throw InputError(k_command_line, walked,
+        throw InputError(source, walked,
                          fmt::format("index {} out of range ({} elements)", *step.index,
                                      node->is_array() ? node->size() : std::size_t{0}));
       node = &(*node)[*step.index];
       walked += fmt::format("[{}]", *step.index);
     } else {
       if (node->is_null()) *node = json::object();
-      if (!node->is_object()) throw InputError(k_command_line, walked, "is not an object, cannot set " + step.key);
+      if (!node->is_object()) throw InputError(source, walked, "is not an object, cannot set " + step.key);
       node = &(*node)[step.key];
       walked += (walked.empty() ? "" : ".") + step.key;
     }
@@ -111,16 +111,20 @@ void apply_override(Scene& scene, std::string_view assignment) {
   const std::size_t eq = assignment.find('=');
   if (eq == std::string_view::npos)
     throw InputError(k_command_line, std::string(assignment), "expected key.path=value (e.g. dof.R=0.6)");
-  const auto steps = parse_key_path(assignment.substr(0, eq));
   const std::string text(assignment.substr(eq + 1));
   // The value is JSON (0.6, [1,2,3], true, "x", null); anything else is a bare string (calibrated).
   json value = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (value.is_discarded()) value = text;
 
   json doc = scene_to_json(scene);
-  set_at_path(doc, steps, std::move(value));
-  drop_excluded_keys(doc, steps);
+  set_scene_key(doc, assignment.substr(0, eq), std::move(value), k_command_line);
   scene = parse_scene(doc, k_command_line);
+}
+
+void set_scene_key(json& doc, std::string_view key_path, json value, const std::string& source) {
+  const auto steps = parse_key_path(key_path, source);
+  set_at_path(doc, steps, std::move(value), source);
+  drop_excluded_keys(doc, steps);
 }
 
 void save_scene_file(const Scene& scene, const std::string& path) {

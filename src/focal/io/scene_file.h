@@ -25,6 +25,11 @@ nlohmann::json scene_to_json(const Scene& scene);
 /// or a bare string. Errors name the key path and "command line".
 void apply_override(Scene& scene, std::string_view assignment);
 
+/// Sets `value` at `key_path` ("dof.R", "camera.eye[2]", "transfer_function.points[1].alpha")
+/// in a scene's JSON, creating missing objects and dropping the keys the set one excludes
+/// (json_scene_schema.h), as apply_override does. Errors name `source` and the path.
+void set_scene_key(nlohmann::json& doc, std::string_view key_path, nlohmann::json value, const std::string& source);
+
 /// Imports a ParaView colour-map/opacity preset JSON (first preset, or the one named).
 TransferFunction import_paraview_preset(const std::string& path, const std::string& name = {});
 

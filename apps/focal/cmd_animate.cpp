@@ -1,0 +1,231 @@
+// focal animate: every frame of an animation file (docs/animation.md) to a video (through
+// ffmpeg) or numbered PNG/EXR files, on one process or frame-parallel over MPI ranks.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <focal/animation/animation_file.h>
+#include <focal/animation/frame_scene.h>
+#include <focal/animation/image_sequence.h>
+#include <focal/animation/video_encoder.h>
+#include <focal/core/error.h>
+#include <focal/io/image_io.h>
+#include <focal/io/scene_file.h>
+#include <focal/render/post_process.h>
+#include <focal/render/renderer.h>
+
+#include "commands.h"
+#include "frame_farm.h"
+#include "parallel_run.h"
+#include "terminal_progress.h"
+#include "volume_cache.h"
+
+namespace focal::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct AnimateOptions {
+  std::string input, output, frames, renderer;
+  std::vector<std::string> sets;
+  bool resume = false, quiet = false;
+};
+
+// "A:B" (inclusive), "A:", ":B" or "N" → the first and last frame, within [0, count).
+std::pair<int, int> parse_frame_range(const std::string& text, int count) {
+  const auto fail = [&](const std::string& why) { throw InputError("command line", "--frames", why); };
+  if (text.empty()) return {0, count - 1};
+  const auto number = [&](const std::string& s, int fallback) {
+    if (s.empty()) return fallback;
+    std::size_t used = 0;
+    int value = 0;
+    try {
+      value = std::stoi(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != s.size() || s.empty()) fail(fmt::format("expected A:B, A:, :B or N (frame numbers), got \"{}\"", text));
+    return value;
+  };
+  const std::size_t colon = text.find(':');
+  const int first = number(text.substr(0, colon), 0);
+  const int last = colon == std::string::npos ? first : number(text.substr(colon + 1), count - 1);
+  if (first < 0 || last >= count || first > last)
+    fail(fmt::format("{} is not a range of frames within 0:{} (the animation has {} frame{})", text, count - 1, count,
+                     count == 1 ? "" : "s"));
+  return {first, last};
+}
+
+// Command-line overrides of the base scene; tracks still set their keys on top.
+void apply_overrides(Animation& anim, const AnimateOptions& o) {
+  std::vector<std::string> sets;
+  if (!o.renderer.empty()) {
+    check_renderer_name(o.renderer, "command line", "--renderer");
+    sets.push_back("render.renderer=\"" + o.renderer + "\"");
+  }
+  sets.insert(sets.end(), o.sets.begin(), o.sets.end());
+  for (const std::string& s : sets) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos) throw InputError("command line", s, "expected key.path=value (e.g. dof.R=0.6)");
+    json value = json::parse(s.substr(eq + 1), nullptr, /*allow_exceptions=*/false);
+    if (value.is_discarded()) value = s.substr(eq + 1);
+    set_scene_key(anim.base_scene, s.substr(0, eq), std::move(value), "command line");
+  }
+  if (!sets.empty()) parse_scene(anim.base_scene, "command line", anim.base_dir);
+}
+
+// One process's renderer and volume: what every rank renders a frame's text with.
+class FrameRenderer {
+public:
+  FrameImage operator()(const std::string& text) {
+    const json doc = json::parse(text);
+    const int frame = doc.at("frame").get<int>();
+    const auto in_frame = [frame](const InputError& e) { return fmt::format("{} (frame {})", e.message(), frame); };
+    try {
+      return render(doc);
+    } catch (const ResourceLimitError& e) {
+      throw ResourceLimitError(e.source(), e.location(), in_frame(e));
+    } catch (const InputError& e) {
+      throw InputError(e.source(), e.location(), in_frame(e));
+    }
+  }
+
+private:
+  FrameImage render(const json& doc) {
+    const Scene scene =
+        parse_scene(doc.at("scene"), doc.at("source").get<std::string>(), doc.at("base_dir").get<std::string>());
+    const Volume& volume = m_volumes(scene);
+    if (!m_renderer || m_renderer->name() != scene.render.renderer) m_renderer = make_renderer(scene.render.renderer);
+    const RenderResult result = m_renderer->render(scene, volume);
+    return {finish_image(result.image, scene.render), result.stats.total_ms()};
+  }
+
+  VolumeCache m_volumes;
+  std::unique_ptr<Renderer> m_renderer;
+};
+
+// Where the frames go: a video through ffmpeg or numbered image files.
+class FrameOutput {
+public:
+  FrameOutput(std::string target, double fps) : m_target(std::move(target)), m_fps(fps) {
+    m_video = is_video_path(m_target);
+    if (!m_video) image_sequence_path(m_target, 0); // validates the pattern
+    if (m_video) require_ffmpeg(m_target);          // before any frame is rendered
+  }
+  bool video() const { return m_video; }
+  std::string path_of(int frame) const { return m_video ? m_target : image_sequence_path(m_target, frame); }
+
+  void write(int frame, const Image& image) {
+    if (!m_video) {
+      const fs::path path = path_of(frame);
+      if (path.has_parent_path()) fs::create_directories(path.parent_path());
+      write_image(path.string(), image);
+      return;
+    }
+    if (!m_encoder) {
+      const fs::path path(m_target);
+      if (path.has_parent_path()) fs::create_directories(path.parent_path());
+      m_encoder = std::make_unique<VideoEncoder>(m_target, image.width, image.height, m_fps);
+    }
+    if (image.width != m_encoder->width() || image.height != m_encoder->height())
+      throw InputError("command line", "-o",
+                       fmt::format("frame {} is {}x{}, the video's first frame {}x{}: a video needs one size", frame,
+                                   image.width, image.height, m_encoder->width(), m_encoder->height()));
+    m_encoder->write(to_srgb8_rgb(image));
+  }
+  void finish() {
+    if (m_encoder) m_encoder->finish();
+  }
+
+private:
+  std::string m_target;
+  double m_fps;
+  bool m_video = false;
+  std::unique_ptr<VideoEncoder> m_encoder;
+};
+
+int run_animate(const AnimateOptions& o) {
+  ParallelRun run;
+  FrameRenderer renderer;
+  const RenderText render = [&renderer](const std::string& text) { return renderer(text); };
+  if (run.rank() > 0) {
+    serve_frames(run, render);
+    return 0;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  Animation anim = load_animation_file(o.input);
+  apply_overrides(anim, o);
+  FrameOutput output(o.output, anim.fps);
+  if (o.resume && output.video())
+    throw InputError("command line", "--resume",
+                     "keeps the frames of an image sequence that exist already; a video is written whole "
+                     "(render frames/%04d.png with --resume, then encode)");
+  const auto [first, last] = parse_frame_range(o.frames, anim.frame_count);
+  VolumeCache volumes;
+  resolve_animation(anim, [&volumes](const Scene& scene) -> const Volume& { return volumes(scene); });
+
+  std::vector<int> frames;
+  int kept = 0;
+  for (int f = first; f <= last; ++f) {
+    if (o.resume && fs::exists(output.path_of(f)))
+      ++kept;
+    else
+      frames.push_back(f);
+  }
+  const FrameText text_of = [&anim](int frame) {
+    json doc = {{"frame", frame},
+                {"source", anim.source},
+                {"base_dir", anim.base_dir},
+                {"scene", frame_scene_json(anim, anim.time_of(frame))}};
+    frame_scene(anim, frame); // validates, naming the frame in errors
+    return doc.dump();
+  };
+  const ProgressCallback bar =
+      terminal_progress(fmt::format("animate ({} rank{})", run.size(), run.size() == 1 ? "" : "s"), !o.quiet);
+  double render_ms = 0.0;
+  int done = 0, width = 0, height = 0;
+  const WriteFrame write = [&](int frame, const FrameImage& image) {
+    output.write(frame, image.image);
+    render_ms += image.render_ms;
+    width = image.image.width;
+    height = image.image.height;
+    if (bar) bar(static_cast<double>(++done) / static_cast<double>(frames.size()));
+  };
+  farm_frames(run, frames, text_of, render, write);
+  output.finish();
+  if (!o.quiet) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string resumed = kept > 0 ? fmt::format(", {} kept from before", kept) : std::string();
+    std::printf("wrote %s (%zu frame%s%s, %dx%d, %d rank%s, renders %.2f s, total %.2f s, %.2f frames/s)\n",
+                o.output.c_str(), frames.size(), frames.size() == 1 ? "" : "s", resumed.c_str(), width, height,
+                run.size(), run.size() == 1 ? "" : "s", render_ms * 1e-3, seconds,
+                seconds > 0 ? static_cast<double>(frames.size()) / seconds : 0.0);
+  }
+  return 0;
+}
+
+} // namespace
+
+Action add_animate_command(CLI::App& app) {
+  auto options = std::make_shared<AnimateOptions>();
+  auto* cmd = app.add_subcommand(
+      "animate", "Render an animation file (docs/animation.md) to a video (.mp4, .webm; needs ffmpeg) or numbered "
+                 "PNG/EXR files; frame-parallel under mpirun");
+  cmd->add_option("input", options->input, "Animation file (.json)")->required();
+  cmd->add_option("-o,--output", options->output, "out.mp4, out.webm, or frames/%04d.png | frames/%04d.exr")
+      ->required();
+  cmd->add_option("--frames", options->frames, "Render frames A:B only (inclusive; A:, :B or N also work)");
+  cmd->add_flag("--resume", options->resume, "Keep the image files that exist already; render the others");
+  cmd->add_option("--renderer", options->renderer, "Renderer for every frame: " + renderer_name_list());
+  cmd->add_option("--set", options->sets, "Override a key of the base scene: --set render.width=256 (repeatable)");
+  cmd->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
+  return [options] { return run_animate(*options); };
+}
+
+} // namespace focal::app
