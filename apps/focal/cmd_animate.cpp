@@ -96,6 +96,9 @@ public:
     }
   }
 
+  /// The scene's volume, shared with the renders (the frames' volumes stay loaded).
+  const Volume& volume(const Scene& scene) { return m_volumes(scene); }
+
 private:
   FrameImage render(const json& doc) {
     const Scene scene =
@@ -167,8 +170,7 @@ int run_animate(const AnimateOptions& o) {
                      "keeps the frames of an image sequence that exist already; a video is written whole "
                      "(render frames/%04d.png with --resume, then encode)");
   const auto [first, last] = parse_frame_range(o.frames, anim.frame_count);
-  VolumeCache volumes;
-  resolve_animation(anim, [&volumes](const Scene& scene) -> const Volume& { return volumes(scene); });
+  resolve_animation(anim, [&renderer](const Scene& scene) -> const Volume& { return renderer.volume(scene); });
 
   std::vector<int> frames;
   int kept = 0;

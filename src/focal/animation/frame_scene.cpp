@@ -98,7 +98,8 @@ void resolve_animation(Animation& anim, const VolumeProvider& volume_of) {
   const json* camera = anim.base_scene.contains("camera") ? &anim.base_scene["camera"] : nullptr;
   if (has_camera_track(anim) && camera && camera->is_object() && camera->contains("view") &&
       !(*camera)["view"].is_null()) {
-    const Scene scene = read_scene(anim, scene_json_at(anim, 0.0, false), "scene.camera.view");
+    // the fit of the base scene alone: a camera track would replace its view
+    const Scene scene = read_scene(anim, anim.base_scene, "scene.camera.view");
     const Camera fitted = resolve_camera(scene, volume_of(scene));
     set_scene_key(anim.base_scene, "camera.eye", json::array({fitted.eye.x, fitted.eye.y, fitted.eye.z}), anim.source);
     set_scene_key(anim.base_scene, "camera.target", json::array({fitted.target.x, fitted.target.y, fitted.target.z}),
