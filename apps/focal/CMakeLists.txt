@@ -4,15 +4,11 @@ set_target_properties(focal_app PROPERTIES OUTPUT_NAME focal)
 target_link_libraries(focal_app PRIVATE focal CLI11::CLI11)
 focal_set_warnings(focal_app)
 
-# frame-parallel `focal animate` over MPI ranks: one binary, MPI when found (it still runs
-# as a single process without mpirun)
-option(FOCAL_WITH_MPI "Build focal with MPI (frame-parallel animate) when MPI is found" ON)
-if(FOCAL_WITH_MPI)
-  find_package(MPI COMPONENTS CXX QUIET)
-  if(MPI_CXX_FOUND)
-    target_link_libraries(focal_app PRIVATE MPI::MPI_CXX)
-    target_compile_definitions(focal_app PRIVATE FOCAL_HAS_MPI=1)
-  endif()
+# frame-parallel `focal animate` over MPI ranks: one binary, MPI when found (top-level
+# CMakeLists.txt); it still runs as a single process without mpirun
+if(MPI_CXX_FOUND)
+  target_link_libraries(focal_app PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(focal_app PRIVATE FOCAL_HAS_MPI=1)
 endif()
 
 # focal view: GLFW + Dear ImGui live here only, never in the library (CONVENTIONS "Layout").

@@ -86,7 +86,7 @@ public:
   FrameImage operator()(const std::string& text) {
     const json doc = json::parse(text);
     const int frame = doc.at("frame").get<int>();
-    const auto in_frame = [frame](const InputError& e) { return fmt::format("{} (frame {})", e.message(), frame); };
+    const auto in_frame = [frame](const InputError& e) { return fmt::format("{} (animation frame {})", e.message(), frame); };
     try {
       return render(doc);
     } catch (const ResourceLimitError& e) {

@@ -244,7 +244,7 @@ TEST(AnimateCli, FrameBeyondTheTimeSeriesNamesTheFrame) {
   const auto run = focal_cli("animate " + shell_quote(dir / "anim.json") + " -o " + shell_quote(dir / "f/%d.png"));
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("frame 2 is out of range (the file has 2 frames"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("(frame 2)"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("(animation frame 2)"), std::string::npos) << run.output;
   EXPECT_EQ(files_in(dir / "f"), (std::vector<std::string>{"0.png", "1.png"}))
       << "frames before the bad one are written";
 }
