@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct AnimateOptions {
-  std::string input, output, frames, renderer;
+  std::string input, output, frames, renderer, size;
   std::vector<std::string> sets;
   bool resume = false, quiet = false;
 };
@@ -69,6 +69,11 @@ void apply_overrides(Animation& anim, const AnimateOptions& o) {
     check_renderer_name(o.renderer, "command line", "--renderer");
     sets.push_back("render.renderer=\"" + o.renderer + "\"");
   }
+  if (!o.size.empty()) { // WxH or N
+    const auto x = o.size.find('x');
+    sets.push_back("render.width=" + o.size.substr(0, x));
+    sets.push_back("render.height=" + (x == std::string::npos ? o.size : o.size.substr(x + 1)));
+  }
   sets.insert(sets.end(), o.sets.begin(), o.sets.end());
   for (const std::string& s : sets) {
     const std::size_t eq = s.find('=');
@@ -86,7 +91,9 @@ public:
   FrameImage operator()(const std::string& text) {
     const json doc = json::parse(text);
     const int frame = doc.at("frame").get<int>();
-    const auto in_frame = [frame](const InputError& e) { return fmt::format("{} (animation frame {})", e.message(), frame); };
+    const auto in_frame = [frame](const InputError& e) {
+      return fmt::format("{} (animation frame {})", e.message(), frame);
+    };
     try {
       return render(doc);
     } catch (const ResourceLimitError& e) {
@@ -225,6 +232,7 @@ Action add_animate_command(CLI::App& app) {
   cmd->add_option("--frames", options->frames, "Render frames A:B only (inclusive; A:, :B or N also work)");
   cmd->add_flag("--resume", options->resume, "Keep the image files that exist already; render the others");
   cmd->add_option("--renderer", options->renderer, "Renderer for every frame: " + renderer_name_list());
+  cmd->add_option("--size", options->size, "Image size WxH (or N for N x N) of every frame");
   cmd->add_option("--set", options->sets, "Override a key of the base scene: --set render.width=256 (repeatable)");
   cmd->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
   return [options] { return run_animate(*options); };

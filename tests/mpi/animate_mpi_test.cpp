@@ -126,7 +126,7 @@ TEST(AnimateMpi, OneRankUnderMpirunEqualsThePlainRun) {
   expect_same_as_one_process(1, 3, "%d.png");
 }
 
-TEST(AnimateMpi, VideoFromThreeRanksEqualsOneProcess) {
+TEST(AnimateMpi, VideoFromTwoRanksEqualsOneProcess) {
   if (const auto why = why_skip(); !why.empty()) GTEST_SKIP() << why;
   if (!on_path("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
   const auto dir = test::temp_dir("mpi");

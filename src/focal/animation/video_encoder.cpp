@@ -90,10 +90,14 @@ VideoEncoder::VideoEncoder(std::string path, int width, int height, double fps)
                                    fmt::format("{}", fps), "-i", "-",
                                    // yuv420p needs even sizes: pad odd ones by a row or column
                                    "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"};
+  // A fixed encoder thread count: x264 picks one from the cores it may use (fewer under
+  // mpirun's core binding), and its bitstream and header depend on it; fixed, the same frames
+  // give the same file on any machine and for any number of ranks.
   if (webm) {
-    for (const char* a : {"-c:v", "libvpx-vp9", "-crf", "32", "-b:v", "0", "-pix_fmt", "yuv420p"}) args.emplace_back(a);
+    for (const char* a : {"-c:v", "libvpx-vp9", "-crf", "32", "-b:v", "0", "-pix_fmt", "yuv420p", "-threads", "8"})
+      args.emplace_back(a);
   } else {
-    for (const char* a : {"-c:v", "libx264", "-crf", "18", "-preset", "medium", "-pix_fmt", "yuv420p"})
+    for (const char* a : {"-c:v", "libx264", "-crf", "18", "-preset", "medium", "-pix_fmt", "yuv420p", "-threads", "8"})
       args.emplace_back(a);
     if (container == "mp4" || container == "mov") {
       args.emplace_back("-movflags");
