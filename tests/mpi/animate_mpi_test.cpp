@@ -134,8 +134,9 @@ TEST(AnimateMpi, VideoFromTwoRanksEqualsOneProcess) {
   ASSERT_EQ(focal_cli("animate " + shell_quote(anim) + k_small + " -q -o " + shell_quote(dir / "one.mp4")).exit_code,
             0);
   const auto many =
-      mpirun_focal(3, "animate " + shell_quote(anim) + k_small + " -q -o " + shell_quote(dir / "many.mp4"));
+      mpirun_focal(2, "animate " + shell_quote(anim) + k_small + " -q -o " + shell_quote(dir / "many.mp4"));
   ASSERT_EQ(many.exit_code, 0) << many.output;
+  // mpirun binds each of 2 ranks to a core: the encoder must not take its thread count from that
   EXPECT_TRUE(read_bytes(dir / "one.mp4") == read_bytes(dir / "many.mp4")) << "rank 0 pipes the same frames in order";
 }
 
