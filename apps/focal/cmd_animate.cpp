@@ -105,6 +105,7 @@ public:
 
   /// The scene's volume, shared with the renders (the frames' volumes stay loaded).
   const Volume& volume(const Scene& scene) { return m_volumes(scene); }
+  double load_seconds() const { return m_volumes.load_seconds(); }
 
 private:
   FrameImage render(const json& doc) {
@@ -197,23 +198,30 @@ int run_animate(const AnimateOptions& o) {
   };
   const ProgressCallback bar =
       terminal_progress(fmt::format("animate ({} rank{})", run.size(), run.size() == 1 ? "" : "s"), !o.quiet);
-  double render_ms = 0.0;
+  double render_ms = 0.0, write_s = 0.0;
   int done = 0, width = 0, height = 0;
+  const auto timed = [&write_s](auto&& work) {
+    const auto t0 = std::chrono::steady_clock::now();
+    work();
+    write_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   const WriteFrame write = [&](int frame, const FrameImage& image) {
-    output.write(frame, image.image);
+    timed([&] { output.write(frame, image.image); });
     render_ms += image.render_ms;
     width = image.image.width;
     height = image.image.height;
     if (bar) bar(static_cast<double>(++done) / static_cast<double>(frames.size()));
   };
   farm_frames(run, frames, text_of, render, write);
-  output.finish();
+  timed([&] { output.finish(); });
   if (!o.quiet) {
+    // renders: summed over every rank; loads and writing (encoding, or waiting for ffmpeg): rank 0
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string resumed = kept > 0 ? fmt::format(", {} kept from before", kept) : std::string();
-    std::printf("wrote %s (%zu frame%s%s, %dx%d, %d rank%s, renders %.2f s, total %.2f s, %.2f frames/s)\n",
+    std::printf("wrote %s (%zu frame%s%s, %dx%d, %d rank%s, renders %.2f s, volume loads %.2f s, writing %.2f s, "
+                "total %.2f s, %.2f frames/s)\n",
                 o.output.c_str(), frames.size(), frames.size() == 1 ? "" : "s", resumed.c_str(), width, height,
-                run.size(), run.size() == 1 ? "" : "s", render_ms * 1e-3, seconds,
+                run.size(), run.size() == 1 ? "" : "s", render_ms * 1e-3, renderer.load_seconds(), write_s, seconds,
                 seconds > 0 ? static_cast<double>(frames.size()) / seconds : 0.0);
   }
   return 0;

@@ -17,12 +17,15 @@ public:
   /// from the last one. Valid until the next call.
   const Volume& operator()(const Scene& scene);
   int loads() const { return m_loads; }
+  /// Seconds spent loading, all loads together.
+  double load_seconds() const { return m_load_seconds; }
 
 private:
   ReadOptions m_options;
   std::optional<VolumeSource> m_source;
   Volume m_volume;
   int m_loads = 0;
+  double m_load_seconds = 0.0;
 };
 
 } // namespace focal::app
