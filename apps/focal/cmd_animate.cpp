@@ -34,7 +34,7 @@ using nlohmann::json;
 struct AnimateOptions {
   std::string input, output, frames, renderer, size;
   std::vector<std::string> sets;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, progress_lines = false;
 };
 
 // "A:B" (inclusive), "A:", ":B" or "N" → the first and last frame, within [0, count).
@@ -210,7 +210,12 @@ int run_animate(const AnimateOptions& o) {
     render_ms += image.render_ms;
     width = image.image.width;
     height = image.image.height;
-    if (bar) bar(static_cast<double>(++done) / static_cast<double>(frames.size()));
+    ++done;
+    if (bar) bar(static_cast<double>(done) / static_cast<double>(frames.size()));
+    if (o.progress_lines) {
+      std::printf("frame %d/%zu\n", done, frames.size());
+      std::fflush(stdout);
+    }
   };
   farm_frames(run, frames, text_of, render, write);
   timed([&] { output.finish(); });
@@ -243,6 +248,8 @@ Action add_animate_command(CLI::App& app) {
   cmd->add_option("--size", options->size, "Image size WxH (or N for N x N) of every frame");
   cmd->add_option("--set", options->sets, "Override a key of the base scene: --set render.width=256 (repeatable)");
   cmd->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
+  cmd->add_flag("--progress-lines", options->progress_lines,
+                "Print \"frame N/M\" on stdout as frames are written (the viewer's export reads them)");
   return [options] { return run_animate(*options); };
 }
 

@@ -50,6 +50,7 @@ void Viewer::draw_panels() {
     if (ImGui::CollapsingHeader("Render settings")) draw_render_panel();
     if (m_loader.frame_count() > 1 && ImGui::CollapsingHeader("Time series", ImGuiTreeNodeFlags_DefaultOpen))
       draw_series_panel();
+    if (ImGui::CollapsingHeader("Animation")) draw_animation_panel();
   }
   if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) draw_files_panel();
   ImGui::End();

@@ -20,7 +20,7 @@ struct VerbSpec {
   std::string_view usage;
 };
 
-constexpr std::array<VerbSpec, 23> k_verbs{{
+constexpr std::array<VerbSpec, 29> k_verbs{{
     {"orbit", 2, 0, "DX DY: turn the volume about the target, degrees (left drag)"},
     {"pan", 2, 0, "DX DY: move the view, image pixels (middle drag)"},
     {"zoom", 1, 0, "F: move F times closer to the target (wheel)"},
@@ -44,6 +44,12 @@ constexpr std::array<VerbSpec, 23> k_verbs{{
     {"expect-focus-depth", 2, 0, "Z TOL: fail unless the focus view depth is within TOL of Z"},
     {"wait-frame", 1, 0, "N: wait until frame N of a time series is shown (e.g. while playing)"},
     {"expect-frame", 1, 0, "N: fail unless frame N is shown"},
+    {"add-keyframe", 1, 0, "T: keyframe the current camera, focus, R and frame at T seconds"},
+    {"remove-keyframe", 1, 0, "I: remove keyframe I (0 the first)"},
+    {"scrub", 1, 0, "T: show the animation at T seconds"},
+    {"save-animation", 0, 1, "PATH: write the keyframes as an animation file (docs/animation.md)"},
+    {"export-animation", 0, 2, "ANIM OUT: save the animation to ANIM and run focal animate ANIM -o OUT"},
+    {"wait-export", 0, 0, ": wait until the export has finished"},
 }};
 
 const VerbSpec* find_verb(std::string_view verb) {

@@ -39,6 +39,11 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
   if (!v.ready() || v.opening()) return false;
   if (needs_idle(verb) && !v.idle()) return false;
   if (verb == "wait-frame") return v.current_frame() == static_cast<int>(s.number(0));
+  if (verb == "wait-export") {
+    if (v.exporting()) return false;
+    if (v.export_error()) throw InputError("script", "the export failed: " + *v.export_error());
+    return true;
+  }
   if (verb == "orbit")
     v.orbit(s.number(0), s.number(1));
   else if (verb == "pan")
@@ -86,6 +91,16 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
     if (std::abs(z - s.number(0)) > s.number(1))
       throw InputError("script",
                        fmt::format("focus depth is {:.4g}, expected {:.4g} +- {:.4g}", z, s.number(0), s.number(1)));
+  } else if (verb == "add-keyframe") {
+    v.add_keyframe(s.number(0));
+  } else if (verb == "remove-keyframe") {
+    v.remove_keyframe(static_cast<std::size_t>(s.number(0)));
+  } else if (verb == "scrub") {
+    v.scrub(s.number(0));
+  } else if (verb == "save-animation") {
+    v.save_animation(s.args[0]);
+  } else if (verb == "export-animation") {
+    v.export_animation(s.args[0], s.args[1]);
   } else if (verb == "expect-frame") {
     if (v.current_frame() != static_cast<int>(s.number(0)))
       throw InputError("script", fmt::format("frame {} is shown, expected {}", v.current_frame(), s.number(0)));

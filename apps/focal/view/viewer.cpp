@@ -286,6 +286,7 @@ void Viewer::frame(double now) {
       click_focus({0.5 * m_scene.render.width, 0.5 * m_scene.render.height});
     }
   }
+  update_animation();
   if (show_panels) draw_panels();
   schedule_render();
   receive_render();

@@ -11,10 +11,12 @@
 
 #include <focal/render/scene.h>
 
+#include "animation_export.h"
 #include "camera_controller.h"
 #include "focus_animator.h"
 #include "frame_loader.h"
 #include "image_texture.h"
+#include "keyframes.h"
 #include "render_service.h"
 #include "tf_editor.h"
 #include "viewer_options.h"
@@ -61,6 +63,23 @@ public:
   void screenshot(const std::string& path) const;
   void save_scene(const std::string& path) const;
 
+  // --- animation (animation_panel.cpp; docs/animation.md) ----------------------------------
+  /// Keyframes the current camera, focus, R and time-series frame at `time` seconds
+  /// (replacing a key at that time).
+  void add_keyframe(double time);
+  void remove_keyframe(std::size_t index);
+  const std::vector<ViewerKeyframe>& keyframes() const { return m_keyframes; }
+  /// Shows the animation's state at `time`, as `focal animate` renders it. Needs a keyframe.
+  void scrub(double time);
+  /// Writes the keyframes as an animation file. Needs a keyframe.
+  void save_animation(const std::string& path) const;
+  /// Saves the animation to `animation` and runs `focal animate` on it in the background.
+  void export_animation(const std::string& animation, const std::string& output);
+  /// An export started by export_animation is still running.
+  bool exporting() const { return m_export.running(); }
+  /// The last export's error message, once it has failed.
+  const std::optional<std::string>& export_error() const { return m_export_error; }
+
   // --- state -------------------------------------------------------------------------
   /// A scene and its volume are loaded.
   bool ready() const { return m_volume != nullptr; }
@@ -103,6 +122,8 @@ private:
   void draw_render_panel();
   void draw_series_panel();
   void draw_files_panel();
+  void draw_animation_panel();
+  void update_animation();
   void camera_moved();
   bool interactive() const;
   Scene render_scene(bool interactive) const;
@@ -144,6 +165,12 @@ private:
   double m_message_until = 0.0;
   std::string m_open_path, m_save_path = "scene.json", m_shot_path = "screenshot.png";
   bool m_first_load_failed = false;
+  std::vector<ViewerKeyframe> m_keyframes;
+  double m_anim_time = 0.0, m_anim_fps = 24.0, m_preview_start = 0.0;
+  bool m_previewing = false;
+  std::string m_anim_path = "animation.json", m_anim_output = "animation.mp4";
+  AnimationExport m_export;
+  std::optional<std::string> m_export_error;
 };
 
 } // namespace focal::view
