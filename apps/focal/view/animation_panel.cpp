@@ -18,6 +18,12 @@
 
 namespace focal::view {
 
+namespace {
+// A 4D file's frames are volume.frame; a numbered file sequence's are files (volume.path, a
+// string no track can interpolate): its export keeps the current file.
+bool four_d(const FrameLoader& loader) { return loader.frame_count() > 1 && loader.series().files.empty(); }
+} // namespace
+
 void Viewer::add_keyframe(double time) {
   if (!m_volume) throw InputError("viewer", "no scene loaded yet");
   if (!(time >= 0.0)) throw InputError("viewer", "keyframe", fmt::format("time must be >= 0, got {}", time));
@@ -36,7 +42,7 @@ void Viewer::remove_keyframe(std::size_t index) {
 
 void Viewer::scrub(double time) {
   if (m_keyframes.empty()) throw InputError("viewer", "scrub", "add a keyframe first");
-  const nlohmann::json doc = keyframes_to_animation(m_scene, m_keyframes, m_anim_fps, m_loader.frame_count() > 1);
+  const nlohmann::json doc = keyframes_to_animation(m_scene, m_keyframes, m_anim_fps, four_d(m_loader));
   const Animation anim = parse_animation(doc, "viewer animation");
   const Scene at = parse_scene(frame_scene_json(anim, time), "viewer animation", anim.base_dir);
   m_anim_time = time;
@@ -44,13 +50,13 @@ void Viewer::scrub(double time) {
   m_scene.camera = at.camera;
   m_scene.dof.focus = at.dof.focus;
   m_scene.dof.rate = at.dof.rate;
-  if (m_loader.frame_count() > 1) show_frame(at.volume.frame);
+  if (four_d(m_loader)) show_frame(at.volume.frame);
   camera_moved();
 }
 
 void Viewer::save_animation(const std::string& path) const {
   if (m_keyframes.empty()) throw InputError(path, "no keyframes to save (add one first)");
-  const nlohmann::json doc = keyframes_to_animation(m_scene, m_keyframes, m_anim_fps, m_loader.frame_count() > 1);
+  const nlohmann::json doc = keyframes_to_animation(m_scene, m_keyframes, m_anim_fps, four_d(m_loader));
   parse_animation(doc, path); // what focal animate will read
   std::ofstream out(path);
   out << doc.dump(2) << "\n";
