@@ -126,8 +126,14 @@ class FrameOutput {
 public:
   FrameOutput(std::string target, double fps) : m_target(std::move(target)), m_fps(fps) {
     m_video = is_video_path(m_target);
-    if (!m_video) image_sequence_path(m_target, 0); // validates the pattern
-    if (m_video) require_ffmpeg(m_target);          // before any frame is rendered
+    if (!m_video) { // a pattern with a frame field, for PNG or EXR
+      const std::string ext = fs::path(image_sequence_path(m_target, 0)).extension().string();
+      if (ext != ".png" && ext != ".exr")
+        throw InputError(
+            "command line", "-o",
+            fmt::format("\"{}\": image sequences are .png or .exr, videos .mp4, .webm, .mov or .mkv", m_target));
+    }
+    if (m_video) require_ffmpeg(m_target); // before any frame is rendered
   }
   bool video() const { return m_video; }
   std::string path_of(int frame) const { return m_video ? m_target : image_sequence_path(m_target, frame); }

@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <exception>
+#include <initializer_list>
+#include <stdexcept>
 
 #ifdef FOCAL_HAS_MPI
 #include <mpi.h>
@@ -10,7 +12,9 @@
 namespace focal::app {
 
 namespace {
+#ifdef FOCAL_HAS_MPI
 bool g_active = false; // MPI initialised and not yet finalised
+#endif
 
 bool started_by_mpirun() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
@@ -19,16 +23,14 @@ bool started_by_mpirun() {
 }
 } // namespace
 
-bool built_with_mpi() {
-#ifdef FOCAL_HAS_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
 ParallelRun::ParallelRun() {
-#ifdef FOCAL_HAS_MPI
+#ifndef FOCAL_HAS_MPI
+  // several copies of a build without MPI would each render every frame into the same files
+  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  if (started_by_mpirun() && size && std::atoi(size) > 1)
+    throw std::runtime_error("focal was built without MPI (install libopenmpi-dev and rebuild); run it without "
+                             "mpirun");
+#else
   if (!started_by_mpirun()) return;
   MPI_Init(nullptr, nullptr);
   m_initialised = true;

@@ -7,7 +7,8 @@ namespace focal::app {
 class ParallelRun {
 public:
   /// Initialises MPI when built with it and started by mpirun (OMPI_COMM_WORLD_SIZE,
-  /// PMI_SIZE or PMIX_RANK in the environment).
+  /// PMI_SIZE or PMIX_RANK in the environment). A build without MPI started by mpirun with
+  /// several ranks throws std::runtime_error rather than render every frame on each.
   ParallelRun();
   ParallelRun(const ParallelRun&) = delete;
   ParallelRun& operator=(const ParallelRun&) = delete;
@@ -26,8 +27,5 @@ private:
 /// Called by main() after printing an error: when a parallel run is active (MPI initialised),
 /// aborts all of them with `exit_code` (MPI_Abort) so no rank waits for a failed one.
 void abort_parallel_run(int exit_code);
-
-/// Whether this build has MPI.
-bool built_with_mpi();
 
 } // namespace focal::app

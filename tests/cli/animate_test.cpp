@@ -217,6 +217,15 @@ TEST(AnimateCli, OutputWithoutAFrameFieldIsAnError) {
   EXPECT_NE(run.output.find("frames/%04d.png"), std::string::npos) << run.output;
 }
 
+TEST(AnimateCli, UnknownOutputFormatIsAnErrorBeforeRendering) {
+  const auto dir = test::temp_dir("animate");
+  const auto run =
+      focal_cli("animate " + shell_quote(write_focus_pull(dir)) + " -o " + shell_quote(dir / "f/%04d.jpg"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("command line:-o:"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "f"));
+}
+
 TEST(AnimateCli, AnimationFileErrorsNameTheFileAndThePath) {
   const auto dir = test::temp_dir("animate");
   write_text(dir / "bad.json", R"({"scene": {"volume": {"demo": true}},
