@@ -70,6 +70,14 @@ TEST(FrameScene, AnySceneKeyPathIsAnimatable) {
   EXPECT_EQ(frame_scene(anim, 4).render.exposure, 2.0);
 }
 
+TEST(FrameScene, OpacityScaleFadesTheTransferFunction) {
+  const Animation anim = demo_animation(json::array(
+      {track("transfer_function.opacity_scale", {{{"time", 0}, {"value", 0.0}}, {{"time", 1}, {"value", 1.0}}})}));
+  EXPECT_EQ(frame_scene(anim, 0).transfer_function.opacity_scale, 0.0);
+  EXPECT_DOUBLE_EQ(frame_scene(anim, 1).transfer_function.opacity_scale, 0.25);
+  EXPECT_EQ(frame_scene(anim, 4).transfer_function.opacity_scale, 1.0);
+}
+
 TEST(FrameScene, IntegerKeysGiveIntegerValues) {
   const Animation anim =
       demo_animation(json::array({track("dof.grid", {{{"time", 0}, {"value", 1}}, {{"time", 1}, {"value", 4}}})}));

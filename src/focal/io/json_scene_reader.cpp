@@ -106,8 +106,9 @@ std::vector<TfPoint> preset_points(const JsonObject& obj, const std::string& bas
 }
 
 TransferFunction parse_transfer_function(const json& j, const JsonPath& at, const std::string& base_dir) {
-  const JsonObject obj(
-      j, at, {"type", "points", "primitives", "reference_length", "paraview_preset", "preset_name", "preset_range"});
+  const JsonObject obj(j, at,
+                       {"type", "points", "primitives", "reference_length", "opacity_scale", "paraview_preset",
+                        "preset_name", "preset_range"});
   check_exclusive(obj, "transfer_function");
   TransferFunction tf;
   tf.kind = obj.get_enum("type", TfKind::one_d);
@@ -128,6 +129,7 @@ TransferFunction parse_transfer_function(const json& j, const JsonPath& at, cons
     obj.at(is_1d ? "primitives" : "points").fail(fmt::format("needs type \"{}\"", is_1d ? "2d" : "1d"));
   if (obj.has("reference_length"))
     tf.reference_length = obj.get_double("reference_length", 0.0, NumberRange::above(0.0));
+  tf.opacity_scale = obj.get_double("opacity_scale", 1.0, NumberRange::at_least(0.0));
   return tf;
 }
 

@@ -52,6 +52,7 @@ json transfer_function_json(const TransferFunction& tf) {
     out["primitives"] = std::move(prims);
   }
   if (tf.reference_length) out["reference_length"] = *tf.reference_length;
+  if (tf.opacity_scale != 1.0) out["opacity_scale"] = tf.opacity_scale;
   return out;
 }
 

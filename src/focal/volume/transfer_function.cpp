@@ -62,8 +62,9 @@ TfLut make_tf_lut(const TransferFunction& tf, double value_min, double value_max
     const double gm = (g + 0.5) / lut.gradient_bins * lut.gradient_max;
     for (int v = 0; v < lut.value_bins; ++v) {
       const double value = lut.value_min + (v + 0.5) / lut.value_bins * (lut.value_max - lut.value_min);
-      lut.table[static_cast<std::size_t>(g) * lut.value_bins + v] =
-          tf.kind == TfKind::two_d ? tf.tf2d.evaluate(value, gm) : tf.tf1d.evaluate(value);
+      glm::vec4 rgba = tf.kind == TfKind::two_d ? tf.tf2d.evaluate(value, gm) : tf.tf1d.evaluate(value);
+      if (tf.opacity_scale != 1.0) rgba.a = std::min(1.0f, rgba.a * static_cast<float>(tf.opacity_scale));
+      lut.table[static_cast<std::size_t>(g) * lut.value_bins + v] = rgba;
     }
   }
   for (int v = 0; v < lut.value_bins; ++v)

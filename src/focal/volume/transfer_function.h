@@ -62,6 +62,9 @@ struct TransferFunction {
   TransferFunction2D tf2d;
   /// Length over which TF opacity is defined (world units); unset: the smallest spacing.
   std::optional<double> reference_length;
+  /// Multiplies every opacity of the TF (clamped at 1) when it is rasterised: fades the
+  /// whole TF in or out in one key (an animation track) without editing its points.
+  double opacity_scale = 1.0;
 };
 
 /// The rasterised TF used by renderers: straight RGBA over [value_min, value_max] ×
