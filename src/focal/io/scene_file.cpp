@@ -119,11 +119,15 @@ void apply_override(Scene& scene, std::string_view assignment) {
 }
 
 void set_scene_key(Scene& scene, std::string_view key_path, nlohmann::json value, const std::string& source) {
-  const auto steps = parse_key_path(key_path, source);
   json doc = scene_to_json(scene);
+  set_scene_key(doc, key_path, std::move(value), source);
+  scene = parse_scene(doc, source);
+}
+
+void set_scene_key(json& doc, std::string_view key_path, json value, const std::string& source) {
+  const auto steps = parse_key_path(key_path, source);
   set_at_path(doc, steps, std::move(value), source);
   drop_excluded_keys(doc, steps);
-  scene = parse_scene(doc, source);
 }
 
 void save_scene_file(const Scene& scene, const std::string& path) {
