@@ -1,6 +1,6 @@
 // The two-set DOF traversal under a tilted plane of focus (docs/design.md §4.6): every slice
 // may belong to both sets, each on its own side of a line in the image, and blurs with a
-// radius that varies across the image. Rows are cut into segments of k_segment pixels that
+// radius that varies across the image. Rows are cut into segments of 8 to 64 pixels that
 // share one radius (the radius at the segment's centre), so both passes keep the SIMD
 // kernels of the fronto-parallel traversal.
 #include <algorithm>
@@ -17,9 +17,11 @@ namespace focal::cpu {
 
 namespace {
 
-// pixels of a row that share one blur radius: the radius is affine in the pixel, so it changes
-// by at most 8·|∂ρ/∂x| inside a segment (under 2 % of ρ for a plane tilted 60°)
-constexpr int k_segment = 16;
+// Pixels of a row that share one blur radius (the radius at the segment's centre): as many as
+// keep the radius within k_segment_tolerance of its value across the segment, 8 to 64.
+constexpr int k_max_segment = 64, k_min_segment = 8;
+constexpr double k_segment_tolerance = 0.01;          // pixels,
+constexpr double k_segment_relative_tolerance = 0.02; // plus this fraction of the radius
 
 // [x0, x1) ∩ {x : side·(L(x, y) − inv) ≥ 0} (> 0 where strict): an interval, since L is affine.
 void clip_to_side(const InverseDepthField& l, int side, double inv, bool strict, int y, int& x0, int& x1) {
@@ -115,8 +117,20 @@ private:
     return !w.area.empty() && (!w.samples.empty() || !w.active.empty());
   }
 
-  double radius_at(const TiltedSlice& t, int x, int y) const {
-    return m_filters.radius(m_set, t, m_filters.field.at(x + 0.5 * (k_segment - 1), y));
+  double radius_at(const TiltedSlice& t, double x, int y) const {
+    return m_filters.radius(m_set, t, m_filters.field.at(x, y));
+  }
+
+  // The segment length for row y of slice t over [x0, x1): the radius is affine (paper) or
+  // close to it (calibrated) along the row, so its slope is measured once.
+  int segment_length(const TiltedSlice& t, int x0, int x1, int y) const {
+    const int span = std::min(k_max_segment, std::max(x1 - x0 - 1, 1));
+    const double r0 = radius_at(t, x0, y), r1 = radius_at(t, x0 + span, y);
+    const double slope = std::abs(r1 - r0) / span;
+    const double tolerance = k_segment_tolerance + k_segment_relative_tolerance * std::max(r0, r1);
+    int length = k_max_segment;
+    while (length > k_min_segment && slope * 0.5 * length > tolerance) length /= 2;
+    return length;
   }
 
   // The samples of row y of slice w on this set's side within [x0, x1) into `span`, whose
@@ -198,10 +212,11 @@ private:
         composite_span(samples + std::max(s0, b1), s1 - std::max(s0, b1), m_over, out + std::max(s0, b1));
       if (b0 >= b1) return;
       thread_local BlurTaps taps;
-      for (int a = b0; a < b1; a += k_segment) {
-        const int b = std::min(a + k_segment, b1);
+      const int length = segment_length(t, b0, b1, y);
+      for (int a = b0; a < b1; a += length) {
+        const int b = std::min(a + length, b1);
         const int p = std::clamp(s0, a, b), q = std::clamp(s1, p, b); // the samples in [a, b)
-        const double r = radius_at(t, a, y);
+        const double r = radius_at(t, a + 0.5 * (length - 1), y);
         if (r <= 0.0) {
           if (p < q) composite_span(samples + p, q - p, m_over, out + p);
           continue;
@@ -218,9 +233,10 @@ private:
     const auto filter = [&](int y, glm::vec4* out) {
       const glm::vec4* row = &m_buffer.pixels[static_cast<std::size_t>(y) * width];
       thread_local BlurTaps taps;
-      for (int a = active.x0; a < active.x1; a += k_segment) {
-        const int b = std::min(a + k_segment, active.x1);
-        const double r = radius_at(t, a, y);
+      const int length = segment_length(t, active.x0, active.x1, y);
+      for (int a = active.x0; a < active.x1; a += length) {
+        const int b = std::min(a + length, active.x1);
+        const double r = radius_at(t, a + 0.5 * (length - 1), y);
         if (r <= 0.0) {
           std::copy(row + a, row + b, out + a);
           continue;
