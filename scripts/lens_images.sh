@@ -1,6 +1,7 @@
 #!/bin/bash
 # The images of docs/depth-of-field.md "The lens": calibrated, paper and reference at 320²,
-# PSNR / SSIM of each slice mode against the reference. Usage: scripts/lens_images.sh [OUTDIR]
+# PSNR / SSIM of each slice mode against the reference.
+# Usage: [KEEP_REFERENCE=1] [FOCAL=path/to/focal] scripts/lens_images.sh [OUTDIR]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 B=${FOCAL:-build/release/apps/focal/focal}; o=${1:-docs/images}
@@ -9,7 +10,10 @@ run() { # name args...
   name=$1; shift
   $B render "$@" --size 320 -q -o $o/$name-calibrated.png
   $B render "$@" --size 320 -q --dof-mode paper -o $o/$name-paper.png
-  $B render "$@" --size 320 -q --renderer reference --lens-samples 128 -o $o/$name-reference.png
+  # the reference is kept when it exists and KEEP_REFERENCE=1 (it takes minutes per image)
+  if [ "${KEEP_REFERENCE:-0}" != 1 ] || [ ! -f "$o/$name-reference.png" ]; then
+    $B render "$@" --size 320 -q --renderer reference --lens-samples 128 -o "$o/$name-reference.png"
+  fi
   echo "$name calibrated $($B compare $o/$name-calibrated.png $o/$name-reference.png | tr '\n' ' ')"
   echo "$name paper $($B compare $o/$name-paper.png $o/$name-reference.png | tr '\n' ' ')"
 }
