@@ -29,18 +29,18 @@ constexpr Source k_sources[] = {
 
 constexpr int k_image = 128;
 
+// The case of `source` at k_image pixels; empty when its data file is absent.
+std::optional<TestCase> source_case(const Source& source) {
+  return source.data_file ? real_case(source.name, source.data_file, k_image) : demo_case(64, k_image);
+}
+
 class GlVsCpu : public ::testing::TestWithParam<std::tuple<Source, Dof>> {};
 
 TEST_P(GlVsCpu, MatchesTheCpuBackend) {
   FOCAL_REQUIRE_GL();
   const auto [source, dof] = GetParam();
-  std::optional<TestCase> c;
-  if (source.data_file) {
-    c = real_case(source.name, source.data_file, k_image);
-    if (!c) GTEST_SKIP() << "../shared/data/" << source.data_file << " is absent: skipping the real-data test";
-  } else {
-    c = demo_case(64, k_image);
-  }
+  std::optional<TestCase> c = source_case(source);
+  if (!c) GTEST_SKIP() << "../shared/data/" << source.data_file << " is absent: skipping the real-data test";
   c->scene.dof.enabled = dof != Dof::none;
   if (dof != Dof::none) c->scene.dof.mode = dof == Dof::paper ? DofMode::paper : DofMode::calibrated;
 
@@ -90,13 +90,8 @@ class GlLensVsCpu : public ::testing::TestWithParam<std::tuple<Source, LensCase>
 TEST_P(GlLensVsCpu, MatchesTheCpuBackend) {
   FOCAL_REQUIRE_GL();
   const auto [source, lens] = GetParam();
-  std::optional<TestCase> c;
-  if (source.data_file) {
-    c = real_case(source.name, source.data_file, k_image);
-    if (!c) GTEST_SKIP() << "../shared/data/" << source.data_file << " is absent: skipping the real-data test";
-  } else {
-    c = demo_case(64, k_image);
-  }
+  std::optional<TestCase> c = source_case(source);
+  if (!c) GTEST_SKIP() << "../shared/data/" << source.data_file << " is absent: skipping the real-data test";
   DofSettings& dof = c->scene.dof;
   dof.enabled = true;
   dof.mode = lens.mode;
