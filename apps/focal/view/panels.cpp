@@ -160,7 +160,7 @@ void Viewer::draw_lens_panel() {
     m_scene.camera.shift_x = shift[0], m_scene.camera.shift_y = shift[1];
   float ca[2] = {static_cast<float>(dof.axial_ca), static_cast<float>(dof.lateral_ca)};
   if (ImGui::SliderFloat2("axial, lateral CA", ca, -0.1f, 0.1f, "%.3f")) dof.axial_ca = ca[0], dof.lateral_ca = ca[1];
-  ImGui::Checkbox("show plane of focus", &m_show_focal_plane);
+  ImGui::Checkbox("show plane of focus", &show_focal_plane);
 }
 
 void Viewer::draw_shading_panel() {

@@ -95,7 +95,7 @@ void Viewer::draw_image() {
 
 // The plane of focus where it cuts the volume's box, translucent over the image.
 void Viewer::draw_focal_plane() {
-  if (!m_show_focal_plane || !ready()) return;
+  if (!show_focal_plane || !ready()) return;
   const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
   glm::dvec3 focus = resolve_focus(m_scene, *m_volume);
   FocalPlane plane;

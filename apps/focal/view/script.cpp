@@ -20,7 +20,7 @@ struct VerbSpec {
   std::string_view usage;
 };
 
-constexpr std::array<VerbSpec, 30> k_verbs{{
+constexpr std::array<VerbSpec, 31> k_verbs{{
     {"orbit", 2, 0, "DX DY: turn the volume about the target, degrees (left drag)"},
     {"pan", 2, 0, "DX DY: move the view, image pixels (middle drag)"},
     {"zoom", 1, 0, "F: move F times closer to the target (wheel)"},
@@ -28,6 +28,7 @@ constexpr std::array<VerbSpec, 30> k_verbs{{
     {"reset", 0, 0, ": the camera the scene started with"},
     {"click", 2, 0, "X Y: click to focus at image pixel X,Y (right click)"},
     {"pick-plane", 0, 0, ": the next three clicks tilt the plane of focus onto their points"},
+    {"show-focal-plane", 0, 1, "on|off: draw the plane of focus over the image"},
     {"set", 0, -1, "KEY VALUE: any scene key, as --set KEY=VALUE"},
     {"renderer", 0, 1, "NAME: switch the renderer: cpu|gl|reference"},
     {"backend", 0, 1, "cpu|gl: the same as renderer (older scripts)"},

@@ -66,6 +66,8 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
                                              s.number(0), s.number(1)));
   } else if (verb == "pick-plane") {
     v.pick_plane();
+  } else if (verb == "show-focal-plane") {
+    v.show_focal_plane = on_off(s);
   } else if (verb == "set")
     v.set(s.args[0], s.args[1]);
   else if (verb == "renderer" || verb == "backend") // "backend cpu|gl": older scripts

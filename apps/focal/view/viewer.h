@@ -100,6 +100,7 @@ public:
   int current_frame() const { return m_frame; }
   const Scene& scene() const { return m_scene; }
   bool show_panels = true;
+  bool show_focal_plane = false; ///< the plane of focus drawn over the image
   /// A window size the viewer asks for once (the image plus the panel after the first load).
   std::optional<glm::ivec2> take_window_request();
   /// Still animating, loading or rendering: the UI loop should not sleep.
@@ -155,7 +156,6 @@ private:
   double m_fps = 10.0, m_next_frame_time = 0.0;
   bool m_use_gl = false;
   bool m_autofocus = false;
-  bool m_show_focal_plane = false;        ///< the plane of focus drawn over the image
   std::vector<glm::dvec3> m_plane_clicks; ///< picking a plane through three clicked points
   bool m_picking_plane = false;
   double m_image_scale = 1.0;
