@@ -9,11 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/animation/animation_file.h>
+#include <focal/animation/frame_output.h>
 #include <focal/animation/frame_scene.h>
-#include <focal/animation/image_sequence.h>
-#include <focal/animation/video_encoder.h>
 #include <focal/core/error.h>
-#include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
 #include <focal/render/post_process.h>
 #include <focal/render/renderer.h>
@@ -119,52 +117,6 @@ private:
 
   VolumeCache m_volumes;
   std::unique_ptr<Renderer> m_renderer;
-};
-
-// Where the frames go: a video through ffmpeg or numbered image files.
-class FrameOutput {
-public:
-  FrameOutput(std::string target, double fps) : m_target(std::move(target)), m_fps(fps) {
-    m_video = is_video_path(m_target);
-    if (!m_video) { // a pattern with a frame field, for PNG or EXR
-      const std::string ext = fs::path(image_sequence_path(m_target, 0)).extension().string();
-      if (ext != ".png" && ext != ".exr")
-        throw InputError(
-            "command line", "-o",
-            fmt::format("\"{}\": image sequences are .png or .exr, videos .mp4, .webm, .mov or .mkv", m_target));
-    }
-    if (m_video) require_ffmpeg(m_target); // before any frame is rendered
-  }
-  bool video() const { return m_video; }
-  std::string path_of(int frame) const { return m_video ? m_target : image_sequence_path(m_target, frame); }
-
-  void write(int frame, const Image& image) {
-    if (!m_video) {
-      const fs::path path = path_of(frame);
-      if (path.has_parent_path()) fs::create_directories(path.parent_path());
-      write_image(path.string(), image);
-      return;
-    }
-    if (!m_encoder) {
-      const fs::path path(m_target);
-      if (path.has_parent_path()) fs::create_directories(path.parent_path());
-      m_encoder = std::make_unique<VideoEncoder>(m_target, image.width, image.height, m_fps);
-    }
-    if (image.width != m_encoder->width() || image.height != m_encoder->height())
-      throw InputError("command line", "-o",
-                       fmt::format("frame {} is {}x{}, the video's first frame {}x{}: a video needs one size", frame,
-                                   image.width, image.height, m_encoder->width(), m_encoder->height()));
-    m_encoder->write(to_srgb8_rgb(image));
-  }
-  void finish() {
-    if (m_encoder) m_encoder->finish();
-  }
-
-private:
-  std::string m_target;
-  double m_fps;
-  bool m_video = false;
-  std::unique_ptr<VideoEncoder> m_encoder;
 };
 
 int run_animate(const AnimateOptions& o) {

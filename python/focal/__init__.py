@@ -2,7 +2,8 @@
 
 Volumes come in as numpy arrays of shape (nz, ny, nx) or from files; scenes are the JSON
 scene format (docs/scene-format.md) as dicts, JSON text or files; images come out as numpy
-arrays of shape (H, W, 4), float32 linear premultiplied RGBA, row 0 at the top.
+arrays of shape (H, W, 4), float32 linear premultiplied RGBA, row 0 at the top; animation
+files (docs/animation.md) render frame by frame with focal.animate.
 
     import focal
     scene = focal.Scene.demo()
@@ -14,18 +15,21 @@ See docs/python.md for a tutorial.
 """
 
 from ._core import InputError, ResourceLimitError
+from .animation import Animation, animate
 from .image import compare, finish, read_image, to_srgb8, write_image
 from .render import RenderWarning, Renderer, pick_focus, render, renderer_names, set_threads, thread_count
 from .scene import Scene
 from .volume import Volume, demo_volume, read_volume
 
 __all__ = [
+    "Animation",
     "InputError",
     "ResourceLimitError",
     "RenderWarning",
     "Renderer",
     "Scene",
     "Volume",
+    "animate",
     "compare",
     "demo_volume",
     "finish",

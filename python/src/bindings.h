@@ -10,5 +10,6 @@ void bind_scene(pybind11::module_& m);
 void bind_volume(pybind11::module_& m);
 void bind_image(pybind11::module_& m);
 void bind_render(pybind11::module_& m);
+void bind_animation(pybind11::module_& m);
 
 } // namespace focal::python

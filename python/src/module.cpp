@@ -4,10 +4,12 @@
 #include "bindings.h"
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "focal's C++ library: scenes, volumes, renderers and images (use the focal package, not this module)";
+  m.doc() =
+      "focal's C++ library: scenes, volumes, renderers, images and animations (use the focal package, not this module)";
   focal::python::bind_errors(m);
   focal::python::bind_scene(m);
   focal::python::bind_volume(m);
   focal::python::bind_image(m);
   focal::python::bind_render(m);
+  focal::python::bind_animation(m);
 }
