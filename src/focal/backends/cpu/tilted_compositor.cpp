@@ -87,6 +87,7 @@ private:
     PixelRect area;    ///< the dilated footprint's bounds
     PixelRect samples; ///< rows and columns that may take a sample
     PixelRect active;  ///< where the blur reads content (empty: no blur to do)
+    BlurTaps reach;    ///< the taps of the slice's largest radius: how far its blur reads
   };
 
   bool plan(const TiltedSlice& t, SliceWork& w) const {
@@ -107,8 +108,8 @@ private:
                                         intersect(w.fp.bounds(1.0, view.width, view.height), w.area))
                           : PixelRect{};
     if (t.blur && !m_content.empty()) {
-      BlurTaps reach;
-      set_blur_taps(reach, m_filters.max_radius(m_set, t, w.area), m_filters.grid);
+      set_blur_taps(w.reach, m_filters.max_radius(m_set, t, w.area), m_filters.grid);
+      const BlurTaps& reach = w.reach;
       // content at q reaches p = q − offset for offsets in [reach_lo, reach_hi]
       const PixelRect& c = m_content;
       w.active = intersect({c.x0 - reach.reach_hi, c.y0 - reach.reach_hi, c.x1 - reach.reach_lo, c.y1 - reach.reach_lo},
@@ -228,8 +229,7 @@ private:
         blur_y_composite(tap, q, b, taps, nullptr, m_over, out);
       }
     };
-    BlurTaps reach;
-    set_blur_taps(reach, m_filters.max_radius(m_set, t, w.area), m_filters.grid);
+    const BlurTaps& reach = w.reach;
     const auto filter = [&](int y, glm::vec4* out) {
       const glm::vec4* row = &m_buffer.pixels[static_cast<std::size_t>(y) * width];
       thread_local BlurTaps taps;
