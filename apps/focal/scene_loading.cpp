@@ -86,6 +86,8 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
   cmd.add_option("--shift", o.shift, "Lens shift X,Y as fractions of the image width and height");
   cmd.add_option("--axial-ca", o.axial_ca, "Axial chromatic aberration: red focus x(1+d), blue x(1-d)");
   cmd.add_option("--lateral-ca", o.lateral_ca, "Lateral chromatic aberration: red image scaled by 1+l, blue by 1-l");
+  cmd.add_option("--aperture", o.aperture,
+                 "disk|gaussian: a plain iris or an apodized lens (what the reference traces)");
   cmd.add_option("--focus", o.focus, "Focus point in world space: x,y,z");
   cmd.add_option("--focus-pixel", o.focus_pixel,
                  "Focus on the first point along pixel X,Y's ray where accumulated opacity reaches 0.5");
@@ -162,6 +164,7 @@ LoadedScene load_scene(const SceneOptions& o) {
   }
   if (o.axial_ca) sets.push_back(fmt::format("dof.axial_ca={}", *o.axial_ca));
   if (o.lateral_ca) sets.push_back(fmt::format("dof.lateral_ca={}", *o.lateral_ca));
+  if (o.aperture) sets.push_back("dof.aperture=" + quoted(*o.aperture));
   if (o.slice_distance) sets.push_back(fmt::format("render.slice_distance={}", *o.slice_distance));
   if (o.lens_samples) sets.push_back(fmt::format("render.lens_samples={}", *o.lens_samples));
   if (o.tonemap) sets.push_back("render.tonemap=" + quoted(*o.tonemap));

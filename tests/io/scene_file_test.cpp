@@ -115,11 +115,11 @@ TEST(SceneFile, RejectsNegativeRateNamingThePath) {
 }
 
 TEST(SceneFile, RejectsUnknownKeyListingTheExpectedKeys) {
-  const InputError e = parse_error(R"({"dof": {"aperture": 1}})");
-  EXPECT_EQ(e.location(), "dof.aperture");
+  const InputError e = parse_error(R"({"dof": {"iris": 1}})");
+  EXPECT_EQ(e.location(), "dof.iris");
   EXPECT_EQ(e.message(),
             "unknown key (expected one of enabled, mode, focus, R, f_number, focal_length, world_unit_mm, grid, "
-            "tilt_x, tilt_y, focal_plane, axial_ca, lateral_ca)");
+            "tilt_x, tilt_y, focal_plane, axial_ca, lateral_ca, aperture)");
 }
 
 TEST(SceneFile, RejectsQuotedIntegerShowingTheValue) {
@@ -220,6 +220,7 @@ const BadScene k_bad_scenes[] = {
     {"FNumberZero", R"({"dof": {"f_number": 0}})", "dof.f_number", "must be > 0, got 0"},
     {"FocalLengthNegative", R"({"dof": {"focal_length": -50}})", "dof.focal_length", "must be > 0, got -50"},
     {"Tilt90", R"({"dof": {"tilt_x": 90}})", "dof.tilt_x", "must be in (-90, 90), got 90"},
+    {"ApertureShape", R"({"dof": {"aperture": "hexagon"}})", "dof.aperture", "expected one of disk, gaussian"},
     {"TiltNotANumber", R"({"dof": {"tilt_y": "10"}})", "dof.tilt_y", "expected a number"},
     {"FocalPlaneTwoPoints", R"({"dof": {"focal_plane": [[0, 0, 0], [1, 0, 0]]}})", "dof.focal_plane",
      "expected three points"},
@@ -326,6 +327,7 @@ Scene rich_scene() {
   s.camera.shift_x = 0.125, s.camera.shift_y = -1.0 / 3.0;
   s.dof.tilt_x = 33.3, s.dof.tilt_y = -0.1;
   s.dof.axial_ca = 0.07, s.dof.lateral_ca = -0.003;
+  s.dof.aperture = Aperture::gaussian;
   return s;
 }
 
@@ -350,6 +352,7 @@ TEST(SceneFile, RoundTripsExactly) {
     EXPECT_EQ(back.dof.focal_plane, s.dof.focal_plane);
     EXPECT_EQ(back.dof.axial_ca, s.dof.axial_ca);
     EXPECT_EQ(back.dof.lateral_ca, s.dof.lateral_ca);
+    EXPECT_EQ(back.dof.aperture, s.dof.aperture);
     EXPECT_EQ(back.transfer_function.tf1d.points.size(), s.transfer_function.tf1d.points.size());
     for (std::size_t i = 0; i < s.transfer_function.tf1d.points.size(); ++i) {
       EXPECT_EQ(back.transfer_function.tf1d.points[i].value, s.transfer_function.tf1d.points[i].value);

@@ -90,11 +90,11 @@ TEST(SceneOverride, RejectsNegativeRateNamingTheKeyAndCommandLine) {
 }
 
 TEST(SceneOverride, RejectsAnUnknownKey) {
-  const InputError e = override_error(Scene{}, "dof.aperture=0.5");
-  EXPECT_EQ(e.location(), "dof.aperture");
+  const InputError e = override_error(Scene{}, "dof.iris=0.5");
+  EXPECT_EQ(e.location(), "dof.iris");
   EXPECT_EQ(e.message(),
             "unknown key (expected one of enabled, mode, focus, R, f_number, focal_length, world_unit_mm, grid, "
-            "tilt_x, tilt_y, focal_plane, axial_ca, lateral_ca)");
+            "tilt_x, tilt_y, focal_plane, axial_ca, lateral_ca, aperture)");
 }
 
 TEST(SceneOverride, RejectsAQuotedInteger) {

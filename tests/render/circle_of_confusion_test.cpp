@@ -1,4 +1,5 @@
 // Circle of confusion and the calibrated filter radii (docs/design.md §4–5).
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -80,7 +81,7 @@ TEST(SliceFilters, CalibratedVariancesSumToTheThinLensCoc) {
   EXPECT_EQ(f.radius[last], 0.0);
 }
 
-TEST(SliceFilters, MergedCalibratedBlursOweLessThanTheMergeVariance) {
+TEST(SliceFilters, MergedCalibratedBlursAreOffByAtMostHalfARun) {
   SlicePlan plan;
   plan.focus_depth = 50.0;
   plan.delta = 0.25;
@@ -92,14 +93,20 @@ TEST(SliceFilters, MergedCalibratedBlursOweLessThanTheMergeVariance) {
   int passes = 0, exact_passes = 0;
   for (int k = 0; k < plan.slice_count(); ++k) passes += merged.radius[k] > 0.0, exact_passes += exact.radius[k] > 0.0;
   EXPECT_LT(passes, exact_passes) << "merging saves blur passes";
-  // every feature of the front set gets its thin-lens variance within the merge bound
+  // every feature of the front set gets its thin-lens variance within half a run's bound
+  // (a run may overshoot its bound by one slice's increment)
+  double largest_step = 0.0;
+  for (int u = 0; u < plan.first_back; ++u)
+    largest_step = std::max(largest_step, grid_filter_variance(exact.radius[u], 2));
   for (int t = 0; t < plan.first_back; ++t) {
     double want = 0.0, got = 0.0;
     for (int u = t + 1; u < plan.first_back; ++u) {
       want += grid_filter_variance(exact.radius[u], 2);
       got += grid_filter_variance(merged.radius[u], 2);
     }
-    EXPECT_NEAR(got, want, k_calibrated_merge_variance + 1e-9) << t;
+    const double rho = merged.dilation[t];
+    const double bound = std::max(k_calibrated_merge_variance, k_calibrated_merge_fraction * rho * rho / 4.0);
+    EXPECT_NEAR(got, want, 0.5 * (bound + largest_step) + 1e-9) << t;
   }
   // the total over a set is kept exactly
   double want = 0.0, got = 0.0;

@@ -88,7 +88,7 @@ TEST(TiltedFilters, CalibratedBlursAddUpToEachPixelsCoc) {
         for (std::size_t w = u + 1; w < set->slices.size(); ++w)
           received += grid_filter_variance(f.radius(*set, set->slices[w], l), 2);
         const double rho = f.coc(*set, l, content.inv_depth);
-        EXPECT_NEAR(received, rho * rho / 4.0, k_calibrated_merge_variance + 1e-6)
+        EXPECT_NEAR(received, rho * rho / 4.0, k_tilted_merge_variance + 1e-6)
             << (set == &f.back ? "back" : "front") << " pixel " << x << "," << y << " slice " << content.k;
       }
     }

@@ -16,6 +16,17 @@ template <> struct EnumLabels<DofMode> {
       {{DofMode::paper, "paper"}, {DofMode::calibrated, "calibrated"}}};
 };
 
+/// The lens's aperture, which sets the shape of the blur (docs/design.md §6): `disk`, a
+/// plain iris, blurs a point into a uniform disk of radius ρ; `gaussian` is an apodized
+/// lens (a radially graded filter in the iris, as in "smooth trans focus" lenses) whose
+/// transmission falls off as a Gaussian with the disk's variance, σ = a/2, so a point
+/// blurs into a Gaussian of per-axis variance ρ²/4.
+enum class Aperture { disk, gaussian };
+template <> struct EnumLabels<Aperture> {
+  static constexpr std::array<std::pair<Aperture, std::string_view>, 2> table{
+      {{Aperture::disk, "disk"}, {Aperture::gaussian, "gaussian"}}};
+};
+
 /// Largest |axial_ca| and |lateral_ca| (DofSettings): beyond them the channels no longer
 /// look like one image.
 inline constexpr double k_max_axial_ca = 0.5;
@@ -52,6 +63,9 @@ struct DofSettings {
   /// Lateral chromatic aberration: the red image is scaled by (1 + lateral_ca) about the
   /// optical centre, the blue by (1 − lateral_ca).
   double lateral_ca = 0.0;
+  /// The aperture's shape: what the thin-lens reference traces. The slice renderers blur by
+  /// the CoC's variance in both cases (docs/design.md §5).
+  Aperture aperture = Aperture::disk;
 
   bool tilted() const { return tilt_x != 0.0 || tilt_y != 0.0 || focal_plane.has_value(); }
   bool chromatic() const { return axial_ca != 0.0 || lateral_ca != 0.0; }

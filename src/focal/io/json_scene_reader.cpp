@@ -169,7 +169,7 @@ void parse_camera(const json& j, const JsonPath& at, Scene& scene) {
 DofSettings parse_dof(const json& j, const JsonPath& at) {
   const JsonObject obj(j, at,
                        {"enabled", "mode", "focus", "R", "f_number", "focal_length", "world_unit_mm", "grid", "tilt_x",
-                        "tilt_y", "focal_plane", "axial_ca", "lateral_ca"});
+                        "tilt_y", "focal_plane", "axial_ca", "lateral_ca", "aperture"});
   check_exclusive(obj, "dof");
   DofSettings d;
   d.enabled = obj.get_bool("enabled", d.enabled);
@@ -192,6 +192,7 @@ DofSettings parse_dof(const json& j, const JsonPath& at) {
   }
   d.axial_ca = obj.get_double("axial_ca", d.axial_ca, NumberRange::closed(-k_max_axial_ca, k_max_axial_ca));
   d.lateral_ca = obj.get_double("lateral_ca", d.lateral_ca, NumberRange::closed(-k_max_lateral_ca, k_max_lateral_ca));
+  d.aperture = obj.get_enum("aperture", d.aperture);
   return d;
 }
 

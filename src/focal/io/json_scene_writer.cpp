@@ -92,6 +92,7 @@ json dof_json(const DofSettings& d) {
   }
   if (d.axial_ca != 0.0) out["axial_ca"] = d.axial_ca;
   if (d.lateral_ca != 0.0) out["lateral_ca"] = d.lateral_ca;
+  if (d.aperture != Aperture::disk) out["aperture"] = enum_json(d.aperture);
   return out;
 }
 

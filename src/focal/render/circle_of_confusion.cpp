@@ -58,8 +58,8 @@ double GridRadiusTable::operator()(double variance) const {
   return m_radius[i - 1] + t * (m_radius[i] - m_radius[i - 1]);
 }
 
-SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit,
-                           double merge_variance) {
+SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit, double merge_variance,
+                           double merge_fraction) {
   const int count = plan.slice_count();
   SliceFilters out;
   out.radius.assign(count, 0.0);
@@ -70,19 +70,28 @@ SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double
     out.radius = out.dilation;
     return out;
   }
-  // calibrated: walk each set towards the focal plane; a blur is applied at the first slice
-  // where the variance owed since the last blur reaches merge_variance, and at the last
-  // slice of the set so nothing owed is dropped
+  // calibrated: walk each set towards the focal plane. Slice k owes (ρ_{k−1}² − ρ_k²)/4;
+  // a run ends at the first slice where its owed sum reaches the merge bound, or at the
+  // set's last slice so nothing owed is dropped, and its sum is applied at the run's slice
+  // where half of it has accrued
+  const auto owed_at = [&](int k, int step) {
+    const double before = out.dilation[k - step], here = out.dilation[k];
+    return std::max((before * before - here * here) / 4.0, 0.0);
+  };
   const auto walk = [&](int begin, int end, int step) {
-    double previous = -1.0, owed = 0.0;
-    for (int k = begin; k != end; k += step) {
+    if (begin == end) return;
+    double owed = 0.0;
+    int run_begin = begin + step; // the run's first slice that owes anything
+    for (int k = begin + step; k != end; k += step) {
+      owed += owed_at(k, step);
       const double rho = out.dilation[k];
-      owed += previous < 0.0 ? 0.0 : std::max((previous * previous - rho * rho) / 4.0, 0.0);
-      previous = rho;
-      if (owed > 0.0 && (owed >= merge_variance || k + step == end)) {
-        out.radius[k] = grid_radius_for_variance(owed, dof.grid);
-        owed = 0.0;
-      }
+      const bool last = k + step == end;
+      if (!(owed > 0.0) || (owed < std::max(merge_variance, merge_fraction * rho * rho / 4.0) && !last)) continue;
+      int at = run_begin;
+      for (double half = owed_at(at, step); half < 0.5 * owed && at != k;) half += owed_at(at += step, step);
+      out.radius[at] = grid_radius_for_variance(owed, dof.grid);
+      owed = 0.0;
+      run_begin = k + step;
     }
   };
   walk(0, plan.first_back, +1);             // front set: near → far

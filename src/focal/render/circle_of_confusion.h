@@ -50,17 +50,21 @@ struct SliceFilters {
   std::vector<double> dilation; ///< ρ_k per slice
 };
 
-/// Calibrated mode merges consecutive slices' blurs into one pass while their summed
-/// variance stays below this (pixels², σ = 0.5 px): a feature composited inside a merged
-/// run gets at most this much variance too much or too little, and the run costs one blur
-/// pass instead of one per slice. Paper mode never merges.
-inline constexpr double k_calibrated_merge_variance = 0.25;
+/// Calibrated mode merges consecutive slices' blurs into one pass per run of slices whose
+/// summed variance stays below max(k_calibrated_merge_variance, k_calibrated_merge_fraction
+/// · ρ²/4), ρ the CoC where the run ends, and applies it where half of it has accrued: a
+/// feature composited inside a run gets at most half the run's variance too much or too
+/// little (docs/design.md §5). The run costs one blur pass instead of one per slice. Paper
+/// mode never merges.
+inline constexpr double k_calibrated_merge_variance = 0.05;
+inline constexpr double k_calibrated_merge_fraction = 0.05;
 
 /// paper: radius = ρ_k. calibrated: radius chosen so the filter's variance (bilinear
 /// included) is (ρ_{u−1}² − ρ_u²)/4 along each set's order towards the focal plane,
-/// consecutive small variances merged into the first slice where their sum reaches
-/// `merge_variance` (0: never merge; radius 0 on the slices in between).
+/// consecutive small variances merged into runs as above (`merge_variance` and
+/// `merge_fraction` 0: never merge; radius 0 on the slices between a run's blurs).
 SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit,
-                           double merge_variance = k_calibrated_merge_variance);
+                           double merge_variance = k_calibrated_merge_variance,
+                           double merge_fraction = k_calibrated_merge_fraction);
 
 } // namespace focal

@@ -16,8 +16,9 @@
 namespace focal {
 
 /// Calibrated mode under a tilted plane merges blurs while each pixel is owed less than
-/// the merge variance or this fraction of its CoC's variance (ρ²/4), whichever is larger.
+/// k_tilted_merge_variance or this fraction of its CoC's variance (ρ²/4), whichever is larger.
 inline constexpr double k_tilted_merge_fraction = 0.05;
+inline constexpr double k_tilted_merge_variance = 0.25;
 
 /// One slice of a DOF set, in the set's compositing order.
 struct TiltedSlice {

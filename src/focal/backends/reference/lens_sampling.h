@@ -1,5 +1,6 @@
 #pragma once
 // Stratified samples on the thin lens (docs/design.md §6).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -27,6 +28,15 @@ inline glm::dvec2 concentric_disk(double u, double v) {
   return {r * std::cos(phi), r * std::sin(phi)};
 }
 
+/// Polar map of the unit square onto the plane with a Gaussian density of per-axis standard
+/// deviation 1/2, the unit disk's (an apodized aperture, docs/design.md §6): the radius from
+/// the inverse of the Rayleigh distribution, so strata of the square stay equal-mass regions.
+inline glm::dvec2 gaussian_disk(double u, double v) {
+  const double r = 0.5 * std::sqrt(-2.0 * std::log1p(-std::min(u, 1.0 - 1e-16)));
+  const double phi = 2.0 * std::numbers::pi * v;
+  return {r * std::cos(phi), r * std::sin(phi)};
+}
+
 /// The stratified grid used for K requested samples: ceil(√K) × ceil(K / ceil(√K)) strata,
 /// so at least K samples are taken and each stratum gets exactly one.
 struct LensGrid {
@@ -37,12 +47,13 @@ struct LensGrid {
     if (ny < 1) ny = 1;
   }
   int count() const { return nx * ny; }
-  /// Lens sample `s` of pixel `pixel` on the unit disk, jittered in its stratum from a
-  /// hash of (seed, pixel, s): independent of threads.
-  glm::dvec2 sample(std::uint64_t seed, std::uint64_t pixel, int s) const {
+  /// Lens sample `s` of pixel `pixel` on the unit disk (or the Gaussian of its variance), jittered in its stratum from
+  /// a hash of (seed, pixel, s): independent of threads.
+  glm::dvec2 sample(std::uint64_t seed, std::uint64_t pixel, int s, bool gaussian = false) const {
     const double jx = hash_to_unit(seed, pixel, static_cast<std::uint64_t>(s), 0);
     const double jy = hash_to_unit(seed, pixel, static_cast<std::uint64_t>(s), 1);
-    return concentric_disk(((s % nx) + jx) / nx, ((s / nx) + jy) / ny);
+    const double u = ((s % nx) + jx) / nx, v = ((s / nx) + jy) / ny;
+    return gaussian ? gaussian_disk(u, v) : concentric_disk(u, v);
   }
 };
 

@@ -46,6 +46,7 @@ protected:
     // thin lens: aperture radius a = R·z_f (paper eq. 8 gives the diameter); without DOF a pinhole
     const double aperture = frame.dof ? frame.lens.rate * zf : 0.0;
     const LensGrid grid(aperture > 0.0 ? scene.render.lens_samples : 1);
+    const bool gaussian = scene.dof.aperture == Aperture::gaussian;
     const glm::dvec3 hi = glm::dvec3(glm::max(geometry.dims - 1, glm::ivec3(0)));
     // a channel frame's image is scaled about the optical centre: pixel p shows the ray of
     // the point centre + (p − centre)/scale (continuous coordinates, centres at +0.5)
@@ -68,7 +69,7 @@ protected:
           const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view.width + x;
           glm::vec4 sum(0.0f);
           for (int s = 0; s < grid.count(); ++s) {
-            const glm::dvec2 d = grid.sample(scene.render.seed, pixel, s) * aperture;
+            const glm::dvec2 d = grid.sample(scene.render.seed, pixel, s, gaussian) * aperture;
             const LensRay ray(q, zp, d);
             // in index space the ray is affine in the view depth z: u(z) = ua + z·ub
             const glm::dvec3 ua = geometry.world_to_index(view.to_world(ray.at(0.0)));
