@@ -80,7 +80,7 @@ def radial_profile(alpha, bins):
     prof = np.zeros(len(bins) - 1)
     for i in range(len(bins) - 1):
         sel = (r >= bins[i]) & (r < bins[i + 1])
-        prof[i] = alpha[sel].mean() / mass if sel.any() else 0.0
+        prof[i] = alpha[sel].mean() / mass if sel.any() else np.nan
     return prof
 
 
@@ -133,7 +133,7 @@ def psf_experiment(lens_samples, out, plot):
         row["psnr_gaussian"] = psnr(alphas["calibrated"], alphas["gaussian"], peak)
         row["psnr_gauss_disk"] = psnr(alphas["gaussian"], alphas["disk"], peak)
         rows.append(row)
-        bins = np.linspace(0.0, 2.0 * rho + 3.0, 41)
+        bins = np.arange(0.0, 2.0 * rho + 3.0, max(1.0, rho / 8.0))
         profiles[rho] = (bins, {k: radial_profile(a, bins) for k, a in alphas.items()})
     print("### Point-spread function (one voxel, front set)\n")
     print("| CoC ρ (px) | variance / (ρ²/4): calibrated, disk, Gaussian | κ4/κ2²: calibrated, disk, Gaussian |"
@@ -154,7 +154,8 @@ def psf_experiment(lens_samples, out, plot):
             bins, prof = profiles[rho]
             mid = 0.5 * (bins[1:] + bins[:-1])
             for name, style in (("disk", "k-"), ("gaussian", "b--"), ("calibrated", "r-")):
-                ax.plot(mid, prof[name], style, label={"disk": "reference, disk aperture",
+                keep = ~np.isnan(prof[name])
+                ax.plot(mid[keep], prof[name][keep], style, label={"disk": "reference, disk aperture",
                                                        "gaussian": "reference, Gaussian aperture",
                                                        "calibrated": "calibrated"}[name])
             ax.axvline(rho, color="0.7", lw=0.8)

@@ -74,9 +74,9 @@ def test_unset_keys_read_as_none_and_none_restores_defaults():
 def test_unknown_keys_are_errors_on_read_and_write():
     scene = focal.Scene()
     with pytest.raises(AttributeError, match="unknown key"):
-        scene.dof.aperture
+        scene.dof.iris
     with pytest.raises(focal.InputError, match="unknown key"):
-        scene.dof.aperture = 1
+        scene.dof.iris = 1
     with pytest.raises(AttributeError):
         scene.lens = {}
 
@@ -103,7 +103,7 @@ def test_numpy_values_are_accepted():
     "section, expected",
     [
         ({"dof": {"R": -1}}, "must be >= 0, got -1"),
-        ({"dof": {"aperture": 1}}, "unknown key"),
+        ({"dof": {"iris": 1}}, "unknown key"),
         ({"render": {"width": "512"}}, "expected an integer"),
         ({"dof": {"mode": "fast"}}, "expected one of paper, calibrated"),
         ({"render": {"renderer": "vulkan"}}, "unknown renderer"),
