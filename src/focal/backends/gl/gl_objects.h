@@ -52,6 +52,14 @@ struct FramebufferTraits {
   }
   static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
+struct RenderbufferTraits {
+  static GLuint create() {
+    GLuint id = 0;
+    glGenRenderbuffers(1, &id);
+    return id;
+  }
+  static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
+};
 struct BufferTraits {
   static GLuint create() {
     GLuint id = 0;
@@ -76,6 +84,7 @@ struct ProgramTraits {
 
 using Texture = GlObject<detail::TextureTraits>;
 using Framebuffer = GlObject<detail::FramebufferTraits>;
+using Renderbuffer = GlObject<detail::RenderbufferTraits>;
 using Buffer = GlObject<detail::BufferTraits>;
 using VertexArray = GlObject<detail::VertexArrayTraits>;
 using Program = GlObject<detail::ProgramTraits>;

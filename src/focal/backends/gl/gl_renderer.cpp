@@ -7,12 +7,15 @@
 
 #include <focal/backends/gl/egl_context.h>
 #include <focal/backends/gl/frame_uniforms.h>
+#include <focal/backends/gl/geometry_batch.h>
 #include <focal/backends/gl/gl_check.h>
+#include <focal/backends/gl/occupied_tiles.h>
 #include <focal/backends/gl/render_targets.h>
 #include <focal/backends/gl/shader_program.h>
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
 #include <focal/render/frame_setup.h>
+#include <focal/volume/occupancy_grid.h>
 
 namespace focal::gl {
 
@@ -24,24 +27,45 @@ std::string composite_define(int composite, bool hardware_filtering) {
   return d;
 }
 
-// One slice to draw: its index k, the pixels it covers and, under a tilted plane, its
-// u_tilted for the set it is drawn in.
+// No-DOF slices drawn between two updates of the early-termination mask: each update is a
+// pass over the drawn pixels (and a sync point), so it is paid for every few slices; a pixel
+// goes on compositing for at most this many slices after its opacity reached 0.99.
+constexpr int k_termination_period = 4;
+
+// Pixels by which a blurring slice's polygon is drawn larger than its dilated footprint, so
+// every pixel centre slice.frag's exact test accepts is rasterised.
+constexpr double k_polygon_margin = 0.75;
+
+// One slice to draw: its index k, the pixels it covers (footprint dilated by rho_k) as a
+// rectangle and as a polygon, the occupied tiles of its undilated footprint and, under a tilted plane, its u_tilted for
+// the set it is drawn in. `blend`: a DOF slice that blurs nothing (radius 0), composited by blending over its occupied
+// tiles like a no-DOF slice.
 struct SliceDraw {
   int k = 0;
   PixelRect rect;
+  VertexRange polygon; // the dilated footprint, a little larger (drawn by blurring slices)
+  VertexRange tiles;
+  PixelRect tiles_bounds;
   glm::vec4 tilted{0.0f};
+  bool blend = false;
 };
+
+SliceAffine affine_of(const shared::SliceUniforms& u) {
+  return {glm::dvec3(u.index_origin), glm::dvec3(u.index_dx), glm::dvec3(u.index_dy)};
+}
 
 class GlRenderer final : public Renderer {
 public:
   GlRenderer(std::shared_ptr<GlContext> context, const GlRendererOptions& options)
       : m_context(std::move(context)), m_options(options) {
     m_context->make_current();
-    m_source = ShaderProgram("quad.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_SOURCE, false));
     m_back =
-        ShaderProgram("quad.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_BACK, options.hardware_filtering));
+        ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_BACK, options.hardware_filtering));
     m_front =
-        ShaderProgram("quad.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_FRONT, options.hardware_filtering));
+        ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_FRONT, options.hardware_filtering));
+    m_source = ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_SOURCE, false));
+    m_saturated = ShaderProgram("quad.vert", "saturated.frag");
+    m_copy = ShaderProgram("quad.vert", "copy.frag");
     m_combine = ShaderProgram("quad.vert", "combine.frag");
     m_gradient = ShaderProgram("quad.vert", "gradient.frag");
     m_vertex_array = VertexArray::create();
@@ -77,27 +101,51 @@ protected:
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_TF);
     glBindTexture(GL_TEXTURE_2D, m_tf.id());
 
-    // slices with a footprint, in plan order, and their uniform blocks
+    // empty-space skipping: the macro cells the TF makes visible (the CPU's grid)
+    if (!m_minmax.computed_from(volume)) m_minmax = MinMaxGrid(volume);
+    const OccupiedTiles occupied(OccupancyGrid(m_minmax, frame.lut),
+                                 glm::dvec3(glm::max(volume.geometry.dims - 1, glm::ivec3(0))));
+
+    // slices with a footprint, in plan order, their uniform blocks and the occupied tiles
+    // of those composited without a blur
+    const bool tilted = tilted_dof(frame);
     const int count = frame.plan.slice_count();
     std::vector<SliceDraw> draws(static_cast<std::size_t>(count));
     std::vector<shared::SliceUniforms> blocks(static_cast<std::size_t>(count));
+    std::vector<PixelRect> rects;
+    m_geometry.clear();
     for (int k = 0; k < count; ++k) {
       const SliceFootprint fp = slice_footprint(view, volume.geometry, frame.plan.depths[k]);
-      draws[k].k = k;
+      SliceDraw& d = draws[k];
+      d.k = k;
       if (fp.empty()) continue;
-      const double dilation = frame.dof && !tilted_dof(frame) ? frame.filters.dilation[k] : 0.0;
-      draws[k].rect = fp.bounds(dilation, view.width, view.height);
+      const double dilation = frame.dof && !tilted ? frame.filters.dilation[k] : 0.0;
+      d.rect = fp.bounds(dilation, view.width, view.height);
       blocks[k] = make_slice_uniforms(frame, volume.geometry, k, fp);
+      d.blend = !frame.dof || (!tilted && (frame.grid <= 1 || frame.filters.radius[k] <= 0.0));
+      if (!d.blend) {
+        // rasterised with a margin; slice.frag applies the exact test
+        if (!tilted) d.polygon = m_geometry.add_polygon(clip_rect(d.rect, fp.edges, dilation + k_polygon_margin));
+        continue;
+      }
+      rects.clear();
+      occupied.cover(affine_of(blocks[k]), fp.bounds(0.0, view.width, view.height), rects);
+      d.tiles = m_geometry.add(rects.data(), rects.size());
+      for (const PixelRect& r : rects) d.tiles_bounds = unite(d.tiles_bounds, r);
     }
     m_slice_blocks.upload(blocks);
 
     glViewport(0, 0, view.width, view.height);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SCISSOR_TEST);
-    glBindVertexArray(m_vertex_array.id());
-    const int result = !frame.dof          ? draw_no_dof(draws)
-                       : tilted_dof(frame) ? draw_dof_tilted(frame, volume.geometry, draws)
-                                           : draw_dof(frame, draws);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    for (const ShaderProgram* p : {&m_source, &m_back, &m_front, &m_saturated, &m_copy, &m_combine})
+      set_target_size(*p);
+    const int result = !frame.dof ? (m_geometry.upload(), draw_no_dof(draws))
+                       : tilted   ? draw_dof_tilted(frame, volume.geometry, draws)
+                                  : (m_geometry.upload(), draw_dof(frame, draws));
 
     Image image(view.width, view.height);
     m_targets.read(result, &image.pixels[0].x);
@@ -113,58 +161,131 @@ private:
                 static_cast<float>(r.y1));
   }
   void set_target_size(const ShaderProgram& program) const {
+    program.use();
     glUniform2f(program.uniform("u_target_size"), static_cast<float>(m_targets.width()),
                 static_cast<float>(m_targets.height()));
   }
 
-  // docs/design.md §3: every slice front to back, A ← A + (1 − A.α)·S, by blending.
+  // A slice's occupied tiles composited into `target` by blending: no DOF and the front set
+  // A <- A + (1 - A.alpha)*S (ONE_MINUS_DST_ALPHA, ONE); the back set E <- S + (1 - S.alpha)*E
+  // (ONE, ONE_MINUS_SRC_ALPHA). No buffer is read, so nothing has to be ping-ponged.
+  void blend_slice(const SliceDraw& d, int target, bool back) {
+    glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(target));
+    m_source.use();
+    glEnable(GL_BLEND);
+    if (back)
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    else
+      glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    m_geometry.bind();
+    m_slice_blocks.bind(d.k);
+    GeometryBatch::draw(d.tiles);
+    FOCAL_GL_DCHECK("blended slice");
+  }
+
+  // Early ray termination: marks in target 0's stencil the pixels of `rect` whose opacity
+  // reached 0.99 (saturated.frag), so later slices' fragments there fail the stencil test
+  // before they are shaded. Already marked pixels are not tested again.
+  void mark_saturated(PixelRect rect) {
+    if (rect.empty()) return;
+    glDisable(GL_BLEND);
+    glBindFramebuffer(GL_FRAMEBUFFER, m_targets.stencil_framebuffer());
+    glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
+    glBindTexture(GL_TEXTURE_2D, m_targets.texture(0));
+    m_saturated.use();
+    set_rect(m_saturated, rect);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glBindVertexArray(m_vertex_array.id());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    FOCAL_GL_DCHECK("termination mask");
+  }
+
+  // docs/design.md §3: every slice front to back, A <- A + (1 - A.alpha)*S, by blending, over
+  // its occupied tiles only, and not where the stencil marks the ray as finished.
   int draw_no_dof(const std::vector<SliceDraw>& draws) {
     m_targets.clear(0);
-    glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(0));
-    m_source.use();
-    set_target_size(m_source);
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    m_targets.clear_depth_stencil();
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 0, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    int since_mark = 0;
+    PixelRect unmarked; // pixels drawn since the last mask update
     for (const SliceDraw& d : draws) {
-      if (d.rect.empty()) continue;
-      m_slice_blocks.bind(d.k);
-      set_rect(m_source, d.rect);
-      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-      FOCAL_GL_DCHECK("no-DOF slice");
+      if (d.tiles.empty()) continue;
+      blend_slice(d, 0, false);
+      unmarked = unite(unmarked, d.tiles_bounds);
+      if (++since_mark < k_termination_period) continue;
+      mark_saturated(unmarked);
+      since_mark = 0;
+      unmarked = {};
     }
+    glDisable(GL_STENCIL_TEST);
     glDisable(GL_BLEND);
     return 0;
   }
 
-  // One DOF set (docs/design.md §4.2–4.3) ping-ponging between targets a and b, visiting `order`:
-  // each slice reads the buffer from one and writes the other over its dilated footprint.
-  // Invariant: after each slice the two targets differ only inside the rectangle just
-  // drawn, so copying that rectangle before the next slice makes pixels the next slice
-  // does not write keep their value. Returns the target holding the result.
-  int draw_set(const ShaderProgram& program, const std::vector<SliceDraw>& order, int a, int b) {
+  // One DOF set (docs/design.md §4.2–4.3) in targets a and b, visiting `order`. A slice
+  // with a blur reads the buffer from `current` and writes the other target over its dilated
+  // footprint; one without (radius 0) blends into `current` (blend_slice). Invariant:
+  // `current` holds the buffer everywhere, and the other target differs from it only inside
+  // `stale`. A blurring slice writes depth z_j (decreasing from slice to slice) where it
+  // writes colour; then the catch-up pass copies `stale` from `current` with the depth test
+  // LESS, so only the stale pixels the slice did not write are copied (the blurred slice
+  // already brought the others up to date) and no full copy pass is needed.
+  // Returns the target holding the result.
+  int draw_set(const ShaderProgram& program, bool back, const std::vector<SliceDraw>& order, int a, int b) {
     m_targets.clear(a);
     m_targets.clear(b);
-    program.use();
-    set_target_size(program);
-    int current = a, next = b;
-    PixelRect last;
+    m_targets.clear_depth_stencil();
+    int current = a, other = b;
+    PixelRect stale;
     const GLint tilted = program.uniform("u_tilted");
+    const GLint program_depth = program.uniform("u_depth"), copy_depth = m_copy.uniform("u_depth");
+    int blurring = 0;
+    for (const SliceDraw& d : order) blurring += d.blend ? 0 : 1;
+    int j = 0;
     for (const SliceDraw& d : order) {
-      const int k = d.k;
       if (d.rect.empty()) continue;
-      m_targets.copy(current, next, last);
-      glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(next));
+      if (d.blend) {
+        if (d.tiles.empty()) continue;
+        glDisable(GL_DEPTH_TEST);
+        blend_slice(d, current, back);
+        stale = unite(stale, d.tiles_bounds);
+        continue;
+      }
+      const float z = 1.0f - 2.0f * static_cast<float>(++j) / static_cast<float>(blurring + 1);
+      glDisable(GL_BLEND);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_ALWAYS);
+      glDepthMask(GL_TRUE);
+      glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(other));
       glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
       glBindTexture(GL_TEXTURE_2D, m_targets.texture(current));
-      m_slice_blocks.bind(k);
-      set_rect(program, d.rect);
+      program.use();
+      glUniform1f(program_depth, z);
+      m_geometry.bind();
+      m_slice_blocks.bind(d.k);
       glUniform4f(tilted, d.tilted.x, d.tilted.y, d.tilted.z, d.tilted.w);
-      glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+      GeometryBatch::draw(d.polygon);
       FOCAL_GL_DCHECK("DOF slice");
-      last = d.rect;
-      std::swap(current, next);
+      if (!stale.empty()) { // catch-up: stale pixels this slice did not write
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_FALSE);
+        m_copy.use();
+        glUniform1f(copy_depth, z);
+        set_rect(m_copy, stale);
+        glBindVertexArray(m_vertex_array.id());
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        FOCAL_GL_DCHECK("DOF catch-up");
+      }
+      stale = d.rect; // the slice changed pixels only there
+      std::swap(current, other);
     }
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_BLEND);
     return current;
   }
 
@@ -173,7 +294,7 @@ private:
     std::vector<SliceDraw> back, front;
     for (int k = count - 1; k >= first_back; --k) back.push_back(draws[k]); // far → near
     for (int k = 0; k < first_back; ++k) front.push_back(draws[k]);         // near → far
-    return combine(draw_set(m_back, back, 0, 1), front);
+    return combine(draw_set(m_back, true, back, 0, 1), front);
   }
 
   // docs/design.md §4.6: each set's slices in its order, each with its own dilation and side.
@@ -187,24 +308,30 @@ private:
         const SliceFootprint fp = slice_footprint(view, geometry, frame.plan.depths[t.k]);
         const double dilation = filters.dilation(set, t, fp, view.width, view.height);
         const double from = filters.mode == DofMode::paper ? t.inv_depth : t.blur_inv_depth;
-        out.push_back({t.k, fp.bounds(dilation, view.width, view.height),
-                       glm::vec4(glm::dvec4(set.side * t.inv_depth, set.side * from, t.blur ? 1.0 : 0.0, dilation))});
+        SliceDraw d;
+        d.k = t.k;
+        d.rect = fp.bounds(dilation, view.width, view.height);
+        d.polygon = m_geometry.add_polygon(clip_rect(d.rect, fp.edges, dilation + k_polygon_margin));
+        d.tilted = glm::vec4(glm::dvec4(set.side * t.inv_depth, set.side * from, t.blur ? 1.0 : 0.0, dilation));
+        out.push_back(d);
       }
       return out;
     };
-    const std::vector<SliceDraw> back = order(filters.back);
-    return combine(draw_set(m_back, back, 0, 1), order(filters.front));
+    const std::vector<SliceDraw> back = order(filters.back), front = order(filters.front);
+    m_geometry.upload();
+    return combine(draw_set(m_back, true, back, 0, 1), front);
   }
 
   // The front set into target 2 or the one the eye buffer is not in, then F = I + (1 − I.α)·E.
   int combine(int eye, const std::vector<SliceDraw>& front) {
     const int spare = 1 - eye;
-    const int intermediate = draw_set(m_front, front, 2, spare);
+    const int intermediate = draw_set(m_front, false, front, 2, spare);
     const int out = intermediate == 2 ? spare : 2;
     // F = I + (1 − I.α)·E (docs/design.md §4.4)
     glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(out));
     m_combine.use();
-    set_target_size(m_combine);
+    glUniform1f(m_combine.uniform("u_depth"), 0.0f);
+    glBindVertexArray(m_vertex_array.id());
     set_rect(m_combine, {0, 0, m_targets.width(), m_targets.height()});
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
     glBindTexture(GL_TEXTURE_2D, m_targets.texture(intermediate));
@@ -217,8 +344,10 @@ private:
 
   std::shared_ptr<GlContext> m_context; // first member: destroyed last
   GlRendererOptions m_options;
-  ShaderProgram m_source, m_back, m_front, m_combine, m_gradient;
+  ShaderProgram m_source, m_back, m_front, m_saturated, m_copy, m_combine, m_gradient;
   VertexArray m_vertex_array;
+  GeometryBatch m_geometry;
+  MinMaxGrid m_minmax; // of the resident volume; the occupancy derived from it follows the TF
   VolumeTextures m_volume;
   TfTexture m_tf;
   FrameBlockBuffer m_frame_block;

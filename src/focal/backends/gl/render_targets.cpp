@@ -37,6 +37,22 @@ void RenderTargets::resize(int width, int height, bool half_float) {
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.texture.id(), 0);
     FOCAL_CHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
   }
+  m_stencil_framebuffer.reset();
+  m_stencil = Renderbuffer::create();
+  glBindRenderbuffer(GL_RENDERBUFFER, m_stencil.id());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+  check_gl_allocation("stencil buffer");
+  for (const auto& t : m_targets) {
+    glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, m_stencil.id());
+    FOCAL_CHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+  }
+  m_stencil_framebuffer = Framebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, m_stencil_framebuffer.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, m_stencil.id());
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  FOCAL_CHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
   m_width = width;
   m_height = height;
   m_half_float = half_float;
@@ -48,11 +64,9 @@ void RenderTargets::clear(int i) const {
   glClearBufferfv(GL_COLOR, 0, zero);
 }
 
-void RenderTargets::copy(int src, int dst, PixelRect r) const {
-  if (r.empty()) return;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer(src));
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer(dst));
-  glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+void RenderTargets::clear_depth_stencil() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, stencil_framebuffer());
+  glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
 }
 
 void RenderTargets::read(int i, float* rgba) const {

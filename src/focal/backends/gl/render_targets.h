@@ -1,6 +1,8 @@
 #pragma once
 // The colour buffers of one frame: three RGBA32F (or RGBA16F, as in the paper) textures with
-// framebuffers, enough for the eye buffer and the intermediate buffer's ping-pong pair.
+// framebuffers, enough for the eye buffer and the intermediate buffer's ping-pong pair, and
+// one depth-stencil buffer shared by all three: the stencil marks the pixels early ray
+// termination has finished (no DOF), the depth the pixels a DOF slice wrote.
 #include <array>
 
 #include <focal/backends/gl/gl_objects.h>
@@ -20,11 +22,13 @@ public:
 
   GLuint texture(int i) const { return m_targets[i].texture.id(); }
   GLuint framebuffer(int i) const { return m_targets[i].framebuffer.id(); }
+  /// A framebuffer with the depth-stencil buffer and no colour buffer, so a pass can read
+  /// target 0 as a texture while it marks pixels in the stencil.
+  GLuint stencil_framebuffer() const { return m_stencil_framebuffer.id(); }
   /// Clears target i to transparent black.
   void clear(int i) const;
-  /// Copies `rect` (image coordinates == GL window coordinates) of target `src` into target `dst` (glBlitFramebuffer,
-  /// nearest).
-  void copy(int src, int dst, PixelRect rect) const;
+  /// Clears the depth to 1 and the stencil to 0.
+  void clear_depth_stencil() const;
   /// Reads target i back as float RGBA, GL row 0 first (== image top row first).
   void read(int i, float* rgba) const;
 
@@ -34,6 +38,8 @@ private:
     Framebuffer framebuffer;
   };
   std::array<Target, k_count> m_targets;
+  Renderbuffer m_stencil;
+  Framebuffer m_stencil_framebuffer;
   int m_width = 0, m_height = 0;
   bool m_half_float = false;
 };

@@ -9,16 +9,22 @@
 #include <focal/backends/gl/shader_shared.h>
 #include <focal/core/check.h>
 #include <focal/core/error.h>
+#include <focal/render/compositing.h>
 #include <focal/render/render_settings.h>
 
 namespace focal::gl {
 
+static_assert(static_cast<float>(FOCAL_TERMINATION_ALPHA) == k_early_termination_alpha,
+              "shader_shared.h and compositing.h disagree on early termination");
 static_assert(FOCAL_MAX_GRID == k_max_grid, "shader_shared.h and render_settings.h disagree on the grid limit");
 
 namespace {
 
-const std::array<ShaderFile, 4> k_files{{
+const std::array<ShaderFile, 7> k_files{{
     {"quad.vert", shaders::quad_vert()},
+    {"rects.vert", shaders::rects_vert()},
+    {"saturated.frag", shaders::saturated_frag()},
+    {"copy.frag", shaders::copy_frag()},
     {"slice.frag", shaders::slice_frag()},
     {"combine.frag", shaders::combine_frag()},
     {"gradient.frag", shaders::gradient_frag()},

@@ -45,6 +45,9 @@ namespace focal::gl::shared {
 #define FOCAL_COMPOSITE_BACK 1   // E' = S + (1 - S.alpha)*D (docs/design.md sec. 4.2)
 #define FOCAL_COMPOSITE_FRONT 2  // I' = D + (1 - D.alpha)*S (docs/design.md sec. 4.3)
 
+// Accumulated opacity at which a pixel's ray stops (k_early_termination_alpha, compositing.h).
+#define FOCAL_TERMINATION_ALPHA 0.99
+
 // A plane cuts a box in at most 6 edges; 8 leaves room.
 #define FOCAL_MAX_EDGES 8
 // Largest DOF grid n (k_max_grid in render_settings.h).

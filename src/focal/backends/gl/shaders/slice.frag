@@ -157,7 +157,8 @@ void main() {
   o_colour = source_sample(p);
 #else
   // the slice polygon dilated by rho_k (the paper's scaled proxy geometry, docs/design.md sec. 4.5);
-  // pixels outside keep their value (the target already holds it)
+  // the geometry drawn is a little larger, so the exact test is here. Pixels outside keep
+  // their value: they are not written (nor is their depth), and the catch-up pass fills them.
   bool tilted = lens_modes.x != 0;
   float dilation = tilted ? u_tilted.w : taps.y;
   int edge_count = int(taps.z);
