@@ -1,5 +1,6 @@
 #include <focal/backends/gl/gl_renderer.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <utility>
@@ -21,9 +22,10 @@ namespace focal::gl {
 
 namespace {
 
-std::string composite_define(int composite, bool hardware_filtering) {
+std::string composite_define(int composite, bool hardware_filtering, bool no_sample = false) {
   std::string d = "#define FOCAL_COMPOSITE " + std::to_string(composite) + "\n";
   if (hardware_filtering) d += "#define FOCAL_HARDWARE_FILTER 1\n";
+  if (no_sample) d += "#define FOCAL_NO_SAMPLE 1\n";
   return d;
 }
 
@@ -36,19 +38,34 @@ constexpr int k_termination_period = 4;
 // every pixel centre slice.frag's exact test accepts is rasterised.
 constexpr double k_polygon_margin = 0.75;
 
-// One slice to draw: its index k, the pixels it covers (footprint dilated by rho_k) as a
-// rectangle and as a polygon, the occupied tiles of its undilated footprint and, under a tilted plane, its u_tilted for
-// the set it is drawn in. `blend`: a DOF slice that blurs nothing (radius 0), composited by blending over its occupied
-// tiles like a no-DOF slice.
+// One slice to draw: its index k, the rectangle of its footprint dilated by rho_k, the
+// geometry to draw and, under a tilted plane, its u_tilted for the set it is drawn in.
+// `blend`: a slice that blurs nothing (no DOF, or radius 0), composited by blending over
+// its occupied tiles (`tiles`). A blurring slice draws `tiles` with the full shader and
+// `blur_tiles`, where no sample is visible, with the blur-only one; under a tilted plane
+// `tiles` is its dilated footprint polygon.
 struct SliceDraw {
   int k = 0;
   PixelRect rect;
-  VertexRange polygon; // the dilated footprint, a little larger (drawn by blurring slices)
-  VertexRange tiles;
-  PixelRect tiles_bounds;
+  VertexRange tiles, blur_tiles;
+  PixelRect drawn; // bounds of the geometry
   glm::vec4 tilted{0.0f};
   bool blend = false;
 };
+
+// The blur of a buffer that is zero outside `content` is zero outside `content` grown by
+// the filter's reach: taps at most r (1 - 1/n) away, each reading texels up to 1 pixel on.
+PixelRect grow(PixelRect r, double radius) {
+  if (r.empty()) return r;
+  const int g = static_cast<int>(std::ceil(radius)) + 1;
+  return {r.x0 - g, r.y0 - g, r.x1 + g, r.y1 + g};
+}
+
+PixelRect bounds_of(const std::vector<PixelRect>& rects) {
+  PixelRect b;
+  for (const PixelRect& r : rects) b = unite(b, r);
+  return b;
+}
 
 SliceAffine affine_of(const shared::SliceUniforms& u) {
   return {glm::dvec3(u.index_origin), glm::dvec3(u.index_dx), glm::dvec3(u.index_dy)};
@@ -63,6 +80,10 @@ public:
         ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_BACK, options.hardware_filtering));
     m_front =
         ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_FRONT, options.hardware_filtering));
+    m_back_blur = ShaderProgram("rects.vert", "slice.frag",
+                                composite_define(FOCAL_COMPOSITE_BACK, options.hardware_filtering, true));
+    m_front_blur = ShaderProgram("rects.vert", "slice.frag",
+                                 composite_define(FOCAL_COMPOSITE_FRONT, options.hardware_filtering, true));
     m_source = ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_SOURCE, false));
     m_saturated = ShaderProgram("quad.vert", "saturated.frag");
     m_copy = ShaderProgram("quad.vert", "copy.frag");
@@ -106,16 +127,14 @@ protected:
     const OccupiedTiles occupied(OccupancyGrid(m_minmax, frame.lut),
                                  glm::dvec3(glm::max(volume.geometry.dims - 1, glm::ivec3(0))));
 
-    // slices with a footprint, in plan order, their uniform blocks and the occupied tiles
-    // of those composited without a blur
+    // slices with a footprint, in plan order, and their uniform blocks
     const bool tilted = tilted_dof(frame);
     const int count = frame.plan.slice_count();
     std::vector<SliceDraw> draws(static_cast<std::size_t>(count));
+    std::vector<SliceFootprint> footprints(static_cast<std::size_t>(count));
     std::vector<shared::SliceUniforms> blocks(static_cast<std::size_t>(count));
-    std::vector<PixelRect> rects;
-    m_geometry.clear();
     for (int k = 0; k < count; ++k) {
-      const SliceFootprint fp = slice_footprint(view, volume.geometry, frame.plan.depths[k]);
+      const SliceFootprint& fp = footprints[k] = slice_footprint(view, volume.geometry, frame.plan.depths[k]);
       SliceDraw& d = draws[k];
       d.k = k;
       if (fp.empty()) continue;
@@ -123,17 +142,38 @@ protected:
       d.rect = fp.bounds(dilation, view.width, view.height);
       blocks[k] = make_slice_uniforms(frame, volume.geometry, k, fp);
       d.blend = !frame.dof || (!tilted && (frame.grid <= 1 || frame.filters.radius[k] <= 0.0));
-      if (!d.blend) {
-        // rasterised with a margin; slice.frag applies the exact test
-        if (!tilted) d.polygon = m_geometry.add_polygon(clip_rect(d.rect, fp.edges, dilation + k_polygon_margin));
-        continue;
-      }
-      rects.clear();
-      occupied.cover(affine_of(blocks[k]), fp.bounds(0.0, view.width, view.height), rects);
-      d.tiles = m_geometry.add(rects.data(), rects.size());
-      for (const PixelRect& r : rects) d.tiles_bounds = unite(d.tiles_bounds, r);
     }
     m_slice_blocks.upload(blocks);
+
+    // the geometry: each set in its order, following where its buffer can be non-zero
+    m_geometry.clear();
+    std::vector<PixelRect> full, blur_only;
+    const auto plan_set = [&](int from, int to, int step) {
+      PixelRect content; // the buffer is zero outside
+      for (int k = from; k != to; k += step) {
+        SliceDraw& d = draws[k];
+        if (d.rect.empty()) continue;
+        full.clear();
+        blur_only.clear();
+        const SliceAffine slice = affine_of(blocks[k]);
+        if (d.blend) {
+          occupied.classify(slice, d.rect, footprints[k].edges, 0.0, full);
+        } else {
+          content = grow(content, frame.filters.radius[k]);
+          occupied.classify(slice, d.rect, footprints[k].edges, frame.filters.dilation[k], full, &blur_only, content);
+        }
+        d.tiles = m_geometry.add(full.data(), full.size());
+        d.blur_tiles = m_geometry.add(blur_only.data(), blur_only.size());
+        d.drawn = unite(bounds_of(full), bounds_of(blur_only));
+        content = unite(content, d.drawn);
+      }
+    };
+    if (!frame.dof) {
+      plan_set(0, count, 1);
+    } else if (!tilted) {
+      plan_set(count - 1, frame.plan.first_back - 1, -1); // back set, far to near
+      plan_set(0, frame.plan.first_back, 1);              // front set, near to far
+    }
 
     glViewport(0, 0, view.width, view.height);
     glDisable(GL_DEPTH_TEST);
@@ -141,11 +181,13 @@ protected:
     glDisable(GL_STENCIL_TEST);
     glDisable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
-    for (const ShaderProgram* p : {&m_source, &m_back, &m_front, &m_saturated, &m_copy, &m_combine})
+    for (const ShaderProgram* p :
+         {&m_source, &m_back, &m_front, &m_back_blur, &m_front_blur, &m_saturated, &m_copy, &m_combine})
       set_target_size(*p);
-    const int result = !frame.dof ? (m_geometry.upload(), draw_no_dof(draws))
+    if (!tilted) m_geometry.upload();
+    const int result = !frame.dof ? draw_no_dof(draws)
                        : tilted   ? draw_dof_tilted(frame, volume.geometry, draws)
-                                  : (m_geometry.upload(), draw_dof(frame, draws));
+                                  : draw_dof(frame, draws);
 
     Image image(view.width, view.height);
     m_targets.read(result, &image.pixels[0].x);
@@ -214,7 +256,7 @@ private:
     for (const SliceDraw& d : draws) {
       if (d.tiles.empty()) continue;
       blend_slice(d, 0, false);
-      unmarked = unite(unmarked, d.tiles_bounds);
+      unmarked = unite(unmarked, d.drawn);
       if (++since_mark < k_termination_period) continue;
       mark_saturated(unmarked);
       since_mark = 0;
@@ -234,7 +276,8 @@ private:
   // LESS, so only the stale pixels the slice did not write are copied (the blurred slice
   // already brought the others up to date) and no full copy pass is needed.
   // Returns the target holding the result.
-  int draw_set(const ShaderProgram& program, bool back, const std::vector<SliceDraw>& order, int a, int b) {
+  int draw_set(const ShaderProgram& program, const ShaderProgram& blur_only, bool back,
+               const std::vector<SliceDraw>& order, int a, int b) {
     m_targets.clear(a);
     m_targets.clear(b);
     m_targets.clear_depth_stencil();
@@ -242,16 +285,16 @@ private:
     PixelRect stale;
     const GLint tilted = program.uniform("u_tilted");
     const GLint program_depth = program.uniform("u_depth"), copy_depth = m_copy.uniform("u_depth");
+    const GLint blur_only_depth = blur_only.uniform("u_depth");
     int blurring = 0;
     for (const SliceDraw& d : order) blurring += d.blend ? 0 : 1;
     int j = 0;
     for (const SliceDraw& d : order) {
-      if (d.rect.empty()) continue;
+      if (d.tiles.empty() && d.blur_tiles.empty()) continue; // nothing to change
       if (d.blend) {
-        if (d.tiles.empty()) continue;
         glDisable(GL_DEPTH_TEST);
         blend_slice(d, current, back);
-        stale = unite(stale, d.tiles_bounds);
+        stale = unite(stale, d.drawn);
         continue;
       }
       const float z = 1.0f - 2.0f * static_cast<float>(++j) / static_cast<float>(blurring + 1);
@@ -267,7 +310,12 @@ private:
       m_geometry.bind();
       m_slice_blocks.bind(d.k);
       glUniform4f(tilted, d.tilted.x, d.tilted.y, d.tilted.z, d.tilted.w);
-      GeometryBatch::draw(d.polygon);
+      GeometryBatch::draw(d.tiles);
+      if (!d.blur_tiles.empty()) {
+        blur_only.use();
+        glUniform1f(blur_only_depth, z);
+        GeometryBatch::draw(d.blur_tiles);
+      }
       FOCAL_GL_DCHECK("DOF slice");
       if (!stale.empty()) { // catch-up: stale pixels this slice did not write
         glDepthFunc(GL_LESS);
@@ -279,7 +327,7 @@ private:
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         FOCAL_GL_DCHECK("DOF catch-up");
       }
-      stale = d.rect; // the slice changed pixels only there
+      stale = d.drawn; // the slice changed pixels only there
       std::swap(current, other);
     }
     glDisable(GL_DEPTH_TEST);
@@ -294,7 +342,7 @@ private:
     std::vector<SliceDraw> back, front;
     for (int k = count - 1; k >= first_back; --k) back.push_back(draws[k]); // far → near
     for (int k = 0; k < first_back; ++k) front.push_back(draws[k]);         // near → far
-    return combine(draw_set(m_back, true, back, 0, 1), front);
+    return combine(draw_set(m_back, m_back_blur, true, back, 0, 1), front);
   }
 
   // docs/design.md §4.6: each set's slices in its order, each with its own dilation and side.
@@ -311,7 +359,8 @@ private:
         SliceDraw d;
         d.k = t.k;
         d.rect = fp.bounds(dilation, view.width, view.height);
-        d.polygon = m_geometry.add_polygon(clip_rect(d.rect, fp.edges, dilation + k_polygon_margin));
+        d.tiles = m_geometry.add_polygon(clip_rect(d.rect, fp.edges, dilation + k_polygon_margin));
+        d.drawn = d.rect;
         d.tilted = glm::vec4(glm::dvec4(set.side * t.inv_depth, set.side * from, t.blur ? 1.0 : 0.0, dilation));
         out.push_back(d);
       }
@@ -319,13 +368,13 @@ private:
     };
     const std::vector<SliceDraw> back = order(filters.back), front = order(filters.front);
     m_geometry.upload();
-    return combine(draw_set(m_back, true, back, 0, 1), front);
+    return combine(draw_set(m_back, m_back_blur, true, back, 0, 1), front);
   }
 
   // The front set into target 2 or the one the eye buffer is not in, then F = I + (1 − I.α)·E.
   int combine(int eye, const std::vector<SliceDraw>& front) {
     const int spare = 1 - eye;
-    const int intermediate = draw_set(m_front, false, front, 2, spare);
+    const int intermediate = draw_set(m_front, m_front_blur, false, front, 2, spare);
     const int out = intermediate == 2 ? spare : 2;
     // F = I + (1 − I.α)·E (docs/design.md §4.4)
     glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(out));
@@ -344,7 +393,7 @@ private:
 
   std::shared_ptr<GlContext> m_context; // first member: destroyed last
   GlRendererOptions m_options;
-  ShaderProgram m_source, m_back, m_front, m_saturated, m_copy, m_combine, m_gradient;
+  ShaderProgram m_source, m_back, m_front, m_back_blur, m_front_blur, m_saturated, m_copy, m_combine, m_gradient;
   VertexArray m_vertex_array;
   GeometryBatch m_geometry;
   MinMaxGrid m_minmax; // of the resident volume; the occupancy derived from it follows the TF

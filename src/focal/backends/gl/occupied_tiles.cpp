@@ -47,38 +47,49 @@ bool OccupiedTiles::any_occupied(glm::dvec3 lo, glm::dvec3 hi) const {
   return n > 0;
 }
 
-int OccupiedTiles::cover(const SliceAffine& s, PixelRect bounds, std::vector<PixelRect>& out) const {
-  if (bounds.empty()) return 0;
-  const std::size_t before = out.size();
+void OccupiedTiles::classify(const SliceAffine& s, PixelRect bounds, const std::vector<glm::dvec3>& edges,
+                             double offset, std::vector<PixelRect>& occupied, std::vector<PixelRect>* empty,
+                             PixelRect empty_region) const {
+  if (bounds.empty()) return;
   const int tx0 = bounds.x0 / k_tile, tx1 = (bounds.x1 + k_tile - 1) / k_tile;
   const int ty0 = bounds.y0 / k_tile, ty1 = (bounds.y1 + k_tile - 1) / k_tile;
+  enum Class { none, occupied_tile, empty_tile };
   for (int ty = ty0; ty < ty1; ++ty) {
     const int y0 = std::max(ty * k_tile, bounds.y0), y1 = std::min(ty * k_tile + k_tile, bounds.y1);
-    int run = -1; // first x of the open run of occupied tiles
+    Class open = none;
+    int run = 0; // first x of the open run
     for (int tx = tx0; tx <= tx1; ++tx) {
-      bool occupied = false;
-      int x0 = 0, x1 = 0;
+      Class c = none;
+      const int x0 = std::clamp(tx * k_tile, bounds.x0, bounds.x1), x1 = std::min(tx * k_tile + k_tile, bounds.x1);
       if (tx < tx1) {
-        x0 = std::max(tx * k_tile, bounds.x0);
-        x1 = std::min(tx * k_tile + k_tile, bounds.x1);
-        // the samples at pixel centres of the tile span the parallelogram of its corner centres
-        glm::dvec3 lo(1e300), hi(-1e300);
-        for (const double py : {y0 + 0.5, y1 - 0.5})
-          for (const double px : {x0 + 0.5, x1 - 0.5}) {
-            const glm::dvec3 u = s.origin + px * s.dx + py * s.dy;
-            lo = glm::min(lo, u);
-            hi = glm::max(hi, u);
-          }
-        occupied = any_occupied(lo - k_margin, hi + k_margin);
+        // the pixel centres of the tile span the rectangle (and, on the slice, the
+        // parallelogram) of its corner centres
+        const double cx0 = x0 + 0.5, cx1 = x1 - 0.5, cy0 = y0 + 0.5, cy1 = y1 - 0.5;
+        bool inside = true;
+        for (const glm::dvec3& e : edges) {
+          const double m = std::min(e.x * cx0, e.x * cx1) + std::min(e.y * cy0, e.y * cy1) + e.z;
+          inside = inside && m <= offset;
+        }
+        if (inside) {
+          glm::dvec3 lo(1e300), hi(-1e300);
+          for (const double py : {cy0, cy1})
+            for (const double px : {cx0, cx1}) {
+              const glm::dvec3 u = s.origin + px * s.dx + py * s.dy;
+              lo = glm::min(lo, u);
+              hi = glm::max(hi, u);
+            }
+          if (any_occupied(lo - k_margin, hi + k_margin))
+            c = occupied_tile;
+          else if (empty != nullptr && !intersect(empty_region, {x0, y0, x1, y1}).empty())
+            c = empty_tile;
+        }
       }
-      if (occupied && run < 0) run = x0;
-      if (!occupied && run >= 0) {
-        out.push_back({run, y0, std::clamp(tx * k_tile, bounds.x0, bounds.x1), y1});
-        run = -1;
-      }
+      if (c == open) continue;
+      if (open != none) (open == occupied_tile ? occupied : *empty).push_back({run, y0, x0, y1});
+      open = c;
+      run = x0;
     }
   }
-  return static_cast<int>(out.size() - before);
 }
 
 } // namespace focal::gl

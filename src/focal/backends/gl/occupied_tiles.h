@@ -28,11 +28,14 @@ public:
   /// `volume_hi` is the box of voxel centres (dims − 1) beyond which samples are zero.
   OccupiedTiles(const OccupancyGrid& grid, glm::dvec3 volume_hi);
 
-  /// Appends to `out` the tiles of `bounds` (aligned to a k_tile grid, clipped to `bounds`)
-  /// that may hold a visible sample of the slice, merged into runs along each tile row.
-  /// Tiles of pixels no sample of which is visible are left out. Returns how many
-  /// rectangles it appended.
-  int cover(const SliceAffine& slice, PixelRect bounds, std::vector<PixelRect>& out) const;
+  /// The tiles of `bounds` (aligned to a k_tile grid, clipped to `bounds`) that meet the
+  /// polygon {p : n·p + c ≤ offset for every edge (n.x, n.y, c)}, merged into runs along
+  /// each tile row: those that may hold a visible sample of the slice are appended to
+  /// `occupied`; the others, when `empty` is given and they meet `empty_region`, to `empty`.
+  /// Tiles in neither list need no drawing: no sample there is visible.
+  void classify(const SliceAffine& slice, PixelRect bounds, const std::vector<glm::dvec3>& edges, double offset,
+                std::vector<PixelRect>& occupied, std::vector<PixelRect>* empty = nullptr,
+                PixelRect empty_region = {}) const;
 
 private:
   bool any_occupied(glm::dvec3 lo, glm::dvec3 hi) const;

@@ -1,7 +1,8 @@
 // One view-aligned slice (docs/design.md sec. 2-4): sample, classify, shade and, for the DOF
 // variants, filter the previous buffer and composite. FOCAL_COMPOSITE selects the variant;
 // FOCAL_HARDWARE_FILTER, when defined, uses the texture unit's bilinear filter for the
-// grid taps instead of exact float interpolation.
+// grid taps instead of exact float interpolation; FOCAL_NO_SAMPLE, when defined, filters
+// and composites a zero sample (tiles of a blurring slice where nothing is visible).
 
 uniform sampler3D u_volume;
 uniform sampler3D u_gradients;
@@ -184,7 +185,11 @@ void main() {
     }
   }
   vec4 d = filtered_buffer(p, r);
+#ifdef FOCAL_NO_SAMPLE
+  vec4 s = vec4(0.0); // a tile where no sample is visible (occupied_tiles.h)
+#else
   vec4 s = with_sample ? source_sample(p) : vec4(0.0);
+#endif
 #if FOCAL_COMPOSITE == FOCAL_COMPOSITE_BACK
   o_colour = s + (1.0 - s.a) * d;
 #else
