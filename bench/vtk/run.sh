@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
-# Peer comparison in one run: `focal bench` (CPU backend; its no_dof row is the number that
-# compares) and VTK's CPU ray caster (vtkFixedPointVolumeRayCastMapper, bench/vtk/vtk_compare.py)
-# on the same volume, image size, sample distance, TF, shading and camera, alternating
-# focal, VTK, focal, VTK ... (ROUNDS rounds) so load from other users hits both alike.
-# Prints per round both median frame times and the ratio VTK / focal no-DOF.
+# Peer comparison in one run: `focal bench` (its no_dof row is the number that compares) against
+# VTK (bench/vtk/vtk_compare.py) on the same volume, image size, sample distance, TF, shading
+# and camera, per backend: focal's CPU backend against VTK's CPU ray caster
+# (vtkFixedPointVolumeRayCastMapper), focal's `--renderer gl` against VTK's GPU ray caster
+# (vtkOpenGLGPUVolumeRayCastMapper) on the same GL (without a GPU: Mesa llvmpipe under xvfb
+# for VTK, EGL surfaceless llvmpipe for focal). Each round runs focal, VTK of every backend in
+# turn (ROUNDS rounds), so load from other users hits all alike. Prints per round and backend
+# both median frame times and the ratio VTK / focal no-DOF.
 #
 # VTK is not in scripts/debian-packages.txt (python3-vtk9 pulls in ~400 MB): if
 # `/usr/bin/python3 -c "import vtk"` fails this script installs python3-vtk9 (and xvfb,
 # xauth for an X server; Debian's VTK renders through GLX) with apt-get, and says so.
 #
-# Environment: WORKLOADS ("chest-ct mri-head"; also chest-ct-x2 mri-head-x2 rm-1024, made as in
-# scripts/bench_workloads.sh), SIZE (512), FRAMES (5), ROUNDS (2), THREADS (0: all cores, for
+# Environment: WORKLOADS ("chest-ct mri-head"; also chest-ct-oblique (bench/vtk/chest-ct-oblique.json),
+# chest-ct-x2 mri-head-x2 rm-1024, made as in scripts/bench_workloads.sh), BACKENDS ("cpu gl"), SIZE (512), FRAMES (5), ROUNDS (2), THREADS (0: all cores, for
 # both), GRADIENTS (precomputed: like VTK, which always precomputes normals; on_the_fly),
 # BUILD_DIR (build/bench), WORK (/tmp/focal-bench), FOCAL_BIN (a prebuilt focal: skips the build).
 set -euo pipefail
@@ -24,6 +27,7 @@ gradients=${GRADIENTS:-precomputed}
 build=${BUILD_DIR:-build/bench}
 work=${WORK:-/tmp/focal-bench}
 workloads=${WORKLOADS:-chest-ct mri-head}
+backends=${BACKENDS:-cpu gl}
 py=/usr/bin/python3
 log() { printf '== %s\n' "$*" >&2; }
 
@@ -49,13 +53,14 @@ data=$root/../shared/data
 prepare() {
   case $1 in
   chest-ct) scene=scenes/chest-ct.json src=$data/lidc2-chest-ct.nhdr factor=1 ;;
+  chest-ct-oblique) scene=bench/vtk/chest-ct-oblique.json src=$data/lidc2-chest-ct.nhdr factor=1 ;;
   mri-head) scene=scenes/mri-head.json src=$data/colin27-mri-head.nii.gz factor=1 ;;
   chest-ct-x2) scene=scenes/chest-ct.json src=$data/lidc2-chest-ct.nhdr factor=2 ;;
   mri-head-x2) scene=scenes/mri-head.json src=$data/colin27-mri-head.nii.gz factor=2 ;;
   rm-1024) scene=bench/workloads/rm-1024x1024x384.json src=/tmp/rm_1024x1024x384_uint8.raw factor=0 ;;
   *) log "unknown workload $1"; exit 2 ;;
   esac
-  nhdr=$work/$1.vtk.nhdr
+  nhdr=$work/${1%-oblique}.vtk.nhdr
   if [ "$factor" = 0 ]; then # the raw RM volume: generate it, describe it for VTK
     [ "$(stat -c %s "$src" 2> /dev/null || echo 0)" = 402653184 ] || "$build/bench/focal_make_rm" "$src" >&2
     printf 'NRRD0004\ntype: uint8\ndimension: 3\nspace dimension: 3\nsizes: 1024 1024 384\nspace directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (0,0,0)\nencoding: raw\ndata file: %s\n' "$src" > "$nhdr"
@@ -72,13 +77,16 @@ summary=()
 for name in $workloads; do
   prepare "$name"
   for r in $(seq 1 "$rounds"); do
-    log "$name round $r: focal bench"
-    "$focal" bench "$scene" --json --size "$size" --frames "$frames" --threads "$threads" \
-      --set "shading.gradients=\"$gradients\"" "${set_volume[@]}" > "$work/$name.focal.$r.json"
-    log "$name round $r: VTK"
-    xvfb-run -a -s "-screen 0 1280x1024x24" "$py" bench/vtk/vtk_compare.py "$scene" "$nhdr" --json --size "$size" \
-      --frames "$frames" --threads "$threads" > "$work/$name.vtk.$r.json"
-    summary+=("$name $r")
+    for b in $backends; do
+      mapper=$([ "$b" = gl ] && echo gpu || echo cpu)
+      log "$name round $r: focal bench --renderer $b"
+      "$focal" bench "$scene" --json --renderer "$b" --size "$size" --frames "$frames" --threads "$threads" \
+        --set "shading.gradients=\"$gradients\"" "${set_volume[@]}" > "$work/$name.focal-$b.$r.json"
+      log "$name round $r: VTK $mapper mapper"
+      xvfb-run -a -s "-screen 0 1280x1024x24" "$py" bench/vtk/vtk_compare.py "$scene" "$nhdr" --json --size "$size" \
+        --frames "$frames" --threads "$threads" --mapper "$mapper" > "$work/$name.vtk-$b.$r.json"
+      summary+=("$name $r $b")
+    done
   done
 done
 log "load after: $(uptime)"
@@ -86,18 +94,19 @@ log "load after: $(uptime)"
 "$py" - "$work" "${summary[@]}" << 'PY'
 import json, sys
 work = sys.argv[1]
-print(f"{'workload':<12} {'round':>5} {'focal no-DOF ms':>15} {'paper ms':>9} {'calib ms':>9} {'VTK ms':>9}"
-      f" {'VTK/focal':>9} {'threads':>7}")
+print(f"{'workload':<16} {'round':>5} {'focal':>5} {'no-DOF ms':>9} {'paper ms':>9} {'calib ms':>9} {'VTK mapper':>32}"
+      f" {'VTK ms':>9} {'VTK/focal':>9} {'threads':>7}")
 notes = set()
 for entry in sys.argv[2:]:
-    name, r = entry.split()
-    f = json.load(open(f"{work}/{name}.focal.{r}.json"))
-    v = json.load(open(f"{work}/{name}.vtk.{r}.json"))
+    name, r, b = entry.split()
+    f = json.load(open(f"{work}/{name}.focal-{b}.{r}.json"))
+    v = json.load(open(f"{work}/{name}.vtk-{b}.{r}.json"))
     m = {x["mode"]: x for x in f["modes"]}
     nd = m["no_dof"]["median_ms"]
-    print(f"{name:<12} {r:>5} {nd:>15.1f} {m['paper']['median_ms']:>9.1f} {m['calibrated']['median_ms']:>9.1f}"
-          f" {v['median_ms']:>9.1f} {v['median_ms'] / nd:>8.2f}x {f['threads']:>3}/{v['threads']:<3}")
+    print(f"{name:<16} {r:>5} {b:>5} {nd:>9.1f} {m['paper']['median_ms']:>9.1f} {m['calibrated']['median_ms']:>9.1f}"
+          f" {v['peer']:>32} {v['median_ms']:>9.1f} {v['median_ms'] / nd:>8.2f}x {f['threads']:>3}/{v['threads']:<3}")
     notes.update(v["notes"])
+    notes.update(f"VTK GL: {g.strip()}" for g in v.get("gl", []))
 for n in sorted(notes):
     print("note (VTK side):", n)
 print("median frame times, camera orbiting 0.5 deg per frame; VTK/focal > 1: focal faster")

@@ -1,5 +1,7 @@
 #!/usr/bin/python3
-"""Times VTK's CPU ray caster (vtkFixedPointVolumeRayCastMapper) on a focal scene.
+"""Times VTK's CPU ray caster (vtkFixedPointVolumeRayCastMapper) or, with --mapper gpu, its
+GPU ray caster (vtkOpenGLGPUVolumeRayCastMapper, through vtkGPUVolumeRayCastMapper) on a
+focal scene.
 
 Same volume, image size, sample distance, transfer function, shading and camera as
 `focal bench`: the scene JSON (with // comments) gives the TF points, Phong coefficients,
@@ -16,10 +18,14 @@ median and min ms of rw.Render().
 
 Approximations (printed as "notes"): a 2D TF (MRI scene) is projected to 1D - VTK's CPU
 mapper has no 2D TFs - as the strongest primitive at each value, gradient axis ignored.
-VTK always uses precomputed, quantised gradient normals.
+VTK's CPU mapper always uses precomputed, quantised gradient normals; its GPU mapper takes
+central differences on the fly in the shader. The GPU mapper renders through whatever GL
+the X server gives (under xvfb-run: Mesa llvmpipe, the GL focal's `--renderer gl` gets
+without a GPU); the frame time includes glFinish (Render() returns after the frame).
 
 Needs python3-vtk9 and an X server (bench/vtk/run.sh uses xvfb-run). Usage:
-  vtk_compare.py SCENE.json VOLUME.nhdr [--size N] [--frames N] [--threads N] [--orbit DEG] [--json] [--png OUT]
+  vtk_compare.py SCENE.json VOLUME.nhdr [--mapper cpu|gpu] [--size N] [--frames N] [--threads N] [--orbit DEG]
+                 [--json] [--png OUT]
 """
 import argparse
 import json
@@ -98,6 +104,14 @@ def tf_functions(tf, notes):
     return color, opacity
 
 
+def gl_threads(rw):
+    """llvmpipe's rasteriser threads (LP_NUM_THREADS, else one per CPU); 0 for a hardware GL."""
+    import os
+    if "llvmpipe" not in rw.ReportCapabilities():
+        return 0
+    return int(os.environ.get("LP_NUM_THREADS") or os.cpu_count())
+
+
 def orbit(eye, target, up, degrees):
     a = math.radians(degrees)
     n = math.sqrt(sum(x * x for x in up)); k = [x / n for x in up]
@@ -114,6 +128,8 @@ def main():
     ap.add_argument("--size", type=int); ap.add_argument("--frames", type=int, default=5)
     ap.add_argument("--threads", type=int, default=0); ap.add_argument("--orbit", type=float, default=0.5)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--mapper", choices=["cpu", "gpu"], default="cpu",
+                    help="cpu: vtkFixedPointVolumeRayCastMapper; gpu: vtkOpenGLGPUVolumeRayCastMapper")
     ap.add_argument("--png", help="also write the last frame here (to compare with focal render --no-dof)")
     args = ap.parse_args()
     scene, notes = load_jsonc(args.scene), []
@@ -145,13 +161,18 @@ def main():
     if sh.get("gradients", "on_the_fly") == "on_the_fly" and sh.get("model", "phong") == "phong":
         notes.append("VTK precomputes (quantised) gradient normals; the scene asks focal for on-the-fly gradients")
 
-    mapper = vtk.vtkFixedPointVolumeRayCastMapper()
+    if args.mapper == "cpu":
+        mapper = vtk.vtkFixedPointVolumeRayCastMapper()
+        mapper.SetInteractiveSampleDistance(delta)
+        if args.threads > 0:
+            mapper.SetNumberOfThreads(args.threads)
+    else:
+        mapper = vtk.vtkOpenGLGPUVolumeRayCastMapper()
+        mapper.UseJitteringOff()
     mapper.SetInputConnection(reader.GetOutputPort())
     mapper.SetBlendModeToComposite()
     mapper.AutoAdjustSampleDistancesOff(); mapper.LockSampleDistanceToInputSpacingOff()
-    mapper.SetSampleDistance(delta); mapper.SetInteractiveSampleDistance(delta); mapper.SetImageSampleDistance(1.0)
-    if args.threads > 0:
-        mapper.SetNumberOfThreads(args.threads)
+    mapper.SetSampleDistance(delta); mapper.SetImageSampleDistance(1.0)
 
     volume = vtk.vtkVolume(); volume.SetMapper(mapper); volume.SetProperty(prop)
     m = vtk.vtkMatrix4x4()
@@ -181,11 +202,11 @@ def main():
     for f in range(args.frames):
         place(orbit(eye, target, up, args.orbit * (f + 1)))
         t0 = time.perf_counter(); rw.Render(); ms.append((time.perf_counter() - t0) * 1e3)
-    threads = mapper.GetNumberOfThreads()
+    threads = mapper.GetNumberOfThreads() if args.mapper == "cpu" else gl_threads(rw)
     if args.png:
         grab = vtk.vtkWindowToImageFilter(); grab.SetInput(rw); grab.ReadFrontBufferOff(); grab.Update()
         png = vtk.vtkPNGWriter(); png.SetFileName(args.png); png.SetInputConnection(grab.GetOutputPort()); png.Write()
-    out = {"peer": "vtkFixedPointVolumeRayCastMapper", "vtk": vtk.vtkVersion.GetVTKVersion(), "width": w, "height": h,
+    out = {"peer": mapper.GetClassName(), "gl": rw.ReportCapabilities().split("\n")[1:3] if args.mapper == "gpu" else [], "vtk": vtk.vtkVersion.GetVTKVersion(), "width": w, "height": h,
            "dims": dims, "sample_distance": delta, "threads": threads, "frames": args.frames, "warmup_ms": warm,
            "median_ms": statistics.median(ms), "min_ms": min(ms), "fps": 1e3 / statistics.median(ms), "notes": notes}
     if args.json:

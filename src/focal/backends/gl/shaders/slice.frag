@@ -140,6 +140,21 @@ float radius_for_variance(float v, int n) {
 vec4 filtered_buffer(vec2 p, float r) {
   int n = modes.w;
   if (r <= 0.0 || n <= 1) return texelFetch(u_buffer, ivec2(p), 0);
+#ifndef FOCAL_HARDWARE_FILTER
+  if (n == 2 && r < 2.0) {
+    // the calibrated mode's sub-pixel increments: per axis the two taps at +-r/2 read only the
+    // pixel and its neighbours, with weights r/4, 1 - r/2, r/4 (the same sum, 9 fetches, not 16)
+    float w = 0.25 * r, c = 1.0 - 2.0 * w;
+    ivec2 i = ivec2(p), hi = textureSize(u_buffer, 0) - 1;
+    ivec2 lo = max(i - 1, ivec2(0)), up = min(i + 1, hi);
+    vec4 rows[3];
+    int ys[3] = int[3](lo.y, i.y, up.y);
+    for (int k = 0; k < 3; ++k)
+      rows[k] = w * (texelFetch(u_buffer, ivec2(lo.x, ys[k]), 0) + texelFetch(u_buffer, ivec2(up.x, ys[k]), 0)) +
+                c * texelFetch(u_buffer, ivec2(i.x, ys[k]), 0);
+    return w * (rows[0] + rows[2]) + c * rows[1];
+  }
+#endif
   vec4 sum = vec4(0.0);
   for (int j = 0; j < n; ++j) {
     float gy = -1.0 + float(2 * j + 1) / float(n);
