@@ -104,6 +104,11 @@ def tf_functions(tf, notes):
     return color, opacity
 
 
+def gl_strings(rw):
+    """The GL renderer and version VTK got (llvmpipe or a GPU)."""
+    return [l.strip() for l in rw.ReportCapabilities().splitlines() if l.strip().startswith(("OpenGL renderer", "OpenGL version"))]
+
+
 def gl_threads(rw):
     """llvmpipe's rasteriser threads (LP_NUM_THREADS, else one per CPU); 0 for a hardware GL."""
     import os
@@ -206,7 +211,7 @@ def main():
     if args.png:
         grab = vtk.vtkWindowToImageFilter(); grab.SetInput(rw); grab.ReadFrontBufferOff(); grab.Update()
         png = vtk.vtkPNGWriter(); png.SetFileName(args.png); png.SetInputConnection(grab.GetOutputPort()); png.Write()
-    out = {"peer": mapper.GetClassName(), "gl": rw.ReportCapabilities().split("\n")[1:3] if args.mapper == "gpu" else [], "vtk": vtk.vtkVersion.GetVTKVersion(), "width": w, "height": h,
+    out = {"peer": mapper.GetClassName(), "gl": gl_strings(rw) if args.mapper == "gpu" else [], "vtk": vtk.vtkVersion.GetVTKVersion(), "width": w, "height": h,
            "dims": dims, "sample_distance": delta, "threads": threads, "frames": args.frames, "warmup_ms": warm,
            "median_ms": statistics.median(ms), "min_ms": min(ms), "fps": 1e3 / statistics.median(ms), "notes": notes}
     if args.json:
