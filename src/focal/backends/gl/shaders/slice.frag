@@ -1,7 +1,8 @@
 // One view-aligned slice (docs/design.md sec. 2-4): sample, classify, shade and, for the DOF
 // variants, filter the previous buffer and composite. FOCAL_COMPOSITE selects the variant;
 // FOCAL_HARDWARE_FILTER, when defined, uses the texture unit's bilinear filter for the
-// grid taps instead of exact float interpolation.
+// grid taps instead of exact float interpolation; FOCAL_NO_SAMPLE, when defined, filters
+// and composites a zero sample (tiles of a blurring slice where nothing is visible).
 
 uniform sampler3D u_volume;
 uniform sampler3D u_gradients;
@@ -139,6 +140,21 @@ float radius_for_variance(float v, int n) {
 vec4 filtered_buffer(vec2 p, float r) {
   int n = modes.w;
   if (r <= 0.0 || n <= 1) return texelFetch(u_buffer, ivec2(p), 0);
+#ifndef FOCAL_HARDWARE_FILTER
+  if (n == 2 && r < 2.0) {
+    // the calibrated mode's sub-pixel increments: per axis the two taps at +-r/2 read only the
+    // pixel and its neighbours, with weights r/4, 1 - r/2, r/4 (the same sum, 9 fetches, not 16)
+    float w = 0.25 * r, c = 1.0 - 2.0 * w;
+    ivec2 i = ivec2(p), hi = textureSize(u_buffer, 0) - 1;
+    ivec2 lo = max(i - 1, ivec2(0)), up = min(i + 1, hi);
+    vec4 rows[3];
+    int ys[3] = int[3](lo.y, i.y, up.y);
+    for (int k = 0; k < 3; ++k)
+      rows[k] = w * (texelFetch(u_buffer, ivec2(lo.x, ys[k]), 0) + texelFetch(u_buffer, ivec2(up.x, ys[k]), 0)) +
+                c * texelFetch(u_buffer, ivec2(i.x, ys[k]), 0);
+    return w * (rows[0] + rows[2]) + c * rows[1];
+  }
+#endif
   vec4 sum = vec4(0.0);
   for (int j = 0; j < n; ++j) {
     float gy = -1.0 + float(2 * j + 1) / float(n);
@@ -157,7 +173,8 @@ void main() {
   o_colour = source_sample(p);
 #else
   // the slice polygon dilated by rho_k (the paper's scaled proxy geometry, docs/design.md sec. 4.5);
-  // pixels outside keep their value (the target already holds it)
+  // the geometry drawn is a little larger, so the exact test is here. Pixels outside keep
+  // their value: they are not written (nor is their depth), and the catch-up pass fills them.
   bool tilted = lens_modes.x != 0;
   float dilation = tilted ? u_tilted.w : taps.y;
   int edge_count = int(taps.z);
@@ -183,7 +200,11 @@ void main() {
     }
   }
   vec4 d = filtered_buffer(p, r);
+#ifdef FOCAL_NO_SAMPLE
+  vec4 s = vec4(0.0); // a tile where no sample is visible (occupied_tiles.h)
+#else
   vec4 s = with_sample ? source_sample(p) : vec4(0.0);
+#endif
 #if FOCAL_COMPOSITE == FOCAL_COMPOSITE_BACK
   o_colour = s + (1.0 - s.a) * d;
 #else
