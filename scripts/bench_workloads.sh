@@ -2,6 +2,10 @@
 # Issue 7 workloads: `focal bench` (no DOF / paper / calibrated, CPU backend) on
 #   chest-ct      scenes/chest-ct.json   (256x256x133 uint8), Phong, gradients on the fly
 #   mri-head      scenes/mri-head.json   (181x217x181 uint8, 2D TF), Phong, gradients on the fly
+#   chest-ct-oblique       the chest CT seen obliquely from the front, above and the patient's left
+#   chest-ct-oblique-back  ... from behind, below and the patient's right
+#   mri-head-oblique       the MRI seen obliquely from behind, above and the right
+#                 (cameras no scene uses: --set camera.eye=..., same target, distance and focus)
 #   chest-ct-x2   the CT resampled x2 per axis (512x512x266) by focal_resample, same scene
 #   mri-head-x2   the MRI resampled x2 per axis (362x434x362), same scene
 #   rm-1024       synthetic Richtmyer-Meshkov-like 1024x1024x384 uint8 (focal_make_rm),
@@ -26,7 +30,7 @@ threads=${THREADS:-0}
 build=${BUILD_DIR:-build/bench}
 work=${WORK:-/tmp/focal-bench}
 gradients=${GRADIENTS:-on_the_fly}
-only=${ONLY:-chest-ct mri-head chest-ct-x2 mri-head-x2 rm-1024}
+only=${ONLY:-chest-ct mri-head chest-ct-oblique chest-ct-oblique-back mri-head-oblique chest-ct-x2 mri-head-x2 rm-1024}
 rm_raw=/tmp/rm_1024x1024x384_uint8.raw
 py=/usr/bin/python3 # the system python: json and nothing else needed
 
@@ -58,10 +62,19 @@ if want rm-1024 && [ "$(stat -c %s "$rm_raw" 2> /dev/null || echo 0)" != 4026531
   "$tools/focal_make_rm" "$rm_raw" >&2
 fi
 
+# Oblique cameras: the scene's target, 900 mm (CT) / 540 mm (MRI) away along a diagonal, so the
+# slices cut the box in hexagons and the view crosses the volume's long diagonal.
+chest_oblique="--set camera.eye=[698.9,698.9,-354.6]"      # target + 519.6·(1, 1, −1); up −z
+chest_oblique_back="--set camera.eye=[-340.3,-340.3,684.6]" # target + 519.6·(−1, −1, 1)
+mri_oblique="--set camera.eye=[311.8,-328.8,336.8]"         # target + 311.8·(1, −1, 1); up +z
+
 # name | scene | volume file (for `focal info`) | frames | extra options
 workloads=(
   "chest-ct|scenes/chest-ct.json|$root/../shared/data/lidc2-chest-ct.nhdr|$frames|"
   "mri-head|scenes/mri-head.json|$root/../shared/data/colin27-mri-head.nii.gz|$frames|"
+  "chest-ct-oblique|scenes/chest-ct.json|$root/../shared/data/lidc2-chest-ct.nhdr|$frames|$chest_oblique"
+  "chest-ct-oblique-back|scenes/chest-ct.json|$root/../shared/data/lidc2-chest-ct.nhdr|$frames|$chest_oblique_back"
+  "mri-head-oblique|scenes/mri-head.json|$root/../shared/data/colin27-mri-head.nii.gz|$frames|$mri_oblique"
   "chest-ct-x2|scenes/chest-ct.json|$work/chest-ct-x2.nhdr|$frames|--set volume.path=\"$work/chest-ct-x2.nhdr\""
   "mri-head-x2|scenes/mri-head.json|$work/mri-head-x2.nhdr|$frames|--set volume.path=\"$work/mri-head-x2.nhdr\""
   "rm-1024|bench/workloads/rm-1024x1024x384.json|$rm_raw|$big_frames|"

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <optional>
 
+#include <focal/backends/cpu/back_set_culling.h>
 #include <focal/backends/cpu/banded_blur.h>
 #include <focal/backends/cpu/grid_blur.h>
 #include <focal/backends/cpu/segment_lengths.h>
@@ -96,6 +98,7 @@ void reuse(Image& image, const View& view, bool zero) {
 // buffer's content, and those with a non-zero sample; every other pixel of the footprint has
 // D = 0 and S = 0 and stays 0 (exact, no approximation).
 struct SliceWork {
+  int index = 0;
   double depth = 0.0, dilation = 0.0;
   SliceFootprint fp;
   SliceWalk walk;
@@ -104,6 +107,7 @@ struct SliceWork {
   PixelRect active;  ///< pixels whose blur reads content (empty without a blur)
   PixelRect samples; ///< pixels that may have a sample
   PixelRect work;    ///< both
+  bool cull = false; ///< back set: skip the samples BackSetCulling masks
 };
 
 // One set's slices, in compositing order, into its buffer (the eye buffer for the back set,
@@ -113,10 +117,10 @@ public:
   // sets_running: how many of the frame's two traversals have not finished yet
   SetTraversal(const FrameSetup& frame, int grid, Set set, const SampleShader& shader, const VolumeGeometry& geometry,
                const std::vector<float>& seg, Image& buffer, std::vector<glm::vec4>& halo,
-               const std::atomic<int>& sets_running)
+               const std::atomic<int>& sets_running, BackSetCulling* culling)
       : m_frame(frame), m_grid(grid), m_over(set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample),
-        m_span(shader), m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_halo(halo), m_sets_running(sets_running) {
-  }
+        m_span(shader), m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_halo(halo), m_sets_running(sets_running),
+        m_culling(culling) {}
 
   // Slices first, first + step, … up to (not including) end. Consecutive slices without a
   // blur go through one row loop together, each row through all of them in order: without a
@@ -125,6 +129,11 @@ public:
     std::vector<SliceWork> unblurred;
     for (int k = first; k != end; k += step) {
       SliceWork s;
+      if (m_culling != nullptr) {
+        // the unblurred run reads the culling mask, which changes with the level
+        if (m_culling->level(k) != m_culling->current_level()) composite(unblurred), unblurred.clear();
+        s.cull = m_culling->prepare(k);
+      }
       if (!blurs(k)) {
         if (plan(k, s)) unblurred.push_back(s);
         continue;
@@ -163,6 +172,7 @@ private:
   // Slice k's work given the buffer's content; false: it has none.
   bool plan(int k, SliceWork& s) const {
     const View& view = m_frame.view;
+    s.index = k;
     s.depth = m_frame.plan.depths[k];
     s.fp = slice_footprint(view, m_geometry, s.depth);
     if (s.fp.empty()) return false;
@@ -232,8 +242,9 @@ private:
     if (row_samples && s0 < s1) {
       thread_local std::vector<glm::vec4> span;
       span.resize(static_cast<std::size_t>(s1 - s0));
+      const SkipTest skip = s.cull ? m_culling->skip(s.index, y, s0) : SkipTest{};
       const VisibleRange shaded =
-          m_span(s.walk.row(y), s0, s1, &m_seg[static_cast<std::size_t>(y) * view.width + s0], {}, span.data());
+          m_span(s.walk.row(y), s0, s1, &m_seg[static_cast<std::size_t>(y) * view.width + s0], skip, span.data());
       any_sample = !shaded.empty();
       if (any_sample) vis.x0 = shaded.lo, vis.x1 = shaded.hi;
       samples_row = span.data() - s0;
@@ -272,6 +283,7 @@ private:
   Image& m_buffer;
   std::vector<glm::vec4>& m_halo;
   const std::atomic<int>& m_sets_running;
+  BackSetCulling* m_culling; ///< back set: what it may skip, or nullptr
   PixelRect m_content; ///< bounds the buffer's non-zero pixels
 };
 
@@ -322,7 +334,8 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
   return out;
 }
 
-Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry) {
+Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry,
+                    DofOptions options) {
   const int grid = frame.grid;
   const View& view = frame.view;
   const FrameBuffersLease buffers;
@@ -338,12 +351,19 @@ Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const V
   // thread sweeps its own set's slices mostly alone (no band boundary, no rows shared with
   // the other core); the one done first joins the other's loops (docs/performance.md).
   std::atomic<int> sets_running{2};
-  const auto traverse = [&](Set set, Image& buffer, std::vector<glm::vec4>& halo, int first, int end, int step) {
-    SetTraversal(frame, grid, set, shader, geometry, seg, buffer, halo, sets_running).run(first, end, step);
+  const auto traverse = [&](Set set, Image& buffer, std::vector<glm::vec4>& halo, int first, int end, int step,
+                            BackSetCulling* culling) {
+    SetTraversal(frame, grid, set, shader, geometry, seg, buffer, halo, sets_running, culling).run(first, end, step);
     sets_running.fetch_sub(1, std::memory_order_relaxed);
   };
-  parallel_invoke([&] { traverse(Set::back, eye, back_halo, count - 1, first_back - 1, -1); },
-                  [&] { traverse(Set::front, intermediate, front_halo, 0, first_back, 1); });
+  parallel_invoke(
+      [&] {
+        // the pre-pass runs on the back set's share of the threads, beside the front set
+        std::optional<BackSetCulling> culling;
+        if (options.cull_occluded && first_back < count) culling.emplace(frame, SpanShader(shader), geometry, seg);
+        traverse(Set::back, eye, back_halo, count - 1, first_back - 1, -1, culling ? &*culling : nullptr);
+      },
+      [&] { traverse(Set::front, intermediate, front_halo, 0, first_back, 1, nullptr); });
   // F = I + (1 − I.α)·E
   parallel_for(static_cast<std::int64_t>(eye.pixels.size()), 4096, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t i = a; i < b; ++i)

@@ -10,10 +10,18 @@ namespace focal::cpu {
 /// Front to back over every slice with early termination at α ≥ 0.99.
 Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
 
+/// Options of composite_dof that trade exactness for speed.
+struct DofOptions {
+  /// Skip back-set samples behind what the back set makes opaque (back_set_culling.h): the
+  /// image moves by at most the bound documented there.
+  bool cull_occluded = true;
+};
+
 /// Back set far→near into the eye buffer, front set near→far into the intermediate
 /// buffer, each slice blurring the buffer with its grid over its dilated footprint;
 /// returns intermediate over eye.
-Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
+Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry,
+                    DofOptions options = {});
 
 /// The same under a tilted plane of focus (frame.tilted): each slice's samples split between
 /// the sets along a line, the blur radius varying across the image (tilted_compositor.cpp).

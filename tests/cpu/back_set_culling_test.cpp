@@ -1,0 +1,124 @@
+// Occlusion culling of the DOF back set (backends/cpu/back_set_culling.h): what it skips lies
+// behind an opaque layer, and the image moves by no more than the bound it documents.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <focal/backends/cpu/back_set_culling.h>
+#include <focal/backends/cpu/segment_lengths.h>
+#include <focal/backends/cpu/slice_compositor.h>
+#include <focal/render/frame_setup.h>
+#include <focal/render/metrics.h>
+#include <focal/render/sample_shader.h>
+
+#include "support/image_asserts.h"
+#include "support/test_volumes.h"
+
+namespace focal {
+
+namespace {
+
+// A 65×65×41 volume seen down −z from z = 90 (test::axis_scene): index z = k is at view depth
+// 90 − k and the focus (the centre, z = 20) at depth 70, so z < 20 is the back set. A bright
+// green layer at z = 4..6 lies behind a dark opaque plate at z = 17..19 covering
+// |i − 32|, |j − 32| ≤ half.
+struct Occluded {
+  Volume volume;
+  Scene scene;
+
+  Occluded(int half, DofMode mode, double rate)
+      : volume(test::make_volume({65, 65, 41}, glm::dvec3(1.0), [half](int i, int j, int k) {
+          if (k >= 17 && k <= 19 && std::abs(i - 32) <= half && std::abs(j - 32) <= half) return 1.0f;
+          if (k >= 4 && k <= 6) return 0.4f;
+          return 0.0f;
+        })) {
+    TransferFunction tf;
+    tf.tf1d.points = {{0.30, {0, 1, 0, 0}},     {0.35, {0, 1, 0, 0.6}},  {0.45, {0, 1, 0, 0.6}},
+                      {0.50, {0.2, 0, 0, 0}}, {0.90, {0.2, 0, 0, 0}}, {0.95, {0.2, 0, 0, 1}}};
+    scene = test::axis_scene(volume, 70.0, 129, tf);
+    scene.dof.enabled = true;
+    scene.dof.mode = mode;
+    scene.dof.rate = rate;
+    scene.dof.grid = 2;
+  }
+
+  Image render(bool cull) const {
+    const FrameSetup frame = prepare_frame(scene, volume);
+    const SampleShader shader(frame, volume, nullptr, nullptr);
+    return cpu::composite_dof(frame, shader, volume.geometry, {cull});
+  }
+};
+
+float max_difference(const Image& a, const Image& b) {
+  float d = 0.0f;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(a.pixels[i][c] - b.pixels[i][c]));
+  return d;
+}
+
+// What culling may move a pixel by: the light left behind an α ≥ k_cull_alpha layer, plus the
+// blur's tail outside the square on either axis, for light of at most 1 per channel.
+constexpr float k_bound = (1.0f - k_cull_alpha) + 2.0f * static_cast<float>(k_cull_tail);
+
+} // namespace
+
+TEST(BlurReachBound, ZeroWithoutBlur) { EXPECT_EQ(cpu::blur_reach_bound(0.0, 0.0, 1e-3), 0.0); }
+
+TEST(BlurReachBound, CoversTheGaussianQuantile) {
+  // many small steps: the sum is near Gaussian, whose two-sided 10⁻³ quantile is 3.29 σ
+  for (const double sigma : {1.0, 5.0, 20.0}) {
+    const double t = cpu::blur_reach_bound(sigma * sigma, 1.0, 1e-3);
+    EXPECT_GE(t, 3.29 * sigma) << sigma;
+    EXPECT_LE(t, 6.0 * sigma + 4.0) << sigma << ": a bound this loose culls nothing";
+  }
+  EXPECT_GT(cpu::blur_reach_bound(25.0, 8.0, 1e-3), cpu::blur_reach_bound(25.0, 1.0, 1e-3)) << "long steps reach farther";
+}
+
+class CullingModes : public ::testing::TestWithParam<DofMode> {};
+
+TEST_P(CullingModes, SkipsTheLayerBehindAWideOccluder) {
+  const Occluded o(28, GetParam(), 0.1);
+  const FrameSetup frame = prepare_frame(o.scene, o.volume);
+  const SampleShader shader(frame, o.volume, nullptr, nullptr);
+  std::vector<float> seg_storage;
+  const std::vector<float>& seg = cpu::segment_lengths(frame, seg_storage);
+  cpu::BackSetCulling culling(frame, cpu::SpanShader(shader), o.volume.geometry, seg);
+  // the slice through the green layer's middle (z = 5, depth 85)
+  const auto& depths = frame.plan.depths;
+  const int k = static_cast<int>(std::min_element(depths.begin(), depths.end(),
+                                                  [](double a, double b) { return std::abs(a - 85.0) < std::abs(b - 85.0); }) -
+                                 depths.begin());
+  ASSERT_GE(k, frame.plan.first_back);
+  ASSERT_TRUE(culling.prepare(k)) << "the plate hides the layer's centre";
+  const cpu::SkipTest centre = culling.skip(k, 64, 64), edge = culling.skip(k, 64, 2);
+  EXPECT_GE(centre.values[0], centre.threshold) << "behind the plate's centre: culled";
+  EXPECT_LT(edge.values[0], edge.threshold) << "beside the plate: kept";
+
+  const Image on = o.render(true), off = o.render(false);
+  EXPECT_LE(max_difference(on, off), k_bound);
+  EXPECT_PSNR_AT_LEAST(on, off, 50.0);
+}
+
+TEST_P(CullingModes, KeepsLightThatTheBlurSpreadsAroundASmallOccluder) {
+  // a 9×9 plate: the blurred layer behind it reaches around its silhouette and under its
+  // edge; culling the layer behind the plate without the blur's reach darkens that halo
+  for (const double rate : {0.05, 0.2}) {
+    const Occluded o(4, GetParam(), rate);
+    const Image on = o.render(true), off = o.render(false);
+    EXPECT_LE(max_difference(on, off), k_bound) << "rate " << rate;
+    EXPECT_PSNR_AT_LEAST(on, off, 50.0);
+  }
+}
+
+TEST_P(CullingModes, ZeroRateCullsLikeEarlyTermination) {
+  const Occluded o(28, GetParam(), 0.0);
+  const Image on = o.render(true), off = o.render(false);
+  EXPECT_LE(max_difference(on, off), k_bound);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModes, CullingModes, ::testing::Values(DofMode::paper, DofMode::calibrated),
+                         [](const auto& mode) { return std::string(to_string(mode.param)); });
+
+} // namespace focal
