@@ -2,6 +2,7 @@
 // behind an opaque layer, and the image moves by no more than the bound it documents.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/metrics.h>
+#include <focal/render/post_process.h>
 #include <focal/render/sample_shader.h>
 
 #include "support/image_asserts.h"
@@ -35,7 +37,7 @@ struct Occluded {
           return 0.0f;
         })) {
     TransferFunction tf;
-    tf.tf1d.points = {{0.30, {0, 1, 0, 0}},     {0.35, {0, 1, 0, 0.6}},  {0.45, {0, 1, 0, 0.6}},
+    tf.tf1d.points = {{0.30, {0, 1, 0, 0}},   {0.35, {0, 1, 0, 0.6}}, {0.45, {0, 1, 0, 0.6}},
                       {0.50, {0.2, 0, 0, 0}}, {0.90, {0.2, 0, 0, 0}}, {0.95, {0.2, 0, 0, 1}}};
     scene = test::axis_scene(volume, 70.0, 129, tf);
     scene.dof.enabled = true;
@@ -58,47 +60,52 @@ float max_difference(const Image& a, const Image& b) {
   return d;
 }
 
-// What culling may move a pixel by: the light left behind an α ≥ k_cull_alpha layer, plus the
-// blur's tail outside the square on either axis, for light of at most 1 per channel.
-constexpr float k_bound = (1.0f - k_cull_alpha) + 2.0f * static_cast<float>(k_cull_tail);
+// What culling may take from the image (back_set_culling.h) is at most k_cull_transmittance +
+// k_cull_leak of each culled sample's light, summed over the image; one pixel beside a culled
+// region can lose more than that share of its own light, but not much more.
+constexpr float k_max_difference = 2.0f * (cpu::k_cull_transmittance + cpu::k_cull_leak);
 
 } // namespace
 
-TEST(BlurReachBound, ZeroWithoutBlur) { EXPECT_EQ(cpu::blur_reach_bound(0.0, 0.0, 1e-3), 0.0); }
+TEST(BlurSpreadVariance, ZeroWithoutBlur) {
+  EXPECT_EQ(cpu::blur_spread_variance(0.0, 2), 0.0);
+  EXPECT_EQ(cpu::blur_spread_variance(3.0, 1), 0.0) << "one tap at offset 0";
+}
 
-TEST(BlurReachBound, CoversTheGaussianQuantile) {
-  // many small steps: the sum is near Gaussian, whose two-sided 10⁻³ quantile is 3.29 σ
-  for (const double sigma : {1.0, 5.0, 20.0}) {
-    const double t = cpu::blur_reach_bound(sigma * sigma, 1.0, 1e-3);
-    EXPECT_GE(t, 3.29 * sigma) << sigma;
-    EXPECT_LE(t, 6.0 * sigma + 4.0) << sigma << ": a bound this loose culls nothing";
-  }
-  EXPECT_GT(cpu::blur_reach_bound(25.0, 8.0, 1e-3), cpu::blur_reach_bound(25.0, 1.0, 1e-3)) << "long steps reach farther";
+TEST(BlurSpreadVariance, MatchesTheGridFilterVariance) {
+  // n = 2, r = 2: taps at ±1, whole pixels: variance 1 (docs/design.md §5: v(o) = o² for whole o)
+  EXPECT_NEAR(cpu::blur_spread_variance(2.0, 2), 1.0, 1e-12);
+  // r = 1: taps at ±0.5, each split half and half over two pixels: offsets −1, 0, 0, 1
+  EXPECT_NEAR(cpu::blur_spread_variance(1.0, 2), 0.5, 1e-12);
+  EXPECT_GT(cpu::blur_spread_variance(6.0, 4), cpu::blur_spread_variance(3.0, 4));
 }
 
 class CullingModes : public ::testing::TestWithParam<DofMode> {};
 
 TEST_P(CullingModes, SkipsTheLayerBehindAWideOccluder) {
-  const Occluded o(28, GetParam(), 0.1);
+  const Occluded o(16, GetParam(), 0.1);
   const FrameSetup frame = prepare_frame(o.scene, o.volume);
   const SampleShader shader(frame, o.volume, nullptr, nullptr);
   std::vector<float> seg_storage;
   const std::vector<float>& seg = cpu::segment_lengths(frame, seg_storage);
-  cpu::BackSetCulling culling(frame, cpu::SpanShader(shader), o.volume.geometry, seg);
+  const cpu::SpanShader span(shader);
+  cpu::BackSetCulling culling(frame, span, o.volume.geometry, seg);
   // the slice through the green layer's middle (z = 5, depth 85)
   const auto& depths = frame.plan.depths;
-  const int k = static_cast<int>(std::min_element(depths.begin(), depths.end(),
-                                                  [](double a, double b) { return std::abs(a - 85.0) < std::abs(b - 85.0); }) -
-                                 depths.begin());
+  const int k =
+      static_cast<int>(std::min_element(depths.begin(), depths.end(),
+                                        [](double a, double b) { return std::abs(a - 85.0) < std::abs(b - 85.0); }) -
+                       depths.begin());
   ASSERT_GE(k, frame.plan.first_back);
   ASSERT_TRUE(culling.prepare(k)) << "the plate hides the layer's centre";
-  const cpu::SkipTest centre = culling.skip(k, 64, 64), edge = culling.skip(k, 64, 2);
+  const cpu::SkipTest centre = culling.skip(64, 64), edge = culling.skip(64, 2);
   EXPECT_GE(centre.values[0], centre.threshold) << "behind the plate's centre: culled";
   EXPECT_LT(edge.values[0], edge.threshold) << "beside the plate: kept";
 
   const Image on = o.render(true), off = o.render(false);
-  EXPECT_LE(max_difference(on, off), k_bound);
+  EXPECT_LE(max_difference(on, off), k_max_difference);
   EXPECT_PSNR_AT_LEAST(on, off, 50.0);
+  std::printf("culling on vs off: %.1f dB\n", psnr_db(on, off));
 }
 
 TEST_P(CullingModes, KeepsLightThatTheBlurSpreadsAroundASmallOccluder) {
@@ -107,15 +114,16 @@ TEST_P(CullingModes, KeepsLightThatTheBlurSpreadsAroundASmallOccluder) {
   for (const double rate : {0.05, 0.2}) {
     const Occluded o(4, GetParam(), rate);
     const Image on = o.render(true), off = o.render(false);
-    EXPECT_LE(max_difference(on, off), k_bound) << "rate " << rate;
+    EXPECT_LE(max_difference(on, off), k_max_difference) << "rate " << rate;
     EXPECT_PSNR_AT_LEAST(on, off, 50.0);
+    std::printf("rate %.2f: culling on vs off %.1f dB\n", rate, psnr_db(on, off));
   }
 }
 
 TEST_P(CullingModes, ZeroRateCullsLikeEarlyTermination) {
-  const Occluded o(28, GetParam(), 0.0);
+  const Occluded o(16, GetParam(), 0.0);
   const Image on = o.render(true), off = o.render(false);
-  EXPECT_LE(max_difference(on, off), k_bound);
+  EXPECT_LE(max_difference(on, off), k_max_difference);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModes, CullingModes, ::testing::Values(DofMode::paper, DofMode::calibrated),

@@ -1,25 +1,23 @@
 #pragma once
-// Occlusion culling for the back set of the DOF traversal (docs/design.md §4, docs/performance.md).
-// The back set is composited far to near, so unlike the no-DOF pass it cannot stop once a pixel
-// is opaque: without culling it shades everything behind an opaque surface near the focal plane.
+// Occlusion culling for the back set of the DOF traversal (docs/performance.md, "Back-set
+// occlusion culling"; the traversal: docs/design.md §4). The back set
+// is composited far to near, so unlike the no-DOF pass it cannot stop once a pixel is opaque:
+// without culling it shades everything behind an opaque surface near the focal plane.
 //
-// A coarse front-to-back pre-pass over the back set (every `k_cull_cell`-th pixel of every
-// `k_cull_cell`-th row, the real shader, each slice) finds per cell the first back slice at
-// which the back set's own accumulated α reaches `k_cull_alpha`. A back-set sample at pixel p
-// of slice j is then skipped when every pixel its light can still reach lies behind such an
-// opaque layer nearer than j. The light of slice j is spread by the blurs of the back slices
-// between j and the focal plane: a sum of independent per-blur displacements, so by
-// Bernstein's inequality all but `k_cull_tail` of it stays within a square of half-size t_j
-// (pixels) around p. The mask for slice j is the per-cell termination slice max-filtered over
-// that square (and over the cells next to p's, since the pre-pass samples one pixel per cell).
+// A coarse front-to-back pre-pass (the real shader at one pixel per k_cull_cell² cell, every
+// slice) finds per cell the first back slice behind which at most k_cull_transmittance of the
+// light gets through: the back set's own transmittance times the front set's, the latter
+// blurred as the front set's blurs spread it. A back-set sample of slice j is skipped where at
+// most k_cull_leak of its light, spread by the blurs of the back slices between j and the
+// focal plane, lands on pixels not yet opaque by then: the mask is the "not yet opaque"
+// indicator blurred with that spread (a Gaussian of the blurs' summed per-axis variance,
+// drawn as three box passes), thresholded at k_cull_leak. What a culled sample would have
+// added to the image is thus at most k_cull_transmittance + k_cull_leak of its light.
 //
-// What it drops per pixel: at most (1 − k_cull_alpha) of the light behind the layer, plus the
-// tail of the blur. The front set's occlusion is not used (it is blurred itself). The bound
-// assumes the occluding layer is not perforated between the pre-pass's samples and its opacity
-// does not vary across the blur's reach faster than the blur spreads the light; the tests
-// (tests/cpu/back_set_culling_test.cpp) and the scenes keep ≥ 50 dB against no culling.
+// Slices are taken in groups that share one mask (at most k_cull_group slices whose spread
+// differs by ≤ 10 %): the group's nearest slice decides which cells are opaque (the fewest)
+// and its farthest the spread (the widest).
 #include <cstdint>
-#include <cstdlib>
 #include <vector>
 
 #include <focal/backends/cpu/shade_span.h>
@@ -27,51 +25,57 @@
 
 namespace focal::cpu {
 
-inline constexpr int k_cull_cell = 4;          ///< pixels per pre-pass cell along each axis
-inline const float k_cull_alpha = std::getenv("FOCAL_CULL_A") ? std::atof(std::getenv("FOCAL_CULL_A")) : 0.999f; ///< accumulated α behind which samples are skipped
-inline constexpr double k_cull_tail = 1.0e-3;  ///< blurred light allowed outside the square, per axis
-inline constexpr int k_cull_steps = 8;         ///< transmittance thresholds ε·2^m of the back set, m < steps
+inline constexpr int k_cull_cell = 8;                ///< pixels per pre-pass cell along each axis
+inline constexpr float k_cull_transmittance = 0.01f; ///< light left behind a layer counted as opaque
+inline constexpr float k_cull_leak = 0.01f;          ///< share of a culled sample's spread light on open pixels
+inline constexpr int k_cull_group = 8;               ///< slices sharing one mask, at most
+inline constexpr double k_cull_max_spread = 32.0;    ///< σ (pixels) beyond which nothing is culled
 
-/// Bernstein's bound: the half-width t (pixels) outside which at most `tail` of a sum of
-/// independent, centred displacements of total variance `variance` (px²), each at most
-/// `max_step` pixels from its mean, falls along one axis.
-double blur_reach_bound(double variance, double max_step, double tail);
+/// Per-axis variance (px²) of what one blur of the grid spreads content by: tap i moves it by
+/// −offset_i (weight (1 − frac_i)/n) or −offset_i − 1 (weight frac_i/n).
+double blur_spread_variance(double radius, int grid);
 
 class BackSetCulling {
 public:
-  /// The pre-pass for `frame`'s back set (slices plan.first_back … count − 1). seg: the
-  /// frame's segment lengths (segment_lengths.h).
+  /// The pre-pass for `frame`'s DOF traversal. seg: the frame's segment lengths (segment_lengths.h).
   BackSetCulling(const FrameSetup& frame, const SpanShader& span, const VolumeGeometry& geometry,
                  const std::vector<float>& seg);
 
   /// Makes the mask of back slice k current (serial: call before slice k's rows; the values of
-  /// skip() change when level(k) differs from the last prepared). False: no sample of slice k
-  /// can be culled.
+  /// skip() change when group(k) differs from current_group()). False: no sample of slice k
+  /// is culled.
   bool prepare(int k);
 
-  /// The skip test of slice k's row y, pixels from x0, after prepare(k) returned true.
-  SkipTest skip(int k, int y, int x0) const {
-    // skip where the mask's slice −m < k, i.e. m > 0.5 − k
-    return {&m_mask[static_cast<std::size_t>(y) * m_width + x0], 1, 0.5f - static_cast<float>(k)};
-  }
+  /// The skip test of row y, pixels from x0, after prepare() returned true: 1 where culled.
+  SkipTest skip(int y, int x0) const { return {&m_mask[static_cast<std::size_t>(y) * m_width + x0], 1, 0.5f}; }
 
-  /// Which mask slice k uses: the cell radius of its blur reach.
-  int level(int k) const;
-  /// The level of the current mask (−1: none yet).
-  int current_level() const { return m_level; }
+  /// The group of back slice k (slices of one group share a mask).
+  int group(int k) const { return m_group_of[static_cast<std::size_t>(k)]; }
+  /// The group of the current mask (−1: none yet).
+  int current_group() const { return m_group; }
 
-  /// Half-size (pixels) of the square that keeps all but the tail of slice k's light.
-  int reach(int k) const { return m_reach[static_cast<std::size_t>(k)]; }
+  /// Per-axis standard deviation (pixels) of the spread of back slice k's light.
+  double spread(int k) const { return m_spread[static_cast<std::size_t>(k)]; }
+
+  /// Cells culled in the current mask.
+  std::int64_t culled_cells() const { return m_culled_cells; }
 
 private:
-  int m_width = 0, m_height = 0, m_cells_x = 0, m_cells_y = 0, m_count = 0;
-  std::vector<int> m_reach; ///< per slice: blur reach bound, pixels
-  /// per level l: per cell, the latest first back slice with α ≥ k_cull_alpha over the cells
-  /// within l + 1 (m_count where some never gets there)
-  std::vector<std::vector<std::int32_t>> m_levels;
-  std::vector<std::int32_t> m_levels_min; ///< the smallest entry of each level
-  std::vector<float> m_mask;              ///< per pixel: −(its cell's entry at the current level)
-  int m_level = -1;                       ///< level of m_mask
+  struct Group {
+    int nearest = 0; ///< its nearest slice: opacity is taken there
+    double spread = 0.0;
+  };
+
+  int m_width = 0, m_height = 0, m_cells_x = 0, m_cells_y = 0, m_first_back = 0;
+  std::vector<double> m_spread; ///< per slice
+  std::vector<int> m_group_of;  ///< per slice (−1 in the front set)
+  std::vector<Group> m_groups;
+  std::vector<std::int32_t> m_term; ///< per cell: first back slice behind which the pixel is opaque, else slice count
+  std::int32_t m_term_min = 0;
+  std::vector<float> m_mask; ///< per pixel: 1 culled, 0 kept (current group)
+  int m_group = -1;
+  bool m_group_culls = false;
+  std::int64_t m_culled_cells = 0;
 };
 
 } // namespace focal::cpu

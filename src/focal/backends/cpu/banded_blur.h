@@ -91,20 +91,24 @@ void for_each_filtered_row(Image& buffer, PixelRect rows, PixelRect active, int 
 
 /// Calls row(y, tap_rows) once for every row y in [rows.y0, rows.y1), in parallel bands of up
 /// to `band_rows` rows, where tap_rows (a `const TapRows*`) holds the x-filtered rows of
-/// `buffer` that row y's y pass reads, filtered over the pixels [active.x0, active.x1), or is
-/// null where y is outside [active.y0, active.y1). Row y may overwrite buffer row y: every row
+/// `buffer` that row y's y pass reads, filtered over the pixels span(r, x0, x1) sets for
+/// row r (within [active.x0, active.x1): what the rows that read row r need), or is null
+/// where y is outside [active.y0, active.y1). Row y may overwrite buffer row y: every row
 /// is x-filtered from the buffer as it was before the call, exactly once. The rows around each
 /// boundary between bands (a zone), which the bands on both sides read, are filtered into
 /// `halo` (resized here) by whichever of the two bands starts first; each band filters the
 /// rest of its own rows into a per-thread scratch, and waits for both its zones before its y
 /// pass. One parallel loop (on at most `workers` threads, 0: all): a pass over the zones first
 /// was a second fork-join per slice (docs/performance.md). `rows` must hold `active`'s rows.
-template <class Row>
+template <class Row, class Span>
 void for_each_blurred_row(Image& buffer, PixelRect rows, PixelRect active, const BlurTaps& taps,
-                          std::vector<glm::vec4>& halo, const Row& row, int band_rows = k_band_rows, int workers = 0) {
+                          std::vector<glm::vec4>& halo, const Row& row, const Span& span, int band_rows = k_band_rows,
+                          int workers = 0) {
   const int width = buffer.width, height = buffer.height;
   const auto filter = [&](int y, glm::vec4* out) {
-    blur_row_x(&buffer.pixels[static_cast<std::size_t>(y) * width], width, out, active.x0, active.x1, taps);
+    int x0 = active.x0, x1 = active.x1;
+    span(y, x0, x1);
+    if (x0 < x1) blur_row_x(&buffer.pixels[static_cast<std::size_t>(y) * width], width, out, x0, x1, taps);
   };
   const auto filtered_row = [&](int y, const auto* row_of) {
     if (row_of == nullptr) return row(y, static_cast<const TapRows*>(nullptr));
@@ -113,6 +117,14 @@ void for_each_blurred_row(Image& buffer, PixelRect rows, PixelRect active, const
   };
   for_each_filtered_row(buffer, rows, active, -taps.reach_lo, taps.reach_hi, halo, filter, filtered_row, band_rows,
                         workers);
+}
+
+/// The same with every row filtered over [active.x0, active.x1).
+template <class Row>
+void for_each_blurred_row(Image& buffer, PixelRect rows, PixelRect active, const BlurTaps& taps,
+                          std::vector<glm::vec4>& halo, const Row& row, int band_rows = k_band_rows, int workers = 0) {
+  for_each_blurred_row(
+      buffer, rows, active, taps, halo, row, [](int, int&, int&) {}, band_rows, workers);
 }
 
 } // namespace focal::cpu

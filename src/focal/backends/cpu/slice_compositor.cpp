@@ -130,8 +130,8 @@ public:
     for (int k = first; k != end; k += step) {
       SliceWork s;
       if (m_culling != nullptr) {
-        // the unblurred run reads the culling mask, which changes with the level
-        if (m_culling->level(k) != m_culling->current_level()) composite(unblurred), unblurred.clear();
+        // the unblurred run reads the culling mask, which changes with the group
+        if (m_culling->group(k) != m_culling->current_group()) composite(unblurred), unblurred.clear();
         s.cull = m_culling->prepare(k);
       }
       if (!blurs(k)) {
@@ -151,7 +151,7 @@ public:
           [&](int y, const TapRows* tap_rows) {
             visible[static_cast<std::size_t>(y - s.work.y0)] = row(s, y, tap_rows);
           },
-          k_band_rows, workers());
+          [&](int r, int& x0, int& x1) { narrow_to_readers(s, r, x0, x1); }, k_band_rows, workers());
       m_content = unite(m_content, s.active);
       for (const PixelRect& v : visible) m_content = unite(m_content, v);
     }
@@ -194,6 +194,18 @@ private:
     s.samples = intersect(s.samples, footprint);
     s.work = unite(s.active, s.samples);
     return !s.work.empty();
+  }
+
+  // Narrows [x0, x1) to the pixels of x-filtered row r that some row's y pass reads: row y
+  // reads its dilated footprint's span (row()), and reads row r only within the taps' vertical
+  // reach R of it; the footprint is convex with unit edge normals, so every such span lies in
+  // row r's span of the footprint dilated by R more. On an oblique view the footprint is a
+  // hexagon far narrower than its bounding rectangle.
+  void narrow_to_readers(const SliceWork& s, int r, int& x0, int& x1) const {
+    const int reach = std::max(-s.taps.reach_lo, s.taps.reach_hi);
+    int a = 0, b = 0;
+    if (!s.fp.row_span(r + 0.5, s.dilation + reach + 1.0, m_frame.view.width, a, b)) a = b = x0;
+    x0 = std::max(x0, a), x1 = std::min(x1, b);
   }
 
   // Slices with no blur reaching content (in order): one row loop, each row through all.
@@ -242,7 +254,7 @@ private:
     if (row_samples && s0 < s1) {
       thread_local std::vector<glm::vec4> span;
       span.resize(static_cast<std::size_t>(s1 - s0));
-      const SkipTest skip = s.cull ? m_culling->skip(s.index, y, s0) : SkipTest{};
+      const SkipTest skip = s.cull ? m_culling->skip(y, s0) : SkipTest{};
       const VisibleRange shaded =
           m_span(s.walk.row(y), s0, s1, &m_seg[static_cast<std::size_t>(y) * view.width + s0], skip, span.data());
       any_sample = !shaded.empty();
@@ -284,7 +296,7 @@ private:
   std::vector<glm::vec4>& m_halo;
   const std::atomic<int>& m_sets_running;
   BackSetCulling* m_culling; ///< back set: what it may skip, or nullptr
-  PixelRect m_content; ///< bounds the buffer's non-zero pixels
+  PixelRect m_content;       ///< bounds the buffer's non-zero pixels
 };
 
 } // namespace
