@@ -109,6 +109,7 @@ BackSetCulling::BackSetCulling(const FrameSetup& frame, const SpanShader& span, 
     footprints[static_cast<std::size_t>(k)] = slice_footprint(view, geometry, frame.plan.depths[k]);
     walks[static_cast<std::size_t>(k)] = SliceWalk(view, geometry, frame.plan.depths[k]);
   }
+  const SpanShader unlit = span.opacity_only();
   const std::size_t cells = static_cast<std::size_t>(m_cells_x) * m_cells_y;
   const int cells_x = m_width > off ? (m_width - 1 - off) / c + 1 : 0; // cells whose pixel is in the image
   // Slices [k0, k1) of cell row cy, each open cell's transmittance t (starting at 1) multiplied
@@ -140,8 +141,8 @@ BackSetCulling::BackSetCulling(const FrameSetup& frame, const SpanShader& span, 
       RowWalk w = walks[static_cast<std::size_t>(k)].row(y); // every c-th pixel from off: c times the steps
       w.u0 += static_cast<float>(off) * w.du, w.du *= static_cast<float>(c);
       w.dir0 += static_cast<float>(off) * w.ddir, w.ddir *= static_cast<float>(c);
-      const VisibleRange v = span(w, i0, i1, &seg_row[static_cast<std::size_t>(i0)],
-                                  {&closed[static_cast<std::size_t>(i0)], 1, 0.5f}, out.data());
+      const VisibleRange v = unlit(w, i0, i1, &seg_row[static_cast<std::size_t>(i0)],
+                                   {&closed[static_cast<std::size_t>(i0)], 1, 0.5f}, out.data());
       for (int i = v.lo; i < v.hi; ++i) {
         const auto s = static_cast<std::size_t>(i);
         t[s] *= 1.0f - out[static_cast<std::size_t>(i - i0)].a;
@@ -149,19 +150,22 @@ BackSetCulling::BackSetCulling(const FrameSetup& frame, const SpanShader& span, 
       }
     }
   };
-  // 1. the front set's transmittance per cell, spread as its blurs spread it
+  // 1. the front set's transmittance per cell, spread as its blurs spread it (taken as 1 where
+  // they spread it so wide that it could hide little)
+  const double front_spread = std::sqrt(front_variance);
   std::vector<float> front(cells, 1.0f);
   parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {
     std::vector<float> t, stop(static_cast<std::size_t>(cells_x), k_cull_transmittance);
     for (std::int64_t cy = a; cy < b; ++cy) {
       if (static_cast<int>(cy) * c + off >= m_height || cells_x == 0) continue;
       t.assign(static_cast<std::size_t>(cells_x), 1.0f);
-      accumulate(static_cast<int>(cy), 0, m_first_back, t, stop, [](int, int) {});
+      if (front_spread <= k_cull_max_spread)
+        accumulate(static_cast<int>(cy), 0, m_first_back, t, stop, [](int, int) {});
       std::copy(t.begin(), t.end(), &front[grid.at(0, static_cast<int>(cy))]);
     }
   });
   max3(grid, front);
-  gaussian(grid, front, std::sqrt(front_variance) / c);
+  gaussian(grid, front, front_spread / c);
   // 2. the first back slice behind which front × back transmittance ≤ k_cull_transmittance
   m_term.assign(cells, count);
   parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {

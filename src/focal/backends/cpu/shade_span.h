@@ -69,6 +69,15 @@ public:
   /// Returns the pixels (x0 ≤ lo ≤ hi ≤ x1) outside which every sample is zero.
   VisibleRange operator()(const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip, glm::vec4* out) const;
 
+  /// The same shader without lighting, for passes that need the samples' opacity alone (which
+  /// lighting does not change): a 1D TF then needs no gradient. The SIMD path only; the scalar
+  /// fallback still lights.
+  [[nodiscard]] SpanShader opacity_only() const {
+    SpanShader unlit = *this;
+    unlit.m_args.phong = false;
+    return unlit;
+  }
+
 private:
   const SampleShader& m_shader;
   detail::ShadeSpanArgs m_args{};
