@@ -150,38 +150,59 @@ BackSetCulling::BackSetCulling(const FrameSetup& frame, const SpanShader& span, 
       }
     }
   };
+  // The first back slice behind which front × back transmittance ≤ k_cull_transmittance, on
+  // every `every`-th cell row (`front`: the front set's transmittance per cell)
+  std::vector<float> front(cells, 1.0f);
+  m_term.assign(cells, count);
+  const auto back_phase = [&](int every) {
+    parallel_for((m_cells_y + every - 1) / every, 1, [&](std::int64_t a, std::int64_t b) {
+      std::vector<float> t, stop(static_cast<std::size_t>(cells_x));
+      for (std::int64_t r = a; r < b; ++r) {
+        const int cy = static_cast<int>(r) * every;
+        if (cy * c + off >= m_height || cells_x == 0) continue;
+        const std::size_t row0 = grid.at(0, cy);
+        for (int i = 0; i < cells_x; ++i) {
+          const float f = front[row0 + i];
+          stop[static_cast<std::size_t>(i)] = f <= k_cull_transmittance ? 1.0f : k_cull_transmittance / f;
+          if (f <= k_cull_transmittance) m_term[row0 + i] = m_first_back - 1; // the front alone hides the back set
+        }
+        t.assign(static_cast<std::size_t>(cells_x), 1.0f);
+        accumulate(cy, m_first_back, count, t, stop, [&](int i, int k) { m_term[row0 + i] = k; });
+      }
+    });
+  };
+  // 0. A probe of the back set alone on every k_cull_probe-th cell row: where little of the
+  // image turns opaque behind the focal plane (the chest CT: 6 % of the cells) the pre-pass
+  // would cost more than culling saves.
+  back_phase(k_cull_probe);
+  std::int64_t opaque = 0;
+  for (int cy = 0; cy < m_cells_y; cy += k_cull_probe)
+    for (int i = 0; i < m_cells_x; ++i) opaque += m_term[grid.at(i, cy)] < count;
+  const std::int64_t probed = static_cast<std::int64_t>((m_cells_y + k_cull_probe - 1) / k_cull_probe) * m_cells_x;
+  if (static_cast<double>(opaque) < k_cull_min_opaque * static_cast<double>(probed)) {
+    m_term.assign(cells, count);
+    m_term_min = count;
+    return;
+  }
   // 1. the front set's transmittance per cell, spread as its blurs spread it (taken as 1 where
   // they spread it so wide that it could hide little)
   const double front_spread = std::sqrt(front_variance);
-  std::vector<float> front(cells, 1.0f);
-  parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {
-    std::vector<float> t, stop(static_cast<std::size_t>(cells_x), k_cull_transmittance);
-    for (std::int64_t cy = a; cy < b; ++cy) {
-      if (static_cast<int>(cy) * c + off >= m_height || cells_x == 0) continue;
-      t.assign(static_cast<std::size_t>(cells_x), 1.0f);
-      if (front_spread <= k_cull_max_spread)
+  if (front_spread <= k_cull_max_spread) {
+    parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {
+      std::vector<float> t, stop(static_cast<std::size_t>(cells_x), k_cull_transmittance);
+      for (std::int64_t cy = a; cy < b; ++cy) {
+        if (static_cast<int>(cy) * c + off >= m_height || cells_x == 0) continue;
+        t.assign(static_cast<std::size_t>(cells_x), 1.0f);
         accumulate(static_cast<int>(cy), 0, m_first_back, t, stop, [](int, int) {});
-      std::copy(t.begin(), t.end(), &front[grid.at(0, static_cast<int>(cy))]);
-    }
-  });
-  max3(grid, front);
-  gaussian(grid, front, front_spread / c);
-  // 2. the first back slice behind which front × back transmittance ≤ k_cull_transmittance
-  m_term.assign(cells, count);
-  parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {
-    std::vector<float> t, stop(static_cast<std::size_t>(cells_x));
-    for (std::int64_t cy = a; cy < b; ++cy) {
-      if (static_cast<int>(cy) * c + off >= m_height || cells_x == 0) continue;
-      const std::size_t row0 = grid.at(0, static_cast<int>(cy));
-      for (int i = 0; i < cells_x; ++i) {
-        const float f = front[row0 + i];
-        stop[static_cast<std::size_t>(i)] = f <= k_cull_transmittance ? 1.0f : k_cull_transmittance / f;
-        if (f <= k_cull_transmittance) m_term[row0 + i] = m_first_back - 1; // the front alone hides the back set
+        std::copy(t.begin(), t.end(), &front[grid.at(0, static_cast<int>(cy))]);
       }
-      t.assign(static_cast<std::size_t>(cells_x), 1.0f);
-      accumulate(static_cast<int>(cy), m_first_back, count, t, stop, [&](int i, int k) { m_term[row0 + i] = k; });
-    }
-  });
+    });
+    max3(grid, front);
+    gaussian(grid, front, front_spread / c);
+  }
+  // 2. every cell row
+  m_term.assign(cells, count);
+  back_phase(1);
   m_term_min = m_term.empty() ? count : *std::min_element(m_term.begin(), m_term.end());
 }
 

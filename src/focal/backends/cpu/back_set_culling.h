@@ -29,7 +29,10 @@ inline constexpr int k_cull_cell = 8;                ///< pixels per pre-pass ce
 inline constexpr float k_cull_transmittance = 0.01f; ///< light left behind a layer counted as opaque
 inline constexpr float k_cull_leak = 0.01f;          ///< share of a culled sample's spread light on open pixels
 inline constexpr int k_cull_group = 8;               ///< slices sharing one mask, at most
-inline constexpr double k_cull_max_spread = 32.0;    ///< σ (pixels) beyond which nothing is culled
+inline constexpr double k_cull_max_spread = 32.0;
+inline constexpr int k_cull_probe = 4; ///< the probe's cell rows: every k_cull_probe-th
+inline constexpr double k_cull_min_opaque =
+    0.1; ///< share of probed cells that must turn opaque    ///< σ (pixels) beyond which nothing is culled
 
 /// Per-axis variance (px²) of what one blur of the grid spreads content by: tap i moves it by
 /// −offset_i (weight (1 − frac_i)/n) or −offset_i − 1 (weight frac_i/n).
