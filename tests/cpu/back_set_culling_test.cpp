@@ -97,7 +97,9 @@ TEST_P(CullingModes, SkipsTheLayerBehindAWideOccluder) {
                                         [](double a, double b) { return std::abs(a - 85.0) < std::abs(b - 85.0); }) -
                        depths.begin());
   ASSERT_GE(k, frame.plan.first_back);
+  ASSERT_TRUE(culling.enabled());
   ASSERT_TRUE(culling.prepare(k)) << "the plate hides the layer's centre";
+  culling.write_mask();
   const cpu::SkipTest centre = culling.skip(64, 64), edge = culling.skip(64, 2);
   EXPECT_GE(centre.values[0], centre.threshold) << "behind the plate's centre: culled";
   EXPECT_LT(edge.values[0], edge.threshold) << "beside the plate: kept";

@@ -216,20 +216,25 @@ bool BackSetCulling::prepare(int k) {
   if (m_term_min >= group.nearest || group.spread > k_cull_max_spread) return false;
   // the share of the light that lands where the layers in front of the group are not opaque
   const CellGrid grid{m_cells_x, m_cells_y};
-  std::vector<float> open(m_term.size());
-  for (std::size_t i = 0; i < open.size(); ++i) open[i] = m_term[i] >= group.nearest ? 1.0f : 0.0f;
-  max3(grid, open);
-  gaussian(grid, open, group.spread / k_cull_cell);
-  for (const float o : open) m_culled_cells += o <= k_cull_leak;
-  if (m_culled_cells == 0) return false;
-  m_group_culls = true;
+  m_open.resize(m_term.size());
+  for (std::size_t i = 0; i < m_open.size(); ++i) m_open[i] = m_term[i] >= group.nearest ? 1.0f : 0.0f;
+  max3(grid, m_open);
+  gaussian(grid, m_open, group.spread / k_cull_cell);
+  for (const float o : m_open) m_culled_cells += o <= k_cull_leak;
+  m_group_culls = m_culled_cells > 0;
+  m_mask_pending = m_group_culls;
+  return m_group_culls;
+}
+
+void BackSetCulling::write_mask() {
+  const CellGrid grid{m_cells_x, m_cells_y};
   m_mask.resize(static_cast<std::size_t>(m_width) * m_height);
   for (int y = 0; y < m_height; ++y) {
-    const float* cell_row = &open[grid.at(0, y / k_cull_cell)];
+    const float* cell_row = &m_open[grid.at(0, y / k_cull_cell)];
     float* row = &m_mask[static_cast<std::size_t>(y) * m_width];
     for (int x = 0; x < m_width; ++x) row[x] = cell_row[x / k_cull_cell] <= k_cull_leak ? 1.0f : 0.0f;
   }
-  return true;
+  m_mask_pending = false;
 }
 
 } // namespace focal::cpu

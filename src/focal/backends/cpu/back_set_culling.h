@@ -44,12 +44,19 @@ public:
   BackSetCulling(const FrameSetup& frame, const SpanShader& span, const VolumeGeometry& geometry,
                  const std::vector<float>& seg);
 
-  /// Makes the mask of back slice k current (serial: call before slice k's rows; the values of
-  /// skip() change when group(k) differs from current_group()). False: no sample of slice k
-  /// is culled.
-  bool prepare(int k);
+  /// False where the probe found too little opaque for culling to pay: nothing is culled.
+  bool enabled() const { return m_term_min < static_cast<std::int32_t>(m_group_of.size()); }
 
-  /// The skip test of row y, pixels from x0, after prepare() returned true: 1 where culled.
+  /// Makes back slice k's group current (serial: call before slice k's rows). False: no
+  /// sample of slice k is culled. True with mask_pending(): write_mask() must run before its
+  /// rows, once every row reading the previous mask is done.
+  bool prepare(int k);
+  bool mask_pending() const { return m_mask_pending; }
+  /// Writes the current group's per-pixel mask, which skip() reads.
+  void write_mask();
+
+  /// The skip test of row y, pixels from x0, of a slice whose prepare() returned true: 1 where
+  /// culled.
   SkipTest skip(int y, int x0) const { return {&m_mask[static_cast<std::size_t>(y) * m_width + x0], 1, 0.5f}; }
 
   /// The group of back slice k (slices of one group share a mask).
@@ -75,7 +82,9 @@ private:
   std::vector<Group> m_groups;
   std::vector<std::int32_t> m_term; ///< per cell: first back slice behind which the pixel is opaque, else slice count
   std::int32_t m_term_min = 0;
-  std::vector<float> m_mask; ///< per pixel: 1 culled, 0 kept (current group)
+  std::vector<float> m_open; ///< per cell: share of the current group's spread light on open pixels
+  std::vector<float> m_mask; ///< per pixel: 1 culled, 0 kept (the group whose mask was written last)
+  bool m_mask_pending = false;
   int m_group = -1;
   bool m_group_culls = false;
   std::int64_t m_culled_cells = 0;

@@ -129,10 +129,11 @@ public:
     std::vector<SliceWork> unblurred;
     for (int k = first; k != end; k += step) {
       SliceWork s;
-      if (m_culling != nullptr) {
-        // the unblurred run reads the culling mask, which changes with the group
-        if (m_culling->group(k) != m_culling->current_group()) composite(unblurred), unblurred.clear();
-        s.cull = m_culling->prepare(k);
+      if (m_culling != nullptr && (s.cull = m_culling->prepare(k)) && m_culling->mask_pending()) {
+        // the unblurred run may read the mask this group replaces
+        if (std::any_of(unblurred.begin(), unblurred.end(), [](const SliceWork& u) { return u.cull; }))
+          composite(unblurred), unblurred.clear();
+        m_culling->write_mask();
       }
       if (!blurs(k)) {
         if (plan(k, s)) unblurred.push_back(s);
@@ -373,7 +374,8 @@ Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const V
         // the pre-pass runs on the back set's share of the threads, beside the front set
         std::optional<BackSetCulling> culling;
         if (options.cull_occluded && first_back < count) culling.emplace(frame, SpanShader(shader), geometry, seg);
-        traverse(Set::back, eye, back_halo, count - 1, first_back - 1, -1, culling ? &*culling : nullptr);
+        traverse(Set::back, eye, back_halo, count - 1, first_back - 1, -1,
+                 culling && culling->enabled() ? &*culling : nullptr);
       },
       [&] { traverse(Set::front, intermediate, front_halo, 0, first_back, 1, nullptr); });
   // F = I + (1 − I.α)·E
