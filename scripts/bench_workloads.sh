@@ -2,8 +2,8 @@
 # Issue 7 workloads: `focal bench` (no DOF / paper / calibrated, CPU backend) on
 #   chest-ct      scenes/chest-ct.json   (256x256x133 uint8), Phong, gradients on the fly
 #   mri-head      scenes/mri-head.json   (181x217x181 uint8, 2D TF), Phong, gradients on the fly
-#   chest-ct-oblique       the chest CT seen obliquely from the front, above and the patient's left
-#   chest-ct-oblique-back  ... from behind, below and the patient's right
+#   chest-ct-oblique       the chest CT seen obliquely from the front, above and the side
+#   chest-ct-oblique-back  ... from behind, below and the other side
 #   mri-head-oblique       the MRI seen obliquely from behind, above and the right
 #                 (cameras no scene uses: --set camera.eye=..., same target, distance and focus)
 #   chest-ct-x2   the CT resampled x2 per axis (512x512x266) by focal_resample, same scene
