@@ -1,0 +1,240 @@
+#include <focal/backends/cpu/back_set_culling.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <focal/backends/cpu/grid_blur.h>
+#include <focal/backends/cpu/slice_walk.h>
+#include <focal/core/parallel.h>
+
+namespace focal::cpu {
+
+double blur_spread_variance(double radius, int grid) {
+  if (radius <= 0.0 || grid <= 1) return 0.0;
+  const BlurTaps taps = make_blur_taps(radius, grid);
+  const double w = taps.inv_n;
+  double mean = 0.0, square = 0.0;
+  for (std::size_t i = 0; i < taps.offset.size(); ++i) {
+    const double o = taps.offset[i], f = taps.frac[i];
+    mean += w * ((1.0 - f) * o + f * (o + 1.0));
+    square += w * ((1.0 - f) * o * o + f * (o + 1.0) * (o + 1.0));
+  }
+  return square - mean * mean;
+}
+
+namespace {
+
+// Grids of cells, x fastest.
+struct CellGrid {
+  int w = 0, h = 0;
+  std::size_t at(int x, int y) const { return static_cast<std::size_t>(y) * w + x; }
+};
+
+// map ← map max-filtered over 3×3 cells: a pixel lies between the samples of its cell's neighbours.
+void max3(const CellGrid& g, std::vector<float>& map) {
+  std::vector<float> tmp(map.size());
+  for (int y = 0; y < g.h; ++y)
+    for (int x = 0; x < g.w; ++x)
+      tmp[g.at(x, y)] =
+          std::max({map[g.at(std::max(x - 1, 0), y)], map[g.at(x, y)], map[g.at(std::min(x + 1, g.w - 1), y)]});
+  for (int y = 0; y < g.h; ++y)
+    for (int x = 0; x < g.w; ++x)
+      map[g.at(x, y)] =
+          std::max({tmp[g.at(x, std::max(y - 1, 0))], tmp[g.at(x, y)], tmp[g.at(x, std::min(y + 1, g.h - 1))]});
+}
+
+// One box pass of radius r along a line of n values `stride` apart, edges extended.
+void box_line(float* v, int n, std::ptrdiff_t stride, int r, std::vector<float>& scratch) {
+  scratch.resize(static_cast<std::size_t>(n + 2 * r + 1));
+  // prefix sums of the extended line
+  scratch[0] = 0.0f;
+  for (int i = -r; i < n + r; ++i)
+    scratch[static_cast<std::size_t>(i + r + 1)] =
+        scratch[static_cast<std::size_t>(i + r)] + v[std::clamp(i, 0, n - 1) * stride];
+  const float inv = 1.0f / static_cast<float>(2 * r + 1);
+  for (int i = 0; i < n; ++i)
+    v[i * stride] = (scratch[static_cast<std::size_t>(i + 2 * r + 1)] - scratch[static_cast<std::size_t>(i)]) * inv;
+}
+
+// map ← map blurred by a Gaussian of standard deviation sigma (cells): three box passes per
+// axis whose variances add up to σ².
+void gaussian(const CellGrid& g, std::vector<float>& map, double sigma) {
+  const int r = static_cast<int>(std::lround((std::sqrt(4.0 * sigma * sigma + 1.0) - 1.0) / 2.0));
+  if (r <= 0) return;
+  std::vector<float> scratch;
+  for (int pass = 0; pass < 3; ++pass) {
+    for (int y = 0; y < g.h; ++y) box_line(&map[g.at(0, y)], g.w, 1, r, scratch);
+    for (int x = 0; x < g.w; ++x) box_line(&map[g.at(x, 0)], g.h, g.w, r, scratch);
+  }
+}
+
+} // namespace
+
+BackSetCulling::BackSetCulling(const FrameSetup& frame, const SpanShader& span, const VolumeGeometry& geometry,
+                               const std::vector<float>& seg) {
+  const View& view = frame.view;
+  constexpr int c = k_cull_cell, off = k_cull_cell / 2;
+  m_width = view.width, m_height = view.height;
+  m_cells_x = (m_width + c - 1) / c, m_cells_y = (m_height + c - 1) / c;
+  const CellGrid grid{m_cells_x, m_cells_y};
+  const int count = frame.plan.slice_count();
+  m_first_back = frame.plan.first_back;
+
+  // the spread of each back slice's light: the blurs of the back slices nearer than it; and of
+  // the front set's content (the nearest front slice's, which all the front blurs spread)
+  m_spread.assign(static_cast<std::size_t>(count), 0.0);
+  double variance = 0.0;
+  for (int k = m_first_back; k < count; ++k) {
+    m_spread[static_cast<std::size_t>(k)] = std::sqrt(variance);
+    variance += blur_spread_variance(frame.filters.radius[k], frame.grid);
+  }
+  double front_variance = 0.0;
+  for (int k = 1; k < m_first_back; ++k) front_variance += blur_spread_variance(frame.filters.radius[k], frame.grid);
+
+  // groups of back slices sharing a mask
+  m_group_of.assign(static_cast<std::size_t>(count), -1);
+  for (int k = m_first_back; k < count; ++k) {
+    const double s = m_spread[static_cast<std::size_t>(k)];
+    if (m_groups.empty() || k - m_groups.back().nearest >= k_cull_group ||
+        s > 1.1 * m_spread[static_cast<std::size_t>(m_groups.back().nearest)] + 0.25)
+      m_groups.push_back({k, s});
+    m_groups.back().spread = s;
+    m_group_of[static_cast<std::size_t>(k)] = static_cast<int>(m_groups.size()) - 1;
+  }
+
+  // the pre-pass, front to back at one pixel per cell
+  std::vector<SliceFootprint> footprints(static_cast<std::size_t>(count));
+  std::vector<SliceWalk> walks(footprints.size());
+  for (int k = 0; k < count; ++k) {
+    footprints[static_cast<std::size_t>(k)] = slice_footprint(view, geometry, frame.plan.depths[k]);
+    walks[static_cast<std::size_t>(k)] = SliceWalk(view, geometry, frame.plan.depths[k]);
+  }
+  const SpanShader unlit = span.opacity_only();
+  const std::size_t cells = static_cast<std::size_t>(m_cells_x) * m_cells_y;
+  const int cells_x = m_width > off ? (m_width - 1 - off) / c + 1 : 0; // cells whose pixel is in the image
+  // Slices [k0, k1) of cell row cy, each open cell's transmittance t (starting at 1) multiplied
+  // by (1 − α) of its samples until it falls to `stop` (per cell); then done(i, k).
+  const auto accumulate = [&](int cy, int k0, int k1, std::vector<float>& t, const std::vector<float>& stop,
+                              const auto& done) {
+    const int y = cy * c + off;
+    thread_local std::vector<float> seg_row, closed;
+    thread_local std::vector<glm::vec4> out;
+    seg_row.resize(static_cast<std::size_t>(cells_x));
+    out.resize(static_cast<std::size_t>(cells_x));
+    closed.assign(static_cast<std::size_t>(cells_x), 0.0f);
+    for (int i = 0; i < cells_x; ++i) {
+      seg_row[static_cast<std::size_t>(i)] = seg[static_cast<std::size_t>(y) * m_width + i * c + off];
+      if (t[static_cast<std::size_t>(i)] <= stop[static_cast<std::size_t>(i)])
+        closed[static_cast<std::size_t>(i)] = 1.0f;
+    }
+    int open_lo = 0, open_hi = cells_x;
+    for (int k = k0; k < k1; ++k) {
+      while (open_lo < open_hi && closed[static_cast<std::size_t>(open_lo)] > 0.0f) ++open_lo;
+      while (open_hi > open_lo && closed[static_cast<std::size_t>(open_hi - 1)] > 0.0f) --open_hi;
+      if (open_lo >= open_hi) break;
+      int x0, x1;
+      if (!footprints[static_cast<std::size_t>(k)].row_span(y + 0.5, 1.0, m_width, x0, x1)) continue;
+      // cells i whose pixel i·c + off lies in [x0, x1)
+      const int i0 = std::max((x0 - off + c - 1) / c, open_lo);
+      const int i1 = std::min(x1 - off > 0 ? (x1 - 1 - off) / c + 1 : 0, open_hi);
+      if (i0 >= i1) continue;
+      RowWalk w = walks[static_cast<std::size_t>(k)].row(y); // every c-th pixel from off: c times the steps
+      w.u0 += static_cast<float>(off) * w.du, w.du *= static_cast<float>(c);
+      w.dir0 += static_cast<float>(off) * w.ddir, w.ddir *= static_cast<float>(c);
+      const VisibleRange v = unlit(w, i0, i1, &seg_row[static_cast<std::size_t>(i0)],
+                                   {&closed[static_cast<std::size_t>(i0)], 1, 0.5f}, out.data());
+      for (int i = v.lo; i < v.hi; ++i) {
+        const auto s = static_cast<std::size_t>(i);
+        t[s] *= 1.0f - out[static_cast<std::size_t>(i - i0)].a;
+        if (closed[s] == 0.0f && t[s] <= stop[s]) closed[s] = 1.0f, done(i, k);
+      }
+    }
+  };
+  // The first back slice behind which front × back transmittance ≤ k_cull_transmittance, on
+  // every `every`-th cell row (`front`: the front set's transmittance per cell)
+  std::vector<float> front(cells, 1.0f);
+  m_term.assign(cells, count);
+  const auto back_phase = [&](int every) {
+    parallel_for((m_cells_y + every - 1) / every, 1, [&](std::int64_t a, std::int64_t b) {
+      std::vector<float> t, stop(static_cast<std::size_t>(cells_x));
+      for (std::int64_t r = a; r < b; ++r) {
+        const int cy = static_cast<int>(r) * every;
+        if (cy * c + off >= m_height || cells_x == 0) continue;
+        const std::size_t row0 = grid.at(0, cy);
+        for (int i = 0; i < cells_x; ++i) {
+          const float f = front[row0 + i];
+          stop[static_cast<std::size_t>(i)] = f <= k_cull_transmittance ? 1.0f : k_cull_transmittance / f;
+          if (f <= k_cull_transmittance) m_term[row0 + i] = m_first_back - 1; // the front alone hides the back set
+        }
+        t.assign(static_cast<std::size_t>(cells_x), 1.0f);
+        accumulate(cy, m_first_back, count, t, stop, [&](int i, int k) { m_term[row0 + i] = k; });
+      }
+    });
+  };
+  // 0. A probe of the back set alone on every k_cull_probe-th cell row: where little of the
+  // image turns opaque behind the focal plane (the chest CT: 6 % of the cells) the pre-pass
+  // would cost more than culling saves.
+  back_phase(k_cull_probe);
+  std::int64_t opaque = 0;
+  for (int cy = 0; cy < m_cells_y; cy += k_cull_probe)
+    for (int i = 0; i < m_cells_x; ++i) opaque += m_term[grid.at(i, cy)] < count;
+  const std::int64_t probed = static_cast<std::int64_t>((m_cells_y + k_cull_probe - 1) / k_cull_probe) * m_cells_x;
+  if (static_cast<double>(opaque) < k_cull_min_opaque * static_cast<double>(probed)) {
+    m_term.assign(cells, count);
+    m_term_min = count;
+    return;
+  }
+  // 1. the front set's transmittance per cell, spread as its blurs spread it (taken as 1 where
+  // they spread it so wide that it could hide little)
+  const double front_spread = std::sqrt(front_variance);
+  if (front_spread <= k_cull_max_spread) {
+    parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {
+      std::vector<float> t, stop(static_cast<std::size_t>(cells_x), k_cull_transmittance);
+      for (std::int64_t cy = a; cy < b; ++cy) {
+        if (static_cast<int>(cy) * c + off >= m_height || cells_x == 0) continue;
+        t.assign(static_cast<std::size_t>(cells_x), 1.0f);
+        accumulate(static_cast<int>(cy), 0, m_first_back, t, stop, [](int, int) {});
+        std::copy(t.begin(), t.end(), &front[grid.at(0, static_cast<int>(cy))]);
+      }
+    });
+    max3(grid, front);
+    gaussian(grid, front, front_spread / c);
+  }
+  // 2. every cell row
+  m_term.assign(cells, count);
+  back_phase(1);
+  m_term_min = m_term.empty() ? count : *std::min_element(m_term.begin(), m_term.end());
+}
+
+bool BackSetCulling::prepare(int k) {
+  const int g = group(k);
+  if (g < 0) return false;
+  if (g == m_group) return m_group_culls;
+  m_group = g;
+  const Group& group = m_groups[static_cast<std::size_t>(g)];
+  m_group_culls = false, m_culled_cells = 0;
+  if (m_term_min >= group.nearest || group.spread > k_cull_max_spread) return false;
+  // the share of the light that lands where the layers in front of the group are not opaque
+  const CellGrid grid{m_cells_x, m_cells_y};
+  m_open.resize(m_term.size());
+  for (std::size_t i = 0; i < m_open.size(); ++i) m_open[i] = m_term[i] >= group.nearest ? 1.0f : 0.0f;
+  max3(grid, m_open);
+  gaussian(grid, m_open, group.spread / k_cull_cell);
+  for (const float o : m_open) m_culled_cells += o <= k_cull_leak;
+  m_group_culls = m_culled_cells > 0;
+  m_mask_pending = m_group_culls;
+  return m_group_culls;
+}
+
+void BackSetCulling::write_mask() {
+  const CellGrid grid{m_cells_x, m_cells_y};
+  m_mask.resize(static_cast<std::size_t>(m_width) * m_height);
+  for (int y = 0; y < m_height; ++y) {
+    const float* cell_row = &m_open[grid.at(0, y / k_cull_cell)];
+    float* row = &m_mask[static_cast<std::size_t>(y) * m_width];
+    for (int x = 0; x < m_width; ++x) row[x] = cell_row[x / k_cull_cell] <= k_cull_leak ? 1.0f : 0.0f;
+  }
+  m_mask_pending = false;
+}
+
+} // namespace focal::cpu
