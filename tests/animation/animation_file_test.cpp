@@ -82,9 +82,9 @@ TEST(AnimationFile, FocusKeysArePointsPixelsOrAuto) {
 }
 
 TEST(AnimationFile, UnknownTrackKeyNamesTheTrack) {
-  const json doc = demo_animation(json::array({{{"key", "dof.aperture"}, {"keys", {{{"time", 0}, {"value", 1.0}}}}}}));
+  const json doc = demo_animation(json::array({{{"key", "dof.iris"}, {"keys", {{{"time", 0}, {"value", 1.0}}}}}}));
   const std::string e = error_of(doc);
-  EXPECT_TRUE(contains(e, "tracks[0].key: \"dof.aperture\" is not a scene key")) << e;
+  EXPECT_TRUE(contains(e, "tracks[0].key: \"dof.iris\" is not a scene key")) << e;
   EXPECT_TRUE(contains(e, "unknown key")) << e;
 }
 

@@ -77,7 +77,7 @@ TEST(TiltedFilters, AlmostUntiltedMatchesThePapersRadii) {
 TEST(TiltedFilters, CalibratedBlursAddUpToEachPixelsCoc) {
   const View view = test_view();
   const SlicePlan plan = test_plan();
-  const TiltedFilters f = tilted_filters(plan, view, tilted_plane(0.6, -0.3), 8.0, DofMode::calibrated, 2, 0.25);
+  const TiltedFilters f = tilted_filters(plan, view, tilted_plane(0.6, -0.3), 8.0, DofMode::calibrated, 2);
   for (const TiltedSet* set : {&f.back, &f.front})
     for (const auto& [x, y] : {std::pair{0, 0}, {95, 0}, {0, 63}, {95, 63}, {48, 32}}) {
       const double l = f.field.at(x, y);
@@ -88,7 +88,9 @@ TEST(TiltedFilters, CalibratedBlursAddUpToEachPixelsCoc) {
         for (std::size_t w = u + 1; w < set->slices.size(); ++w)
           received += grid_filter_variance(f.radius(*set, set->slices[w], l), 2);
         const double rho = f.coc(*set, l, content.inv_depth);
-        EXPECT_NEAR(received, rho * rho / 4.0, k_tilted_merge_variance + 1e-6)
+        EXPECT_NEAR(received, rho * rho / 4.0,
+                    0.5 * std::max(k_calibrated_merge_variance, k_calibrated_merge_fraction * rho * rho / 4.0) + 0.05 +
+                        1e-6)
             << (set == &f.back ? "back" : "front") << " pixel " << x << "," << y << " slice " << content.k;
       }
     }

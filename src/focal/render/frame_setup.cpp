@@ -38,7 +38,7 @@ void validate_lens(const DofSettings& dof) {
 void set_dof_filters(FrameSetup& f, const DofSettings& dof, int width, int height) {
   const double aperture = f.lens.rate * f.plan.focus_depth; // a = R·z_f
   if (f.plane.tilted()) {
-    f.tilted = tilted_filters(f.plan, f.view, f.plane, aperture, dof.mode, dof.grid, k_tilted_merge_variance);
+    f.tilted = tilted_filters(f.plan, f.view, f.plane, aperture, dof.mode, dof.grid);
     return;
   }
   DofSettings lens_dof = dof;

@@ -20,7 +20,7 @@ double TiltedFilters::coc(const TiltedSet& set, double l, double inv_depth) cons
 double TiltedFilters::radius(const TiltedSet& set, const TiltedSlice& slice, double l) const {
   if (!slice.blur) return 0.0;
   if (mode == DofMode::paper) return std::min(coc(set, l, slice.inv_depth), radius_limit);
-  const double owed = (squared(coc(set, l, slice.blur_inv_depth)) - squared(coc(set, l, slice.inv_depth))) / 4.0;
+  const double owed = (squared(coc(set, l, slice.blur_inv_depth)) - squared(coc(set, l, slice.owed_inv_depth))) / 4.0;
   return std::min(table(owed), radius_limit);
 }
 
@@ -45,7 +45,7 @@ double TiltedFilters::dilation(const TiltedSet& set, const TiltedSlice& slice, c
 }
 
 TiltedFilters tilted_filters(const SlicePlan& plan, const View& view, const FocalPlane& plane, double aperture,
-                             DofMode mode, int grid, double merge_variance) {
+                             DofMode mode, int grid, double merge_variance, double merge_fraction) {
   TiltedFilters f;
   f.field = inverse_depth_field(plane, view);
   f.rate_pixels = aperture * view.pixels_per_unit;
@@ -66,8 +66,9 @@ TiltedFilters tilted_filters(const SlicePlan& plan, const View& view, const Foca
     set.side = side;
     // g = side·(L − 1/z) is largest at the corner with the largest side·L
     const double l_far = side > 0 ? l_hi : l_lo;
-    double from = 0.0; // 1/z_j of the last blur (or the set's first slice)
+    double from = 0.0; // 1/z_j of the last run's end (or the set's first slice)
     bool first = true;
+    std::size_t run_begin = 0; // index in set.slices of the run's first slice
     for (int k = begin; k != end; k += step) {
       TiltedSlice s;
       s.k = k;
@@ -81,22 +82,37 @@ TiltedFilters tilted_filters(const SlicePlan& plan, const View& view, const Foca
         s.blur_inv_depth = s.inv_depth;
         s.blur = f.coc(set, l_far, s.inv_depth) > 0.0;
       } else {
-        // Merged while every pixel is owed less than merge_variance or, where its CoC is wide,
-        // k_tilted_merge_fraction of the CoC's variance: content composited in a merged run
-        // gets at most that much too much (L over the image in steps, the corners included).
-        // Once no pixel takes samples any more, what is owed is applied at once.
+        // A run goes on while every pixel is owed less than merge_variance or, where its CoC
+        // is wide, merge_fraction of the CoC's variance (L over the image in steps, the
+        // corners included); its variance is applied at its slice where half of it has
+        // accrued at l_far, so content composited in the run gets at most about half of it
+        // too much or too little. Once no pixel takes samples any more, what is owed is
+        // applied at once.
         const double owed = (squared(f.coc(set, l_far, from)) - squared(f.coc(set, l_far, s.inv_depth))) / 4.0;
         bool due = false;
         for (int i = 0; i <= k_merge_checks && !due; ++i) {
           const double l = l_lo + (l_hi - l_lo) * i / k_merge_checks;
           const double rho = f.coc(set, l, s.inv_depth);
           const double owed_here = (squared(f.coc(set, l, from)) - squared(rho)) / 4.0;
-          due = owed_here >= std::max(merge_variance, k_tilted_merge_fraction * rho * rho / 4.0);
+          due = owed_here >= std::max(merge_variance, merge_fraction * rho * rho / 4.0);
         }
-        s.blur_inv_depth = from;
+        s.blur_inv_depth = s.owed_inv_depth = from;
         if (owed > 0.0 && (due || k + step == end || !s.samples)) {
-          s.blur = true;
+          // the run's slices are set.slices[run_begin..] and s; the blur goes to the first
+          // whose owed variance since `from` reaches half of the run's
+          const double rho_from = squared(f.coc(set, l_far, from));
+          const auto owed_to = [&](double inv) { return (rho_from - squared(f.coc(set, l_far, inv))) / 4.0; };
+          TiltedSlice* at = &s;
+          for (std::size_t i = run_begin; i < set.slices.size(); ++i)
+            if (owed_to(set.slices[i].inv_depth) >= 0.5 * owed) {
+              at = &set.slices[i];
+              break;
+            }
+          at->blur = true;
+          at->blur_inv_depth = from;
+          at->owed_inv_depth = s.inv_depth;
           from = s.inv_depth;
+          run_begin = set.slices.size() + ((s.samples || s.blur) ? 1 : 0);
         }
       }
       if (s.samples || s.blur) set.slices.push_back(s);

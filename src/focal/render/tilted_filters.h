@@ -15,16 +15,17 @@
 
 namespace focal {
 
-/// Calibrated mode under a tilted plane merges blurs while each pixel is owed less than
-/// k_tilted_merge_variance or this fraction of its CoC's variance (ρ²/4), whichever is larger.
-inline constexpr double k_tilted_merge_fraction = 0.05;
-inline constexpr double k_tilted_merge_variance = 0.25;
+/// Calibrated mode under a tilted plane merges blurs into runs, as without a tilt
+/// (circle_of_confusion.h), while each pixel is owed less than k_calibrated_merge_variance
+/// or k_calibrated_merge_fraction of its CoC's variance (ρ²/4), whichever is larger; a run's
+/// variance is applied where half of it has accrued at the corner with the widest CoCs.
 
 /// One slice of a DOF set, in the set's compositing order.
 struct TiltedSlice {
   int k = 0;                   ///< index into the plan
   double inv_depth = 0.0;      ///< 1 / z_k
   double blur_inv_depth = 0.0; ///< calibrated: 1 / z_j of the slice the blur's variance is owed from
+  double owed_inv_depth = 0.0; ///< calibrated: 1 / z of the slice it is owed to (the run's end)
   bool blur = false;           ///< the buffer is blurred before this slice is composited
   bool samples = false;        ///< some pixel of the image takes this slice's sample into this set
 };
@@ -63,10 +64,11 @@ struct TiltedFilters {
 
 /// The schedule of both sets for `plan` seen by `view` with the plane `plane` and aperture
 /// radius `aperture` (world units): paper mode blurs every slice by its CoC; calibrated
-/// mode owes each pixel the variance (ρ_j(p)² − ρ_k(p)²)/4 since the last blur j and blurs
-/// where the owed variance somewhere in the image reaches `merge_variance`, and at the
-/// set's last slice.
+/// mode owes each pixel the variance (ρ_j(p)² − ρ_k(p)²)/4 between a run's ends j and k; a
+/// run ends where the owed variance somewhere in the image reaches max(`merge_variance`,
+/// `merge_fraction`·ρ²/4), and at the set's last slice.
 TiltedFilters tilted_filters(const SlicePlan& plan, const View& view, const FocalPlane& plane, double aperture,
-                             DofMode mode, int grid, double merge_variance);
+                             DofMode mode, int grid, double merge_variance = k_calibrated_merge_variance,
+                             double merge_fraction = k_calibrated_merge_fraction);
 
 } // namespace focal

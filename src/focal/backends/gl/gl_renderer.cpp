@@ -50,6 +50,7 @@ struct SliceDraw {
   VertexRange tiles, blur_tiles;
   PixelRect drawn; // bounds of the geometry
   glm::vec4 tilted{0.0f};
+  float tilted_owed = 0.0f; // side * 1/z of the slice a calibrated blur's variance is owed to
   bool blend = false;
 };
 
@@ -283,7 +284,7 @@ private:
     m_targets.clear_depth_stencil();
     int current = a, other = b;
     PixelRect stale;
-    const GLint tilted = program.uniform("u_tilted");
+    const GLint tilted = program.uniform("u_tilted"), tilted_owed = program.uniform("u_tilted_owed");
     const GLint program_depth = program.uniform("u_depth"), copy_depth = m_copy.uniform("u_depth");
     const GLint blur_only_depth = blur_only.uniform("u_depth");
     int blurring = 0;
@@ -310,6 +311,7 @@ private:
       m_geometry.bind();
       m_slice_blocks.bind(d.k);
       glUniform4f(tilted, d.tilted.x, d.tilted.y, d.tilted.z, d.tilted.w);
+      glUniform1f(tilted_owed, d.tilted_owed);
       GeometryBatch::draw(d.tiles);
       if (!d.blur_tiles.empty()) {
         blur_only.use();
@@ -362,6 +364,8 @@ private:
         d.tiles = m_geometry.add_polygon(clip_rect(d.rect, fp.edges, dilation + k_polygon_margin));
         d.drawn = d.rect;
         d.tilted = glm::vec4(glm::dvec4(set.side * t.inv_depth, set.side * from, t.blur ? 1.0 : 0.0, dilation));
+        d.tilted_owed =
+            static_cast<float>(set.side * (filters.mode == DofMode::paper ? t.inv_depth : t.owed_inv_depth));
         out.push_back(d);
       }
       return out;

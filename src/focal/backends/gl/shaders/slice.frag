@@ -10,6 +10,7 @@ uniform sampler2D u_tf;
 #if FOCAL_COMPOSITE != FOCAL_COMPOSITE_SOURCE
 uniform sampler2D u_buffer;
 uniform vec4 u_tilted; // tilted plane: see shader_shared.h
+uniform float u_tilted_owed; // side * 1/z of the slice a calibrated blur's variance is owed to
 #endif
 
 layout(location = 0) out vec4 o_colour;
@@ -195,8 +196,8 @@ void main() {
     } else if (lens_modes.y == 0) {
       r = rho_k;
     } else {
-      float rho_j = focal_plane.w * max(g_j, 0.0);
-      r = radius_for_variance((rho_j * rho_j - rho_k * rho_k) / 4.0, modes.w);
+      float rho_j = focal_plane.w * max(g_j, 0.0), rho_e = focal_plane.w * max(l - u_tilted_owed, 0.0);
+      r = radius_for_variance((rho_j * rho_j - rho_e * rho_e) / 4.0, modes.w);
     }
   }
   vec4 d = filtered_buffer(p, r);
