@@ -9,6 +9,7 @@
 #include <focal/core/progress.h>
 #include <focal/render/compositing.h>
 #include <focal/render/sample_shader.h>
+#include <focal/volume/occupancy_grid.h>
 
 namespace focal::reference {
 
@@ -39,7 +40,11 @@ protected:
   Image draw(const FrameSetup& frame, const Scene& scene, const Volume& volume,
              const ProgressCallback& progress_callback) override {
     if (scene.render.lens_samples < 1) throw InputError("render", "render.lens_samples", "must be >= 1");
-    const SampleShader shader(frame, volume, nullptr);
+    // empty-space skipping: a sample in a cell the TF makes invisible is transparent for
+    // certain, so the occupancy test changes no pixel
+    if (!m_minmax.computed_from(volume)) m_minmax = MinMaxGrid(volume);
+    const OccupancyGrid occupancy(m_minmax, frame.lut);
+    const SampleShader shader(frame, volume, nullptr, &occupancy);
     const View& view = frame.view;
     const VolumeGeometry& geometry = volume.geometry;
     const double zf = frame.plan.focus_depth;
@@ -95,6 +100,9 @@ protected:
     });
     return out;
   }
+
+private:
+  MinMaxGrid m_minmax; // per volume; the occupancy derived from it follows the TF
 };
 
 } // namespace
