@@ -88,7 +88,10 @@ TiltedFilters tilted_filters(const SlicePlan& plan, const View& view, const Foca
         // accrued at l_far, so content composited in the run gets at most about half of it
         // too much or too little. Once no pixel takes samples any more, what is owed is
         // applied at once.
-        const double owed = (squared(f.coc(set, l_far, from)) - squared(f.coc(set, l_far, s.inv_depth))) / 4.0;
+        // the variance owed at l_far between the run's start and inverse depth `inv`
+        const double rho_from = squared(f.coc(set, l_far, from));
+        const auto owed_to = [&](double inv) { return (rho_from - squared(f.coc(set, l_far, inv))) / 4.0; };
+        const double owed = owed_to(s.inv_depth);
         bool due = false;
         for (int i = 0; i <= k_merge_checks && !due; ++i) {
           const double l = l_lo + (l_hi - l_lo) * i / k_merge_checks;
@@ -100,8 +103,6 @@ TiltedFilters tilted_filters(const SlicePlan& plan, const View& view, const Foca
         if (owed > 0.0 && (due || k + step == end || !s.samples)) {
           // the run's slices are set.slices[run_begin..] and s; the blur goes to the first
           // whose owed variance since `from` reaches half of the run's
-          const double rho_from = squared(f.coc(set, l_far, from));
-          const auto owed_to = [&](double inv) { return (rho_from - squared(f.coc(set, l_far, inv))) / 4.0; };
           TiltedSlice* at = &s;
           for (std::size_t i = run_begin; i < set.slices.size(); ++i)
             if (owed_to(set.slices[i].inv_depth) >= 0.5 * owed) {
