@@ -4,7 +4,7 @@
 // full path (no early return). Items = samples.
 //
 // Variants, timed on the same positions: `scalar` (SampleShader::shade per sample) and
-// `simd` (cpu::shade_span over each row, the kernel the traversals call; SIMD switch on).
+// `simd` (shade_span over each row, the kernel the traversals call; SIMD switch on).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <focal/backends/cpu/shade_span.h>
+#include <focal/render/shade_span.h>
 #include <focal/core/simd.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/sample_shader.h>
@@ -84,12 +84,12 @@ void shade_scalar(const SampleShader& s, const std::vector<glm::vec3>& pos, glm:
 void shade_simd(const SampleShader& s, const std::vector<glm::vec3>& pos, glm::vec3 to_light, float seg,
                 std::vector<glm::vec4>& out) {
   static const std::vector<float> segs(k_row, seg);
-  cpu::RowWalk walk;
+  RowWalk walk;
   walk.du = k_step;
   walk.dir0 = -to_light; // the same light direction for every pixel
   for (std::size_t r = 0; r < pos.size(); r += k_row) {
     walk.u0 = pos[r];
-    cpu::shade_span(s, walk, 0, k_row, segs.data(), {}, &out[r]);
+    shade_span(s, walk, 0, k_row, segs.data(), {}, &out[r]);
   }
 }
 struct Variant {

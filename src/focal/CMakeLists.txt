@@ -26,7 +26,7 @@ focal_module(focal_render DIRS render DEPS focal_volume focal_camera)
 target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
 # FOCAL_SIMD_STATIC_ONLY (the asan preset): the kernels for Highway's static target alone, no
 # run-time dispatch (HWY_COMPILE_ONLY_STATIC), so the sanitizer build compiles
-# backends/cpu/shade_span.cpp once instead of once per target (docs/robustness.md). With GCC
+# render/shade_span.cpp once instead of once per target (docs/robustness.md). With GCC
 # 12.2 and the default x86-64 flags the static target is HWY_SCALAR: the sanitizers then see
 # the kernels' one-lane instance, not the wider vectors' loads and stores.
 option(FOCAL_SIMD_STATIC_ONLY "Compile the SIMD kernels for the baseline target only" OFF)

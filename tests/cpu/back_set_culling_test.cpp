@@ -88,7 +88,7 @@ TEST_P(CullingModes, SkipsTheLayerBehindAWideOccluder) {
   const SampleShader shader(frame, o.volume, nullptr, nullptr);
   std::vector<float> seg_storage;
   const std::vector<float>& seg = cpu::segment_lengths(frame, seg_storage);
-  const cpu::SpanShader span(shader);
+  const SpanShader span(shader);
   cpu::BackSetCulling culling(frame, span, o.volume.geometry, seg);
   // the slice through the green layer's middle (z = 5, depth 85)
   const auto& depths = frame.plan.depths;
@@ -100,7 +100,7 @@ TEST_P(CullingModes, SkipsTheLayerBehindAWideOccluder) {
   ASSERT_TRUE(culling.enabled());
   ASSERT_TRUE(culling.prepare(k)) << "the plate hides the layer's centre";
   culling.write_mask();
-  const cpu::SkipTest centre = culling.skip(64, 64), edge = culling.skip(64, 2);
+  const SkipTest centre = culling.skip(64, 64), edge = culling.skip(64, 2);
   EXPECT_GE(centre.values[0], centre.threshold) << "behind the plate's centre: culled";
   EXPECT_LT(edge.values[0], edge.threshold) << "beside the plate: kept";
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include <focal/backends/cpu/grid_blur.h>
-#include <focal/backends/cpu/slice_walk.h>
+#include <focal/render/slice_walk.h>
 #include <focal/core/parallel.h>
 
 namespace focal::cpu {

@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <focal/backends/cpu/shade_span.h>
+#include <focal/render/shade_span.h>
 #include <focal/render/frame_setup.h>
 
 namespace focal::cpu {

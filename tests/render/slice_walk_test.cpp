@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <focal/backends/cpu/slice_walk.h>
+#include <focal/render/slice_walk.h>
 #include <focal/camera/camera.h>
 #include <focal/volume/volume.h>
 
@@ -23,9 +23,9 @@ TEST(SliceWalk, RowsMatchTheCameraAndVolumeTransforms) {
   geometry.origin = {-40.0, 12.0, -30.0};
   geometry.direction = glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.6, glm::normalize(glm::dvec3(1.0, -2.0, 0.5))));
   for (const double depth : {150.0, 283.7, 410.25}) {
-    const cpu::SliceWalk slice(view, geometry, depth);
+    const SliceWalk slice(view, geometry, depth);
     for (const int y : {0, 1, 86, 172}) {
-      const cpu::RowWalk row = slice.row(y);
+      const RowWalk row = slice.row(y);
       for (const int x : {0, 1, 150, 300}) {
         const glm::dvec3 world = view.to_world(depth * view.pixel_dir(x, y));
         const glm::dvec3 index = geometry.world_to_index(world);

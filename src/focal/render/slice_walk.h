@@ -7,7 +7,7 @@
 #include <focal/camera/camera.h>
 #include <focal/volume/volume.h>
 
-namespace focal::cpu {
+namespace focal {
 
 /// Index coordinates and light direction along one image row of one slice: both are
 /// affine/constant in x, so a row is walked with additions only (float: 512 steps of a
@@ -42,4 +42,4 @@ struct SliceWalk {
   }
 };
 
-} // namespace focal::cpu
+} // namespace focal

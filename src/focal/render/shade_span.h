@@ -3,15 +3,15 @@
 // traversal. With SIMD enabled (core/simd.h) the pixels go through a Highway kernel, a
 // batch of 4–16 at a time on the widest instruction set the CPU has; otherwise, and for
 // volumes too large for 32-bit gather indices, through SampleShader one pixel at a time.
-// Both give the same samples up to float rounding (tests/cpu/shade_span_test.cpp).
+// Both give the same samples up to float rounding (tests/render/shade_span_test.cpp).
 #include <cstddef>
 
 #include <glm/vec4.hpp>
 
-#include <focal/backends/cpu/slice_walk.h>
+#include <focal/render/slice_walk.h>
 #include <focal/render/sample_shader.h>
 
-namespace focal::cpu {
+namespace focal {
 
 /// Which pixels of a span need no sample: pixel x0 + i is skipped (sample zero) where
 /// values[stride·i] ≥ threshold — e.g. the accumulated α of an RGBA row (stride 4) for early
@@ -91,4 +91,4 @@ inline VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, 
   return SpanShader(shader)(walk, x0, x1, seg, skip, out);
 }
 
-} // namespace focal::cpu
+} // namespace focal

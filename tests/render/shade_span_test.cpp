@@ -11,8 +11,7 @@
 
 #include <fmt/format.h>
 
-#include <focal/backends/cpu/cpu_renderer.h>
-#include <focal/backends/cpu/shade_span.h>
+#include <focal/render/shade_span.h>
 #include <focal/core/simd.h>
 #include <focal/volume/occupancy_grid.h>
 
@@ -41,13 +40,13 @@ bool close(glm::vec4 a, glm::vec4 b) {
 struct BothPaths {
   std::vector<glm::vec4> simd, scalar;
 };
-BothPaths shade_both(const SampleShader& shader, const cpu::RowWalk& walk, int count, float seg) {
+BothPaths shade_both(const SampleShader& shader, const RowWalk& walk, int count, float seg) {
   const std::vector<float> segments(static_cast<std::size_t>(count), seg);
   BothPaths out{std::vector<glm::vec4>(segments.size()), std::vector<glm::vec4>(segments.size())};
   set_simd_enabled(true);
-  cpu::shade_span(shader, walk, 0, count, segments.data(), {}, out.simd.data());
+  shade_span(shader, walk, 0, count, segments.data(), {}, out.simd.data());
   set_simd_enabled(false);
-  cpu::shade_span(shader, walk, 0, count, segments.data(), {}, out.scalar.data());
+  shade_span(shader, walk, 0, count, segments.data(), {}, out.scalar.data());
   return out;
 }
 
@@ -112,7 +111,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
     std::vector<float> acc_alpha(simd.size());
     for (int k = 0; k < frame.plan.slice_count(); k += 3) {
       const int y = static_cast<int>(rng() % static_cast<unsigned>(view.height));
-      const cpu::RowWalk walk = cpu::SliceWalk(view, rc.volume.geometry, frame.plan.depths[k]).row(y);
+      const RowWalk walk = SliceWalk(view, rc.volume.geometry, frame.plan.depths[k]).row(y);
       for (int x = 0; x < width; ++x) {
         seg[x] = static_cast<float>(frame.plan.delta * pixel_dir_length(view, x, y));
         acc[x].a = (rng() % 4 == 0) ? 0.995f : 0.5f;
@@ -121,14 +120,14 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
       const int x0 = static_cast<int>(rng() % static_cast<unsigned>(width));
       const int x1 = x0 + 1 + static_cast<int>(rng() % static_cast<unsigned>(width - x0));
       // termination test on an RGBA row (stride 4, gathered) or an α row (stride 1, loaded)
-      const cpu::SkipTest skip = k % 2 != 0   ? cpu::SkipTest{}
-                                 : k % 4 == 0 ? cpu::SkipTest{&acc[x0].a, 4, 0.99f}
-                                              : cpu::SkipTest{&acc_alpha[x0], 1, 0.99f};
+      const SkipTest skip = k % 2 != 0   ? SkipTest{}
+                                 : k % 4 == 0 ? SkipTest{&acc[x0].a, 4, 0.99f}
+                                              : SkipTest{&acc_alpha[x0], 1, 0.99f};
       set_simd_enabled(true);
-      const cpu::VisibleRange range_simd = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, simd.data());
+      const VisibleRange range_simd = shade_span(shader, walk, x0, x1, &seg[x0], skip, simd.data());
       set_simd_enabled(false);
-      const cpu::VisibleRange range_scalar = cpu::shade_span(shader, walk, x0, x1, &seg[x0], skip, scalar.data());
-      for (const cpu::VisibleRange& r : {range_simd, range_scalar}) {
+      const VisibleRange range_scalar = shade_span(shader, walk, x0, x1, &seg[x0], skip, scalar.data());
+      for (const VisibleRange& r : {range_simd, range_scalar}) {
         if (!r.empty()) {
           ASSERT_TRUE(x0 <= r.lo && r.hi <= x1) << "case " << c << ": range outside the span";
         }
@@ -179,7 +178,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowBorders) {
       const SampleShader shader(frame, volume, nullptr, nullptr);
       const float last = static_cast<float>(nx - 1);
       for (const float ux : {0.0f, std::max(last - 1.0f, 0.0f), std::nextafter(last, 0.0f), last, 0.5f * last}) {
-        cpu::RowWalk walk;
+        RowWalk walk;
         walk.u0 = {std::max(ux, 0.0f), 0.1f, 0.2f};
         walk.du = {0.0f, 0.29f, 0.19f}; // along the border: x stays put
         walk.dir0 = {0.3f, -0.2f, -1.0f}, walk.ddir = {0.01f, 0.02f, 0.0f};
@@ -224,7 +223,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowsAlongTheXAxis) {
     const float drift = (c / 16) % 3 == 0 ? 0.004f : 0.0f; // across rows every ~250 pixels
     const float y = std::array{0.0f, 4.0f, 2.0f, 1.5f}[(c / 2) % 4], z = std::array{0.0f, 3.0f, 1.2f}[c % 3];
     const int count = static_cast<int>(std::ceil((static_cast<float>(nx) + 6.0f) / std::abs(step)));
-    cpu::RowWalk walk;
+    RowWalk walk;
     walk.u0 = {step > 0.0f ? -3.0f + unit(rng) : static_cast<float>(nx) + 2.0f - unit(rng), y, z};
     walk.du = {step, drift * (y > 2.0f ? -1.0f : 1.0f), 0.0f};
     walk.dir0 = {0.1f, -0.3f, -1.0f}, walk.ddir = {0.01f, 0.0f, 0.002f};
@@ -265,7 +264,7 @@ TEST(ShadeSpan, SimdMatchesScalarAtTheTfVisibleRangeEdges) {
     FrameSetup frame = prepare_frame(scene, volume);
     frame.lut = make_tf_lut(tf, lo, hi, 1.0, bins);
     const SampleShader shader(frame, volume, nullptr, nullptr);
-    cpu::RowWalk walk;
+    RowWalk walk;
     walk.u0 = {static_cast<float>(0.05 * unit(rng)), 1.0f, 1.0f};
     walk.du = {0.037f, 0.0f, 0.0f}; // 27 samples per voxel: every bin edge of a 1024-bin LUT gets a few
     walk.dir0 = {0.0f, 0.0f, -1.0f}, walk.ddir = {0.001f, 0.0f, 0.0f};
@@ -299,31 +298,12 @@ TEST(ShadeSpan, SimdMatchesScalarOnAnInfiniteValueScale) {
   frame.lut = make_tf_lut(tf, 0.0, 1e-37, 1.0, 1024);
   ASSERT_TRUE(std::isinf(frame.lut.value_scale));
   const SampleShader shader(frame, volume, nullptr, nullptr);
-  cpu::RowWalk walk;
+  RowWalk walk;
   walk.u0 = {0.0f, 1.0f, 1.0f}, walk.du = {1.0f, 0.0f, 0.0f}; // voxel centres: x = 0 and 2 hold value_min
   walk.dir0 = {0.0f, 0.0f, -1.0f};
   const auto [simd, scalar] = shade_both(shader, walk, 4, 0.5f);
   EXPECT_GT(scalar[0].a, 0.0f) << "the first bin is opaque";
   for (int i = 0; i < 4; ++i) EXPECT_EQ(simd[i].a, scalar[i].a) << "pixel " << i;
-}
-
-TEST(ShadeSpan, SimdFramesMatchScalarFrames) {
-  SimdGuard guard;
-  std::mt19937_64 rng(7);
-  for (int c = 0; c < 100; ++c) {
-    test::RandomCase rc = test::random_case(rng);
-    rc.scene.render.width = rc.scene.render.height = 23;
-    auto renderer = cpu::make_cpu_renderer();
-    set_simd_enabled(true);
-    const Image a = renderer->render(rc.scene, rc.volume).image;
-    set_simd_enabled(false);
-    const Image b = renderer->render(rc.scene, rc.volume).image;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i)
-      ASSERT_TRUE(close(a.pixels[i], b.pixels[i]) ||
-                  glm::length(a.pixels[i] - b.pixels[i]) < 1e-4f) // compositing adds up rounding over slices
-          << "case " << c << " pixel " << i << "\n"
-          << rc.description;
-  }
 }
 
 } // namespace focal

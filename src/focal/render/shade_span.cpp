@@ -3,7 +3,7 @@
 // dispatched at run time. Same steps and order as SampleShader (docs/design.md §2); every lane
 // whose sample is known to be zero is masked off, and a batch stops as soon as all are.
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "focal/backends/cpu/shade_span.cpp" // NOLINT
+#define HWY_TARGET_INCLUDE "focal/render/shade_span.cpp" // NOLINT
 #include <hwy/foreach_target.h>                                // IWYU pragma: keep
 
 #include <algorithm>
@@ -12,11 +12,11 @@
 #include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
 
-#include <focal/backends/cpu/shade_span.h>
-#include <focal/backends/cpu/voxel_fetch-inl.h>
+#include <focal/render/shade_span.h>
+#include <focal/render/voxel_fetch-inl.h>
 
 HWY_BEFORE_NAMESPACE();
-namespace focal::cpu::HWY_NAMESPACE {
+namespace focal::HWY_NAMESPACE {
 namespace {
 
 using namespace voxel_fetch; // NOLINT(google-build-using-namespace): the kernel's own fragment
@@ -382,13 +382,13 @@ void shade_span_simd(const detail::ShadeSpanArgs& a, int count, const float* seg
 }
 
 } // namespace
-} // namespace focal::cpu::HWY_NAMESPACE
+} // namespace focal::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include <focal/core/simd.h>
 
-namespace focal::cpu {
+namespace focal {
 
 HWY_EXPORT(shade_span_simd);
 
@@ -459,5 +459,5 @@ VisibleRange SpanShader::operator()(const RowWalk& walk, int x0, int x1, const f
   return visible[0] < visible[1] ? VisibleRange{x0 + visible[0], x0 + visible[1]} : VisibleRange{};
 }
 
-} // namespace focal::cpu
+} // namespace focal
 #endif

@@ -15,10 +15,10 @@
 
 #include <hwy/highway.h>
 
-#include <focal/backends/cpu/shade_span.h>
+#include <focal/render/shade_span.h>
 
 HWY_BEFORE_NAMESPACE();
-namespace focal::cpu::HWY_NAMESPACE {
+namespace focal::HWY_NAMESPACE {
 namespace voxel_fetch {
 
 namespace hn = hwy::HWY_NAMESPACE;
@@ -334,7 +334,7 @@ HWY_INLINE void gradient_on_the_fly(const detail::ShadeSpanArgs& a, const Cell& 
 }
 
 } // namespace voxel_fetch
-} // namespace focal::cpu::HWY_NAMESPACE
+} // namespace focal::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #endif // toggled guard
