@@ -93,7 +93,10 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
                  "Focus on the first point along pixel X,Y's ray where accumulated opacity reaches 0.5");
   cmd.add_option("--slice-distance", o.slice_distance,
                  "Distance between slices, world units (0: half the smallest spacing)");
-  cmd.add_option("--lens-samples", o.lens_samples, "Reference renderer: lens samples per pixel");
+  cmd.add_option("--lens-samples", o.lens_samples,
+                 "Reference renderer: lens samples per pixel (the most per pixel with --lens-noise)");
+  cmd.add_option("--lens-noise", o.lens_noise,
+                 "Reference renderer: adaptive sampling until each pixel's standard error is below this (0: off)");
   cmd.add_option("--tonemap", o.tonemap, "none|reinhard|aces");
   cmd.add_option("--exposure", o.exposure, "Exposure multiplier before tone mapping");
   cmd.add_option("--width", o.width, "Image width in pixels");
@@ -167,6 +170,7 @@ LoadedScene load_scene(const SceneOptions& o) {
   if (o.aperture) sets.push_back("dof.aperture=" + quoted(*o.aperture));
   if (o.slice_distance) sets.push_back(fmt::format("render.slice_distance={}", *o.slice_distance));
   if (o.lens_samples) sets.push_back(fmt::format("render.lens_samples={}", *o.lens_samples));
+  if (o.lens_noise) sets.push_back(fmt::format("render.lens_noise={}", *o.lens_noise));
   if (o.tonemap) sets.push_back("render.tonemap=" + quoted(*o.tonemap));
   if (o.exposure) sets.push_back(fmt::format("render.exposure={}", *o.exposure));
   if (o.size) {

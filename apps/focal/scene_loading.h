@@ -24,7 +24,7 @@ struct SceneOptions {
   std::optional<double> rate, f_number, focal_length, slice_distance, exposure, fov;
   std::optional<int> grid, lens_samples, width, height;
   std::optional<std::string> focus, focus_pixel, size, tilt, shift, focal_plane;
-  std::optional<double> axial_ca, lateral_ca;
+  std::optional<double> axial_ca, lateral_ca, lens_noise;
   bool dof_on = false, dof_off = false;
   ReadCliOptions read;                       ///< --frame, --max-memory, raw layout
   const CLI::Option* frame_option = nullptr; ///< to tell whether --frame was given

@@ -129,6 +129,7 @@ def render(
     renderer=None,
     backend=None,
     lens_samples=None,
+    lens_noise=None,
     threads=None,
     progress=None,
     max_memory=None,
@@ -142,7 +143,10 @@ def render(
     renderer      "cpu", "gl" or "reference" (or "slice" with `backend`); None: the scene's
                   render.renderer
     backend       "cpu" or "gl": where renderer "slice" runs (the older spelling)
-    lens_samples  reference renderer: lens samples per pixel (render.lens_samples)
+    lens_samples  reference renderer: lens samples per pixel (render.lens_samples), the most
+                  per pixel when adaptive
+    lens_noise    reference renderer: adaptive sampling until each pixel's standard error is
+                  below this (render.lens_noise; 0: off)
     threads       size of focal's thread pool (set_threads), kept for later renders
     progress      callable(fraction) or None
     max_memory    bytes a volume read from the scene may take
@@ -152,12 +156,14 @@ def render(
     KeyboardInterrupt. Invalid parameters raise focal.InputError with the CLI's message.
     """
     scene = _as_scene(scene)
-    if renderer is not None or backend is not None or lens_samples is not None:
+    if renderer is not None or backend is not None or lens_samples is not None or lens_noise is not None:
         scene = scene.copy()
         if renderer is not None or backend is not None:
             scene["render.renderer"] = _renderer_name(scene["render.renderer"], renderer, backend)
         if lens_samples is not None:
             scene["render.lens_samples"] = lens_samples
+        if lens_noise is not None:
+            scene["render.lens_noise"] = lens_noise
     if threads is not None and threads != _requested_threads:
         set_threads(threads)
     volume = _volume_for(scene, volume, max_memory, progress)

@@ -44,7 +44,7 @@ TEST(SceneFile, ParsesEverySection) {
     "camera": {"eye": [0, -500, 0], "target": [1, 2, 3], "up": [0, 0, 1], "fov_y": 40},
     "dof": {"enabled": true, "mode": "calibrated", "focus": [4, 5, 6], "R": 0.08, "grid": 3},
     "render": {"width": 640, "height": 480, "slice_distance": 0.7, "background": [0.1, 0.2, 0.3, 0.5],
-               "renderer": "reference", "lens_samples": 256, "seed": 18446744073709551615,
+               "renderer": "reference", "lens_samples": 256, "lens_noise": 0.002, "seed": 18446744073709551615,
                "tonemap": "aces", "exposure": 1.5}})");
   EXPECT_EQ(s.volume.path, "/data/chest.nhdr");
   EXPECT_EQ(s.volume.frame, 2);
@@ -77,6 +77,7 @@ TEST(SceneFile, ParsesEverySection) {
   EXPECT_EQ(s.render.background, glm::vec4(0.1f, 0.2f, 0.3f, 0.5f));
   EXPECT_EQ(s.render.renderer, "reference");
   EXPECT_EQ(s.render.lens_samples, 256);
+  EXPECT_EQ(s.render.lens_noise, 0.002);
   EXPECT_EQ(s.render.seed, 18446744073709551615ull);
   EXPECT_EQ(s.render.tonemap, Tonemap::aces);
   EXPECT_FLOAT_EQ(s.render.exposure, 1.5f);
@@ -239,6 +240,7 @@ const BadScene k_bad_scenes[] = {
     {"BackendConflicts", R"({"render": {"backend": "cpu", "renderer": "gl"}})", "render.backend",
      "conflicts with render.renderer \"gl\""},
     {"LensSamples", R"({"render": {"lens_samples": 0}})", "render.lens_samples", "must be >= 1, got 0"},
+    {"LensNoise", R"({"render": {"lens_noise": -0.01}})", "render.lens_noise", "must be >= 0, got -0.01"},
     {"NegativeSeed", R"({"render": {"seed": -1}})", "render.seed", "must be >= 0, got -1"},
     {"Tonemap", R"({"render": {"tonemap": "filmic"}})", "render.tonemap", "expected one of none, reinhard, aces"},
     {"Exposure", R"({"render": {"exposure": 0}})", "render.exposure", "must be > 0, got 0"},

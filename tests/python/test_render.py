@@ -30,14 +30,21 @@ def test_images_are_float32_hw4(small_demo):
     assert rgba.dtype == np.uint8 and rgba.shape == (40, 48, 4)
 
 
-@pytest.mark.parametrize("renderer, extra", [("cpu", []), ("reference", ["--lens-samples", "4"])])
-def test_python_render_equals_focal_render_bit_for_bit(tmp_path, cli, small_demo, renderer, extra):
+@pytest.mark.parametrize(
+    "renderer, extra, kwargs",
+    [
+        ("cpu", [], {}),
+        ("reference", ["--lens-samples", "4"], {"lens_samples": 4}),
+        ("reference", ["--lens-samples", "32", "--lens-noise", "0.01"], {"lens_samples": 32, "lens_noise": 0.01}),
+    ],
+)
+def test_python_render_equals_focal_render_bit_for_bit(tmp_path, cli, small_demo, renderer, extra, kwargs):
     scene_path = tmp_path / "scene.json"
     small_demo.save(scene_path)
     cli("render", scene_path, "--renderer", renderer, *extra, "-q", "-o", tmp_path / "cli.png")
     cli("render", scene_path, "--renderer", renderer, *extra, "-q", "-o", tmp_path / "cli.exr")
     scene = focal.Scene(scene_path)
-    image = focal.render(scene, renderer=renderer, lens_samples=4 if extra else None)
+    image = focal.render(scene, renderer=renderer, **kwargs)
     assert np.array_equal(focal.to_srgb8(image, scene=scene), png_codes(tmp_path / "cli.png"))
     assert np.array_equal(focal.finish(image, scene), focal.read_image(tmp_path / "cli.exr"))
 
@@ -75,6 +82,11 @@ def test_render_errors_are_the_clis(tmp_path, cli):
         focal.render(scene)
     assert "behind the camera" in str(error.value)
     assert str(error.value) == stderr.removeprefix("focal: error: ")
+
+
+def test_a_negative_lens_noise_is_an_input_error(small_demo):
+    with pytest.raises(focal.InputError, match=r"render.lens_noise: must be >= 0, got -1"):
+        focal.render(small_demo, renderer="reference", lens_noise=-1)
 
 
 def test_renderer_names_are_checked():

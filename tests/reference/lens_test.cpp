@@ -1,5 +1,7 @@
 // Thin-lens geometry of the reference renderer (docs/design.md §6).
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -87,6 +89,49 @@ TEST(LensGrid, ConcentricMapIsAreaPreserving) {
       ++total;
     }
   EXPECT_NEAR(static_cast<double>(inside) / total, 0.5, 0.01);
+}
+
+// The progressive sequence is a (0, 2)-sequence in base 2 under any digital shift: the first
+// 2^m points put exactly one point in each elementary interval [a/2^j, (a+1)/2^j) ×
+// [b/2^(m−j), (b+1)/2^(m−j)), for every j, so a pixel stopped after any power of two is
+// stratified in every aspect ratio.
+TEST(ProgressiveLens, EveryPowerOfTwoPrefixIsANet) {
+  using reference::ProgressiveLens;
+  for (const std::uint32_t shift_u : {0U, 0x9E3779B9U}) {
+    const std::uint32_t shift_v = shift_u * 3U + 12345U;
+    for (int m = 0; m <= 10; ++m) {
+      const std::uint32_t count = 1U << m;
+      for (int j = 0; j <= m; ++j) {
+        std::vector<int> hits(count, 0);
+        for (std::uint32_t i = 0; i < count; ++i) {
+          const std::uint32_t u = ProgressiveLens::radical_inverse(i) ^ shift_u;
+          const std::uint32_t v = ProgressiveLens::sobol_second(i) ^ shift_v;
+          const std::uint32_t a = j == 0 ? 0U : u >> (32 - j), b = m - j == 0 ? 0U : v >> (32 - (m - j));
+          ++hits[(a << (m - j)) | b];
+        }
+        for (std::uint32_t c = 0; c < count; ++c)
+          ASSERT_EQ(hits[c], 1) << "m=" << m << " j=" << j << " interval " << c << " shift " << shift_u;
+      }
+    }
+  }
+}
+
+TEST(ProgressiveLens, SamplesLieOnTheDiskBalancedAndDifferPerPixel) {
+  using reference::ProgressiveLens;
+  for (const int count : {8, 64}) {
+    glm::dvec2 mean(0.0);
+    double radius2 = 0.0;
+    for (int s = 0; s < count; ++s) {
+      const glm::dvec2 p = ProgressiveLens::sample(1, 77, s);
+      EXPECT_LE(glm::length(p), 1.0 + 1e-12);
+      mean += p / static_cast<double>(count), radius2 += glm::dot(p, p) / count;
+    }
+    EXPECT_LT(glm::length(mean), count == 8 ? 0.2 : 0.05) << count << " samples are balanced about the centre";
+    EXPECT_NEAR(radius2, 0.5, count == 8 ? 0.1 : 0.03) << "E|l|² = 1/2 on the unit disk";
+  }
+  EXPECT_EQ(ProgressiveLens::sample(1, 5, 3), ProgressiveLens::sample(1, 5, 3));
+  EXPECT_NE(ProgressiveLens::sample(1, 5, 3), ProgressiveLens::sample(1, 6, 3));
+  EXPECT_NE(ProgressiveLens::sample(1, 5, 3), ProgressiveLens::sample(2, 5, 3));
 }
 
 } // namespace focal

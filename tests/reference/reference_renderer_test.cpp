@@ -1,5 +1,6 @@
 // The thin-lens reference as ground truth (docs/design.md §6–7).
 #include <cstdio>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -137,6 +138,83 @@ TEST(ReferenceRenderer, RejectsZeroLensSamples) {
   scene.dof.enabled = true;
   scene.render.lens_samples = 0;
   EXPECT_THROW(make_renderer("reference")->render(scene, demo_volume()).image, InputError);
+}
+
+// Adaptive sampling (docs/design.md §6) against a K = 256 image: the quality of K = 64 from
+// fewer samples per pixel on average, since in-focus and empty pixels stop after the first
+// round.
+TEST(ReferenceRenderer, AdaptiveSamplingReachesFixedQualityWithFewerSamples) {
+  Scene scene = demo_scene(64);
+  scene.dof.enabled = true;
+  auto ref = make_renderer("reference");
+  scene.render.lens_samples = 256;
+  const Image truth = finished(*ref, scene, demo_volume());
+  scene.render.seed = 99; // independent of the truth's samples
+  scene.render.lens_samples = 64;
+  const RenderResult fixed = ref->render(scene, demo_volume());
+  EXPECT_EQ(fixed.stats.lens_samples, 64.0);
+  scene.render.lens_samples = 256, scene.render.lens_noise = 0.002;
+  const RenderResult adaptive = ref->render(scene, demo_volume());
+  const double fixed_db = psnr_db(finish_image(fixed.image, scene.render), truth);
+  const double adaptive_db = psnr_db(finish_image(adaptive.image, scene.render), truth);
+  std::printf("vs K=256: fixed K=64 %.2f dB, adaptive %.2f dB with %.1f samples per pixel\n", fixed_db, adaptive_db,
+              adaptive.stats.lens_samples);
+  EXPECT_GT(adaptive_db, fixed_db - 0.5);
+  EXPECT_LT(adaptive.stats.lens_samples, 0.75 * 64.0);
+  EXPECT_GE(adaptive.stats.lens_samples, 8.0) << "every pixel takes the first round";
+}
+
+// The CoC drives the count: the same scene with a wider aperture takes more samples.
+TEST(ReferenceRenderer, AdaptiveSamplingSpendsMoreWhereTheCocIsLarger) {
+  Scene scene = demo_scene(48);
+  scene.dof.enabled = true;
+  scene.render.lens_samples = 128, scene.render.lens_noise = 0.002;
+  auto ref = make_renderer("reference");
+  scene.dof.rate = 0.005;
+  const double narrow = ref->render(scene, demo_volume()).stats.lens_samples;
+  scene.dof.rate = 0.06;
+  const double wide = ref->render(scene, demo_volume()).stats.lens_samples;
+  std::printf("mean lens samples: R=0.005 %.1f, R=0.06 %.1f\n", narrow, wide);
+  EXPECT_GT(wide, 1.5 * narrow);
+}
+
+TEST(ReferenceRenderer, AdaptiveSamplingWithoutAnApertureIsThePinhole) {
+  Scene scene = demo_scene(48);
+  auto cpu = make_renderer("cpu");
+  auto ref = make_renderer("reference");
+  scene.dof.enabled = false;
+  const Image sharp = finished(*cpu, scene, demo_volume());
+  scene.dof.enabled = true;
+  scene.dof.rate = 0.0;
+  scene.render.lens_noise = 0.01;
+  const RenderResult r = ref->render(scene, demo_volume());
+  EXPECT_EQ(r.stats.lens_samples, 1.0);
+  EXPECT_PSNR_AT_LEAST(finish_image(r.image, scene.render), sharp, 60.0);
+}
+
+TEST(ReferenceRenderer, AdaptiveOutputDoesNotDependOnThreadCount) {
+  Scene scene = demo_scene(32);
+  scene.dof.enabled = true;
+  scene.render.lens_samples = 64, scene.render.lens_noise = 0.003;
+  auto ref = make_renderer("reference");
+  const test::ThreadCountGuard guard;
+  set_thread_count(1);
+  const Image one = ref->render(scene, demo_volume()).image;
+  set_thread_count(0);
+  const Image all = ref->render(scene, demo_volume()).image;
+  for (std::size_t i = 0; i < one.pixels.size(); ++i) ASSERT_EQ(one.pixels[i], all.pixels[i]) << "pixel " << i;
+}
+
+TEST(ReferenceRenderer, RejectsANegativeLensNoise) {
+  Scene scene = demo_scene(8);
+  scene.dof.enabled = true;
+  scene.render.lens_noise = -0.5;
+  try {
+    (void)make_renderer("reference")->render(scene, demo_volume());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("render.lens_noise"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ReferenceQuality, CalibratedIsCloserThanPaperOnTheDemo) {

@@ -11,8 +11,8 @@
 
 #include <fmt/format.h>
 
-#include <focal/render/shade_span.h>
 #include <focal/core/simd.h>
+#include <focal/render/shade_span.h>
 #include <focal/volume/occupancy_grid.h>
 
 #include "support/random_scenes.h"
@@ -86,6 +86,62 @@ void restore_as_integers(Volume& v, int c) {
 
 } // namespace
 
+// Samples given one by one (the reference's lens rays): a row's positions in reverse order,
+// through the SIMD kernel and the scalar shader, equal the walk's samples of the same pixels.
+TEST(ShadeSpan, SamplePointsMatchTheWalk) {
+  SimdGuard guard;
+  std::mt19937_64 rng(20261223);
+  int visible = 0;
+  for (int c = 0; c < 200; ++c) {
+    test::RandomCase rc = test::random_case(rng);
+    restore_as_integers(rc.volume, c);
+    rc.scene.render.width = 1 + static_cast<int>(rng() % 41);
+    rc.scene.render.height = 3;
+    rc.scene.dof.enabled = false;
+    const FrameSetup frame = prepare_frame(rc.scene, rc.volume);
+    const MinMaxGrid minmax(rc.volume);
+    const OccupancyGrid occupancy(minmax, frame.lut);
+    const SampleShader shader(frame, rc.volume, nullptr, c % 2 == 0 ? &occupancy : nullptr);
+    const int width = frame.view.width;
+    const std::size_t padded = static_cast<std::size_t>(width) + SamplePoints::k_lanes_max;
+    std::vector<float> u[3], w[3];
+    for (int k = 0; k < 3; ++k) u[k].assign(padded, 0.0f), w[k].assign(padded, 0.0f);
+    std::vector<float> seg(padded), seg_reversed(padded), stop(padded), stop_reversed(padded);
+    std::vector<glm::vec4> walked(padded), simd(padded), scalar(padded);
+    for (int k = 0; k < frame.plan.slice_count(); k += 2) {
+      const int y = static_cast<int>(rng() % 3U);
+      const RowWalk walk = SliceWalk(frame.view, rc.volume.geometry, frame.plan.depths[k]).row(y);
+      for (int x = 0; x < width; ++x) {
+        const int i = width - 1 - x;
+        const glm::vec3 p = walk.index(x), d = walk.dir0 + static_cast<float>(x) * walk.ddir;
+        for (int a = 0; a < 3; ++a) u[a][i] = p[a], w[a][i] = d[a];
+        seg[x] = seg_reversed[i] = static_cast<float>(frame.plan.delta * pixel_dir_length(frame.view, x, y));
+        stop[x] = stop_reversed[i] = rng() % 5 == 0 ? 1.0f : 0.0f;
+      }
+      const SamplePoints points{{u[0].data(), u[1].data(), u[2].data()}, {w[0].data(), w[1].data(), w[2].data()}};
+      const SkipTest skip{stop.data(), 1, 0.5f}, skip_reversed{stop_reversed.data(), 1, 0.5f};
+      set_simd_enabled(false);
+      shade_span(shader, walk, 0, width, seg.data(), skip, walked.data());
+      const SpanShader span(shader);
+      const VisibleRange range_scalar = span(points, width, seg_reversed.data(), skip_reversed, scalar.data());
+      set_simd_enabled(true);
+      const VisibleRange range_simd = span(points, width, seg_reversed.data(), skip_reversed, simd.data());
+      for (int x = 0; x < width; ++x) {
+        const int i = width - 1 - x;
+        visible += walked[x].a > 0.0f;
+        for (const auto& [out, range] : {std::pair{&simd, range_simd}, {&scalar, range_scalar}}) {
+          ASSERT_TRUE(close((*out)[i], walked[x]))
+              << fmt::format("case {} slice {} pixel {}", c, k, x) << rc.description;
+          if ((*out)[i].a > 0.0f) {
+            ASSERT_TRUE(range.lo <= i && i < range.hi) << "case " << c;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(visible, 300);
+}
+
 TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
   SimdGuard guard;
   std::mt19937_64 rng(20261213);
@@ -121,8 +177,8 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
       const int x1 = x0 + 1 + static_cast<int>(rng() % static_cast<unsigned>(width - x0));
       // termination test on an RGBA row (stride 4, gathered) or an α row (stride 1, loaded)
       const SkipTest skip = k % 2 != 0   ? SkipTest{}
-                                 : k % 4 == 0 ? SkipTest{&acc[x0].a, 4, 0.99f}
-                                              : SkipTest{&acc_alpha[x0], 1, 0.99f};
+                            : k % 4 == 0 ? SkipTest{&acc[x0].a, 4, 0.99f}
+                                         : SkipTest{&acc_alpha[x0], 1, 0.99f};
       set_simd_enabled(true);
       const VisibleRange range_simd = shade_span(shader, walk, x0, x1, &seg[x0], skip, simd.data());
       set_simd_enabled(false);

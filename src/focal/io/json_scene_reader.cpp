@@ -218,7 +218,7 @@ std::string parse_renderer_name(const JsonObject& obj, const std::string& fallba
 RenderSettings parse_render(const json& j, const JsonPath& at) {
   const JsonObject obj(j, at,
                        {"width", "height", "slice_distance", "background", "backend", "renderer", "lens_samples",
-                        "seed", "tonemap", "exposure"});
+                        "lens_noise", "seed", "tonemap", "exposure"});
   RenderSettings r;
   r.width = obj.get_int("width", r.width, 1, k_max_image_size);
   r.height = obj.get_int("height", r.height, 1, k_max_image_size);
@@ -227,6 +227,7 @@ RenderSettings parse_render(const json& j, const JsonPath& at) {
                          [](const json& v, const JsonPath& a) { return detail::json_to_color(v, a, true); });
   r.renderer = parse_renderer_name(obj, r.renderer);
   r.lens_samples = obj.get_int("lens_samples", r.lens_samples, 1, k_int_max);
+  r.lens_noise = obj.get_double("lens_noise", r.lens_noise, NumberRange::at_least(0.0));
   r.seed = obj.get("seed", r.seed, detail::json_to_uint64);
   r.tonemap = obj.get_enum("tonemap", r.tonemap);
   r.exposure = obj.get_float("exposure", r.exposure, NumberRange::above(0.0));

@@ -104,6 +104,7 @@ json render_json(const RenderSettings& r) {
           {"background", json::array({float_json(bg.r), float_json(bg.g), float_json(bg.b), float_json(bg.a)})},
           {"renderer", r.renderer},
           {"lens_samples", r.lens_samples},
+          {"lens_noise", r.lens_noise},
           {"seed", r.seed},
           {"tonemap", enum_json(r.tonemap)},
           {"exposure", float_json(r.exposure)}};

@@ -25,7 +25,10 @@ struct RenderSettings {
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f}; ///< straight RGBA
   /// The renderer to draw with, by name (make_renderer: "cpu", "gl", "reference").
   std::string renderer = "cpu";
-  int lens_samples = 64;  ///< reference renderer: Monte Carlo lens samples per pixel
+  int lens_samples = 64; ///< reference renderer: Monte Carlo lens samples per pixel (the most, when adaptive)
+  /// Reference renderer: 0 draws lens_samples per pixel; above 0, adaptive sampling stops a
+  /// pixel once its estimated standard error is below this (linear RGBA in [0, 1]).
+  double lens_noise = 0.0;
   std::uint64_t seed = 1; ///< reference renderer: fixed seed
   Tonemap tonemap = Tonemap::none;
   float exposure = 1.0f;

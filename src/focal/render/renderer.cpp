@@ -32,6 +32,7 @@ RenderResult Renderer::render(const Scene& scene, const Volume& volume, const Pr
   result.stats.slices = frame.plan.slice_count();
   result.stats.warnings = frame.warnings;
   result.stats.lens = frame.lens;
+  result.stats.lens_samples = take_lens_samples();
   return result;
 }
 

@@ -21,6 +21,7 @@ struct FrameStats {
   int slices = 0;                    ///< view-aligned slices of the frame's plan
   std::vector<std::string> warnings; ///< parameters clamped rather than rejected, for the caller to show
   LensDescription lens;              ///< the aperture as R and as focal length and f-number
+  double lens_samples = 0.0;         ///< a lens tracer's mean lens samples per pixel (0: not one)
   double setup_ms = 0.0;             ///< validating the scene and preparing the frame
   double draw_ms = 0.0;              ///< drawing it, up to the image in memory
   double total_ms() const { return setup_ms + draw_ms; }
@@ -50,6 +51,9 @@ protected:
   /// Draws the frame prepare_frame built from (scene, volume), or one channel frame of it.
   virtual Image draw(const FrameSetup& frame, const Scene& scene, const Volume& volume,
                      const ProgressCallback& progress) = 0;
+  /// A lens tracer's mean lens samples per pixel over the draws since the last call (0: not
+  /// a lens tracer); render() puts it in FrameStats.
+  virtual double take_lens_samples() { return 0.0; }
 
 private:
   Image draw_channels(const FrameSetup& frame, const Scene& scene, const Volume& volume,

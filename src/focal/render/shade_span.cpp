@@ -4,7 +4,7 @@
 // whose sample is known to be zero is masked off, and a batch stops as soon as all are.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "focal/render/shade_span.cpp" // NOLINT
-#include <hwy/foreach_target.h>                                // IWYU pragma: keep
+#include <hwy/foreach_target.h>                          // IWYU pragma: keep
 
 #include <algorithm>
 #include <cmath>
@@ -152,11 +152,17 @@ HWY_INLINE void light(const Shading& sh, VI index, M m, V r, V g, V b, V alpha_t
   const M opaque = hn::Ge(alpha_tf, one);
   const V alpha = hn::IfThenElse(opaque, one, hn::Sub(one, pow01(hn::Sub(one, hn::Min(alpha_tf, one)), ratio)));
   if (a.phong) {
-    const V xf = hn::ConvertTo(d, hn::Add(index, hn::Set(di, a.x0)));
     const M has_normal = hn::Gt(grad_len, hn::Set(d, a.min_gradient));
-    const V lx = hn::MulAdd(xf, hn::Set(d, a.ddir[0]), hn::Set(d, a.dir0[0]));
-    const V ly = hn::MulAdd(xf, hn::Set(d, a.ddir[1]), hn::Set(d, a.dir0[1]));
-    const V lz = hn::MulAdd(xf, hn::Set(d, a.ddir[2]), hn::Set(d, a.dir0[2]));
+    V lx, ly, lz;
+    if (a.to_sample[0] != nullptr) {
+      lx = hn::GatherIndex(d, a.to_sample[0], index), ly = hn::GatherIndex(d, a.to_sample[1], index);
+      lz = hn::GatherIndex(d, a.to_sample[2], index);
+    } else {
+      const V xf = hn::ConvertTo(d, hn::Add(index, hn::Set(di, a.x0)));
+      lx = hn::MulAdd(xf, hn::Set(d, a.ddir[0]), hn::Set(d, a.dir0[0]));
+      ly = hn::MulAdd(xf, hn::Set(d, a.ddir[1]), hn::Set(d, a.dir0[1]));
+      lz = hn::MulAdd(xf, hn::Set(d, a.ddir[2]), hn::Set(d, a.dir0[2]));
+    }
     const V light_len = hn::Sqrt(hn::MulAdd(lx, lx, hn::MulAdd(ly, ly, hn::Mul(lz, lz))));
     // n·l with l = −dir/|dir|, n = ∇/|∇|; two-sided, so only |n·l| matters
     const V dot = hn::MulAdd(gx, lx, hn::MulAdd(gy, ly, hn::Mul(gz, lz)));
@@ -293,10 +299,15 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
   for (int i = 0; i < count; i += lanes) {
     const int n = count - i < lanes ? count - i : lanes;
     const M valid = hn::RebindMask(d, hn::Lt(iota, hn::Set(di, n))); // FirstN builds an Iota on AVX2
-    const V xf = hn::ConvertTo(d, hn::Add(iota, hn::Set(di, a.x0 + i)));
-    V ux = hn::MulAdd(xf, hn::Set(d, a.du[0]), hn::Set(d, a.u0[0]));
-    V uy = hn::MulAdd(xf, hn::Set(d, a.du[1]), hn::Set(d, a.u0[1]));
-    V uz = hn::MulAdd(xf, hn::Set(d, a.du[2]), hn::Set(d, a.u0[2]));
+    V ux, uy, uz;
+    if (a.points[0] != nullptr) {
+      ux = hn::LoadU(d, a.points[0] + i), uy = hn::LoadU(d, a.points[1] + i), uz = hn::LoadU(d, a.points[2] + i);
+    } else {
+      const V xf = hn::ConvertTo(d, hn::Add(iota, hn::Set(di, a.x0 + i)));
+      ux = hn::MulAdd(xf, hn::Set(d, a.du[0]), hn::Set(d, a.u0[0]));
+      uy = hn::MulAdd(xf, hn::Set(d, a.du[1]), hn::Set(d, a.u0[1]));
+      uz = hn::MulAdd(xf, hn::Set(d, a.du[2]), hn::Set(d, a.u0[2]));
+    }
     M m = hn::And(valid, hn::And(hn::Ge(ux, zero), hn::And(hn::Ge(uy, zero), hn::Ge(uz, zero))));
     m = hn::And(m, hn::And(hn::Le(ux, hn::Set(d, a.hi[0])),
                            hn::And(hn::Le(uy, hn::Set(d, a.hi[1])), hn::Le(uz, hn::Set(d, a.hi[2])))));
@@ -457,6 +468,33 @@ VisibleRange SpanShader::operator()(const RowWalk& walk, int x0, int x1, const f
   int visible[2];
   HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, x1 - x0, seg, skip.values, skip.stride, skip.threshold, &out->x, visible);
   return visible[0] < visible[1] ? VisibleRange{x0 + visible[0], x0 + visible[1]} : VisibleRange{};
+}
+
+VisibleRange SpanShader::operator()(const SamplePoints& points, int count, const float* seg, SkipTest skip,
+                                    glm::vec4* out) const {
+  if (count <= 0) return {};
+  if (!simd_enabled() || !m_fits_32_bits) {
+    VisibleRange visible{count, 0};
+    for (int i = 0; i < count; ++i) {
+      if (skip.values != nullptr && skip.values[static_cast<std::ptrdiff_t>(skip.stride) * i] >= skip.threshold) {
+        out[i] = glm::vec4(0.0f);
+        continue;
+      }
+      const glm::vec3 u(points.index[0][i], points.index[1][i], points.index[2][i]);
+      const glm::vec3 to_sample(points.to_sample[0][i], points.to_sample[1][i], points.to_sample[2][i]);
+      out[i] = m_shader.shade_lazy(
+          u, [&] { return -glm::normalize(to_sample); }, seg[i]);
+      if (out[i].a > 0.0f) visible.lo = std::min(visible.lo, i), visible.hi = i + 1;
+    }
+    return visible.empty() ? VisibleRange{} : visible;
+  }
+  detail::ShadeSpanArgs a = m_args;
+  a.x0 = 0;
+  for (int k = 0; k < 3; ++k) a.points[k] = points.index[k], a.to_sample[k] = points.to_sample[k];
+  a.row_runs = false; // no walk along a voxel row
+  int visible[2];
+  HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, count, seg, skip.values, skip.stride, skip.threshold, &out->x, visible);
+  return visible[0] < visible[1] ? VisibleRange{visible[0], visible[1]} : VisibleRange{};
 }
 
 } // namespace focal

@@ -8,8 +8,8 @@
 
 #include <glm/vec4.hpp>
 
-#include <focal/render/slice_walk.h>
 #include <focal/render/sample_shader.h>
+#include <focal/render/slice_walk.h>
 
 namespace focal {
 
@@ -26,6 +26,15 @@ struct SkipTest {
 struct VisibleRange {
   int lo = 0, hi = 0;
   [[nodiscard]] bool empty() const { return hi <= lo; }
+};
+
+/// Samples at positions given one by one instead of along a row (the reference's lens rays,
+/// which share no affine walk), as arrays per coordinate: each readable up to the sample count
+/// rounded up to a multiple of k_lanes_max (the kernel loads whole vectors).
+struct SamplePoints {
+  static constexpr int k_lanes_max = 16;
+  const float* index[3] = {};     ///< index coordinates of each sample
+  const float* to_sample[3] = {}; ///< world vector from the eye to the sample (its light comes the other way)
 };
 
 namespace detail {
@@ -50,10 +59,12 @@ struct ShadeSpanArgs {
   float min_gradient, inv_reference_length;
   bool phong;
   float ambient, diffuse, specular, shininess;
-  bool row_runs;          ///< 8- or 16-bit voxels and a walk along x: batches may lie in one voxel row (RowRun)
-  int x0;                 ///< first pixel of the span
-  float u0[3], du[3];     ///< index coordinates at pixel x = 0 and per pixel
-  float dir0[3], ddir[3]; ///< world ray direction at pixel x = 0 and per pixel
+  bool row_runs;                  ///< 8- or 16-bit voxels and a walk along x: batches may lie in one voxel row (RowRun)
+  int x0;                         ///< first pixel of the span
+  float u0[3], du[3];             ///< index coordinates at pixel x = 0 and per pixel
+  float dir0[3], ddir[3];         ///< world ray direction at pixel x = 0 and per pixel
+  const float* points[3] = {};    ///< SamplePoints::index, or nullptr (the walk above)
+  const float* to_sample[3] = {}; ///< SamplePoints::to_sample
 };
 
 } // namespace detail
@@ -68,6 +79,10 @@ public:
   /// pixel x0 + i, zero when transparent or skipped. seg[i] is that pixel's segment length.
   /// Returns the pixels (x0 ≤ lo ≤ hi ≤ x1) outside which every sample is zero.
   VisibleRange operator()(const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip, glm::vec4* out) const;
+
+  /// The same for `count` samples at `points`: out[i] is sample i, the skip test and the
+  /// returned range count from sample 0.
+  VisibleRange operator()(const SamplePoints& points, int count, const float* seg, SkipTest skip, glm::vec4* out) const;
 
   /// The same shader without lighting, for passes that need the samples' opacity alone (which
   /// lighting does not change): a 1D TF then needs no gradient. The SIMD path only; the scalar

@@ -57,6 +57,41 @@ struct LensGrid {
   }
 };
 
+/// A progressive sequence on the lens for adaptive sampling: the first two dimensions of
+/// Sobol's sequence, a (0, 2)-sequence in base 2, so every prefix of 2^m points has exactly one
+/// point in each of the 2^m elementary intervals of area 2^−m (strata of any aspect): a pixel
+/// that stops after any power of two has stratified samples. Each pixel's points get their own
+/// random digital shift (XOR of the 32-bit coordinates), which keeps that property, leaves each
+/// point uniform (so the estimate is unbiased) and decorrelates neighbouring pixels. Written
+/// here rather than taken from a library: the per-pixel shift needs point i directly, which the
+/// sequential Sobol engines (Boost.Random's sobol) do not give.
+struct ProgressiveLens {
+  /// Point i of the unshifted sequence, as 32-bit fractions: the van der Corput radical
+  /// inverse, and Sobol's second dimension (direction numbers v_{k+1} = v_k ^ (v_k >> 1)).
+  static constexpr std::uint32_t radical_inverse(std::uint32_t i) {
+    i = (i << 16) | (i >> 16);
+    i = ((i & 0x00ff00ffU) << 8) | ((i & 0xff00ff00U) >> 8);
+    i = ((i & 0x0f0f0f0fU) << 4) | ((i & 0xf0f0f0f0U) >> 4);
+    i = ((i & 0x33333333U) << 2) | ((i & 0xccccccccU) >> 2);
+    return ((i & 0x55555555U) << 1) | ((i & 0xaaaaaaaaU) >> 1);
+  }
+  static constexpr std::uint32_t sobol_second(std::uint32_t i) {
+    std::uint32_t r = 0;
+    for (std::uint32_t v = 1U << 31; i != 0; i >>= 1, v ^= v >> 1)
+      if ((i & 1U) != 0) r ^= v;
+    return r;
+  }
+  /// Lens sample `s` of pixel `pixel` on the unit disk (or the Gaussian of its variance).
+  static glm::dvec2 sample(std::uint64_t seed, std::uint64_t pixel, int s, bool gaussian = false) {
+    const std::uint64_t shift = mix64(seed ^ mix64(pixel ^ 0x5851F42D4C957F2Dull));
+    const auto i = static_cast<std::uint32_t>(s);
+    constexpr double k_unit = 1.0 / 4294967296.0;
+    const double u = ((radical_inverse(i) ^ static_cast<std::uint32_t>(shift)) + 0.5) * k_unit;
+    const double v = ((sobol_second(i) ^ static_cast<std::uint32_t>(shift >> 32)) + 0.5) * k_unit;
+    return gaussian ? gaussian_disk(u, v) : concentric_disk(u, v);
+  }
+};
+
 /// A thin-lens ray in view space (docs/design.md §6): from lens point l (plane z = 0) through the
 /// pixel's focal point q = z_f·dir_p; `at(z)` is its point at view depth z.
 struct LensRay {
