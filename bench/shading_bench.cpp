@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include <focal/render/shade_span.h>
 #include <focal/core/simd.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/sample_shader.h>
+#include <focal/render/shade_span.h>
 
 #include "support/test_volumes.h"
 

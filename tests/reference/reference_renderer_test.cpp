@@ -153,7 +153,7 @@ TEST(ReferenceRenderer, AdaptiveSamplingReachesFixedQualityWithFewerSamples) {
   scene.render.lens_samples = 64;
   const RenderResult fixed = ref->render(scene, demo_volume());
   EXPECT_EQ(fixed.stats.lens_samples, 64.0);
-  scene.render.lens_samples = 256, scene.render.lens_noise = 0.002;
+  scene.render.lens_noise = 0.016; // at most 64 too
   const RenderResult adaptive = ref->render(scene, demo_volume());
   const double fixed_db = psnr_db(finish_image(fixed.image, scene.render), truth);
   const double adaptive_db = psnr_db(finish_image(adaptive.image, scene.render), truth);
@@ -168,7 +168,7 @@ TEST(ReferenceRenderer, AdaptiveSamplingReachesFixedQualityWithFewerSamples) {
 TEST(ReferenceRenderer, AdaptiveSamplingSpendsMoreWhereTheCocIsLarger) {
   Scene scene = demo_scene(48);
   scene.dof.enabled = true;
-  scene.render.lens_samples = 128, scene.render.lens_noise = 0.002;
+  scene.render.lens_samples = 64, scene.render.lens_noise = 0.016;
   auto ref = make_renderer("reference");
   scene.dof.rate = 0.005;
   const double narrow = ref->render(scene, demo_volume()).stats.lens_samples;

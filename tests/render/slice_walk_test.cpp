@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include <focal/render/slice_walk.h>
 #include <focal/camera/camera.h>
+#include <focal/render/slice_walk.h>
 #include <focal/volume/volume.h>
 
 namespace focal {

@@ -69,4 +69,22 @@ double OccupancyGrid::occupied_fraction() const {
   return static_cast<double>(n) / m_flags.size();
 }
 
+bool OccupancyGrid::occupied_box(glm::dvec3 last, glm::dvec3& lo, glm::dvec3& hi) const {
+  lo = glm::dvec3(0.0), hi = last;
+  if (m_flags.empty()) return true;
+  glm::ivec3 first(m_cells), end(0);
+  for (int z = 0; z < m_cells.z; ++z)
+    for (int y = 0; y < m_cells.y; ++y)
+      for (int x = 0; x < m_cells.x; ++x)
+        if (m_flags[(static_cast<std::size_t>(z) * m_cells.y + y) * m_cells.x + x] != 0)
+          first = glm::min(first, glm::ivec3(x, y, z)), end = glm::max(end, glm::ivec3(x, y, z) + 1);
+  if (end.x == 0) return false;
+  // cell c holds the positions u with floor(u / k_cell) = c; the last cell everything above
+  for (int axis = 0; axis < 3; ++axis) {
+    lo[axis] = static_cast<double>(first[axis]) * MinMaxGrid::k_cell;
+    if (end[axis] < m_cells[axis]) hi[axis] = std::min(last[axis], static_cast<double>(end[axis]) * MinMaxGrid::k_cell);
+  }
+  return true;
+}
+
 } // namespace focal

@@ -47,6 +47,9 @@ public:
   }
   bool empty() const { return m_flags.empty(); }
   double occupied_fraction() const;
+  /// The index-space box holding every position whose cell is occupied (`last` the volume's
+  /// last voxel centre per axis); false when no cell is. With no grid: the whole volume.
+  bool occupied_box(glm::dvec3 last, glm::dvec3& lo, glm::dvec3& hi) const;
   glm::ivec3 cells() const { return m_cells; }
   /// One flag per cell, x fastest; 32-bit so SIMD kernels can gather them.
   const std::int32_t* flags() const { return m_flags.data(); }

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include <focal/backends/cpu/grid_blur.h>
-#include <focal/render/slice_walk.h>
 #include <focal/core/parallel.h>
+#include <focal/render/slice_walk.h>
 
 namespace focal::cpu {
 

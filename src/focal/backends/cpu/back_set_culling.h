@@ -20,8 +20,8 @@
 #include <cstdint>
 #include <vector>
 
-#include <focal/render/shade_span.h>
 #include <focal/render/frame_setup.h>
+#include <focal/render/shade_span.h>
 
 namespace focal::cpu {
 

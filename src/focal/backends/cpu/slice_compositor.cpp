@@ -11,10 +11,10 @@
 #include <focal/backends/cpu/banded_blur.h>
 #include <focal/backends/cpu/grid_blur.h>
 #include <focal/backends/cpu/segment_lengths.h>
-#include <focal/render/shade_span.h>
 #include <focal/core/parallel.h>
 #include <focal/render/compositing.h>
 #include <focal/render/pixel_rect.h>
+#include <focal/render/shade_span.h>
 
 namespace focal::cpu {
 

@@ -10,14 +10,14 @@ namespace focal::reference {
 
 namespace {
 
-// Range of view depths over which the ray u(z) = a + z·b (index space) is inside the box.
-bool clip_to_box(glm::dvec3 a, glm::dvec3 b, glm::dvec3 hi, double& z0, double& z1) {
+// Range of view depths over which the ray u(z) = a + z·b (index space) is inside the box [lo, hi].
+bool clip_to_box(glm::dvec3 a, glm::dvec3 b, glm::dvec3 lo, glm::dvec3 hi, double& z0, double& z1) {
   for (int axis = 0; axis < 3; ++axis) {
     if (std::abs(b[axis]) < 1e-15) {
-      if (a[axis] < 0.0 || a[axis] > hi[axis]) return false;
+      if (a[axis] < lo[axis] || a[axis] > hi[axis]) return false;
       continue;
     }
-    double t0 = (0.0 - a[axis]) / b[axis], t1 = (hi[axis] - a[axis]) / b[axis];
+    double t0 = (lo[axis] - a[axis]) / b[axis], t1 = (hi[axis] - a[axis]) / b[axis];
     if (t0 > t1) std::swap(t0, t1);
     z0 = std::max(z0, t0);
     z1 = std::min(z1, t1);
@@ -51,7 +51,11 @@ LensTracer::LensTracer(const FrameSetup& frame, const Scene& scene, const Volume
   // thin lens: aperture radius a = R·z_f (paper eq. 8 gives the diameter); without DOF a pinhole
   m_aperture = frame.dof ? frame.lens.rate * frame.plan.focus_depth : 0.0;
   m_grid = LensGrid(m_aperture > 0.0 ? samples : 1);
-  m_hi = glm::dvec3(glm::max(m_geometry.dims - 1, glm::ivec3(0)));
+  // rays are marched only through the box of occupied cells: outside it every sample is
+  // transparent for certain (the kernel's own box test still uses the whole volume)
+  const glm::dvec3 last(glm::max(m_geometry.dims - 1, glm::ivec3(0)));
+  m_visible = shader.occupancy() == nullptr ? (m_lo = glm::dvec3(0.0), m_hi = last, true)
+                                            : shader.occupancy()->occupied_box(last, m_lo, m_hi);
   // a channel frame's image is scaled about the optical centre: pixel p shows the ray of
   // the point centre + (p − centre)/scale (continuous coordinates, centres at +0.5)
   m_centre = m_view.optical_centre();
@@ -67,35 +71,35 @@ double LensTracer::coc_pixels(int x, int y, double z) const {
   return focal::coc_pixels(z, focus_depth(x, y), m_frame.dof ? m_frame.lens.rate : 0.0, m_view.pixels_per_unit);
 }
 
-void LensTracer::trace(int y, int x0, int n, const std::uint8_t* active, int s0, int s1, int half_at,
-                       PixelSamples* pixels) const {
+void LensTracer::trace(const std::uint32_t* index, int n, int s0, int s1, int half_at, PixelSamples* pixels) const {
   Segment seg;
   for (int s = s0; s < s1; ++s) {
     if (s == half_at)
-      for (int i = 0; i < n; ++i)
-        if (active[i] != 0) pixels[i].half = pixels[i].sum, pixels[i].half_count = pixels[i].count;
-    trace_sample(y, x0, n, active, s, seg, pixels);
+      for (int i = 0; i < n; ++i) {
+        PixelSamples& p = pixels[index[i]];
+        p.half = p.sum, p.half_count = p.count;
+      }
+    trace_sample(index, n, s, seg, pixels);
   }
 }
 
-void LensTracer::trace_sample(int y, int x0, int n, const std::uint8_t* active, int s, Segment& g,
-                              PixelSamples* pixels) const {
+void LensTracer::trace_sample(const std::uint32_t* index, int n, int s, Segment& g, PixelSamples* pixels) const {
   const auto& depths = m_frame.plan.depths;
   double z_lo = INFINITY, z_hi = -INFINITY;
   int lo = n, hi = 0;
   glm::dvec3 ua[k_segment], ub[k_segment], wa[k_segment], wb[k_segment];
   for (int i = 0; i < n; ++i) {
     g.stop[i] = 1.0f, g.acc[i] = glm::vec4(0.0f), g.near[i] = INFINITY, g.far[i] = 0.0f;
-    if (active[i] == 0) continue;
-    const int x = x0 + i;
-    ++pixels[i].count;
+    const std::uint32_t pixel = index[i];
+    const int x = static_cast<int>(pixel % static_cast<std::uint32_t>(m_view.width));
+    const int y = static_cast<int>(pixel / static_cast<std::uint32_t>(m_view.width));
+    ++pixels[pixel].count;
     const glm::dvec2 at = m_frame.lateral_scale == 1.0
                               ? glm::dvec2(x, y)
                               : m_centre + (glm::dvec2(x + 0.5, y + 0.5) - m_centre) * m_inv_scale - 0.5;
     const glm::dvec3 dir = m_view.pixel_dir(at.x, at.y);
     // the pixel's point on the plane of focus (docs/design.md §4.6), view space
     const double zp = m_frame.plane.tilted() ? m_frame.plane.depth_along(dir) : m_frame.plan.focus_depth;
-    const std::uint64_t pixel = static_cast<std::uint64_t>(y) * m_view.width + x;
     const glm::dvec2 unit = m_sequence == LensSequence::fixed ? m_grid.sample(m_seed, pixel, s, m_gaussian)
                                                               : ProgressiveLens::sample(m_seed, pixel, s, m_gaussian);
     const LensRay ray(zp * dir, zp, unit * m_aperture);
@@ -105,7 +109,7 @@ void LensTracer::trace_sample(int y, int x0, int n, const std::uint8_t* active, 
     ua[i] = m_geometry.world_to_index(w0), ub[i] = m_geometry.world_to_index(w1) - ua[i];
     wa[i] = w0 - m_view.eye, wb[i] = w1 - w0;
     double z0 = 0.0, z1 = INFINITY;
-    if (!clip_to_box(ua[i], ub[i], m_hi, z0, z1)) continue;
+    if (!m_visible || !clip_to_box(ua[i], ub[i], m_lo, m_hi, z0, z1)) continue;
     g.exit[i] = z1 + 1e-9;
     g.seg[i] = static_cast<float>(m_frame.plan.delta * glm::length(ray.step));
     g.stop[i] = 0.0f;
@@ -150,9 +154,9 @@ void LensTracer::trace_sample(int y, int x0, int n, const std::uint8_t* active, 
     }
   }
   for (int i = 0; i < n; ++i) {
-    if (active[i] == 0) continue;
-    pixels[i].sum += g.acc[i];
-    pixels[i].near = std::min(pixels[i].near, g.near[i]), pixels[i].far = std::max(pixels[i].far, g.far[i]);
+    PixelSamples& p = pixels[index[i]];
+    p.sum += g.acc[i];
+    p.near = std::min(p.near, g.near[i]), p.far = std::max(p.far, g.far[i]);
   }
 }
 

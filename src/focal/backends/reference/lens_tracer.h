@@ -1,8 +1,9 @@
 #pragma once
 // The reference's rays (docs/design.md §6): each pixel's lens rays marched front to back
-// through the slice depths, a row segment of pixels at a time, their samples shaded by the
-// SIMD kernel (render/shade_span.h) at positions given one by one (each pixel's ray has its own
-// lens point, so a segment's samples share no affine walk).
+// through the slice depths, a segment of up to 64 pixels at a time (those of a round still
+// sampling, in row-major order), their samples shaded by the SIMD kernel (render/shade_span.h)
+// at positions given one by one (each pixel's ray has its own lens point, so a segment's
+// samples share no affine walk).
 #include <cstdint>
 
 #include <glm/vec4.hpp>
@@ -37,9 +38,9 @@ public:
   LensTracer(const FrameSetup& frame, const Scene& scene, const Volume& volume, const SampleShader& shader,
              LensSequence sequence, int samples);
 
-  /// Lens samples [s0, s1) of the pixels x0 + i (i < n ≤ k_segment) of row y where active[i],
-  /// added to pixels[i]; the sum over the first `half_at` samples goes to half too.
-  void trace(int y, int x0, int n, const std::uint8_t* active, int s0, int s1, int half_at, PixelSamples* pixels) const;
+  /// Lens samples [s0, s1) of the n ≤ k_segment pixels `index` (row-major pixel indices),
+  /// added to pixels[index[i]]; the sum over the first `half_at` samples goes to half too.
+  void trace(const std::uint32_t* index, int n, int s0, int s1, int half_at, PixelSamples* pixels) const;
 
   /// Lens samples a `fixed` sequence draws per pixel (at least the requested count).
   int fixed_count() const { return m_grid.count(); }
@@ -50,7 +51,7 @@ public:
 
 private:
   struct Segment;
-  void trace_sample(int y, int x0, int n, const std::uint8_t* active, int s, Segment& seg, PixelSamples* pixels) const;
+  void trace_sample(const std::uint32_t* index, int n, int s, Segment& seg, PixelSamples* pixels) const;
 
   const FrameSetup& m_frame;
   const View& m_view;
@@ -60,8 +61,9 @@ private:
   LensGrid m_grid{1};
   std::uint64_t m_seed;
   bool m_gaussian;
-  double m_aperture; ///< lens radius a = R·z_f, view units; 0: a pinhole
-  glm::dvec3 m_hi;   ///< last voxel centre per axis
+  double m_aperture;     ///< lens radius a = R·z_f, view units; 0: a pinhole
+  glm::dvec3 m_lo, m_hi; ///< the box of occupied cells, index space (occupied_box)
+  bool m_visible = true; ///< any cell occupied
   glm::dvec2 m_centre;
   double m_inv_scale;
 };

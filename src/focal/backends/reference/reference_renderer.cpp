@@ -40,34 +40,40 @@ protected:
     const std::vector<int> rounds = sample_rounds(max_samples, adaptive);
 
     const int width = frame.view.width, height = frame.view.height;
-    const int tiles_x = (width + LensTracer::k_segment - 1) / LensTracer::k_segment;
-    const std::int64_t tiles = static_cast<std::int64_t>(tiles_x) * height;
     std::vector<PixelSamples> pixels(static_cast<std::size_t>(width) * height);
     std::vector<std::uint8_t> active(pixels.size(), 1);
-    ProgressCounter progress(progress_callback, tiles * static_cast<std::int64_t>(rounds.size()));
+    std::vector<std::uint32_t> sampling; // this round's pixels, row-major
+    const auto segments = [](std::size_t count) {
+      return static_cast<std::int64_t>((count + LensTracer::k_segment - 1) / LensTracer::k_segment);
+    };
+    const std::int64_t full = segments(pixels.size());
+    ProgressCounter progress(progress_callback, full * static_cast<std::int64_t>(rounds.size()));
     std::int64_t reported = 0;
-    int done = 0; // samples every active pixel has
+    int done = 0; // samples every pixel of the round has
     for (std::size_t r = 0; r < rounds.size(); ++r) {
       const int next = rounds[r];
       // the noise estimate compares a pixel's two halves: record the first half's sum at
       // next/2 (the previous round's end after the first)
       const int half_at = next / 2 >= done ? next / 2 : -1;
-      parallel_for(tiles, 1, [&](std::int64_t a, std::int64_t b) {
+      sampling.clear();
+      for (std::size_t i = 0; i < active.size(); ++i)
+        if (active[i] != 0) sampling.push_back(static_cast<std::uint32_t>(i));
+      const std::int64_t count = segments(sampling.size());
+      parallel_for(count, 1, [&](std::int64_t a, std::int64_t b) {
         for (std::int64_t t = a; t < b; ++t) {
-          const int y = static_cast<int>(t / tiles_x), x0 = static_cast<int>(t % tiles_x) * LensTracer::k_segment;
-          const int n = std::min(LensTracer::k_segment, width - x0);
-          const std::size_t first = static_cast<std::size_t>(y) * width + x0;
-          if (std::any_of(&active[first], &active[first] + n, [](std::uint8_t v) { return v != 0; }))
-            tracer.trace(y, x0, n, &active[first], done, next, half_at, &pixels[first]);
-          progress.advance();
+          const std::size_t first = static_cast<std::size_t>(t) * LensTracer::k_segment;
+          const int n = static_cast<int>(std::min<std::size_t>(LensTracer::k_segment, sampling.size() - first));
+          tracer.trace(&sampling[first], n, done, next, half_at, pixels.data());
+          // progress in units of a full round's segments
+          progress.advance((t + 1) * full / count - t * full / count);
         }
       });
-      reported += tiles;
+      reported += full;
       done = next;
       if (r + 1 == rounds.size()) break;
       if (next_round(tracer, pixels, width, height, scene.render.lens_noise, max_samples, active) == 0) break;
     }
-    progress.advance(tiles * static_cast<std::int64_t>(rounds.size()) - reported);
+    progress.advance(full * static_cast<std::int64_t>(rounds.size()) - reported);
 
     Image out(width, height);
     for (std::size_t i = 0; i < pixels.size(); ++i)
