@@ -47,7 +47,8 @@ class Renderer:
     def __init__(self, name="cpu"):
         self._impl = _core.Renderer(name)
         #: What the last render did: renderer, slices, warnings, lens (R, focal length,
-        #: f-number), setup_ms, draw_ms.
+        #: f-number), setup_ms, draw_ms, lens_samples (the reference: mean lens samples per
+        #: pixel; 0 for the slice renderers).
         self.last_stats = None
 
     @property

@@ -53,6 +53,7 @@ public:
     stats["lens"] = to_string(s.lens);
     stats["setup_ms"] = s.setup_ms;
     stats["draw_ms"] = s.draw_ms;
+    stats["lens_samples"] = s.lens_samples;
     return py::make_tuple(to_array(std::move(result.image)), stats);
   }
 

@@ -118,6 +118,18 @@ def test_a_renderer_object_follows_focus_and_volume_changes():
     assert not np.array_equal(before, after), "the renderer's caches followed modified()"
     assert np.array_equal(after, focal.Renderer("cpu").render(scene, volume))
     assert renderer.last_stats["renderer"] == "cpu" and renderer.last_stats["slices"] > 0
+    assert renderer.last_stats["lens_samples"] == 0.0
+
+
+def test_the_references_stats_give_its_mean_lens_samples(small_demo):
+    renderer = focal.Renderer("reference")
+    scene = small_demo.copy()
+    scene.update({"dof.enabled": True, "dof.R": 0.05, "render.lens_samples": 32})
+    renderer.render(scene)
+    assert renderer.last_stats["lens_samples"] == 36.0, "a 6 x 6 grid for 32 samples"
+    scene.update({"render.lens_noise": 0.02})
+    renderer.render(scene)
+    assert 8.0 <= renderer.last_stats["lens_samples"] < 32.0
 
 
 def slow_reference_scene(size, samples):
