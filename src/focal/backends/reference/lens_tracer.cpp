@@ -34,7 +34,7 @@ constexpr int k_padded = LensTracer::k_segment + SamplePoints::k_lanes_max;
 struct LensTracer::Segment {
   float base[3][LensTracer::k_segment], step[3][LensTracer::k_segment];
   float wbase[3][LensTracer::k_segment], wstep[3][LensTracer::k_segment];
-  double exit[LensTracer::k_segment]; ///< view depth where the ray leaves the box
+  float exit[LensTracer::k_segment]; ///< z − z_ref where the ray leaves the box
   alignas(64) float index[3][k_padded];
   alignas(64) float to_sample[3][k_padded];
   alignas(64) float seg[k_padded];
@@ -88,6 +88,7 @@ void LensTracer::trace_sample(const std::uint32_t* index, int n, int s, Segment&
   double z_lo = INFINITY, z_hi = -INFINITY;
   int lo = n, hi = 0;
   glm::dvec3 ua[k_segment], ub[k_segment], wa[k_segment], wb[k_segment];
+  double exit[k_segment];
   for (int i = 0; i < n; ++i) {
     g.stop[i] = 1.0f, g.acc[i] = glm::vec4(0.0f), g.near[i] = INFINITY, g.far[i] = 0.0f;
     const std::uint32_t pixel = index[i];
@@ -110,7 +111,7 @@ void LensTracer::trace_sample(const std::uint32_t* index, int n, int s, Segment&
     wa[i] = w0 - m_view.eye, wb[i] = w1 - w0;
     double z0 = 0.0, z1 = INFINITY;
     if (!m_visible || !clip_to_box(ua[i], ub[i], m_lo, m_hi, z0, z1)) continue;
-    g.exit[i] = z1 + 1e-9;
+    exit[i] = z1;
     g.seg[i] = static_cast<float>(m_frame.plan.delta * glm::length(ray.step));
     g.stop[i] = 0.0f;
     z_lo = std::min(z_lo, z0), z_hi = std::max(z_hi, z1);
@@ -125,19 +126,23 @@ void LensTracer::trace_sample(const std::uint32_t* index, int n, int s, Segment&
       g.base[c][i] = static_cast<float>(ua[i][c] + z_ref * ub[i][c]), g.step[c][i] = static_cast<float>(ub[i][c]);
       g.wbase[c][i] = static_cast<float>(wa[i][c] + z_ref * wb[i][c]), g.wstep[c][i] = static_cast<float>(wb[i][c]);
     }
+    // past its exit a ray's samples are transparent (the kernel's box test and the occupancy
+    // say so too): the margin only keeps the test from costing a sample
+    g.exit[i] = g.stop[i] < 1.0f ? static_cast<float>(exit[i] - z_ref) + 1e-3f : -1.0f;
   }
-  const SamplePoints points{{g.index[0], g.index[1], g.index[2]}, {g.to_sample[0], g.to_sample[1], g.to_sample[2]}};
   for (int step = 0; k != depths.end() && *k <= z_hi + 1e-9; ++k, ++step) {
     const double depth = *k;
     const auto dz = static_cast<float>(depth - z_ref);
-    for (int i = lo; i < hi; ++i) {
-      if (depth > g.exit[i]) g.stop[i] = 1.0f;
-      const int j = i - lo;
-      for (int c = 0; c < 3; ++c) {
-        g.index[c][j] = g.base[c][i] + dz * g.step[c][i];
-        g.to_sample[c][j] = g.wbase[c][i] + dz * g.wstep[c][i];
-      }
+    // plain loops over the arrays, which the compiler vectorises
+    for (int i = lo; i < hi; ++i) g.stop[i] = dz > g.exit[i] ? 1.0f : g.stop[i];
+    for (int c = 0; c < 3; ++c) {
+      float* index = g.index[c];
+      float* to_sample = g.to_sample[c];
+      const float *base = g.base[c], *step_u = g.step[c], *wbase = g.wbase[c], *wstep = g.wstep[c];
+      for (int i = lo; i < hi; ++i) index[i] = base[i] + dz * step_u[i], to_sample[i] = wbase[i] + dz * wstep[i];
     }
+    const SamplePoints points{{g.index[0] + lo, g.index[1] + lo, g.index[2] + lo},
+                              {g.to_sample[0] + lo, g.to_sample[1] + lo, g.to_sample[2] + lo}};
     const VisibleRange visible =
         m_span(points, hi - lo, g.seg + lo, {g.stop + lo, 1, k_early_termination_alpha}, g.out);
     for (int j = visible.lo; j < visible.hi; ++j) {
