@@ -43,6 +43,39 @@ TEST(OccupancyGrid, CellIsEmptyOnlyWhereTheTfIsTransparent) {
   EXPECT_TRUE(occupancy.occupied({16.0f, 8.0f, 8.0f})); // the far corner belongs to the last cell
 }
 
+// The box of occupied cells holds every position whose cell is occupied and no more than
+// whole cells: a blob in the middle of a 40×33×20 volume, cells of 8 voxels.
+TEST(OccupancyGrid, OccupiedBoxHoldsEveryOccupiedPosition) {
+  const Volume v = test::make_volume({40, 33, 20}, glm::dvec3(1.0), [](int i, int j, int k) {
+    return i >= 12 && i <= 20 && j >= 17 && k >= 3 && k <= 5 ? 0.9f : 0.1f;
+  });
+  const TfLut lut = make_tf_lut(test::step_tf(0.5, 0.1, {1, 1, 1, 1}), 0.1, 0.9, 1.0);
+  const OccupancyGrid occupancy(MinMaxGrid(v), lut);
+  const glm::dvec3 last(39.0, 32.0, 19.0);
+  glm::dvec3 lo, hi;
+  ASSERT_TRUE(occupancy.occupied_box(last, lo, hi));
+  for (int k = 0; k < 20; ++k)
+    for (int j = 0; j < 33; ++j)
+      for (int i = 0; i < 40; ++i)
+        for (const glm::vec3 u : {glm::vec3(i, j, k), glm::vec3(i + 0.5f, j + 0.5f, k + 0.5f)}) {
+          if (u.x > 39.0f || u.y > 32.0f || u.z > 19.0f || !occupancy.occupied(u)) continue;
+          ASSERT_TRUE(glm::all(glm::greaterThanEqual(glm::dvec3(u), lo)) &&
+                      glm::all(glm::lessThanEqual(glm::dvec3(u), hi)))
+              << u.x << "," << u.y << "," << u.z;
+        }
+  // cells 1–2 in x (the blob's voxels 12–20 and the neighbours cell 1 reads), 2 up to the last
+  // in y (the last cell holds everything above), 0 in z
+  EXPECT_EQ(lo, glm::dvec3(8.0, 16.0, 0.0));
+  EXPECT_EQ(hi, glm::dvec3(24.0, 32.0, 8.0));
+  // a TF that shows nothing: no box
+  const TfLut none = make_tf_lut(test::step_tf(2.0, 0.1, {1, 1, 1, 1}), 0.1, 0.9, 1.0);
+  EXPECT_FALSE(OccupancyGrid(MinMaxGrid(v), none).occupied_box(last, lo, hi));
+  // no grid: the whole volume
+  ASSERT_TRUE(OccupancyGrid().occupied_box(last, lo, hi));
+  EXPECT_EQ(lo, glm::dvec3(0.0));
+  EXPECT_EQ(hi, last);
+}
+
 TEST(OccupancyGrid, SkippingChangesNoPixel) {
   const Volume v = make_demo_volume(64);
   Scene scene = make_demo_scene();
