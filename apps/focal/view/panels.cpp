@@ -195,7 +195,13 @@ void Viewer::draw_render_panel() {
   ImGui::ColorEdit3("background", &r.background.r, ImGuiColorEditFlags_Float);
   enum_combo("tone map", r.tonemap);
   ImGui::SliderFloat("exposure", &r.exposure, 0.05f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-  if (r.renderer == "reference") ImGui::SliderInt("lens samples", &r.lens_samples, 1, 1024);
+  if (r.renderer == "reference") {
+    ImGui::SliderInt("lens samples", &r.lens_samples, 1, 1024);
+    float noise = static_cast<float>(r.lens_noise);
+    // 0 takes every pixel to `lens samples`; above it, adaptive sampling (design.md §6)
+    if (ImGui::SliderFloat("lens noise (0: off)", &noise, 0.0f, 0.1f, "%.4f", ImGuiSliderFlags_Logarithmic))
+      r.lens_noise = noise;
+  }
 }
 
 void Viewer::draw_series_panel() {
