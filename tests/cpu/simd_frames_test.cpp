@@ -2,35 +2,17 @@
 // shader (the kernel itself: tests/render/shade_span_test.cpp).
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <random>
 
 #include <focal/backends/cpu/cpu_renderer.h>
-#include <focal/core/simd.h>
 
 #include "support/random_scenes.h"
+#include "support/simd_guard.h"
 
 namespace focal {
 
-namespace {
-
-// Restores the SIMD switch whatever a test does with it.
-struct SimdGuard {
-  bool saved = simd_enabled();
-  ~SimdGuard() { set_simd_enabled(saved); }
-};
-
-// |a − b| small against the sample's own scale (samples are premultiplied, α ≤ 1).
-bool close(glm::vec4 a, glm::vec4 b) {
-  for (int c = 0; c < 4; ++c)
-    if (!(std::abs(a[c] - b[c]) <= 2e-5f + 2e-4f * std::abs(b[c]))) return false;
-  return true;
-}
-
-} // namespace
-
 TEST(SimdFrames, MatchScalarFrames) {
-  SimdGuard guard;
+  test::SimdGuard guard;
   std::mt19937_64 rng(7);
   for (int c = 0; c < 100; ++c) {
     test::RandomCase rc = test::random_case(rng);
@@ -41,7 +23,7 @@ TEST(SimdFrames, MatchScalarFrames) {
     set_simd_enabled(false);
     const Image b = renderer->render(rc.scene, rc.volume).image;
     for (std::size_t i = 0; i < a.pixels.size(); ++i)
-      ASSERT_TRUE(close(a.pixels[i], b.pixels[i]) ||
+      ASSERT_TRUE(test::samples_close(a.pixels[i], b.pixels[i]) ||
                   glm::length(a.pixels[i] - b.pixels[i]) < 1e-4f) // compositing adds up rounding over slices
           << "case " << c << " pixel " << i << "\n"
           << rc.description;

@@ -92,6 +92,7 @@ TEST(ReferenceRenderer, TiltAndAxialCaKeepTheSliceModesAsClose) {
   }
 }
 
+// R = 0 is a pinhole: one sample per pixel whether sampling is fixed or adaptive.
 TEST(ReferenceRenderer, ZeroRateEqualsNoDof) {
   Scene scene = demo_scene(64);
   auto cpu = make_renderer("cpu");
@@ -100,7 +101,12 @@ TEST(ReferenceRenderer, ZeroRateEqualsNoDof) {
   const Image sharp = finished(*cpu, scene, demo_volume());
   scene.dof.enabled = true;
   scene.dof.rate = 0.0;
-  EXPECT_PSNR_AT_LEAST(finished(*ref, scene, demo_volume()), sharp, 60.0);
+  for (const double noise : {0.0, 0.01}) {
+    scene.render.lens_noise = noise;
+    const RenderResult r = ref->render(scene, demo_volume());
+    EXPECT_EQ(r.stats.lens_samples, 1.0) << "lens noise " << noise;
+    EXPECT_PSNR_AT_LEAST(finish_image(r.image, scene.render), sharp, 60.0);
+  }
 }
 
 TEST(ReferenceRenderer, ErrorFallsAsLensSamplesGrow) {
@@ -120,17 +126,21 @@ TEST(ReferenceRenderer, ErrorFallsAsLensSamplesGrow) {
   }
 }
 
+// Fixed and adaptive sampling alike: each pixel's samples hash (seed, pixel, sample).
 TEST(ReferenceRenderer, OutputDoesNotDependOnThreadCount) {
   Scene scene = demo_scene(32);
   scene.dof.enabled = true;
-  scene.render.lens_samples = 9;
   auto ref = make_renderer("reference");
   const test::ThreadCountGuard guard;
-  set_thread_count(1);
-  const Image one = ref->render(scene, demo_volume()).image;
-  set_thread_count(0);
-  const Image all = ref->render(scene, demo_volume()).image;
-  for (std::size_t i = 0; i < one.pixels.size(); ++i) ASSERT_EQ(one.pixels[i], all.pixels[i]) << "pixel " << i;
+  for (const auto& [samples, noise] : {std::pair{9, 0.0}, {64, 0.003}}) {
+    scene.render.lens_samples = samples, scene.render.lens_noise = noise;
+    set_thread_count(1);
+    const Image one = ref->render(scene, demo_volume()).image;
+    set_thread_count(0);
+    const Image all = ref->render(scene, demo_volume()).image;
+    for (std::size_t i = 0; i < one.pixels.size(); ++i)
+      ASSERT_EQ(one.pixels[i], all.pixels[i]) << "pixel " << i << ", lens noise " << noise;
+  }
 }
 
 TEST(ReferenceRenderer, RejectsZeroLensSamples) {
@@ -176,33 +186,6 @@ TEST(ReferenceRenderer, AdaptiveSamplingSpendsMoreWhereTheCocIsLarger) {
   const double wide = ref->render(scene, demo_volume()).stats.lens_samples;
   std::printf("mean lens samples: R=0.005 %.1f, R=0.06 %.1f\n", narrow, wide);
   EXPECT_GT(wide, 1.5 * narrow);
-}
-
-TEST(ReferenceRenderer, AdaptiveSamplingWithoutAnApertureIsThePinhole) {
-  Scene scene = demo_scene(48);
-  auto cpu = make_renderer("cpu");
-  auto ref = make_renderer("reference");
-  scene.dof.enabled = false;
-  const Image sharp = finished(*cpu, scene, demo_volume());
-  scene.dof.enabled = true;
-  scene.dof.rate = 0.0;
-  scene.render.lens_noise = 0.01;
-  const RenderResult r = ref->render(scene, demo_volume());
-  EXPECT_EQ(r.stats.lens_samples, 1.0);
-  EXPECT_PSNR_AT_LEAST(finish_image(r.image, scene.render), sharp, 60.0);
-}
-
-TEST(ReferenceRenderer, AdaptiveOutputDoesNotDependOnThreadCount) {
-  Scene scene = demo_scene(32);
-  scene.dof.enabled = true;
-  scene.render.lens_samples = 64, scene.render.lens_noise = 0.003;
-  auto ref = make_renderer("reference");
-  const test::ThreadCountGuard guard;
-  set_thread_count(1);
-  const Image one = ref->render(scene, demo_volume()).image;
-  set_thread_count(0);
-  const Image all = ref->render(scene, demo_volume()).image;
-  for (std::size_t i = 0; i < one.pixels.size(); ++i) ASSERT_EQ(one.pixels[i], all.pixels[i]) << "pixel " << i;
 }
 
 TEST(ReferenceRenderer, RejectsANegativeLensNoise) {

@@ -16,24 +16,15 @@
 #include <focal/volume/occupancy_grid.h>
 
 #include "support/random_scenes.h"
+#include "support/simd_guard.h"
 #include "support/test_volumes.h"
 
 namespace focal {
 
 namespace {
 
-// Restores the SIMD switch whatever a test does with it.
-struct SimdGuard {
-  bool saved = simd_enabled();
-  ~SimdGuard() { set_simd_enabled(saved); }
-};
-
-// |a − b| small against the sample's own scale (samples are premultiplied, α ≤ 1).
-bool close(glm::vec4 a, glm::vec4 b) {
-  for (int c = 0; c < 4; ++c)
-    if (!(std::abs(a[c] - b[c]) <= 2e-5f + 2e-4f * std::abs(b[c]))) return false;
-  return true;
-}
+using test::samples_close;
+using test::SimdGuard;
 
 // Pixels [0, count) of `walk` through the SIMD kernel and through the scalar shader (segment
 // length `seg` everywhere, no termination).
@@ -130,7 +121,7 @@ TEST(ShadeSpan, SamplePointsMatchTheWalk) {
         const int i = width - 1 - x;
         visible += walked[x].a > 0.0f;
         for (const auto& [out, range] : {std::pair{&simd, range_simd}, {&scalar, range_scalar}}) {
-          ASSERT_TRUE(close((*out)[i], walked[x]))
+          ASSERT_TRUE(samples_close((*out)[i], walked[x]))
               << fmt::format("case {} slice {} pixel {}", c, k, x) << rc.description;
           if ((*out)[i].a > 0.0f) {
             ASSERT_TRUE(range.lo <= i && i < range.hi) << "case " << c;
@@ -199,7 +190,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRandomScenes) {
         }
         visible += scalar[i].a > 0.0f;
         ASSERT_TRUE(std::isfinite(simd[i].r + simd[i].g + simd[i].b + simd[i].a));
-        ASSERT_TRUE(close(simd[i], scalar[i]))
+        ASSERT_TRUE(samples_close(simd[i], scalar[i]))
             << fmt::format("case {} slice {} pixel {}: simd ({},{},{},{}) scalar ({},{},{},{})\n", c, k, x0 + i,
                            simd[i].r, simd[i].g, simd[i].b, simd[i].a, scalar[i].r, scalar[i].g, scalar[i].b,
                            scalar[i].a)
@@ -242,7 +233,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowBorders) {
         const auto [simd, scalar] = shade_both(shader, walk, count, 0.4f);
         for (int i = 0; i < count; ++i, ++compared) {
           visible += scalar[i].a > 0.0f;
-          ASSERT_TRUE(close(simd[i], scalar[i]))
+          ASSERT_TRUE(samples_close(simd[i], scalar[i]))
               << fmt::format("nx {} type {} u.x {} pixel {}: simd ({},{},{},{}) scalar ({},{},{},{})", nx,
                              to_string(volume.voxels.type()), ux, i, simd[i].r, simd[i].g, simd[i].b, simd[i].a,
                              scalar[i].r, scalar[i].g, scalar[i].b, scalar[i].a);
@@ -286,7 +277,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnRowsAlongTheXAxis) {
     const auto [simd, scalar] = shade_both(shader, walk, count, 0.4f);
     for (int i = 0; i < count; ++i, ++compared) {
       visible += scalar[i].a > 0.0f;
-      ASSERT_TRUE(close(simd[i], scalar[i])) << fmt::format(
+      ASSERT_TRUE(samples_close(simd[i], scalar[i])) << fmt::format(
           "case {}: nx {} {} step {} drift {} row y {} z {}, pixel {} (u {}, {}, {}): simd ({},{},{},{}) "
           "scalar ({},{},{},{})",
           c, nx, to_string(volume.voxels.type()), step, drift, y, z, i, walk.index(i).x, walk.index(i).y,
