@@ -7,8 +7,8 @@
 #   --scene FILE        scene file (default scenes/chest-ct.json)
 #   --size N            image size N x N (default 512)
 #   --fixed "K1 K2"     fixed lens-sample counts (default "4 16 64")
-#   --noise "T1 T2"     adaptive tolerances, render.lens_noise (default "0.004 0.002 0.001")
-#   --max K             adaptive: the most samples per pixel (default 256)
+#   --noise "T1 T2"     adaptive tolerances, render.lens_noise (default "0.064 0.032 0.016")
+#   --max K             adaptive: the most samples per pixel (default 64)
 #   --out DIR           keep the images in DIR (default: a temporary folder, removed at the end)
 # environment: FOCAL=path/to/focal (default build/release/apps/focal/focal)
 #
@@ -21,8 +21,8 @@ focal=${FOCAL:-$root/build/release/apps/focal/focal}
 scene=$root/scenes/chest-ct.json
 size=512
 fixed="4 16 64"
-noise="0.004 0.002 0.001"
-max=256
+noise="0.064 0.032 0.016"
+max=64
 out=""
 
 while [[ $# -gt 0 ]]; do
@@ -59,7 +59,7 @@ render() {
 psnr() { "$focal" compare "$out/$1.png" "$out/truth.png" | sed -nE 's/^PSNR: ([0-9.]+) dB.*/\1/p'; }
 
 read -r truth_s _ < <(render truth --renderer reference --lens-samples 256 --set render.seed=1)
-read -r cal_s _ < <(render calibrated)
+read -r cal_s _ < <(render calibrated --dof-mode calibrated)
 echo "scene $(basename "$scene"), ${size}x${size}; K = 256 truth took ${truth_s} s"
 echo
 echo "| renderer | samples per pixel | time s | × calibrated | PSNR vs K = 256 |"

@@ -4,14 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <focal/backends/reference/lens_sampling.h>
 #include <focal/core/error.h>
 #include <focal/core/parallel.h>
 #include <focal/io/scene_file.h>
 #include <focal/io/volume_reader.h>
+#include <focal/render/compositing.h>
 #include <focal/render/demo_scene.h>
+#include <focal/render/frame_setup.h>
 #include <focal/render/metrics.h>
 #include <focal/render/post_process.h>
 #include <focal/render/renderer.h>
+#include <focal/render/sample_shader.h>
 
 #include "support/image_asserts.h"
 #include "support/test_data.h"
@@ -72,7 +76,66 @@ void expect_calibrated_closer(const char* name, Scene scene, const Volume& volum
   EXPECT_GT(calibrated.psnr_db, paper.psnr_db) << name;
 }
 
+// The reference as it was first written: each pixel's rays one at a time through SampleShader,
+// clipped to the whole volume, no empty-space skipping (docs/design.md §6).
+Image per_ray_reference(const Scene& scene, const Volume& volume) {
+  const FrameSetup frame = prepare_frame(scene, volume);
+  const SampleShader shader(frame, volume, nullptr, nullptr);
+  const View& view = frame.view;
+  const double zf = frame.plan.focus_depth;
+  const double aperture = frame.dof ? frame.lens.rate * zf : 0.0;
+  const reference::LensGrid grid(aperture > 0.0 ? scene.render.lens_samples : 1);
+  const glm::dvec3 hi = glm::dvec3(volume.geometry.dims - 1);
+  Image out(view.width, view.height);
+  for (int y = 0; y < view.height; ++y)
+    for (int x = 0; x < view.width; ++x) {
+      const glm::dvec3 dir = view.pixel_dir(x, y);
+      const double zp = frame.plane.tilted() ? frame.plane.depth_along(dir) : zf;
+      const std::uint64_t pixel = static_cast<std::uint64_t>(y) * view.width + x;
+      glm::vec4 sum(0.0f);
+      for (int s = 0; s < grid.count(); ++s) {
+        const reference::LensRay ray(zp * dir, zp, grid.sample(scene.render.seed, pixel, s) * aperture);
+        const glm::dvec3 ua = volume.geometry.world_to_index(view.to_world(ray.at(0.0)));
+        const glm::dvec3 ub = volume.geometry.world_to_index(view.to_world(ray.at(1.0))) - ua;
+        glm::vec4 acc(0.0f);
+        for (const double depth : frame.plan.depths) {
+          const glm::dvec3 u = ua + depth * ub;
+          if (glm::any(glm::lessThan(u, glm::dvec3(0.0))) || glm::any(glm::greaterThan(u, hi))) continue;
+          const glm::vec3 light = -glm::normalize(glm::vec3(view.to_world(ray.at(depth)) - view.eye));
+          acc += (1.0f - acc.a) *
+                 shader.shade(glm::vec3(u), light, static_cast<float>(frame.plan.delta * glm::length(ray.step)));
+          if (acc.a >= k_early_termination_alpha) break;
+        }
+        sum += acc;
+      }
+      out.at(x, y) = sum / static_cast<float>(grid.count());
+    }
+  return out;
+}
+
 } // namespace
+
+// The segmented SIMD tracer, clipped to the occupied cells, gives the per-ray march's image up
+// to float rounding: without DOF, with the plain lens and with a tilted plane.
+TEST(ReferenceRenderer, MatchesThePerRayMarch) {
+  auto ref = make_renderer("reference");
+  Scene plain = demo_scene(32);
+  plain.render.lens_samples = 4;
+  Scene sharp = plain, lens = plain, tilted = plain;
+  sharp.dof.enabled = false;
+  lens.dof.enabled = tilted.dof.enabled = true;
+  tilted.dof.tilt_x = 25.0, tilted.dof.tilt_y = -20.0;
+  for (const auto& [name, scene] : {std::pair{"no DOF", sharp}, {"lens", lens}, {"tilted", tilted}}) {
+    const Image traced = ref->render(scene, demo_volume()).image;
+    const Image marched = per_ray_reference(scene, demo_volume());
+    int visible = 0;
+    for (std::size_t i = 0; i < traced.pixels.size(); ++i) {
+      visible += marched.pixels[i].a > 0.01f;
+      ASSERT_LT(glm::length(traced.pixels[i] - marched.pixels[i]), 2e-4f) << name << ", pixel " << i;
+    }
+    EXPECT_GT(visible, 200) << name;
+  }
+}
 
 // docs/design.md §4.6–4.7: under a tilted plane and with axial CA the slice modes stay as close
 // to the reference as with the plain lens (within 2 dB), calibrated closer than paper.

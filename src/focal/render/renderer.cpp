@@ -26,6 +26,7 @@ RenderResult Renderer::render(const Scene& scene, const Volume& volume, const Pr
   const FrameSetup frame = prepare_frame(scene, volume);
   result.stats.setup_ms = ms_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
+  (void)take_lens_samples(); // forget the counts of a draw that threw
   result.image = frame.chromatic ? draw_channels(frame, scene, volume, progress) : draw(frame, scene, volume, progress);
   result.stats.draw_ms = ms_since(t1);
   result.stats.renderer = std::string(name());

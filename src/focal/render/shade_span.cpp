@@ -397,6 +397,8 @@ void shade_span_simd(const detail::ShadeSpanArgs& a, int count, const float* seg
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
+#include <cassert>
+
 #include <focal/core/simd.h>
 
 namespace focal {
@@ -472,7 +474,10 @@ VisibleRange SpanShader::operator()(const RowWalk& walk, int x0, int x1, const f
 
 VisibleRange SpanShader::operator()(const SamplePoints& points, int count, const float* seg, SkipTest skip,
                                     glm::vec4* out) const {
+  static_assert(SamplePoints::k_lanes_max * sizeof(float) >= HWY_MAX_BYTES, "SamplePoints pads a whole vector");
   if (count <= 0) return {};
+  assert(points.index[0] && points.index[1] && points.index[2] && points.to_sample[0] && points.to_sample[1] &&
+         points.to_sample[2]);
   if (!simd_enabled() || !m_fits_32_bits) {
     VisibleRange visible{count, 0};
     for (int i = 0; i < count; ++i) {

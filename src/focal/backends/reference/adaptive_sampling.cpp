@@ -10,7 +10,7 @@ namespace focal::reference {
 std::vector<int> sample_rounds(int max_samples, bool adaptive) {
   std::vector<int> rounds;
   if (adaptive)
-    for (int n = k_first_round; n < max_samples; n *= 2) rounds.push_back(n);
+    for (std::int64_t n = k_first_round; n < max_samples; n *= 2) rounds.push_back(static_cast<int>(n));
   rounds.push_back(max_samples);
   return rounds;
 }

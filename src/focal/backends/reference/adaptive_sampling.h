@@ -13,8 +13,8 @@ namespace focal::reference {
 
 inline constexpr int k_first_round = 8;
 /// A pixel whose visible content has CoC radius ρ (pixels) takes at least ρ²·this samples
-/// (a quarter of the disk's area in pixels): its first samples could otherwise all miss a
-/// small bright feature that its neighbours show.
+/// (the CoC's variance ρ²/4 in px²): its first samples could otherwise all miss a small bright
+/// feature that its neighbours show.
 inline constexpr double k_samples_per_coc_area = 0.25;
 
 /// The sample counts after which pixels are tested: k_first_round, twice that, … up to
@@ -22,8 +22,8 @@ inline constexpr double k_samples_per_coc_area = 0.25;
 std::vector<int> sample_rounds(int max_samples, bool adaptive);
 
 /// The estimated standard error of the pixel's mean, max over R, G, B, α: from the difference
-/// of the means of its two halves (for independent samples their difference has standard
-/// deviation σ·√(1/n₁ + 1/n₂), the mean σ/√n; for stratified samples it errs high).
+/// of the means of its two halves (for independent samples the difference has variance
+/// σ²·(1/n₁ + 1/n₂), the mean σ²/n; for stratified samples the estimate errs high).
 float noise_estimate(const PixelSamples& p);
 
 /// Narrows `active` (per pixel, row-major) to the pixels that take the next round: those of

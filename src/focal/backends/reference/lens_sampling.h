@@ -62,7 +62,7 @@ struct LensGrid {
 /// point in each of the 2^m elementary intervals of area 2^−m (strata of any aspect): a pixel
 /// that stops after any power of two has stratified samples. Each pixel's points get their own
 /// random digital shift (XOR of the 32-bit coordinates), which keeps that property, leaves each
-/// point uniform (so the estimate is unbiased) and decorrelates neighbouring pixels. Written
+/// point uniform on the square and decorrelates neighbouring pixels. Written
 /// here rather than taken from a library: the per-pixel shift needs point i directly, which the
 /// sequential Sobol engines (Boost.Random's sobol) do not give.
 struct ProgressiveLens {

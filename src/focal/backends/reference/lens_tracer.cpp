@@ -72,7 +72,7 @@ double LensTracer::coc_pixels(int x, int y, double z) const {
 }
 
 void LensTracer::trace(const std::uint32_t* index, int n, int s0, int s1, int half_at, PixelSamples* pixels) const {
-  Segment seg;
+  Segment seg{}; // zeroed: the kernel loads whole vectors, lanes past the rays included
   for (int s = s0; s < s1; ++s) {
     if (s == half_at)
       for (int i = 0; i < n; ++i) {
@@ -121,14 +121,15 @@ void LensTracer::trace_sample(const std::uint32_t* index, int n, int s, Segment&
   auto k = std::lower_bound(depths.begin(), depths.end(), z_lo - 1e-9);
   if (k == depths.end()) return;
   const double z_ref = *k;
+  const double margin = 0.5 * m_frame.plan.delta;
   for (int i = lo; i < hi; ++i) {
     for (int c = 0; c < 3; ++c) {
       g.base[c][i] = static_cast<float>(ua[i][c] + z_ref * ub[i][c]), g.step[c][i] = static_cast<float>(ub[i][c]);
       g.wbase[c][i] = static_cast<float>(wa[i][c] + z_ref * wb[i][c]), g.wstep[c][i] = static_cast<float>(wb[i][c]);
     }
     // past its exit a ray's samples are transparent (the kernel's box test and the occupancy
-    // say so too): the margin only keeps the test from costing a sample
-    g.exit[i] = g.stop[i] < 1.0f ? static_cast<float>(exit[i] - z_ref) + 1e-3f : -1.0f;
+    // say so too): the margin only keeps float rounding from costing a sample
+    g.exit[i] = g.stop[i] < 1.0f ? static_cast<float>(exit[i] - z_ref + margin) : -1.0f;
   }
   for (int step = 0; k != depths.end() && *k <= z_hi + 1e-9; ++k, ++step) {
     const double depth = *k;
