@@ -19,7 +19,7 @@
 namespace {
 
 using namespace focal;
-using focal::cpu::BlurTaps;
+using focal::BlurTaps;
 
 constexpr int k_size = 512;
 constexpr int k_row_grain = 2; // slice_compositor.cpp's
@@ -69,7 +69,7 @@ void run(benchmark::State& state, Kernel kernel) {
   set_thread_count(threads);
   const Image src = random_image();
   Image scratch(k_size, k_size), dst(k_size, k_size);
-  const BlurTaps taps = cpu::make_blur_taps(radius, n);
+  const BlurTaps taps = make_blur_taps(radius, n);
   for (auto _ : state) {
     kernel(src, scratch, dst, taps);
     benchmark::DoNotOptimize(dst.pixels.data());

@@ -1,4 +1,4 @@
-// Occlusion culling of the DOF back set (backends/cpu/back_set_culling.h): what it skips lies
+// Occlusion culling of the DOF back set (render/back_set_culling.h): what it skips lies
 // behind an opaque layer, and the image moves by no more than the bound it documents.
 #include <algorithm>
 #include <cmath>
@@ -7,13 +7,13 @@
 
 #include <gtest/gtest.h>
 
-#include <focal/backends/cpu/back_set_culling.h>
-#include <focal/backends/cpu/segment_lengths.h>
 #include <focal/backends/cpu/slice_compositor.h>
+#include <focal/render/back_set_culling.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/metrics.h>
 #include <focal/render/post_process.h>
 #include <focal/render/sample_shader.h>
+#include <focal/render/segment_lengths.h>
 
 #include "support/image_asserts.h"
 #include "support/test_volumes.h"
@@ -63,21 +63,21 @@ float max_difference(const Image& a, const Image& b) {
 // What culling may take from the image (back_set_culling.h) is at most k_cull_transmittance +
 // k_cull_leak of each culled sample's light, summed over the image; one pixel beside a culled
 // region can lose more than that share of its own light, but not much more.
-constexpr float k_max_difference = 2.0f * (cpu::k_cull_transmittance + cpu::k_cull_leak);
+constexpr float k_max_difference = 2.0f * (k_cull_transmittance + k_cull_leak);
 
 } // namespace
 
 TEST(BlurSpreadVariance, ZeroWithoutBlur) {
-  EXPECT_EQ(cpu::blur_spread_variance(0.0, 2), 0.0);
-  EXPECT_EQ(cpu::blur_spread_variance(3.0, 1), 0.0) << "one tap at offset 0";
+  EXPECT_EQ(blur_spread_variance(0.0, 2), 0.0);
+  EXPECT_EQ(blur_spread_variance(3.0, 1), 0.0) << "one tap at offset 0";
 }
 
 TEST(BlurSpreadVariance, MatchesTheGridFilterVariance) {
   // n = 2, r = 2: taps at ±1, whole pixels: variance 1 (docs/design.md §5: v(o) = o² for whole o)
-  EXPECT_NEAR(cpu::blur_spread_variance(2.0, 2), 1.0, 1e-12);
+  EXPECT_NEAR(blur_spread_variance(2.0, 2), 1.0, 1e-12);
   // r = 1: taps at ±0.5, each split half and half over two pixels: offsets −1, 0, 0, 1
-  EXPECT_NEAR(cpu::blur_spread_variance(1.0, 2), 0.5, 1e-12);
-  EXPECT_GT(cpu::blur_spread_variance(6.0, 4), cpu::blur_spread_variance(3.0, 4));
+  EXPECT_NEAR(blur_spread_variance(1.0, 2), 0.5, 1e-12);
+  EXPECT_GT(blur_spread_variance(6.0, 4), blur_spread_variance(3.0, 4));
 }
 
 class CullingModes : public ::testing::TestWithParam<DofMode> {};
@@ -87,9 +87,9 @@ TEST_P(CullingModes, SkipsTheLayerBehindAWideOccluder) {
   const FrameSetup frame = prepare_frame(o.scene, o.volume);
   const SampleShader shader(frame, o.volume, nullptr, nullptr);
   std::vector<float> seg_storage;
-  const std::vector<float>& seg = cpu::segment_lengths(frame, seg_storage);
+  const std::vector<float>& seg = segment_lengths(frame, seg_storage);
   const SpanShader span(shader);
-  cpu::BackSetCulling culling(frame, span, o.volume.geometry, seg);
+  BackSetCulling culling(frame, span, o.volume.geometry, seg);
   // the slice through the green layer's middle (z = 5, depth 85)
   const auto& depths = frame.plan.depths;
   const int k =

@@ -36,8 +36,7 @@ TEST(BandedBlur, MatchesTwoWholeBufferPassesInPlace) {
     // a two-core machine share its two threads)
     set_thread_count(c % 3 == 0 ? 1 : c % 3 == 1 ? 2 : 5);
     const int w = c % 4 == 3 ? uniform(rng, 200, 600) : uniform(rng, 1, 40), h = uniform(rng, 1, 90);
-    const cpu::BlurTaps taps =
-        cpu::make_blur_taps(std::uniform_real_distribution<double>(0.0, 14.0)(rng), uniform(rng, 2, 5));
+    const BlurTaps taps = make_blur_taps(std::uniform_real_distribution<double>(0.0, 14.0)(rng), uniform(rng, 2, 5));
     PixelRect active{uniform(rng, 0, w - 1), uniform(rng, 0, h - 1), 0, 0};
     active.x1 = uniform(rng, active.x0 + 1, w), active.y1 = uniform(rng, active.y0 + 1, h);
     const PixelRect rows{0, uniform(rng, 0, active.y0), w, uniform(rng, active.y1, h)};

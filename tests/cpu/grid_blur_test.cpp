@@ -44,7 +44,7 @@ TEST(GridBlur, SimdPassesMatchScalarPasses) {
     const Image src = random_image(w, h, rng);
     const double radius = std::uniform_real_distribution<double>(0.0, 12.0)(rng);
     const int grid = 2 + static_cast<int>(rng() % 5);
-    const cpu::BlurTaps taps = cpu::make_blur_taps(radius, grid);
+    const BlurTaps taps = make_blur_taps(radius, grid);
     const int x0 = static_cast<int>(rng() % static_cast<unsigned>(w));
     const int x1 = x0 + static_cast<int>(rng() % static_cast<unsigned>(w - x0 + 1));
     const int y = static_cast<int>(rng() % static_cast<unsigned>(h));
@@ -78,7 +78,7 @@ TEST(GridBlur, IsTheMeanOfBilinearTaps) {
     set_simd_enabled(simd);
     Image src(64, 1);
     for (int x = 0; x < 64; ++x) src.pixels[x] = glm::vec4(static_cast<float>(x));
-    const cpu::BlurTaps taps = cpu::make_blur_taps(3.3, 4);
+    const BlurTaps taps = make_blur_taps(3.3, 4);
     Image dst(64, 1);
     cpu::blur_row_x(src, dst, 0, 0, 64, taps);
     for (int x = 8; x < 56; ++x) EXPECT_NEAR(dst.pixels[x].r, static_cast<float>(x), 1e-4f) << "x " << x;

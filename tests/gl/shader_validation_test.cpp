@@ -22,13 +22,16 @@ std::vector<std::string> variants(std::string_view file) {
   std::vector<std::string> out;
   for (int composite : {FOCAL_COMPOSITE_SOURCE, FOCAL_COMPOSITE_BACK, FOCAL_COMPOSITE_FRONT})
     for (bool hardware : {false, true})
-      for (bool no_sample : {false, true}) {
-        if (no_sample && composite == FOCAL_COMPOSITE_SOURCE) continue;
-        std::string d = "#define FOCAL_COMPOSITE " + std::to_string(composite) + "\n";
-        if (hardware) d += "#define FOCAL_HARDWARE_FILTER 1\n";
-        if (no_sample) d += "#define FOCAL_NO_SAMPLE 1\n"; // blur-only tiles (occupied_tiles.h)
-        out.push_back(d);
-      }
+      for (bool no_sample : {false, true})
+        for (bool separable : {false, true}) {
+          if ((no_sample || separable) && composite == FOCAL_COMPOSITE_SOURCE) continue;
+          if (separable && hardware) continue; // the renderer never combines them
+          std::string d = "#define FOCAL_COMPOSITE " + std::to_string(composite) + "\n";
+          if (hardware) d += "#define FOCAL_HARDWARE_FILTER 1\n";
+          if (no_sample) d += "#define FOCAL_NO_SAMPLE 1\n"; // blur-only tiles (occupied_tiles.h)
+          if (separable) d += "#define FOCAL_SEPARABLE 1\n"; // a separable blur's y pass (blur_x.frag)
+          out.push_back(d);
+        }
   return out;
 }
 

@@ -8,20 +8,9 @@
 #include <vector>
 
 #include <focal/core/image.h>
+#include <focal/render/blur_taps.h>
 
 namespace focal::cpu {
-
-/// The n taps along one axis for grid radius r: tap i reads (1−frac)·p[x+offset] + frac·p[x+offset+1].
-struct BlurTaps {
-  std::vector<int> offset;
-  std::vector<float> frac;
-  float inv_n = 1.0f;
-  int reach_lo = 0, reach_hi = 0; ///< smallest and largest pixel offset read
-};
-
-BlurTaps make_blur_taps(double radius, int n);
-/// The same into `taps`, reusing its storage (for taps that change along a row).
-void set_blur_taps(BlurTaps& taps, double radius, int n);
 
 /// dst[x] = the x-filtered row[x] for x in [x0, x1): `row` has `width` pixels, the taps clamp to it.
 void blur_row_x(const glm::vec4* row, int width, glm::vec4* dst, int x0, int x1, const BlurTaps& taps);

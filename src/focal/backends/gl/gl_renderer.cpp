@@ -3,9 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <optional>
 #include <utility>
 #include <vector>
 
+#include <focal/backends/gl/blur_regions.h>
+#include <focal/backends/gl/culled_tiles.h>
 #include <focal/backends/gl/egl_context.h>
 #include <focal/backends/gl/frame_uniforms.h>
 #include <focal/backends/gl/geometry_batch.h>
@@ -15,18 +19,38 @@
 #include <focal/backends/gl/shader_program.h>
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
+#include <focal/render/back_set_culling.h>
 #include <focal/render/frame_setup.h>
+#include <focal/render/sample_shader.h>
+#include <focal/render/segment_lengths.h>
 #include <focal/volume/occupancy_grid.h>
 
 namespace focal::gl {
 
 namespace {
 
-std::string composite_define(int composite, bool hardware_filtering, bool no_sample = false) {
+std::string composite_define(int composite, bool hardware_filtering, bool no_sample = false, bool separable = false) {
   std::string d = "#define FOCAL_COMPOSITE " + std::to_string(composite) + "\n";
   if (hardware_filtering) d += "#define FOCAL_HARDWARE_FILTER 1\n";
   if (no_sample) d += "#define FOCAL_NO_SAMPLE 1\n";
+  if (separable) d += "#define FOCAL_SEPARABLE 1\n";
   return d;
+}
+
+// The render target that holds a separable blur's x pass (RenderTargets::k_count − 1).
+constexpr int k_x_pass_target = RenderTargets::k_count - 1;
+
+// The programs of one DOF set: the full shader and the blur-only variant, each with the
+// one-pass filter and with the y pass of the separable one.
+struct SetPrograms {
+  const ShaderProgram *full, *blur_only, *full_separable, *blur_only_separable;
+};
+
+// Whether a slice's filter runs as an x pass and a y pass (2n fetches each) rather than in
+// one pass of 4n² fetches: worth the second pass for the general grid, not for the n = 2
+// sub-pixel filter that slice.frag computes from 9 texels.
+bool separable_filter(int n, double radius, const GlRendererOptions& options) {
+  return options.separable_blur && !options.hardware_filtering && n >= 2 && radius > 0.0 && !(n == 2 && radius < 2.0);
 }
 
 // No-DOF slices drawn between two updates of the early-termination mask: each update is a
@@ -48,7 +72,9 @@ struct SliceDraw {
   int k = 0;
   PixelRect rect;
   VertexRange tiles, blur_tiles;
-  PixelRect drawn; // bounds of the geometry
+  PixelRect drawn;    // bounds of the geometry
+  VertexRange x_pass; // a separable blur's x pass (empty: the one-pass filter)
+  bool separable = false;
   glm::vec4 tilted{0.0f};
   float tilted_owed = 0.0f; // side * 1/z of the slice a calibrated blur's variance is owed to
   bool blend = false;
@@ -85,6 +111,15 @@ public:
                                 composite_define(FOCAL_COMPOSITE_BACK, options.hardware_filtering, true));
     m_front_blur = ShaderProgram("rects.vert", "slice.frag",
                                  composite_define(FOCAL_COMPOSITE_FRONT, options.hardware_filtering, true));
+    m_back_separable =
+        ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_BACK, false, false, true));
+    m_front_separable =
+        ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_FRONT, false, false, true));
+    m_back_blur_separable =
+        ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_BACK, false, true, true));
+    m_front_blur_separable =
+        ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_FRONT, false, true, true));
+    m_blur_x = ShaderProgram("rects.vert", "blur_x.frag");
     m_source = ShaderProgram("rects.vert", "slice.frag", composite_define(FOCAL_COMPOSITE_SOURCE, false));
     m_saturated = ShaderProgram("quad.vert", "saturated.frag");
     m_copy = ShaderProgram("quad.vert", "copy.frag");
@@ -125,8 +160,8 @@ protected:
 
     // empty-space skipping: the macro cells the TF makes visible (the CPU's grid)
     if (!m_minmax.computed_from(volume)) m_minmax = MinMaxGrid(volume);
-    const OccupiedTiles occupied(OccupancyGrid(m_minmax, frame.lut),
-                                 glm::dvec3(glm::max(volume.geometry.dims - 1, glm::ivec3(0))));
+    const OccupancyGrid occupancy(m_minmax, frame.lut);
+    const OccupiedTiles occupied(occupancy, glm::dvec3(glm::max(volume.geometry.dims - 1, glm::ivec3(0))));
 
     // slices with a footprint, in plan order, and their uniform blocks
     const bool tilted = tilted_dof(frame);
@@ -146,6 +181,19 @@ protected:
     }
     m_slice_blocks.upload(blocks);
 
+    // back-set occlusion culling: the CPU's pre-pass (render/back_set_culling.h), on the fly
+    // gradients, no lighting; tiles it culls whole hold no visible sample (culled_tiles.h)
+    std::optional<BackSetCulling> culling;
+    if (frame.dof && !tilted && m_options.cull_occluded && frame.plan.first_back < count) {
+      const SampleShader shader(frame, volume, nullptr, &occupancy);
+      culling.emplace(frame, SpanShader(shader), volume.geometry, segment_lengths(frame, m_segment_lengths));
+      if (!culling->enabled()) culling.reset();
+    }
+    const auto hidden_tiles = [&](int k) -> std::function<bool(PixelRect)> {
+      if (!culling || k < frame.plan.first_back || !culling->prepare(k)) return {};
+      return [&c = *culling](PixelRect tile) { return tile_culled(c, tile); };
+    };
+
     // the geometry: each set in its order, following where its buffer can be non-zero
     m_geometry.clear();
     std::vector<PixelRect> full, blur_only;
@@ -157,15 +205,26 @@ protected:
         full.clear();
         blur_only.clear();
         const SliceAffine slice = affine_of(blocks[k]);
+        const std::function<bool(PixelRect)> hidden = hidden_tiles(k);
         if (d.blend) {
-          occupied.classify(slice, d.rect, footprints[k].edges, 0.0, full);
+          occupied.classify(slice, d.rect, footprints[k].edges, 0.0, full, nullptr, {}, hidden);
         } else {
           content = grow(content, frame.filters.radius[k]);
-          occupied.classify(slice, d.rect, footprints[k].edges, frame.filters.dilation[k], full, &blur_only, content);
+          occupied.classify(slice, d.rect, footprints[k].edges, frame.filters.dilation[k], full, &blur_only, content,
+                            hidden);
         }
         d.tiles = m_geometry.add(full.data(), full.size());
         d.blur_tiles = m_geometry.add(blur_only.data(), blur_only.size());
         d.drawn = unite(bounds_of(full), bounds_of(blur_only));
+        const double radius = d.blend ? 0.0 : frame.filters.radius[k]; // no filters without DOF
+        if (separable_filter(frame.grid, radius, m_options)) {
+          // the y taps read rows floor(y + r·g_j) and the next, |r·g_j| ≤ r(1 − 1/n)
+          const int reach = static_cast<int>(std::ceil(radius * (1.0 - 1.0 / frame.grid))) + 1;
+          full.insert(full.end(), blur_only.begin(), blur_only.end());
+          const std::vector<PixelRect> x_pass = grown_rows_union(full, reach, view.height);
+          d.x_pass = m_geometry.add(x_pass.data(), x_pass.size());
+          d.separable = true;
+        }
         content = unite(content, d.drawn);
       }
     };
@@ -183,7 +242,8 @@ protected:
     glDisable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
     for (const ShaderProgram* p :
-         {&m_source, &m_back, &m_front, &m_back_blur, &m_front_blur, &m_saturated, &m_copy, &m_combine})
+         {&m_source, &m_back, &m_front, &m_back_blur, &m_front_blur, &m_back_separable, &m_front_separable,
+          &m_back_blur_separable, &m_front_blur_separable, &m_blur_x, &m_saturated, &m_copy, &m_combine})
       set_target_size(*p);
     if (!tilted) m_geometry.upload();
     const int result = !frame.dof ? draw_no_dof(draws)
@@ -276,17 +336,15 @@ private:
   // writes colour; then the catch-up pass copies `stale` from `current` with the depth test
   // LESS, so only the stale pixels the slice did not write are copied (the blurred slice
   // already brought the others up to date) and no full copy pass is needed.
+  // A separable blur first writes its x pass into k_x_pass_target, which the slice then reads.
   // Returns the target holding the result.
-  int draw_set(const ShaderProgram& program, const ShaderProgram& blur_only, bool back,
-               const std::vector<SliceDraw>& order, int a, int b) {
+  int draw_set(const SetPrograms& programs, bool back, const std::vector<SliceDraw>& order, int a, int b) {
     m_targets.clear(a);
     m_targets.clear(b);
     m_targets.clear_depth_stencil();
     int current = a, other = b;
     PixelRect stale;
-    const GLint tilted = program.uniform("u_tilted"), tilted_owed = program.uniform("u_tilted_owed");
-    const GLint program_depth = program.uniform("u_depth"), copy_depth = m_copy.uniform("u_depth");
-    const GLint blur_only_depth = blur_only.uniform("u_depth");
+    const GLint copy_depth = m_copy.uniform("u_depth");
     int blurring = 0;
     for (const SliceDraw& d : order) blurring += d.blend ? 0 : 1;
     int j = 0;
@@ -300,24 +358,37 @@ private:
       }
       const float z = 1.0f - 2.0f * static_cast<float>(++j) / static_cast<float>(blurring + 1);
       glDisable(GL_BLEND);
+      glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
+      glBindTexture(GL_TEXTURE_2D, m_targets.texture(current));
+      m_geometry.bind();
+      m_slice_blocks.bind(d.k);
+      if (d.separable) { // the x pass, read by the slice's y pass
+        glDisable(GL_DEPTH_TEST);
+        glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(k_x_pass_target));
+        m_blur_x.use();
+        GeometryBatch::draw(d.x_pass);
+        glBindTexture(GL_TEXTURE_2D, m_targets.texture(k_x_pass_target));
+        FOCAL_GL_DCHECK("DOF x pass");
+      }
       glEnable(GL_DEPTH_TEST);
       glDepthFunc(GL_ALWAYS);
       glDepthMask(GL_TRUE);
       glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(other));
-      glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
-      glBindTexture(GL_TEXTURE_2D, m_targets.texture(current));
-      program.use();
-      glUniform1f(program_depth, z);
-      m_geometry.bind();
-      m_slice_blocks.bind(d.k);
-      glUniform4f(tilted, d.tilted.x, d.tilted.y, d.tilted.z, d.tilted.w);
-      glUniform1f(tilted_owed, d.tilted_owed);
+      const ShaderProgram& full = d.separable ? *programs.full_separable : *programs.full;
+      full.use();
+      glUniform1f(full.uniform("u_depth"), z);
+      glUniform4f(full.uniform("u_tilted"), d.tilted.x, d.tilted.y, d.tilted.z, d.tilted.w);
+      glUniform1f(full.uniform("u_tilted_owed"), d.tilted_owed);
       GeometryBatch::draw(d.tiles);
       if (!d.blur_tiles.empty()) {
+        const ShaderProgram& blur_only = d.separable ? *programs.blur_only_separable : *programs.blur_only;
         blur_only.use();
-        glUniform1f(blur_only_depth, z);
+        glUniform1f(blur_only.uniform("u_depth"), z);
+        glUniform4f(blur_only.uniform("u_tilted"), d.tilted.x, d.tilted.y, d.tilted.z, d.tilted.w);
+        glUniform1f(blur_only.uniform("u_tilted_owed"), d.tilted_owed);
         GeometryBatch::draw(d.blur_tiles);
       }
+      if (d.separable) glBindTexture(GL_TEXTURE_2D, m_targets.texture(current)); // for the catch-up
       FOCAL_GL_DCHECK("DOF slice");
       if (!stale.empty()) { // catch-up: stale pixels this slice did not write
         glDepthFunc(GL_LESS);
@@ -344,7 +415,7 @@ private:
     std::vector<SliceDraw> back, front;
     for (int k = count - 1; k >= first_back; --k) back.push_back(draws[k]); // far → near
     for (int k = 0; k < first_back; ++k) front.push_back(draws[k]);         // near → far
-    return combine(draw_set(m_back, m_back_blur, true, back, 0, 1), front);
+    return combine(draw_set(back_programs(), true, back, 0, 1), front);
   }
 
   // docs/design.md §4.6: each set's slices in its order, each with its own dilation and side.
@@ -372,13 +443,13 @@ private:
     };
     const std::vector<SliceDraw> back = order(filters.back), front = order(filters.front);
     m_geometry.upload();
-    return combine(draw_set(m_back, m_back_blur, true, back, 0, 1), front);
+    return combine(draw_set(back_programs(), true, back, 0, 1), front);
   }
 
   // The front set into target 2 or the one the eye buffer is not in, then F = I + (1 − I.α)·E.
   int combine(int eye, const std::vector<SliceDraw>& front) {
     const int spare = 1 - eye;
-    const int intermediate = draw_set(m_front, m_front_blur, false, front, 2, spare);
+    const int intermediate = draw_set(front_programs(), false, front, 2, spare);
     const int out = intermediate == 2 ? spare : 2;
     // F = I + (1 − I.α)·E (docs/design.md §4.4)
     glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(out));
@@ -395,9 +466,13 @@ private:
     return out;
   }
 
+  SetPrograms back_programs() const { return {&m_back, &m_back_blur, &m_back_separable, &m_back_blur_separable}; }
+  SetPrograms front_programs() const { return {&m_front, &m_front_blur, &m_front_separable, &m_front_blur_separable}; }
+
   std::shared_ptr<GlContext> m_context; // first member: destroyed last
   GlRendererOptions m_options;
   ShaderProgram m_source, m_back, m_front, m_back_blur, m_front_blur, m_saturated, m_copy, m_combine, m_gradient;
+  ShaderProgram m_back_separable, m_front_separable, m_back_blur_separable, m_front_blur_separable, m_blur_x;
   VertexArray m_vertex_array;
   GeometryBatch m_geometry;
   MinMaxGrid m_minmax; // of the resident volume; the occupancy derived from it follows the TF
@@ -406,6 +481,7 @@ private:
   FrameBlockBuffer m_frame_block;
   SliceBlockBuffer m_slice_blocks;
   RenderTargets m_targets;
+  std::vector<float> m_segment_lengths; // the culling pre-pass's, per pixel
 };
 
 } // namespace

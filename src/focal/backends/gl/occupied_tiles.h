@@ -5,6 +5,7 @@
 // empty space is saved by not rasterising it: a tile whose samples all fall in empty
 // macro cells (OccupancyGrid) or outside the box is left out, changing no pixel.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -32,10 +33,11 @@ public:
   /// polygon {p : n·p + c ≤ offset for every edge (n.x, n.y, c)}, merged into runs along
   /// each tile row: those that may hold a visible sample of the slice are appended to
   /// `occupied`; the others, when `empty` is given and they meet `empty_region`, to `empty`.
-  /// Tiles in neither list need no drawing: no sample there is visible.
+  /// Tiles in neither list need no drawing: no sample there is visible. A tile for which
+  /// `hidden` (when given) is true is taken as holding no visible sample (occlusion culling).
   void classify(const SliceAffine& slice, PixelRect bounds, const std::vector<glm::dvec3>& edges, double offset,
-                std::vector<PixelRect>& occupied, std::vector<PixelRect>* empty = nullptr,
-                PixelRect empty_region = {}) const;
+                std::vector<PixelRect>& occupied, std::vector<PixelRect>* empty = nullptr, PixelRect empty_region = {},
+                const std::function<bool(PixelRect)>& hidden = {}) const;
 
 private:
   bool any_occupied(glm::dvec3 lo, glm::dvec3 hi) const;

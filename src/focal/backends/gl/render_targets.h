@@ -1,8 +1,8 @@
 #pragma once
-// The colour buffers of one frame: three RGBA32F (or RGBA16F, as in the paper) textures with
-// framebuffers, enough for the eye buffer and the intermediate buffer's ping-pong pair, and
-// one depth-stencil buffer shared by all three: the stencil marks the pixels early ray
-// termination has finished (no DOF), the depth the pixels a DOF slice wrote.
+// The colour buffers of one frame: four RGBA32F (or RGBA16F, as in the paper) textures with
+// framebuffers (the eye buffer, the intermediate buffer's ping-pong pair, the x pass of a
+// separable blur) and one depth-stencil buffer shared by all: the stencil marks the pixels
+// early ray termination has finished (no DOF), the depth the pixels a DOF slice wrote.
 #include <array>
 
 #include <focal/backends/gl/gl_objects.h>
@@ -12,7 +12,7 @@ namespace focal::gl {
 
 class RenderTargets {
 public:
-  static constexpr int k_count = 3;
+  static constexpr int k_count = 4; ///< the eye buffer, the intermediate ping-pong pair, a separable blur's x pass
 
   /// (Re)allocates when the size or format changes. Throws ResourceLimitError when the GPU
   /// is out of memory, InputError when the size exceeds the GPU's limits.

@@ -20,12 +20,13 @@ static_assert(FOCAL_MAX_GRID == k_max_grid, "shader_shared.h and render_settings
 
 namespace {
 
-const std::array<ShaderFile, 7> k_files{{
+const std::array<ShaderFile, 8> k_files{{
     {"quad.vert", shaders::quad_vert()},
     {"rects.vert", shaders::rects_vert()},
     {"saturated.frag", shaders::saturated_frag()},
     {"copy.frag", shaders::copy_frag()},
     {"slice.frag", shaders::slice_frag()},
+    {"blur_x.frag", shaders::blur_x_frag()},
     {"combine.frag", shaders::combine_frag()},
     {"gradient.frag", shaders::gradient_frag()},
 }};

@@ -2,7 +2,9 @@
 // variants, filter the previous buffer and composite. FOCAL_COMPOSITE selects the variant;
 // FOCAL_HARDWARE_FILTER, when defined, uses the texture unit's bilinear filter for the
 // grid taps instead of exact float interpolation; FOCAL_NO_SAMPLE, when defined, filters
-// and composites a zero sample (tiles of a blurring slice where nothing is visible).
+// and composites a zero sample (tiles of a blurring slice where nothing is visible);
+// FOCAL_SEPARABLE, when defined, reads the x-filtered buffer (blur_x.frag) and takes only the
+// filter's y taps.
 
 uniform sampler3D u_volume;
 uniform sampler3D u_gradients;
@@ -137,6 +139,25 @@ float radius_for_variance(float v, int n) {
   return 0.5 * (lo + hi);
 }
 
+#ifdef FOCAL_SEPARABLE
+// The y pass of D: u_buffer holds X = the buffer filtered by the n taps along x
+// (blur_x.frag), so D(p) = (1/n) sum_j lerp_y(X, p.y + r*g_j), the same sum as below.
+vec4 filtered_buffer(vec2 p, float r) {
+  int n = modes.w;
+  ivec2 i = ivec2(p);
+  int hi = textureSize(u_buffer, 0).y - 1;
+  vec4 sum = vec4(0.0);
+  for (int j = 0; j < n; ++j) {
+    float q = (p.y + r * (-1.0 + float(2 * j + 1) / float(n))) - 0.5;
+    float f = floor(q);
+    int y0 = int(f);
+    vec4 a = texelFetch(u_buffer, ivec2(i.x, clamp(y0, 0, hi)), 0);
+    vec4 b = texelFetch(u_buffer, ivec2(i.x, clamp(y0 + 1, 0, hi)), 0);
+    sum += mix(a, b, q - f);
+  }
+  return sum / float(n);
+}
+#else
 // D = (1/n^2) sum_ij buffer(p + r*(g_i, g_j)), g_i = -1 + (2i+1)/n (docs/design.md sec. 4).
 vec4 filtered_buffer(vec2 p, float r) {
   int n = modes.w;
@@ -166,6 +187,7 @@ vec4 filtered_buffer(vec2 p, float r) {
   }
   return sum / float(n * n);
 }
+#endif
 #endif
 
 void main() {

@@ -1,8 +1,8 @@
-#include <focal/backends/cpu/segment_lengths.h>
+#include <focal/render/segment_lengths.h>
 
 #include <focal/core/parallel.h>
 
-namespace focal::cpu {
+namespace focal {
 
 const std::vector<float>& segment_lengths(const FrameSetup& frame, std::vector<float>& seg) {
   const View& view = frame.view;
@@ -16,4 +16,4 @@ const std::vector<float>& segment_lengths(const FrameSetup& frame, std::vector<f
   return seg;
 }
 
-} // namespace focal::cpu
+} // namespace focal

@@ -1,13 +1,13 @@
-#include <focal/backends/cpu/back_set_culling.h>
+#include <focal/render/back_set_culling.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include <focal/backends/cpu/grid_blur.h>
-#include <focal/render/slice_walk.h>
 #include <focal/core/parallel.h>
+#include <focal/render/blur_taps.h>
+#include <focal/render/slice_walk.h>
 
-namespace focal::cpu {
+namespace focal {
 
 double blur_spread_variance(double radius, int grid) {
   if (radius <= 0.0 || grid <= 1) return 0.0;
@@ -237,4 +237,4 @@ void BackSetCulling::write_mask() {
   m_mask_pending = false;
 }
 
-} // namespace focal::cpu
+} // namespace focal

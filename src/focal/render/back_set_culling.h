@@ -20,19 +20,18 @@
 #include <cstdint>
 #include <vector>
 
-#include <focal/render/shade_span.h>
 #include <focal/render/frame_setup.h>
+#include <focal/render/shade_span.h>
 
-namespace focal::cpu {
+namespace focal {
 
 inline constexpr int k_cull_cell = 8;                ///< pixels per pre-pass cell along each axis
 inline constexpr float k_cull_transmittance = 0.01f; ///< light left behind a layer counted as opaque
 inline constexpr float k_cull_leak = 0.01f;          ///< share of a culled sample's spread light on open pixels
 inline constexpr int k_cull_group = 8;               ///< slices sharing one mask, at most
-inline constexpr double k_cull_max_spread = 32.0;
-inline constexpr int k_cull_probe = 4; ///< the probe's cell rows: every k_cull_probe-th
-inline constexpr double k_cull_min_opaque =
-    0.1; ///< share of probed cells that must turn opaque    ///< σ (pixels) beyond which nothing is culled
+inline constexpr double k_cull_max_spread = 32.0;    ///< σ (pixels) beyond which nothing is culled
+inline constexpr int k_cull_probe = 4;               ///< the probe's cell rows: every k_cull_probe-th
+inline constexpr double k_cull_min_opaque = 0.1;     ///< share of probed cells that must turn opaque
 
 /// Per-axis variance (px²) of what one blur of the grid spreads content by: tap i moves it by
 /// −offset_i (weight (1 − frac_i)/n) or −offset_i − 1 (weight frac_i/n).
@@ -70,6 +69,15 @@ public:
   /// Cells culled in the current mask.
   std::int64_t culled_cells() const { return m_culled_cells; }
 
+  /// Whether the current group (prepare() returned true) culls cell (cx, cy), the pixels
+  /// [cx, cx + 1)·k_cull_cell × [cy, cy + 1)·k_cull_cell: the per-pixel mask at cell resolution,
+  /// for a backend that culls whole tiles of cells (the GL backend).
+  bool cell_culled(int cx, int cy) const {
+    return m_open[static_cast<std::size_t>(cy) * m_cells_x + cx] <= k_cull_leak;
+  }
+  int cells_x() const { return m_cells_x; }
+  int cells_y() const { return m_cells_y; }
+
 private:
   struct Group {
     int nearest = 0; ///< its nearest slice: opacity is taken there
@@ -90,4 +98,4 @@ private:
   std::int64_t m_culled_cells = 0;
 };
 
-} // namespace focal::cpu
+} // namespace focal

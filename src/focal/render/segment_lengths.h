@@ -4,9 +4,9 @@
 
 #include <focal/render/frame_setup.h>
 
-namespace focal::cpu {
+namespace focal {
 
 /// ℓ_p = Δ·|dir_p| for every pixel, row-major into `seg` (resized); returns it.
 const std::vector<float>& segment_lengths(const FrameSetup& frame, std::vector<float>& seg);
 
-} // namespace focal::cpu
+} // namespace focal
