@@ -39,7 +39,7 @@ TEST(OccupiedTiles, EveryOccupiedSampleIsInAnOccupiedTile) {
                         {0.2 * any(rng), 0.6 + 0.3 * any(rng), 0.3 * any(rng)}};
     const PixelRect bounds{3, 5, 121, 117};
     std::vector<PixelRect> occupied, empty;
-    tiles.classify(s, bounds, {}, 0.0, occupied, &empty, bounds);
+    tiles.classify(s, bounds, {}, 0.0, occupied, &empty, [](PixelRect) { return true; });
     std::vector<int> cover(128 * 128, 0);
     for (const auto* list : {&occupied, &empty})
       for (const PixelRect& r : *list)

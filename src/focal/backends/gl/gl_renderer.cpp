@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <focal/backends/gl/blur_regions.h>
+#include <focal/backends/gl/content_rows.h>
 #include <focal/backends/gl/culled_tiles.h>
 #include <focal/backends/gl/egl_context.h>
 #include <focal/backends/gl/frame_uniforms.h>
@@ -80,13 +81,9 @@ struct SliceDraw {
   bool blend = false;
 };
 
-// The blur of a buffer that is zero outside `content` is zero outside `content` grown by
+// The blur of a buffer that is zero outside a region is zero outside that region grown by
 // the filter's reach: taps at most r (1 - 1/n) away, each reading texels up to 1 pixel on.
-PixelRect grow(PixelRect r, double radius) {
-  if (r.empty()) return r;
-  const int g = static_cast<int>(std::ceil(radius)) + 1;
-  return {r.x0 - g, r.y0 - g, r.x1 + g, r.y1 + g};
-}
+int blur_reach(double radius) { return static_cast<int>(std::ceil(radius)) + 1; }
 
 PixelRect bounds_of(const std::vector<PixelRect>& rects) {
   PixelRect b;
@@ -198,7 +195,8 @@ protected:
     m_geometry.clear();
     std::vector<PixelRect> full, blur_only;
     const auto plan_set = [&](int from, int to, int step) {
-      PixelRect content; // the buffer is zero outside
+      ContentRows content(view.height); // the buffer is zero outside
+      const auto meets_content = [&content](PixelRect tile) { return content.meets(tile); };
       for (int k = from; k != to; k += step) {
         SliceDraw& d = draws[k];
         if (d.rect.empty()) continue;
@@ -209,13 +207,15 @@ protected:
         if (d.blend) {
           occupied.classify(slice, d.rect, footprints[k].edges, 0.0, full, nullptr, {}, hidden);
         } else {
-          content = grow(content, frame.filters.radius[k]);
-          occupied.classify(slice, d.rect, footprints[k].edges, frame.filters.dilation[k], full, &blur_only, content,
-                            hidden);
+          content.grow(blur_reach(frame.filters.radius[k]));
+          occupied.classify(slice, d.rect, footprints[k].edges, frame.filters.dilation[k], full, &blur_only,
+                            meets_content, hidden);
         }
         d.tiles = m_geometry.add(full.data(), full.size());
         d.blur_tiles = m_geometry.add(blur_only.data(), blur_only.size());
         d.drawn = unite(bounds_of(full), bounds_of(blur_only));
+        // what the slice's samples add (its blur-only tiles stay zero outside the content)
+        for (const PixelRect& r : full) content.add(r);
         const double radius = d.blend ? 0.0 : frame.filters.radius[k]; // no filters without DOF
         if (separable_filter(frame.grid, radius, m_options)) {
           // the y taps read rows floor(y + r·g_j) and the next, |r·g_j| ≤ r(1 − 1/n)
@@ -225,7 +225,6 @@ protected:
           d.x_pass = m_geometry.add(x_pass.data(), x_pass.size());
           d.separable = true;
         }
-        content = unite(content, d.drawn);
       }
     };
     if (!frame.dof) {

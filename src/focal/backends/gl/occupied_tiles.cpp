@@ -49,7 +49,8 @@ bool OccupiedTiles::any_occupied(glm::dvec3 lo, glm::dvec3 hi) const {
 
 void OccupiedTiles::classify(const SliceAffine& s, PixelRect bounds, const std::vector<glm::dvec3>& edges,
                              double offset, std::vector<PixelRect>& occupied, std::vector<PixelRect>* empty,
-                             PixelRect empty_region, const std::function<bool(PixelRect)>& hidden) const {
+                             const std::function<bool(PixelRect)>& empty_wanted,
+                             const std::function<bool(PixelRect)>& hidden) const {
   if (bounds.empty()) return;
   const int tx0 = bounds.x0 / k_tile, tx1 = (bounds.x1 + k_tile - 1) / k_tile;
   const int ty0 = bounds.y0 / k_tile, ty1 = (bounds.y1 + k_tile - 1) / k_tile;
@@ -80,7 +81,7 @@ void OccupiedTiles::classify(const SliceAffine& s, PixelRect bounds, const std::
             }
           if (any_occupied(lo - k_margin, hi + k_margin) && !(hidden && hidden({x0, y0, x1, y1})))
             c = occupied_tile;
-          else if (empty != nullptr && !intersect(empty_region, {x0, y0, x1, y1}).empty())
+          else if (empty != nullptr && empty_wanted && empty_wanted({x0, y0, x1, y1}))
             c = empty_tile;
         }
       }

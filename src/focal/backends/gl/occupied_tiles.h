@@ -32,11 +32,12 @@ public:
   /// The tiles of `bounds` (aligned to a k_tile grid, clipped to `bounds`) that meet the
   /// polygon {p : n·p + c ≤ offset for every edge (n.x, n.y, c)}, merged into runs along
   /// each tile row: those that may hold a visible sample of the slice are appended to
-  /// `occupied`; the others, when `empty` is given and they meet `empty_region`, to `empty`.
+  /// `occupied`; the others, when `empty` is given and `empty_wanted` holds for them, to `empty`.
   /// Tiles in neither list need no drawing: no sample there is visible. A tile for which
   /// `hidden` (when given) is true is taken as holding no visible sample (occlusion culling).
   void classify(const SliceAffine& slice, PixelRect bounds, const std::vector<glm::dvec3>& edges, double offset,
-                std::vector<PixelRect>& occupied, std::vector<PixelRect>* empty = nullptr, PixelRect empty_region = {},
+                std::vector<PixelRect>& occupied, std::vector<PixelRect>* empty = nullptr,
+                const std::function<bool(PixelRect)>& empty_wanted = {},
                 const std::function<bool(PixelRect)>& hidden = {}) const;
 
 private:
