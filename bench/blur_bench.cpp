@@ -12,7 +12,7 @@
 #include <random>
 #include <string>
 
-#include <focal/backends/cpu/grid_blur.h>
+#include <focal/kernels/grid_blur.h>
 #include <focal/core/parallel.h>
 #include <focal/core/simd.h>
 

@@ -15,7 +15,7 @@
 #include <focal/core/simd.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/sample_shader.h>
-#include <focal/render/shade_span.h>
+#include <focal/kernels/shade_span.h>
 
 #include "support/test_volumes.h"
 

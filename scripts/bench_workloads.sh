@@ -51,11 +51,11 @@ mkdir -p "$work"
 want() { [[ " $only " == *" $1 "* ]]; }
 if want chest-ct-x2 && [ ! -f "$work/chest-ct-x2.nhdr" ]; then
   log "resampling the chest CT x2"
-  "$tools/focal_resample" "$root/../shared/data/lidc2-chest-ct.nhdr" "$work/chest-ct-x2.nhdr" 2 >&2
+  "$tools/focal_resample" "$root/data/lidc2-chest-ct.nhdr" "$work/chest-ct-x2.nhdr" 2 >&2
 fi
 if want mri-head-x2 && [ ! -f "$work/mri-head-x2.nhdr" ]; then
   log "resampling the MRI head x2"
-  "$tools/focal_resample" "$root/../shared/data/colin27-mri-head.nii.gz" "$work/mri-head-x2.nhdr" 2 >&2
+  "$tools/focal_resample" "$root/data/colin27-mri-head.nii.gz" "$work/mri-head-x2.nhdr" 2 >&2
 fi
 if want rm-1024 && [ "$(stat -c %s "$rm_raw" 2> /dev/null || echo 0)" != 402653184 ]; then
   log "generating $rm_raw (400 MB)"
@@ -70,11 +70,11 @@ mri_oblique="--set camera.eye=[311.8,-328.8,336.8]"         # target + 311.8·(1
 
 # name | scene | volume file (for `focal info`) | frames | extra options
 workloads=(
-  "chest-ct|scenes/chest-ct.json|$root/../shared/data/lidc2-chest-ct.nhdr|$frames|"
-  "mri-head|scenes/mri-head.json|$root/../shared/data/colin27-mri-head.nii.gz|$frames|"
-  "chest-ct-oblique|scenes/chest-ct.json|$root/../shared/data/lidc2-chest-ct.nhdr|$frames|$chest_oblique"
-  "chest-ct-oblique-back|scenes/chest-ct.json|$root/../shared/data/lidc2-chest-ct.nhdr|$frames|$chest_oblique_back"
-  "mri-head-oblique|scenes/mri-head.json|$root/../shared/data/colin27-mri-head.nii.gz|$frames|$mri_oblique"
+  "chest-ct|scenes/chest-ct.json|$root/data/lidc2-chest-ct.nhdr|$frames|"
+  "mri-head|scenes/mri-head.json|$root/data/colin27-mri-head.nii.gz|$frames|"
+  "chest-ct-oblique|scenes/chest-ct.json|$root/data/lidc2-chest-ct.nhdr|$frames|$chest_oblique"
+  "chest-ct-oblique-back|scenes/chest-ct.json|$root/data/lidc2-chest-ct.nhdr|$frames|$chest_oblique_back"
+  "mri-head-oblique|scenes/mri-head.json|$root/data/colin27-mri-head.nii.gz|$frames|$mri_oblique"
   "chest-ct-x2|scenes/chest-ct.json|$work/chest-ct-x2.nhdr|$frames|--set volume.path=\"$work/chest-ct-x2.nhdr\""
   "mri-head-x2|scenes/mri-head.json|$work/mri-head-x2.nhdr|$frames|--set volume.path=\"$work/mri-head-x2.nhdr\""
   "rm-1024|bench/workloads/rm-1024x1024x384.json|$rm_raw|$big_frames|"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fails when a library header or source includes a stage above its own: the layers are
-# core < volume, camera < render < io, backends; io < animation (README "Layout"). The CMake targets catch
+# core < volume, camera < render < io, kernels; kernels < backends; io < animation (README "Layout"). The CMake targets catch
 # an upward call at link time; this catches an upward include, which may link anyway.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -10,7 +10,8 @@ declare -A allowed=(
   [camera]="core camera"
   [render]="core volume camera render"
   [io]="core volume camera render io"
-  [backends]="core volume camera render backends"
+  [kernels]="core volume camera render kernels"
+  [backends]="core volume camera render kernels backends"
   [animation]="core volume camera render io animation"
 )
 status=0
@@ -31,7 +32,7 @@ while IFS= read -r file; do
   while IFS= read -r line; do
     other=$(echo "$line" | sed -E 's|.*#include <focal/backends/([a-z_]+)/.*|\1|')
     if [ "$other" != "$own" ] && [ "$(basename "$file")" != make_renderer.cpp ]; then
-      echo "check-layers: $file includes backends/$other/ (backends share code through render/)" >&2
+      echo "check-layers: $file includes backends/$other/ (backends share code through render/ and kernels/)" >&2
       status=1
     fi
   done < <(grep -E '^#include <focal/backends/' "$file" || true)

@@ -4,7 +4,7 @@ add_library(focal_test_support STATIC ${support_sources})
 target_include_directories(focal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(focal_test_support PUBLIC focal_render GTest::gtest)
 target_compile_definitions(focal_test_support PUBLIC
-  FOCAL_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  FOCAL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   FOCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOCAL_BINARY="$<TARGET_FILE:focal_app>")
 focal_set_warnings(focal_test_support)
@@ -43,6 +43,7 @@ focal_test_module(core LIBS focal_core)
 focal_test_module(volume LIBS focal_volume)
 focal_test_module(camera LIBS focal_camera)
 focal_test_module(render LIBS focal_render)
+focal_test_module(kernels LIBS focal_kernels)
 focal_test_module(io LIBS focal_io)
 if(TARGET io_tests)
   target_include_directories(io_tests PRIVATE ${ITK_INCLUDE_DIRS})

@@ -47,7 +47,7 @@ else # a pinned binary (the tools must already be built in $build/bench)
   focal=$FOCAL_BIN
 fi
 mkdir -p "$work"
-data=$root/../shared/data
+data=$root/data
 
 # name -> scene, focal --set for the volume, and the raw NRRD VTK reads (focal_resample FACTOR 1)
 prepare() {

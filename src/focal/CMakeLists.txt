@@ -16,7 +16,7 @@ endfunction()
 # The pipeline's stages as layers, each linking only the ones below it, so an upward include
 # fails to link: core (errors, threads, images, SIMD) ← volume (volume model, TFs, derived
 # grids) and camera ← render (the frame description, sample shading, slicing, the renderer
-# interface).
+# interface) ← kernels (SIMD) ← backends; render ← io.
 focal_module(focal_core DIRS core DEPS glm::glm TBB::tbb fmt::fmt hwy::hwy)
 focal_module(focal_volume DIRS volume DEPS focal_core)
 focal_module(focal_camera DIRS camera DEPS focal_core)
@@ -26,7 +26,7 @@ focal_module(focal_render DIRS render DEPS focal_volume focal_camera)
 target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
 # FOCAL_SIMD_STATIC_ONLY (the asan preset): the kernels for Highway's static target alone, no
 # run-time dispatch (HWY_COMPILE_ONLY_STATIC), so the sanitizer build compiles
-# render/shade_span.cpp once instead of once per target (docs/robustness.md). With GCC
+# kernels/shade_span.cpp once instead of once per target (docs/robustness.md). With GCC
 # 12.2 and the default x86-64 flags the static target is HWY_SCALAR: the sanitizers then see
 # the kernels' one-lane instance, not the wider vectors' loads and stores.
 option(FOCAL_SIMD_STATIC_ONLY "Compile the SIMD kernels for the baseline target only" OFF)
@@ -35,18 +35,23 @@ if(FOCAL_SIMD_STATIC_ONLY)
   target_compile_definitions(focal_core PUBLIC HWY_COMPILE_ONLY_STATIC=1)
 endif()
 
+# the SIMD kernels (Highway: shading a run of samples, the grid blurs) and the back-set culling
+# that shades through them; only the backends link them, so the readers (and the fuzz
+# targets, which link only io) compile no kernel code
+focal_module(focal_kernels DIRS kernels DEPS focal_render)
+
 # readers and writers: volumes (ITK ImageIO), images (libpng, OpenEXR), scene files (JSON)
 focal_module(focal_io DIRS io DEPS focal_render ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR
              nlohmann_json::nlohmann_json ZLIB::ZLIB BZip2::BZip2 gdcmDICT gdcmDSED)
 target_include_directories(focal_io PRIVATE ${ITK_INCLUDE_DIRS})
 
 # the CPU slice renderer; the thin-lens reference
-focal_module(focal_cpu DIRS backends/cpu DEPS focal_render)
-focal_module(focal_reference DIRS backends/reference DEPS focal_render)
+focal_module(focal_cpu DIRS backends/cpu DEPS focal_kernels)
+focal_module(focal_reference DIRS backends/reference DEPS focal_kernels)
 
 set(backend_deps focal_cpu focal_reference)
 if(FOCAL_BUILD_GL)
-  focal_module(focal_gl DIRS backends/gl DEPS focal_render PkgConfig::EPOXY OpenGL::EGL)
+  focal_module(focal_gl DIRS backends/gl DEPS focal_kernels PkgConfig::EPOXY OpenGL::EGL)
   file(GLOB shaders CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.vert
        ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.frag)
   if(shaders)

@@ -27,7 +27,7 @@ std::filesystem::path write_raw(const std::string& name, std::size_t bytes) {
 bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
 
 TEST(InfoCli, PrintsChestCtSummary) {
-  FOCAL_REQUIRE_SHARED_DATA(path, "lidc2-chest-ct.nhdr");
+  FOCAL_REQUIRE_DATA(path, "lidc2-chest-ct.nhdr");
   const auto run = focal_cli("info " + shell_quote(path));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(contains(run.output, "NRRD (compression: gzip)")) << run.output;
@@ -40,7 +40,7 @@ TEST(InfoCli, PrintsChestCtSummary) {
 }
 
 TEST(InfoCli, PrintsMriHeadAsJson) {
-  FOCAL_REQUIRE_SHARED_DATA(path, "colin27-mri-head.nii.gz");
+  FOCAL_REQUIRE_DATA(path, "colin27-mri-head.nii.gz");
   const auto run = focal_cli("info --json " + shell_quote(path) + " 2>/dev/null");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto j = nlohmann::json::parse(run.output);

@@ -113,8 +113,7 @@ TEST(RenderCli, ReferenceRendererRuns) {
 }
 
 TEST(RenderCli, ExampleScenesRender) {
-  if (test::shared_data_file("lidc2-chest-ct.nhdr").empty())
-    GTEST_SKIP() << "../shared/data is absent: skipping the real-data test";
+  ASSERT_FALSE(test::sample_data_file("lidc2-chest-ct.nhdr").empty()) << "data/ is missing from the source tree";
   for (const char* scene : {"chest-ct.json", "mri-head.json"}) {
     const auto out = test::temp_dir("render") / "scene.png";
     const auto run = focal_cli("render " + shell_quote(fs::path(FOCAL_SOURCE_DIR) / "scenes" / scene) +

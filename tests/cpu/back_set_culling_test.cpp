@@ -1,4 +1,4 @@
-// Occlusion culling of the DOF back set (render/back_set_culling.h): what it skips lies
+// Occlusion culling of the DOF back set (kernels/back_set_culling.h): what it skips lies
 // behind an opaque layer, and the image moves by no more than the bound it documents.
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/cpu/slice_compositor.h>
-#include <focal/render/back_set_culling.h>
+#include <focal/kernels/back_set_culling.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/metrics.h>
 #include <focal/render/post_process.h>

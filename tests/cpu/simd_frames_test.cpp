@@ -1,5 +1,5 @@
 // The CPU renderer's frames with the SIMD kernels against the same frames through the scalar
-// shader (the kernel itself: tests/render/shade_span_test.cpp).
+// shader (the kernel itself: tests/kernels/shade_span_test.cpp).
 #include <gtest/gtest.h>
 
 #include <random>

@@ -1,6 +1,6 @@
 // The GL backend's speed-ups of the DOF frame that must not move the image: the separable
 // grid filter (the same sum as the one-pass filter) and back-set occlusion culling by tiles
-// (render/back_set_culling.h, backends/gl/culled_tiles.h: within the CPU's bound).
+// (kernels/back_set_culling.h, backends/gl/culled_tiles.h: within the CPU's bound).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

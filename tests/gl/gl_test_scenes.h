@@ -1,6 +1,6 @@
 #pragma once
 // Volumes and scenes of the GL tests: the demo at reduced size, the two real scenes (from
-// scenes/*.json, volumes from ../shared/data, read once per process) and small analytic ones.
+// scenes/*.json, volumes from data/, read once per process) and small analytic ones.
 #include <map>
 #include <memory>
 #include <optional>
@@ -30,9 +30,9 @@ inline TestCase demo_case(int size, int image) {
   return {scene, &it->second};
 }
 
-/// scenes/<name>.json with its volume, or nullopt when the volume file is absent.
+/// scenes/<name>.json with its volume, or nullopt when the volume file is missing from data/.
 inline std::optional<TestCase> real_case(const std::string& scene_name, const std::string& data_file, int image) {
-  if (shared_data_file(data_file).empty()) return std::nullopt;
+  if (sample_data_file(data_file).empty()) return std::nullopt;
   static std::map<std::string, std::unique_ptr<Volume>> volumes;
   Scene scene = load_scene_file(std::string(FOCAL_SOURCE_DIR) + "/scenes/" + scene_name + ".json");
   auto& volume = volumes[scene.volume.path];

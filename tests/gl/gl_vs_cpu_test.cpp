@@ -18,7 +18,7 @@ enum class Dof { none, paper, calibrated };
 
 struct Source {
   const char* name;      // "demo" or a scenes/*.json stem
-  const char* data_file; // in ../shared/data; nullptr for the demo
+  const char* data_file; // in data/; nullptr for the demo
 };
 
 constexpr Source k_sources[] = {
@@ -40,7 +40,7 @@ TEST_P(GlVsCpu, MatchesTheCpuBackend) {
   FOCAL_REQUIRE_GL();
   const auto [source, dof] = GetParam();
   std::optional<TestCase> c = source_case(source);
-  if (!c) GTEST_SKIP() << "../shared/data/" << source.data_file << " is absent: skipping the real-data test";
+  ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
   c->scene.dof.enabled = dof != Dof::none;
   if (dof != Dof::none) c->scene.dof.mode = dof == Dof::paper ? DofMode::paper : DofMode::calibrated;
 
@@ -91,7 +91,7 @@ TEST_P(GlLensVsCpu, MatchesTheCpuBackend) {
   FOCAL_REQUIRE_GL();
   const auto [source, lens] = GetParam();
   std::optional<TestCase> c = source_case(source);
-  if (!c) GTEST_SKIP() << "../shared/data/" << source.data_file << " is absent: skipping the real-data test";
+  ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
   DofSettings& dof = c->scene.dof;
   dof.enabled = true;
   dof.mode = lens.mode;

@@ -22,7 +22,7 @@ using test::NiftiSpec;
 using test::write_nifti;
 
 TEST(NiftiReader, ReadsSharedMriHead) {
-  FOCAL_REQUIRE_SHARED_DATA(path, "colin27-mri-head.nii.gz");
+  FOCAL_REQUIRE_DATA(path, "colin27-mri-head.nii.gz");
   const Volume v = read_volume(path.string());
   EXPECT_EQ(v.format, "NIfTI-1");
   EXPECT_EQ(v.dims(), glm::ivec3(181, 217, 181));

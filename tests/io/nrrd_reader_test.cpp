@@ -44,7 +44,7 @@ std::filesystem::path write_nrrd(const std::filesystem::path& dir, const std::st
 }
 
 TEST(NrrdReader, ReadsSharedChestCt) {
-  FOCAL_REQUIRE_SHARED_DATA(path, "lidc2-chest-ct.nhdr");
+  FOCAL_REQUIRE_DATA(path, "lidc2-chest-ct.nhdr");
   const Volume v = read_volume(path.string());
   EXPECT_EQ(v.format, "NRRD");
   EXPECT_EQ(v.dims(), glm::ivec3(256, 256, 133));
@@ -219,7 +219,7 @@ TEST(NrrdReader, RejectsMissingEndianForMultiByteTypes) {
 }
 
 TEST(NrrdReader, RejectsOverMemoryLimit) {
-  FOCAL_REQUIRE_SHARED_DATA(path, "lidc2-chest-ct.nhdr");
+  FOCAL_REQUIRE_DATA(path, "lidc2-chest-ct.nhdr");
   ReadOptions options;
   options.max_memory = 1000000;
   test::expect_error<ResourceLimitError>([&] { read_volume(path.string(), options); },

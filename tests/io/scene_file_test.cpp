@@ -385,11 +385,10 @@ TEST(SceneFile, ExampleScenesParse) {
     SCOPED_TRACE(name);
     const Scene s = load_scene_file((scenes / name).string());
     if (s.volume.demo) continue;
-    // The real volumes live in ../shared/data, two folders above scenes/.
-    const auto expected = test::shared_data_file(std::filesystem::path(s.volume.path).filename().string());
-    if (!expected.empty()) {
-      EXPECT_TRUE(std::filesystem::equivalent(s.volume.path, expected)) << s.volume.path;
-    }
+    // The sample volumes live in data/, beside scenes/.
+    const auto expected = test::sample_data_file(std::filesystem::path(s.volume.path).filename().string());
+    ASSERT_FALSE(expected.empty()) << s.volume.path;
+    EXPECT_TRUE(std::filesystem::equivalent(s.volume.path, expected)) << s.volume.path;
   }
 }
 

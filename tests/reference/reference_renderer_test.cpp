@@ -273,8 +273,7 @@ class RealScene : public ::testing::TestWithParam<const char*> {};
 TEST_P(RealScene, CalibratedIsCloserThanPaper) {
   const std::string scene_file = std::string(FOCAL_SOURCE_DIR) + "/scenes/" + GetParam();
   Scene scene = load_scene_file(scene_file);
-  if (!std::filesystem::exists(scene.volume.path))
-    GTEST_SKIP() << scene.volume.path << " is absent (../shared/data): skipping the real-data test";
+  ASSERT_TRUE(std::filesystem::exists(scene.volume.path)) << scene.volume.path << " is missing (data/)";
   const Volume volume = read_volume(scene.volume.path);
   scene.render.width = scene.render.height = 72;
   expect_calibrated_closer(GetParam(), scene, volume, 36);

@@ -46,10 +46,10 @@ const std::filesystem::path& process_temp_root() {
 
 } // namespace
 
-std::filesystem::path shared_data_dir() { return std::filesystem::path(FOCAL_SHARED_DATA_DIR); }
+std::filesystem::path sample_data_dir() { return std::filesystem::path(FOCAL_DATA_DIR); }
 
-std::filesystem::path shared_data_file(const std::string& name) {
-  const auto p = shared_data_dir() / name;
+std::filesystem::path sample_data_file(const std::string& name) {
+  const auto p = sample_data_dir() / name;
   std::error_code ec;
   return std::filesystem::exists(p, ec) ? p : std::filesystem::path{};
 }

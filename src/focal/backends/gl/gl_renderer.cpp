@@ -20,7 +20,7 @@
 #include <focal/backends/gl/shader_program.h>
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
-#include <focal/render/back_set_culling.h>
+#include <focal/kernels/back_set_culling.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/sample_shader.h>
 #include <focal/render/segment_lengths.h>
@@ -178,7 +178,7 @@ protected:
     }
     m_slice_blocks.upload(blocks);
 
-    // back-set occlusion culling: the CPU's pre-pass (render/back_set_culling.h), on the fly
+    // back-set occlusion culling: the CPU's pre-pass (kernels/back_set_culling.h), on the fly
     // gradients, no lighting; tiles it culls whole hold no visible sample (culled_tiles.h)
     std::optional<BackSetCulling> culling;
     if (frame.dof && !tilted && m_options.cull_occluded && frame.plan.first_back < count) {

@@ -19,7 +19,7 @@ struct GlRendererOptions {
   /// A DOF grid filter of radius ≥ 2 px as an x pass and a y pass of 2n fetches each
   /// (docs/gpu-backend.md), instead of one pass of 4n²; the same sum up to float rounding.
   bool separable_blur = true;
-  /// Back-set occlusion culling as on the CPU (render/back_set_culling.h): back-set tiles
+  /// Back-set occlusion culling as on the CPU (kernels/back_set_culling.h): back-set tiles
   /// whose light provably hardly reaches the image are not shaded (not exact: within the
   /// bound that header states).
   bool cull_occluded = true;

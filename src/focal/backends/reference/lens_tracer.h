@@ -1,7 +1,7 @@
 #pragma once
 // The reference's rays (docs/design.md §6): each pixel's lens rays marched front to back
 // through the slice depths, a segment of up to 64 pixels at a time (those of a round still
-// sampling, in row-major order), their samples shaded by the SIMD kernel (render/shade_span.h)
+// sampling, in row-major order), their samples shaded by the SIMD kernel (kernels/shade_span.h)
 // at positions given one by one (each pixel's ray has its own lens point, so a segment's
 // samples share no affine walk).
 #include <cstdint>
@@ -10,7 +10,7 @@
 
 #include <focal/backends/reference/lens_sampling.h>
 #include <focal/render/frame_setup.h>
-#include <focal/render/shade_span.h>
+#include <focal/kernels/shade_span.h>
 
 namespace focal::reference {
 

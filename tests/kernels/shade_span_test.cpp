@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include <focal/core/simd.h>
-#include <focal/render/shade_span.h>
+#include <focal/kernels/shade_span.h>
 #include <focal/volume/occupancy_grid.h>
 
 #include "support/random_scenes.h"

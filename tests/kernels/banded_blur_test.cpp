@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include <focal/backends/cpu/banded_blur.h>
+#include <focal/kernels/banded_blur.h>
 #include <focal/core/parallel.h>
 
 #include "support/thread_count_guard.h"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include <focal/core/image.h>
-#include <focal/render/blur_taps.h>
+#include <focal/kernels/blur_taps.h>
 
 namespace focal::cpu {
 

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include <focal/render/frame_setup.h>
-#include <focal/render/shade_span.h>
+#include <focal/kernels/shade_span.h>
 
 namespace focal {
 

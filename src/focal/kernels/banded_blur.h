@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include <focal/backends/cpu/grid_blur.h>
+#include <focal/kernels/grid_blur.h>
 #include <focal/core/image.h>
 #include <focal/core/parallel.h>
 #include <focal/render/pixel_rect.h>

@@ -4,14 +4,14 @@
 // Lanes/4 RGBA pixels; the taps of neighbouring pixels are neighbouring memory, so every
 // fetch is a plain unaligned load.
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "focal/backends/cpu/grid_blur.cpp" // NOLINT
+#define HWY_TARGET_INCLUDE "focal/kernels/grid_blur.cpp" // NOLINT
 #include <hwy/foreach_target.h>                               // IWYU pragma: keep
 
 #include <type_traits>
 
 #include <hwy/highway.h>
 
-#include <focal/backends/cpu/grid_blur.h>
+#include <focal/kernels/grid_blur.h>
 
 HWY_BEFORE_NAMESPACE();
 namespace focal::cpu::HWY_NAMESPACE {

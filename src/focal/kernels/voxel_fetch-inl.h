@@ -15,7 +15,7 @@
 
 #include <hwy/highway.h>
 
-#include <focal/render/shade_span.h>
+#include <focal/kernels/shade_span.h>
 
 HWY_BEFORE_NAMESPACE();
 namespace focal::HWY_NAMESPACE {

@@ -1,4 +1,4 @@
-#include <focal/render/blur_taps.h>
+#include <focal/kernels/blur_taps.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
 // The taps of the paper's grid filter along one axis (docs/design.md §4): for grid radius r
 // the n offsets r·g_i, each split into a whole pixel offset and the fraction a bilinear fetch
-// blends with the next pixel. The CPU blur kernels (backends/cpu/grid_blur.h) filter with
+// blends with the next pixel. The CPU blur kernels (kernels/grid_blur.h) filter with
 // them; back-set culling (back_set_culling.h) measures how far a blur spreads light.
 #include <vector>
 

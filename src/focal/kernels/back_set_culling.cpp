@@ -1,10 +1,10 @@
-#include <focal/render/back_set_culling.h>
+#include <focal/kernels/back_set_culling.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include <focal/core/parallel.h>
-#include <focal/render/blur_taps.h>
+#include <focal/kernels/blur_taps.h>
 #include <focal/render/slice_walk.h>
 
 namespace focal {

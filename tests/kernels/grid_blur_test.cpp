@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include <focal/backends/cpu/grid_blur.h>
+#include <focal/kernels/grid_blur.h>
 #include <focal/core/simd.h>
 
 namespace focal {

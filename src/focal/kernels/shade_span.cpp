@@ -3,7 +3,7 @@
 // dispatched at run time. Same steps and order as SampleShader (docs/design.md §2); every lane
 // whose sample is known to be zero is masked off, and a batch stops as soon as all are.
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "focal/render/shade_span.cpp" // NOLINT
+#define HWY_TARGET_INCLUDE "focal/kernels/shade_span.cpp" // NOLINT
 #include <hwy/foreach_target.h>                          // IWYU pragma: keep
 
 #include <algorithm>
@@ -12,8 +12,8 @@
 #include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
 
-#include <focal/render/shade_span.h>
-#include <focal/render/voxel_fetch-inl.h>
+#include <focal/kernels/shade_span.h>
+#include <focal/kernels/voxel_fetch-inl.h>
 
 HWY_BEFORE_NAMESPACE();
 namespace focal::HWY_NAMESPACE {
