@@ -32,6 +32,7 @@ include(FocalWarnings)
 include(FocalSanitizers)
 include(FocalEmbed)
 include(FocalPython)
+include(FocalItkClang)
 
 find_package(glm REQUIRED)
 find_package(TBB REQUIRED)

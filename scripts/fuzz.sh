@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz preset: clang, ASan + UBSan) and runs each for
+# Builds the libFuzzer targets (in the san tree: clang, ASan + UBSan) and runs each for
 # SECONDS (default 60) on a working copy of its seed corpus fuzz/corpus/<target>/, then
 # prints executions per second, corpus size and findings per target (docs/robustness.md).
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (targets: nrrd nhdr nifti ... scene)
-# Crashes are written to build/fuzz/artifacts/<target>/; the exit status is 1 if any,
+# Crashes are written to build/san/fuzz/artifacts/<target>/; the exit status is 1 if any,
 # except for the targets in FOCAL_FUZZ_KNOWN (default: dicom), whose findings are inside
 # Debian's GDCM (assertions on malformed meta headers, docs/robustness.md) and are reported
 # without failing the run. FOCAL_FUZZ_KNOWN= (empty) makes every finding fatal.
@@ -16,7 +16,10 @@ if [ ${#targets[@]} -eq 0 ]; then
   targets=(nrrd nhdr nifti nifti_gz metaimage raw dicom scene paraview_preset)
 fi
 
-configure_log=$(cmake --preset fuzz 2>&1) || { echo "$configure_log"; exit 1; }
+tree=build/san
+if [ ! -f "$tree/build.ninja" ]; then
+  configure_log=$(cmake --preset san 2>&1) || { echo "$configure_log"; exit 1; }
+fi
 cmake --build --preset fuzz
 
 # Leaks inside ITK that focal cannot prevent (each documented in fuzz/lsan.supp and
@@ -24,20 +27,20 @@ cmake --build --preset fuzz
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 
 known=" ${FOCAL_FUZZ_KNOWN-dicom} "
-work=build/fuzz/run
+work=$tree/fuzz/run
 mkdir -p "$work"
 failed=0
 summary=()
 for t in "${targets[@]}"; do
   corpus="$work/corpus/$t"
-  artifacts="build/fuzz/artifacts/$t/"
+  artifacts="$tree/fuzz/artifacts/$t/"
   rm -rf "$artifacts"
   mkdir -p "$corpus" "$artifacts"
   log="$work/$t.log"
   # The working corpus grows across runs (libFuzzer adds inputs that reach new code); the
   # committed seeds stay read-only.
   set +e
-  "./build/fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -rss_limit_mb=2560 -malloc_limit_mb=256 -timeout=10 \
+  "./$tree/fuzz/fuzz_$t" -max_total_time="$seconds" -rss_limit_mb=2560 -malloc_limit_mb=256 -timeout=10 \
     -print_final_stats=1 -artifact_prefix="$artifacts" "$corpus" "fuzz/corpus/$t" > "$log" 2>&1
   rc=$?
   set -e

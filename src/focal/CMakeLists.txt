@@ -44,6 +44,7 @@ focal_module(focal_kernels DIRS kernels DEPS focal_render)
 focal_module(focal_io DIRS io DEPS focal_render ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR
              nlohmann_json::nlohmann_json ZLIB::ZLIB BZip2::BZip2 gdcmDICT gdcmDSED)
 target_include_directories(focal_io PRIVATE ${ITK_INCLUDE_DIRS})
+focal_itk_clang_shim(focal_io)
 
 # the CPU slice renderer; the thin-lens reference
 focal_module(focal_cpu DIRS backends/cpu DEPS focal_kernels)
