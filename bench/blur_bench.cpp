@@ -12,9 +12,9 @@
 #include <random>
 #include <string>
 
-#include <focal/kernels/grid_blur.h>
 #include <focal/core/parallel.h>
 #include <focal/core/simd.h>
+#include <focal/kernels/grid_blur.h>
 
 namespace {
 

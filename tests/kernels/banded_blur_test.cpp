@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include <focal/kernels/banded_blur.h>
 #include <focal/core/parallel.h>
+#include <focal/kernels/banded_blur.h>
 
 #include "support/thread_count_guard.h"
 

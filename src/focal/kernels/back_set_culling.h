@@ -20,8 +20,8 @@
 #include <cstdint>
 #include <vector>
 
-#include <focal/render/frame_setup.h>
 #include <focal/kernels/shade_span.h>
+#include <focal/render/frame_setup.h>
 
 namespace focal {
 

@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include <focal/kernels/grid_blur.h>
 #include <focal/core/image.h>
 #include <focal/core/parallel.h>
+#include <focal/kernels/grid_blur.h>
 #include <focal/render/pixel_rect.h>
 
 namespace focal::cpu {

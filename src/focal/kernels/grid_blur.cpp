@@ -5,7 +5,7 @@
 // fetch is a plain unaligned load.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "focal/kernels/grid_blur.cpp" // NOLINT
-#include <hwy/foreach_target.h>                               // IWYU pragma: keep
+#include <hwy/foreach_target.h>                          // IWYU pragma: keep
 
 #include <type_traits>
 

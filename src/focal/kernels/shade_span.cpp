@@ -4,7 +4,7 @@
 // whose sample is known to be zero is masked off, and a batch stops as soon as all are.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "focal/kernels/shade_span.cpp" // NOLINT
-#include <hwy/foreach_target.h>                          // IWYU pragma: keep
+#include <hwy/foreach_target.h>                           // IWYU pragma: keep
 
 #include <algorithm>
 #include <cmath>

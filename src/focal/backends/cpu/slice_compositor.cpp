@@ -7,14 +7,14 @@
 #include <mutex>
 #include <optional>
 
-#include <focal/kernels/banded_blur.h>
-#include <focal/kernels/grid_blur.h>
 #include <focal/core/parallel.h>
 #include <focal/kernels/back_set_culling.h>
+#include <focal/kernels/banded_blur.h>
+#include <focal/kernels/grid_blur.h>
+#include <focal/kernels/shade_span.h>
 #include <focal/render/compositing.h>
 #include <focal/render/pixel_rect.h>
 #include <focal/render/segment_lengths.h>
-#include <focal/kernels/shade_span.h>
 
 namespace focal::cpu {
 

@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include <focal/kernels/banded_blur.h>
-#include <focal/kernels/grid_blur.h>
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/core/parallel.h>
-#include <focal/render/segment_lengths.h>
+#include <focal/kernels/banded_blur.h>
+#include <focal/kernels/grid_blur.h>
 #include <focal/kernels/shade_span.h>
+#include <focal/render/segment_lengths.h>
 
 namespace focal::cpu {
 
