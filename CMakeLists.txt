@@ -13,7 +13,7 @@ option(FOCAL_BUILD_GL "Build the OpenGL backend (EGL headless)" ON)
 option(FOCAL_BUILD_VIEWER "Build focal view (GLFW + Dear ImGui)" ON)
 option(FOCAL_BUILD_PYTHON "Build the Python module (python/; when pybind11 and the Python headers are found)" ON)
 option(FOCAL_WITH_MPI "Build focal with MPI (frame-parallel focal animate) when MPI is found" ON)
-option(FOCAL_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
+option(FOCAL_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; the san preset)" OFF)
 option(FOCAL_CCACHE "Compile through ccache when it is installed" ON)
 
 # ccache, when installed: a rebuild of unchanged files (another build tree, a fresh clone, CI
@@ -21,7 +21,9 @@ option(FOCAL_CCACHE "Compile through ccache when it is installed" ON)
 # clones or worktrees share their entries.
 find_program(FOCAL_CCACHE_PROGRAM ccache)
 if(FOCAL_CCACHE AND FOCAL_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(launcher env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${FOCAL_CCACHE_PROGRAM})
+  # (the sloppiness lets ccache cache the files compiled with a precompiled header)
+  set(launcher env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+               CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${FOCAL_CCACHE_PROGRAM})
   set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
   message(STATUS "focal: compiling through ${FOCAL_CCACHE_PROGRAM} (-DFOCAL_CCACHE=OFF to bypass)")

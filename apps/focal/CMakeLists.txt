@@ -3,6 +3,8 @@ add_executable(focal_app ${focal_app_sources})
 set_target_properties(focal_app PROPERTIES OUTPUT_NAME focal)
 target_link_libraries(focal_app PRIVATE focal CLI11::CLI11)
 focal_set_warnings(focal_app)
+# CLI11 is header-only and costs ~6 s of compile per file that includes it: parsed once
+target_precompile_headers(focal_app PRIVATE <CLI/CLI.hpp>)
 
 # frame-parallel `focal animate` over MPI ranks: one binary, MPI when found (top-level
 # CMakeLists.txt); it still runs as a single process without mpirun
