@@ -14,7 +14,10 @@
 namespace focal {
 
 /// A keyframe of `dof.focus`: a world point, a pixel (the opacity-0.5 rule of pick_focus.h on
-/// the scene at the key's time) or "auto" (that rule at the image centre).
+/// the scene at the key's time) or "auto" (that rule at the image centre). A pixel is a point
+/// of the base scene's image as the animation file gives it (Animation::key_image_size) and
+/// lands on the same relative point of an image of another size (`--size`, `--set
+/// render.width=…`).
 struct FocusTarget {
   enum class Kind { point, pixel, autofocus };
   Kind kind = Kind::point;
@@ -44,6 +47,9 @@ struct Animation {
   std::string base_dir;      ///< resolves the base scene's relative paths
   double fps = 24.0;
   int frame_count = 1; ///< frame i is at time i / fps
+  /// The image size (width, height) pixel focus keys are given in: the base scene's
+  /// render.width and render.height as read from the file, before any override.
+  glm::dvec2 key_image_size{0.0};
   std::vector<Track> tracks;
 
   double time_of(int frame) const { return frame / fps; }

@@ -24,27 +24,30 @@ namespace fs = std::filesystem;
 
 constexpr const char* k_focus_key = "dof.focus";
 
-// Base scene: inline object or a scene file relative to base_dir.
+// Base scene: inline object or a scene file relative to base_dir; validated by the scene
+// reader, which gives the image size pixel focus keys are in.
 void read_base_scene(Animation& anim, const JsonObject& root, const std::string& base_dir) {
   const json& scene = root.require("scene");
+  Scene parsed;
   if (scene.is_string()) {
     fs::path path = detail::json_to_string(scene, root.at("scene"));
     if (path.is_relative() && !base_dir.empty()) path = fs::path(base_dir) / path;
     anim.base_scene = detail::read_json_file(path.string(), "scene file");
     anim.base_dir = path.parent_path().string();
-    parse_scene(anim.base_scene, path.string(), anim.base_dir); // validates
-    return;
+    parsed = parse_scene(anim.base_scene, path.string(), anim.base_dir);
+  } else {
+    if (!scene.is_object())
+      root.at("scene").fail("expected a scene object or a scene file name, got " + detail::describe_json(scene));
+    anim.base_scene = scene;
+    anim.base_dir = base_dir;
+    try {
+      parsed = parse_scene(anim.base_scene, anim.source, anim.base_dir);
+    } catch (const InputError& e) {
+      const std::string loc = e.location().empty() ? "scene" : "scene." + e.location();
+      throw InputError(anim.source, loc, e.message());
+    }
   }
-  if (!scene.is_object())
-    root.at("scene").fail("expected a scene object or a scene file name, got " + detail::describe_json(scene));
-  anim.base_scene = scene;
-  anim.base_dir = base_dir;
-  try {
-    parse_scene(anim.base_scene, anim.source, anim.base_dir);
-  } catch (const InputError& e) {
-    const std::string loc = e.location().empty() ? "scene" : "scene." + e.location();
-    throw InputError(anim.source, loc, e.message());
-  }
+  anim.key_image_size = {parsed.render.width, parsed.render.height};
 }
 
 FocusTarget read_focus(const json& v, const JsonPath& at) {

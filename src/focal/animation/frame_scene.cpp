@@ -94,6 +94,12 @@ bool has_camera_track(const Animation& anim) {
 
 } // namespace
 
+glm::dvec2 scale_pixel(glm::dvec2 pixel, glm::dvec2 from_size, glm::dvec2 to_size) {
+  // pixel (x, y)'s ray passes through the continuous image point (x + 0.5, y + 0.5)
+  // (View::pixel_dir); that point keeps its fraction of the image width and height
+  return (pixel + 0.5) * (to_size / from_size) - 0.5;
+}
+
 void resolve_animation(Animation& anim, const VolumeProvider& volume_of) {
   const json* camera = anim.base_scene.contains("camera") ? &anim.base_scene["camera"] : nullptr;
   if (has_camera_track(anim) && camera && camera->is_object() && camera->contains("view") &&
@@ -111,20 +117,25 @@ void resolve_animation(Animation& anim, const VolumeProvider& volume_of) {
     for (Keyframe& key : track.keys) {
       if (key.focus.kind == FocusTarget::Kind::point) continue;
       const Scene scene = read_scene(anim, scene_json_at(anim, key.time, false), key.location);
-      const glm::dvec2 pixel = key.focus.kind == FocusTarget::Kind::pixel
-                                   ? key.focus.pixel
-                                   : glm::dvec2(scene.render.width / 2.0, scene.render.height / 2.0);
+      const glm::dvec2 size(scene.render.width, scene.render.height);
       const std::string where = key.location + ".value";
-      if (pixel.x >= scene.render.width || pixel.y >= scene.render.height)
-        throw InputError(anim.source, where,
-                         fmt::format("pixel {},{} is outside the {}x{} image", pixel.x, pixel.y, scene.render.width,
-                                     scene.render.height));
+      glm::dvec2 pixel = size / 2.0;
+      if (key.focus.kind == FocusTarget::Kind::pixel) {
+        const glm::dvec2 given = key.focus.pixel;
+        if (given.x >= anim.key_image_size.x || given.y >= anim.key_image_size.y)
+          throw InputError(anim.source, where,
+                           fmt::format("pixel {},{} is outside the base scene's {}x{} image", given.x, given.y,
+                                       anim.key_image_size.x, anim.key_image_size.y));
+        pixel = scale_pixel(given, anim.key_image_size, size);
+      }
       const auto hit = pick_focus(scene, volume_of(scene), pixel.x, pixel.y);
       if (!hit)
         throw InputError(anim.source, where,
                          fmt::format("the ray of pixel {},{} at t = {} s never reaches opacity 0.5: nothing to "
                                      "focus on",
-                                     pixel.x, pixel.y, key.time));
+                                     key.focus.kind == FocusTarget::Kind::pixel ? key.focus.pixel.x : pixel.x,
+                                     key.focus.kind == FocusTarget::Kind::pixel ? key.focus.pixel.y : pixel.y,
+                                     key.time));
       key.focus.point = *hit;
       key.value = {hit->x, hit->y, hit->z};
       key.focus.kind = FocusTarget::Kind::point;
