@@ -135,6 +135,8 @@ int run_animate(const AnimateOptions& o) {
     throw InputError("command line", "--resume",
                      "keeps the frames of an image sequence that exist already; a video is written whole "
                      "(render frames/%04d.png with --resume, then encode)");
+  for (const std::string& stale : output.remove_stale_partials())
+    if (!o.quiet) std::fprintf(stderr, "focal: removed %s, left by an interrupted run\n", stale.c_str());
   const auto [first, last] = parse_frame_range(o.frames, anim.frame_count);
   resolve_animation(anim, [&renderer](const Scene& scene) -> const Volume& { return renderer.volume(scene); });
 

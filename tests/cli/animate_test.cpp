@@ -4,6 +4,9 @@
 #include <sstream>
 #include <string>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -131,6 +134,28 @@ TEST(AnimateCli, ResumeKeepsWrittenFramesAndEqualsAFullRun) {
   EXPECT_EQ(read_bytes(dir / "part/0001.png"), "kept");
   for (const char* name : {"0000.png", "0002.png", "0003.png", "0004.png"})
     EXPECT_EQ(read_bytes(dir / "part" / name), read_bytes(dir / "full" / name)) << name;
+}
+
+TEST(AnimateCli, NextRunRemovesPartialFilesOfAKilledRun) {
+  // a rank 0 killed while writing leaves hidden partial files; the next run into the folder
+  // removes those whose process is gone and says so, and keeps a running writer's
+  const auto dir = test::temp_dir("animate");
+  const auto anim = write_focus_pull(dir);
+  fs::create_directories(dir / "f");
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0); // reaped: no process has this id now
+  const std::string stale = ".0002.png.tmp-" + std::to_string(child) + "-0";
+  const std::string live = ".0003.png.tmp-" + std::to_string(::getpid()) + "-0";
+  write_text(dir / "f" / stale, "half a png");
+  write_text(dir / "f" / live, "being written");
+  const auto run = focal_cli("animate " + shell_quote(anim) + " --resume -o " + shell_quote(dir / "f/%04d.png"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("removed " + (dir / "f" / stale).string() + ", left by an interrupted run"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(files_in(dir / "f"),
+            (std::vector<std::string>{live, "0000.png", "0001.png", "0002.png", "0003.png", "0004.png"}));
 }
 
 TEST(AnimateCli, Mp4DecodesWithTheFrameCountAndSize) {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <focal/animation/image_sequence.h>
+#include <focal/animation/stale_partials.h>
 #include <focal/core/error.h>
 #include <focal/io/image_io.h>
 
@@ -51,6 +52,18 @@ void FrameOutput::write(int frame, const Image& image) {
                      fmt::format("frame {} is {}x{}, the video's first frame {}x{}: a video needs one size", frame,
                                  image.width, image.height, m_encoder->width(), m_encoder->height()));
   m_encoder->write(to_srgb8_rgb(image));
+}
+
+std::vector<std::string> FrameOutput::remove_stale_partials() const {
+  const fs::path first = path_of(0);
+  const fs::path folder = first.has_parent_path() ? first.parent_path() : fs::path(".");
+  if (m_video) {
+    const std::string name = first.filename().string();
+    return focal::remove_stale_partials(folder, [&](const std::string& target) { return target == name; });
+  }
+  const std::string ext = first.extension().string();
+  return focal::remove_stale_partials(folder,
+                                      [&](const std::string& target) { return fs::path(target).extension() == ext; });
 }
 
 void FrameOutput::finish() {

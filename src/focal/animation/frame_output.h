@@ -4,6 +4,7 @@
 // module's focal.animate(output=) write through it.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <focal/animation/video_encoder.h>
 #include <focal/core/image.h>
@@ -24,6 +25,11 @@ public:
   /// the video's next frame (every frame of a video has the first frame's size). Makes
   /// missing folders.
   void write(int frame, const Image& image);
+  /// Removes the hidden partial files (stale_partials.h) that interrupted runs into this
+  /// target left and whose process no longer runs: the video's, or, for an image sequence,
+  /// those of image files with its extension in the folder of its frames. Returns their paths.
+  std::vector<std::string> remove_stale_partials() const;
+
   /// Finishes the video (VideoEncoder::finish); nothing for image files. A video that was not
   /// finished is removed when the FrameOutput goes.
   void finish();
