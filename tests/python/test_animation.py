@@ -28,12 +28,10 @@ def demo_pull(source_dir):
 
 @pytest.fixture
 def small_pull(tmp_path, source_dir):
-    """The demo focus pull for SIZE x SIZE frames (`--size 48`): its pixel keys scaled from
-    the demo's 512 pixels, its scene the demo's by absolute path."""
+    """The demo focus pull, its scene the demo's by absolute path; its pixel keys are points of
+    the demo's 512 x 512 image, picked at the same image points of SIZE x SIZE frames."""
     anim = demo_pull(source_dir)
     anim["scene"] = os.path.abspath(os.path.join(source_dir, "scenes", "demo.json"))
-    for key in anim["tracks"][0]["keys"]:
-        key["value"]["pixel"] = [round(c * SIZE / 512) for c in key["value"]["pixel"]]
     path = tmp_path / "pull.json"
     path.write_text(json.dumps(anim))
     return path
@@ -126,13 +124,16 @@ def test_bad_animation_files_raise_the_clis_errors(tmp_path, cli, source_dir):
         focal.Animation(anim)
 
 
-def test_focus_errors_are_the_clis(tmp_path, cli, source_dir):
-    # the demo's pixel keys are outside a 48 x 48 image
-    path = os.path.join(source_dir, "scenes", "demo-focus-pull.json")
+def test_focus_errors_are_the_clis(tmp_path, cli, small_pull):
+    # a pixel key beyond the demo's 512 x 512 image, at any frame size
+    anim = json.loads(small_pull.read_text())
+    anim["tracks"][0]["keys"][0]["value"]["pixel"] = [600, 300]
+    path = tmp_path / "outside.json"
+    path.write_text(json.dumps(anim))
     stderr = cli("animate", path, "--size", SIZE, "-o", tmp_path / "x" / "%04d.png", check=False).stderr.strip()
     with pytest.raises(focal.InputError) as error:
         focal.animate(small(path))
-    assert "pixel 340,300 is outside the 48x48 image" in str(error.value)
+    assert "pixel 600,300 is outside the base scene's 512x512 image" in str(error.value)
     assert str(error.value) == stderr.removeprefix("focal: error: ")
 
 
