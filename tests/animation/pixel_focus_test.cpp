@@ -96,4 +96,20 @@ TEST(PixelFocus, KeyOutsideTheBaseImageIsAnErrorAtAnySize) {
   }
 }
 
+TEST(PixelFocus, SliceLimitOfTheKeysSceneNamesTheKey) {
+  // the pick walks the scene's slices: too many is the scene's resource limit, at this key
+  json scene = scene_to_json(make_demo_scene());
+  scene["render"]["slice_distance"] = 1e-9;
+  const json track = {{"key", "dof.focus"}, {"keys", {{{"time", 0}, {"value", "auto"}}}}};
+  Animation anim = parse_animation({{"scene", scene}, {"tracks", json::array({track})}}, "anim.json");
+  try {
+    resolve_animation(anim, demo_of);
+    FAIL() << "1e-9 slices are more than the limit";
+  } catch (const ResourceLimitError& e) {
+    EXPECT_EQ(e.source(), "anim.json");
+    EXPECT_EQ(e.location(), "tracks[0].keys[0].value");
+    EXPECT_NE(e.message().find("slice_distance"), std::string::npos) << e.what();
+  }
+}
+
 } // namespace focal

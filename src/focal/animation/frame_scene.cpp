@@ -86,6 +86,18 @@ Scene read_scene(const Animation& anim, const json& doc, const std::string& wher
   }
 }
 
+// Runs `work` (a pick on the key's scene); an error of the scene's settings (the slice limit)
+// names the key too, keeping its kind (ResourceLimitError: exit code 3).
+template <class Work> auto naming_the_key(const Animation& anim, const std::string& where, Work&& work) {
+  try {
+    return work();
+  } catch (const ResourceLimitError& e) {
+    throw ResourceLimitError(anim.source, where, e.what());
+  } catch (const InputError& e) {
+    throw InputError(anim.source, where, e.what());
+  }
+}
+
 bool has_camera_track(const Animation& anim) {
   for (const Track& t : anim.tracks)
     if (t.key.starts_with("camera.")) return true;
@@ -128,7 +140,8 @@ void resolve_animation(Animation& anim, const VolumeProvider& volume_of) {
                                        anim.key_image_size.x, anim.key_image_size.y));
         pixel = scale_pixel(given, anim.key_image_size, size);
       }
-      const auto hit = pick_focus(scene, volume_of(scene), pixel.x, pixel.y);
+      const Volume& volume = volume_of(scene);
+      const auto hit = naming_the_key(anim, where, [&] { return pick_focus(scene, volume, pixel.x, pixel.y); });
       if (!hit)
         throw InputError(anim.source, where,
                          fmt::format("the ray of pixel {},{} at t = {} s never reaches opacity 0.5: nothing to "
