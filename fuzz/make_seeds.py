@@ -210,3 +210,39 @@ presets = {
 }
 for name, preset in presets.items():
     put("paraview_preset", name, json.dumps(preset))
+
+# Animation files -------------------------------------------------------------------------
+# The shipped animation files verbatim (comments included; their base scene files are copied
+# beside each input by the fuzzer), and inline ones with every kind of focus key and length.
+SCENES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenes")
+for name in sorted(os.listdir(SCENES)):
+    with open(os.path.join(SCENES, name)) as f:
+        text = f.read()
+    if '"tracks"' in text:
+        put("animation", name, text)
+small_demo = {"volume": {"demo": True}, "camera": {"view": "anterior", "fov_y": 30},
+              "transfer_function": {"type": "1d", "points": [{"value": 0.4, "color": [1, 1, 1], "alpha": 0},
+                                                             {"value": 0.6, "color": [1, 0.7, 0.4], "alpha": 1}]},
+              "dof": {"enabled": True, "mode": "calibrated", "R": 0.04},
+              "render": {"width": 16, "height": 12}}
+animations = {
+    "focus_kinds.json": {
+        "scene": small_demo, "fps": 4, "frames": 9,
+        "tracks": [{"key": "dof.focus", "interpolation": "smooth",
+                    "keys": [{"time": 0, "value": {"pixel": [8, 6]}}, {"time": 1, "value": "auto"},
+                             {"time": 2, "value": [0, 0, 0]}]},
+                   {"key": "dof.R", "keys": [{"time": 0, "value": 0.02}, {"time": 2, "value": 0.06}]}]},
+    "orbit_fit.json": {
+        "scene": small_demo, "fps": 2, "duration": 1.5,
+        "tracks": [{"key": "camera.eye", "interpolation": "catmull_rom",
+                    "keys": [{"time": 0, "value": [300, 0, 300]}, {"time": 0.5, "value": [0, -300, 300]},
+                             {"time": 1.5, "value": [-300, 0, 300]}]},
+                   {"key": "camera.target", "keys": [{"time": 0, "value": [0, 0, 0]}]},
+                   {"key": "transfer_function.points[1].alpha", "keys": [{"time": 0, "value": 0.5}]}]},
+    "series.json": {
+        "scene": {"volume": {"path": "series_8x8x8_uint8.raw"}, "render": {"width": 8, "height": 8}},
+        "fps": 24, "duration": 0.5,
+        "tracks": [{"key": "volume.frame", "keys": [{"time": 0, "value": 0}, {"time": 0.5, "value": 3}]}]},
+}
+for name, anim in animations.items():
+    put("animation", name, json.dumps(anim, indent=1))

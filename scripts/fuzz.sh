@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (fuzz preset: clang, ASan + UBSan) and runs each for
 # SECONDS (default 60) on a working copy of its seed corpus fuzz/corpus/<target>/, then
 # prints executions per second, corpus size and findings per target (docs/robustness.md).
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (targets: nrrd nhdr nifti ... scene)
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (targets: nrrd nhdr nifti ... scene animation)
 # Crashes are written to build/fuzz/artifacts/<target>/; the exit status is 1 if any,
 # except for the targets in FOCAL_FUZZ_KNOWN (default: dicom), whose findings are inside
 # Debian's GDCM (assertions on malformed meta headers, docs/robustness.md) and are reported
@@ -13,7 +13,7 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(nrrd nhdr nifti nifti_gz metaimage raw dicom scene paraview_preset)
+  targets=(nrrd nhdr nifti nifti_gz metaimage raw dicom scene paraview_preset animation)
 fi
 
 configure_log=$(cmake --preset fuzz 2>&1) || { echo "$configure_log"; exit 1; }
