@@ -85,6 +85,20 @@ TEST(PixelFocus, KeyPicksTheSameSurfaceAtAPreviewSize) {
   }
 }
 
+TEST(PixelFocus, WithoutAKeyImageSizeKeysAreInTheFramesPixels) {
+  // an Animation not read from a file (key_image_size 0): no scaling
+  json scene = scene_to_json(make_demo_scene());
+  scene["render"]["width"] = 2 * k_base;
+  scene["render"]["height"] = 2 * k_base;
+  const json track = {{"key", "dof.focus"}, {"keys", {{{"time", 0}, {"value", {{"pixel", {68, 58}}}}}}}};
+  Animation anim = parse_animation({{"scene", scene}, {"tracks", json::array({track})}}, "anim.json");
+  anim.key_image_size = glm::dvec2(0.0);
+  resolve_animation(anim, demo_of);
+  const glm::dvec2 at = focus_in_image(anim);
+  EXPECT_NEAR(at.x, 68.5 / (2 * k_base), 1e-9);
+  EXPECT_NEAR(at.y, 58.5 / (2 * k_base), 1e-9);
+}
+
 TEST(PixelFocus, KeyOutsideTheBaseImageIsAnErrorAtAnySize) {
   // pixel 64 is past the 64-pixel base image even when the frames are 128 pixels wide
   try {

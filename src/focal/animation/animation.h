@@ -48,7 +48,8 @@ struct Animation {
   double fps = 24.0;
   int frame_count = 1; ///< frame i is at time i / fps
   /// The image size (width, height) pixel focus keys are given in: the base scene's
-  /// render.width and render.height as read from the file, before any override.
+  /// render.width and render.height as read from the file, before any override (0: each
+  /// key's scene's own size).
   glm::dvec2 key_image_size{0.0};
   std::vector<Track> tracks;
 

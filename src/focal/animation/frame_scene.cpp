@@ -131,14 +131,16 @@ void resolve_animation(Animation& anim, const VolumeProvider& volume_of) {
       const Scene scene = read_scene(anim, scene_json_at(anim, key.time, false), key.location);
       const glm::dvec2 size(scene.render.width, scene.render.height);
       const std::string where = key.location + ".value";
-      glm::dvec2 pixel = size / 2.0;
+      // the key's pixel as written (in the base image), and where it lies in this scene's image
+      glm::dvec2 named = size / 2.0, pixel = named;
       if (key.focus.kind == FocusTarget::Kind::pixel) {
-        const glm::dvec2 given = key.focus.pixel;
-        if (given.x >= anim.key_image_size.x || given.y >= anim.key_image_size.y)
-          throw InputError(anim.source, where,
-                           fmt::format("pixel {},{} is outside the base scene's {}x{} image", given.x, given.y,
-                                       anim.key_image_size.x, anim.key_image_size.y));
-        pixel = scale_pixel(given, anim.key_image_size, size);
+        const glm::dvec2 base = anim.key_image_size.x > 0.0 ? anim.key_image_size : size;
+        named = key.focus.pixel;
+        if (named.x >= base.x || named.y >= base.y)
+          throw InputError(
+              anim.source, where,
+              fmt::format("pixel {},{} is outside the base scene's {}x{} image", named.x, named.y, base.x, base.y));
+        pixel = scale_pixel(named, base, size);
       }
       const Volume& volume = volume_of(scene);
       const auto hit = naming_the_key(anim, where, [&] { return pick_focus(scene, volume, pixel.x, pixel.y); });
@@ -146,9 +148,7 @@ void resolve_animation(Animation& anim, const VolumeProvider& volume_of) {
         throw InputError(anim.source, where,
                          fmt::format("the ray of pixel {},{} at t = {} s never reaches opacity 0.5: nothing to "
                                      "focus on",
-                                     key.focus.kind == FocusTarget::Kind::pixel ? key.focus.pixel.x : pixel.x,
-                                     key.focus.kind == FocusTarget::Kind::pixel ? key.focus.pixel.y : pixel.y,
-                                     key.time));
+                                     named.x, named.y, key.time));
       key.focus.point = *hit;
       key.value = {hit->x, hit->y, hit->z};
       key.focus.kind = FocusTarget::Kind::point;
