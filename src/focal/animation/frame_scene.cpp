@@ -86,6 +86,18 @@ Scene read_scene(const Animation& anim, const json& doc, const std::string& wher
   }
 }
 
+// Runs `work` (a pick on the key's scene); an error of the scene's settings (the slice limit)
+// names the key too, keeping its kind (ResourceLimitError: exit code 3).
+template <class Work> auto naming_the_key(const Animation& anim, const std::string& where, Work&& work) {
+  try {
+    return work();
+  } catch (const ResourceLimitError& e) {
+    throw ResourceLimitError(anim.source, where, e.what());
+  } catch (const InputError& e) {
+    throw InputError(anim.source, where, e.what());
+  }
+}
+
 bool has_camera_track(const Animation& anim) {
   for (const Track& t : anim.tracks)
     if (t.key.starts_with("camera.")) return true;
@@ -93,6 +105,12 @@ bool has_camera_track(const Animation& anim) {
 }
 
 } // namespace
+
+glm::dvec2 scale_pixel(glm::dvec2 pixel, glm::dvec2 from_size, glm::dvec2 to_size) {
+  // pixel (x, y)'s ray passes through the continuous image point (x + 0.5, y + 0.5)
+  // (View::pixel_dir); that point keeps its fraction of the image width and height
+  return (pixel + 0.5) * (to_size / from_size) - 0.5;
+}
 
 void resolve_animation(Animation& anim, const VolumeProvider& volume_of) {
   const json* camera = anim.base_scene.contains("camera") ? &anim.base_scene["camera"] : nullptr;
@@ -111,20 +129,26 @@ void resolve_animation(Animation& anim, const VolumeProvider& volume_of) {
     for (Keyframe& key : track.keys) {
       if (key.focus.kind == FocusTarget::Kind::point) continue;
       const Scene scene = read_scene(anim, scene_json_at(anim, key.time, false), key.location);
-      const glm::dvec2 pixel = key.focus.kind == FocusTarget::Kind::pixel
-                                   ? key.focus.pixel
-                                   : glm::dvec2(scene.render.width / 2.0, scene.render.height / 2.0);
+      const glm::dvec2 size(scene.render.width, scene.render.height);
       const std::string where = key.location + ".value";
-      if (pixel.x >= scene.render.width || pixel.y >= scene.render.height)
-        throw InputError(anim.source, where,
-                         fmt::format("pixel {},{} is outside the {}x{} image", pixel.x, pixel.y, scene.render.width,
-                                     scene.render.height));
-      const auto hit = pick_focus(scene, volume_of(scene), pixel.x, pixel.y);
+      // the key's pixel as written (in the base image), and where it lies in this scene's image
+      glm::dvec2 named = size / 2.0, pixel = named;
+      if (key.focus.kind == FocusTarget::Kind::pixel) {
+        const glm::dvec2 base = anim.key_image_size.x > 0.0 ? anim.key_image_size : size;
+        named = key.focus.pixel;
+        if (named.x >= base.x || named.y >= base.y)
+          throw InputError(
+              anim.source, where,
+              fmt::format("pixel {},{} is outside the base scene's {}x{} image", named.x, named.y, base.x, base.y));
+        pixel = scale_pixel(named, base, size);
+      }
+      const Volume& volume = volume_of(scene);
+      const auto hit = naming_the_key(anim, where, [&] { return pick_focus(scene, volume, pixel.x, pixel.y); });
       if (!hit)
         throw InputError(anim.source, where,
                          fmt::format("the ray of pixel {},{} at t = {} s never reaches opacity 0.5: nothing to "
                                      "focus on",
-                                     pixel.x, pixel.y, key.time));
+                                     named.x, named.y, key.time));
       key.focus.point = *hit;
       key.value = {hit->x, hit->y, hit->z};
       key.focus.kind = FocusTarget::Kind::point;
