@@ -7,7 +7,16 @@ pybind11_add_module(focal_python MODULE ${binding_sources})
 set_target_properties(focal_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
                                                                 ${CMAKE_CURRENT_BINARY_DIR}/focal)
 target_link_libraries(focal_python PRIVATE focal)
+# focal.__version__ (module.cpp): the project's version, which pyproject.toml repeats
+set_source_files_properties(src/module.cpp PROPERTIES COMPILE_DEFINITIONS FOCAL_VERSION="${PROJECT_VERSION}")
 focal_set_warnings(focal_python)
+
+# focal-python in the build folder: the interpreter the module was built for, with the build
+# tree's package first on PYTHONPATH, so `build/release/focal-python -c "import focal"` works
+# whichever python3 comes first on PATH (arguments as python3's: -c, -m IPython, script.py)
+set(FOCAL_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR})
+configure_file(focal-python.in ${PROJECT_BINARY_DIR}/focal-python @ONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE
+               OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
 # the .py files beside the extension, copied again whenever one changes
 file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/focal/*.py)

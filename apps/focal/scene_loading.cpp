@@ -1,5 +1,6 @@
 #include "scene_loading.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include <focal/render/demo_scene.h>
 #include <focal/render/pick_focus.h>
 #include <focal/render/renderer.h>
+#include <focal/render/volume_scene.h>
 
 namespace focal::app {
 
@@ -34,6 +36,20 @@ std::string numbers_json(const std::string& option, const std::string& text, int
     throw InputError("command line", option,
                      fmt::format("expected {} comma-separated numbers, got \"{}\"", count, text));
   return fmt::format("[{}]", fmt::join(values, ","));
+}
+
+// Whether `inner` is the key path `outer` or lies inside it ("dof.R" in "dof").
+bool within(std::string_view inner, std::string_view outer) {
+  return inner.starts_with(outer) &&
+         (inner.size() == outer.size() || inner[outer.size()] == '.' || inner[outer.size()] == '[');
+}
+
+// Whether one of the "key.path=value" assignments sets `key`, a part of it or its section.
+bool sets_key(const std::vector<std::string>& sets, std::string_view key) {
+  return std::any_of(sets.begin(), sets.end(), [&](const std::string& s) {
+    const std::string_view path = std::string_view(s).substr(0, s.find('='));
+    return within(key, path) || within(path, key);
+  });
 }
 
 bool is_scene_file(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
@@ -108,14 +124,6 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
   o.frame_option = cmd.get_option("--frame");
 }
 
-Scene default_scene_for_volume(const std::string& path) {
-  Scene scene;
-  scene.volume.path = path;
-  scene.camera_fit = NamedView::anterior;
-  scene.shading.model = ShadingModel::phong;
-  return scene;
-}
-
 Volume load_volume(const Scene& scene, ReadOptions options) {
   if (scene.volume.demo) return make_demo_volume();
   options.frame = scene.volume.frame;
@@ -133,7 +141,7 @@ LoadedScene load_scene(const SceneOptions& o) {
   } else if (is_scene_file(o.input)) {
     scene = load_scene_file(o.input);
   } else {
-    scene = default_scene_for_volume(o.input);
+    scene = default_scene_base(VolumeSource{.path = o.input});
     bare_volume = true;
   }
   std::vector<std::string> sets;
@@ -190,10 +198,12 @@ LoadedScene load_scene(const SceneOptions& o) {
   ReadOptions read = to_read_options(o.read);
   read.progress = o.load_progress;
   out.volume = load_volume(scene, read);
-  if (bare_volume) { // a grey ramp over the upper 75 % of the value range
-    const double lo = out.volume.range.min, hi = out.volume.range.max;
-    scene.transfer_function.tf1d.points = {{lo + 0.25 * (hi - lo), {1, 1, 1, 0}}, {hi, {1, 1, 1, 0.6f}}};
-  }
+  if (bare_volume) // what the command line leaves to the volume (render/volume_scene.h)
+    complete_scene_for_volume(
+        scene, out.volume,
+        {.transfer_function = !sets_key(sets, "transfer_function"),
+         .focus = !o.focus_pixel && !sets_key(sets, "dof.focus") && !sets_key(sets, "dof.focal_plane"),
+         .rate = !sets_key(sets, "dof.R") && !sets_key(sets, "dof.f_number")});
   if (o.focus_pixel) {
     const std::string xy = numbers_json("--focus-pixel", *o.focus_pixel, 2);
     double x = 0, y = 0;

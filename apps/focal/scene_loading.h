@@ -34,10 +34,6 @@ struct SceneOptions {
 /// Declares the options above on a subcommand.
 void add_scene_options(CLI::App& cmd, SceneOptions& options);
 
-/// A scene for a bare volume file: Phong, fitted anterior camera, DOF off (the TF, a grey
-/// ramp over the upper part of the value range, is set once the range is known).
-Scene default_scene_for_volume(const std::string& path);
-
 struct LoadedScene {
   Scene scene;
   Volume volume;
@@ -45,7 +41,9 @@ struct LoadedScene {
 
 /// Loads the scene (or builds the default for a volume, or the demo), applies every
 /// override (each a "key=value" through apply_override so errors name the JSON path),
-/// reads the volume, and resolves --focus-pixel.
+/// reads the volume, and resolves --focus-pixel. A bare volume starts from
+/// default_scene_base (render/volume_scene.h); once the volume is read, the defaults no
+/// option set (TF, focus at the centre pixel, R) are completed for it.
 LoadedScene load_scene(const SceneOptions& options);
 
 /// Reads the scene's volume (or makes the demo); `options.frame` is replaced by the scene's.

@@ -10,12 +10,17 @@ files (docs/animation.md) render frame by frame with focal.animate.
     scene.dof.R = 0.05
     image = focal.render(scene)                       # (H, W, 4) float32
     rgba = focal.to_srgb8(image, scene=scene)         # (H, W, 4) uint8, as a PNG holds it
+    focal.show(scene)                                 # a focal.Image: Jupyter displays it
+
+A Scene with a volume displays itself rendered in Jupyter too; focal.Scene.for_volume(v)
+is what `focal render VOLUME` renders (calibrated depth of field focused at the centre).
 
 See docs/python.md for a tutorial.
 """
 
-from ._core import InputError, ResourceLimitError
+from ._core import InputError, ResourceLimitError, __version__
 from .animation import Animation, animate
+from .display import Image, show
 from .image import compare, finish, read_image, to_srgb8, write_image
 from .render import RenderWarning, Renderer, pick_focus, render, renderer_names, set_threads, thread_count
 from .scene import Scene
@@ -23,6 +28,7 @@ from .volume import Volume, demo_volume, read_volume
 
 __all__ = [
     "Animation",
+    "Image",
     "InputError",
     "ResourceLimitError",
     "RenderWarning",
@@ -39,6 +45,7 @@ __all__ = [
     "render",
     "renderer_names",
     "set_threads",
+    "show",
     "thread_count",
     "to_srgb8",
     "write_image",

@@ -6,6 +6,7 @@
 PYBIND11_MODULE(_core, m) {
   m.doc() =
       "focal's C++ library: scenes, volumes, renderers, images and animations (use the focal package, not this module)";
+  m.attr("__version__") = FOCAL_VERSION; // the project's version (CMakeLists.txt, pyproject.toml)
   focal::python::bind_errors(m);
   focal::python::bind_scene(m);
   focal::python::bind_volume(m);

@@ -9,6 +9,7 @@
 #include <focal/io/scene_file.h>
 #include <focal/render/demo_scene.h>
 #include <focal/render/scene.h>
+#include <focal/render/volume_scene.h>
 
 #include "bindings.h"
 #include "json_convert.h"
@@ -19,7 +20,8 @@ namespace focal::python {
 
 void bind_scene(py::module_& m) {
   py::class_<Scene>(m, "Scene", "A validated scene (the C++ side of focal.Scene)")
-      .def(py::init<>())
+      .def(py::init([] { return parse_scene(nlohmann::json::object(), "scene"); }),
+           "The scene format's defaults (a camera fitted to the volume from the anterior side)")
       .def_static(
           "from_value", [](py::handle value, const std::string& source) { return parse_scene(to_json(value), source); },
           py::arg("value"), py::arg("source"), "Scene from a dict of scene keys; errors name `source`")
@@ -32,6 +34,14 @@ void bind_scene(py::module_& m) {
       .def_static("from_file", &load_scene_file, py::arg("path"),
                   "Scene from a file; relative volume paths are resolved against its folder")
       .def_static("demo", &make_demo_scene, "The built-in demo's scene")
+      .def_static(
+          "for_volume",
+          [](const Volume& volume) {
+            const VolumeSource source{.path = volume.path, .frame = volume.frame}; // empty for arrays and the demo
+            const py::gil_scoped_release release;
+            return default_scene_for_volume(volume, source);
+          },
+          py::arg("volume"), "What `focal render VOLUME` renders for this volume (render/volume_scene.h)")
       .def(
           "to_value", [](const Scene& s) { return from_json(scene_to_json(s)); }, "Every key, as a dict")
       .def(

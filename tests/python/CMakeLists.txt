@@ -1,7 +1,7 @@
 # pytest suites of the Python module: one CTest entry per test function (label `python`; the
 # cases of a parametrised test run in its entry), against the build tree's package
-# (PYTHONPATH) and the focal command beside it. Test functions are found by their
-# `def test_` lines, so a new test needs no CMake change.
+# (PYTHONPATH), the focal command beside it and the focal-python launcher. Test functions are
+# found by their `def test_` lines, so a new test needs no CMake change.
 file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${python_tests})
 foreach(test_file ${python_tests})
@@ -13,6 +13,6 @@ foreach(test_file ${python_tests})
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}::${name}
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(python.${module}.${name} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT
-      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FOCAL_BINARY=$<TARGET_FILE:focal_app>;FOCAL_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FOCAL_BINARY=$<TARGET_FILE:focal_app>;FOCAL_SOURCE_DIR=${PROJECT_SOURCE_DIR};FOCAL_PYTHON=${PROJECT_BINARY_DIR}/focal-python;MPLBACKEND=Agg")
   endforeach()
 endforeach()

@@ -59,8 +59,14 @@ void Viewer::draw_panels() {
 void Viewer::draw_view_panel() {
   const ImGuiIO& io = ImGui::GetIO();
   const Scene shown = render_scene(false);
-  ImGui::Text("%s  %dx%d  %.1f ms render  (%.0f UI fps)", m_render_backend.empty() ? "-" : m_render_backend.c_str(),
-              shown.render.width, shown.render.height, m_render_seconds * 1e3, io.Framerate);
+  // the renderer of the image shown, or the one drawing the first image until it arrives
+  const std::string& renderer = m_render_backend.empty() ? m_scene.render.renderer : m_render_backend;
+  if (m_shown_id == 0)
+    ImGui::Text("%s  %dx%d  rendering...  (%.0f UI fps)", renderer.c_str(), shown.render.width, shown.render.height,
+                io.Framerate);
+  else
+    ImGui::Text("%s  %dx%d  %.1f ms render  (%.0f UI fps)", renderer.c_str(), shown.render.width, shown.render.height,
+                m_render_seconds * 1e3, io.Framerate);
   if (m_volume) {
     const auto d = m_volume->dims();
     ImGui::TextDisabled("%s %dx%dx%d [%.4g, %.4g]", m_volume->format.c_str(), d.x, d.y, d.z, m_volume->range.min,

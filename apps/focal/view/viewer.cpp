@@ -316,9 +316,9 @@ void Viewer::frame(double now) {
     }
   }
   update_animation();
+  receive_render(); // before the panels, so that the header names the image drawn this frame
   if (show_panels) draw_panels();
   schedule_render();
-  receive_render();
   draw_image();
 }
 

@@ -152,7 +152,8 @@ void parse_camera(const json& j, const JsonPath& at, Scene& scene) {
   c.fov_y = obj.get_double("fov_y", c.fov_y, NumberRange::open(0.0, 180.0));
   c.shift_x = obj.get_double("shift_x", c.shift_x, NumberRange::closed(-k_max_shift, k_max_shift));
   c.shift_y = obj.get_double("shift_y", c.shift_y, NumberRange::closed(-k_max_shift, k_max_shift));
-  if (obj.has("view")) {
+  if (obj.has("view") || (!obj.has("eye") && !obj.has("target") && !obj.has("up"))) {
+    // a camera that names no position is fitted to the volume (docs/scene-format.md)
     scene.camera_fit = obj.get_enum("view", NamedView::anterior);
     return;
   }
@@ -244,7 +245,10 @@ Scene parse_scene(const json& doc, const std::string& source, const std::string&
   if (const auto* v = root.find("transfer_function"))
     scene.transfer_function = parse_transfer_function(*v, root.at("transfer_function"), base_dir);
   if (const auto* v = root.find("shading")) scene.shading = parse_shading(*v, root.at("shading"));
-  if (const auto* v = root.find("camera")) parse_camera(*v, root.at("camera"), scene);
+  if (const auto* v = root.find("camera"))
+    parse_camera(*v, root.at("camera"), scene);
+  else
+    scene.camera_fit = NamedView::anterior;
   if (const auto* v = root.find("dof")) scene.dof = parse_dof(*v, root.at("dof"));
   if (const auto* v = root.find("render")) scene.render = parse_render(*v, root.at("render"));
   return scene;
