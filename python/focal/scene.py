@@ -109,7 +109,8 @@ class Scene:
     def _repr_png_(self):
         """The scene rendered (with its own volume: volume.path or the demo) as PNG bytes, for
         Jupyter; None for a scene that names no volume."""
-        if not self["volume.demo"] and not self["volume.path"]:
+        source = self.to_dict().get("volume", {})
+        if not source.get("demo") and not source.get("path"):
             return None
         from .display import show
 
@@ -228,7 +229,8 @@ class _Section:
     def _repr_png_(self):
         """The scene rendered (with its own volume: volume.path or the demo) as PNG bytes, for
         Jupyter; None for a scene that names no volume."""
-        if not self["volume.demo"] and not self["volume.path"]:
+        source = self.to_dict().get("volume", {})
+        if not source.get("demo") and not source.get("path"):
             return None
         from .display import show
 

@@ -37,7 +37,9 @@ void bind_scene(py::module_& m) {
       .def_static(
           "for_volume",
           [](const Volume& volume) {
-            const VolumeSource source{.path = volume.path, .frame = volume.frame}; // empty for arrays and the demo
+            // the file read; arrays (path "") and procedural volumes name none
+            VolumeSource source;
+            if (volume.format != "procedural") source = {.path = volume.path, .frame = volume.frame};
             const py::gil_scoped_release release;
             return default_scene_for_volume(volume, source);
           },

@@ -58,7 +58,8 @@ def test_for_volume_is_the_scene_focal_render_uses(tmp_path, cli):
     assert np.linalg.norm(focus - np.array([11.5, 11.5, 11.5])) < 8 + 1.5
 
 
-def test_for_volume_takes_an_array():
+def test_for_volume_takes_an_array_or_the_demo():
     scene = focal.Scene.for_volume(ball(16))
     assert scene.dof.enabled and scene.dof.R > 0 and scene.dof.focus is not None
-    assert scene.volume.path in (None, "")
+    assert "volume" not in scene.to_dict(), "an array names no file"
+    assert "volume" not in focal.Scene.for_volume(focal.demo_volume(32)).to_dict()

@@ -53,8 +53,8 @@ TEST(VolumeScene, OpensWithCalibratedDofFocusedOnTheCentrePixel) {
   const auto hit = pick_focus(probe, v, 0.5 * s.render.width, 0.5 * s.render.height);
   ASSERT_TRUE(hit.has_value());
   EXPECT_EQ(*s.dof.focus, *hit);
-  EXPECT_LT(glm::distance(*s.dof.focus, v.geometry.world_center()), 0.35 * 24 * 2.0 + 2.0);
-  EXPECT_GT(glm::distance(*s.dof.focus, v.geometry.world_center()), 0.35 * 24 * 2.0 - 4.0);
+  // on the ball's surface (radius 0.35 · 40), a few voxels in where the opacity reaches 0.5
+  EXPECT_NEAR(glm::distance(*s.dof.focus, v.geometry.world_center()), 0.35 * 40.0, 2.5);
 }
 
 TEST(VolumeScene, RateBlursTheFarthestCornerByTheDefaultFractionAtAnySize) {
