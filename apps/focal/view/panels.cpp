@@ -56,17 +56,17 @@ void Viewer::draw_panels() {
   ImGui::End();
 }
 
+std::string Viewer::header_text() const {
+  const Scene shown = render_scene(false);
+  const std::string& renderer = m_render_backend.empty() ? m_scene.render.renderer : m_render_backend;
+  if (m_shown_id == 0) return fmt::format("{}  {}x{}  rendering...", renderer, shown.render.width, shown.render.height);
+  return fmt::format("{}  {}x{}  {:.1f} ms render", renderer, shown.render.width, shown.render.height,
+                     m_render_seconds * 1e3);
+}
+
 void Viewer::draw_view_panel() {
   const ImGuiIO& io = ImGui::GetIO();
-  const Scene shown = render_scene(false);
-  // the renderer of the image shown, or the one drawing the first image until it arrives
-  const std::string& renderer = m_render_backend.empty() ? m_scene.render.renderer : m_render_backend;
-  if (m_shown_id == 0)
-    ImGui::Text("%s  %dx%d  rendering...  (%.0f UI fps)", renderer.c_str(), shown.render.width, shown.render.height,
-                io.Framerate);
-  else
-    ImGui::Text("%s  %dx%d  %.1f ms render  (%.0f UI fps)", renderer.c_str(), shown.render.width, shown.render.height,
-                m_render_seconds * 1e3, io.Framerate);
+  ImGui::Text("%s  (%.0f UI fps)", header_text().c_str(), io.Framerate);
   if (m_volume) {
     const auto d = m_volume->dims();
     ImGui::TextDisabled("%s %dx%dx%d [%.4g, %.4g]", m_volume->format.c_str(), d.x, d.y, d.z, m_volume->range.min,

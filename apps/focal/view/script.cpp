@@ -16,11 +16,11 @@ namespace {
 struct VerbSpec {
   std::string_view verb;
   int numbers; ///< numeric arguments (-1: 0 or 1)
-  int words;   ///< word arguments (-1: the rest of the line, at least one)
+  int words;   ///< word arguments (-1: a key and the rest of the line; -2: the rest of the line)
   std::string_view usage;
 };
 
-constexpr std::array<VerbSpec, 31> k_verbs{{
+constexpr std::array<VerbSpec, 32> k_verbs{{
     {"orbit", 2, 0, "DX DY: turn the volume about the target, degrees (left drag)"},
     {"pan", 2, 0, "DX DY: move the view, image pixels (middle drag)"},
     {"zoom", 1, 0, "F: move F times closer to the target (wheel)"},
@@ -46,6 +46,7 @@ constexpr std::array<VerbSpec, 31> k_verbs{{
     {"expect-focus-depth", 2, 0, "Z TOL: fail unless the focus view depth is within TOL of Z"},
     {"wait-frame", 1, 0, "N: wait until frame N of a time series is shown (e.g. while playing)"},
     {"expect-frame", 1, 0, "N: fail unless frame N is shown"},
+    {"expect-header", 0, -2, "TEXT: fail unless the view panel's header contains TEXT (spaces kept)"},
     {"add-keyframe", 1, 0, "T: keyframe the current camera, focus, R and frame at T seconds"},
     {"remove-keyframe", 1, 0, "I: remove keyframe I (0 the first)"},
     {"scrub", 1, 0, "T: show the animation at T seconds"},
@@ -83,6 +84,13 @@ ScriptStep parse_line(const std::string& raw, int line, const std::string& path)
     std::string value = raw.substr(raw.find_first_not_of(" \t", key_at + words[0].size()));
     while (!value.empty() && (value.back() == ' ' || value.back() == '\t' || value.back() == '\r')) value.pop_back();
     step.args = {words[0], value};
+    return step;
+  }
+  if (spec->words == -2) { // expect-header TEXT: the rest of the line, spaces kept
+    if (words.empty()) fail(fmt::format("expected TEXT ({})", usage));
+    std::string text = raw.substr(raw.find_first_not_of(" \t", raw.find(step.verb) + step.verb.size()));
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) text.pop_back();
+    step.args = {text};
     return step;
   }
   const int max_numbers = spec->numbers == -1 ? 1 : spec->numbers;

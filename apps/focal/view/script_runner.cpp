@@ -12,7 +12,7 @@ namespace {
 
 bool needs_idle(const std::string& verb) {
   return verb == "screenshot" || verb == "screenshot-window" || verb == "wait-idle" || verb == "save-scene" ||
-         verb == "expect-focus-depth" || verb == "expect-frame";
+         verb == "expect-focus-depth" || verb == "expect-frame" || verb == "expect-header";
 }
 
 bool on_off(const ScriptStep& step) {
@@ -108,6 +108,11 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
   } else if (verb == "expect-frame") {
     if (v.current_frame() != static_cast<int>(s.number(0)))
       throw InputError("script", fmt::format("frame {} is shown, expected {}", v.current_frame(), s.number(0)));
+  } else if (verb == "expect-header") {
+    const std::string& text = s.args.at(0);
+    const std::string header = v.header_text();
+    if (header.find(text) == std::string::npos)
+      throw InputError("script", fmt::format("the header reads \"{}\", expected it to contain \"{}\"", header, text));
   }
   return true;
 }

@@ -97,6 +97,9 @@ public:
   /// Fatal for scripts: the first load failed, or the last render failed.
   std::optional<std::string> failure() const;
   double focus_depth() const;
+  /// The header of the view panel: the renderer of the image shown (until the first image
+  /// arrives, the one drawing it), the image size and its render time ("rendering..." before).
+  std::string header_text() const;
   int current_frame() const { return m_frame; }
   const Scene& scene() const { return m_scene; }
   bool show_panels = true;
