@@ -100,11 +100,27 @@ TEST(SceneFile, ParsesA2DTransferFunctionAndANamedView) {
 }
 
 TEST(SceneFile, AbsentKeysAndNullTakeTheDefaults) {
-  const Scene defaults;
+  Scene defaults;
+  defaults.camera_fit = NamedView::anterior; // no camera position given: fitted (docs/scene-format.md)
   for (const char* text : {"{}", R"({"dof": {}, "render": {"width": null}, "camera": {"eye": null}})"}) {
     const Scene s = parse(text);
     EXPECT_EQ(scene_to_json(s), scene_to_json(defaults)) << text;
   }
+}
+
+TEST(SceneFile, ACameraWithoutAPositionIsFittedFromTheFront) {
+  const Scene lens_only = parse(R"({"camera": {"fov_y": 40, "shift_x": 0.1}})");
+  EXPECT_EQ(lens_only.camera_fit, NamedView::anterior);
+  EXPECT_EQ(lens_only.camera.fov_y, 40.0);
+  EXPECT_EQ(lens_only.camera.shift_x, 0.1);
+  for (const char* text : {R"({"camera": {"eye": [0, 0, 5]}})", R"({"camera": {"target": [1, 2, 3]}})",
+                           R"({"camera": {"up": [1, 0, 0]}})"}) {
+    const Scene s = parse(text);
+    EXPECT_FALSE(s.camera_fit) << text << ": a position given is an explicit camera";
+  }
+  // the explicit camera round-trips as explicit, the fitted one as fitted
+  EXPECT_FALSE(parse(scene_to_json(parse(R"({"camera": {"eye": [0, 0, 1]}})")).dump()).camera_fit);
+  EXPECT_EQ(parse(scene_to_json(lens_only).dump()).camera_fit, NamedView::anterior);
 }
 
 TEST(SceneFile, RejectsNegativeRateNamingThePath) {
