@@ -28,7 +28,8 @@ class Scene:
     """Everything a render needs besides the voxels: volume source, transfer function, shading,
     camera, depth of field and image settings (docs/scene-format.md).
 
-    Scene()                      the defaults
+    Scene()                      the defaults (the camera fitted to the volume from the front)
+    Scene.for_volume(volume)     what `focal render VOLUME` renders for that volume
     Scene({"dof": {...}, ...})   from a dict of scene keys
     Scene('{"dof": ...}')        from JSON text (a str starting with "{")
     Scene("scene.json")          from a file (a str path or os.PathLike); a relative
