@@ -201,7 +201,8 @@ LoadedScene load_scene(const SceneOptions& o) {
   if (bare_volume) // what the command line leaves to the volume (render/volume_scene.h)
     complete_scene_for_volume(
         scene, out.volume,
-        {.transfer_function = !sets_key(sets, "transfer_function"),
+        {.transfer_function =
+             !sets_key(sets, "transfer_function.points") && !sets_key(sets, "transfer_function.paraview_preset"),
          .focus = !o.focus_pixel && !sets_key(sets, "dof.focus") && !sets_key(sets, "dof.focal_plane"),
          .rate = !sets_key(sets, "dof.R") && !sets_key(sets, "dof.f_number")});
   if (o.focus_pixel) {

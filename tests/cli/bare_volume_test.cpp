@@ -73,6 +73,12 @@ TEST(BareVolumeCli, OptionsOverrideTheDefaults) {
       path, "tf", R"(--set 'transfer_function.points=[{"value": 10, "alpha": 0}, {"value": 90, "alpha": 1}]')");
   ASSERT_EQ(tf.scene.transfer_function.tf1d.points.size(), 2u);
   EXPECT_EQ(tf.scene.transfer_function.tf1d.points[1].value, 90.0);
+  // a TF key other than its points keeps the default ramp
+  const Rendered scaled = render_bare(path, "scaled", "--set transfer_function.opacity_scale=0.5");
+  EXPECT_EQ(scaled.scene.transfer_function.opacity_scale, 0.5);
+  const auto ramp = default_tf_points(read_volume(path.string()).range);
+  ASSERT_EQ(scaled.scene.transfer_function.tf1d.points.size(), ramp.size());
+  EXPECT_EQ(scaled.scene.transfer_function.tf1d.points[1].value, ramp[1].value);
   const Rendered fnum = render_bare(path, "fnumber", "--f-number 4");
   EXPECT_EQ(fnum.scene.dof.f_number, 4.0);
 }

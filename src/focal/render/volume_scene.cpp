@@ -17,11 +17,9 @@ Scene default_scene_base(const VolumeSource& source) {
   return scene;
 }
 
-TransferFunction default_transfer_function(const ValueRange& range) {
-  TransferFunction tf;
+std::vector<TfPoint> default_tf_points(const ValueRange& range) {
   const double lo = range.min, hi = range.max;
-  tf.tf1d.points = {{lo + 0.25 * (hi - lo), {1, 1, 1, 0}}, {hi, {1, 1, 1, 0.6f}}};
-  return tf;
+  return {{lo + 0.25 * (hi - lo), {1, 1, 1, 0}}, {hi, {1, 1, 1, 0.6f}}};
 }
 
 std::optional<glm::dvec3> centre_focus(const Scene& scene, const Volume& volume) {
@@ -42,7 +40,7 @@ double default_rate(const Scene& scene, const Volume& volume) {
 }
 
 void complete_scene_for_volume(Scene& scene, const Volume& volume, VolumeDefaults which) {
-  if (which.transfer_function) scene.transfer_function = default_transfer_function(volume.range);
+  if (which.transfer_function) scene.transfer_function.tf1d.points = default_tf_points(volume.range);
   if (which.focus)
     if (const auto focus = centre_focus(scene, volume)) scene.dof.focus = *focus;
   if (which.rate) scene.dof.rate = default_rate(scene, volume);

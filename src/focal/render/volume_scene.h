@@ -1,6 +1,9 @@
 #pragma once
 // The scene a bare volume opens with (`focal render VOLUME`, `focal view VOLUME`,
 // focal.Scene.for_volume): what every front end shows before the user has chosen anything.
+#include <optional>
+#include <vector>
+
 #include <glm/vec3.hpp>
 
 #include <focal/render/scene.h>
@@ -17,9 +20,9 @@ inline constexpr double k_default_blur_fraction = 0.015;
 /// in by focus_scene_on_volume once the camera and TF are final).
 Scene default_scene_base(const VolumeSource& source);
 
-/// The TF of a bare volume: a white ramp from transparent at a quarter of the value range
-/// to alpha 0.6 at its maximum.
-TransferFunction default_transfer_function(const ValueRange& range);
+/// The 1D TF points of a bare volume: a white ramp from transparent at a quarter of the
+/// value range to alpha 0.6 at its maximum.
+std::vector<TfPoint> default_tf_points(const ValueRange& range);
 
 /// The centre pixel's focus point (the --focus-pixel rule, render/pick_focus.h); nullopt
 /// when that ray never reaches opacity 0.5.
@@ -31,7 +34,7 @@ double default_rate(const Scene& scene, const Volume& volume);
 
 /// What a scene for a volume leaves to the volume, and which of it to fill in.
 struct VolumeDefaults {
-  bool transfer_function = true; ///< default_transfer_function
+  bool transfer_function = true; ///< default_tf_points (the TF's other keys are kept)
   bool focus = true;             ///< centre_focus (unchanged when the centre ray hits nothing)
   bool rate = true;              ///< default_rate
 };
