@@ -1,9 +1,13 @@
-"""The package as a newcomer meets it: its version, and the build folder's focal-python
-launcher, which runs the interpreter the module was built for whatever python3 PATH finds."""
+"""The package as a newcomer meets it: its version, the configure step naming the interpreter
+it took, and the build folder's focal-python launcher, which runs that interpreter whatever
+python3 PATH finds first."""
 
 import os
 import re
+import shutil
 import subprocess
+
+import pytest
 
 import focal
 
@@ -31,3 +35,30 @@ def test_the_launcher_imports_the_built_module_whatever_python3_comes_first(tmp_
     version, path = result.stdout.split()
     assert version == focal.__version__
     assert os.path.dirname(path) == os.path.dirname(focal.__file__), "the build tree's package"
+
+
+def test_configure_names_the_interpreter_taken_and_those_skipped(tmp_path, source_dir):
+    # cmake/FocalPython.cmake alone, with a python3 that cannot import numpy first on PATH
+    cmake = shutil.which("cmake")
+    if cmake is None:
+        pytest.skip("cmake is not on PATH")
+    fake_dir = tmp_path / "bin"
+    fake_dir.mkdir()
+    fake = fake_dir / "python3"
+    fake.write_text("#!/bin/sh\nexit 1\n")
+    fake.chmod(0o755)
+    project = tmp_path / "project"
+    project.mkdir()
+    (project / "CMakeLists.txt").write_text(
+        "cmake_minimum_required(VERSION 3.25)\nproject(find_python LANGUAGES CXX)\n"
+        f'list(APPEND CMAKE_MODULE_PATH "{os.path.join(source_dir, "cmake")}")\n'
+        "include(FocalPython)\nfocal_find_python()\n"
+    )
+    env = dict(os.environ, PATH=f"{fake_dir}:{os.environ.get('PATH', '')}")
+    result = subprocess.run([cmake, "-S", project, "-B", tmp_path / "build"], env=env, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    line = next(text for text in result.stdout.splitlines() if text.startswith("-- focal: Python module for "))
+    taken = line.removeprefix("-- focal: Python module for ").split(" (")[0]
+    assert subprocess.run([taken, "-c", "import numpy"]).returncode == 0, "the interpreter taken imports numpy"
+    assert "the first python3 on PATH that imports numpy" in line
+    assert f"skipped {fake}: no numpy" in line
