@@ -9,13 +9,15 @@ target_compile_definitions(focal_test_support PUBLIC
   FOCAL_BINARY="$<TARGET_FILE:focal_app>")
 focal_set_warnings(focal_test_support)
 
-# focal_test_module(<dir> LIBS <libs...> [LABELS <labels...>] [TIMEOUT s] [MESA])
-# MESA: the tests create OpenGL contexts. Under AddressSanitizer they run without leak
-# detection: Mesa's llvmpipe leaks 112 bytes in 2 allocations per process from a driver it
-# unloads at exit, which LeakSanitizer can neither symbolize nor suppress (every other
-# ASan/UBSan check stays on; docs/robustness.md "Sanitizers").
+# focal_test_module(<dir> LIBS <libs...> [LABELS <labels...>] [TIMEOUT s] [FOREIGN_LEAKS])
+# FOREIGN_LEAKS: the tests create OpenGL contexts or run mpirun. Under AddressSanitizer they
+# run without leak detection: Mesa's llvmpipe leaks 112 bytes in 2 allocations per process
+# from a driver it unloads at exit, and OpenMPI leaks from the components it loads (its op
+# selection, and blocks of modules it has unloaded), which LeakSanitizer can neither
+# symbolize nor suppress (every other ASan/UBSan check stays on; docs/robustness.md
+# "Sanitizers in CI").
 function(focal_test_module dir)
-  cmake_parse_arguments(ARG "MESA" "TIMEOUT" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "FOREIGN_LEAKS" "TIMEOUT" "LIBS;LABELS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT sources)
     return()
@@ -31,7 +33,7 @@ function(focal_test_module dir)
   # comma-joined label; `ctest -L` takes a regular expression, so `-L gpu` still selects it
   string(JOIN "," labels ${dir} ${ARG_LABELS})
   set(environment "")
-  if(ARG_MESA AND FOCAL_SANITIZE MATCHES "address")
+  if(ARG_FOREIGN_LEAKS AND FOCAL_SANITIZE MATCHES "address")
     set(environment ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
   gtest_discover_tests(${target} TEST_PREFIX "${dir}." DISCOVERY_TIMEOUT 60
@@ -54,14 +56,14 @@ focal_test_module(cpu LIBS focal_backends)
 focal_test_module(animation LIBS focal_animation focal_cpu)
 focal_test_module(reference LIBS focal_backends focal_io)
 if(FOCAL_BUILD_GL)
-  focal_test_module(gl LIBS focal_gl focal_cpu focal_io LABELS gpu MESA)
+  focal_test_module(gl LIBS focal_gl focal_cpu focal_io LABELS gpu FOREIGN_LEAKS)
 endif()
 focal_test_module(cli LIBS focal_io LABELS cli)
 if(TARGET cli_tests)
   add_dependencies(cli_tests focal_app)
 endif()
 # focal animate under mpirun (label mpi; each test skips with a message when mpirun is absent)
-focal_test_module(mpi LIBS focal_io LABELS cli mpi)
+focal_test_module(mpi LIBS focal_io LABELS cli mpi FOREIGN_LEAKS)
 if(TARGET mpi_tests)
   add_dependencies(mpi_tests focal_app)
   if(MPI_CXX_FOUND)
@@ -70,7 +72,7 @@ if(TARGET mpi_tests)
 endif()
 # focal view under Xvfb + Mesa: script mode end to end
 if(FOCAL_BUILD_VIEWER)
-  focal_test_module(viewer LIBS focal_io focal_cpu LABELS gpu cli MESA)
+  focal_test_module(viewer LIBS focal_io focal_cpu LABELS gpu cli FOREIGN_LEAKS)
   if(TARGET viewer_tests)
     add_dependencies(viewer_tests focal_app)
   endif()

@@ -210,33 +210,6 @@ class _Section:
     def __setitem__(self, key, value):
         self._scene[f"{self._name}.{key}"] = value
 
-    @classmethod
-    def for_volume(cls, volume):
-        """What `focal render VOLUME` renders: Phong, a camera fitted from the anterior side,
-        a white ramp TF over the upper three quarters of the value range, calibrated depth of
-        field focused where the centre pixel's ray reaches opacity 0.5, with an R that blurs
-        the volume's farthest corner by 1.5 % of the image height. `volume`: a focal.Volume,
-        a 3D array, or a file's path (then volume.path names it)."""
-        from .volume import Volume, read_volume
-
-        if isinstance(volume, (str, os.PathLike)):
-            volume = read_volume(volume)
-        elif not isinstance(volume, Volume):
-            volume = Volume(volume)
-        scene = cls()
-        object.__setattr__(scene, "_impl", _core.Scene.for_volume(volume._impl))
-        return scene
-
-    def _repr_png_(self):
-        """The scene rendered (with its own volume: volume.path or the demo) as PNG bytes, for
-        Jupyter; None for a scene that names no volume."""
-        source = self.to_dict().get("volume", {})
-        if not source.get("demo") and not source.get("path"):
-            return None
-        from .display import show
-
-        return show(self).to_png()
-
     def to_dict(self):
         """The section's keys as a dict."""
         return self._scene.to_dict().get(self._name, {})

@@ -335,6 +335,7 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
         const VisibleRange shaded =
             span_shader(walks[k].row(y), x0, x1, seg + x0,
                         {&alpha[static_cast<std::size_t>(x0)], 1, k_early_termination_alpha}, span.data());
+        if (shaded.empty()) continue; // (then lo may lie left of x0)
         // A ← A + (1 − A.α)·S (A unchanged where S = 0)
         composite_span(&span[static_cast<std::size_t>(shaded.lo - x0)], shaded.hi - shaded.lo, Over::buffer_over_sample,
                        row + shaded.lo);
