@@ -41,10 +41,13 @@ inline CliRun run_shell(const std::string& command) {
 
 /// `focal view <args> --script <script>` on a private X server (24-bit, so GLX has an RGB
 /// visual; xvfb-run's default screen is 8-bit). The server number starts from the pid so
-/// tests run in parallel do not race for :99.
+/// tests run in parallel do not race for :99. The X authority file lies beside the script
+/// (-f): without it xvfb-run makes and removes a folder of its own, and now and then fails
+/// that removal with exit 5 after the viewer has finished.
 inline CliRun run_viewer_script(const std::string& args, const std::filesystem::path& script) {
-  const std::string xvfb =
-      "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) + " -s '-screen 0 1280x1024x24 -nolisten tcp' ";
+  const std::filesystem::path auth = script.parent_path() / (script.filename().string() + ".Xauthority");
+  const std::string xvfb = "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) + " -f " + shell_quote(auth) +
+                           " -s '-screen 0 1280x1024x24 -nolisten tcp' ";
   return run_shell(xvfb + "'" + FOCAL_BINARY + "' view " + args + " --script " + shell_quote(script));
 }
 
