@@ -1,6 +1,6 @@
 #!/bin/bash
-# The images of docs/depth-of-field.md "The lens": calibrated, paper and reference at 320²,
-# PSNR / SSIM of each slice mode against the reference.
+# The images of docs/depth-of-field.md "The lens: tilt, shift and chromatic aberration":
+# calibrated, paper and reference at 320², PSNR / SSIM of each slice mode against the reference.
 # Usage: [KEEP_REFERENCE=1] [FOCAL=path/to/focal] scripts/lens_images.sh [OUTDIR]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."

@@ -13,7 +13,7 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(focal_app PRIVATE FOCAL_HAS_MPI=1)
 endif()
 
-# focal view: GLFW + Dear ImGui live here only, never in the library (CONVENTIONS "Layout").
+# focal view: GLFW + Dear ImGui live here only, never in the library (docs/conventions.md "Layout").
 # Debian's libimgui-dev compiles the GLFW and OpenGL 3 backends into libimgui.a.
 if(FOCAL_BUILD_VIEWER)
   find_package(glfw3 3.3 REQUIRED)

@@ -24,7 +24,7 @@ struct ResultHeader {
 };
 
 // A worker's failure travels as "<kind><message>": kind 2 bad input, 3 resource limit, 1 other
-// (README "Exit codes"), so rank 0 stops with the exit code a single process would have.
+// (docs/conventions.md "Errors"), so rank 0 stops with the exit code a single process would have.
 [[noreturn]] void rethrow_worker_error(int rank, const std::string& text) {
   const char kind = text.empty() ? '1' : text.front();
   const std::string message = text.empty() ? std::string() : text.substr(1);

@@ -1,6 +1,6 @@
 #pragma once
 // Hands the frames of an animation to the ranks of a parallel run and collects them in
-// order (docs/animation.md "Frame-parallel rendering"). Rank 0 keeps every other rank two
+// order (docs/animation.md "Frame-parallel rendering (MPI)"). Rank 0 keeps every other rank two
 // frames ahead, renders frames itself between messages, and hands each finished image to
 // the writer in frame order; so frames of different cost balance themselves. A worker gets
 // a frame's whole scene as JSON text and loads only the volumes those scenes name. The

@@ -1,5 +1,5 @@
 // focal: depth of field for direct volume rendering. Exceptions become messages and exit
-// codes here and nowhere else (CONVENTIONS "Errors").
+// codes here and nowhere else (docs/conventions.md "Errors").
 #include <cstdio>
 #include <exception>
 #include <new>

@@ -1,5 +1,5 @@
 // Every shader, in every variant the renderer compiles, passes glslangValidator as the
-// exact text the driver gets (shader_shared.h inserted) — CONVENTIONS "Shaders".
+// exact text the driver gets (shader_shared.h inserted) — docs/conventions.md "Shaders".
 #include <cstdlib>
 #include <fstream>
 #include <string>

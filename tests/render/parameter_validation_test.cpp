@@ -1,5 +1,5 @@
 // Render parameters at and beyond their documented ranges (docs/scene-format.md
-// "Ranges"): prepare_frame rejects each with an InputError naming the parameter, a slice
+// "Ranges at render time"): prepare_frame rejects each with an InputError naming the parameter, a slice
 // count over k_max_slices is a ResourceLimitError, and a circle of confusion wider than the
 // image is clamped with a warning.
 #include <cmath>

@@ -1,4 +1,4 @@
-// Slices anchored on the focal plane and their footprints (docs/design.md §3, §4.5).
+// Slices anchored on the focal plane and their footprints (docs/design.md §3; §4, traversal step 5).
 #include <cmath>
 
 #include <gtest/gtest.h>

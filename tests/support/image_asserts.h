@@ -1,5 +1,5 @@
 #pragma once
-// Image comparisons by PSNR/SSIM thresholds (CONVENTIONS "Tests"), printing the value.
+// Image comparisons by PSNR/SSIM thresholds (docs/conventions.md "Tests"), printing the value.
 #include <gtest/gtest.h>
 
 #include <focal/core/image.h>

@@ -97,7 +97,7 @@ TEST(ViewerFocus, FocusChangeChangesTheImage) {
 
 namespace focal {
 
-// docs/viewer.md "Lens": three clicks after pick-plane make the plane of focus through their
+// docs/viewer.md "Panels" (Lens): three clicks after pick-plane make the plane of focus through their
 // pick_focus points; a click with a tilted plane moves the plane through the clicked point.
 TEST(ViewerFocus, ThreeClicksTiltThePlaneOntoTheirPoints) {
   FOCAL_REQUIRE_XVFB();

@@ -18,7 +18,7 @@ namespace focal::view {
 
 namespace {
 
-// One combo per enum, fed by its label table (CONVENTIONS "Names").
+// One combo per enum, fed by its label table (docs/conventions.md "Names").
 template <class E> bool enum_combo(const char* label, E& value) {
   bool changed = false;
   if (ImGui::BeginCombo(label, std::string(to_string(value)).c_str())) {

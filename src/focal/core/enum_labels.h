@@ -1,5 +1,5 @@
 #pragma once
-// One label table per enum feeds parsing, printing and GUI combos (CONVENTIONS "Names").
+// One label table per enum feeds parsing, printing and GUI combos (docs/conventions.md "Names").
 #include <array>
 #include <optional>
 #include <string>

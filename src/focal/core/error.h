@@ -1,5 +1,5 @@
 #pragma once
-// One error type for bad input (CONVENTIONS "Errors"): files, command line, scene keys.
+// One error type for bad input (docs/conventions.md "Errors"): files, command line, scene keys.
 #include <stdexcept>
 #include <string>
 
@@ -28,7 +28,7 @@ public:
   using InputError::InputError;
 };
 
-/// Exit codes of the focal command (README "Exit codes").
+/// Exit codes of the focal command (docs/conventions.md "Errors").
 enum class ExitCode : int { ok = 0, failure = 1, bad_input = 2, resource_limit = 3 };
 
 } // namespace focal

@@ -1,7 +1,7 @@
 #pragma once
 // Typed readers for JSON values that know where they are ("render.width") and throw
 // InputErrors naming that path: wrong types, out-of-range values and unknown keys
-// (CONVENTIONS "Errors"). Used by the scene file and the ParaView preset importer.
+// (docs/conventions.md "Errors"). Used by the scene file and the ParaView preset importer.
 #include <cstdint>
 #include <initializer_list>
 #include <limits>

@@ -1,5 +1,5 @@
 #pragma once
-// The one renderer interface (CONVENTIONS "Layout"): CPU, GL and the reference sit behind
+// The one renderer interface (docs/conventions.md "Layout"): CPU, GL and the reference sit behind
 // it, each made by name through make_renderer.
 #include <memory>
 #include <span>

@@ -1,6 +1,6 @@
 #pragma once
 // View-aligned slices anchored on the focal plane (docs/design.md §3) and their screen footprints
-// (docs/design.md §4.5, the paper's "scaled proxy geometry"). Shared by every backend.
+// (docs/design.md §4, traversal step 5: the paper's "scaled proxy geometry"). Shared by every backend.
 #include <vector>
 
 #include <glm/vec2.hpp>

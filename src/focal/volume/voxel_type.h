@@ -28,7 +28,7 @@ template <> struct EnumLabels<VoxelType> {
 template <class T> struct TypeTag { using type = T; };
 
 /// Calls f(TypeTag<T>{}) with the C++ type of `type`: with visit_stored_type below, the one
-/// place that dispatches over voxel types (CONVENTIONS "Kernels").
+/// place that dispatches over voxel types (docs/conventions.md "Kernels").
 template <class F> decltype(auto) visit_voxel_type(VoxelType type, F&& f) {
   switch (type) {
   case VoxelType::uint8: return f(TypeTag<std::uint8_t>{});

@@ -1,5 +1,5 @@
 #pragma once
-// "A current context" (CONVENTIONS "Layout"): the GL renderer needs nothing else, so the
+// "A current context" (docs/conventions.md "Layout"): the GL renderer needs nothing else, so the
 // library's headless EGL context and the viewer's GLFW window context are interchangeable
 // (the platform/renderer split of Dear ImGui's backends).
 #include <memory>

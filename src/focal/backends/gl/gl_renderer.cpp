@@ -327,7 +327,7 @@ private:
     return 0;
   }
 
-  // One DOF set (docs/design.md §4.2–4.3) in targets a and b, visiting `order`. A slice
+  // One DOF set (docs/design.md §4, traversal steps 2–3) in targets a and b, visiting `order`. A slice
   // with a blur reads the buffer from `current` and writes the other target over its dilated
   // footprint; one without (radius 0) blends into `current` (blend_slice). Invariant:
   // `current` holds the buffer everywhere, and the other target differs from it only inside
@@ -450,7 +450,7 @@ private:
     const int spare = 1 - eye;
     const int intermediate = draw_set(front_programs(), false, front, 2, spare);
     const int out = intermediate == 2 ? spare : 2;
-    // F = I + (1 − I.α)·E (docs/design.md §4.4)
+    // F = I + (1 − I.α)·E (docs/design.md §4, traversal step 4)
     glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(out));
     m_combine.use();
     glUniform1f(m_combine.uniform("u_depth"), 0.0f);

@@ -1,5 +1,5 @@
 // Constants and uniform-block layouts shared by the GL backend's C++ code and its GLSL
-// shaders (CONVENTIONS "Shaders"; OSPRay's *Shared.h). Valid C++20 and GLSL 330 core: only
+// shaders (docs/conventions.md "Shaders"; OSPRay's *Shared.h). Valid C++20 and GLSL 330 core: only
 // preprocessor lines, comments and the two std140 blocks written with the macros below.
 // The shader loader inserts this file after each shader's #version line. ASCII only: GLSL 330
 // allows no other characters, not even in comments.
