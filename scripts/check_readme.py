@@ -3,6 +3,7 @@
 fresh clone would, and fails when one fails (CTest: readme.commands).
 
     python3 scripts/check_readme.py [--build build/release] [--python /usr/bin/python3] [--size 96]
+                                    [--readme README.md] [--keep]
 
 Each shell line of a ```sh block runs in one scratch folder that links the repository's
 scenes/, data/, scripts/, examples/ and build/, with the built `focal` first on PATH, in README
@@ -92,15 +93,16 @@ def main():
     parser.add_argument("--python", default=sys.executable, help="interpreter of the Python module")
     parser.add_argument("--size", type=int, default=96)
     parser.add_argument("--keep", action="store_true", help="keep the scratch folder")
+    parser.add_argument("--readme", default=str(ROOT / "README.md"), help="the file to check (default: README.md)")
     args = parser.parse_args()
 
     build = Path(args.build).resolve()
     focal = build / "apps" / "focal" / "focal"
     if not focal.exists():
         sys.exit(f"check_readme: {focal} does not exist: build first (cmake --build --preset release)")
-    blocks = readme_blocks((ROOT / "README.md").read_text())
+    blocks = readme_blocks(Path(args.readme).read_text())
     if not blocks:
-        sys.exit("check_readme: README.md has no code blocks under " + ", ".join(SECTIONS))
+        sys.exit(f"check_readme: {args.readme} has no code blocks under " + ", ".join(SECTIONS))
 
     scratch = Path(tempfile.mkdtemp(prefix="focal_readme_"))
     for name in LINKED:
