@@ -1,15 +1,26 @@
 # One test executable per module; every TEST is its own CTest entry (gtest_discover_tests).
-file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(focal_test_support STATIC ${support_sources})
+# The sources are listed one per line, sorted, so adding a test file is a visible CMake change.
+
+# focal::test_support: what the tests share over GoogleTest (image assertions, test data
+# files, the focal command runner), over focal::testing (support/CMakeLists.txt: the
+# procedural volumes and scenes, which the benchmarks link too)
+add_library(focal_test_support STATIC
+  support/cli_runner.cpp
+  support/image_asserts.cpp
+  support/test_data.cpp)
+add_library(focal::test_support ALIAS focal_test_support)
+focal_set_sanitizers(focal_test_support)
 target_include_directories(focal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(focal_test_support PUBLIC focal_render GTest::gtest)
+target_link_libraries(focal_test_support PUBLIC focal::testing focal::render GTest::gtest)
 target_compile_definitions(focal_test_support PUBLIC
   FOCAL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   FOCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOCAL_BINARY="$<TARGET_FILE:focal_app>")
 focal_set_warnings(focal_test_support)
 
-# focal_test_module(<dir> LIBS <libs...> [LABELS <labels...>] [TIMEOUT s] [FOREIGN_LEAKS])
+# focal_test_module(<dir> SOURCES <files...> LIBS <libs...> [LABELS <labels...>] [TIMEOUT s]
+#                   [FOREIGN_LEAKS]): the executable <dir>_tests from SOURCES (relative to
+# this folder: <dir>/<name>_test.cpp), its tests named <dir>.<Suite>.<Test>.
 # FOREIGN_LEAKS: the tests create OpenGL contexts or run mpirun. Under AddressSanitizer they
 # run without leak detection: Mesa's llvmpipe leaks 112 bytes in 2 allocations per process
 # from a driver it unloads at exit, and OpenMPI leaks from the components it loads (its op
@@ -17,14 +28,14 @@ focal_set_warnings(focal_test_support)
 # symbolize nor suppress (every other ASan/UBSan check stays on; docs/robustness.md
 # "Sanitizers in CI").
 function(focal_test_module dir)
-  cmake_parse_arguments(ARG "FOREIGN_LEAKS" "TIMEOUT" "LIBS;LABELS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
-  if(NOT sources)
-    return()
+  cmake_parse_arguments(ARG "FOREIGN_LEAKS" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "focal_test_module(${dir}): no SOURCES")
   endif()
   set(target ${dir}_tests)
-  add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE focal_test_support ${ARG_LIBS} GTest::gtest_main)
+  add_executable(${target} ${ARG_SOURCES})
+  focal_set_sanitizers(${target})
+  target_link_libraries(${target} PRIVATE focal::test_support ${ARG_LIBS} GTest::gtest_main)
   focal_set_warnings(${target})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
@@ -41,41 +52,138 @@ function(focal_test_module dir)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-focal_test_module(core LIBS focal_core)
-focal_test_module(volume LIBS focal_volume)
-focal_test_module(camera LIBS focal_camera)
-focal_test_module(render LIBS focal_render)
-focal_test_module(kernels LIBS focal_kernels)
-focal_test_module(io LIBS focal_io)
-if(TARGET io_tests)
-  target_include_directories(io_tests PRIVATE ${ITK_INCLUDE_DIRS})
-  target_link_libraries(io_tests PRIVATE ${ITK_LIBRARIES})
-  focal_itk_clang_shim(io_tests)
-endif()
-focal_test_module(cpu LIBS focal_backends)
-focal_test_module(animation LIBS focal_animation focal_cpu)
-focal_test_module(reference LIBS focal_backends focal_io)
+focal_test_module(core
+  SOURCES
+    core/image_test.cpp
+    core/parallel_test.cpp
+    core/progress_test.cpp
+    core/srgb8_test.cpp
+  LIBS focal::core)
+focal_test_module(volume
+  SOURCES
+    volume/tf_lut_test.cpp
+    volume/tf_opacity_scale_test.cpp
+    volume/voxel_buffer_test.cpp
+  LIBS focal::volume)
+focal_test_module(camera
+  SOURCES
+    camera/camera_test.cpp
+    camera/dof_settings_test.cpp
+  LIBS focal::camera)
+focal_test_module(render
+  SOURCES
+    render/circle_of_confusion_test.cpp
+    render/focal_plane_test.cpp
+    render/lens_test.cpp
+    render/metrics_test.cpp
+    render/parameter_validation_test.cpp
+    render/pick_focus_test.cpp
+    render/slice_walk_test.cpp
+    render/slicing_test.cpp
+    render/tilted_filters_test.cpp
+    render/volume_scene_test.cpp
+  LIBS focal::render)
+focal_test_module(kernels
+  SOURCES
+    kernels/banded_blur_test.cpp
+    kernels/grid_blur_test.cpp
+    kernels/shade_span_test.cpp
+  LIBS focal::kernels)
+focal_test_module(io
+  SOURCES
+    io/dicom_reader_test.cpp
+    io/frame_selection_test.cpp
+    io/image_io_test.cpp
+    io/image_limits_test.cpp
+    io/metaimage_reader_test.cpp
+    io/nifti_reader_test.cpp
+    io/nrrd_reader_test.cpp
+    io/paraview_preset_test.cpp
+    io/raw_reader_test.cpp
+    io/regression_test.cpp
+    io/scene_file_test.cpp
+    io/scene_limits_test.cpp
+    io/scene_opacity_scale_test.cpp
+    io/scene_override_test.cpp
+    io/volume_limits_test.cpp
+    io/volume_reader_test.cpp
+  LIBS focal::io)
+target_include_directories(io_tests PRIVATE ${ITK_INCLUDE_DIRS})
+target_link_libraries(io_tests PRIVATE ${ITK_LIBRARIES})
+focal_itk_clang_shim(io_tests)
+focal_test_module(cpu
+  SOURCES
+    cpu/back_set_culling_test.cpp
+    cpu/dof_test.cpp
+    cpu/gradient_field_test.cpp
+    cpu/lens_effects_test.cpp
+    cpu/occupancy_grid_test.cpp
+    cpu/random_render_property_test.cpp
+    cpu/renderer_api_test.cpp
+    cpu/simd_frames_test.cpp
+    cpu/slab_test.cpp
+    cpu/volume_identity_test.cpp
+  LIBS focal::backends)
+focal_test_module(animation
+  SOURCES
+    animation/animation_file_test.cpp
+    animation/camera_orbit_test.cpp
+    animation/frame_scene_test.cpp
+    animation/interpolation_test.cpp
+    animation/pixel_focus_test.cpp
+    animation/stale_partials_test.cpp
+  LIBS focal::animation focal::cpu)
+focal_test_module(reference
+  SOURCES
+    reference/aperture_test.cpp
+    reference/lens_test.cpp
+    reference/reference_renderer_test.cpp
+  LIBS focal::backends focal::io)
 if(FOCAL_BUILD_GL)
-  focal_test_module(gl LIBS focal_gl focal_cpu focal_io LABELS gpu FOREIGN_LEAKS)
+  focal_test_module(gl
+    SOURCES
+      gl/content_rows_test.cpp
+      gl/egl_context_test.cpp
+      gl/gl_dof_culling_test.cpp
+      gl/gl_renderer_test.cpp
+      gl/gl_vs_cpu_test.cpp
+      gl/occupied_tiles_test.cpp
+      gl/random_render_property_test.cpp
+      gl/shader_validation_test.cpp
+    LIBS focal::gl focal::cpu focal::io LABELS gpu FOREIGN_LEAKS)
 endif()
-focal_test_module(cli LIBS focal_io LABELS cli)
-if(TARGET cli_tests)
-  add_dependencies(cli_tests focal_app)
-endif()
+focal_test_module(cli
+  SOURCES
+    cli/animate_test.cpp
+    cli/bare_volume_test.cpp
+    cli/compare_test.cpp
+    cli/error_test.cpp
+    cli/info_test.cpp
+    cli/render_test.cpp
+    cli/shipped_scenes_test.cpp
+  LIBS focal::io LABELS cli)
+add_dependencies(cli_tests focal_app)
 # focal animate under mpirun (label mpi; each test skips with a message when mpirun is absent)
-focal_test_module(mpi LIBS focal_io LABELS cli mpi FOREIGN_LEAKS)
-if(TARGET mpi_tests)
-  add_dependencies(mpi_tests focal_app)
-  if(MPI_CXX_FOUND)
-    target_compile_definitions(mpi_tests PRIVATE FOCAL_HAS_MPI=1)
-  endif()
+focal_test_module(mpi
+  SOURCES
+    mpi/animate_mpi_test.cpp
+  LIBS focal::io LABELS cli mpi FOREIGN_LEAKS)
+add_dependencies(mpi_tests focal_app)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(mpi_tests PRIVATE FOCAL_HAS_MPI=1)
 endif()
 # focal view under Xvfb + Mesa: script mode end to end
 if(FOCAL_BUILD_VIEWER)
-  focal_test_module(viewer LIBS focal_io focal_cpu LABELS gpu cli FOREIGN_LEAKS)
-  if(TARGET viewer_tests)
-    add_dependencies(viewer_tests focal_app)
-  endif()
+  focal_test_module(viewer
+    SOURCES
+      viewer/animation_test.cpp
+      viewer/bare_volume_test.cpp
+      viewer/focus_test.cpp
+      viewer/image_test.cpp
+      viewer/script_test.cpp
+      viewer/time_series_test.cpp
+    LIBS focal::io focal::cpu LABELS gpu cli FOREIGN_LEAKS)
+  add_dependencies(viewer_tests focal_app)
 endif()
 # pytest suites of the Python module (label python)
 if(TARGET focal_python)

@@ -1,7 +1,21 @@
-file(GLOB focal_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(focal_app ${focal_app_sources})
+# the focal command (sources one per line, sorted: adding a file is a visible CMake change)
+add_executable(focal_app
+  cmd_animate.cpp
+  cmd_bench.cpp
+  cmd_compare.cpp
+  cmd_info.cpp
+  cmd_render.cpp
+  cmd_view.cpp
+  frame_farm.cpp
+  main.cpp
+  parallel_run.cpp
+  raw_options.cpp
+  scene_loading.cpp
+  terminal_progress.cpp
+  volume_cache.cpp)
+focal_set_sanitizers(focal_app)
 set_target_properties(focal_app PROPERTIES OUTPUT_NAME focal)
-target_link_libraries(focal_app PRIVATE focal CLI11::CLI11)
+target_link_libraries(focal_app PRIVATE focal::focal CLI11::CLI11)
 focal_set_warnings(focal_app)
 # CLI11 is header-only and costs ~6 s of compile per file that includes it: parsed once
 target_precompile_headers(focal_app PRIVATE <CLI/CLI.hpp>)
@@ -23,8 +37,25 @@ if(FOCAL_BUILD_VIEWER)
   if(NOT TARGET PkgConfig::EPOXY)
     pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
   endif()
-  file(GLOB focal_viewer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
-  target_sources(focal_app PRIVATE ${focal_viewer_sources})
+  target_sources(focal_app PRIVATE
+    view/animation_export.cpp
+    view/animation_panel.cpp
+    view/camera_controller.cpp
+    view/focus_animator.cpp
+    view/frame_loader.cpp
+    view/image_texture.cpp
+    view/keyframes.cpp
+    view/panels.cpp
+    view/render_service.cpp
+    view/render_view.cpp
+    view/run_viewer.cpp
+    view/script.cpp
+    view/script_runner.cpp
+    view/tf_editor_1d.cpp
+    view/tf_editor_2d.cpp
+    view/viewer.cpp
+    view/volume_histogram.cpp
+    view/window.cpp)
   target_link_libraries(focal_app PRIVATE glfw PkgConfig::IMGUI PkgConfig::EPOXY Threads::Threads ${CMAKE_DL_LIBS})
   target_compile_definitions(focal_app PRIVATE FOCAL_HAS_VIEWER=1)
 endif()

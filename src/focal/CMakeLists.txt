@@ -1,13 +1,16 @@
 # The focal library, split by module so each can be built and tested on its own.
-# Sources are listed by directory: one concept per file, one directory per pipeline stage.
+# One concept per file, one directory per pipeline stage. focal_module(<name> SOURCES ... DEPS ...)
+# makes the static library <name> and its alias focal::<name without focal_>; the sources are
+# listed one per line, sorted, so adding a file is a visible CMake change.
 function(focal_module name)
-  cmake_parse_arguments(ARG "" "" "DIRS;DEPS" ${ARGN})
-  set(sources)
-  foreach(dir ${ARG_DIRS})
-    file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-    list(APPEND sources ${dir_sources})
-  endforeach()
-  add_library(${name} STATIC ${sources})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "focal_module(${name}): no SOURCES")
+  endif()
+  add_library(${name} STATIC ${ARG_SOURCES})
+  string(REGEX REPLACE "^focal_" "" alias ${name})
+  add_library(focal::${alias} ALIAS ${name})
+  focal_set_sanitizers(${name})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
   focal_set_warnings(${name})
@@ -17,10 +20,46 @@ endfunction()
 # fails to link: core (errors, threads, images, SIMD) ← volume (volume model, TFs, derived
 # grids) and camera ← render (the frame description, sample shading, slicing, the renderer
 # interface) ← kernels (SIMD) ← backends; render ← io.
-focal_module(focal_core DIRS core DEPS glm::glm TBB::tbb fmt::fmt hwy::hwy)
-focal_module(focal_volume DIRS volume DEPS focal_core)
-focal_module(focal_camera DIRS camera DEPS focal_core)
-focal_module(focal_render DIRS render DEPS focal_volume focal_camera)
+focal_module(focal_core
+  SOURCES
+    core/error.cpp
+    core/image.cpp
+    core/parallel.cpp
+    core/progress.cpp
+    core/simd.cpp
+  DEPS glm::glm TBB::tbb fmt::fmt hwy::hwy)
+focal_module(focal_volume
+  SOURCES
+    volume/gradient_field.cpp
+    volume/histogram.cpp
+    volume/occupancy_grid.cpp
+    volume/procedural.cpp
+    volume/transfer_function.cpp
+    volume/volume.cpp
+    volume/voxel_buffer.cpp
+  DEPS focal::core)
+focal_module(focal_camera
+  SOURCES
+    camera/camera.cpp
+  DEPS focal::core)
+focal_module(focal_render
+  SOURCES
+    render/chromatic.cpp
+    render/circle_of_confusion.cpp
+    render/demo_scene.cpp
+    render/focal_plane.cpp
+    render/frame_setup.cpp
+    render/lens.cpp
+    render/metrics.cpp
+    render/pick_focus.cpp
+    render/post_process.cpp
+    render/renderer.cpp
+    render/scene.cpp
+    render/segment_lengths.cpp
+    render/slicing.cpp
+    render/tilted_filters.cpp
+    render/volume_scene.cpp
+  DEPS focal::volume focal::camera)
 # SIMD kernels are compiled for SSE4, AVX2 and AVX-512 (plus Highway's portable fallback);
 # SSSE3 and AVX3_DL would only lengthen the build (no float instructions they add are used)
 target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
@@ -38,37 +77,115 @@ endif()
 # the SIMD kernels (Highway: shading a run of samples, the grid blurs) and the back-set culling
 # that shades through them; only the backends link them, so the readers (and the fuzz
 # targets, which link only io) compile no kernel code
-focal_module(focal_kernels DIRS kernels DEPS focal_render)
+focal_module(focal_kernels
+  SOURCES
+    kernels/back_set_culling.cpp
+    kernels/blur_taps.cpp
+    kernels/grid_blur.cpp
+    kernels/shade_span.cpp
+  DEPS focal::render)
 
 # readers and writers: volumes (ITK ImageIO), images (libpng, OpenEXR), scene files (JSON)
-focal_module(focal_io DIRS io DEPS focal_render ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR
-             nlohmann_json::nlohmann_json ZLIB::ZLIB BZip2::BZip2 gdcmDICT gdcmDSED)
+focal_module(focal_io
+  SOURCES
+    io/dicom_reader.cpp
+    io/dicom_vr.cpp
+    io/dicom_walk.cpp
+    io/dicom_walk_tags.cpp
+    io/image_io.cpp
+    io/itk_image_io.cpp
+    io/json_document.cpp
+    io/json_fields.cpp
+    io/json_scene_reader.cpp
+    io/json_scene_writer.cpp
+    io/memory_limits.cpp
+    io/metaimage_header.cpp
+    io/metaimage_reader.cpp
+    io/nifti_header.cpp
+    io/nifti_reader.cpp
+    io/nrrd_header.cpp
+    io/nrrd_reader.cpp
+    io/paraview_preset.cpp
+    io/raw_reader.cpp
+    io/raw_stream.cpp
+    io/scene_file.cpp
+    io/volume_formats.cpp
+    io/volume_reader.cpp
+  DEPS focal::render ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB
+       BZip2::BZip2 gdcmDICT gdcmDSED)
 target_include_directories(focal_io PRIVATE ${ITK_INCLUDE_DIRS})
 focal_itk_clang_shim(focal_io)
 
 # the CPU slice renderer; the thin-lens reference
-focal_module(focal_cpu DIRS backends/cpu DEPS focal_kernels)
-focal_module(focal_reference DIRS backends/reference DEPS focal_kernels)
+focal_module(focal_cpu
+  SOURCES
+    backends/cpu/cpu_renderer.cpp
+    backends/cpu/slice_compositor.cpp
+    backends/cpu/tilted_compositor.cpp
+  DEPS focal::kernels)
+focal_module(focal_reference
+  SOURCES
+    backends/reference/adaptive_sampling.cpp
+    backends/reference/lens_tracer.cpp
+    backends/reference/reference_renderer.cpp
+  DEPS focal::kernels)
 
-set(backend_deps focal_cpu focal_reference)
+set(backend_deps focal::cpu focal::reference)
 if(FOCAL_BUILD_GL)
-  focal_module(focal_gl DIRS backends/gl DEPS focal_kernels PkgConfig::EPOXY OpenGL::EGL)
-  file(GLOB shaders CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.vert
-       ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shaders/*.frag)
-  if(shaders)
-    # shader_shared.h is embedded too: the loader inserts it after each #version line
-    focal_embed_files(TARGET focal_gl NAMESPACE focal::gl::shaders FILES ${shaders}
-                      ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl/shader_shared.h)
-  endif()
+  focal_module(focal_gl
+    SOURCES
+      backends/gl/blur_regions.cpp
+      backends/gl/content_rows.cpp
+      backends/gl/culled_tiles.cpp
+      backends/gl/egl_context.cpp
+      backends/gl/frame_uniforms.cpp
+      backends/gl/geometry_batch.cpp
+      backends/gl/gl_check.cpp
+      backends/gl/gl_context.cpp
+      backends/gl/gl_renderer.cpp
+      backends/gl/occupied_tiles.cpp
+      backends/gl/render_targets.cpp
+      backends/gl/shader_program.cpp
+      backends/gl/tf_texture.cpp
+      backends/gl/volume_textures.cpp
+    DEPS focal::kernels PkgConfig::EPOXY OpenGL::EGL)
+  # the shaders, embedded as focal::gl::shaders::<name>_<ext>(); shader_shared.h is embedded
+  # too: the loader inserts it after each #version line
+  focal_embed_files(TARGET focal_gl NAMESPACE focal::gl::shaders
+    FILES
+      backends/gl/shaders/blur_x.frag
+      backends/gl/shaders/combine.frag
+      backends/gl/shaders/copy.frag
+      backends/gl/shaders/gradient.frag
+      backends/gl/shaders/quad.vert
+      backends/gl/shaders/rects.vert
+      backends/gl/shaders/saturated.frag
+      backends/gl/shaders/slice.frag
+      backends/gl/shader_shared.h)
   target_compile_definitions(focal_gl PUBLIC FOCAL_HAS_GL=1)
-  list(APPEND backend_deps focal_gl)
+  list(APPEND backend_deps focal::gl)
 endif()
 
 # make_renderer(): the one factory over the backends
-focal_module(focal_backends DIRS backends DEPS ${backend_deps})
+focal_module(focal_backends
+  SOURCES
+    backends/make_renderer.cpp
+  DEPS ${backend_deps})
 
 # animation: keyframed scenes over time, focus pulls, video through the ffmpeg program
-focal_module(focal_animation DIRS animation DEPS focal_io)
+focal_module(focal_animation
+  SOURCES
+    animation/animation_file.cpp
+    animation/camera_orbit.cpp
+    animation/frame_output.cpp
+    animation/frame_scene.cpp
+    animation/image_sequence.cpp
+    animation/interpolation.cpp
+    animation/stale_partials.cpp
+    animation/video_encoder.cpp
+  DEPS focal::io)
 
+# the whole library: focal::focal
 add_library(focal INTERFACE)
-target_link_libraries(focal INTERFACE focal_backends focal_io focal_animation)
+add_library(focal::focal ALIAS focal)
+target_link_libraries(focal INTERFACE focal::backends focal::io focal::animation)
