@@ -27,6 +27,7 @@ trap summary EXIT
 if ! command -v clang-format > /dev/null; then bash scripts/install-deps.sh; fi
 bash scripts/check-format.sh
 bash scripts/check-layers.sh
+bash scripts/check-cmake-sources.sh
 bash scripts/install-deps.sh
 stage "checks, packages"
 
