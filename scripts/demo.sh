@@ -8,3 +8,4 @@ cmake --preset release
 cmake --build --preset release
 ./build/release/apps/focal/focal render --demo -o demo.png
 echo "demo: wrote $(pwd)/demo.png"
+echo "demo: for the README's commands, put focal on PATH: export PATH=$(pwd)/build/release/apps/focal:\$PATH"
