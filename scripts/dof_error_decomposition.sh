@@ -77,11 +77,11 @@ for scene in $scenes; do
     b=$out/$scene-R$R
     render "$file" "$b-disk.png" "$size" --dof -R "$R" --renderer reference --lens-samples "$lens"
     render "$file" "$b-gauss.png" "$size" --dof -R "$R" --renderer reference --lens-samples "$lens" --aperture gaussian
-    render "$file" "$b-cal.png" "$size" --dof -R "$R" --dof-mode calibrated --renderer slice
+    render "$file" "$b-cal.png" "$size" --dof -R "$R" --dof-mode calibrated --renderer cpu
     big="–"
     if [[ "$large" != 0 ]]; then
       render "$file" "$b-large-disk.png" "$large" --dof -R "$R" --renderer reference --lens-samples "$lens"
-      render "$file" "$b-large-cal.png" "$large" --dof -R "$R" --dof-mode calibrated --renderer slice
+      render "$file" "$b-large-cal.png" "$large" --dof -R "$R" --dof-mode calibrated --renderer cpu
       big=$(psnr "$b-large-cal.png" "$b-large-disk.png")
     fi
     echo "| $scene | $R | $(psnr "$b-cal.png" "$b-disk.png") | $(ssim "$b-cal.png" "$b-disk.png") |" \

@@ -74,7 +74,7 @@ for scene in $scenes; do
       for mode in paper calibrated; do
         img=$out/$scene-R$R-n$n-$mode.png
         "$focal" render "$file" -q -o "$img" --size "$size" --dof -R "$R" --grid "$n" \
-          --dof-mode "$mode" --renderer slice
+          --dof-mode "$mode" --renderer cpu
         row="$row | $(metrics "$img" "$ref")"
       done
       echo "$row |"

@@ -3,9 +3,11 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string_view>
 #include <vector>
 
 #include <focal/core/error.h>
+#include <focal/render/renderer.h>
 
 #include "commands.h"
 #include "parallel_run.h"
@@ -31,6 +33,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
+    // --backend cpu|gl, the older spelling, is gone: say what replaced it
+    if (std::string_view(e.what()).find("--backend") != std::string_view::npos)
+      std::fprintf(stderr, "focal: error: --backend is gone: name the renderer with --renderer (one of %s)\n",
+                   focal::renderer_name_list().c_str());
     return code == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
   }
   // an error ends a parallel run on every rank (MPI_Abort), with the same exit code

@@ -61,24 +61,6 @@ std::string renderer_help() {
   return help;
 }
 
-// The one renderer name --renderer and --backend give. Before renderers had one name,
-// --backend cpu|gl chose where --renderer slice|reference ran; both forms still work.
-std::string renderer_name(const SceneOptions& o, const std::string& scene_renderer) {
-  if (o.backend && *o.backend != "cpu" && *o.backend != "gl")
-    throw InputError("command line", "--backend", fmt::format("expected cpu or gl, got \"{}\"", *o.backend));
-  if (!o.renderer || *o.renderer == "slice") {
-    if (o.backend) return *o.backend;
-    return scene_renderer == "reference" ? "cpu" : scene_renderer;
-  }
-  check_renderer_name(*o.renderer, "command line", "--renderer");
-  if (o.backend && *o.backend != *o.renderer && !(*o.renderer == "reference" && *o.backend == "cpu"))
-    throw InputError("command line", "--backend",
-                     *o.renderer == "reference"
-                         ? "the reference renderer runs on the CPU only (give --renderer alone)"
-                         : fmt::format("conflicts with --renderer {} (give --renderer alone)", *o.renderer));
-  return *o.renderer;
-}
-
 } // namespace
 
 void add_scene_options(CLI::App& cmd, SceneOptions& o) {
@@ -86,7 +68,6 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
   cmd.add_flag("--demo", o.demo, "Use the built-in procedural demo scene");
   cmd.add_option("--set", o.sets, "Override any scene key: --set dof.R=0.6 (repeatable; value is JSON)");
   cmd.add_option("--renderer", o.renderer, renderer_help());
-  cmd.add_option("--backend", o.backend, "cpu|gl: the same as --renderer (older scripts)");
   cmd.add_flag("--dof", o.dof_on, "Enable depth of field");
   cmd.add_flag("--no-dof", o.dof_off, "Disable depth of field");
   cmd.add_option("--dof-mode", o.dof_mode, "paper|calibrated");
@@ -140,13 +121,17 @@ LoadedScene load_scene(const SceneOptions& o) {
     throw InputError("command line", "input", "give a scene file or a volume, or --demo");
   } else if (is_scene_file(o.input)) {
     scene = load_scene_file(o.input);
+    check_renderer_name(scene.render.renderer, o.input, "render.renderer");
   } else {
     scene = default_scene_base(VolumeSource{.path = o.input});
     bare_volume = true;
   }
   std::vector<std::string> sets;
   const auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
-  if (o.renderer || o.backend) sets.push_back("render.renderer=" + quoted(renderer_name(o, scene.render.renderer)));
+  if (o.renderer) {
+    check_renderer_name(*o.renderer, "command line", "--renderer");
+    sets.push_back("render.renderer=" + quoted(*o.renderer));
+  }
   if (o.dof_on) sets.push_back("dof.enabled=true");
   if (o.dof_off) sets.push_back("dof.enabled=false");
   if (o.dof_mode) sets.push_back("dof.mode=" + quoted(*o.dof_mode));

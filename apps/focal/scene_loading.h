@@ -20,7 +20,7 @@ struct SceneOptions {
   std::string input;             ///< SCENE.json or a volume file / DICOM folder
   bool demo = false;             ///< the built-in demo instead of `input`
   std::vector<std::string> sets; ///< --set key.path=value
-  std::optional<std::string> backend, renderer, dof_mode, tonemap, view, aperture;
+  std::optional<std::string> renderer, dof_mode, tonemap, view, aperture;
   std::optional<double> rate, f_number, focal_length, slice_distance, exposure, fov;
   std::optional<int> grid, lens_samples, width, height;
   std::optional<std::string> focus, focus_pixel, size, tilt, shift, focal_plane;

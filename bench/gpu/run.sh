@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # GL backend frame times on a machine with an NVIDIA GPU and EGL (no X needed): installs the
-# Debian packages, builds release, and times `focal bench --backend gl` on the demo and the
+# Debian packages, builds release, and times `focal bench --renderer gl` on the demo and the
 # two real scenes at 512x512 without DOF, in paper mode and in calibrated mode; prints one
 # table. Meant to finish in under 5 minutes.
 #
-# Falls back to timing `focal render --backend gl` (best of 3 whole runs: process start,
+# Falls back to timing `focal render --renderer gl` (best of 3 whole runs: process start,
 # volume load, context creation and upload included) while `focal bench` does not exist.
 #
 # Environment: SIZE (512), FRAMES (20), BUILD_DIR (build/gpu-bench), SKIP_DEPS=1 to skip
@@ -52,7 +52,7 @@ mode_flags() {
   esac
 }
 
-FOCAL_GL_VERBOSE=1 "$focal" render --demo --backend gl --size 16 -q -o "$build/device-check.png" 2>&1 |
+FOCAL_GL_VERBOSE=1 "$focal" render --demo --renderer gl --size 16 -q -o "$build/device-check.png" 2>&1 |
   sed 's/^focal gl: /== GL device: /' >&2
 
 has_bench=0
@@ -102,7 +102,7 @@ for i in "${!scenes[@]}"; do
   fi
   for mode in "${modes[@]}"; do
     # shellcheck disable=SC2046
-    args=($scene --backend gl --size "$size" $(mode_flags "$mode"))
+    args=($scene --renderer gl --size "$size" $(mode_flags "$mode"))
     log "${names[$i]} $mode"
     if [ "$has_bench" = 1 ]; then
       result["${names[$i]}/$mode"]=$("$focal" bench "${args[@]}" --frames "$frames" --json | median_ms)

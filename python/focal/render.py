@@ -44,7 +44,9 @@ class Renderer:
     render runs at a time per Renderer; renderers in different threads run at once.
     """
 
-    def __init__(self, name="cpu"):
+    def __init__(self, name="cpu", **unexpected):
+        if unexpected:
+            _no_backend("Renderer", unexpected)
         self._impl = _core.Renderer(name)
         #: What the last render did: renderer, slices, warnings, lens (R, focal length,
         #: f-number), setup_ms, draw_ms, lens_samples (the reference: mean lens samples per
@@ -82,24 +84,17 @@ class Renderer:
         return f"focal.Renderer({self.name!r})"
 
 
-def _renderer_name(current, renderer, backend):
-    """The renderer `renderer` and `backend` give, as `focal render --renderer/--backend` do:
-    renderer "cpu" | "gl" | "reference", or the older backend "cpu" | "gl" with renderer
-    "slice" | "reference"."""
-    if backend is not None and backend not in ("cpu", "gl"):
-        raise _error("render()", "backend", f'expected cpu or gl, got "{backend}"')
-    if renderer is None or renderer == "slice":
-        if backend is not None:
-            return backend
-        return "cpu" if current == "reference" else current
-    if renderer not in _core.renderer_names():
-        names = ", ".join(_core.renderer_names())
-        raise _error("render()", "renderer", f'unknown renderer "{renderer}" (expected one of {names}, or slice)')
-    if backend is not None and backend != renderer and not (renderer == "reference" and backend == "cpu"):
-        if renderer == "reference":
-            raise _error("render()", "backend", "the reference renderer runs on the CPU only (give renderer alone)")
-        raise _error("render()", "backend", f"conflicts with renderer {renderer} (give renderer alone)")
-    return renderer
+def _no_backend(function, unexpected):
+    """The TypeError for keyword arguments `function` does not take; `backend`, the older
+    spelling of the renderer ("cpu" | "gl" with renderer "slice" | "reference"), says what
+    replaced it. Only scene files written before the renderer was one name still read it."""
+    if "backend" in unexpected:
+        raise TypeError(
+            f"{function}() got an unexpected keyword argument 'backend': the renderer is one name now, "
+            f"use renderer= (one of {', '.join(_core.renderer_names())})"
+        )
+    name = next(iter(unexpected))
+    raise TypeError(f"{function}() got an unexpected keyword argument '{name}'")
 
 
 def _error(source, location, message):
@@ -128,12 +123,12 @@ def render(
     scene,
     volume=None,
     renderer=None,
-    backend=None,
     lens_samples=None,
     lens_noise=None,
     threads=None,
     progress=None,
     max_memory=None,
+    **unexpected,
 ):
     """Renders one image of `scene` and returns it as a numpy array of shape (H, W, 4),
     float32, linear premultiplied RGBA before the background and tone map, row 0 at the top
@@ -141,9 +136,8 @@ def render(
 
     scene         a Scene, a dict of scene keys, JSON text or a scene file's path
     volume        a Volume, a 3D array (nz, ny, nx), or None: the scene's volume (path or demo)
-    renderer      "cpu", "gl" or "reference" (or "slice" with `backend`); None: the scene's
-                  render.renderer
-    backend       "cpu" or "gl": where renderer "slice" runs (the older spelling)
+    renderer      "cpu", "gl" or "reference" (focal.renderer_names()); None: the scene's
+                  render.renderer. The older backend= spelling raises TypeError.
     lens_samples  reference renderer: lens samples per pixel (render.lens_samples), the most
                   per pixel when adaptive
     lens_noise    reference renderer: adaptive sampling until each pixel's standard error is
@@ -156,11 +150,16 @@ def render(
     The GIL is released while rendering; Ctrl-C interrupts a long (reference) render with
     KeyboardInterrupt. Invalid parameters raise focal.InputError with the CLI's message.
     """
+    if unexpected:
+        _no_backend("render", unexpected)
     scene = _as_scene(scene)
-    if renderer is not None or backend is not None or lens_samples is not None or lens_noise is not None:
+    if renderer is not None and renderer not in _core.renderer_names():
+        names = ", ".join(_core.renderer_names())
+        raise _error("render()", "renderer", f'unknown renderer "{renderer}" (expected one of {names})')
+    if renderer is not None or lens_samples is not None or lens_noise is not None:
         scene = scene.copy()
-        if renderer is not None or backend is not None:
-            scene["render.renderer"] = _renderer_name(scene["render.renderer"], renderer, backend)
+        if renderer is not None:
+            scene["render.renderer"] = renderer
         if lens_samples is not None:
             scene["render.lens_samples"] = lens_samples
         if lens_noise is not None:

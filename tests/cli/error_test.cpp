@@ -26,6 +26,13 @@ std::string raw(const fs::path& dir, const std::string& name, std::size_t bytes)
   return shell_quote(path);
 }
 
+/// A text file in `dir` (a scene file, say).
+std::string text_file(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path path = dir / name;
+  std::ofstream(path) << text;
+  return shell_quote(path);
+}
+
 struct CliError {
   const char* name;
   std::function<std::string(const fs::path& dir)> args; ///< the command line, given a folder of the test's own
@@ -45,11 +52,22 @@ const std::vector<CliError> k_errors = {
     {"UnknownKey", [](const fs::path& d) { return "render --demo --set dof.iris=2" + never(d); }, 2, "dof.iris"},
     {"UnknownRenderer", [](const fs::path& d) { return "render --demo --renderer vulkan" + never(d); }, 2,
      "--renderer: unknown renderer \"vulkan\" (expected one of cpu, gl, reference)"},
-    {"UnknownBackend", [](const fs::path& d) { return "render --demo --backend vulkan" + never(d); }, 2,
-     "--backend: expected cpu or gl, got \"vulkan\""},
-    {"ReferenceOnGl",
-     [](const fs::path& d) { return "render --demo --size 16 --renderer reference --backend gl" + never(d); }, 2,
-     "the reference renderer runs on the CPU only"},
+    // the older spellings (--backend cpu|gl, --renderer slice) are errors that name today's
+    {"OldBackendOption", [](const fs::path& d) { return "render --demo --size 16 --backend gl" + never(d); }, 2,
+     "--backend is gone: name the renderer with --renderer (one of cpu, gl, reference)"},
+    {"OldSliceRenderer", [](const fs::path& d) { return "render --demo --size 16 --renderer slice" + never(d); }, 2,
+     "--renderer: unknown renderer \"slice\" (expected one of cpu, gl, reference)"},
+    {"SceneFileUnknownRenderer",
+     [](const fs::path& d) {
+       return "render " + text_file(d, "bad.json", R"({"render": {"renderer": "vulkan"}})") + never(d);
+     },
+     2, "bad.json:render.renderer: unknown renderer \"vulkan\" (expected one of cpu, gl, reference)"},
+    {"SceneFileReferenceOnGl",
+     [](const fs::path& d) {
+       return "render " + text_file(d, "old.json", R"({"render": {"backend": "gl", "renderer": "reference"}})") +
+              never(d);
+     },
+     2, "render.backend: the reference renderer runs on the CPU only"},
     {"FocusPixelOnEmptyBackground",
      [](const fs::path& d) { return "render --demo --size 64 --focus-pixel 0,0" + never(d); }, 2,
      "--focus-pixel: the ray of pixel 0,0 never reaches opacity 0.5"},

@@ -1,5 +1,8 @@
 // The renderer interface: made by name, render() returns the image with what the frame did,
 // progress reaches the caller's callback.
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include <focal/core/error.h>
@@ -24,6 +27,22 @@ TEST(RendererApi, MakesEachRendererByItsName) {
     EXPECT_EQ(e.location(), "render.renderer");
     EXPECT_NE(e.message().find("expected one of cpu, gl, reference"), std::string::npos) << e.what();
   }
+}
+
+// The registry (backends/make_renderer.cpp) is the one list of renderers: names, --help's
+// descriptions and the factories make_renderer calls.
+TEST(RendererApi, TheRegistryListsEachRendererOnceWithItsFactory) {
+  std::vector<std::string> names;
+  for (const RendererInfo& r : renderer_infos()) {
+    names.emplace_back(r.name);
+    EXPECT_FALSE(r.description.empty()) << r.name;
+    ASSERT_NE(r.make, nullptr) << r.name;
+    if (r.name != "gl") EXPECT_EQ(r.make()->name(), r.name); // gl needs a context (tests/gl)
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"cpu", "gl", "reference"}));
+  EXPECT_EQ(renderer_name_list(), "cpu, gl, reference");
+  EXPECT_THROW(check_renderer_name("slice", "test", "renderer"), InputError) << "the older spelling is not a name";
+  EXPECT_THROW(make_renderer("slice"), InputError);
 }
 
 TEST(RendererApi, ResultCarriesTheImageAndWhatTheFrameDid) {

@@ -250,7 +250,7 @@ const BadScene k_bad_scenes[] = {
     {"AxialCa", R"({"dof": {"axial_ca": 0.6}})", "dof.axial_ca", "must be in [-0.5, 0.5], got 0.6"},
     {"LateralCa", R"({"dof": {"lateral_ca": -0.2}})", "dof.lateral_ca", "must be in [-0.1, 0.1], got -0.2"},
     {"Shift", R"({"camera": {"shift_x": 1.5}})", "camera.shift_x", "must be in [-1, 1], got 1.5"},
-    {"Renderer", R"({"render": {"renderer": "path"}})", "render.renderer", "expected one of cpu, gl, reference"},
+    {"RendererNotAString", R"({"render": {"renderer": 3}})", "render.renderer", "expected a string"},
     {"ReferenceOnGl", R"({"render": {"backend": "gl", "renderer": "reference"}})", "render.backend",
      "the reference renderer runs on the CPU only"},
     {"BackendConflicts", R"({"render": {"backend": "cpu", "renderer": "gl"}})", "render.backend",
@@ -280,7 +280,7 @@ TEST(SceneFile, ALensGivenByItsFNumberRoundTrips) {
 }
 
 // Scene files from before the renderer was one name: "backend" with "renderer": "slice" or
-// "reference".
+// "reference". The reader's migration is the one place that spelling still reads.
 TEST(SceneFile, ReadsTheOlderBackendAndRendererPair) {
   const auto renderer = [](const char* render) {
     return parse_scene(json::parse(std::string(R"({"render": )") + render + "}"), "test").render.renderer;
@@ -292,6 +292,16 @@ TEST(SceneFile, ReadsTheOlderBackendAndRendererPair) {
   EXPECT_EQ(renderer(R"({"backend": "cpu", "renderer": "reference"})"), "reference");
   EXPECT_EQ(renderer(R"({"renderer": "gl"})"), "gl");
   EXPECT_EQ(renderer(R"({})"), "cpu");
+  // a name outside the registry (backends/make_renderer.cpp) is kept: make_renderer and the
+  // command line reject it (tests/cpu/renderer_api_test.cpp, tests/cli/error_test.cpp)
+  EXPECT_EQ(renderer(R"({"renderer": "path"})"), "path");
+}
+
+TEST(SceneFile, TheOlderSpellingWritesBackAsTheNewOne) {
+  const Scene s = parse_scene(json::parse(R"({"render": {"backend": "gl", "renderer": "slice"}})"), "old.json");
+  const json j = scene_to_json(s);
+  EXPECT_EQ(j["render"]["renderer"], "gl");
+  EXPECT_FALSE(j["render"].contains("backend"));
 }
 
 TEST(SceneFile, ReportsMalformedJsonWithLineAndColumn) {

@@ -92,14 +92,36 @@ def test_a_negative_lens_noise_is_an_input_error(small_demo):
 def test_renderer_names_are_checked():
     with pytest.raises(focal.InputError, match=r'render.renderer: unknown renderer "vulkan"'):
         focal.Renderer("vulkan")
-    with pytest.raises(focal.InputError, match="reference renderer runs on the CPU only"):
-        focal.render(focal.Scene.demo(), renderer="reference", backend="gl")
-    assert set(focal.renderer_names()) >= {"cpu", "reference"}
+    with pytest.raises(focal.InputError, match=r'renderer: unknown renderer "vulkan" \(expected one of cpu, gl, reference\)'):
+        focal.render(focal.Scene.demo(), renderer="vulkan")
+    assert focal.renderer_names() == ["cpu", "gl", "reference"]
 
 
-def test_the_old_backend_and_renderer_spelling_still_works(small_demo):
+def test_the_old_backend_spelling_is_a_clear_error(small_demo):
+    # renderer= is the one name; backend= (with renderer="slice") is gone
+    with pytest.raises(TypeError, match=r"unexpected keyword argument 'backend'.*use renderer="):
+        focal.render(small_demo, backend="cpu", renderer="slice")
+    with pytest.raises(TypeError, match=r"unexpected keyword argument 'backend'.*use renderer="):
+        focal.render(small_demo, backend="gl")
+    with pytest.raises(TypeError, match=r"unexpected keyword argument 'backend'.*use renderer="):
+        focal.Renderer(backend="cpu")
+    with pytest.raises(TypeError, match=r"unexpected keyword argument 'colour'"):
+        focal.render(small_demo, colour="red")
+    with pytest.raises(focal.InputError, match=r'unknown renderer "slice"'):
+        focal.render(small_demo, renderer="slice")
+
+
+def test_an_old_scene_file_with_backend_and_renderer_slice_still_reads(tmp_path, small_demo):
+    # the scene reader's migration: the one place the older spelling still reads
     expected = focal.render(small_demo, renderer="cpu")
-    assert np.array_equal(focal.render(small_demo, backend="cpu", renderer="slice"), expected)
+    old = small_demo.to_dict()
+    old["render"]["backend"] = "cpu"
+    old["render"]["renderer"] = "slice"
+    path = tmp_path / "old.json"
+    path.write_text(json.dumps(old))
+    scene = focal.Scene(str(path))
+    assert scene["render.renderer"] == "cpu"
+    assert np.array_equal(focal.render(scene), expected)
 
 
 def test_a_renderer_object_follows_focus_and_volume_changes():

@@ -64,8 +64,8 @@ TEST(ViewerImage, ReducedImageScaleRendersSmallerImages) {
 TEST(ViewerImage, GlBackendOnTheWindowContextMatchesTheCpu) {
   FOCAL_REQUIRE_XVFB();
   const auto dir = test::temp_dir("viewer_image");
-  const auto script = test::write_script(dir, "backend gl\nscreenshot " + path(dir / "gl.png") +
-                                                  "\nbackend cpu\nscreenshot " + path(dir / "cpu.png") + "\n");
+  const auto script = test::write_script(dir, "renderer gl\nscreenshot " + path(dir / "gl.png") +
+                                                  "\nrenderer cpu\nscreenshot " + path(dir / "cpu.png") + "\n");
   const auto run = run_viewer_script(k_demo, script);
   if (run.exit_code != 0 && run.output.find("viewer:renderer") != std::string::npos)
     GTEST_SKIP() << "no GL 3.3 core on this X server: " << run.output;

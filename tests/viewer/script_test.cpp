@@ -29,6 +29,16 @@ TEST(ViewerScript, UnknownStepListsTheKnownOnes) {
   EXPECT_NE(run.output.find("screenshot"), std::string::npos) << run.output;
 }
 
+TEST(ViewerScript, TheOlderBackendStepNamesTheRendererStep) {
+  const auto dir = test::temp_dir("viewer_script");
+  const auto script = test::write_script(dir, "backend gl\n");
+  const auto run = focal_cli("view --demo --script " + shell_quote(script));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("steps.txt:1: the step \"backend cpu|gl\" is now \"renderer cpu|gl|reference\""),
+            std::string::npos)
+      << run.output;
+}
+
 TEST(ViewerScript, BadSetValueFailsAtRunTimeWithItsLineAndKey) {
   FOCAL_REQUIRE_XVFB();
   const auto dir = test::temp_dir("viewer_script");

@@ -20,7 +20,7 @@ struct VerbSpec {
   std::string_view usage;
 };
 
-constexpr std::array<VerbSpec, 32> k_verbs{{
+constexpr std::array<VerbSpec, 31> k_verbs{{
     {"orbit", 2, 0, "DX DY: turn the volume about the target, degrees (left drag)"},
     {"pan", 2, 0, "DX DY: move the view, image pixels (middle drag)"},
     {"zoom", 1, 0, "F: move F times closer to the target (wheel)"},
@@ -31,7 +31,6 @@ constexpr std::array<VerbSpec, 32> k_verbs{{
     {"show-focal-plane", 0, 1, "on|off: draw the plane of focus over the image"},
     {"set", 0, -1, "KEY VALUE: any scene key, as --set KEY=VALUE"},
     {"renderer", 0, 1, "NAME: switch the renderer: cpu|gl|reference"},
-    {"backend", 0, 1, "cpu|gl: the same as renderer (older scripts)"},
     {"autofocus", 0, 1, "on|off: refocus on the image centre after camera moves"},
     {"frame", 1, 0, "N: show frame N of a time series"},
     {"step", -1, 0, "[N]: advance N frames (default 1)"},
@@ -74,6 +73,7 @@ ScriptStep parse_line(const std::string& raw, int line, const std::string& path)
   in >> step.verb;
   const VerbSpec* spec = find_verb(step.verb);
   const auto fail = [&](const std::string& message) { throw InputError(path, std::to_string(line), message); };
+  if (!spec && step.verb == "backend") fail("the step \"backend cpu|gl\" is now \"renderer cpu|gl|reference\"");
   if (!spec) fail(fmt::format("unknown step \"{}\" (expected one of {})", step.verb, verb_list()));
   std::vector<std::string> words;
   for (std::string w; in >> w;) words.push_back(w);

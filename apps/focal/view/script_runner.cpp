@@ -70,7 +70,7 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
     v.show_focal_plane = on_off(s);
   } else if (verb == "set")
     v.set(s.args[0], s.args[1]);
-  else if (verb == "renderer" || verb == "backend") // "backend cpu|gl": older scripts
+  else if (verb == "renderer")
     v.set_renderer(s.args[0]);
   else if (verb == "autofocus")
     v.set_autofocus(on_off(s));

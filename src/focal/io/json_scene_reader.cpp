@@ -11,7 +11,6 @@
 #include <focal/io/json_fields.h>
 #include <focal/io/json_scene_schema.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/renderer.h>
 
 namespace focal {
 
@@ -197,8 +196,11 @@ DofSettings parse_dof(const json& j, const JsonPath& at) {
   return d;
 }
 
-// render.renderer names the renderer (make_renderer). Files written before it was one name
-// said "backend": "cpu" | "gl" with "renderer": "slice" | "reference"; both still read.
+// render.renderer names the renderer: one of the registry's (backends/make_renderer.cpp), which
+// make_renderer checks; the reader (below the backends) keeps the name as given. The one place
+// the older spelling is still read: files written before the renderer was one name said
+// "backend": "cpu" | "gl" with "renderer": "slice" | "reference", which map to "cpu" | "gl" |
+// "reference" here. Everywhere else (the command line, Python, viewer scripts) it is an error.
 std::string parse_renderer_name(const JsonObject& obj, const std::string& fallback) {
   std::string name = obj.get_string("renderer", "");
   std::string backend;
@@ -208,7 +210,6 @@ std::string parse_renderer_name(const JsonObject& obj, const std::string& fallba
       obj.at("backend").fail("expected one of cpu, gl, got \"" + backend + "\" (or give render.renderer alone)");
   }
   if (name.empty() || name == "slice") return !backend.empty() ? backend : name.empty() ? fallback : "cpu";
-  check_renderer_name(name, obj.at("renderer").source, obj.at("renderer").path);
   if (!backend.empty() && backend != name && !(name == "reference" && backend == "cpu"))
     obj.at("backend").fail(name == "reference"
                                ? "the reference renderer runs on the CPU only (give render.renderer alone)"

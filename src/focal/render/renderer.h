@@ -60,18 +60,21 @@ private:
                       const ProgressCallback& progress);
 };
 
-/// The renderers focal knows, in the order `--help` lists them.
+/// One entry of the renderer registry (backends/make_renderer.cpp), the one table of the
+/// renderers focal knows, in the order `--help` lists them.
 struct RendererInfo {
-  std::string_view name;
-  std::string_view description;
+  std::string_view name;        ///< what render.renderer, --renderer and Python's renderer= say
+  std::string_view description; ///< one line, for --help
+  std::unique_ptr<Renderer> (*make)();
 };
+/// The registry (defined in backends/make_renderer.cpp: link focal::backends).
 std::span<const RendererInfo> renderer_infos();
 /// "cpu, gl, reference": for messages.
 std::string renderer_name_list();
 /// Throws InputError at (`source`, `field`) unless `name` is one of renderer_infos().
 void check_renderer_name(std::string_view name, const std::string& source, const std::string& field);
 
-/// The one factory over the backends (backends/make_renderer.cpp). Throws InputError naming
+/// The one factory over the backends: the registry's entry for `name`. Throws InputError naming
 /// render.renderer when `name` is unknown or this build or machine cannot make it (no GL
 /// context, say), saying why and what to use instead.
 std::unique_ptr<Renderer> make_renderer(std::string_view name);

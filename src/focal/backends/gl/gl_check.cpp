@@ -32,7 +32,7 @@ void check_gl_allocation(const char* what) {
                                   fmt::format("({} after {})", gl_error_name(e), what));
   }
   if (out_of_memory)
-    throw ResourceLimitError("gl", what, "the GPU is out of memory (use a smaller volume or --backend cpu)");
+    throw ResourceLimitError("gl", what, "the GPU is out of memory (use a smaller volume or --renderer cpu)");
 }
 
 namespace detail {
