@@ -8,6 +8,7 @@
 #include <focal/io/json_document.h>
 #include <focal/io/scene_file.h>
 #include <focal/render/demo_scene.h>
+#include <focal/render/renderer.h>
 #include <focal/render/scene.h>
 #include <focal/render/volume_scene.h>
 
@@ -18,21 +19,36 @@ namespace py = pybind11;
 
 namespace focal::python {
 
+namespace {
+
+// The reader (below the backends) keeps render.renderer as given; the name is checked against
+// the renderer registry here, as `focal render` checks a scene file's, so the errors match.
+Scene checked(Scene scene, const std::string& source) {
+  check_renderer_name(scene.render.renderer, source, "render.renderer");
+  return scene;
+}
+
+} // namespace
+
 void bind_scene(py::module_& m) {
   py::class_<Scene>(m, "Scene", "A validated scene (the C++ side of focal.Scene)")
       .def(py::init([] { return parse_scene(nlohmann::json::object(), "scene"); }),
            "The scene format's defaults (a camera fitted to the volume from the anterior side)")
       .def_static(
-          "from_value", [](py::handle value, const std::string& source) { return parse_scene(to_json(value), source); },
+          "from_value",
+          [](py::handle value, const std::string& source) {
+            return checked(parse_scene(to_json(value), source), source);
+          },
           py::arg("value"), py::arg("source"), "Scene from a dict of scene keys; errors name `source`")
       .def_static(
           "from_json",
           [](const std::string& text, const std::string& source) {
-            return parse_scene(detail::parse_json_text(text, source), source);
+            return checked(parse_scene(detail::parse_json_text(text, source), source), source);
           },
           py::arg("text"), py::arg("source"), "Scene from JSON text (comments allowed); errors name `source`")
-      .def_static("from_file", &load_scene_file, py::arg("path"),
-                  "Scene from a file; relative volume paths are resolved against its folder")
+      .def_static(
+          "from_file", [](const std::string& path) { return checked(load_scene_file(path), path); }, py::arg("path"),
+          "Scene from a file; relative volume paths are resolved against its folder")
       .def_static("demo", &make_demo_scene, "The built-in demo's scene")
       .def_static(
           "for_volume",
@@ -52,7 +68,9 @@ void bind_scene(py::module_& m) {
       .def(
           "set",
           [](Scene& s, const std::string& key_path, py::handle value, const std::string& source) {
-            set_scene_key(s, key_path, to_json(value, key_path), source);
+            Scene changed = s;
+            set_scene_key(changed, key_path, to_json(value, key_path), source);
+            s = checked(std::move(changed), source);
           },
           py::arg("key_path"), py::arg("value"), py::arg("source"),
           "Sets one key (\"dof.R\", \"camera.eye[2]\"); validated as a file is; errors name `source`")

@@ -37,7 +37,9 @@ TEST(RendererApi, TheRegistryListsEachRendererOnceWithItsFactory) {
     names.emplace_back(r.name);
     EXPECT_FALSE(r.description.empty()) << r.name;
     ASSERT_NE(r.make, nullptr) << r.name;
-    if (r.name != "gl") EXPECT_EQ(r.make()->name(), r.name); // gl needs a context (tests/gl)
+    if (r.name != "gl") { // gl needs a context (tests/gl)
+      EXPECT_EQ(r.make()->name(), r.name);
+    }
   }
   EXPECT_EQ(names, (std::vector<std::string>{"cpu", "gl", "reference"}));
   EXPECT_EQ(renderer_name_list(), "cpu, gl, reference");

@@ -92,7 +92,8 @@ def test_a_negative_lens_noise_is_an_input_error(small_demo):
 def test_renderer_names_are_checked():
     with pytest.raises(focal.InputError, match=r'render.renderer: unknown renderer "vulkan"'):
         focal.Renderer("vulkan")
-    with pytest.raises(focal.InputError, match=r'renderer: unknown renderer "vulkan" \(expected one of cpu, gl, reference\)'):
+    unknown = r'renderer: unknown renderer "vulkan" \(expected one of cpu, gl, reference\)'
+    with pytest.raises(focal.InputError, match=unknown):
         focal.render(focal.Scene.demo(), renderer="vulkan")
     assert focal.renderer_names() == ["cpu", "gl", "reference"]
 

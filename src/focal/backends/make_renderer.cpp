@@ -24,7 +24,7 @@ std::unique_ptr<Renderer> make_gl() {
 #endif
 }
 
-// In the order --help lists them; the first is the default (RenderSettings::renderer).
+// In the order --help lists them (RenderSettings::renderer defaults to the first, "cpu").
 constexpr std::array<RendererInfo, 3> k_renderers{{
     {"cpu", "the slice renderer on the CPU (multithreaded, SIMD)", &cpu::make_cpu_renderer},
     {"gl", "the slice renderer in OpenGL (EGL headless, or the viewer's window)", &make_gl},
