@@ -94,9 +94,26 @@ def header_offset(header):
     return m.end()
 
 
+def strip_templates(header):
+    """The header without its template parameter lists (`template <class T>`)."""
+    while True:
+        m = re.search(r"\btemplate\s*<", header)
+        if not m:
+            return header
+        depth, j = 0, m.end() - 1
+        for j in range(m.end() - 1, len(header)):
+            depth += {"<": 1, ">": -1}.get(header[j], 0)
+            if depth == 0:
+                break
+        header = header[: m.start()] + header[j + 1:]
+
+
 def is_function_header(header):
     h = header.strip()
     if "(" not in h or ")" not in h:
+        return False
+    h = strip_templates(h)
+    if "(" not in h:
         return False
     before_paren = h[: h.index("(")]
     if SCOPE_WORDS.search(before_paren):

@@ -70,27 +70,121 @@ void gaussian(const CellGrid& g, std::vector<float>& map, double sigma) {
 
 } // namespace
 
+// The pre-pass's shading: the shader without lighting at one pixel per cell (pixel i·c + off
+// of cell i, on row cy·c + off), slice by slice.
+class BackSetCulling::PrePass {
+public:
+  static constexpr int c = k_cull_cell, off = k_cull_cell / 2;
+
+  PrePass(const FrameSetup& frame, const SpanShader& span, const VolumeGeometry& geometry,
+          const std::vector<float>& seg)
+      : m_footprints(static_cast<std::size_t>(frame.plan.slice_count())), m_walks(m_footprints.size()),
+        m_width(frame.view.width), m_seg(seg), m_unlit(span.opacity_only()),
+        m_cells_x(m_width > off ? (m_width - 1 - off) / c + 1 : 0) {
+    for (int k = 0; k < frame.plan.slice_count(); ++k) {
+      m_footprints[static_cast<std::size_t>(k)] = slice_footprint(frame.view, geometry, frame.plan.depths[k]);
+      m_walks[static_cast<std::size_t>(k)] = SliceWalk(frame.view, geometry, frame.plan.depths[k]);
+    }
+  }
+
+  /// Cells whose pixel is in the image, on each cell row.
+  int cells_x() const { return m_cells_x; }
+
+  /// Slices [k0, k1) of cell row cy, each open cell's transmittance t (starting at 1) multiplied
+  /// by (1 − α) of its samples until it falls to `stop` (per cell); then done(i, k).
+  template <class Done>
+  void accumulate(int cy, int k0, int k1, std::vector<float>& t, const std::vector<float>& stop,
+                  const Done& done) const {
+    const int cells_x = m_cells_x;
+    const int y = cy * c + off;
+    thread_local std::vector<float> seg_row, closed;
+    thread_local std::vector<glm::vec4> out;
+    seg_row.resize(static_cast<std::size_t>(cells_x));
+    out.resize(static_cast<std::size_t>(cells_x));
+    closed.assign(static_cast<std::size_t>(cells_x), 0.0f);
+    for (int i = 0; i < cells_x; ++i) {
+      seg_row[static_cast<std::size_t>(i)] = m_seg[static_cast<std::size_t>(y) * m_width + i * c + off];
+      if (t[static_cast<std::size_t>(i)] <= stop[static_cast<std::size_t>(i)])
+        closed[static_cast<std::size_t>(i)] = 1.0f;
+    }
+    int open_lo = 0, open_hi = cells_x;
+    for (int k = k0; k < k1; ++k) {
+      while (open_lo < open_hi && closed[static_cast<std::size_t>(open_lo)] > 0.0f) ++open_lo;
+      while (open_hi > open_lo && closed[static_cast<std::size_t>(open_hi - 1)] > 0.0f) --open_hi;
+      if (open_lo >= open_hi) break;
+      int x0, x1;
+      if (!m_footprints[static_cast<std::size_t>(k)].row_span(y + 0.5, 1.0, m_width, x0, x1)) continue;
+      // cells i whose pixel i·c + off lies in [x0, x1)
+      const int i0 = std::max((x0 - off + c - 1) / c, open_lo);
+      const int i1 = std::min(x1 - off > 0 ? (x1 - 1 - off) / c + 1 : 0, open_hi);
+      if (i0 >= i1) continue;
+      RowWalk w = m_walks[static_cast<std::size_t>(k)].row(y); // every c-th pixel from off: c times the steps
+      w.u0 += static_cast<float>(off) * w.du, w.du *= static_cast<float>(c);
+      w.dir0 += static_cast<float>(off) * w.ddir, w.ddir *= static_cast<float>(c);
+      const VisibleRange v = m_unlit(w, i0, i1, &seg_row[static_cast<std::size_t>(i0)],
+                                     {&closed[static_cast<std::size_t>(i0)], 1, 0.5f}, out.data());
+      for (int i = v.lo; i < v.hi; ++i) {
+        const auto s = static_cast<std::size_t>(i);
+        t[s] *= 1.0f - out[static_cast<std::size_t>(i - i0)].a;
+        if (closed[s] == 0.0f && t[s] <= stop[s]) closed[s] = 1.0f, done(i, k);
+      }
+    }
+  }
+
+private:
+  std::vector<SliceFootprint> m_footprints;
+  std::vector<SliceWalk> m_walks;
+  int m_width;
+  const std::vector<float>& m_seg;
+  SpanShader m_unlit;
+  int m_cells_x;
+};
+
 BackSetCulling::BackSetCulling(const FrameSetup& frame, const SpanShader& span, const VolumeGeometry& geometry,
                                const std::vector<float>& seg) {
-  const View& view = frame.view;
-  constexpr int c = k_cull_cell, off = k_cull_cell / 2;
-  m_width = view.width, m_height = view.height;
+  constexpr int c = k_cull_cell;
+  m_width = frame.view.width, m_height = frame.view.height;
   m_cells_x = (m_width + c - 1) / c, m_cells_y = (m_height + c - 1) / c;
-  const CellGrid grid{m_cells_x, m_cells_y};
   const int count = frame.plan.slice_count();
   m_first_back = frame.plan.first_back;
+  group_back_slices(frame);
 
-  // the spread of each back slice's light: the blurs of the back slices nearer than it; and of
-  // the front set's content (the nearest front slice's, which all the front blurs spread)
+  // the pre-pass, front to back at one pixel per cell
+  const PrePass pass(frame, span, geometry, seg);
+  const std::size_t cells = static_cast<std::size_t>(m_cells_x) * m_cells_y;
+  std::vector<float> front(cells, 1.0f); // the front set's transmittance per cell
+  m_term.assign(cells, count);
+  // 0. A probe of the back set alone on every k_cull_probe-th cell row: where little of the
+  // image turns opaque behind the focal plane (the chest CT: 6 % of the cells) the pre-pass
+  // would cost more than culling saves.
+  back_phase(pass, front, k_cull_probe);
+  if (!probe_pays()) {
+    m_term.assign(cells, count);
+    m_term_min = count;
+    return;
+  }
+  // 1. the front set's transmittance per cell, spread as its blurs spread it (taken as 1 where
+  // they spread it so wide that it could hide little): the front set's content is the nearest
+  // front slice's, which all the front blurs spread
+  double front_variance = 0.0;
+  for (int k = 1; k < m_first_back; ++k) front_variance += blur_spread_variance(frame.filters.radius[k], frame.grid);
+  const double front_spread = std::sqrt(front_variance);
+  if (front_spread <= k_cull_max_spread) front_phase(pass, front, front_spread);
+  // 2. every cell row
+  m_term.assign(cells, count);
+  back_phase(pass, front, 1);
+  m_term_min = m_term.empty() ? count : *std::min_element(m_term.begin(), m_term.end());
+}
+
+void BackSetCulling::group_back_slices(const FrameSetup& frame) {
+  const int count = frame.plan.slice_count();
+  // the spread of each back slice's light: the blurs of the back slices nearer than it
   m_spread.assign(static_cast<std::size_t>(count), 0.0);
   double variance = 0.0;
   for (int k = m_first_back; k < count; ++k) {
     m_spread[static_cast<std::size_t>(k)] = std::sqrt(variance);
     variance += blur_spread_variance(frame.filters.radius[k], frame.grid);
   }
-  double front_variance = 0.0;
-  for (int k = 1; k < m_first_back; ++k) front_variance += blur_spread_variance(frame.filters.radius[k], frame.grid);
-
   // groups of back slices sharing a mask
   m_group_of.assign(static_cast<std::size_t>(count), -1);
   for (int k = m_first_back; k < count; ++k) {
@@ -101,109 +195,54 @@ BackSetCulling::BackSetCulling(const FrameSetup& frame, const SpanShader& span, 
     m_groups.back().spread = s;
     m_group_of[static_cast<std::size_t>(k)] = static_cast<int>(m_groups.size()) - 1;
   }
+}
 
-  // the pre-pass, front to back at one pixel per cell
-  std::vector<SliceFootprint> footprints(static_cast<std::size_t>(count));
-  std::vector<SliceWalk> walks(footprints.size());
-  for (int k = 0; k < count; ++k) {
-    footprints[static_cast<std::size_t>(k)] = slice_footprint(view, geometry, frame.plan.depths[k]);
-    walks[static_cast<std::size_t>(k)] = SliceWalk(view, geometry, frame.plan.depths[k]);
-  }
-  const SpanShader unlit = span.opacity_only();
-  const std::size_t cells = static_cast<std::size_t>(m_cells_x) * m_cells_y;
-  const int cells_x = m_width > off ? (m_width - 1 - off) / c + 1 : 0; // cells whose pixel is in the image
-  // Slices [k0, k1) of cell row cy, each open cell's transmittance t (starting at 1) multiplied
-  // by (1 − α) of its samples until it falls to `stop` (per cell); then done(i, k).
-  const auto accumulate = [&](int cy, int k0, int k1, std::vector<float>& t, const std::vector<float>& stop,
-                              const auto& done) {
-    const int y = cy * c + off;
-    thread_local std::vector<float> seg_row, closed;
-    thread_local std::vector<glm::vec4> out;
-    seg_row.resize(static_cast<std::size_t>(cells_x));
-    out.resize(static_cast<std::size_t>(cells_x));
-    closed.assign(static_cast<std::size_t>(cells_x), 0.0f);
-    for (int i = 0; i < cells_x; ++i) {
-      seg_row[static_cast<std::size_t>(i)] = seg[static_cast<std::size_t>(y) * m_width + i * c + off];
-      if (t[static_cast<std::size_t>(i)] <= stop[static_cast<std::size_t>(i)])
-        closed[static_cast<std::size_t>(i)] = 1.0f;
-    }
-    int open_lo = 0, open_hi = cells_x;
-    for (int k = k0; k < k1; ++k) {
-      while (open_lo < open_hi && closed[static_cast<std::size_t>(open_lo)] > 0.0f) ++open_lo;
-      while (open_hi > open_lo && closed[static_cast<std::size_t>(open_hi - 1)] > 0.0f) --open_hi;
-      if (open_lo >= open_hi) break;
-      int x0, x1;
-      if (!footprints[static_cast<std::size_t>(k)].row_span(y + 0.5, 1.0, m_width, x0, x1)) continue;
-      // cells i whose pixel i·c + off lies in [x0, x1)
-      const int i0 = std::max((x0 - off + c - 1) / c, open_lo);
-      const int i1 = std::min(x1 - off > 0 ? (x1 - 1 - off) / c + 1 : 0, open_hi);
-      if (i0 >= i1) continue;
-      RowWalk w = walks[static_cast<std::size_t>(k)].row(y); // every c-th pixel from off: c times the steps
-      w.u0 += static_cast<float>(off) * w.du, w.du *= static_cast<float>(c);
-      w.dir0 += static_cast<float>(off) * w.ddir, w.ddir *= static_cast<float>(c);
-      const VisibleRange v = unlit(w, i0, i1, &seg_row[static_cast<std::size_t>(i0)],
-                                   {&closed[static_cast<std::size_t>(i0)], 1, 0.5f}, out.data());
-      for (int i = v.lo; i < v.hi; ++i) {
-        const auto s = static_cast<std::size_t>(i);
-        t[s] *= 1.0f - out[static_cast<std::size_t>(i - i0)].a;
-        if (closed[s] == 0.0f && t[s] <= stop[s]) closed[s] = 1.0f, done(i, k);
+void BackSetCulling::back_phase(const PrePass& pass, const std::vector<float>& front, int every) {
+  constexpr int c = PrePass::c, off = PrePass::off;
+  const CellGrid grid{m_cells_x, m_cells_y};
+  const int cells_x = pass.cells_x(), count = static_cast<int>(m_group_of.size());
+  parallel_for((m_cells_y + every - 1) / every, 1, [&](std::int64_t a, std::int64_t b) {
+    std::vector<float> t, stop(static_cast<std::size_t>(cells_x));
+    for (std::int64_t r = a; r < b; ++r) {
+      const int cy = static_cast<int>(r) * every;
+      if (cy * c + off >= m_height || cells_x == 0) continue;
+      const std::size_t row0 = grid.at(0, cy);
+      for (int i = 0; i < cells_x; ++i) {
+        const float f = front[row0 + i];
+        stop[static_cast<std::size_t>(i)] = f <= k_cull_transmittance ? 1.0f : k_cull_transmittance / f;
+        if (f <= k_cull_transmittance) m_term[row0 + i] = m_first_back - 1; // the front alone hides the back set
       }
+      t.assign(static_cast<std::size_t>(cells_x), 1.0f);
+      pass.accumulate(cy, m_first_back, count, t, stop, [&](int i, int k) { m_term[row0 + i] = k; });
     }
-  };
-  // The first back slice behind which front × back transmittance ≤ k_cull_transmittance, on
-  // every `every`-th cell row (`front`: the front set's transmittance per cell)
-  std::vector<float> front(cells, 1.0f);
-  m_term.assign(cells, count);
-  const auto back_phase = [&](int every) {
-    parallel_for((m_cells_y + every - 1) / every, 1, [&](std::int64_t a, std::int64_t b) {
-      std::vector<float> t, stop(static_cast<std::size_t>(cells_x));
-      for (std::int64_t r = a; r < b; ++r) {
-        const int cy = static_cast<int>(r) * every;
-        if (cy * c + off >= m_height || cells_x == 0) continue;
-        const std::size_t row0 = grid.at(0, cy);
-        for (int i = 0; i < cells_x; ++i) {
-          const float f = front[row0 + i];
-          stop[static_cast<std::size_t>(i)] = f <= k_cull_transmittance ? 1.0f : k_cull_transmittance / f;
-          if (f <= k_cull_transmittance) m_term[row0 + i] = m_first_back - 1; // the front alone hides the back set
-        }
-        t.assign(static_cast<std::size_t>(cells_x), 1.0f);
-        accumulate(cy, m_first_back, count, t, stop, [&](int i, int k) { m_term[row0 + i] = k; });
-      }
-    });
-  };
-  // 0. A probe of the back set alone on every k_cull_probe-th cell row: where little of the
-  // image turns opaque behind the focal plane (the chest CT: 6 % of the cells) the pre-pass
-  // would cost more than culling saves.
-  back_phase(k_cull_probe);
+  });
+}
+
+bool BackSetCulling::probe_pays() const {
+  const CellGrid grid{m_cells_x, m_cells_y};
+  const int count = static_cast<int>(m_group_of.size());
   std::int64_t opaque = 0;
   for (int cy = 0; cy < m_cells_y; cy += k_cull_probe)
     for (int i = 0; i < m_cells_x; ++i) opaque += m_term[grid.at(i, cy)] < count;
   const std::int64_t probed = static_cast<std::int64_t>((m_cells_y + k_cull_probe - 1) / k_cull_probe) * m_cells_x;
-  if (static_cast<double>(opaque) < k_cull_min_opaque * static_cast<double>(probed)) {
-    m_term.assign(cells, count);
-    m_term_min = count;
-    return;
-  }
-  // 1. the front set's transmittance per cell, spread as its blurs spread it (taken as 1 where
-  // they spread it so wide that it could hide little)
-  const double front_spread = std::sqrt(front_variance);
-  if (front_spread <= k_cull_max_spread) {
-    parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {
-      std::vector<float> t, stop(static_cast<std::size_t>(cells_x), k_cull_transmittance);
-      for (std::int64_t cy = a; cy < b; ++cy) {
-        if (static_cast<int>(cy) * c + off >= m_height || cells_x == 0) continue;
-        t.assign(static_cast<std::size_t>(cells_x), 1.0f);
-        accumulate(static_cast<int>(cy), 0, m_first_back, t, stop, [](int, int) {});
-        std::copy(t.begin(), t.end(), &front[grid.at(0, static_cast<int>(cy))]);
-      }
-    });
-    max3(grid, front);
-    gaussian(grid, front, front_spread / c);
-  }
-  // 2. every cell row
-  m_term.assign(cells, count);
-  back_phase(1);
-  m_term_min = m_term.empty() ? count : *std::min_element(m_term.begin(), m_term.end());
+  return static_cast<double>(opaque) >= k_cull_min_opaque * static_cast<double>(probed);
+}
+
+void BackSetCulling::front_phase(const PrePass& pass, std::vector<float>& front, double front_spread) const {
+  constexpr int c = PrePass::c, off = PrePass::off;
+  const CellGrid grid{m_cells_x, m_cells_y};
+  const int cells_x = pass.cells_x();
+  parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {
+    std::vector<float> t, stop(static_cast<std::size_t>(cells_x), k_cull_transmittance);
+    for (std::int64_t cy = a; cy < b; ++cy) {
+      if (static_cast<int>(cy) * c + off >= m_height || cells_x == 0) continue;
+      t.assign(static_cast<std::size_t>(cells_x), 1.0f);
+      pass.accumulate(static_cast<int>(cy), 0, m_first_back, t, stop, [](int, int) {});
+      std::copy(t.begin(), t.end(), &front[grid.at(0, static_cast<int>(cy))]);
+    }
+  });
+  max3(grid, front);
+  gaussian(grid, front, front_spread / c);
 }
 
 bool BackSetCulling::prepare(int k) {

@@ -79,6 +79,7 @@ public:
   int cells_y() const { return m_cells_y; }
 
 private:
+  class PrePass; // the pre-pass's shading of cell rows
   struct Group {
     int nearest = 0; ///< its nearest slice: opacity is taken there
     double spread = 0.0;
@@ -96,6 +97,16 @@ private:
   int m_group = -1;
   bool m_group_culls = false;
   std::int64_t m_culled_cells = 0;
+
+  /// m_spread, m_groups and m_group_of of the back slices.
+  void group_back_slices(const FrameSetup& frame);
+  /// m_term: the first back slice behind which front × back transmittance ≤ k_cull_transmittance,
+  /// on every `every`-th cell row (`front`: the front set's transmittance per cell).
+  void back_phase(const PrePass& pass, const std::vector<float>& front, int every);
+  /// Whether enough of the probed cells (back_phase(k_cull_probe)) turned opaque for culling to pay.
+  bool probe_pays() const;
+  /// front ← the front set's transmittance per cell, spread by front_spread (pixels).
+  void front_phase(const PrePass& pass, std::vector<float>& front, double front_spread) const;
 };
 
 } // namespace focal
