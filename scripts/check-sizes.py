@@ -260,8 +260,14 @@ def main():
             print(f"check-sizes: {rel}:{line} {name} has {count} lines "
                   f"(limit {args.max_function})", file=sys.stderr)
             status = 1
+    if status == 0:
+        print(f"check-sizes: no file over {args.max_file} lines, no function over {args.max_function} "
+              f"({len(files)} files, {len(functions)} functions)")
     return status
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except BrokenPipeError:  # --list | head
+        sys.exit(0)

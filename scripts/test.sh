@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# One command from a fresh Debian 12 machine: check the C++ formatting and the layering (seconds:
-# they fail before the long builds), install what is missing, build (release), render the demo
+# One command from a fresh Debian 12 machine: check the C++ formatting, the layering and the
+# sizes of files and functions (seconds: they fail before the long builds), install what is missing, build (release), render the demo
 # and run every test (CTest, all labels: GPU tests on Mesa llvmpipe, Python, the README's
 # commands); then one clang tree with ASan + UBSan builds every test module but Python and the
 # libFuzzer targets, runs those tests and a short fuzz smoke run of every target
@@ -27,6 +27,7 @@ trap summary EXIT
 if ! command -v clang-format > /dev/null; then bash scripts/install-deps.sh; fi
 bash scripts/check-format.sh
 bash scripts/check-layers.sh
+python3 scripts/check-sizes.py
 bash scripts/check-cmake-sources.sh
 bash scripts/install-deps.sh
 stage "checks, packages"

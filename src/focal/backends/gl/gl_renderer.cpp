@@ -18,6 +18,7 @@
 #include <focal/backends/gl/occupied_tiles.h>
 #include <focal/backends/gl/render_targets.h>
 #include <focal/backends/gl/shader_program.h>
+#include <focal/backends/gl/slice_draw.h>
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
 #include <focal/kernels/back_set_culling.h>
@@ -63,36 +64,11 @@ constexpr int k_termination_period = 4;
 // every pixel centre slice.frag's exact test accepts is rasterised.
 constexpr double k_polygon_margin = 0.75;
 
-// One slice to draw: its index k, the rectangle of its footprint dilated by rho_k, the
-// geometry to draw and, under a tilted plane, its u_tilted for the set it is drawn in.
-// `blend`: a slice that blurs nothing (no DOF, or radius 0), composited by blending over
-// its occupied tiles (`tiles`). A blurring slice draws `tiles` with the full shader and
-// `blur_tiles`, where no sample is visible, with the blur-only one; under a tilted plane
-// `tiles` is its dilated footprint polygon.
-struct SliceDraw {
-  int k = 0;
-  PixelRect rect;
-  VertexRange tiles, blur_tiles;
-  PixelRect drawn;    // bounds of the geometry
-  VertexRange x_pass; // a separable blur's x pass (empty: the one-pass filter)
-  bool separable = false;
-  glm::vec4 tilted{0.0f};
-  float tilted_owed = 0.0f; // side * 1/z of the slice a calibrated blur's variance is owed to
-  bool blend = false;
-};
-
-// The blur of a buffer that is zero outside a region is zero outside that region grown by
-// the filter's reach: taps at most r (1 - 1/n) away, each reading texels up to 1 pixel on.
-int blur_reach(double radius) { return static_cast<int>(std::ceil(radius)) + 1; }
-
-PixelRect bounds_of(const std::vector<PixelRect>& rects) {
-  PixelRect b;
-  for (const PixelRect& r : rects) b = unite(b, r);
-  return b;
-}
-
-SliceAffine affine_of(const shared::SliceUniforms& u) {
-  return {glm::dvec3(u.index_origin), glm::dvec3(u.index_dx), glm::dvec3(u.index_dy)};
+// Whether a tile of slice k is hidden: culled whole by the pre-pass's current group (no test
+// where slice k culls nothing).
+std::function<bool(PixelRect)> hidden_tiles(BackSetCulling* culling, int first_back, int k) {
+  if (culling == nullptr || k < first_back || !culling->prepare(k)) return {};
+  return [&c = *culling](PixelRect tile) { return tile_culled(c, tile); };
 }
 
 class GlRenderer final : public Renderer {
@@ -160,78 +136,28 @@ protected:
     const OccupancyGrid occupancy(m_minmax, frame.lut);
     const OccupiedTiles occupied(occupancy, glm::dvec3(glm::max(volume.geometry.dims - 1, glm::ivec3(0))));
 
-    // slices with a footprint, in plan order, and their uniform blocks
     const bool tilted = tilted_dof(frame);
-    const int count = frame.plan.slice_count();
-    std::vector<SliceDraw> draws(static_cast<std::size_t>(count));
-    std::vector<SliceFootprint> footprints(static_cast<std::size_t>(count));
-    std::vector<shared::SliceUniforms> blocks(static_cast<std::size_t>(count));
-    for (int k = 0; k < count; ++k) {
-      const SliceFootprint& fp = footprints[k] = slice_footprint(view, volume.geometry, frame.plan.depths[k]);
-      SliceDraw& d = draws[k];
-      d.k = k;
-      if (fp.empty()) continue;
-      const double dilation = frame.dof && !tilted ? frame.filters.dilation[k] : 0.0;
-      d.rect = fp.bounds(dilation, view.width, view.height);
-      blocks[k] = make_slice_uniforms(frame, volume.geometry, k, fp);
-      d.blend = !frame.dof || (!tilted && (frame.grid <= 1 || frame.filters.radius[k] <= 0.0));
-    }
-    m_slice_blocks.upload(blocks);
+    FrameDraws plan = plan_slices(frame, volume.geometry, tilted);
+    m_slice_blocks.upload(plan.blocks);
 
     // back-set occlusion culling: the CPU's pre-pass (kernels/back_set_culling.h), on the fly
     // gradients, no lighting; tiles it culls whole hold no visible sample (culled_tiles.h)
+    const int count = frame.plan.slice_count();
     std::optional<BackSetCulling> culling;
     if (frame.dof && !tilted && m_options.cull_occluded && frame.plan.first_back < count) {
       const SampleShader shader(frame, volume, nullptr, &occupancy);
       culling.emplace(frame, SpanShader(shader), volume.geometry, segment_lengths(frame, m_segment_lengths));
       if (!culling->enabled()) culling.reset();
     }
-    const auto hidden_tiles = [&](int k) -> std::function<bool(PixelRect)> {
-      if (!culling || k < frame.plan.first_back || !culling->prepare(k)) return {};
-      return [&c = *culling](PixelRect tile) { return tile_culled(c, tile); };
-    };
+    BackSetCulling* const cull = culling ? &*culling : nullptr;
 
     // the geometry: each set in its order, following where its buffer can be non-zero
     m_geometry.clear();
-    std::vector<PixelRect> full, blur_only;
-    const auto plan_set = [&](int from, int to, int step) {
-      ContentRows content(view.height); // the buffer is zero outside
-      const auto meets_content = [&content](PixelRect tile) { return content.meets(tile); };
-      for (int k = from; k != to; k += step) {
-        SliceDraw& d = draws[k];
-        if (d.rect.empty()) continue;
-        full.clear();
-        blur_only.clear();
-        const SliceAffine slice = affine_of(blocks[k]);
-        const std::function<bool(PixelRect)> hidden = hidden_tiles(k);
-        if (d.blend) {
-          occupied.classify(slice, d.rect, footprints[k].edges, 0.0, full, nullptr, {}, hidden);
-        } else {
-          content.grow(blur_reach(frame.filters.radius[k]));
-          occupied.classify(slice, d.rect, footprints[k].edges, frame.filters.dilation[k], full, &blur_only,
-                            meets_content, hidden);
-        }
-        d.tiles = m_geometry.add(full.data(), full.size());
-        d.blur_tiles = m_geometry.add(blur_only.data(), blur_only.size());
-        d.drawn = unite(bounds_of(full), bounds_of(blur_only));
-        // what the slice's samples add (its blur-only tiles stay zero outside the content)
-        for (const PixelRect& r : full) content.add(r);
-        const double radius = d.blend ? 0.0 : frame.filters.radius[k]; // no filters without DOF
-        if (separable_filter(frame.grid, radius, m_options)) {
-          // the y taps read rows floor(y + r·g_j) and the next, |r·g_j| ≤ r(1 − 1/n)
-          const int reach = static_cast<int>(std::ceil(radius * (1.0 - 1.0 / frame.grid))) + 1;
-          full.insert(full.end(), blur_only.begin(), blur_only.end());
-          const std::vector<PixelRect> x_pass = grown_rows_union(full, reach, view.height);
-          d.x_pass = m_geometry.add(x_pass.data(), x_pass.size());
-          d.separable = true;
-        }
-      }
-    };
     if (!frame.dof) {
-      plan_set(0, count, 1);
+      plan_set(frame, occupied, cull, plan, 0, count, 1);
     } else if (!tilted) {
-      plan_set(count - 1, frame.plan.first_back - 1, -1); // back set, far to near
-      plan_set(0, frame.plan.first_back, 1);              // front set, near to far
+      plan_set(frame, occupied, cull, plan, count - 1, frame.plan.first_back - 1, -1); // back set, far to near
+      plan_set(frame, occupied, cull, plan, 0, frame.plan.first_back, 1);              // front set, near to far
     }
 
     glViewport(0, 0, view.width, view.height);
@@ -245,6 +171,7 @@ protected:
           &m_back_blur_separable, &m_front_blur_separable, &m_blur_x, &m_saturated, &m_copy, &m_combine})
       set_target_size(*p);
     if (!tilted) m_geometry.upload();
+    const std::vector<SliceDraw>& draws = plan.draws;
     const int result = !frame.dof ? draw_no_dof(draws)
                        : tilted   ? draw_dof_tilted(frame, volume.geometry, draws)
                                   : draw_dof(frame, draws);
@@ -258,6 +185,64 @@ protected:
   }
 
 private:
+  // The slices with a footprint, in plan order, and their uniform blocks.
+  static FrameDraws plan_slices(const FrameSetup& frame, const VolumeGeometry& geometry, bool tilted) {
+    const View& view = frame.view;
+    const auto count = static_cast<std::size_t>(frame.plan.slice_count());
+    FrameDraws plan{std::vector<SliceDraw>(count), std::vector<SliceFootprint>(count),
+                    std::vector<shared::SliceUniforms>(count)};
+    for (int k = 0; k < frame.plan.slice_count(); ++k) {
+      const SliceFootprint& fp = plan.footprints[k] = slice_footprint(view, geometry, frame.plan.depths[k]);
+      SliceDraw& d = plan.draws[k];
+      d.k = k;
+      if (fp.empty()) continue;
+      const double dilation = frame.dof && !tilted ? frame.filters.dilation[k] : 0.0;
+      d.rect = fp.bounds(dilation, view.width, view.height);
+      plan.blocks[k] = make_slice_uniforms(frame, geometry, k, fp);
+      d.blend = !frame.dof || (!tilted && (frame.grid <= 1 || frame.filters.radius[k] <= 0.0));
+    }
+    return plan;
+  }
+
+  // The geometry of slices from, from + step, … (to excluded), one set in its order, which
+  // follows where the set's buffer can be non-zero: a slice's blur-only tiles are those its
+  // blur reaches from the content so far.
+  void plan_set(const FrameSetup& frame, const OccupiedTiles& occupied, BackSetCulling* culling, FrameDraws& plan,
+                int from, int to, int step) {
+    std::vector<PixelRect> full, blur_only;
+    ContentRows content(frame.view.height); // the buffer is zero outside
+    const auto meets_content = [&content](PixelRect tile) { return content.meets(tile); };
+    for (int k = from; k != to; k += step) {
+      SliceDraw& d = plan.draws[k];
+      if (d.rect.empty()) continue;
+      full.clear();
+      blur_only.clear();
+      const SliceAffine slice = affine_of(plan.blocks[k]);
+      const std::function<bool(PixelRect)> hidden = hidden_tiles(culling, frame.plan.first_back, k);
+      if (d.blend) {
+        occupied.classify(slice, d.rect, plan.footprints[k].edges, 0.0, full, nullptr, {}, hidden);
+      } else {
+        content.grow(blur_reach(frame.filters.radius[k]));
+        occupied.classify(slice, d.rect, plan.footprints[k].edges, frame.filters.dilation[k], full, &blur_only,
+                          meets_content, hidden);
+      }
+      d.tiles = m_geometry.add(full.data(), full.size());
+      d.blur_tiles = m_geometry.add(blur_only.data(), blur_only.size());
+      d.drawn = unite(bounds_of(full), bounds_of(blur_only));
+      // what the slice's samples add (its blur-only tiles stay zero outside the content)
+      for (const PixelRect& r : full) content.add(r);
+      const double radius = d.blend ? 0.0 : frame.filters.radius[k]; // no filters without DOF
+      if (separable_filter(frame.grid, radius, m_options)) {
+        // the y taps read rows floor(y + r·g_j) and the next, |r·g_j| ≤ r(1 − 1/n)
+        const int reach = static_cast<int>(std::ceil(radius * (1.0 - 1.0 / frame.grid))) + 1;
+        full.insert(full.end(), blur_only.begin(), blur_only.end());
+        const std::vector<PixelRect> x_pass = grown_rows_union(full, reach, frame.view.height);
+        d.x_pass = m_geometry.add(x_pass.data(), x_pass.size());
+        d.separable = true;
+      }
+    }
+  }
+
   void set_rect(const ShaderProgram& program, PixelRect r) const {
     glUniform4f(program.uniform("u_rect"), static_cast<float>(r.x0), static_cast<float>(r.y0), static_cast<float>(r.x1),
                 static_cast<float>(r.y1));
