@@ -42,9 +42,17 @@ stage "release tests"
 cmake --preset san
 cmake --build --preset san
 stage "sanitizer build"
-ctest --preset san
-stage "sanitizer tests"
-
-# ~6 s per target on the committed seed corpora (scripts/fuzz.sh SECONDS)
-bash scripts/fuzz.sh "${FOCAL_FUZZ_SECONDS:-6}"
-stage "fuzz smoke run"
+# The fuzz smoke run (~6 s per target on the committed seed corpora, scripts/fuzz.sh SECONDS)
+# runs beside the sanitizer tests: its length is set in seconds, not in work, so it takes no
+# longer for sharing the cores. Its output follows the tests'.
+fuzz_log=build/san/fuzz-smoke.log
+bash scripts/fuzz.sh "${FOCAL_FUZZ_SECONDS:-6}" > "$fuzz_log" 2>&1 &
+fuzz_pid=$!
+san_status=0
+ctest --preset san || san_status=$?
+fuzz_status=0
+wait "$fuzz_pid" || fuzz_status=$?
+cat "$fuzz_log"
+stage "sanitizer tests, fuzz"
+[ "$san_status" -eq 0 ] || { echo "test.sh: sanitizer tests failed" >&2; exit "$san_status"; }
+[ "$fuzz_status" -eq 0 ] || { echo "test.sh: fuzz smoke run found something (above)" >&2; exit "$fuzz_status"; }
