@@ -23,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::files_in;
 using test::focal_cli;
 using test::shell_quote;
 
@@ -52,14 +53,6 @@ fs::path write_focus_pull(const fs::path& dir) {
         {{"key", "dof.R"}, {"keys", {{{"time", 0}, {"value", 0.03}}, {{"time", 1}, {"value", 0.06}}}}}}}};
   write_text(dir / "anim.json", anim.dump(2));
   return dir / "anim.json";
-}
-
-std::vector<std::string> files_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  if (fs::exists(dir))
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 bool on_path(const std::string& program) {

@@ -20,6 +20,7 @@ namespace focal {
 namespace {
 
 namespace fs = std::filesystem;
+using test::files_in;
 using test::focal_cli;
 using test::shell_quote;
 
@@ -38,14 +39,6 @@ std::vector<std::string> shipped_scenes() {
 // An animation file has a base "scene"; a scene file has none.
 bool is_animation_file(const fs::path& path) {
   return detail::read_json_file(path.string(), "scene file").contains("scene");
-}
-
-std::vector<std::string> files_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  if (fs::exists(dir))
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 void expect_preview_size(const fs::path& image_path) {

@@ -21,6 +21,7 @@ namespace focal {
 namespace {
 
 namespace fs = std::filesystem;
+using test::files_in;
 using test::focal_cli;
 using test::shell_quote;
 
@@ -65,14 +66,6 @@ std::string read_bytes(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-std::vector<std::string> files_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  if (fs::exists(dir))
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 // A focus pull with a growing aperture on the demo, `frames` frames (frames differ in cost);

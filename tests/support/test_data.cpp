@@ -1,5 +1,7 @@
 #include "support/test_data.h"
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -52,6 +54,15 @@ std::filesystem::path sample_data_file(const std::string& name) {
   const auto p = sample_data_dir() / name;
   std::error_code ec;
   return std::filesystem::exists(p, ec) ? p : std::filesystem::path{};
+}
+
+std::vector<std::string> files_in(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec))
+    for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 std::filesystem::path temp_dir(const std::string& name) {

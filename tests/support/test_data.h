@@ -2,6 +2,7 @@
 // Paths to the sample volumes shipped in data/ (data/README.md); a missing one fails the test.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,8 @@ std::filesystem::path sample_data_file(const std::string& name);
 /// unique to this process (mkdtemp) and removed with it when the process exits
 /// (FOCAL_KEEP_TEST_FILES=1 keeps it). A second call with the same name empties it.
 std::filesystem::path temp_dir(const std::string& name);
+/// The names of the files in `dir`, sorted; none when it does not exist.
+std::vector<std::string> files_in(const std::filesystem::path& dir);
 
 } // namespace focal::test
 
