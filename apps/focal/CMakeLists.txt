@@ -7,6 +7,7 @@ add_executable(focal_app
   cmd_render.cpp
   cmd_view.cpp
   frame_farm.cpp
+  key_flags.cpp
   main.cpp
   parallel_run.cpp
   raw_options.cpp

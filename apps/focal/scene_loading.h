@@ -10,29 +10,37 @@
 #include "raw_options.h"
 
 #include <focal/io/volume_reader.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
+#include <focal/scene/scene_keys.h>
 #include <focal/volume/volume.h>
 
 namespace focal::app {
 
-/// Options common to every command that renders.
+/// A scene key set by its own flag ("--axial-ca 0.05" → dof.axial_ca=0.05).
+struct KeyFlag {
+  std::string flag;       ///< as given in the table ("-R,--rate")
+  const SceneKey* key;    ///< the table's row
+  std::string text;       ///< the value as given ("0.05"; empty for a switch)
+  std::string assignment; ///< "dof.axial_ca=0.05", as apply_override reads it
+};
+
+/// Options common to every command that renders. The scene keys' flags come from the key
+/// table (scene/scene_keys.h); the rest are the command line's own.
 struct SceneOptions {
   std::string input;             ///< SCENE.json or a volume file / DICOM folder
   bool demo = false;             ///< the built-in demo instead of `input`
   std::vector<std::string> sets; ///< --set key.path=value
-  std::optional<std::string> renderer, dof_mode, tonemap, view, aperture;
-  std::optional<double> rate, f_number, focal_length, slice_distance, exposure, fov;
-  std::optional<int> grid, lens_samples, width, height;
-  std::optional<std::string> focus, focus_pixel, size, tilt, shift, focal_plane;
-  std::optional<double> axial_ca, lateral_ca, lens_noise;
-  bool dof_on = false, dof_off = false;
+  std::vector<KeyFlag> key_flags; ///< the table's flags, in command-line order
+  std::optional<std::string> focus_pixel, size, focal_plane;
   ReadCliOptions read;                       ///< --frame, --max-memory, raw layout
   const CLI::Option* frame_option = nullptr; ///< to tell whether --frame was given
   ProgressCallback load_progress;            ///< hears the volume load (not a command-line option)
+  const SceneKeys* keys = &SceneKeys::builtin(); ///< the table the flags and overrides read
 };
 
-/// Declares the options above on a subcommand.
-void add_scene_options(CLI::App& cmd, SceneOptions& options);
+/// Declares the options above on a subcommand: one flag per flag of `keys` (keys that share
+/// a flag take its comma-separated values), with help from the table.
+void add_scene_options(CLI::App& cmd, SceneOptions& options, const SceneKeys& keys = SceneKeys::builtin());
 
 struct LoadedScene {
   Scene scene;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include <focal/io/volume_reader.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 #include <focal/volume/volume.h>
 
 namespace focal::app {

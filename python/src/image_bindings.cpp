@@ -7,7 +7,7 @@
 #include <focal/io/scene_file.h>
 #include <focal/render/metrics.h>
 #include <focal/render/post_process.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 
 #include "bindings.h"
 #include "image_array.h"

@@ -9,7 +9,7 @@
 #include <focal/io/scene_file.h>
 #include <focal/render/demo_scene.h>
 #include <focal/render/renderer.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 #include <focal/render/volume_scene.h>
 
 #include "bindings.h"

@@ -42,6 +42,14 @@ focal_module(focal_camera
   SOURCES
     camera/camera.cpp
   DEPS focal::core)
+# the settings model: Scene and its sections, and the table of scene keys
+focal_module(focal_scene
+  SOURCES
+    scene/builtin_scene_keys.cpp
+    scene/scene.cpp
+    scene/scene_key.cpp
+    scene/scene_keys.cpp
+  DEPS focal::volume focal::camera)
 focal_module(focal_render
   SOURCES
     render/chromatic.cpp
@@ -54,12 +62,11 @@ focal_module(focal_render
     render/pick_focus.cpp
     render/post_process.cpp
     render/renderer.cpp
-    render/scene.cpp
     render/segment_lengths.cpp
     render/slicing.cpp
     render/tilted_filters.cpp
     render/volume_scene.cpp
-  DEPS focal::volume focal::camera)
+  DEPS focal::scene)
 # SIMD kernels are compiled for SSE4, AVX2 and AVX-512 (plus Highway's portable fallback);
 # SSSE3 and AVX3_DL would only lengthen the build (no float instructions they add are used)
 target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
@@ -111,7 +118,7 @@ focal_module(focal_io
     io/scene_file.cpp
     io/volume_formats.cpp
     io/volume_reader.cpp
-  DEPS focal::render ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB
+  DEPS focal::scene ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB
        BZip2::BZip2 gdcmDICT gdcmDSED)
 target_include_directories(focal_io PRIVATE ${ITK_INCLUDE_DIRS})
 focal_itk_clang_shim(focal_io)
@@ -183,7 +190,7 @@ focal_module(focal_animation
     animation/interpolation.cpp
     animation/stale_partials.cpp
     animation/video_encoder.cpp
-  DEPS focal::io)
+  DEPS focal::io focal::render)
 
 # the whole library: focal::focal
 add_library(focal INTERFACE)

@@ -1,10 +1,10 @@
-// Depth-of-field settings (src/focal/camera/dof_settings.h): the defaults a scene starts
+// Depth-of-field settings (src/focal/scene/dof_settings.h): the defaults a scene starts
 // from and the mode labels scene files and the command line use.
 #include <gtest/gtest.h>
 
 #include <optional>
 
-#include <focal/camera/dof_settings.h>
+#include <focal/scene/dof_settings.h>
 
 namespace focal {
 

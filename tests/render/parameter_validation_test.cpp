@@ -9,7 +9,7 @@
 
 #include <focal/core/error.h>
 #include <focal/render/frame_setup.h>
-#include <focal/render/render_settings.h>
+#include <focal/scene/render_settings.h>
 
 #include "support/test_volumes.h"
 

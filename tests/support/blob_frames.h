@@ -3,7 +3,7 @@
 // different place in each, written into the SAME voxel buffer, as a player that reuses its
 // frame buffer does (so the buffer address and size cannot tell the frames apart).
 #include <focal/core/image.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 #include <focal/volume/volume.h>
 
 namespace focal::test {

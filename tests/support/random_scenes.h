@@ -6,7 +6,7 @@
 #include <string>
 
 #include <focal/core/image.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 #include <focal/volume/volume.h>
 
 namespace focal::test {

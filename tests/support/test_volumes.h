@@ -3,7 +3,7 @@
 #include <functional>
 
 #include <focal/core/image.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 #include <focal/volume/volume.h>
 
 namespace focal::test {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include <focal/io/volume_reader.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 
 #include "../scene_loading.h"
 #include "volume_histogram.h"

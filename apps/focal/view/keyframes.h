@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 
 namespace focal::view {
 

@@ -12,7 +12,7 @@
 
 #include <focal/core/image.h>
 #include <focal/render/renderer.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 
 namespace focal::view {
 

@@ -10,7 +10,7 @@
 
 #include <focal/core/error.h>
 #include <focal/render/focal_plane.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 
 #include "viewer.h"
 

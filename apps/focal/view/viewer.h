@@ -9,7 +9,7 @@
 
 #include <glm/vec2.hpp>
 
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 
 #include "animation_export.h"
 #include "camera_controller.h"

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/animation/animation.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 #include <focal/volume/volume.h>
 
 namespace focal {

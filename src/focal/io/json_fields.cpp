@@ -42,20 +42,6 @@ std::string type_name(const json& v) {
   at.fail(fmt::format("expected {}, got {}", expected, v.is_structured() ? type_name(v) : describe_json(v)));
 }
 
-std::string describe_range(const NumberRange& r) {
-  const bool has_lo = std::isfinite(r.min), has_hi = std::isfinite(r.max);
-  if (has_lo && has_hi)
-    return fmt::format("in {}{}, {}{}", r.min_open ? '(' : '[', r.min, r.max, r.max_open ? ')' : ']');
-  if (has_lo) return fmt::format("{} {}", r.min_open ? ">" : ">=", r.min);
-  return fmt::format("{} {}", r.max_open ? "<" : "<=", r.max);
-}
-
-bool in_range(double x, const NumberRange& r) {
-  const bool lo_ok = r.min_open ? x > r.min : x >= r.min;
-  const bool hi_ok = r.max_open ? x < r.max : x <= r.max;
-  return lo_ok && hi_ok;
-}
-
 } // namespace
 
 bool json_to_bool(const json& v, const JsonPath& at) {
@@ -69,7 +55,7 @@ std::int64_t json_to_int(const json& v, const JsonPath& at, std::int64_t lo, std
                          ? NumberRange::at_least(double(lo))
                          : NumberRange::closed(double(lo), double(hi));
   const auto out_of_range = [&](const std::string& got) {
-    at.fail(fmt::format("must be {}, got {}", describe_range(range), got));
+    at.fail(fmt::format("must be {}, got {}", range.describe(), got));
   };
   std::int64_t x = 0;
   if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) {
@@ -96,7 +82,7 @@ double json_to_double(const json& v, const JsonPath& at, NumberRange range) {
   if (!v.is_number()) fail_type(v, at, "a number");
   const double x = v.get<double>();
   if (!std::isfinite(x)) at.fail(fmt::format("must be finite, got {}", x));
-  if (!in_range(x, range)) at.fail(fmt::format("must be {}, got {}", describe_range(range), x));
+  if (!range.contains(x)) at.fail(fmt::format("must be {}, got {}", range.describe(), x));
   return x;
 }
 
@@ -137,8 +123,8 @@ glm::vec4 json_to_color(const json& v, const JsonPath& at, bool allow_alpha) {
   return {float(x[0]), float(x[1]), float(x[2]), x.size() == 4 ? float(x[3]) : 1.0f};
 }
 
-JsonObject::JsonObject(const json& value, JsonPath at, std::initializer_list<std::string_view> keys)
-    : m_value(value), m_at(std::move(at)), m_keys(keys) {
+JsonObject::JsonObject(const json& value, JsonPath at, std::vector<std::string_view> keys)
+    : m_value(value), m_at(std::move(at)), m_keys(std::move(keys)) {
   if (!m_value.is_object()) fail_type(m_value, m_at, "an object");
   for (const auto& [key, v] : m_value.items()) {
     if (std::find(m_keys.begin(), m_keys.end(), key) != m_keys.end()) continue;

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/enum_labels.h>
+#include <focal/core/number_range.h>
 
 namespace focal::detail {
 
@@ -31,19 +32,7 @@ struct JsonPath {
 /// A short printable form of a value for "got …" in messages (strings quoted, long values cut).
 std::string describe_json(const nlohmann::json& value);
 
-/// An allowed interval for a number; each end open or closed or absent.
-struct NumberRange {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  bool min_open = false, max_open = false;
-
-  static NumberRange any() { return {}; }
-  static NumberRange at_least(double lo) { return {lo}; }
-  static NumberRange above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true}; }
-  static NumberRange closed(double lo, double hi) { return {lo, hi}; }
-  static NumberRange open(double lo, double hi) { return {lo, hi, true, true}; }
-  static NumberRange unit() { return closed(0.0, 1.0); }
-};
+using focal::NumberRange;
 
 bool json_to_bool(const nlohmann::json& v, const JsonPath& at);
 /// An integer in [lo, hi]; 2.0 is accepted as 2, 2.5 is not.
@@ -82,7 +71,9 @@ template <class E> E json_to_enum(const nlohmann::json& v, const JsonPath& at) {
 /// override "dof.focus=null" restores the default.
 class JsonObject {
 public:
-  JsonObject(const nlohmann::json& value, JsonPath at, std::initializer_list<std::string_view> keys);
+  JsonObject(const nlohmann::json& value, JsonPath at, std::initializer_list<std::string_view> keys)
+      : JsonObject(value, std::move(at), std::vector<std::string_view>(keys)) {}
+  JsonObject(const nlohmann::json& value, JsonPath at, std::vector<std::string_view> keys);
 
   const JsonPath& at() const { return m_at; }
   JsonPath at(std::string_view key) const { return m_at.key(key); }

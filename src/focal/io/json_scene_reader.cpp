@@ -1,16 +1,21 @@
-// parse_scene: JSON → Scene, one function per section; every key, default and range is
-// documented in docs/scene-format.md.
+// parse_scene: JSON → Scene through the table of scene keys (scene/scene_keys.h): each
+// section's allowed keys, exclusive groups, types and ranges come from the table's rows; the
+// structured keys (TF lists, presets, the three-point focal plane) and the rules that tie
+// keys of a section together are read here (docs/scene-format.md).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include <focal/core/check.h>
 #include <focal/core/error.h>
 #include <focal/io/json_fields.h>
 #include <focal/io/json_scene_schema.h>
 #include <focal/io/scene_file.h>
+#include <focal/scene/scene_keys.h>
 
 namespace focal {
 
@@ -23,15 +28,12 @@ using nlohmann::json;
 
 constexpr int k_int_max = std::numeric_limits<int>::max();
 
-/// Rejects a section that sets keys from both sides of an exclusive pair (json_scene_schema.h).
-void check_exclusive(const JsonObject& obj, std::string_view section) {
-  for (const auto& group : detail::k_exclusive_scene_keys) {
-    if (group.section != section) continue;
-    const auto first = std::find_if(group.first.begin(), group.first.end(),
-                                    [&](std::string_view k) { return !k.empty() && obj.has(k); });
-    if (first == group.first.end()) continue;
-    for (auto k : group.second)
-      if (!k.empty() && obj.has(k)) obj.at(k).fail(fmt::format("not allowed together with {}", obj.at(*first).path));
+/// Rejects a section that sets keys from both sides of an exclusive group.
+void check_exclusive(const JsonObject& obj, const std::vector<const SceneKey*>& rows, const SceneKeys& keys) {
+  for (const SceneKey* first : rows) {
+    if (first->exclusive_side != 1 || !obj.has(first->name())) continue;
+    for (const SceneKey* other : keys.excluded_by(*first))
+      if (obj.has(other->name())) obj.at(other->name()).fail(fmt::format("not allowed together with {}", obj.at(first->name()).path));
   }
 }
 
@@ -41,19 +43,34 @@ std::string resolve_path(const std::string& path, const std::string& base_dir) {
   return (std::filesystem::path(base_dir) / p).lexically_normal().string();
 }
 
-VolumeSource parse_volume(const json& j, const JsonPath& at, const std::string& base_dir) {
-  const JsonObject obj(j, at, {"path", "frame", "demo"});
-  check_exclusive(obj, "volume");
-  VolumeSource v;
-  v.demo = obj.get_bool("demo", false);
-  if (obj.has("path")) {
-    v.path = obj.get_string("path", {});
-    if (v.path.empty()) obj.at("path").fail("must not be empty");
-    v.path = resolve_path(v.path, base_dir);
+/// A value of `key`'s type from JSON: type errors and ranges name `at`.
+KeyValue read_value(const SceneKey& key, const json& v, const JsonPath& at, const std::string& base_dir) {
+  const auto int_bound = [](double b, std::int64_t fallback) {
+    return std::isfinite(b) ? static_cast<std::int64_t>(b) : fallback;
+  };
+  switch (key.type) {
+  case KeyType::boolean: return detail::json_to_bool(v, at);
+  case KeyType::integer:
+    return detail::json_to_int(v, at, int_bound(key.range.min, -k_int_max), int_bound(key.range.max, k_int_max));
+  case KeyType::seed: return detail::json_to_uint64(v, at);
+  case KeyType::number:
+  case KeyType::number32: return detail::json_to_double(v, at, key.range);
+  case KeyType::choice:
+    if (!v.is_string() || std::find(key.choices.begin(), key.choices.end(), v.get<std::string>()) == key.choices.end())
+      at.fail(fmt::format("expected one of {}, got {}", fmt::join(key.choices, ", "), detail::describe_json(v)));
+    return v.get<std::string>();
+  case KeyType::text: return detail::json_to_string(v, at);
+  case KeyType::file: {
+    const std::string path = detail::json_to_string(v, at);
+    if (path.empty()) at.fail("must not be empty");
+    return resolve_path(path, base_dir);
   }
-  v.frame = obj.get_int("frame", 0, 0, k_int_max);
-  if (!v.demo && v.path.empty()) at.fail("expected \"path\" or \"demo\": true");
-  return v;
+  case KeyType::vec3: return detail::json_to_dvec3(v, at);
+  case KeyType::rgba: return glm::dvec4(detail::json_to_color(v, at, true));
+  case KeyType::structured: break;
+  }
+  FOCAL_CHECK(false); // structured keys are read by name
+  return {};
 }
 
 TfPoint parse_tf_point(const json& j, const JsonPath& at) {
@@ -104,13 +121,8 @@ std::vector<TfPoint> preset_points(const JsonObject& obj, const std::string& bas
   return points;
 }
 
-TransferFunction parse_transfer_function(const json& j, const JsonPath& at, const std::string& base_dir) {
-  const JsonObject obj(j, at,
-                       {"type", "points", "primitives", "reference_length", "opacity_scale", "paraview_preset",
-                        "preset_name", "preset_range"});
-  check_exclusive(obj, "transfer_function");
-  TransferFunction tf;
-  tf.kind = obj.get_enum("type", TfKind::one_d);
+/// The transfer function's structured keys: the lists, or a preset's points.
+void read_tf_lists(const JsonObject& obj, TransferFunction& tf, const std::string& base_dir) {
   if (obj.has("paraview_preset")) {
     if (tf.kind != TfKind::one_d) obj.at("paraview_preset").fail("needs type \"1d\"");
     tf.tf1d.points = preset_points(obj, base_dir);
@@ -126,39 +138,17 @@ TransferFunction parse_transfer_function(const json& j, const JsonPath& at, cons
   if (obj.has(is_1d ? "primitives" : "points") && !obj.has(is_1d ? "points" : "primitives") &&
       !obj.has("paraview_preset"))
     obj.at(is_1d ? "primitives" : "points").fail(fmt::format("needs type \"{}\"", is_1d ? "2d" : "1d"));
-  if (obj.has("reference_length"))
-    tf.reference_length = obj.get_double("reference_length", 0.0, NumberRange::above(0.0));
-  tf.opacity_scale = obj.get_double("opacity_scale", 1.0, NumberRange::at_least(0.0));
-  return tf;
 }
 
-ShadingSettings parse_shading(const json& j, const JsonPath& at) {
-  const JsonObject obj(j, at, {"model", "ambient", "diffuse", "specular", "shininess", "gradients"});
-  ShadingSettings s;
-  s.model = obj.get_enum("model", s.model);
-  s.ambient = obj.get_float("ambient", s.ambient, NumberRange::at_least(0.0));
-  s.diffuse = obj.get_float("diffuse", s.diffuse, NumberRange::at_least(0.0));
-  s.specular = obj.get_float("specular", s.specular, NumberRange::at_least(0.0));
-  s.shininess = obj.get_float("shininess", s.shininess, NumberRange::at_least(0.0));
-  s.gradients = obj.get_enum("gradients", s.gradients);
-  return s;
-}
-
-void parse_camera(const json& j, const JsonPath& at, Scene& scene) {
-  const JsonObject obj(j, at, {"eye", "target", "up", "fov_y", "view", "shift_x", "shift_y"});
-  check_exclusive(obj, "camera");
-  Camera& c = scene.camera;
-  c.fov_y = obj.get_double("fov_y", c.fov_y, NumberRange::open(0.0, 180.0));
-  c.shift_x = obj.get_double("shift_x", c.shift_x, NumberRange::closed(-k_max_shift, k_max_shift));
-  c.shift_y = obj.get_double("shift_y", c.shift_y, NumberRange::closed(-k_max_shift, k_max_shift));
-  if (obj.has("view") || (!obj.has("eye") && !obj.has("target") && !obj.has("up"))) {
-    // a camera that names no position is fitted to the volume (docs/scene-format.md)
-    scene.camera_fit = obj.get_enum("view", NamedView::anterior);
+/// A camera that names no position is fitted to the volume (docs/scene-format.md); an
+/// explicit one must look somewhere.
+void finish_camera(const JsonObject& obj, Scene& scene) {
+  if (obj.has("view")) return;
+  if (!obj.has("eye") && !obj.has("target") && !obj.has("up")) {
+    scene.camera_fit = NamedView::anterior;
     return;
   }
-  c.eye = obj.get("eye", c.eye, detail::json_to_dvec3);
-  c.target = obj.get("target", c.target, detail::json_to_dvec3);
-  c.up = obj.get("up", c.up, detail::json_to_dvec3);
+  const Camera& c = scene.camera;
   const glm::dvec3 dir = c.target - c.eye;
   if (glm::length(dir) == 0.0) obj.at("target").fail("must differ from camera.eye");
   const double up_len = glm::length(c.up);
@@ -166,34 +156,15 @@ void parse_camera(const json& j, const JsonPath& at, Scene& scene) {
     obj.at("up").fail("must not be parallel to the view direction (target - eye)");
 }
 
-DofSettings parse_dof(const json& j, const JsonPath& at) {
-  const JsonObject obj(j, at,
-                       {"enabled", "mode", "focus", "R", "f_number", "focal_length", "world_unit_mm", "grid", "tilt_x",
-                        "tilt_y", "focal_plane", "axial_ca", "lateral_ca", "aperture"});
-  check_exclusive(obj, "dof");
-  DofSettings d;
-  d.enabled = obj.get_bool("enabled", d.enabled);
-  d.mode = obj.get_enum("mode", d.mode);
-  if (const auto* f = obj.find("focus")) d.focus = detail::json_to_dvec3(*f, obj.at("focus"));
-  d.rate = obj.get_double("R", d.rate, NumberRange::at_least(0.0));
-  if (obj.has("f_number")) d.f_number = obj.get_double("f_number", 0.0, NumberRange::above(0.0));
-  if (obj.has("focal_length")) d.focal_length = obj.get_double("focal_length", 0.0, NumberRange::above(0.0));
-  d.world_unit_mm = obj.get_double("world_unit_mm", d.world_unit_mm, NumberRange::above(0.0));
-  d.grid = obj.get_int("grid", d.grid, 1, k_max_grid);
-  d.tilt_x = obj.get_double("tilt_x", d.tilt_x, NumberRange::open(-90.0, 90.0));
-  d.tilt_y = obj.get_double("tilt_y", d.tilt_y, NumberRange::open(-90.0, 90.0));
-  if (const auto* v = obj.find("focal_plane")) {
-    const JsonPath& path = obj.at("focal_plane");
-    detail::json_expect_array(*v, path);
-    if (v->size() != 3) path.fail(fmt::format("expected three points [[x, y, z], …], got {} entries", v->size()));
-    std::array<glm::dvec3, 3> points;
-    for (std::size_t i = 0; i < 3; ++i) points[i] = detail::json_to_dvec3((*v)[i], path.index(i));
-    d.focal_plane = points;
-  }
-  d.axial_ca = obj.get_double("axial_ca", d.axial_ca, NumberRange::closed(-k_max_axial_ca, k_max_axial_ca));
-  d.lateral_ca = obj.get_double("lateral_ca", d.lateral_ca, NumberRange::closed(-k_max_lateral_ca, k_max_lateral_ca));
-  d.aperture = obj.get_enum("aperture", d.aperture);
-  return d;
+void read_focal_plane(const JsonObject& obj, DofSettings& d) {
+  const auto* v = obj.find("focal_plane");
+  if (!v) return;
+  const JsonPath& path = obj.at("focal_plane");
+  detail::json_expect_array(*v, path);
+  if (v->size() != 3) path.fail(fmt::format("expected three points [[x, y, z], …], got {} entries", v->size()));
+  std::array<glm::dvec3, 3> points;
+  for (std::size_t i = 0; i < 3; ++i) points[i] = detail::json_to_dvec3((*v)[i], path.index(i));
+  d.focal_plane = points;
 }
 
 // render.renderer names the renderer: one of the registry's (backends/make_renderer.cpp), which
@@ -217,41 +188,46 @@ std::string parse_renderer_name(const JsonObject& obj, const std::string& fallba
   return name;
 }
 
-RenderSettings parse_render(const json& j, const JsonPath& at) {
-  const JsonObject obj(j, at,
-                       {"width", "height", "slice_distance", "background", "backend", "renderer", "lens_samples",
-                        "lens_noise", "seed", "tonemap", "exposure"});
-  RenderSettings r;
-  r.width = obj.get_int("width", r.width, 1, k_max_image_size);
-  r.height = obj.get_int("height", r.height, 1, k_max_image_size);
-  r.slice_distance = obj.get_double("slice_distance", r.slice_distance, NumberRange::at_least(0.0));
-  r.background = obj.get("background", r.background,
-                         [](const json& v, const JsonPath& a) { return detail::json_to_color(v, a, true); });
-  r.renderer = parse_renderer_name(obj, r.renderer);
-  r.lens_samples = obj.get_int("lens_samples", r.lens_samples, 1, k_int_max);
-  r.lens_noise = obj.get_double("lens_noise", r.lens_noise, NumberRange::at_least(0.0));
-  r.seed = obj.get("seed", r.seed, detail::json_to_uint64);
-  r.tonemap = obj.get_enum("tonemap", r.tonemap);
-  r.exposure = obj.get_float("exposure", r.exposure, NumberRange::above(0.0));
-  return r;
+/// The keys of one section: the table's rows (and, in render, the legacy "backend").
+std::vector<std::string_view> allowed_keys(const std::vector<const SceneKey*>& rows, std::string_view section) {
+  std::vector<std::string_view> names;
+  for (const SceneKey* k : rows) names.push_back(k->name());
+  if (section == "render") names.emplace_back("backend");
+  return names;
+}
+
+void parse_section(const json& j, const JsonPath& at, std::string_view section, Scene& scene, const SceneKeys& keys,
+                   const std::string& base_dir) {
+  const auto rows = keys.section(section);
+  const JsonObject obj(j, at, allowed_keys(rows, section));
+  check_exclusive(obj, rows, keys);
+  for (const SceneKey* k : rows)
+    if (k->type != KeyType::structured && obj.has(k->name()))
+      k->set(scene, read_value(*k, *obj.find(k->name()), obj.at(k->name()), base_dir));
+  if (section == "volume") {
+    if (!scene.volume.demo && scene.volume.path.empty()) at.fail("expected \"path\" or \"demo\": true");
+  } else if (section == "transfer_function") {
+    read_tf_lists(obj, scene.transfer_function, base_dir);
+  } else if (section == "camera") {
+    finish_camera(obj, scene);
+  } else if (section == "dof") {
+    read_focal_plane(obj, scene.dof);
+  } else if (section == "render") {
+    scene.render.renderer = parse_renderer_name(obj, RenderSettings{}.renderer);
+  }
 }
 
 } // namespace
 
-Scene parse_scene(const json& doc, const std::string& source, const std::string& base_dir) {
-  const JsonObject root(doc, JsonPath{source, {}},
-                        {"volume", "transfer_function", "shading", "camera", "dof", "render"});
+Scene parse_scene(const json& doc, const std::string& source, const std::string& base_dir, const SceneKeys& keys) {
+  const auto sections = keys.sections();
+  const JsonObject root(doc, JsonPath{source, {}}, std::vector<std::string_view>(sections.begin(), sections.end()));
   Scene scene;
-  if (const auto* v = root.find("volume")) scene.volume = parse_volume(*v, root.at("volume"), base_dir);
-  if (const auto* v = root.find("transfer_function"))
-    scene.transfer_function = parse_transfer_function(*v, root.at("transfer_function"), base_dir);
-  if (const auto* v = root.find("shading")) scene.shading = parse_shading(*v, root.at("shading"));
-  if (const auto* v = root.find("camera"))
-    parse_camera(*v, root.at("camera"), scene);
-  else
-    scene.camera_fit = NamedView::anterior;
-  if (const auto* v = root.find("dof")) scene.dof = parse_dof(*v, root.at("dof"));
-  if (const auto* v = root.find("render")) scene.render = parse_render(*v, root.at("render"));
+  scene.camera_fit = NamedView::anterior; // no camera section: fitted (docs/scene-format.md)
+  for (const std::string& section : sections) {
+    if (section == "camera" && root.has("camera")) scene.camera_fit.reset();
+    if (const auto* v = root.find(section)) parse_section(*v, root.at(section), section, scene, keys, base_dir);
+  }
   return scene;
 }
 

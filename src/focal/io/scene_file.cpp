@@ -15,7 +15,6 @@
 
 #include <focal/core/error.h>
 #include <focal/io/json_document.h>
-#include <focal/io/json_scene_schema.h>
 
 namespace focal {
 
@@ -84,18 +83,12 @@ void set_at_path(json& root, const std::vector<PathStep>& steps, json value, con
   *node = std::move(value);
 }
 
-/// Setting "camera.view" drops camera.eye/target/up, and so on (json_scene_schema.h).
-void drop_excluded_keys(json& root, const std::vector<PathStep>& steps) {
+/// Setting "camera.view" drops camera.eye/target/up, and so on (the key table's exclusive groups).
+void drop_excluded_keys(json& root, const std::vector<PathStep>& steps, const SceneKeys& keys) {
   if (steps.size() < 2 || steps[0].index || steps[1].index) return;
-  for (const auto& group : detail::k_exclusive_scene_keys) {
-    if (group.section != steps[0].key) continue;
-    const auto drop = [&](const auto& keys) {
-      for (auto k : keys)
-        if (!k.empty()) root[steps[0].key].erase(std::string(k));
-    };
-    if (detail::contains_key(group.first, steps[1].key)) drop(group.second);
-    if (detail::contains_key(group.second, steps[1].key)) drop(group.first);
-  }
+  const SceneKey* key = keys.find(steps[0].key + "." + steps[1].key);
+  if (!key) return;
+  for (const SceneKey* other : keys.excluded_by(*key)) root[steps[0].key].erase(std::string(other->name()));
 }
 
 } // namespace
@@ -107,7 +100,7 @@ Scene load_scene_file(const std::string& path) {
   return parse_scene(doc, path, (ec ? fs::path(path) : absolute).parent_path().string());
 }
 
-void apply_override(Scene& scene, std::string_view assignment) {
+void apply_override(Scene& scene, std::string_view assignment, const SceneKeys& keys) {
   const std::size_t eq = assignment.find('=');
   if (eq == std::string_view::npos)
     throw InputError(k_command_line, std::string(assignment), "expected key.path=value (e.g. dof.R=0.6)");
@@ -115,19 +108,21 @@ void apply_override(Scene& scene, std::string_view assignment) {
   // The value is JSON (0.6, [1,2,3], true, "x", null); anything else is a bare string (calibrated).
   json value = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (value.is_discarded()) value = text;
-  set_scene_key(scene, assignment.substr(0, eq), std::move(value), k_command_line);
+  set_scene_key(scene, assignment.substr(0, eq), std::move(value), k_command_line, keys);
 }
 
-void set_scene_key(Scene& scene, std::string_view key_path, nlohmann::json value, const std::string& source) {
-  json doc = scene_to_json(scene);
-  set_scene_key(doc, key_path, std::move(value), source);
-  scene = parse_scene(doc, source);
+void set_scene_key(Scene& scene, std::string_view key_path, nlohmann::json value, const std::string& source,
+                   const SceneKeys& keys) {
+  json doc = scene_to_json(scene, keys);
+  set_scene_key(doc, key_path, std::move(value), source, keys);
+  scene = parse_scene(doc, source, {}, keys);
 }
 
-void set_scene_key(json& doc, std::string_view key_path, json value, const std::string& source) {
+void set_scene_key(json& doc, std::string_view key_path, json value, const std::string& source,
+                   const SceneKeys& keys) {
   const auto steps = parse_key_path(key_path, source);
   set_at_path(doc, steps, std::move(value), source);
-  drop_excluded_keys(doc, steps);
+  drop_excluded_keys(doc, steps, keys);
 }
 
 void save_scene_file(const Scene& scene, const std::string& path) {

@@ -1,6 +1,6 @@
 #pragma once
 // The scene of the built-in demo volume (volume/procedural.h).
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 #include <focal/volume/procedural.h>
 
 namespace focal {

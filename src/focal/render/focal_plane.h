@@ -7,7 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include <focal/camera/camera.h>
-#include <focal/camera/dof_settings.h>
+#include <focal/scene/dof_settings.h>
 
 namespace focal {
 

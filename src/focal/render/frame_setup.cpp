@@ -8,6 +8,7 @@
 
 #include <focal/core/check.h>
 #include <focal/core/error.h>
+#include <focal/scene/scene_keys.h>
 
 namespace focal {
 
@@ -16,22 +17,6 @@ void require(bool ok, const char* parameter, const std::string& message) {
   if (!ok) throw InputError("render", parameter, message);
 }
 bool finite3(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-void validate_lens(const DofSettings& dof) {
-  require(std::isfinite(dof.rate) && dof.rate >= 0.0, "dof.R", fmt::format("must be >= 0, got {}", dof.rate));
-  if (dof.f_number)
-    require(std::isfinite(*dof.f_number) && *dof.f_number > 0.0, "dof.f_number",
-            fmt::format("must be > 0, got {}", *dof.f_number));
-  if (dof.focal_length)
-    require(std::isfinite(*dof.focal_length) && *dof.focal_length > 0.0, "dof.focal_length",
-            fmt::format("must be > 0 mm, got {}", *dof.focal_length));
-  require(std::isfinite(dof.world_unit_mm) && dof.world_unit_mm > 0.0, "dof.world_unit_mm",
-          fmt::format("must be > 0, got {}", dof.world_unit_mm));
-  require(std::isfinite(dof.axial_ca) && std::abs(dof.axial_ca) <= k_max_axial_ca, "dof.axial_ca",
-          fmt::format("must be in [-{0}, {0}], got {1}", k_max_axial_ca, dof.axial_ca));
-  require(std::isfinite(dof.lateral_ca) && std::abs(dof.lateral_ca) <= k_max_lateral_ca, "dof.lateral_ca",
-          fmt::format("must be in [-{0}, {0}], got {1}", k_max_lateral_ca, dof.lateral_ca));
-}
 
 // The DOF filters of a frame whose view, plan, plane and lens rate are set: the per-slice
 // radii (fronto-parallel plane) or the tilted schedule.
@@ -84,13 +69,9 @@ SampleShading sample_shading(const Scene& scene, const Volume& volume, const TfL
 } // namespace
 
 FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
+  // every key's own range (the key table: the same check as the scene reader's)
+  SceneKeys::builtin().validate(scene, "render");
   const auto& r = scene.render;
-  require(r.width >= 1 && r.width <= k_max_image_size, "render.width",
-          fmt::format("must be in [1, {}], got {}", k_max_image_size, r.width));
-  require(r.height >= 1 && r.height <= k_max_image_size, "render.height",
-          fmt::format("must be in [1, {}], got {}", k_max_image_size, r.height));
-  require(std::isfinite(r.slice_distance) && r.slice_distance >= 0.0, "render.slice_distance",
-          fmt::format("must be finite and >= 0 (0: automatic), got {}", r.slice_distance));
   require(volume.geometry.voxel_count() > 0, "volume", "the volume has no voxels");
   const Camera camera = resolve_camera(scene, volume);
   require(finite3(camera.eye) && finite3(camera.target) && finite3(camera.up), "camera",
@@ -99,12 +80,7 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   require(glm::length(glm::cross(camera.target - camera.eye, camera.up)) >
               1e-9 * glm::length(camera.target - camera.eye),
           "camera.up", "must not be parallel to the view direction");
-  require(camera.fov_y > 0.0 && camera.fov_y < 180.0, "camera.fov_y",
-          fmt::format("must be in (0, 180) degrees, got {}", camera.fov_y));
   const auto& dof = scene.dof;
-  validate_lens(dof);
-  require(dof.grid >= 1 && dof.grid <= k_max_grid, "dof.grid",
-          fmt::format("must be in [1, {}], got {}", k_max_grid, dof.grid));
 
   FrameSetup f;
   f.view = View::make(camera, r.width, r.height);

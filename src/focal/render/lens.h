@@ -3,7 +3,7 @@
 // give the aperture diameter A = f/N; the paper's rate is R = A / (2·z_f), z_f the focus depth.
 #include <string>
 
-#include <focal/camera/dof_settings.h>
+#include <focal/scene/dof_settings.h>
 
 namespace focal {
 

@@ -4,7 +4,7 @@
 
 #include <glm/vec3.hpp>
 
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 #include <focal/volume/volume.h>
 
 namespace focal {

@@ -1,7 +1,7 @@
 #pragma once
 // The last step of every render: over the background, optional tone mapping (paper §3.1).
 #include <focal/core/image.h>
-#include <focal/render/render_settings.h>
+#include <focal/scene/render_settings.h>
 
 namespace focal {
 

@@ -10,7 +10,7 @@
 #include <focal/core/image.h>
 #include <focal/core/progress.h>
 #include <focal/render/frame_setup.h>
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 #include <focal/volume/volume.h>
 
 namespace focal {

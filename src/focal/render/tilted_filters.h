@@ -7,7 +7,7 @@
 // each side of the line.
 #include <vector>
 
-#include <focal/camera/dof_settings.h>
+#include <focal/scene/dof_settings.h>
 #include <focal/render/circle_of_confusion.h>
 #include <focal/render/focal_plane.h>
 #include <focal/render/pixel_rect.h>

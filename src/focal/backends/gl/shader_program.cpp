@@ -10,7 +10,7 @@
 #include <focal/core/check.h>
 #include <focal/core/error.h>
 #include <focal/render/compositing.h>
-#include <focal/render/render_settings.h>
+#include <focal/scene/render_settings.h>
 
 namespace focal::gl {
 

@@ -4,9 +4,9 @@
 #include <string>
 
 #include <focal/camera/camera.h>
-#include <focal/camera/dof_settings.h>
-#include <focal/render/render_settings.h>
-#include <focal/render/shading.h>
+#include <focal/scene/dof_settings.h>
+#include <focal/scene/render_settings.h>
+#include <focal/scene/shading_settings.h>
 #include <focal/volume/transfer_function.h>
 #include <focal/volume/volume.h>
 

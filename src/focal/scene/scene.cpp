@@ -1,4 +1,4 @@
-#include <focal/render/scene.h>
+#include <focal/scene/scene.h>
 
 namespace focal {
 
