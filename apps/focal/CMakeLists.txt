@@ -1,3 +1,11 @@
+# the scene key table's command-line flags (a library, so tests/cli can give it a table of their own)
+add_library(focal_cli_flags STATIC key_flags.cpp)
+add_library(focal::cli_flags ALIAS focal_cli_flags)
+focal_set_sanitizers(focal_cli_flags)
+target_include_directories(focal_cli_flags PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(focal_cli_flags PUBLIC focal::render CLI11::CLI11 nlohmann_json::nlohmann_json)
+focal_set_warnings(focal_cli_flags)
+
 # the focal command (sources one per line, sorted: adding a file is a visible CMake change)
 add_executable(focal_app
   cmd_animate.cpp
@@ -7,7 +15,6 @@ add_executable(focal_app
   cmd_render.cpp
   cmd_view.cpp
   frame_farm.cpp
-  key_flags.cpp
   main.cpp
   parallel_run.cpp
   raw_options.cpp
@@ -16,7 +23,7 @@ add_executable(focal_app
   volume_cache.cpp)
 focal_set_sanitizers(focal_app)
 set_target_properties(focal_app PROPERTIES OUTPUT_NAME focal)
-target_link_libraries(focal_app PRIVATE focal::focal CLI11::CLI11)
+target_link_libraries(focal_app PRIVATE focal::focal focal::cli_flags CLI11::CLI11)
 focal_set_warnings(focal_app)
 # CLI11 is header-only and costs ~6 s of compile per file that includes it: parsed once
 target_precompile_headers(focal_app PRIVATE <CLI/CLI.hpp>)
@@ -45,6 +52,7 @@ if(FOCAL_BUILD_VIEWER)
     view/focus_animator.cpp
     view/frame_loader.cpp
     view/image_texture.cpp
+    view/key_widgets.cpp
     view/keyframes.cpp
     view/panels.cpp
     view/render_service.cpp

@@ -9,7 +9,6 @@
 #include <focal/core/error.h>
 #include <focal/render/renderer.h>
 
-#include "scene_loading.h"
 
 namespace focal::app {
 
@@ -29,25 +28,34 @@ std::vector<std::vector<const SceneKey*>> flag_groups(const SceneKeys& keys) {
   return groups;
 }
 
-std::string renderer_names() {
-  std::string text;
-  for (const RendererInfo& r : renderer_infos()) text += fmt::format("{}{} ({})", text.empty() ? "" : "; ", r.name, r.description);
-  return text;
-}
-
-/// "<help> (dof.axial_ca, in [-0.5, 0.5])"; several rows: "X,Y: <help x>; <help y> (…, …)".
+/// "<help> (dof.axial_ca, in [-0.5, 0.5])"; several rows: "<help x>; <help y> (…; …)".
 std::string flag_help(const std::vector<const SceneKey*>& rows) {
   std::vector<std::string> helps, paths;
   for (const SceneKey* k : rows) {
     helps.push_back(k->help);
-    std::string path = k->path;
-    if (k->type == KeyType::choice) path += ": " + fmt::format("{}", fmt::join(k->choices, "|"));
-    if (k->path == "render.renderer") path += ": " + renderer_names();
-    if (k->numeric() && !k->range.describe().empty()) path += ", " + k->range.describe();
-    paths.push_back(path);
+    paths.push_back(k->numeric() && !k->range.describe().empty() ? k->path + ", " + k->range.describe() : k->path);
   }
-  const std::string values = rows.size() > 1 ? fmt::format("{} comma-separated numbers: ", rows.size()) : "";
-  return fmt::format("{}{} ({})", values, fmt::join(helps, "; "), fmt::join(paths, "; "));
+  return fmt::format("{} ({})", fmt::join(helps, "; "), fmt::join(paths, "; "));
+}
+
+/// What --help shows for the value: NUMBER, INT, X,Y, X,Y,Z, paper|calibrated.
+std::string value_name(const std::vector<const SceneKey*>& rows) {
+  const SceneKey& k = *rows.front();
+  if (rows.size() == 2) return "X,Y";
+  if (rows.size() > 2) return fmt::format("{} NUMBERS", rows.size());
+  if (k.path == "render.renderer") {
+    std::vector<std::string_view> names;
+    for (const RendererInfo& r : renderer_infos()) names.push_back(r.name);
+    return fmt::format("{}", fmt::join(names, "|"));
+  }
+  switch (k.type) {
+  case KeyType::integer: return "INT";
+  case KeyType::choice: return fmt::format("{}", fmt::join(k.choices, "|"));
+  case KeyType::vec3: return "X,Y,Z";
+  case KeyType::text: return "TEXT";
+  case KeyType::file: return "PATH";
+  default: return "NUMBER";
+  }
 }
 
 /// The flag's text as the JSON value of an assignment.
@@ -91,41 +99,45 @@ std::string numbers_json(const std::string& option, const std::string& text, int
 
 void add_key_flags(CLI::App& cmd, const SceneKeys& keys, std::vector<KeyFlag>& out) {
   for (const auto& rows : flag_groups(keys)) {
-    const SceneKey& first = *rows.front();
-    const std::string& flag = first.flag;
-    if (rows.size() == 1 && first.type == KeyType::boolean) {
-      const std::string name = long_name(flag).substr(2);
-      cmd.add_flag_callback(flag, [&out, &first, flag] { out.push_back({flag, &first, "", first.path + "=true"}); },
-                            flag_help(rows));
-      cmd.add_flag_callback("--no-" + name,
-                            [&out, &first, name] { out.push_back({"--no-" + name, &first, "", first.path + "=false"}); },
-                            "The opposite of --" + name);
+    const std::string& flag = rows.front()->flag;
+    const std::string name = long_name(flag);
+    if (rows.size() == 1 && rows.front()->type == KeyType::boolean) {
+      cmd.add_flag_callback(flag, [&out, rows, name] { out.push_back({name, rows, "true"}); }, flag_help(rows));
+      const std::string off = "--no-" + name.substr(2);
+      cmd.add_flag_callback(off, [&out, rows, off] { out.push_back({off, rows, "false"}); },
+                            fmt::format("The opposite of {} ({}=false)", name, rows.front()->path));
       continue;
     }
     cmd.add_option_function<std::string>(
-        flag,
-        [&out, rows, flag](const std::string& text) {
-          const std::string name = long_name(flag);
-          if (rows.size() == 1) {
-            out.push_back({flag, rows.front(), text, rows.front()->path + "=" + value_json(*rows.front(), name, text)});
-            return;
-          }
-          const auto values = nlohmann::json::parse(numbers_json(name, text, static_cast<int>(rows.size())));
-          for (std::size_t i = 0; i < rows.size(); ++i) out.push_back({flag, rows[i], text, rows[i]->path + "=" + values[i].dump()});
-        },
-        flag_help(rows));
+           flag, [&out, rows, name](const std::string& text) { out.push_back({name, rows, text}); }, flag_help(rows))
+        ->type_name(value_name(rows));
   }
+}
+
+std::vector<std::string> flag_assignments(const std::vector<KeyFlag>& flags) {
+  std::vector<std::string> out;
+  for (const KeyFlag& f : flags) {
+    if (f.keys.size() == 1) {
+      out.push_back(f.keys.front()->path + "=" + value_json(*f.keys.front(), f.flag, f.text));
+      continue;
+    }
+    const auto values = nlohmann::json::parse(numbers_json(f.flag, f.text, static_cast<int>(f.keys.size())));
+    for (std::size_t i = 0; i < f.keys.size(); ++i) out.push_back(f.keys[i]->path + "=" + values[i].dump());
+  }
+  return out;
 }
 
 void check_exclusive_flags(const std::vector<KeyFlag>& flags, const SceneKeys& keys) {
   for (std::size_t i = 0; i < flags.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j) {
-      const auto excluded = keys.excluded_by(*flags[i].key);
-      if (std::find(excluded.begin(), excluded.end(), flags[j].key) != excluded.end())
-        throw InputError("command line", long_name(flags[i].flag),
-                         fmt::format("not allowed together with {} ({} and {} exclude each other)",
-                                     long_name(flags[j].flag), flags[i].key->path, flags[j].key->path));
-    }
+    for (std::size_t j = 0; j < i; ++j)
+      for (const SceneKey* a : flags[i].keys) {
+        const auto excluded = keys.excluded_by(*a);
+        for (const SceneKey* b : flags[j].keys)
+          if (std::find(excluded.begin(), excluded.end(), b) != excluded.end())
+            throw InputError("command line", flags[i].flag,
+                             fmt::format("not allowed together with {} ({} and {} exclude each other)", flags[j].flag,
+                                         a->path, b->path));
+      }
 }
 
 } // namespace focal::app

@@ -10,10 +10,19 @@
 
 namespace focal::app {
 
-struct KeyFlag;
+/// A flag of the key table as given ("--axial-ca 0.05", "--tilt 10,0", "--no-dof").
+struct KeyFlag {
+  std::string flag;                   ///< its long name ("--rate" for "-R,--rate")
+  std::vector<const SceneKey*> keys;  ///< the rows it sets (several: comma-separated values)
+  std::string text;                   ///< the value as given; "true" / "false" for a switch
+};
 
-/// Declares each flag of `keys` on `cmd`; a given flag appends its assignments to `out`.
+/// Declares each flag of `keys` on `cmd`; a given flag is appended to `out`.
 void add_key_flags(CLI::App& cmd, const SceneKeys& keys, std::vector<KeyFlag>& out);
+
+/// The flags as "key.path=value" assignments, as apply_override reads them ("--tilt 10,0" →
+/// dof.tilt_x=10, dof.tilt_y=0); a wrong count of numbers is an error naming the flag.
+std::vector<std::string> flag_assignments(const std::vector<KeyFlag>& flags);
 
 /// "a,b,c" → "[a,b,c]" (JSON text), checking the count; errors name `option`.
 std::string numbers_json(const std::string& option, const std::string& text, int count);

@@ -89,11 +89,9 @@ LoadedScene load_scene(const SceneOptions& o) {
   }
   if (o.frame_option && o.frame_option->count() > 0) sets.push_back(fmt::format("volume.frame={}", o.read.frame));
   check_exclusive_flags(o.key_flags, *o.keys);
-  for (const KeyFlag& f : o.key_flags) {
-    if (f.key->path == "render.renderer")
-      check_renderer_name(f.text, "command line", "--renderer");
-    sets.push_back(f.assignment);
-  }
+  for (const KeyFlag& f : o.key_flags)
+    if (f.keys.front()->path == "render.renderer") check_renderer_name(f.text, "command line", f.flag);
+  for (std::string& s : flag_assignments(o.key_flags)) sets.push_back(std::move(s));
   sets.insert(sets.end(), o.sets.begin(), o.sets.end());
   for (const auto& s : sets) apply_override(scene, s, *o.keys);
 

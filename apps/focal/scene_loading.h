@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "key_flags.h"
 #include "raw_options.h"
 
 #include <focal/io/volume_reader.h>
@@ -15,14 +16,6 @@
 #include <focal/volume/volume.h>
 
 namespace focal::app {
-
-/// A scene key set by its own flag ("--axial-ca 0.05" → dof.axial_ca=0.05).
-struct KeyFlag {
-  std::string flag;       ///< as given in the table ("-R,--rate")
-  const SceneKey* key;    ///< the table's row
-  std::string text;       ///< the value as given ("0.05"; empty for a switch)
-  std::string assignment; ///< "dof.axial_ca=0.05", as apply_override reads it
-};
 
 /// Options common to every command that renders. The scene keys' flags come from the key
 /// table (scene/scene_keys.h); the rest are the command line's own.

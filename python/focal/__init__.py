@@ -23,7 +23,7 @@ from .animation import Animation, animate
 from .display import Image, show
 from .image import compare, finish, read_image, to_srgb8, write_image
 from .render import RenderWarning, Renderer, pick_focus, render, renderer_names, set_threads, thread_count
-from .scene import Scene
+from .scene import Scene, scene_keys
 from .volume import Volume, demo_volume, read_volume
 
 __all__ = [
@@ -44,6 +44,7 @@ __all__ = [
     "read_volume",
     "render",
     "renderer_names",
+    "scene_keys",
     "set_threads",
     "show",
     "thread_count",

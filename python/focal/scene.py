@@ -10,8 +10,16 @@ import re
 
 from . import _core
 
+
+def scene_keys():
+    """Every scene key, from the library's key table: a list of dicts with path, type,
+    default, range, choices, flag (the command line's) and help (docs/scene-format.md)."""
+    return _core.scene_keys()
+
+
 #: The sections of a scene, reachable as attributes: scene.dof.R, scene.camera.eye, ...
-SECTIONS = ("volume", "transfer_function", "shading", "camera", "dof", "render")
+SECTIONS = tuple(dict.fromkeys(key["path"].split(".")[0] for key in _core.scene_keys()))
+_KEYS = {key["path"] for key in _core.scene_keys()}
 
 #: Source named in the errors of scenes made from dicts and JSON text, and of changes.
 SOURCE = "scene"
@@ -149,18 +157,16 @@ class Scene:
     def __getitem__(self, key_path):
         """The value at a key path ("dof.R", "camera.eye[0]"); None for a key that is valid but
         unset (dof.focus without a focus); KeyError for a key the format does not have."""
+        steps = _steps(key_path)
+        if not steps or steps[0] not in SECTIONS or (len(steps) > 1 and f"{steps[0]}.{steps[1]}" not in _KEYS):
+            section = [key for key in sorted(_KEYS) if key.startswith(f"{steps[0]}.")] if steps else []
+            raise KeyError(f"{SOURCE}:{key_path}: unknown key (expected one of {', '.join(section or SECTIONS)})")
         node = self.to_dict()
-        for step in _steps(key_path):
+        for step in steps:
             try:
                 node = node[step]
             except (KeyError, IndexError, TypeError):
-                node = None
-                break
-        if node is None:
-            try:
-                self.copy()._impl.set(key_path, None, SOURCE)  # unknown keys fail here
-            except _core.InputError as error:
-                raise KeyError(str(error)) from None
+                return None
         return node
 
     def __setitem__(self, key_path, value):
@@ -215,7 +221,7 @@ class _Section:
         return self._scene.to_dict().get(self._name, {})
 
     def __dir__(self):
-        return sorted(self.to_dict())
+        return sorted(key.split(".", 1)[1] for key in _KEYS if key.startswith(f"{self._name}."))
 
     def __repr__(self):
         return f"{self._name}: {self.to_dict()!r}"

@@ -9,8 +9,9 @@
 #include <focal/io/scene_file.h>
 #include <focal/render/demo_scene.h>
 #include <focal/render/renderer.h>
-#include <focal/scene/scene.h>
 #include <focal/render/volume_scene.h>
+#include <focal/scene/scene.h>
+#include <focal/scene/scene_keys.h>
 
 #include "bindings.h"
 #include "json_convert.h"
@@ -28,9 +29,50 @@ Scene checked(Scene scene, const std::string& source) {
   return scene;
 }
 
+const char* type_name(KeyType t) {
+  switch (t) {
+  case KeyType::boolean: return "boolean";
+  case KeyType::integer: return "integer";
+  case KeyType::seed: return "seed";
+  case KeyType::number:
+  case KeyType::number32: return "number";
+  case KeyType::choice: return "choice";
+  case KeyType::text: return "string";
+  case KeyType::file: return "path";
+  case KeyType::vec3: return "vec3";
+  case KeyType::rgba: return "rgba";
+  case KeyType::structured: return "structured";
+  }
+  return "";
+}
+
+// The key table (scene/scene_keys.h) as a list of dicts: what focal.scene_keys() returns.
+py::list scene_key_list() {
+  py::list out;
+  // the defaults as a file without the key reads them (unset keys: None)
+  const nlohmann::json defaults = scene_to_json(parse_scene(nlohmann::json::object(), "scene"));
+  for (const SceneKey& k : SceneKeys::builtin().rows()) {
+    py::dict d;
+    d["path"] = k.path;
+    d["type"] = type_name(k.type);
+    d["help"] = k.help;
+    const auto pointer = nlohmann::json::json_pointer("/" + k.path.substr(0, k.path.find('.')) + "/" +
+                                                      std::string(k.name()));
+    d["default"] = defaults.contains(pointer) ? from_json(defaults.at(pointer)) : py::none();
+    d["range"] = k.numeric() ? py::cast(k.range.describe()) : py::none();
+    d["choices"] = k.choices;
+    d["flag"] = k.flag.empty() ? py::none() : py::cast(k.flag);
+    d["optional"] = k.optional;
+    out.append(d);
+  }
+  return out;
+}
+
 } // namespace
 
 void bind_scene(py::module_& m) {
+  m.def("scene_keys", &scene_key_list,
+        "Every scene key: path, type, default, range, choices, command-line flag and help (docs/scene-format.md)");
   py::class_<Scene>(m, "Scene", "A validated scene (the C++ side of focal.Scene)")
       .def(py::init([] { return parse_scene(nlohmann::json::object(), "scene"); }),
            "The scene format's defaults (a camera fitted to the volume from the anterior side)")

@@ -77,7 +77,7 @@ const std::vector<CliError> k_errors = {
     {"FocusPixelNotTwoNumbers", [](const fs::path& d) { return "render --demo --size 64 --focus-pixel 3" + never(d); },
      2, "--focus-pixel: expected 2 comma-separated numbers"},
     {"ApertureGivenTwice", [](const fs::path& d) { return "render --demo -R 0.1 --f-number 2.8" + never(d); }, 2,
-     "--f-number: give the aperture once: -R or --f-number, not both"},
+     "--f-number: not allowed together with --rate (dof.f_number and dof.R exclude each other)"},
     {"NegativeFNumber", [](const fs::path& d) { return "render --demo --f-number -2" + never(d); }, 2,
      "dof.f_number: must be > 0, got -2"},
     {"TiltOneNumber", [](const fs::path& d) { return "render --demo --tilt 10" + never(d); }, 2,

@@ -9,25 +9,14 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <focal/core/enum_labels.h>
 #include <focal/render/frame_setup.h>
 
+#include "key_widgets.h"
 #include "viewer.h"
 
 namespace focal::view {
 
 namespace {
-
-// One combo per enum, fed by its label table (docs/conventions.md "Names").
-template <class E> bool enum_combo(const char* label, E& value) {
-  bool changed = false;
-  if (ImGui::BeginCombo(label, std::string(to_string(value)).c_str())) {
-    for (const auto& [e, name] : EnumLabels<E>::table)
-      if (ImGui::Selectable(std::string(name).c_str(), e == value)) value = e, changed = true;
-    ImGui::EndCombo();
-  }
-  return changed;
-}
 
 bool drag_double(const char* label, double& v, double speed, double lo, double hi, const char* format = "%.4g") {
   return ImGui::DragScalar(label, ImGuiDataType_Double, &v, static_cast<float>(speed), &lo, &hi, format,
@@ -103,7 +92,7 @@ void Viewer::draw_dof_panel() {
   ImGui::Checkbox("enabled (D)", &dof.enabled);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(120.0f);
-  enum_combo("mode", dof.mode);
+  key_widget(m_scene, "dof.mode", "mode");
   glm::dvec3 focus = resolve_focus(m_scene, *m_volume);
   const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
   const LensDescription lens = describe_lens(dof, std::max(view.depth(focus), 1e-9), m_scene.camera.fov_y);
@@ -117,15 +106,14 @@ void Viewer::draw_dof_panel() {
   ImGui::SameLine();
   if (by_stop) {
     // the usual scale, f/1.4 … f/22, continuous in between (logarithmic: one stop per step)
-    float n = static_cast<float>(*dof.f_number);
     ImGui::SetNextItemWidth(140.0f);
-    if (ImGui::SliderFloat("##fstop", &n, 1.4f, 22.0f, "f/%.1f", ImGuiSliderFlags_Logarithmic)) dof.f_number = n;
+    key_widget(m_scene, "dof.f_number", "##fstop", "f/%.1f");
   } else {
     ImGui::SetNextItemWidth(140.0f);
-    drag_double("R (CoC rate)", dof.rate, 0.0005, 0.0, 1.0, "%.4f");
+    key_widget(m_scene, "dof.R", "R (CoC rate)", "%.4f");
   }
   ImGui::TextDisabled("%s", to_string(lens).c_str());
-  ImGui::SliderInt("grid n", &dof.grid, 1, 8);
+  key_widget(m_scene, "dof.grid", "grid n");
   if (ImGui::DragScalarN("focus (world)", ImGuiDataType_Double, &focus.x, 3, 0.5f, nullptr, nullptr, "%.1f")) {
     dof.focus = focus;
     m_focus_animation.cancel();
@@ -150,8 +138,8 @@ void Viewer::draw_lens_panel() {
       dof.focus = resolve_focus(m_scene, *m_volume);
     }
   } else {
-    float tilt[2] = {static_cast<float>(dof.tilt_x), static_cast<float>(dof.tilt_y)};
-    if (ImGui::SliderFloat2("tilt x, y (deg)", tilt, -75.0f, 75.0f, "%.1f")) dof.tilt_x = tilt[0], dof.tilt_y = tilt[1];
+    key_widget(m_scene, "dof.tilt_x", "tilt x (deg)", "%.1f");
+    key_widget(m_scene, "dof.tilt_y", "tilt y (deg)", "%.1f");
   }
   if (ImGui::Button(m_picking_plane ? "cancel (right click 3 points)" : "tilt onto 3 clicked points")) {
     if (m_picking_plane) {
@@ -161,22 +149,20 @@ void Viewer::draw_lens_panel() {
     }
   }
   if (m_picking_plane) ImGui::Text("%zu of 3 points", m_plane_clicks.size());
-  float shift[2] = {static_cast<float>(m_scene.camera.shift_x), static_cast<float>(m_scene.camera.shift_y)};
-  if (ImGui::SliderFloat2("shift x, y", shift, -0.5f, 0.5f, "%.3f"))
-    m_scene.camera.shift_x = shift[0], m_scene.camera.shift_y = shift[1];
-  float ca[2] = {static_cast<float>(dof.axial_ca), static_cast<float>(dof.lateral_ca)};
-  if (ImGui::SliderFloat2("axial, lateral CA", ca, -0.1f, 0.1f, "%.3f")) dof.axial_ca = ca[0], dof.lateral_ca = ca[1];
+  key_widget(m_scene, "camera.shift_x", "shift x");
+  key_widget(m_scene, "camera.shift_y", "shift y");
+  key_widget(m_scene, "dof.axial_ca", "axial CA");
+  key_widget(m_scene, "dof.lateral_ca", "lateral CA");
   ImGui::Checkbox("show plane of focus", &show_focal_plane);
 }
 
 void Viewer::draw_shading_panel() {
-  ShadingSettings& s = m_scene.shading;
-  enum_combo("model", s.model);
-  ImGui::SliderFloat("ambient k_a", &s.ambient, 0.0f, 1.0f);
-  ImGui::SliderFloat("diffuse k_d", &s.diffuse, 0.0f, 1.0f);
-  ImGui::SliderFloat("specular k_s", &s.specular, 0.0f, 1.0f);
-  ImGui::SliderFloat("shininess", &s.shininess, 1.0f, 256.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
-  enum_combo("gradients", s.gradients);
+  key_widget(m_scene, "shading.model", "model");
+  key_widget(m_scene, "shading.ambient", "ambient k_a");
+  key_widget(m_scene, "shading.diffuse", "diffuse k_d");
+  key_widget(m_scene, "shading.specular", "specular k_s");
+  key_widget(m_scene, "shading.shininess", "shininess", "%.0f");
+  key_widget(m_scene, "shading.gradients", "gradients");
 }
 
 void Viewer::draw_render_panel() {
@@ -199,14 +185,12 @@ void Viewer::draw_render_panel() {
   if (ImGui::SliderFloat("slice distance x while moving", &slices, 1.0f, 8.0f, "%.1f"))
     m_options.interactive_slices = slices;
   ImGui::ColorEdit3("background", &r.background.r, ImGuiColorEditFlags_Float);
-  enum_combo("tone map", r.tonemap);
-  ImGui::SliderFloat("exposure", &r.exposure, 0.05f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+  key_widget(m_scene, "render.tonemap", "tone map");
+  key_widget(m_scene, "render.exposure", "exposure", "%.2f");
   if (r.renderer == "reference") {
-    ImGui::SliderInt("lens samples", &r.lens_samples, 1, 1024);
-    float noise = static_cast<float>(r.lens_noise);
+    key_widget(m_scene, "render.lens_samples", "lens samples");
     // 0 takes every pixel to `lens samples`; above it, adaptive sampling (design.md §6)
-    if (ImGui::SliderFloat("lens noise (0: off)", &noise, 0.0f, 0.1f, "%.4f", ImGuiSliderFlags_Logarithmic))
-      r.lens_noise = noise;
+    key_widget(m_scene, "render.lens_noise", "lens noise (0: off)", "%.4f");
   }
 }
 

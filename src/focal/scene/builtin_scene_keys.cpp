@@ -230,8 +230,8 @@ void add_render_keys(SceneKeys& t) {
             .help("straight RGBA; [r, g, b] has alpha 1"));
   t.add(field("render.renderer", &Scene::render, &RenderSettings::renderer)
             .flag("--renderer")
-            .help("the renderer by its registry name: cpu, gl (the slice renderer on the CPU or in OpenGL) or "
-                  "reference (the thin-lens Monte Carlo reference)"));
+            .help("the renderer, by its name in the registry: the slice renderer on the CPU (cpu) or in OpenGL "
+                  "(gl), or the thin-lens Monte Carlo reference (reference)"));
   t.add(field("render.lens_samples", &Scene::render, &RenderSettings::lens_samples)
             .range(R::at_least(1))
             .flag("--lens-samples")

@@ -76,7 +76,7 @@ template <class T> struct FieldTraits<std::optional<T>> {
 template <class T> struct IsOptional : std::false_type {};
 template <class T> struct IsOptional<std::optional<T>> : std::true_type {};
 
-template <class E> std::vector<std::string> enum_choices() {
+template <class E> std::vector<std::string> choice_labels() {
   std::vector<std::string> out;
   for (const auto& entry : EnumLabels<E>::table) out.emplace_back(entry.second);
   return out;
@@ -85,7 +85,7 @@ template <class T> std::vector<std::string> choices_of() {
   if constexpr (IsOptional<T>::value)
     return choices_of<typename T::value_type>();
   else if constexpr (std::is_enum_v<T>)
-    return enum_choices<T>();
+    return choice_labels<T>();
   else
     return {};
 }
