@@ -12,7 +12,7 @@ add_custom_target(fuzzers)
 # The volume harness is compiled once (its ITK headers are slow) and linked per format.
 add_library(focal_volume_fuzzer OBJECT volume_fuzzer.cpp)
 focal_set_sanitizers(focal_volume_fuzzer)
-target_link_libraries(focal_volume_fuzzer PRIVATE focal::io)
+target_link_libraries(focal_volume_fuzzer PRIVATE focal::volume_io)
 # tests/support/gzip_bytes.h: the gzip writer the reader tests use too
 target_include_directories(focal_volume_fuzzer PRIVATE ${ITK_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests)
 focal_itk_clang_shim(focal_volume_fuzzer)

@@ -1,22 +1,27 @@
 #!/usr/bin/env bash
 # Fails when a library header or source includes a stage above its own: the layers are
-# core < volume, camera < render < io, kernels; kernels < backends; io < animation (README "Layout"). The CMake targets catch
-# an upward call at link time; this catches an upward include, which may link anyway.
+# core < volume, camera < scene < render < kernels < backends; io's scene files (scene_file,
+# json_scene_*) sit above scene, its volume and image readers above volume only; io, render <
+# animation (README "Layout"). The CMake targets catch an upward call at link time; this
+# catches an upward include, which may link anyway.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 declare -A allowed=(
   [core]="core"
   [volume]="core volume"
   [camera]="core camera"
-  [render]="core volume camera render"
-  [io]="core volume camera render io"
-  [kernels]="core volume camera render kernels"
-  [backends]="core volume camera render kernels backends"
-  [animation]="core volume camera render io animation"
+  [scene]="core volume camera scene"
+  [render]="core volume camera scene render"
+  [io]="core volume io"
+  [io_scene]="core volume camera scene io"
+  [kernels]="core volume camera scene render kernels"
+  [backends]="core volume camera scene render kernels backends"
+  [animation]="core volume camera scene render io animation"
 )
 status=0
 while IFS= read -r file; do
   layer=$(echo "$file" | cut -d/ -f3)
+  case "$file" in src/focal/io/scene_file.* | src/focal/io/json_scene_*) layer=io_scene ;; esac
   [ -n "${allowed[$layer]:-}" ] || continue
   while IFS= read -r line; do
     target=$(echo "$line" | sed -E 's|.*#include <focal/([a-z_]+)/.*|\1|')

@@ -68,8 +68,13 @@ focal_test_module(volume
 focal_test_module(camera
   SOURCES
     camera/camera_test.cpp
-    camera/dof_settings_test.cpp
   LIBS focal::camera)
+focal_test_module(scene
+  SOURCES
+    scene/dof_settings_test.cpp
+    scene/scene_format_doc_test.cpp
+    scene/scene_keys_test.cpp
+  LIBS focal::scene)
 focal_test_module(render
   SOURCES
     render/circle_of_confusion_test.cpp
@@ -102,6 +107,7 @@ focal_test_module(io
     io/raw_reader_test.cpp
     io/regression_test.cpp
     io/scene_file_test.cpp
+    io/scene_key_round_trip_test.cpp
     io/scene_limits_test.cpp
     io/scene_opacity_scale_test.cpp
     io/scene_override_test.cpp
@@ -159,9 +165,10 @@ focal_test_module(cli
     cli/compare_test.cpp
     cli/error_test.cpp
     cli/info_test.cpp
+    cli/key_flags_test.cpp
     cli/render_test.cpp
     cli/shipped_scenes_test.cpp
-  LIBS focal::io LABELS cli)
+  LIBS focal::io focal::cli_flags LABELS cli)
 add_dependencies(cli_tests focal_app)
 # focal animate under mpirun (label mpi; each test skips with a message when mpirun is absent)
 focal_test_module(mpi

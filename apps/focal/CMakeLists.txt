@@ -3,7 +3,7 @@ add_library(focal_cli_flags STATIC key_flags.cpp)
 add_library(focal::cli_flags ALIAS focal_cli_flags)
 focal_set_sanitizers(focal_cli_flags)
 target_include_directories(focal_cli_flags PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(focal_cli_flags PUBLIC focal::render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(focal_cli_flags PUBLIC focal::scene CLI11::CLI11 nlohmann_json::nlohmann_json)
 focal_set_warnings(focal_cli_flags)
 
 # the focal command (sources one per line, sorted: adding a file is a visible CMake change)

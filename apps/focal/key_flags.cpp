@@ -7,8 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/error.h>
-#include <focal/render/renderer.h>
-
 
 namespace focal::app {
 
@@ -19,7 +17,8 @@ std::vector<std::vector<const SceneKey*>> flag_groups(const SceneKeys& keys) {
   std::vector<std::vector<const SceneKey*>> groups;
   for (const SceneKey& k : keys.rows()) {
     if (k.flag.empty()) continue;
-    const auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.front()->flag == k.flag; });
+    const auto it =
+        std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.front()->flag == k.flag; });
     if (it == groups.end())
       groups.push_back({&k});
     else
@@ -43,16 +42,11 @@ std::string value_name(const std::vector<const SceneKey*>& rows) {
   const SceneKey& k = *rows.front();
   if (rows.size() == 2) return "X,Y";
   if (rows.size() > 2) return fmt::format("{} NUMBERS", rows.size());
-  if (k.path == "render.renderer") {
-    std::vector<std::string_view> names;
-    for (const RendererInfo& r : renderer_infos()) names.push_back(r.name);
-    return fmt::format("{}", fmt::join(names, "|"));
-  }
   switch (k.type) {
   case KeyType::integer: return "INT";
   case KeyType::choice: return fmt::format("{}", fmt::join(k.choices, "|"));
   case KeyType::vec3: return "X,Y,Z";
-  case KeyType::text: return "TEXT";
+  case KeyType::text: return "NAME";
   case KeyType::file: return "PATH";
   default: return "NUMBER";
   }
@@ -82,7 +76,8 @@ std::string numbers_json(const std::string& option, const std::string& text, int
   std::string item;
   std::stringstream ss(text);
   const auto fail = [&] {
-    throw InputError("command line", option, fmt::format("expected {} comma-separated numbers, got \"{}\"", count, text));
+    throw InputError("command line", option,
+                     fmt::format("expected {} comma-separated numbers, got \"{}\"", count, text));
   };
   while (std::getline(ss, item, ',')) {
     try {
@@ -102,14 +97,27 @@ void add_key_flags(CLI::App& cmd, const SceneKeys& keys, std::vector<KeyFlag>& o
     const std::string& flag = rows.front()->flag;
     const std::string name = long_name(flag);
     if (rows.size() == 1 && rows.front()->type == KeyType::boolean) {
-      cmd.add_flag_callback(flag, [&out, rows, name] { out.push_back({name, rows, "true"}); }, flag_help(rows));
+      cmd.add_flag_callback(
+          flag,
+          [&out, rows, name] {
+            out.push_back({name, rows, "true"});
+          },
+          flag_help(rows));
       const std::string off = "--no-" + name.substr(2);
-      cmd.add_flag_callback(off, [&out, rows, off] { out.push_back({off, rows, "false"}); },
-                            fmt::format("The opposite of {} ({}=false)", name, rows.front()->path));
+      cmd.add_flag_callback(
+          off,
+          [&out, rows, off] {
+            out.push_back({off, rows, "false"});
+          },
+          fmt::format("The opposite of {} ({}=false)", name, rows.front()->path));
       continue;
     }
     cmd.add_option_function<std::string>(
-           flag, [&out, rows, name](const std::string& text) { out.push_back({name, rows, text}); }, flag_help(rows))
+           flag,
+           [&out, rows, name](const std::string& text) {
+             out.push_back({name, rows, text});
+           },
+           flag_help(rows))
         ->type_name(value_name(rows));
   }
 }

@@ -12,9 +12,9 @@ namespace focal::app {
 
 /// A flag of the key table as given ("--axial-ca 0.05", "--tilt 10,0", "--no-dof").
 struct KeyFlag {
-  std::string flag;                   ///< its long name ("--rate" for "-R,--rate")
-  std::vector<const SceneKey*> keys;  ///< the rows it sets (several: comma-separated values)
-  std::string text;                   ///< the value as given; "true" / "false" for a switch
+  std::string flag;                  ///< its long name ("--rate" for "-R,--rate")
+  std::vector<const SceneKey*> keys; ///< the rows it sets (several: comma-separated values)
+  std::string text;                  ///< the value as given; "true" / "false" for a switch
 };
 
 /// Declares each flag of `keys` on `cmd`; a given flag is appended to `out`.

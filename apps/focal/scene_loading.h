@@ -20,14 +20,14 @@ namespace focal::app {
 /// Options common to every command that renders. The scene keys' flags come from the key
 /// table (scene/scene_keys.h); the rest are the command line's own.
 struct SceneOptions {
-  std::string input;             ///< SCENE.json or a volume file / DICOM folder
-  bool demo = false;             ///< the built-in demo instead of `input`
-  std::vector<std::string> sets; ///< --set key.path=value
+  std::string input;              ///< SCENE.json or a volume file / DICOM folder
+  bool demo = false;              ///< the built-in demo instead of `input`
+  std::vector<std::string> sets;  ///< --set key.path=value
   std::vector<KeyFlag> key_flags; ///< the table's flags, in command-line order
   std::optional<std::string> focus_pixel, size, focal_plane;
-  ReadCliOptions read;                       ///< --frame, --max-memory, raw layout
-  const CLI::Option* frame_option = nullptr; ///< to tell whether --frame was given
-  ProgressCallback load_progress;            ///< hears the volume load (not a command-line option)
+  ReadCliOptions read;                           ///< --frame, --max-memory, raw layout
+  const CLI::Option* frame_option = nullptr;     ///< to tell whether --frame was given
+  ProgressCallback load_progress;                ///< hears the volume load (not a command-line option)
   const SceneKeys* keys = &SceneKeys::builtin(); ///< the table the flags and overrides read
 };
 

@@ -56,8 +56,8 @@ py::list scene_key_list() {
     d["path"] = k.path;
     d["type"] = type_name(k.type);
     d["help"] = k.help;
-    const auto pointer = nlohmann::json::json_pointer("/" + k.path.substr(0, k.path.find('.')) + "/" +
-                                                      std::string(k.name()));
+    const auto pointer =
+        nlohmann::json::json_pointer("/" + k.path.substr(0, k.path.find('.')) + "/" + std::string(k.name()));
     d["default"] = defaults.contains(pointer) ? from_json(defaults.at(pointer)) : py::none();
     d["range"] = k.numeric() ? py::cast(k.range.describe()) : py::none();
     d["choices"] = k.choices;

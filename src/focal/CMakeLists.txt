@@ -18,8 +18,9 @@ endfunction()
 
 # The pipeline's stages as layers, each linking only the ones below it, so an upward include
 # fails to link: core (errors, threads, images, SIMD) ← volume (volume model, TFs, derived
-# grids) and camera ← render (the frame description, sample shading, slicing, the renderer
-# interface) ← kernels (SIMD) ← backends; render ← io.
+# grids) and camera ← scene (the settings and their key table) ← render (the frame
+# description, sample shading, slicing, the renderer interface) ← kernels (SIMD) ← backends;
+# volume ← volume_io (volume and image files); scene, volume_io ← io (scene files).
 focal_module(focal_core
   SOURCES
     core/error.cpp
@@ -92,8 +93,9 @@ focal_module(focal_kernels
     kernels/shade_span.cpp
   DEPS focal::render)
 
-# readers and writers: volumes (ITK ImageIO), images (libpng, OpenEXR), scene files (JSON)
-focal_module(focal_io
+# volume readers (ITK ImageIO, GDCM, raw) and image files (libpng, OpenEXR): below the
+# scene, so reading a NIfTI links no settings, shading or kernel code
+focal_module(focal_volume_io
   SOURCES
     io/dicom_reader.cpp
     io/dicom_vr.cpp
@@ -101,10 +103,6 @@ focal_module(focal_io
     io/dicom_walk_tags.cpp
     io/image_io.cpp
     io/itk_image_io.cpp
-    io/json_document.cpp
-    io/json_fields.cpp
-    io/json_scene_reader.cpp
-    io/json_scene_writer.cpp
     io/memory_limits.cpp
     io/metaimage_header.cpp
     io/metaimage_reader.cpp
@@ -112,16 +110,25 @@ focal_module(focal_io
     io/nifti_reader.cpp
     io/nrrd_header.cpp
     io/nrrd_reader.cpp
-    io/paraview_preset.cpp
     io/raw_reader.cpp
     io/raw_stream.cpp
-    io/scene_file.cpp
     io/volume_formats.cpp
     io/volume_reader.cpp
-  DEPS focal::scene ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR nlohmann_json::nlohmann_json ZLIB::ZLIB
-       BZip2::BZip2 gdcmDICT gdcmDSED)
-target_include_directories(focal_io PRIVATE ${ITK_INCLUDE_DIRS})
-focal_itk_clang_shim(focal_io)
+  DEPS focal::volume ${ITK_LIBRARIES} PNG::PNG OpenEXR::OpenEXR ZLIB::ZLIB BZip2::BZip2 gdcmDICT gdcmDSED)
+target_include_directories(focal_volume_io PRIVATE ${ITK_INCLUDE_DIRS})
+focal_itk_clang_shim(focal_volume_io)
+
+# scene files (JSON, through the key table) and ParaView presets, above the scene; links the
+# readers too, so focal::io is every file format
+focal_module(focal_io
+  SOURCES
+    io/json_document.cpp
+    io/json_fields.cpp
+    io/json_scene_reader.cpp
+    io/json_scene_writer.cpp
+    io/paraview_preset.cpp
+    io/scene_file.cpp
+  DEPS focal::volume_io focal::scene nlohmann_json::nlohmann_json)
 
 # the CPU slice renderer; the thin-lens reference
 focal_module(focal_cpu

@@ -23,9 +23,7 @@ struct NumberRange {
 
   bool bounded_below() const { return std::isfinite(min); }
   bool bounded_above() const { return std::isfinite(max); }
-  bool contains(double x) const {
-    return (min_open ? x > min : x >= min) && (max_open ? x < max : x <= max);
-  }
+  bool contains(double x) const { return (min_open ? x > min : x >= min) && (max_open ? x < max : x <= max); }
   /// "in [0, 1]", ">= 0", "> 0", "<= 5"; empty for any().
   std::string describe() const {
     if (bounded_below() && bounded_above())

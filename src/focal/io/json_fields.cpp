@@ -74,7 +74,11 @@ std::int64_t json_to_int(const json& v, const JsonPath& at, std::int64_t lo, std
 
 std::uint64_t json_to_uint64(const json& v, const JsonPath& at) {
   if (v.is_number_unsigned()) return v.get<std::uint64_t>();
-  if (v.is_number_integer()) at.fail(fmt::format("must be >= 0, got {}", v.get<std::int64_t>()));
+  if (v.is_number_integer()) { // a signed integer (JSON built in code, Python's ints) that is >= 0 is fine
+    const std::int64_t i = v.get<std::int64_t>();
+    if (i >= 0) return static_cast<std::uint64_t>(i);
+    at.fail(fmt::format("must be >= 0, got {}", i));
+  }
   fail_type(v, at, "a non-negative integer");
 }
 

@@ -33,7 +33,8 @@ void check_exclusive(const JsonObject& obj, const std::vector<const SceneKey*>& 
   for (const SceneKey* first : rows) {
     if (first->exclusive_side != 1 || !obj.has(first->name())) continue;
     for (const SceneKey* other : keys.excluded_by(*first))
-      if (obj.has(other->name())) obj.at(other->name()).fail(fmt::format("not allowed together with {}", obj.at(first->name()).path));
+      if (obj.has(other->name()))
+        obj.at(other->name()).fail(fmt::format("not allowed together with {}", obj.at(first->name()).path));
   }
 }
 
@@ -133,9 +134,11 @@ void read_tf_lists(const JsonObject& obj, TransferFunction& tf, const std::strin
   std::stable_sort(tf.tf1d.points.begin(), tf.tf1d.points.end(),
                    [](const TfPoint& a, const TfPoint& b) { return a.value < b.value; });
   tf.tf2d.primitives = parse_list<Tf2DPrimitive>(obj, "primitives", detail::k_max_tf_primitives, parse_tf_primitive);
-  // Both lists are kept (the type picks one), but a list without its type is a mistake.
+  // Both lists are kept (the type picks one), but a list without its type is a mistake
+  // (an empty one is not: it is what the writer gives the unused list of a new scene).
   const bool is_1d = tf.kind == TfKind::one_d;
-  if (obj.has(is_1d ? "primitives" : "points") && !obj.has(is_1d ? "points" : "primitives") &&
+  const auto listed = [&](std::string_view key) { return obj.has(key) && !obj.find(key)->empty(); };
+  if (listed(is_1d ? "primitives" : "points") && !obj.has(is_1d ? "points" : "primitives") &&
       !obj.has("paraview_preset"))
     obj.at(is_1d ? "primitives" : "points").fail(fmt::format("needs type \"{}\"", is_1d ? "2d" : "1d"));
 }

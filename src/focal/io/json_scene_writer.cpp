@@ -41,7 +41,8 @@ json value_json(const SceneKey& key, const KeyValue& value) {
     json operator()(const std::string& s) const { return s; }
     json operator()(glm::dvec3 v) const { return dvec_json(v); }
     json operator()(glm::dvec4 c) const {
-      return json::array({float_json(float(c.r)), float_json(float(c.g)), float_json(float(c.b)), float_json(float(c.a))});
+      return json::array(
+          {float_json(float(c.r)), float_json(float(c.g)), float_json(float(c.b)), float_json(float(c.a))});
     }
   };
   return std::visit(Visitor{key}, value);

@@ -118,8 +118,7 @@ void set_scene_key(Scene& scene, std::string_view key_path, nlohmann::json value
   scene = parse_scene(doc, source, {}, keys);
 }
 
-void set_scene_key(json& doc, std::string_view key_path, json value, const std::string& source,
-                   const SceneKeys& keys) {
+void set_scene_key(json& doc, std::string_view key_path, json value, const std::string& source, const SceneKeys& keys) {
   const auto steps = parse_key_path(key_path, source);
   set_at_path(doc, steps, std::move(value), source);
   drop_excluded_keys(doc, steps, keys);

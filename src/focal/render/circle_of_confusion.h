@@ -2,8 +2,8 @@
 // Circle of confusion and per-slice filter radii (docs/design.md §4–5; paper eqs. 4–7).
 #include <vector>
 
-#include <focal/scene/dof_settings.h>
 #include <focal/render/slicing.h>
+#include <focal/scene/dof_settings.h>
 
 namespace focal {
 

@@ -11,10 +11,10 @@
 #include <focal/render/circle_of_confusion.h>
 #include <focal/render/focal_plane.h>
 #include <focal/render/lens.h>
-#include <focal/scene/scene.h>
 #include <focal/render/shading.h>
 #include <focal/render/slicing.h>
 #include <focal/render/tilted_filters.h>
+#include <focal/scene/scene.h>
 #include <focal/volume/transfer_function.h>
 
 namespace focal {

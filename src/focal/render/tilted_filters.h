@@ -7,11 +7,11 @@
 // each side of the line.
 #include <vector>
 
-#include <focal/scene/dof_settings.h>
 #include <focal/render/circle_of_confusion.h>
 #include <focal/render/focal_plane.h>
 #include <focal/render/pixel_rect.h>
 #include <focal/render/slicing.h>
+#include <focal/scene/dof_settings.h>
 
 namespace focal {
 

@@ -25,7 +25,9 @@ void add_volume_keys(SceneKeys& t) {
             .optional()
             .range(R::at_least(0))
             .exclusive("volume", 2)
-            .get([](const Scene& s) { return s.volume.path.empty() ? KeyValue{} : KeyValue{std::int64_t{s.volume.frame}}; })
+            .get([](const Scene& s) {
+              return s.volume.path.empty() ? KeyValue{} : KeyValue{std::int64_t{s.volume.frame}};
+            })
             .default_text("0")
             .help("frame of a time series"));
   t.add(field("volume.demo", &Scene::volume, &VolumeSource::demo)

@@ -34,8 +34,8 @@ enum class KeyType {
 };
 
 /// A key's value in the table's typed form (choices as their label); monostate: not set.
-using KeyValue = std::variant<std::monostate, bool, std::int64_t, std::uint64_t, double, std::string, glm::dvec3,
-                              glm::dvec4>;
+using KeyValue =
+    std::variant<std::monostate, bool, std::int64_t, std::uint64_t, double, std::string, glm::dvec3, glm::dvec4>;
 
 /// A slider's span in the viewer, when it differs from the key's range (an unbounded range,
 /// or a span that covers the useful values).

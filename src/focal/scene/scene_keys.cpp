@@ -8,7 +8,6 @@
 #include <focal/core/error.h>
 #include <focal/scene/scene.h>
 
-
 namespace focal {
 
 void SceneKeys::add(SceneKey key) {
@@ -95,17 +94,34 @@ std::string SceneKeys::markdown() const {
     out += fmt::format("<!-- keys: {} -->\n", section);
     out += "| key | type | default | range or choices | flag | meaning |\n|---|---|---|---|---|---|\n";
     for (const SceneKey* k : this->section(section)) {
-      const std::string def =
-          !k->default_text.empty() ? k->default_text : key_value_text(*k, k->get ? k->get(defaults) : KeyValue{});
-      const std::string flag = k->flag.empty()                   ? ""
-                               : k->type == KeyType::boolean ? fmt::format("`{0}`, `--no-{1}`", k->flag, k->flag.substr(2))
-                                                             : fmt::format("`{}`", k->flag);
+      const std::string def = !k->default_text.empty()
+                                  ? k->default_text
+                                  : fmt::format("`{}`", key_value_text(*k, k->get ? k->get(defaults) : KeyValue{}));
+      const std::string flag = k->flag.empty() ? ""
+                               : k->type == KeyType::boolean
+                                   ? fmt::format("`{0}`, `--no-{1}`", k->flag, k->flag.substr(2))
+                                   : fmt::format("`{}`", k->flag);
       out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k->name(), escape_cell(type_column(*k)),
                          escape_cell(def), range_column(*k), flag, escape_cell(k->help));
     }
     out += "<!-- end keys -->\n";
   }
-  return out;
+  return out + exclusive_markdown();
+}
+
+std::string SceneKeys::exclusive_markdown() const {
+  std::string out =
+      "<!-- keys: exclusive -->\n| section | keys of one kind | … exclude keys of the other |\n|---|---|---|\n";
+  std::vector<std::string> done;
+  for (const SceneKey& k : m_rows) {
+    if (k.exclusive_group.empty() || std::find(done.begin(), done.end(), k.exclusive_group) != done.end()) continue;
+    done.push_back(k.exclusive_group);
+    std::vector<std::string> sides[2];
+    for (const SceneKey& o : m_rows)
+      if (o.exclusive_group == k.exclusive_group) sides[o.exclusive_side - 1].push_back(fmt::format("`{}`", o.name()));
+    out += fmt::format("| `{}` | {} | {} |\n", k.section(), fmt::join(sides[0], ", "), fmt::join(sides[1], ", "));
+  }
+  return out + "<!-- end keys -->\n";
 }
 
 } // namespace focal

@@ -36,7 +36,10 @@ public:
   void validate(const Scene& scene, const std::string& source) const;
 
   /// The documented key table (Markdown): key, type, default, range or choices, flag, help.
+  /// One block per section, then the exclusive groups' block (exclusive_markdown).
   std::string markdown() const;
+  /// The exclusive groups as a Markdown table: section, side 1's keys, side 2's keys.
+  std::string exclusive_markdown() const;
 
 private:
   std::vector<SceneKey> m_rows;
