@@ -9,6 +9,7 @@
 
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/kernels/back_set_culling.h>
+#include <focal/render/demo_scene.h>
 #include <focal/render/frame_setup.h>
 #include <focal/render/metrics.h>
 #include <focal/render/post_process.h>
@@ -126,6 +127,28 @@ TEST_P(CullingModes, ZeroRateCullsLikeEarlyTermination) {
   const Occluded o(16, GetParam(), 0.0);
   const Image on = o.render(true), off = o.render(false);
   EXPECT_LE(max_difference(on, off), k_max_difference);
+}
+
+TEST_P(CullingModes, KeepsTheFarFacesOfAReliefFinerThanACell) {
+  // The demo's back plate has a 4 mm checker relief, 8 px a period at 128²: the centres of
+  // whole runs of 8×8 cells fall on its near faces. A cell counts as opaque only behind the
+  // latest of its pixels, so the far faces between the centres stay (with the centres alone
+  // they went missing in rectangular blocks at Δ/2 and Δ/4: 27 dB from the unculled image).
+  const Volume v = make_demo_volume();
+  Scene scene = make_demo_scene();
+  scene.render.width = scene.render.height = 128;
+  scene.dof.mode = GetParam();
+  scene.dof.rate = 1e-4;
+  const FrameSetup coarse = prepare_frame(scene, v);
+  for (const double fraction : {0.5, 0.25}) {
+    scene.render.slice_distance = coarse.plan.delta * fraction;
+    const FrameSetup frame = prepare_frame(scene, v);
+    const SampleShader shader(frame, v, nullptr, nullptr);
+    const Image on = finish_image(cpu::composite_dof(frame, shader, v.geometry, {true}), scene.render);
+    const Image off = finish_image(cpu::composite_dof(frame, shader, v.geometry, {false}), scene.render);
+    EXPECT_PSNR_AT_LEAST(on, off, 50.0) << "Δ × " << fraction;
+    std::printf("Δ × %.2f: culling on vs off %.1f dB\n", fraction, psnr_db(on, off));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModes, CullingModes, ::testing::Values(DofMode::paper, DofMode::calibrated),

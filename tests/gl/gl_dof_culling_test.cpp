@@ -98,7 +98,7 @@ TEST_F(GlDofSpeedups, TilesBehindAWideOccluderAreCulled) {
 TEST_F(GlDofSpeedups, CullingStaysWithinTheCpuBound) {
   // a wide plate (culls most of the layer) and a small one (the layer's blurred light reaches
   // around it and must stay), both modes
-  const auto culled = gl::make_gl_renderer();
+  const auto culled = gl::make_gl_renderer({.cull_occluded = true});
   const auto exact = gl::make_gl_renderer({.cull_occluded = false});
   const auto cpu = cpu::make_cpu_renderer();
   for (const int half : {16, 4})

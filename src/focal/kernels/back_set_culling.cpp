@@ -70,11 +70,16 @@ void gaussian(const CellGrid& g, std::vector<float>& map, double sigma) {
 
 } // namespace
 
-// The pre-pass's shading: the shader without lighting at one pixel per cell (pixel i·c + off
-// of cell i, on row cy·c + off), slice by slice.
+// The pre-pass's shading: the shader without lighting along a row of pixels (every step-th
+// pixel from x_off, on pixel row y), slice by slice.
 class BackSetCulling::PrePass {
 public:
   static constexpr int c = k_cull_cell, off = k_cull_cell / 2;
+
+  /// Pixels x_off + i·step, i ∈ [0, n), of pixel row y.
+  struct Columns {
+    int y = 0, x_off = 0, step = 1, n = 0;
+  };
 
   PrePass(const FrameSetup& frame, const SpanShader& span, const VolumeGeometry& geometry,
           const std::vector<float>& seg)
@@ -87,40 +92,46 @@ public:
     }
   }
 
-  /// Cells whose pixel is in the image, on each cell row.
+  int width() const { return m_width; }
+  /// Cells whose centre pixel is in the image, on each cell row.
   int cells_x() const { return m_cells_x; }
+  /// The centre pixel of each cell of cell row cy.
+  Columns centres(int cy) const { return {cy * c + off, off, c, m_cells_x}; }
+  /// Every pixel of row y.
+  Columns pixels(int y) const { return {y, 0, 1, m_width}; }
 
-  /// Slices [k0, k1) of cell row cy, each open cell's transmittance t (starting at 1) multiplied
-  /// by (1 − α) of its samples until it falls to `stop` (per cell); then done(i, k).
+  /// Slices [k0, k1) at columns `cols`, each open column's transmittance t (starting at 1)
+  /// multiplied by (1 − α) of its samples until it falls to `stop` (per column; a column with
+  /// t ≤ stop from the start is never shaded); then done(i, k).
   template <class Done>
-  void accumulate(int cy, int k0, int k1, std::vector<float>& t, const std::vector<float>& stop,
+  void accumulate(Columns cols, int k0, int k1, std::vector<float>& t, const std::vector<float>& stop,
                   const Done& done) const {
-    const int cells_x = m_cells_x;
-    const int y = cy * c + off;
+    const int n = cols.n, y = cols.y;
     thread_local std::vector<float> seg_row, closed;
     thread_local std::vector<glm::vec4> out;
-    seg_row.resize(static_cast<std::size_t>(cells_x));
-    out.resize(static_cast<std::size_t>(cells_x));
-    closed.assign(static_cast<std::size_t>(cells_x), 0.0f);
-    for (int i = 0; i < cells_x; ++i) {
-      seg_row[static_cast<std::size_t>(i)] = m_seg[static_cast<std::size_t>(y) * m_width + i * c + off];
+    seg_row.resize(static_cast<std::size_t>(n));
+    out.resize(static_cast<std::size_t>(n));
+    closed.assign(static_cast<std::size_t>(n), 0.0f);
+    for (int i = 0; i < n; ++i) {
+      seg_row[static_cast<std::size_t>(i)] = m_seg[static_cast<std::size_t>(y) * m_width + cols.x_off + i * cols.step];
       if (t[static_cast<std::size_t>(i)] <= stop[static_cast<std::size_t>(i)])
         closed[static_cast<std::size_t>(i)] = 1.0f;
     }
-    int open_lo = 0, open_hi = cells_x;
+    int open_lo = 0, open_hi = n;
     for (int k = k0; k < k1; ++k) {
       while (open_lo < open_hi && closed[static_cast<std::size_t>(open_lo)] > 0.0f) ++open_lo;
       while (open_hi > open_lo && closed[static_cast<std::size_t>(open_hi - 1)] > 0.0f) --open_hi;
       if (open_lo >= open_hi) break;
       int x0, x1;
       if (!m_footprints[static_cast<std::size_t>(k)].row_span(y + 0.5, 1.0, m_width, x0, x1)) continue;
-      // cells i whose pixel i·c + off lies in [x0, x1)
-      const int i0 = std::max((x0 - off + c - 1) / c, open_lo);
-      const int i1 = std::min(x1 - off > 0 ? (x1 - 1 - off) / c + 1 : 0, open_hi);
+      // columns i whose pixel x_off + i·step lies in [x0, x1)
+      const int i0 = std::max((std::max(x0 - cols.x_off, 0) + cols.step - 1) / cols.step, open_lo);
+      const int i1 = std::min(x1 - cols.x_off > 0 ? (x1 - 1 - cols.x_off) / cols.step + 1 : 0, open_hi);
       if (i0 >= i1) continue;
-      RowWalk w = m_walks[static_cast<std::size_t>(k)].row(y); // every c-th pixel from off: c times the steps
-      w.u0 += static_cast<float>(off) * w.du, w.du *= static_cast<float>(c);
-      w.dir0 += static_cast<float>(off) * w.ddir, w.ddir *= static_cast<float>(c);
+      RowWalk w = m_walks[static_cast<std::size_t>(k)].row(y); // every step-th pixel from x_off
+      const auto x_off = static_cast<float>(cols.x_off), step = static_cast<float>(cols.step);
+      w.u0 += x_off * w.du, w.du *= step;
+      w.dir0 += x_off * w.ddir, w.ddir *= step;
       const VisibleRange v = m_unlit(w, i0, i1, &seg_row[static_cast<std::size_t>(i0)],
                                      {&closed[static_cast<std::size_t>(i0)], 1, 0.5f}, out.data());
       for (int i = v.lo; i < v.hi; ++i) {
@@ -173,6 +184,11 @@ BackSetCulling::BackSetCulling(const FrameSetup& frame, const SpanShader& span, 
   // 2. every cell row
   m_term.assign(cells, count);
   back_phase(pass, front, 1);
+  // 3. the cells' other pixels: a cell is opaque behind the latest of its pixels
+  m_refined = m_term;
+  refine_back_phase(pass, front);
+  m_term.swap(m_refined);
+  m_refined = {};
   m_term_min = m_term.empty() ? count : *std::min_element(m_term.begin(), m_term.end());
 }
 
@@ -195,12 +211,17 @@ void BackSetCulling::group_back_slices(const FrameSetup& frame) {
     m_groups.back().spread = s;
     m_group_of[static_cast<std::size_t>(k)] = static_cast<int>(m_groups.size()) - 1;
   }
+  // a group culls where the pixels turned opaque in front of its nearest slice, and none
+  // whose spread is too wide: opacity behind the last that may cull decides nothing
+  m_walk_end = m_first_back;
+  for (const Group& g : m_groups)
+    if (g.spread <= k_cull_max_spread) m_walk_end = std::max(m_walk_end, g.nearest);
 }
 
 void BackSetCulling::back_phase(const PrePass& pass, const std::vector<float>& front, int every) {
   constexpr int c = PrePass::c, off = PrePass::off;
   const CellGrid grid{m_cells_x, m_cells_y};
-  const int cells_x = pass.cells_x(), count = static_cast<int>(m_group_of.size());
+  const int cells_x = pass.cells_x();
   parallel_for((m_cells_y + every - 1) / every, 1, [&](std::int64_t a, std::int64_t b) {
     std::vector<float> t, stop(static_cast<std::size_t>(cells_x));
     for (std::int64_t r = a; r < b; ++r) {
@@ -213,7 +234,40 @@ void BackSetCulling::back_phase(const PrePass& pass, const std::vector<float>& f
         if (f <= k_cull_transmittance) m_term[row0 + i] = m_first_back - 1; // the front alone hides the back set
       }
       t.assign(static_cast<std::size_t>(cells_x), 1.0f);
-      pass.accumulate(cy, m_first_back, count, t, stop, [&](int i, int k) { m_term[row0 + i] = k; });
+      pass.accumulate(pass.centres(cy), m_first_back, m_walk_end, t, stop, [&](int i, int k) { m_term[row0 + i] = k; });
+    }
+  });
+}
+
+void BackSetCulling::refine_back_phase(const PrePass& pass, const std::vector<float>& front) {
+  constexpr int c = PrePass::c;
+  const CellGrid grid{m_cells_x, m_cells_y};
+  const int width = pass.width(), count = static_cast<int>(m_group_of.size());
+  // a cell needs its other pixels where its centre turned opaque behind the front set (where
+  // the centre stays open, so does the cell; where the front alone is opaque, f bounds every
+  // pixel's front transmittance)
+  const auto refines = [&](std::size_t cell) { return m_term[cell] < count && front[cell] > k_cull_transmittance; };
+  parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {
+    std::vector<float> t, stop(static_cast<std::size_t>(width));
+    std::vector<std::int32_t> term(static_cast<std::size_t>(width));
+    for (std::int64_t r = a; r < b; ++r) {
+      const int cy = static_cast<int>(r);
+      const std::size_t row0 = grid.at(0, cy);
+      bool any = false;
+      for (int x = 0; x < width; ++x) {
+        const std::size_t cell = row0 + x / c;
+        const bool refined = refines(cell);
+        any = any || refined;
+        stop[static_cast<std::size_t>(x)] = refined ? k_cull_transmittance / front[cell] : 1.0f; // 1: never shaded
+      }
+      if (!any) continue;
+      for (int y = cy * c; y < std::min(cy * c + c, m_height); ++y) {
+        t.assign(static_cast<std::size_t>(width), 1.0f);
+        term.assign(static_cast<std::size_t>(width), count);
+        pass.accumulate(pass.pixels(y), m_first_back, m_walk_end, t, stop, [&](int x, int k) { term[x] = k; });
+        for (int x = 0; x < width; ++x)
+          if (refines(row0 + x / c)) m_refined[row0 + x / c] = std::max(m_refined[row0 + x / c], term[x]);
+      }
     }
   });
 }
@@ -231,14 +285,35 @@ bool BackSetCulling::probe_pays() const {
 void BackSetCulling::front_phase(const PrePass& pass, std::vector<float>& front, double front_spread) const {
   constexpr int c = PrePass::c, off = PrePass::off;
   const CellGrid grid{m_cells_x, m_cells_y};
-  const int cells_x = pass.cells_x();
+  const int cells_x = pass.cells_x(), width = pass.width();
   parallel_for(m_cells_y, 1, [&](std::int64_t a, std::int64_t b) {
-    std::vector<float> t, stop(static_cast<std::size_t>(cells_x), k_cull_transmittance);
-    for (std::int64_t cy = a; cy < b; ++cy) {
-      if (static_cast<int>(cy) * c + off >= m_height || cells_x == 0) continue;
+    std::vector<float> t, stop(static_cast<std::size_t>(std::max(cells_x, width)));
+    for (std::int64_t r = a; r < b; ++r) {
+      const int cy = static_cast<int>(r);
+      if (cy * c + off >= m_height || cells_x == 0) continue;
+      float* const row = &front[grid.at(0, cy)];
+      // the cell's centre first: where the front set lets k_cull_front_refine or more of its
+      // light through, the cell's value is taken as 1 (a bound) without shading its other pixels
+      std::fill(stop.begin(), stop.end(), k_cull_transmittance);
       t.assign(static_cast<std::size_t>(cells_x), 1.0f);
-      pass.accumulate(static_cast<int>(cy), 0, m_first_back, t, stop, [](int, int) {});
-      std::copy(t.begin(), t.end(), &front[grid.at(0, static_cast<int>(cy))]);
+      pass.accumulate(pass.centres(cy), 0, m_first_back, t, stop, [](int, int) {});
+      for (int i = 0; i < cells_x; ++i)
+        row[i] = t[static_cast<std::size_t>(i)] < k_cull_front_refine ? t[static_cast<std::size_t>(i)] : 1.0f;
+      bool any = false;
+      for (int x = 0; x < width; ++x) {
+        const bool refined = x / c < cells_x && row[x / c] < 1.0f;
+        any = any || refined;
+        stop[static_cast<std::size_t>(x)] = refined ? k_cull_transmittance : 1.0f; // 1: never shaded
+      }
+      if (!any) continue;
+      // every pixel of the others: a cell's value bounds the transmittance of all its pixels
+      for (int y = cy * c; y < std::min(cy * c + c, m_height); ++y) {
+        t.assign(static_cast<std::size_t>(width), 1.0f);
+        pass.accumulate(pass.pixels(y), 0, m_first_back, t, stop, [](int, int) {});
+        for (int x = 0; x < width; ++x)
+          if (stop[static_cast<std::size_t>(x)] < 1.0f)
+            row[x / c] = std::max(row[x / c], t[static_cast<std::size_t>(x)]);
+      }
     }
   });
   max3(grid, front);

@@ -4,15 +4,23 @@
 // is composited far to near, so unlike the no-DOF pass it cannot stop once a pixel is opaque:
 // without culling it shades everything behind an opaque surface near the focal plane.
 //
-// A coarse front-to-back pre-pass (the real shader at one pixel per k_cull_cell² cell, every
-// slice) finds per cell the first back slice behind which at most k_cull_transmittance of the
-// light gets through: the back set's own transmittance times the front set's, the latter
-// blurred as the front set's blurs spread it. A back-set sample of slice j is skipped where at
-// most k_cull_leak of its light, spread by the blurs of the back slices between j and the
-// focal plane, lands on pixels not yet opaque by then: the mask is the "not yet opaque"
-// indicator blurred with that spread (a Gaussian of the blurs' summed per-axis variance,
-// drawn as three box passes), thresholded at k_cull_leak. What a culled sample would have
-// added to the image is thus at most k_cull_transmittance + k_cull_leak of its light.
+// A front-to-back pre-pass (the shader without lighting) finds per k_cull_cell² cell the first
+// back slice behind which at most k_cull_transmittance of the light gets through at every
+// pixel of the cell: the back set's own transmittance times the front set's, the latter
+// blurred as the front set's blurs spread it. A cell's centre pixel is shaded first; where it
+// turns opaque every other pixel of the cell is shaded too and the cell takes the latest of
+// them, so a cell's value bounds each of its pixels (a centre alone is no bound: a texture at
+// the cell's scale, such as the demo's 4 mm checker relief, puts the centres of many cells on
+// its near faces and the rest of their pixels on the far ones). A back-set sample of slice j is
+// skipped where at most k_cull_leak of its light, spread by the blurs of the back slices
+// between j and the focal plane, lands on pixels not yet opaque by then: the mask is the "not
+// yet opaque" indicator blurred with that spread (a Gaussian of the blurs' summed per-axis
+// variance, drawn as three box passes), thresholded at k_cull_leak. What a culled sample would
+// have added to the image is thus at most k_cull_transmittance + k_cull_leak of its light.
+//
+// The pre-pass shades about what a no-DOF frame shades up to the opaque layer, so it rarely
+// costs less than it saves (docs/performance.md, "Back-set occlusion culling"): the renderers
+// run it only when asked (cpu::DofOptions, gl::GlRendererOptions).
 //
 // Slices are taken in groups that share one mask (at most k_cull_group slices whose spread
 // differs by ≤ 10 %): the group's nearest slice decides which cells are opaque (the fewest)
@@ -32,6 +40,7 @@ inline constexpr int k_cull_group = 8;               ///< slices sharing one mas
 inline constexpr double k_cull_max_spread = 32.0;    ///< σ (pixels) beyond which nothing is culled
 inline constexpr int k_cull_probe = 4;               ///< the probe's cell rows: every k_cull_probe-th
 inline constexpr double k_cull_min_opaque = 0.1;     ///< share of probed cells that must turn opaque
+inline constexpr float k_cull_front_refine = 0.1f;   ///< front transmittance below which a cell's pixels are shaded
 
 /// Per-axis variance (px²) of what one blur of the grid spreads content by: tap i moves it by
 /// −offset_i (weight (1 − frac_i)/n) or −offset_i − 1 (weight frac_i/n).
@@ -90,7 +99,9 @@ private:
   std::vector<int> m_group_of;  ///< per slice (−1 in the front set)
   std::vector<Group> m_groups;
   std::vector<std::int32_t> m_term; ///< per cell: first back slice behind which the pixel is opaque, else slice count
+  std::vector<std::int32_t> m_refined; ///< refine_back_phase's result
   std::int32_t m_term_min = 0;
+  int m_walk_end = 0;        ///< the pre-pass's back slices end here: opacity behind it culls nothing
   std::vector<float> m_open; ///< per cell: share of the current group's spread light on open pixels
   std::vector<float> m_mask; ///< per pixel: 1 culled, 0 kept (the group whose mask was written last)
   bool m_mask_pending = false;
@@ -103,6 +114,10 @@ private:
   /// m_term: the first back slice behind which front × back transmittance ≤ k_cull_transmittance,
   /// on every `every`-th cell row (`front`: the front set's transmittance per cell).
   void back_phase(const PrePass& pass, const std::vector<float>& front, int every);
+  /// m_refined (a copy of m_term from back_phase(1)): per cell, the latest of its pixels' first
+  /// back slices behind which front × back transmittance ≤ k_cull_transmittance, where the
+  /// cell's centre turned opaque.
+  void refine_back_phase(const PrePass& pass, const std::vector<float>& front);
   /// Whether enough of the probed cells (back_phase(k_cull_probe)) turned opaque for culling to pay.
   bool probe_pays() const;
   /// front ← the front set's transmittance per cell, spread by front_spread (pixels).

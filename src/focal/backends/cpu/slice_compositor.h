@@ -13,8 +13,9 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
 /// Options of composite_dof that trade exactness for speed.
 struct DofOptions {
   /// Skip back-set samples behind what the back set makes opaque (back_set_culling.h): the
-  /// image moves by at most the bound documented there.
-  bool cull_occluded = true;
+  /// image moves by at most the bound documented there. Off by default: its pre-pass costs
+  /// about what it saves.
+  bool cull_occluded = false;
 };
 
 /// Back set far→near into the eye buffer, front set near→far into the intermediate

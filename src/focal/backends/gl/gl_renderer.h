@@ -21,8 +21,9 @@ struct GlRendererOptions {
   bool separable_blur = true;
   /// Back-set occlusion culling as on the CPU (kernels/back_set_culling.h): back-set tiles
   /// whose light provably hardly reaches the image are not shaded (not exact: within the
-  /// bound that header states).
-  bool cull_occluded = true;
+  /// bound that header states). Off by default, as on the CPU: the pre-pass runs on the CPU
+  /// and shades about what a no-DOF frame shades up to the opaque layer.
+  bool cull_occluded = false;
 };
 
 /// A GL renderer on a headless EGL context of its own (FOCAL_GL_VERBOSE=1 prints which one
