@@ -114,6 +114,7 @@ focal_itk_clang_shim(io_tests)
 focal_test_module(cpu
   SOURCES
     cpu/back_set_culling_test.cpp
+    cpu/dof_slice_distance_test.cpp
     cpu/dof_test.cpp
     cpu/gradient_field_test.cpp
     cpu/lens_effects_test.cpp
@@ -123,7 +124,7 @@ focal_test_module(cpu
     cpu/simd_frames_test.cpp
     cpu/slab_test.cpp
     cpu/volume_identity_test.cpp
-  LIBS focal::backends)
+  LIBS focal::backends focal::io)
 focal_test_module(animation
   SOURCES
     animation/animation_file_test.cpp

@@ -1,45 +1,9 @@
 #pragma once
-// Volumes and scenes of the GL tests: the demo at reduced size, the two real scenes (from
-// scenes/*.json, volumes from data/, read once per process) and small analytic ones.
-#include <map>
-#include <memory>
-#include <optional>
-#include <string>
-
-#include <focal/io/scene_file.h>
-#include <focal/io/volume_reader.h>
-#include <focal/render/demo_scene.h>
-
-#include "support/test_data.h"
+// Volumes and scenes of the GL tests: the sample scenes (support/sample_scenes.h) and small
+// analytic ones.
+#include "support/sample_scenes.h"
 
 namespace focal::test {
-
-struct TestCase {
-  Scene scene;
-  const Volume* volume = nullptr;
-};
-
-/// The demo scene on a size³ demo volume, its focus moved with the volume's scale.
-inline TestCase demo_case(int size, int image) {
-  static std::map<int, Volume> volumes;
-  auto it = volumes.find(size);
-  if (it == volumes.end()) it = volumes.emplace(size, make_demo_volume(size)).first;
-  Scene scene = make_demo_scene();
-  scene.dof.focus = glm::dvec3(88, 80, 86) * (size / 160.0);
-  scene.render.width = scene.render.height = image;
-  return {scene, &it->second};
-}
-
-/// scenes/<name>.json with its volume, or nullopt when the volume file is missing from data/.
-inline std::optional<TestCase> real_case(const std::string& scene_name, const std::string& data_file, int image) {
-  if (sample_data_file(data_file).empty()) return std::nullopt;
-  static std::map<std::string, std::unique_ptr<Volume>> volumes;
-  Scene scene = load_scene_file(std::string(FOCAL_SOURCE_DIR) + "/scenes/" + scene_name + ".json");
-  auto& volume = volumes[scene.volume.path];
-  if (!volume) volume = std::make_unique<Volume>(read_volume(scene.volume.path));
-  scene.render.width = scene.render.height = image;
-  return TestCase{scene, volume.get()};
-}
 
 /// A size³ volume of 1 mm voxels with value f(i, j, k).
 template <class F> Volume procedural_volume(int size, F&& f) {
