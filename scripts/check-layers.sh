@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fails when a library header or source includes a stage above its own: the layers are
 # core < volume, camera < scene < render < kernels < backends; io's scene files (scene_file,
-# json_scene_*) sit above scene, its volume and image readers above volume only; io, render <
+# scene_volume, json_scene_*) sit above scene, its volume and image readers above volume only; io, render <
 # animation (README "Layout"). The CMake targets catch an upward call at link time; this
 # catches an upward include, which may link anyway.
 set -euo pipefail
@@ -21,7 +21,7 @@ declare -A allowed=(
 status=0
 while IFS= read -r file; do
   layer=$(echo "$file" | cut -d/ -f3)
-  case "$file" in src/focal/io/scene_file.* | src/focal/io/json_scene_*) layer=io_scene ;; esac
+  case "$file" in src/focal/io/scene_file.* | src/focal/io/scene_volume.* | src/focal/io/json_scene_*) layer=io_scene ;; esac
   [ -n "${allowed[$layer]:-}" ] || continue
   while IFS= read -r line; do
     target=$(echo "$line" | sed -E 's|.*#include <focal/([a-z_]+)/.*|\1|')

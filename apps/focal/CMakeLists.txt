@@ -19,8 +19,7 @@ add_executable(focal_app
   parallel_run.cpp
   raw_options.cpp
   scene_loading.cpp
-  terminal_progress.cpp
-  volume_cache.cpp)
+  terminal_progress.cpp)
 focal_set_sanitizers(focal_app)
 set_target_properties(focal_app PROPERTIES OUTPUT_NAME focal)
 target_link_libraries(focal_app PRIVATE focal::focal focal::cli_flags CLI11::CLI11)

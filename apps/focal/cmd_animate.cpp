@@ -10,17 +10,16 @@
 
 #include <focal/animation/animation_file.h>
 #include <focal/animation/frame_output.h>
+#include <focal/animation/frame_renderer.h>
 #include <focal/animation/frame_scene.h>
 #include <focal/core/error.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/post_process.h>
 #include <focal/render/renderer.h>
 
 #include "commands.h"
 #include "frame_farm.h"
 #include "parallel_run.h"
 #include "terminal_progress.h"
-#include "volume_cache.h"
 
 namespace focal::app {
 
@@ -83,45 +82,28 @@ void apply_overrides(Animation& anim, const AnimateOptions& o) {
   if (!sets.empty()) parse_scene(anim.base_scene, "command line", anim.base_dir);
 }
 
-// One process's renderer and volume: what every rank renders a frame's text with.
-class FrameRenderer {
+// What every rank renders a frame's text with: one FrameRenderer per process.
+class FrameTextRenderer {
 public:
   FrameImage operator()(const std::string& text) {
     const json doc = json::parse(text);
-    const int frame = doc.at("frame").get<int>();
-    const auto in_frame = [frame](const InputError& e) {
-      return fmt::format("{} (animation frame {})", e.message(), frame);
-    };
-    try {
-      return render(doc);
-    } catch (const ResourceLimitError& e) {
-      throw ResourceLimitError(e.source(), e.location(), in_frame(e));
-    } catch (const InputError& e) {
-      throw InputError(e.source(), e.location(), in_frame(e));
-    }
+    const Scene scene =
+        parse_scene(doc.at("scene"), doc.at("source").get<std::string>(), doc.at("base_dir").get<std::string>());
+    RenderedFrame frame = m_frames.render(scene, doc.at("frame").get<int>());
+    return {std::move(frame.finished), frame.result.stats.total_ms()};
   }
 
   /// The scene's volume, shared with the renders (the frames' volumes stay loaded).
-  const Volume& volume(const Scene& scene) { return m_volumes(scene); }
-  double load_seconds() const { return m_volumes.load_seconds(); }
+  const Volume& volume(const Scene& scene) { return *m_frames.volume(scene); }
+  double load_seconds() const { return m_frames.load_seconds(); }
 
 private:
-  FrameImage render(const json& doc) {
-    const Scene scene =
-        parse_scene(doc.at("scene"), doc.at("source").get<std::string>(), doc.at("base_dir").get<std::string>());
-    const Volume& volume = m_volumes(scene);
-    if (!m_renderer || m_renderer->name() != scene.render.renderer) m_renderer = make_renderer(scene.render.renderer);
-    const RenderResult result = m_renderer->render(scene, volume);
-    return {finish_image(result.image, scene.render), result.stats.total_ms()};
-  }
-
-  VolumeCache m_volumes;
-  std::unique_ptr<Renderer> m_renderer;
+  FrameRenderer m_frames;
 };
 
 int run_animate(const AnimateOptions& o) {
   ParallelRun run;
-  FrameRenderer renderer;
+  FrameTextRenderer renderer;
   const RenderText render = [&renderer](const std::string& text) { return renderer(text); };
   if (run.rank() > 0) {
     serve_frames(run, render);

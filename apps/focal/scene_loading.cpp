@@ -9,6 +9,7 @@
 
 #include <focal/core/error.h>
 #include <focal/io/scene_file.h>
+#include <focal/io/scene_volume.h>
 #include <focal/io/volume_reader.h>
 #include <focal/render/demo_scene.h>
 #include <focal/render/pick_focus.h>
@@ -52,12 +53,6 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, const SceneKeys& keys) {
   o.frame_option = cmd.get_option("--frame");
 }
 
-Volume load_volume(const Scene& scene, ReadOptions options) {
-  if (scene.volume.demo) return make_demo_volume();
-  options.frame = scene.volume.frame;
-  return read_volume(scene.volume.path, options);
-}
-
 LoadedScene load_scene(const SceneOptions& o) {
   LoadedScene out;
   Scene& scene = out.scene;
@@ -97,7 +92,7 @@ LoadedScene load_scene(const SceneOptions& o) {
 
   ReadOptions read = to_read_options(o.read);
   read.progress = o.load_progress;
-  out.volume = load_volume(scene, read);
+  out.volume = load_scene_volume(scene, read);
   if (bare_volume) // what the command line leaves to the volume (render/volume_scene.h)
     complete_scene_for_volume(
         scene, out.volume,

@@ -47,7 +47,4 @@ struct LoadedScene {
 /// option set (TF, focus at the centre pixel, R) are completed for it.
 LoadedScene load_scene(const SceneOptions& options);
 
-/// Reads the scene's volume (or makes the demo); `options.frame` is replaced by the scene's.
-Volume load_volume(const Scene& scene, ReadOptions options);
-
 } // namespace focal::app

@@ -2,12 +2,12 @@
 renders its frames, as `focal animate` does, one Renderer for every frame."""
 
 import os
+import warnings
 
 import numpy as np
 
 from . import _core
-from .image import finish
-from .render import Renderer, _error
+from .render import Renderer, RenderWarning, _error
 from .scene import Scene
 from .volume import Volume, read_volume
 
@@ -21,27 +21,26 @@ def _wrap_scene(impl):
     return scene
 
 
-class _Volumes:
-    """The volume of each frame: `volume` when given, else the scene's (volume.path and
-    volume.frame, or the demo), loaded when it differs from the last one, as `focal animate`
-    keeps one volume in memory."""
+def _frame_renderer(volume=None, renderer=None):
+    """The library's frame loop body (animation/frame_renderer.h), as `focal animate` renders
+    each frame: `volume` for every frame when given, else each scene's own (volume.path and
+    volume.frame, or the demo), loaded when it changes, one in memory; `renderer` (a
+    focal.Renderer) for every frame, else one of render.renderer, made again when it changes."""
+    if volume is not None and not isinstance(volume, Volume):
+        volume = Volume(np.asarray(volume))
+    return _Frames(
+        _core.FrameRenderer(None if volume is None else volume._impl, None if renderer is None else renderer._impl),
+        volume,
+    )
 
-    def __init__(self, volume=None):
-        if volume is not None and not isinstance(volume, Volume):
-            volume = Volume(np.asarray(volume))
-        self.given = volume
-        self._key, self._volume = None, None
 
-    def __call__(self, scene):
-        if self.given is not None:
-            return self.given
-        source = scene.to_dict()["volume"]
-        key = (source.get("demo"), source.get("path"), source.get("frame"))
-        if key != self._key:
-            self._key, self._volume = None, None  # the old one goes before the new one loads
-            self._volume = read_volume(scene)
-            self._key = key
-        return self._volume
+class _Frames:
+    """A _core.FrameRenderer and the volume it was given (None: each scene's own)."""
+
+    __slots__ = ("impl", "given")
+
+    def __init__(self, impl, given):
+        self.impl, self.given = impl, given
 
 
 class Animation:
@@ -118,19 +117,19 @@ class Animation:
         """The time of frame `frame`, in seconds."""
         return frame / self.fps
 
-    def _resolve(self, volumes):
-        """Picks the focus of pixel and "auto" keys (and fits a camera view) with `volumes`,
-        unless done already with the same volume."""
-        if self._impl.resolved and self._resolved_with is not None and self._resolved_with[0] is volumes.given:
+    def _resolve(self, frames):
+        """Picks the focus of pixel and "auto" keys (and fits a camera view) with the volumes of
+        `frames` (a _frame_renderer), unless done already with the same volume."""
+        if self._impl.resolved and self._resolved_with is not None and self._resolved_with[0] is frames.given:
             return
-        self._impl.resolve(lambda scene: volumes(_wrap_scene(scene))._impl)
-        self._resolved_with = (volumes.given,)
+        self._impl.resolve(frames.impl.volume)
+        self._resolved_with = (frames.given,)
 
     def scene(self, frame, volume=None):
         """The scene of frame `frame` (time frame / fps): the base scene with every track's
         value at that time. Pixel and "auto" focus keys are picked on `volume` (a Volume or 3D
         array), or on the scene's own volume when None, as focal.animate does."""
-        self._resolve(_Volumes(volume))
+        self._resolve(_frame_renderer(volume))
         return _wrap_scene(self._impl.scene(int(frame)))
 
     def __len__(self):
@@ -156,14 +155,6 @@ def _frame_list(frames, count):
                 f"frame {f} is not within 0:{count - 1} (the animation has {count} frame{'' if count == 1 else 's'})",
             )
     return frames
-
-
-def _in_frame(error, frame):
-    """`error` with " (animation frame N)" after its message, as `focal animate` reports it."""
-    message = f"{error.message} (animation frame {frame})"
-    framed = type(error)(f"{error.source}:{error.location}: {message}")
-    framed.source, framed.location, framed.message = error.source, error.location, message
-    return framed
 
 
 def animate(animation, volume=None, renderer=None, frames=None, output=None, progress=None):
@@ -201,25 +192,21 @@ def animate(animation, volume=None, renderer=None, frames=None, output=None, pro
     elif renderer is not None and not isinstance(renderer, Renderer):
         raise TypeError(f"animate(): renderer: expected a name or a focal.Renderer, got {type(renderer).__name__}")
     out = None if output is None else _core.FrameOutput(os.fspath(output), animation.fps, "animate()", "output")
-    volumes = _Volumes(volume)
-    animation._resolve(volumes)
-    return _frames(animation, chosen, volumes, renderer, out, progress)
+    frames = _frame_renderer(volume, renderer)
+    animation._resolve(frames)
+    return _frames(animation, chosen, frames, renderer, out, progress)
 
 
-def _frames(animation, frames, volumes, renderer, out, progress):
-    follow = renderer is None  # the scene's render.renderer, made again only when it changes
+def _frames(animation, frames, renderer_of, renderer, out, progress):
     try:
         for done, frame in enumerate(frames, 1):
-            scene = _wrap_scene(animation._impl.scene(frame))
-            try:
-                volume = volumes(scene)
-                if follow and (renderer is None or renderer.name != scene["render.renderer"]):
-                    renderer = Renderer(scene["render.renderer"])
-                image = renderer._render(scene, volume, None)
-                if out is not None:
-                    out.write(frame, finish(image, scene))
-            except _core.InputError as error:
-                raise _in_frame(error, frame) from None
+            image, finished, stats = renderer_of.impl.render(animation._impl.scene(frame), frame)
+            if renderer is not None:
+                renderer.last_stats = stats
+            for message in stats["warnings"]:
+                warnings.warn(message, RenderWarning, stacklevel=2)
+            if out is not None:
+                out.write(frame, finished)
             if progress is not None:
                 progress(done / len(frames))
             yield image

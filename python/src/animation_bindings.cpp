@@ -1,7 +1,10 @@
 // Animations (animation/animation_file.h, frame_scene.h): read and validated by the library's
-// reader, so errors are the ones `focal animate` prints; frame scenes; FrameOutput for
-// focal.animate(output=). The Python layer (python/focal/animation.py) renders the frames.
+// reader, so errors are the ones `focal animate` prints; frame scenes; the frame loop's body
+// (FrameRenderer) and FrameOutput for focal.animate(output=), which python/focal/animation.py
+// iterates.
+#include <memory>
 #include <optional>
+#include <shared_mutex>
 #include <stdexcept>
 #include <string>
 
@@ -11,13 +14,16 @@
 
 #include <focal/animation/animation_file.h>
 #include <focal/animation/frame_output.h>
+#include <focal/animation/frame_renderer.h>
 #include <focal/animation/frame_scene.h>
 #include <focal/io/json_document.h>
 #include <focal/io/scene_file.h>
 
 #include "bindings.h"
 #include "image_array.h"
+#include "interrupt.h"
 #include "json_convert.h"
+#include "py_renderer.h"
 
 namespace py = pybind11;
 
@@ -69,9 +75,47 @@ private:
   std::optional<Animation> m_resolved;
 };
 
+/// The frame loop's body (animation/frame_renderer.h) for focal.animate: renders with the GIL
+/// released, Ctrl-C and progress as focal.Renderer.render.
+class PyFrameRenderer {
+public:
+  PyFrameRenderer(std::shared_ptr<Volume> volume, py::object renderer) : m_renderer(std::move(renderer)) {
+    if (volume) m_frames.fix_volume(std::move(volume));
+    if (!m_renderer.is_none()) {
+      PyRenderer* r = m_renderer.cast<PyRenderer*>(); // kept alive by m_renderer
+      m_frames.fix_renderer(
+          [r](const Scene& s, const Volume& v, const ProgressCallback& p) { return r->render_result(s, v, p); });
+    }
+  }
+
+  std::shared_ptr<Volume> volume(const Scene& scene) {
+    const py::gil_scoped_release release;
+    return m_frames.volume(scene);
+  }
+
+  /// (image, finished image, stats) of frame `frame` of `scene`.
+  py::tuple render(const Scene& scene, int frame, py::object progress) {
+    Progress watch(std::move(progress));
+    RenderedFrame f = watch.run([&] {
+      const std::shared_lock pool(g_pool_mutex);
+      return m_frames.render(scene, frame, watch.callback());
+    });
+    return py::make_tuple(to_array(std::move(f.result.image)), to_array(std::move(f.finished)),
+                          stats_dict(f.result.stats));
+  }
+
+private:
+  FrameRenderer m_frames;
+  py::object m_renderer;
+};
+
 } // namespace
 
 void bind_animation(py::module_& m) {
+  py::class_<PyFrameRenderer>(m, "FrameRenderer", "One frame after another (animation/frame_renderer.h)")
+      .def(py::init<std::shared_ptr<Volume>, py::object>(), py::arg("volume"), py::arg("renderer"))
+      .def("volume", &PyFrameRenderer::volume, py::arg("scene"))
+      .def("render", &PyFrameRenderer::render, py::arg("scene"), py::arg("frame"), py::arg("progress") = py::none());
   py::class_<PyAnimation>(m, "Animation", "A validated animation (the C++ side of focal.Animation)")
       .def_static(
           "from_file", [](const std::string& path) { return PyAnimation(load_animation_file(path)); }, py::arg("path"),

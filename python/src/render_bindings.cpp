@@ -9,7 +9,7 @@
 
 #include <focal/core/error.h>
 #include <focal/core/parallel.h>
-#include <focal/io/volume_reader.h>
+#include <focal/io/scene_volume.h>
 #include <focal/render/demo_scene.h>
 #include <focal/render/pick_focus.h>
 #include <focal/render/renderer.h>
@@ -17,52 +17,45 @@
 #include "bindings.h"
 #include "image_array.h"
 #include "interrupt.h"
+#include "py_renderer.h"
 
 namespace py = pybind11;
 
 namespace focal::python {
 
-namespace {
-
-/// Renders hold it shared, a change of the pool's size exclusively: set_thread_count replaces
-/// the pool, which must not happen under a running render.
 std::shared_mutex g_pool_mutex;
 
-/// A renderer and the lock that keeps it to one render at a time (its caches are not shared).
-class PyRenderer {
-public:
-  explicit PyRenderer(const std::string& name) : m_renderer(make_renderer(name)) {}
-  std::string name() const { return std::string(m_renderer->name()); }
+py::dict stats_dict(const FrameStats& s) {
+  py::dict stats;
+  stats["renderer"] = s.renderer;
+  stats["slices"] = s.slices;
+  stats["warnings"] = s.warnings;
+  stats["rate"] = s.lens.rate;
+  stats["focal_length_mm"] = s.lens.focal_length_mm;
+  stats["f_number"] = s.lens.f_number;
+  stats["focus_distance_mm"] = s.lens.focus_distance_mm;
+  stats["lens"] = to_string(s.lens);
+  stats["setup_ms"] = s.setup_ms;
+  stats["draw_ms"] = s.draw_ms;
+  stats["lens_samples"] = s.lens_samples;
+  return stats;
+}
 
-  py::tuple render(const Scene& scene, const Volume& volume, py::object progress) {
-    Progress watch(std::move(progress));
-    RenderResult result = watch.run([&] {
-      const std::shared_lock pool(g_pool_mutex);
-      const std::lock_guard lock(m_mutex);
-      return m_renderer->render(scene, volume, watch.callback());
-    });
-    py::dict stats;
-    const FrameStats& s = result.stats;
-    stats["renderer"] = s.renderer;
-    stats["slices"] = s.slices;
-    stats["warnings"] = s.warnings;
-    stats["rate"] = s.lens.rate;
-    stats["focal_length_mm"] = s.lens.focal_length_mm;
-    stats["f_number"] = s.lens.f_number;
-    stats["focus_distance_mm"] = s.lens.focus_distance_mm;
-    stats["lens"] = to_string(s.lens);
-    stats["setup_ms"] = s.setup_ms;
-    stats["draw_ms"] = s.draw_ms;
-    stats["lens_samples"] = s.lens_samples;
-    return py::make_tuple(to_array(std::move(result.image)), stats);
-  }
+PyRenderer::PyRenderer(const std::string& name) : m_renderer(make_renderer(name)) {}
 
-private:
-  std::unique_ptr<Renderer> m_renderer;
-  std::mutex m_mutex;
-};
+RenderResult PyRenderer::render_result(const Scene& scene, const Volume& volume, const ProgressCallback& progress) {
+  const std::lock_guard lock(m_mutex);
+  return m_renderer->render(scene, volume, progress);
+}
 
-} // namespace
+py::tuple PyRenderer::render(const Scene& scene, const Volume& volume, py::object progress) {
+  Progress watch(std::move(progress));
+  RenderResult result = watch.run([&] {
+    const std::shared_lock pool(g_pool_mutex);
+    return render_result(scene, volume, watch.callback());
+  });
+  return py::make_tuple(to_array(std::move(result.image)), stats_dict(result.stats));
+}
 
 void bind_render(py::module_& m) {
   py::class_<PyRenderer>(m, "Renderer", "A renderer made by name (the C++ side of focal.Renderer)")
@@ -78,15 +71,11 @@ void bind_render(py::module_& m) {
   m.def(
       "load_scene_volume",
       [](const Scene& scene, std::optional<std::size_t> max_memory, py::object progress) {
-        if (scene.volume.demo) return std::make_shared<Volume>(make_demo_volume());
-        if (scene.volume.path.empty())
-          throw InputError("scene", "volume", "the scene names no volume (give one: focal.render(scene, volume))");
         Progress watch(std::move(progress));
         ReadOptions options;
-        options.frame = scene.volume.frame;
         options.max_memory = max_memory.value_or(0);
         options.progress = watch.callback();
-        return std::make_shared<Volume>(watch.run([&] { return read_volume(scene.volume.path, options); }));
+        return std::make_shared<Volume>(watch.run([&] { return load_scene_volume(scene, options); }));
       },
       py::arg("scene"), py::arg("max_memory") = py::none(), py::arg("progress") = py::none());
   m.def(

@@ -128,6 +128,7 @@ focal_module(focal_io
     io/json_scene_writer.cpp
     io/paraview_preset.cpp
     io/scene_file.cpp
+    io/scene_volume.cpp
   DEPS focal::volume_io focal::scene nlohmann_json::nlohmann_json)
 
 # the CPU slice renderer; the thin-lens reference
@@ -192,12 +193,13 @@ focal_module(focal_animation
     animation/animation_file.cpp
     animation/camera_orbit.cpp
     animation/frame_output.cpp
+    animation/frame_renderer.cpp
     animation/frame_scene.cpp
     animation/image_sequence.cpp
     animation/interpolation.cpp
     animation/stale_partials.cpp
     animation/video_encoder.cpp
-  DEPS focal::io focal::render)
+  DEPS focal::io focal::backends)
 
 # the whole library: focal::focal
 add_library(focal INTERFACE)

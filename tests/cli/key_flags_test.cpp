@@ -83,10 +83,10 @@ TEST(KeyTable, AThrowawayKeyNeedsOneRow) {
 }
 
 TEST(KeyFlags, EveryFlaggedKeyIsSetByItsFlag) {
-  const Scene s = scene_from_flags(SceneKeys::builtin(),
-                                   {"--dof", "--dof-mode", "calibrated", "-R", "0.03", "--grid", "3", "--tilt", "10,-5",
-                                    "--shift", "0.1,0.2", "--focus", "1,2,3", "--axial-ca", "0.02", "--tonemap", "aces",
-                                    "--width", "64", "--view", "left", "--renderer", "gl"});
+  const Scene s = scene_from_flags(
+      SceneKeys::builtin(), {"--dof", "--dof-mode", "calibrated", "-R",      "0.03",  "--grid",     "3",    "--tilt",
+                             "10,-5", "--shift",    "0.1,0.2",    "--focus", "1,2,3", "--axial-ca", "0.02", "--tonemap",
+                             "aces",  "--width",    "64",         "--view",  "left",  "--renderer", "gl"});
   EXPECT_TRUE(s.dof.enabled);
   EXPECT_EQ(s.dof.mode, DofMode::calibrated);
   EXPECT_EQ(s.dof.rate, 0.03);

@@ -18,7 +18,8 @@ using nlohmann::json;
 json other_value(const SceneKey& key, const KeyValue& fallback) {
   switch (key.type) {
   case KeyType::boolean: return !(std::holds_alternative<bool>(fallback) && std::get<bool>(fallback));
-  case KeyType::integer: return key.range.bounded_above() ? std::int64_t(key.range.max) : std::int64_t(key.range.min) + 3;
+  case KeyType::integer:
+    return key.range.bounded_above() ? std::int64_t(key.range.max) : std::int64_t(key.range.min) + 3;
   case KeyType::seed: return 42;
   case KeyType::number:
   case KeyType::number32:

@@ -93,7 +93,8 @@ TEST(SceneKeys, ValidateRejectsEveryNumberOutsideItsRange) {
     if (k.range.bounded_below()) outside.push_back(k.range.min_open ? k.range.min : k.range.min - 1.0);
     if (k.range.bounded_above()) outside.push_back(k.range.max_open ? k.range.max : k.range.max + 1.0);
     if (k.type != KeyType::integer)
-      outside.insert(outside.end(), {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()});
+      outside.insert(outside.end(),
+                     {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()});
     for (double v : outside) {
       Scene s;
       s.volume.path = "head.nrrd"; // volume.frame is a frame of a file

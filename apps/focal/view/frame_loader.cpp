@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <focal/io/scene_volume.h>
 #include <focal/io/volume_reader.h>
 
 namespace focal::view {
@@ -33,7 +34,7 @@ std::optional<NumberedName> split_number(const std::string& filename) {
 LoadedFrame read_frame(const VolumeSource& source, const ReadOptions& read) {
   Scene scene;
   scene.volume = source;
-  auto volume = std::make_shared<Volume>(app::load_volume(scene, read));
+  auto volume = std::make_shared<Volume>(load_scene_volume(scene, read));
   auto histogram = std::make_shared<VolumeHistogram>(compute_histogram(*volume));
   return {std::move(volume), std::move(histogram)};
 }
@@ -124,7 +125,7 @@ void FrameLoader::open(const Scene& scene) {
   m_open = std::async(std::launch::async, [scene, read = std::move(read)] {
     OpenedScene out;
     out.loaded.scene = scene;
-    out.loaded.volume = app::load_volume(scene, read);
+    out.loaded.volume = load_scene_volume(scene, read);
     out.histogram = std::make_shared<VolumeHistogram>(compute_histogram(out.loaded.volume));
     out.series = detect_series(scene.volume);
     return out;
