@@ -18,22 +18,24 @@ void require(bool ok, const char* parameter, const std::string& message) {
 }
 bool finite3(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// The DOF filters of a frame whose view, plan, plane and lens rate are set: the per-slice
-// radii (fronto-parallel plane) or the tilted schedule.
-void set_dof_filters(FrameSetup& f, const DofSettings& dof, int width, int height) {
+// The DOF filters of a frame whose view, plan, plane, mode, grid and lens rate are set: the
+// per-slice radii (fronto-parallel plane) or the tilted schedule.
+void set_dof_filters(FrameSetup& f) {
   const double aperture = f.lens.rate * f.plan.focus_depth; // a = R·z_f
   if (f.plane.tilted()) {
-    f.tilted = tilted_filters(f.plan, f.view, f.plane, aperture, dof.mode, dof.grid);
+    f.tilted = tilted_filters(f.plan, f.view, f.plane, aperture, f.mode, f.grid);
     return;
   }
-  DofSettings lens_dof = dof;
+  DofSettings lens_dof;
+  lens_dof.mode = f.mode;
+  lens_dof.grid = f.grid;
   lens_dof.rate = f.lens.rate;
   f.filters = slice_filters(f.plan, lens_dof, f.view.pixels_per_unit);
   // A CoC wider than the image blurs a slice over all of it already; clamping ρ_k and the
   // grid radius at the image diagonal changes no visible result but keeps the filter
   // offsets finite (a huge R, or slices just in front of a camera inside the volume,
   // where ρ = R·|z − z_f|·s/z grows without bound).
-  const double diagonal = std::hypot(double(width), double(height));
+  const double diagonal = std::hypot(double(f.view.width), double(f.view.height));
   bool clamped = false;
   for (auto* list : {&f.filters.radius, &f.filters.dilation})
     for (double& rho : *list)
@@ -100,23 +102,23 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   const double delta = resolve_slice_distance(scene, volume);
   f.plan = plan_slices(f.view, volume.geometry, focus_depth, delta, k_max_slices);
   f.dof = dof.enabled;
-  f.lens = describe_lens(dof, f.plan.focus_depth, camera.fov_y);
-  if (f.dof) set_dof_filters(f, dof, r.width, r.height);
-  f.chromatic = f.dof && dof.chromatic();
+  f.mode = dof.mode;
   f.grid = dof.grid;
+  f.lens = describe_lens(dof, f.plan.focus_depth, camera.fov_y);
+  if (f.dof) set_dof_filters(f);
+  if (f.dof) f.chromatic = {dof.axial_ca, dof.lateral_ca};
+  f.reference = {r.lens_samples, r.lens_noise, r.seed, dof.aperture};
   f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
   f.shading = sample_shading(scene, volume, f.lut);
   return f;
 }
 
-FrameSetup channel_frame(const Scene& scene, const Volume& volume, const FrameSetup& frame, int channel) {
+FrameSetup channel_frame(const FrameSetup& frame, const Volume& volume, int channel) {
   FOCAL_CHECK(channel >= 0 && channel < 3);
-  const auto& dof = scene.dof;
   const double sign = 1.0 - channel; // red +1, green 0, blue −1
-  const double scale = 1.0 + sign * dof.axial_ca;
+  const double scale = 1.0 + sign * frame.chromatic.axial;
   FrameSetup f = frame;
-  f.channel = channel;
-  f.lateral_scale = 1.0 + sign * dof.lateral_ca;
+  f.channel = {channel, 1.0 + sign * frame.chromatic.lateral};
   if (scale == 1.0) return f;
   const double aperture = frame.lens.rate * frame.plan.focus_depth;
   f.focus = f.view.eye + scale * (frame.focus - f.view.eye);
@@ -124,7 +126,7 @@ FrameSetup channel_frame(const Scene& scene, const Volume& volume, const FrameSe
   f.plan = plan_slices(f.view, volume.geometry, frame.plan.focus_depth * scale, frame.plan.delta, k_max_slices);
   f.lens.rate = aperture / f.plan.focus_depth; // the same aperture focused elsewhere
   f.warnings.clear();
-  set_dof_filters(f, dof, f.view.width, f.view.height);
+  set_dof_filters(f);
   return f;
 }
 

@@ -3,6 +3,7 @@
 // drawing: the view, the slices, the rasterised TF, the per-slice filters, the shading
 // constants and the light. Plain data, computed once here, read by the CPU kernels, the
 // thin-lens reference and the GL uniform packer, so the backends cannot disagree.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,27 @@ struct SampleShading {
   glm::dmat3 gradient_to_world{1.0};
 };
 
+/// What only the thin-lens reference reads (render.lens_samples, lens_noise, seed; dof.aperture),
+/// taken from the scene and checked once, by prepare_frame.
+struct ReferenceOptions {
+  int lens_samples = 64;
+  double lens_noise = 0.0; ///< 0: lens_samples per pixel; above 0: adaptive sampling
+  std::uint64_t seed = 1;
+  Aperture aperture = Aperture::disk;
+};
+
+/// Chromatic aberration (docs/design.md §4.7), from dof.axial_ca and dof.lateral_ca.
+struct ChromaticAberration {
+  double axial = 0.0, lateral = 0.0;
+  bool any() const { return axial != 0.0 || lateral != 0.0; }
+};
+
+/// A channel frame's colour (channel_frame): one of three drawings under chromatic aberration.
+struct ChannelFrame {
+  int channel = -1;           ///< 0 red, 1 green, 2 blue; -1: not a channel frame
+  double lateral_scale = 1.0; ///< the channel's image scale about the optical centre
+};
+
 struct FrameSetup {
   View view;
   glm::dvec3 focus{0.0}; ///< world space
@@ -45,13 +67,14 @@ struct FrameSetup {
   LensDescription lens;  ///< the rate R the frame uses and its focal length and f-number
   TfLut lut;
   SampleShading shading;
-  bool dof = false; ///< DOF compositing (front/back sets) instead of one front-to-back pass
-  int grid = 1;     ///< n of the n×n filter grid (DOF only)
+  bool dof = false;            ///< DOF compositing (front/back sets) instead of one front-to-back pass
+  DofMode mode = DofMode::paper; ///< the filter of the DOF sets
+  int grid = 1;                ///< n of the n×n filter grid (DOF only)
   /// Chromatic aberration: Renderer::render draws one frame per colour channel
   /// (channel_frame) and keeps that channel of each.
-  bool chromatic = false;
-  int channel = -1;           ///< the colour channel of a channel frame (0 red, 1 green, 2 blue)
-  double lateral_scale = 1.0; ///< the channel's image scale about the optical centre
+  ChromaticAberration chromatic;
+  ChannelFrame channel;       ///< which channel this frame draws (channel frames only)
+  ReferenceOptions reference; ///< the thin-lens reference's sampling and aperture
   /// Parameters clamped rather than rejected ("dof.R: ... clamped"), for the caller to show.
   std::vector<std::string> warnings;
 };
@@ -66,7 +89,7 @@ inline bool tilted_dof(const FrameSetup& frame) { return frame.dof && frame.plan
 /// (docs/design.md §4.7): the plane of focus scaled about the eye by 1 + axial_ca (red), 1,
 /// 1 − axial_ca (blue) with the same aperture, the slices anchored on that focus, and the
 /// channel's lateral scale 1 + lateral_ca, 1, 1 − lateral_ca.
-FrameSetup channel_frame(const Scene& scene, const Volume& volume, const FrameSetup& frame, int channel);
+FrameSetup channel_frame(const FrameSetup& frame, const Volume& volume, int channel);
 
 /// Upper end of the 2D TF's gradient-magnitude axis: the largest central-difference
 /// gradient the data range allows, √3·(max − min)/(2·min spacing).

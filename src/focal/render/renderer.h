@@ -45,19 +45,18 @@ public:
   virtual std::string_view name() const = 0;
 
 protected:
-  /// Does draw() trace a channel frame's lateral scale itself (FrameSetup::lateral_scale)?
+  /// Does draw() trace a channel frame's lateral scale itself (FrameSetup::channel)?
   /// Otherwise render() scales the drawn channel (chromatic.h).
   virtual bool traces_lateral_ca() const { return false; }
-  /// Draws the frame prepare_frame built from (scene, volume), or one channel frame of it.
-  virtual Image draw(const FrameSetup& frame, const Scene& scene, const Volume& volume,
-                     const ProgressCallback& progress) = 0;
+  /// Draws the frame prepare_frame built from (scene, volume), or one channel frame of it:
+  /// everything a backend reads of the scene is in `frame`.
+  virtual Image draw(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress) = 0;
   /// A lens tracer's mean lens samples per pixel over the draws since the last call (0: not
   /// a lens tracer); render() puts it in FrameStats.
   virtual double take_lens_samples() { return 0.0; }
 
 private:
-  Image draw_channels(const FrameSetup& frame, const Scene& scene, const Volume& volume,
-                      const ProgressCallback& progress);
+  Image draw_channels(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress);
 };
 
 /// One entry of the renderer registry (backends/make_renderer.cpp), the one table of the

@@ -12,7 +12,7 @@ public:
   std::string_view name() const override { return "cpu"; }
 
 protected:
-  Image draw(const FrameSetup& frame, const Scene& /*scene*/, const Volume& volume,
+  Image draw(const FrameSetup& frame, const Volume& volume,
              const ProgressCallback& progress) override {
     const GradientField* gradients = nullptr;
     if (frame.shading.precomputed_gradients) {

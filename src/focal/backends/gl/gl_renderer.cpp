@@ -112,7 +112,7 @@ public:
   std::string_view name() const override { return "gl"; }
 
 protected:
-  Image draw(const FrameSetup& frame, const Scene& /*scene*/, const Volume& volume,
+  Image draw(const FrameSetup& frame, const Volume& volume,
              const ProgressCallback& progress) override {
     m_context->make_current();
     const View& view = frame.view;

@@ -44,10 +44,10 @@ struct LensTracer::Segment {
   float near[LensTracer::k_segment], far[LensTracer::k_segment];
 };
 
-LensTracer::LensTracer(const FrameSetup& frame, const Scene& scene, const Volume& volume, const SampleShader& shader,
-                       LensSequence sequence, int samples)
+LensTracer::LensTracer(const FrameSetup& frame, const Volume& volume, const SampleShader& shader, LensSequence sequence,
+                       int samples)
     : m_frame(frame), m_view(frame.view), m_geometry(volume.geometry), m_span(shader), m_sequence(sequence),
-      m_seed(scene.render.seed), m_gaussian(scene.dof.aperture == Aperture::gaussian) {
+      m_seed(frame.reference.seed), m_gaussian(frame.reference.aperture == Aperture::gaussian) {
   // thin lens: aperture radius a = R·z_f (paper eq. 8 gives the diameter); without DOF a pinhole
   m_aperture = frame.dof ? frame.lens.rate * frame.plan.focus_depth : 0.0;
   m_grid = LensGrid(m_aperture > 0.0 ? samples : 1);
@@ -59,7 +59,7 @@ LensTracer::LensTracer(const FrameSetup& frame, const Scene& scene, const Volume
   // a channel frame's image is scaled about the optical centre: pixel p shows the ray of
   // the point centre + (p − centre)/scale (continuous coordinates, centres at +0.5)
   m_centre = m_view.optical_centre();
-  m_inv_scale = 1.0 / frame.lateral_scale;
+  m_inv_scale = 1.0 / frame.channel.lateral_scale;
 }
 
 double LensTracer::focus_depth(int x, int y) const {
@@ -95,7 +95,7 @@ void LensTracer::trace_sample(const std::uint32_t* index, int n, int s, Segment&
     const int x = static_cast<int>(pixel % static_cast<std::uint32_t>(m_view.width));
     const int y = static_cast<int>(pixel / static_cast<std::uint32_t>(m_view.width));
     ++pixels[pixel].count;
-    const glm::dvec2 at = m_frame.lateral_scale == 1.0
+    const glm::dvec2 at = m_frame.channel.lateral_scale == 1.0
                               ? glm::dvec2(x, y)
                               : m_centre + (glm::dvec2(x + 0.5, y + 0.5) - m_centre) * m_inv_scale - 0.5;
     const glm::dvec3 dir = m_view.pixel_dir(at.x, at.y);

@@ -22,21 +22,18 @@ public:
 protected:
   bool traces_lateral_ca() const override { return true; }
 
-  Image draw(const FrameSetup& frame, const Scene& scene, const Volume& volume,
-             const ProgressCallback& progress_callback) override {
-    if (scene.render.lens_samples < 1) throw InputError("render", "render.lens_samples", "must be >= 1");
-    if (!(scene.render.lens_noise >= 0.0) || !std::isfinite(scene.render.lens_noise))
-      throw InputError("render", "render.lens_noise", "must be a finite number >= 0");
+  Image draw(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress_callback) override {
+    const ReferenceOptions& options = frame.reference; // checked by prepare_frame
     // empty-space skipping: a sample in a cell the TF makes invisible is transparent for
     // certain, so the occupancy test changes no pixel
     if (!m_minmax.computed_from(volume)) m_minmax = MinMaxGrid(volume);
     const OccupancyGrid occupancy(m_minmax, frame.lut);
     const SampleShader shader(frame, volume, nullptr, &occupancy);
     const bool lens = frame.dof && frame.lens.rate > 0.0;
-    const bool adaptive = lens && scene.render.lens_noise > 0.0;
-    const LensTracer tracer(frame, scene, volume, shader, adaptive ? LensSequence::progressive : LensSequence::fixed,
-                            scene.render.lens_samples);
-    const int max_samples = adaptive ? scene.render.lens_samples : tracer.fixed_count();
+    const bool adaptive = lens && options.lens_noise > 0.0;
+    const LensTracer tracer(frame, volume, shader, adaptive ? LensSequence::progressive : LensSequence::fixed,
+                            options.lens_samples);
+    const int max_samples = adaptive ? options.lens_samples : tracer.fixed_count();
     const std::vector<int> rounds = sample_rounds(max_samples, adaptive);
 
     const int width = frame.view.width, height = frame.view.height;
@@ -71,7 +68,7 @@ protected:
       reported += full;
       done = next;
       if (r + 1 == rounds.size()) break;
-      if (next_round(tracer, pixels, width, height, scene.render.lens_noise, max_samples, active) == 0) break;
+      if (next_round(tracer, pixels, width, height, options.lens_noise, max_samples, active) == 0) break;
     }
     progress.advance(full * static_cast<std::int64_t>(rounds.size()) - reported);
 
