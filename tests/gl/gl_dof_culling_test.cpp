@@ -67,8 +67,8 @@ TEST_F(GlDofSpeedups, SeparableBlurEqualsTheOnePassFilter) {
     c.scene.dof.mode = DofMode::paper;
     c.scene.dof.rate = 0.08;
     c.scene.dof.grid = grid;
-    const auto separable = gl::make_gl_renderer({.cull_occluded = false});
-    const auto one_pass = gl::make_gl_renderer({.separable_blur = false, .cull_occluded = false});
+    const auto separable = gl::make_gl_renderer();
+    const auto one_pass = gl::make_gl_renderer({.separable_blur = false});
     const Image a = separable->render(c.scene, *c.volume).image, b = one_pass->render(c.scene, *c.volume).image;
     const float d = max_difference(a, b);
     std::printf("n = %d: separable vs one-pass filter: max difference %.2g\n", grid, d);
@@ -98,14 +98,15 @@ TEST_F(GlDofSpeedups, TilesBehindAWideOccluderAreCulled) {
 TEST_F(GlDofSpeedups, CullingStaysWithinTheCpuBound) {
   // a wide plate (culls most of the layer) and a small one (the layer's blurred light reaches
   // around it and must stay), both modes
-  const auto culled = gl::make_gl_renderer({.cull_occluded = true});
-  const auto exact = gl::make_gl_renderer({.cull_occluded = false});
+  const auto gl = gl::make_gl_renderer();
   const auto cpu = cpu::make_cpu_renderer();
   for (const int half : {16, 4})
     for (const DofMode mode : {DofMode::paper, DofMode::calibrated}) {
       const Occluded o(half, mode, 0.1);
-      const Image on = culled->render(o.scene, o.volume).image, off = exact->render(o.scene, o.volume).image;
-      const Image reference = cpu->render(o.scene, o.volume).image; // culls per pixel
+      Scene culled = o.scene;
+      culled.render.cull_occluded = true;
+      const Image on = gl->render(culled, o.volume).image, off = gl->render(o.scene, o.volume).image;
+      const Image reference = cpu->render(culled, o.volume).image; // culls per pixel
       const double psnr = finished_psnr(on, off, o.scene.render), vs_cpu = finished_psnr(on, reference, o.scene.render);
       std::printf("plate %d, %s: GL culling on vs off %.1f dB, vs CPU %.1f dB\n", half, to_string(mode).data(), psnr,
                   vs_cpu);

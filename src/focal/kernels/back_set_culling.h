@@ -20,7 +20,7 @@
 //
 // The pre-pass shades about what a no-DOF frame shades up to the opaque layer, so it rarely
 // costs less than it saves (docs/performance.md, "Back-set occlusion culling"): the renderers
-// run it only when asked (cpu::DofOptions, gl::GlRendererOptions).
+// run it only when asked (render.cull_occluded).
 //
 // Slices are taken in groups that share one mask (at most k_cull_group slices whose spread
 // differs by ≤ 10 %): the group's nearest slice decides which cells are opaque (the fewest)

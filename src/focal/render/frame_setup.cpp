@@ -108,6 +108,7 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   if (f.dof) set_dof_filters(f);
   if (f.dof) f.chromatic = {dof.axial_ca, dof.lateral_ca};
   f.reference = {r.lens_samples, r.lens_noise, r.seed, dof.aperture};
+  f.cull_occluded = r.cull_occluded;
   f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
   f.shading = sample_shading(scene, volume, f.lut);
   return f;

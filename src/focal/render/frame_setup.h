@@ -67,14 +67,15 @@ struct FrameSetup {
   LensDescription lens;  ///< the rate R the frame uses and its focal length and f-number
   TfLut lut;
   SampleShading shading;
-  bool dof = false;            ///< DOF compositing (front/back sets) instead of one front-to-back pass
+  bool dof = false;              ///< DOF compositing (front/back sets) instead of one front-to-back pass
   DofMode mode = DofMode::paper; ///< the filter of the DOF sets
-  int grid = 1;                ///< n of the n×n filter grid (DOF only)
+  int grid = 1;                  ///< n of the n×n filter grid (DOF only)
   /// Chromatic aberration: Renderer::render draws one frame per colour channel
   /// (channel_frame) and keeps that channel of each.
   ChromaticAberration chromatic;
   ChannelFrame channel;       ///< which channel this frame draws (channel frames only)
   ReferenceOptions reference; ///< the thin-lens reference's sampling and aperture
+  bool cull_occluded = false; ///< render.cull_occluded: back-set occlusion culling (DOF, untilted)
   /// Parameters clamped rather than rejected ("dof.R: ... clamped"), for the caller to show.
   std::vector<std::string> warnings;
 };

@@ -246,6 +246,11 @@ void add_render_keys(SceneKeys& t) {
             .help("reference renderer: 0 takes lens_samples per pixel; above 0, adaptive sampling stops a pixel "
                   "once its standard error is below this"));
   t.add(field("render.seed", &Scene::render, &RenderSettings::seed).help("reference renderer: random seed"));
+  t.add(field("render.cull_occluded", &Scene::render, &RenderSettings::cull_occluded)
+            .unless_default()
+            .flag("--cull-occluded")
+            .help("depth of field: skip back-set samples behind what the back set provably makes opaque (a "
+                  "pre-pass that pays where a dense layer hides much; docs/design.md §4)"));
   t.add(field("render.tonemap", &Scene::render, &RenderSettings::tonemap).flag("--tonemap").help("tone mapping"));
   t.add(field("render.exposure", &Scene::render, &RenderSettings::exposure)
             .range(R::above(0.0))

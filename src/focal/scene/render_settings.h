@@ -30,6 +30,10 @@ struct RenderSettings {
   /// pixel once its estimated standard error is below this (linear RGBA in [0, 1]).
   double lens_noise = 0.0;
   std::uint64_t seed = 1; ///< reference renderer: fixed seed
+  /// DOF back set: skip samples behind what the back set provably makes opaque
+  /// (kernels/back_set_culling.h). Exact within its bound; its pre-pass costs about what it
+  /// saves on most scenes, so it is off unless asked for.
+  bool cull_occluded = false;
   Tonemap tonemap = Tonemap::none;
   float exposure = 1.0f;
 };

@@ -144,7 +144,7 @@ protected:
     // gradients, no lighting; tiles it culls whole hold no visible sample (culled_tiles.h)
     const int count = frame.plan.slice_count();
     std::optional<BackSetCulling> culling;
-    if (frame.dof && !tilted && m_options.cull_occluded && frame.plan.first_back < count) {
+    if (frame.dof && !tilted && frame.cull_occluded && frame.plan.first_back < count) {
       const SampleShader shader(frame, volume, nullptr, &occupancy);
       culling.emplace(frame, SpanShader(shader), volume.geometry, segment_lengths(frame, m_segment_lengths));
       if (!culling->enabled()) culling.reset();

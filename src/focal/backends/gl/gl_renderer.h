@@ -19,11 +19,7 @@ struct GlRendererOptions {
   /// A DOF grid filter of radius ≥ 2 px as an x pass and a y pass of 2n fetches each
   /// (docs/gpu-backend.md), instead of one pass of 4n²; the same sum up to float rounding.
   bool separable_blur = true;
-  /// Back-set occlusion culling as on the CPU (kernels/back_set_culling.h): back-set tiles
-  /// whose light provably hardly reaches the image are not shaded (not exact: within the
-  /// bound that header states). Off by default, as on the CPU: the pre-pass runs on the CPU
-  /// and shades about what a no-DOF frame shades up to the opaque layer.
-  bool cull_occluded = false;
+  // back-set occlusion culling is the scene's render.cull_occluded (FrameSetup::cull_occluded)
 };
 
 /// A GL renderer on a headless EGL context of its own (FOCAL_GL_VERBOSE=1 prints which one
