@@ -181,6 +181,20 @@ add_dependencies(mpi_tests focal_app)
 if(MPI_CXX_FOUND)
   target_compile_definitions(mpi_tests PRIVATE FOCAL_HAS_MPI=1)
 endif()
+# the viewer's logic without a window (apps/focal's focal_viewer_logic): no display needed
+focal_test_module(viewer_logic
+  SOURCES
+    viewer/animation_state_test.cpp
+    viewer/camera_controller_test.cpp
+    viewer/focus_animator_test.cpp
+    viewer/frame_playback_test.cpp
+    viewer/image_layout_test.cpp
+    viewer/interaction_test.cpp
+    viewer/keyframes_test.cpp
+    viewer/render_schedule_test.cpp
+    viewer/script_parse_test.cpp
+    viewer/script_runner_test.cpp
+  LIBS focal::viewer_logic focal::animation)
 # focal view under Xvfb + Mesa: script mode end to end
 if(FOCAL_BUILD_VIEWER)
   focal_test_module(viewer

@@ -6,6 +6,28 @@ target_include_directories(focal_cli_flags PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(focal_cli_flags PUBLIC focal::scene CLI11::CLI11 nlohmann_json::nlohmann_json)
 focal_set_warnings(focal_cli_flags)
 
+# the viewer's logic: script parser and runner, keyframes, camera controller, render
+# scheduling, playback and interaction state. No window, GLFW or ImGui here (those stay in
+# focal_app below), so tests/viewer's unit tests run without a display.
+add_library(focal_viewer_logic STATIC
+  view/animation_export.cpp
+  view/animation_state.cpp
+  view/camera_controller.cpp
+  view/focus_animator.cpp
+  view/frame_playback.cpp
+  view/image_layout.cpp
+  view/interaction.cpp
+  view/keyframes.cpp
+  view/render_schedule.cpp
+  view/script.cpp
+  view/script_runner.cpp
+  view/volume_histogram.cpp)
+add_library(focal::viewer_logic ALIAS focal_viewer_logic)
+focal_set_sanitizers(focal_viewer_logic)
+target_include_directories(focal_viewer_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(focal_viewer_logic PUBLIC focal::io fmt::fmt nlohmann_json::nlohmann_json)
+focal_set_warnings(focal_viewer_logic)
+
 # the focal command (sources one per line, sorted: adding a file is a visible CMake change)
 add_executable(focal_app
   cmd_animate.cpp
@@ -46,25 +68,18 @@ if(FOCAL_BUILD_VIEWER)
     pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
   endif()
   target_sources(focal_app PRIVATE
-    view/animation_export.cpp
     view/animation_panel.cpp
-    view/camera_controller.cpp
-    view/focus_animator.cpp
     view/frame_loader.cpp
     view/image_texture.cpp
     view/key_widgets.cpp
-    view/keyframes.cpp
     view/panels.cpp
     view/render_service.cpp
     view/render_view.cpp
     view/run_viewer.cpp
-    view/script.cpp
-    view/script_runner.cpp
     view/tf_editor_1d.cpp
     view/tf_editor_2d.cpp
     view/viewer.cpp
-    view/volume_histogram.cpp
     view/window.cpp)
-  target_link_libraries(focal_app PRIVATE glfw PkgConfig::IMGUI PkgConfig::EPOXY Threads::Threads ${CMAKE_DL_LIBS})
+  target_link_libraries(focal_app PRIVATE focal::viewer_logic glfw PkgConfig::IMGUI PkgConfig::EPOXY Threads::Threads ${CMAKE_DL_LIBS})
   target_compile_definitions(focal_app PRIVATE FOCAL_HAS_VIEWER=1)
 endif()

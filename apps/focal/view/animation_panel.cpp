@@ -30,23 +30,19 @@ void Viewer::add_keyframe(double time) {
   ViewerKeyframe key;
   key.time = time;
   key.camera = m_scene.camera;
-  key.focus = m_focus_animation.value(m_now).value_or(resolve_focus(m_scene, *m_volume));
+  key.focus = m_interaction.focus.value(m_now).value_or(resolve_focus(m_scene, *m_volume));
   key.rate = m_scene.dof.rate;
-  key.frame = m_frame;
-  insert_keyframe(m_keyframes, key);
-}
-
-void Viewer::remove_keyframe(std::size_t index) {
-  if (index < m_keyframes.size()) m_keyframes.erase(m_keyframes.begin() + static_cast<std::ptrdiff_t>(index));
+  key.frame = m_playback.shown;
+  insert_keyframe(m_animation.keys, key);
 }
 
 void Viewer::scrub(double time) {
-  if (m_keyframes.empty()) throw InputError("viewer", "scrub", "add a keyframe first");
-  const nlohmann::json doc = keyframes_to_animation(m_scene, m_keyframes, m_anim_fps, four_d(m_loader));
+  if (m_animation.keys.empty()) throw InputError("viewer", "scrub", "add a keyframe first");
+  const nlohmann::json doc = keyframes_to_animation(m_scene, m_animation.keys, m_animation.fps, four_d(m_loader));
   const Animation anim = parse_animation(doc, "viewer animation");
   const Scene at = parse_scene(frame_scene_json(anim, time), "viewer animation", anim.base_dir);
-  m_anim_time = time;
-  m_focus_animation.cancel();
+  m_animation.time = time;
+  m_interaction.focus.cancel();
   m_scene.camera = at.camera;
   m_scene.dof.focus = at.dof.focus;
   m_scene.dof.rate = at.dof.rate;
@@ -55,8 +51,8 @@ void Viewer::scrub(double time) {
 }
 
 void Viewer::save_animation(const std::string& path) const {
-  if (m_keyframes.empty()) throw InputError(path, "no keyframes to save (add one first)");
-  const nlohmann::json doc = keyframes_to_animation(m_scene, m_keyframes, m_anim_fps, four_d(m_loader));
+  if (m_animation.keys.empty()) throw InputError(path, "no keyframes to save (add one first)");
+  const nlohmann::json doc = keyframes_to_animation(m_scene, m_animation.keys, m_animation.fps, four_d(m_loader));
   parse_animation(doc, path); // what focal animate will read
   std::ofstream out(path);
   out << doc.dump(2) << "\n";
@@ -65,24 +61,21 @@ void Viewer::save_animation(const std::string& path) const {
 
 void Viewer::export_animation(const std::string& animation, const std::string& output) {
   save_animation(animation);
-  m_export_error.reset();
-  m_export.start(animation, output);
+  m_animation.export_error.reset();
+  m_animation.exporter.start(animation, output);
 }
 
 void Viewer::update_animation() {
-  if (m_previewing && !m_keyframes.empty()) {
-    const double t = m_now - m_preview_start;
-    if (t > m_keyframes.back().time) m_previewing = false;
-    scrub(std::min(t, m_keyframes.back().time));
-  }
-  if (auto done = m_export.poll()) {
+  if (const auto t = m_animation.preview_time(m_now)) scrub(*t);
+  if (auto done = m_animation.exporter.poll()) {
     show_message(done->message, 8.0);
-    m_export_error = done->ok ? std::optional<std::string>() : done->message;
+    m_animation.export_error = done->ok ? std::optional<std::string>() : done->message;
   }
 }
 
 void Viewer::draw_animation_panel() {
-  const double end = m_keyframes.empty() ? 0.0 : m_keyframes.back().time;
+  AnimationState& a = m_animation;
+  const double end = a.end();
   const auto guarded = [this](auto&& action) {
     try {
       action();
@@ -90,13 +83,13 @@ void Viewer::draw_animation_panel() {
       show_message(e.what(), 8.0);
     }
   };
-  double t = m_anim_time;
+  double t = a.time;
   ImGui::SetNextItemWidth(160);
   ImGui::InputDouble("time (s)", &t, 0.5, 1.0, "%.2f");
-  m_anim_time = std::max(0.0, t);
+  a.time = std::max(0.0, t);
   ImGui::SameLine();
-  if (ImGui::Button("Add keyframe")) guarded([&] { add_keyframe(m_anim_time); });
-  for (std::size_t i = 0; i < m_keyframes.size(); ++i) {
+  if (ImGui::Button("Add keyframe")) guarded([&] { add_keyframe(a.time); });
+  for (std::size_t i = 0; i < a.keys.size(); ++i) {
     ImGui::PushID(static_cast<int>(i));
     if (ImGui::SmallButton("x")) {
       remove_keyframe(i);
@@ -104,31 +97,28 @@ void Viewer::draw_animation_panel() {
       break;
     }
     ImGui::SameLine();
-    const ViewerKeyframe& k = m_keyframes[i];
+    const ViewerKeyframe& k = a.keys[i];
     ImGui::Text("%.2f s  eye (%.0f, %.0f, %.0f)  R %.3g", k.time, k.camera.eye.x, k.camera.eye.y, k.camera.eye.z,
                 k.rate);
     ImGui::PopID();
   }
-  if (!m_keyframes.empty()) {
-    float scrub_time = static_cast<float>(m_anim_time);
+  if (!a.keys.empty()) {
+    float scrub_time = static_cast<float>(a.time);
     if (ImGui::SliderFloat("scrub", &scrub_time, 0.0f, static_cast<float>(end), "%.2f s"))
       guarded([&] { scrub(scrub_time); });
-    if (ImGui::Button(m_previewing ? "Stop" : "Preview")) {
-      m_previewing = !m_previewing;
-      m_preview_start = m_now;
-    }
+    if (ImGui::Button(a.previewing ? "Stop" : "Preview")) a.toggle_preview(m_now);
   }
   ImGui::SetNextItemWidth(120);
-  ImGui::InputDouble("fps", &m_anim_fps, 1.0, 5.0, "%.0f");
-  m_anim_fps = std::clamp(m_anim_fps, 1.0, 240.0);
-  ImGui::InputText("animation file", &m_anim_path);
-  ImGui::InputText("export to", &m_anim_output);
-  if (ImGui::Button("Save animation")) guarded([&] { save_animation(m_anim_path); });
+  ImGui::InputDouble("fps", &a.fps, 1.0, 5.0, "%.0f");
+  a.fps = std::clamp(a.fps, 1.0, 240.0);
+  ImGui::InputText("animation file", &a.path);
+  ImGui::InputText("export to", &a.output);
+  if (ImGui::Button("Save animation")) guarded([&] { save_animation(a.path); });
   ImGui::SameLine();
-  if (m_export.running()) {
-    ImGui::ProgressBar(static_cast<float>(m_export.progress()), ImVec2(-1, 0), "exporting");
+  if (a.exporter.running()) {
+    ImGui::ProgressBar(static_cast<float>(a.exporter.progress()), ImVec2(-1, 0), "exporting");
   } else if (ImGui::Button("Export")) {
-    guarded([&] { export_animation(m_anim_path, m_anim_output); });
+    guarded([&] { export_animation(a.path, a.output); });
   }
 }
 

@@ -34,7 +34,7 @@ void Viewer::draw_panels() {
   if (ready()) {
     if (ImGui::CollapsingHeader("Depth of field", ImGuiTreeNodeFlags_DefaultOpen)) draw_dof_panel();
     if (ImGui::CollapsingHeader("Transfer function", ImGuiTreeNodeFlags_DefaultOpen) && m_histogram)
-      edit_transfer_function(m_scene.transfer_function, *m_histogram, m_tf_state);
+      edit_transfer_function(m_scene.transfer_function, *m_histogram, m_panels.tf);
     if (ImGui::CollapsingHeader("Shading")) draw_shading_panel();
     if (ImGui::CollapsingHeader("Render settings")) draw_render_panel();
     if (m_loader.frame_count() > 1 && ImGui::CollapsingHeader("Time series", ImGuiTreeNodeFlags_DefaultOpen))
@@ -47,10 +47,12 @@ void Viewer::draw_panels() {
 
 std::string Viewer::header_text() const {
   const Scene shown = render_scene(false);
-  const std::string& renderer = m_render_backend.empty() ? m_scene.render.renderer : m_render_backend;
-  if (m_shown_id == 0) return fmt::format("{}  {}x{}  rendering...", renderer, shown.render.width, shown.render.height);
+  const std::string& backend = m_schedule.render_backend();
+  const std::string& renderer = backend.empty() ? m_scene.render.renderer : backend;
+  if (!m_schedule.any_received())
+    return fmt::format("{}  {}x{}  rendering...", renderer, shown.render.width, shown.render.height);
   return fmt::format("{}  {}x{}  {:.1f} ms render", renderer, shown.render.width, shown.render.height,
-                     m_render_seconds * 1e3);
+                     m_schedule.render_seconds() * 1e3);
 }
 
 void Viewer::draw_view_panel() {
@@ -68,15 +70,14 @@ void Viewer::draw_view_panel() {
       try {
         set_renderer(name);
       } catch (const std::exception& e) {
-        m_message = e.what();
-        m_message_until = m_now + 8.0;
+        m_status.show(e.what(), m_now, 8.0);
       }
     }
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%.*s", static_cast<int>(info.description.size()), info.description.data());
   }
   ImGui::SameLine();
-  ImGui::Checkbox("autofocus (F)", &m_autofocus);
+  ImGui::Checkbox("autofocus (F)", &m_interaction.autofocus);
   if (!ready()) return;
   if (ImGui::Button("reset (R)")) reset_camera();
   for (std::size_t i = 0; i < EnumLabels<NamedView>::table.size(); ++i) {
@@ -116,7 +117,7 @@ void Viewer::draw_dof_panel() {
   key_widget(m_scene, "dof.grid", "grid n");
   if (ImGui::DragScalarN("focus (world)", ImGuiDataType_Double, &focus.x, 3, 0.5f, nullptr, nullptr, "%.1f")) {
     dof.focus = focus;
-    m_focus_animation.cancel();
+    m_interaction.focus.cancel();
   }
   ImGui::Text("focal depth z_f = %.2f", view.depth(focus));
   ImGui::SameLine();
@@ -141,19 +142,20 @@ void Viewer::draw_lens_panel() {
     key_widget(m_scene, "dof.tilt_x", "tilt x (deg)", "%.1f");
     key_widget(m_scene, "dof.tilt_y", "tilt y (deg)", "%.1f");
   }
-  if (ImGui::Button(m_picking_plane ? "cancel (right click 3 points)" : "tilt onto 3 clicked points")) {
-    if (m_picking_plane) {
-      m_picking_plane = false;
+  PlanePicker& picker = m_interaction.plane;
+  if (ImGui::Button(picker.active() ? "cancel (right click 3 points)" : "tilt onto 3 clicked points")) {
+    if (picker.active()) {
+      picker.cancel();
     } else {
       pick_plane();
     }
   }
-  if (m_picking_plane) ImGui::Text("%zu of 3 points", m_plane_clicks.size());
+  if (picker.active()) ImGui::Text("%zu of 3 points", picker.count());
   key_widget(m_scene, "camera.shift_x", "shift x");
   key_widget(m_scene, "camera.shift_y", "shift y");
   key_widget(m_scene, "dof.axial_ca", "axial CA");
   key_widget(m_scene, "dof.lateral_ca", "lateral CA");
-  ImGui::Checkbox("show plane of focus", &show_focal_plane);
+  ImGui::Checkbox("show plane of focus", &m_panels.show_focal_plane);
 }
 
 void Viewer::draw_shading_panel() {
@@ -172,18 +174,18 @@ void Viewer::draw_render_panel() {
     r.width = std::clamp(size[0], 1, k_max_image_size);
     r.height = std::clamp(size[1], 1, k_max_image_size);
   }
-  ImGui::Checkbox("image size follows the window", &m_follow_window);
+  ImGui::Checkbox("image size follows the window", &m_layout.follow_window);
   const double resolved = resolve_slice_distance(m_scene, *m_volume);
   drag_double("slice distance", r.slice_distance, resolved / 50.0, 0.0, 100.0 * m_volume->geometry.min_spacing());
   ImGui::SameLine();
   ImGui::TextDisabled("(%.3g)", resolved);
-  float scale = static_cast<float>(m_image_scale);
-  if (ImGui::SliderFloat("image scale", &scale, 0.1f, 1.0f, "%.2f")) m_image_scale = scale;
-  float moving = static_cast<float>(m_options.interactive_scale);
-  if (ImGui::SliderFloat("scale while moving", &moving, 0.1f, 1.0f, "%.2f")) m_options.interactive_scale = moving;
-  float slices = static_cast<float>(m_options.interactive_slices);
+  float scale = static_cast<float>(m_quality.image_scale);
+  if (ImGui::SliderFloat("image scale", &scale, 0.1f, 1.0f, "%.2f")) m_quality.image_scale = scale;
+  float moving = static_cast<float>(m_quality.interactive_scale);
+  if (ImGui::SliderFloat("scale while moving", &moving, 0.1f, 1.0f, "%.2f")) m_quality.interactive_scale = moving;
+  float slices = static_cast<float>(m_quality.interactive_slices);
   if (ImGui::SliderFloat("slice distance x while moving", &slices, 1.0f, 8.0f, "%.1f"))
-    m_options.interactive_slices = slices;
+    m_quality.interactive_slices = slices;
   ImGui::ColorEdit3("background", &r.background.r, ImGuiColorEditFlags_Float);
   key_widget(m_scene, "render.tonemap", "tone map");
   key_widget(m_scene, "render.exposure", "exposure", "%.2f");
@@ -196,17 +198,18 @@ void Viewer::draw_render_panel() {
 
 void Viewer::draw_series_panel() {
   const int count = m_loader.frame_count();
-  if (ImGui::Button(m_playing ? "pause (space)" : "play (space)")) m_playing = !m_playing;
+  FramePlayback& p = m_playback;
+  if (ImGui::Button(p.playing ? "pause (space)" : "play (space)")) p.playing = !p.playing;
   ImGui::SameLine();
-  if (ImGui::ArrowButton("prev", ImGuiDir_Left)) show_frame(m_wanted_frame - 1);
+  if (ImGui::ArrowButton("prev", ImGuiDir_Left)) show_frame(p.wanted - 1);
   ImGui::SameLine();
-  if (ImGui::ArrowButton("next", ImGuiDir_Right)) show_frame(m_wanted_frame + 1);
-  int f = m_wanted_frame;
+  if (ImGui::ArrowButton("next", ImGuiDir_Right)) show_frame(p.wanted + 1);
+  int f = p.wanted;
   if (ImGui::SliderInt("frame", &f, 0, count - 1)) show_frame(f);
-  float fps = static_cast<float>(m_fps);
-  if (ImGui::SliderFloat("fps", &fps, 1.0f, 60.0f, "%.0f")) m_fps = fps;
+  float fps = static_cast<float>(p.fps);
+  if (ImGui::SliderFloat("fps", &fps, 1.0f, 60.0f, "%.0f")) p.fps = fps;
   if (!m_loader.series().files.empty())
-    ImGui::TextDisabled("%s", m_loader.series().files[static_cast<std::size_t>(m_frame)].c_str());
+    ImGui::TextDisabled("%s", m_loader.series().files[static_cast<std::size_t>(p.shown)].c_str());
 }
 
 void Viewer::draw_files_panel() {
@@ -218,18 +221,17 @@ void Viewer::draw_files_panel() {
     if (ImGui::Button(button, ImVec2(100.0f, 0.0f))) {
       try {
         run(path);
-        m_message = fmt::format("{}: {}", button, path);
+        m_status.show(fmt::format("{}: {}", button, path), m_now, 5.0);
       } catch (const std::exception& e) {
-        m_message = e.what();
+        m_status.show(e.what(), m_now, 5.0);
       }
-      m_message_until = m_now + 5.0;
     }
     ImGui::PopID();
   };
-  action("open", m_open_path, [&](const std::string& p) { open(p); });
+  action("open", m_panels.open_path, [&](const std::string& p) { open(p); });
   if (!ready()) return;
-  action("save scene", m_save_path, [&](const std::string& p) { save_scene(p); });
-  action("screenshot", m_shot_path, [&](const std::string& p) { screenshot(p); });
+  action("save scene", m_panels.save_path, [&](const std::string& p) { save_scene(p); });
+  action("screenshot", m_panels.shot_path, [&](const std::string& p) { screenshot(p); });
 }
 
 } // namespace focal::view

@@ -23,65 +23,64 @@ ImVec2 im(glm::dvec2 v) { return ImVec2(static_cast<float>(v.x), static_cast<flo
 
 void Viewer::layout() {
   const ImGuiIO& io = ImGui::GetIO();
-  const double panel = show_panels ? k_panel_width : 0.0;
-  m_area_origin = {0.0, 0.0};
-  m_area_size = {std::max(1.0, io.DisplaySize.x - panel), std::max(1.0, static_cast<double>(io.DisplaySize.y))};
-  if (m_follow_window && ready()) { // the image follows the render area, in framebuffer pixels
-    const int w = std::max(16, static_cast<int>(m_area_size.x * io.DisplayFramebufferScale.x));
-    const int h = std::max(16, static_cast<int>(m_area_size.y * io.DisplayFramebufferScale.y));
-    m_scene.render.width = w;
-    m_scene.render.height = h;
+  m_layout.set_area({io.DisplaySize.x, io.DisplaySize.y}, m_panels.show_panels ? k_panel_width : 0.0);
+  if (m_layout.follow_window && ready()) { // the image follows the render area, in framebuffer pixels
+    const glm::ivec2 size = m_layout.area_pixels({io.DisplayFramebufferScale.x, io.DisplayFramebufferScale.y});
+    m_scene.render.width = size.x;
+    m_scene.render.height = size.y;
   }
-  // fit the image into the area, aspect kept, centred
-  const double w = m_scene.render.width, h = m_scene.render.height;
-  const double s = std::min(m_area_size.x / w, m_area_size.y / h);
-  m_rect.size = {w * s, h * s};
-  m_rect.origin = m_area_origin + 0.5 * (m_area_size - m_rect.size);
+  m_layout.fit(m_scene.render.width, m_scene.render.height); // aspect kept, centred
 }
 
 std::optional<glm::ivec2> Viewer::take_window_request() {
-  auto r = m_window_request;
-  m_window_request.reset();
+  auto r = m_layout.window_request;
+  m_layout.window_request.reset();
   return r;
 }
 
-bool Viewer::busy() const { return !idle() || m_marker.fade(m_now) > 0.0f || m_message_until > m_now; }
+bool Viewer::busy() const {
+  return !idle() || m_interaction.marker.fade(m_now) > 0.0f || m_status.message_visible(m_now);
+}
 
 void Viewer::handle_input() {
   layout();
   ImGuiIO& io = ImGui::GetIO();
   const glm::dvec2 mouse(io.MousePos.x, io.MousePos.y);
-  const glm::dvec2 rel = mouse - m_area_origin;
-  const bool over = !io.WantCaptureMouse && rel.x >= 0 && rel.y >= 0 && rel.x < m_area_size.x && rel.y < m_area_size.y;
+  const bool over = !io.WantCaptureMouse && m_layout.in_area(mouse);
   const int w = m_scene.render.width, h = m_scene.render.height;
-  const double image_per_window = w / m_rect.size.x;
+  const ImageRect& rect = m_layout.rect;
+  const double image_per_window = w / rect.size.x;
   const bool ctrl_click = io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  CameraController& controller = m_interaction.controller;
   if (over) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || ctrl_click) {
-      const glm::dvec2 px = m_rect.to_image(mouse, w, h);
+      const glm::dvec2 px = rect.to_image(mouse, w, h);
       if (px.x >= 0 && px.y >= 0 && px.x < w && px.y < h) click_focus(glm::floor(px));
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      m_controller.begin(io.KeyShift ? DragMode::pan : DragMode::orbit, mouse);
+      controller.begin(io.KeyShift ? DragMode::pan : DragMode::orbit, mouse);
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
-      m_controller.begin(DragMode::pan, mouse);
+      controller.begin(DragMode::pan, mouse);
     }
     if (io.MouseWheel != 0.0f) zoom(std::pow(1.1, io.MouseWheel));
   }
-  if (m_controller.dragging()) {
-    if (m_controller.drag(m_scene.camera, mouse, h, image_per_window)) camera_moved();
+  if (controller.dragging()) {
+    if (controller.drag(m_scene.camera, mouse, h, image_per_window)) camera_moved();
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
-      m_controller.end();
+      controller.end();
       camera_moved(); // the refinement (and autofocus) count from the release
     }
   }
-  if (io.WantCaptureKeyboard) return;
+  if (!io.WantCaptureKeyboard) handle_keys();
+}
+
+void Viewer::handle_keys() {
   if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) reset_camera();
-  if (ImGui::IsKeyPressed(GLFW_KEY_TAB, false)) show_panels = !show_panels;
+  if (ImGui::IsKeyPressed(GLFW_KEY_TAB, false)) m_panels.show_panels = !m_panels.show_panels;
   if (ImGui::IsKeyPressed(GLFW_KEY_D, false)) m_scene.dof.enabled = !m_scene.dof.enabled;
-  if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) m_autofocus = !m_autofocus;
-  if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) m_playing = !m_playing;
-  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) show_frame(m_wanted_frame + 1);
-  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) show_frame(m_wanted_frame - 1);
+  if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) m_interaction.autofocus = !m_interaction.autofocus;
+  if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) m_playback.playing = !m_playback.playing;
+  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) show_frame(m_playback.wanted + 1);
+  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) show_frame(m_playback.wanted - 1);
   for (int i = 0; i < 6; ++i)
     if (ImGui::IsKeyPressed(GLFW_KEY_1 + i, false)) standard_view(EnumLabels<NamedView>::table[i].first);
 }
@@ -89,13 +88,14 @@ void Viewer::handle_input() {
 void Viewer::draw_image() {
   if (!ready() && !m_loader.opening()) layout();
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
-  if (m_texture.width() > 0) dl->AddImage(m_texture.imgui_id(), im(m_rect.origin), im(m_rect.origin + m_rect.size));
+  const ImageRect& rect = m_layout.rect;
+  if (m_texture.width() > 0) dl->AddImage(m_texture.imgui_id(), im(rect.origin), im(rect.origin + rect.size));
   draw_overlays();
 }
 
 // The plane of focus where it cuts the volume's box, translucent over the image.
 void Viewer::draw_focal_plane() {
-  if (!show_focal_plane || !ready()) return;
+  if (!m_panels.show_focal_plane || !ready()) return;
   const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
   glm::dvec3 focus = resolve_focus(m_scene, *m_volume);
   FocalPlane plane;
@@ -112,7 +112,7 @@ void Viewer::draw_focal_plane() {
   for (const glm::dvec3& p : section) {
     if (!(-p.z > 0.0)) return;
     const glm::dvec2 px = view.project(p) / glm::dvec2(m_scene.render.width, m_scene.render.height);
-    points.push_back(im(m_rect.origin + px * m_rect.size));
+    points.push_back(im(m_layout.rect.to_window(px)));
   }
   if (points.size() < 3) return;
   ImDrawList* dl = ImGui::GetForegroundDrawList();
@@ -123,28 +123,37 @@ void Viewer::draw_focal_plane() {
 
 void Viewer::draw_overlays() {
   draw_focal_plane();
+  draw_focus_marker();
+  draw_status_lines();
+}
+
+// Where the click landed, fading out: a ring for a hit, a cross for a miss.
+void Viewer::draw_focus_marker() {
+  const FocusMarker& marker = m_interaction.marker;
+  const float fade = marker.fade(m_now);
+  if (!(fade > 0.0f && ready())) return;
   ImDrawList* dl = ImGui::GetForegroundDrawList();
-  // focus marker: where the click landed, fading out
-  if (const float fade = m_marker.fade(m_now); fade > 0.0f && ready()) {
-    const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
-    const glm::dvec3 p = view.to_view(m_marker.world);
-    if (-p.z > 0.0) {
-      const glm::dvec2 px = view.project(p) / glm::dvec2(m_scene.render.width, m_scene.render.height);
-      const ImVec2 c = im(m_rect.origin + px * m_rect.size);
-      const auto alpha = static_cast<int>(255 * fade);
-      const float r = 6.0f + 10.0f * (1.0f - fade);
-      if (m_marker.hit) {
-        dl->AddCircle(c, r, IM_COL32(255, 220, 0, alpha), 24, 2.0f);
-        dl->AddLine(ImVec2(c.x - r - 4, c.y), ImVec2(c.x - r + 4, c.y), IM_COL32(255, 220, 0, alpha), 2.0f);
-        dl->AddLine(ImVec2(c.x + r - 4, c.y), ImVec2(c.x + r + 4, c.y), IM_COL32(255, 220, 0, alpha), 2.0f);
-      } else {
-        dl->AddLine(ImVec2(c.x - 8, c.y - 8), ImVec2(c.x + 8, c.y + 8), IM_COL32(255, 60, 60, alpha), 2.0f);
-        dl->AddLine(ImVec2(c.x - 8, c.y + 8), ImVec2(c.x + 8, c.y - 8), IM_COL32(255, 60, 60, alpha), 2.0f);
-      }
-    }
+  const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
+  const glm::dvec3 p = view.to_view(marker.world);
+  if (!(-p.z > 0.0)) return;
+  const glm::dvec2 px = view.project(p) / glm::dvec2(m_scene.render.width, m_scene.render.height);
+  const ImVec2 c = im(m_layout.rect.to_window(px));
+  const auto alpha = static_cast<int>(255 * fade);
+  const float r = 6.0f + 10.0f * (1.0f - fade);
+  if (marker.hit) {
+    dl->AddCircle(c, r, IM_COL32(255, 220, 0, alpha), 24, 2.0f);
+    dl->AddLine(ImVec2(c.x - r - 4, c.y), ImVec2(c.x - r + 4, c.y), IM_COL32(255, 220, 0, alpha), 2.0f);
+    dl->AddLine(ImVec2(c.x + r - 4, c.y), ImVec2(c.x + r + 4, c.y), IM_COL32(255, 220, 0, alpha), 2.0f);
+  } else {
+    dl->AddLine(ImVec2(c.x - 8, c.y - 8), ImVec2(c.x + 8, c.y + 8), IM_COL32(255, 60, 60, alpha), 2.0f);
+    dl->AddLine(ImVec2(c.x - 8, c.y + 8), ImVec2(c.x + 8, c.y - 8), IM_COL32(255, 60, 60, alpha), 2.0f);
   }
-  // status lines, top left of the render area
-  ImVec2 at = im(m_area_origin + glm::dvec2(10.0, 8.0));
+}
+
+// Status lines, top left of the render area: loading, refining, the frame, errors, messages.
+void Viewer::draw_status_lines() {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  ImVec2 at = im(m_layout.area_origin + glm::dvec2(10.0, 8.0));
   const auto line = [&](const std::string& text, ImU32 colour) {
     dl->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), text.c_str());
     dl->AddText(at, colour, text.c_str());
@@ -162,13 +171,14 @@ void Viewer::draw_overlays() {
          IM_COL32(255, 255, 255, 255));
     at.x -= size.x + 8.0f;
   }
-  if (ready() && m_shown_key != m_full_key) line("refining ...", IM_COL32(200, 200, 200, 200));
+  if (ready() && !m_schedule.shows_full()) line("refining ...", IM_COL32(200, 200, 200, 200));
   if (m_loader.frame_count() > 1)
-    line(fmt::format("frame {}/{}{}", m_frame + 1, m_loader.frame_count(), m_playing ? " (playing)" : ""),
+    line(fmt::format("frame {}/{}{}", m_playback.shown + 1, m_loader.frame_count(),
+                     m_playback.playing ? " (playing)" : ""),
          IM_COL32(255, 255, 255, 255));
-  if (!m_load_error.empty()) line(m_load_error, IM_COL32(255, 90, 90, 255));
-  if (!m_render_error.empty()) line(m_render_error, IM_COL32(255, 90, 90, 255));
-  if (m_message_until > m_now) line(m_message, IM_COL32(255, 220, 120, 255));
+  if (!m_status.load_error.empty()) line(m_status.load_error, IM_COL32(255, 90, 90, 255));
+  if (!m_schedule.render_error().empty()) line(m_schedule.render_error(), IM_COL32(255, 90, 90, 255));
+  if (m_status.message_visible(m_now)) line(m_status.message, IM_COL32(255, 220, 120, 255));
 }
 
 } // namespace focal::view

@@ -30,7 +30,7 @@ std::optional<std::string> ScriptRunner::take_window_capture() {
   return c;
 }
 
-bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
+bool ScriptRunner::run(const ScriptStep& s, ScriptTarget& v) {
   const std::string& verb = s.verb;
   if (verb == "wait-frames") {
     if (m_frames_left < 0) m_frames_left = static_cast<int>(s.number(0));
@@ -58,7 +58,7 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
       throw InputError("script", fmt::format("expected one of {}, got \"{}\"", enum_choices<NamedView>(), s.args[0]));
     v.standard_view(*view);
   } else if (verb == "click") {
-    const int w = v.scene().render.width, h = v.scene().render.height;
+    const int w = v.image_size().x, h = v.image_size().y;
     if (s.number(0) < 0 || s.number(1) < 0 || s.number(0) >= w || s.number(1) >= h)
       throw InputError("script", fmt::format("pixel {},{} is outside the {}x{} image", s.number(0), s.number(1), w, h));
     if (!v.click_focus({s.number(0), s.number(1)}))
@@ -67,7 +67,7 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
   } else if (verb == "pick-plane") {
     v.pick_plane();
   } else if (verb == "show-focal-plane") {
-    v.show_focal_plane = on_off(s);
+    v.set_show_focal_plane(on_off(s));
   } else if (verb == "set")
     v.set(s.args[0], s.args[1]);
   else if (verb == "renderer")
@@ -117,7 +117,7 @@ bool ScriptRunner::run(const ScriptStep& s, Viewer& v) {
   return true;
 }
 
-ScriptStatus ScriptRunner::advance(Viewer& viewer, double wall) {
+ScriptStatus ScriptRunner::advance(ScriptTarget& viewer, double wall) {
   while (m_next < m_script.steps.size()) {
     const ScriptStep& step = m_script.steps[m_next];
     const auto fail = [&](const std::string& message) {

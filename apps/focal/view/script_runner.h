@@ -6,7 +6,7 @@
 #include <string>
 
 #include "script.h"
-#include "viewer.h"
+#include "script_target.h"
 
 namespace focal::view {
 
@@ -17,8 +17,8 @@ public:
   explicit ScriptRunner(Script script, double timeout_seconds = 300.0)
       : m_script(std::move(script)), m_timeout(timeout_seconds) {}
 
-  /// Runs the steps that can run now, after `viewer.frame()`; `wall` is wall-clock seconds.
-  ScriptStatus advance(Viewer& viewer, double wall);
+  /// Runs the steps that can run now, after the viewer's frame; `wall` is wall-clock seconds.
+  ScriptStatus advance(ScriptTarget& viewer, double wall);
   /// "steps.txt:4: screenshot: ..." after a failure.
   const std::string& error() const { return m_error; }
   /// A window capture the run loop should write this frame (screenshot-window), taken once.
@@ -26,7 +26,7 @@ public:
 
 private:
   /// Runs one step; returns false when it must wait for a later frame.
-  bool run(const ScriptStep& step, Viewer& viewer);
+  bool run(const ScriptStep& step, ScriptTarget& viewer);
 
   Script m_script;
   std::size_t m_next = 0;

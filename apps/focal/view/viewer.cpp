@@ -21,14 +21,12 @@
 
 namespace focal::view {
 
-namespace {
-constexpr double k_settle_seconds = 0.25; // no input for this long: render at full quality
-} // namespace
-
 Viewer::Viewer(const ViewerOptions& options)
-    : m_options(options), m_loader(app::to_read_options(options.scene.read)), m_autofocus(options.autofocus),
-      m_image_scale(options.image_scale) {
-  show_panels = !options.no_panels;
+    : m_options(options),
+      m_loader(app::to_read_options(options.scene.read)), m_quality{options.image_scale, options.interactive_scale,
+                                                                    options.interactive_slices} {
+  m_interaction.autofocus = options.autofocus;
+  m_panels.show_panels = !options.no_panels;
   m_loader.open(options.scene);
 }
 
@@ -43,24 +41,24 @@ void Viewer::install(OpenedScene opened) {
   m_home_camera = m_scene.camera;
   m_volume = volume;
   m_histogram = opened.histogram;
-  m_frame = m_wanted_frame = opened.series.initial_frame;
+  m_playback.reset(opened.series.initial_frame);
   m_loader.set_series(std::move(opened.series), LoadedFrame{volume, opened.histogram});
-  m_focus_animation.cancel();
-  m_tf_state = {};
-  m_load_error.clear();
-  if (!m_window_sized && !m_options.window) // the image 1:1 beside the panel, within a typical screen
-    m_window_request =
-        glm::ivec2(std::min(m_scene.render.width + (show_panels ? static_cast<int>(k_panel_width) : 0), 1800),
-                   std::min(std::max(m_scene.render.height, show_panels ? 760 : 1), 1100));
-  m_window_sized = true;
+  m_interaction.focus.cancel();
+  m_panels.tf = {};
+  m_status.load_error.clear();
+  const bool panels = m_panels.show_panels;
+  if (!m_layout.window_sized && !m_options.window) // the image 1:1 beside the panel, within a typical screen
+    m_layout.window_request =
+        glm::ivec2(std::min(m_scene.render.width + (panels ? static_cast<int>(k_panel_width) : 0), 1800),
+                   std::min(std::max(m_scene.render.height, panels ? 760 : 1), 1100));
+  m_layout.window_sized = true;
   if (m_scene.render.renderer == "gl") {
     try {
       set_renderer("gl");
     } catch (const InputError& e) {
       m_use_gl = false;
       m_scene.render.renderer = "cpu";
-      m_message = fmt::format("GL renderer unavailable, using the CPU: {}", e.message());
-      m_message_until = m_now + 8.0;
+      m_status.show(fmt::format("GL renderer unavailable, using the CPU: {}", e.message()), m_now, 8.0);
     }
   }
 }
@@ -70,33 +68,26 @@ void Viewer::update_frames() {
     try {
       if (auto opened = m_loader.take_opened()) install(std::move(*opened));
     } catch (const std::exception& e) {
-      m_load_error = e.what();
-      if (!m_volume) m_first_load_failed = true;
+      m_status.load_error = e.what();
+      if (!m_volume) m_status.first_load_failed = true;
     }
   }
   if (!ready() || m_loader.frame_count() <= 1) return;
   const int count = m_loader.frame_count();
   try {
-    if (m_playing && m_wanted_frame == m_frame && m_now >= m_next_frame_time) m_wanted_frame = (m_frame + 1) % count;
-    if (auto f = m_loader.frame(m_wanted_frame)) { // also pages in the frame after it
-      if (m_wanted_frame != m_frame) {
-        m_frame = m_wanted_frame;
+    const int wanted = m_playback.want(m_now, count);
+    if (auto f = m_loader.frame(wanted)) { // also pages in the frame after it
+      if (wanted != m_playback.shown) {
+        m_playback.show_wanted(m_now);
         m_volume = f->volume;
         m_histogram = f->histogram;
-        m_scene.volume = m_loader.series().source(m_frame);
-        m_next_frame_time = m_now + 1.0 / m_fps;
+        m_scene.volume = m_loader.series().source(m_playback.shown);
       }
     }
   } catch (const std::exception& e) {
-    m_load_error = e.what();
-    m_playing = false;
-    m_wanted_frame = m_frame;
+    m_status.load_error = e.what();
+    m_playback.fail();
   }
-}
-
-void Viewer::camera_moved() {
-  m_last_motion = m_now;
-  m_motion_pending_autofocus = m_autofocus && !m_picking_plane;
 }
 
 void Viewer::orbit(double yaw_deg, double pitch_deg) {
@@ -130,22 +121,21 @@ void Viewer::standard_view(NamedView view) {
 bool Viewer::click_focus(glm::dvec2 px) {
   if (!m_volume) return false;
   const auto hit = pick_focus(m_scene, *m_volume, px.x, px.y);
-  const glm::dvec3 from = m_focus_animation.value(m_now).value_or(resolve_focus(m_scene, *m_volume));
-  m_marker.shown_at = m_now;
-  m_marker.hit = hit.has_value();
+  const glm::dvec3 from = m_interaction.focus.value(m_now).value_or(resolve_focus(m_scene, *m_volume));
+  FocusMarker& marker = m_interaction.marker;
+  marker.shown_at = m_now;
+  marker.hit = hit.has_value();
   if (!hit) { // mark the miss on the current focal plane
     const View view = View::make(m_scene.camera, m_scene.render.width, m_scene.render.height);
-    m_marker.world = view.to_world(view.pixel_dir(px.x, px.y) * view.depth(from));
+    marker.world = view.to_world(view.pixel_dir(px.x, px.y) * view.depth(from));
     return false;
   }
-  m_marker.world = *hit;
+  marker.world = *hit;
   DofSettings& dof = m_scene.dof;
-  if (m_picking_plane) { // the third point tilts the plane onto the three
-    m_plane_clicks.push_back(*hit);
-    if (m_plane_clicks.size() < 3) return true;
-    m_picking_plane = false;
-    const std::array<glm::dvec3, 3> points{m_plane_clicks[0], m_plane_clicks[1], m_plane_clicks[2]};
-    m_plane_clicks.clear();
+  if (m_interaction.plane.active()) { // the third point tilts the plane onto the three
+    const auto picked = m_interaction.plane.add(*hit);
+    if (!picked) return true;
+    const std::array<glm::dvec3, 3>& points = *picked;
     DofSettings trial = dof;
     trial.enabled = true;
     trial.focal_plane = points;
@@ -156,7 +146,7 @@ bool Viewer::click_focus(glm::dvec2 px) {
       show_message(e.what());
       return true;
     }
-    m_focus_animation.cancel();
+    m_interaction.focus.cancel();
     dof.focal_plane = points, dof.focus.reset(), dof.tilt_x = dof.tilt_y = 0.0;
     return true;
   }
@@ -167,7 +157,7 @@ bool Viewer::click_focus(glm::dvec2 px) {
     for (glm::dvec3& q : p) q += offset;
     return true;
   }
-  m_focus_animation.start(from, *hit, m_now);
+  m_interaction.focus.start(from, *hit, m_now);
   dof.focus = *hit;
   return true;
 }
@@ -183,7 +173,7 @@ void Viewer::set(const std::string& key, const std::string& value) {
     }
     if (!m_scene.dof.focus) m_scene.dof.focus = resolve_focus(m_scene, *m_volume);
   }
-  if (key.rfind("dof.focus", 0) == 0) m_focus_animation.cancel();
+  if (key.rfind("dof.focus", 0) == 0) m_interaction.focus.cancel();
   if (m_scene.render.renderer != before.render.renderer) {
     const std::string wanted = m_scene.render.renderer;
     m_scene.render.renderer = before.render.renderer;
@@ -215,14 +205,11 @@ void Viewer::open(const std::string& path) {
   m_loader.open(options);
 }
 
-void Viewer::show_frame(int frame) {
-  const int count = std::max(m_loader.frame_count(), 1);
-  m_wanted_frame = ((frame % count) + count) % count;
-}
+void Viewer::show_frame(int frame) { m_playback.request(frame, m_loader.frame_count()); }
 
 void Viewer::screenshot(const std::string& path) const {
-  if (m_shown.empty()) throw InputError(path, "nothing rendered yet");
-  write_image(path, m_shown);
+  if (m_schedule.shown().empty()) throw InputError(path, "nothing rendered yet");
+  write_image(path, m_schedule.shown());
 }
 
 void Viewer::save_scene(const std::string& path) const {
@@ -236,73 +223,34 @@ double Viewer::focus_depth() const {
   return view.depth(resolve_focus(m_scene, *m_volume));
 }
 
-bool Viewer::interactive() const {
-  return m_controller.dragging() || m_now - m_last_motion < k_settle_seconds || m_focus_animation.active(m_now) ||
-         ImGui::IsAnyItemActive();
-}
+bool Viewer::interactive() const { return m_interaction.moving(m_now) || ImGui::IsAnyItemActive(); }
 
 bool Viewer::idle() const {
-  return ready() && !m_loader.opening() && !m_loader.busy_seconds() && m_wanted_frame == m_frame && !m_playing &&
-         !interactive() && !m_motion_pending_autofocus && !m_renders.busy() &&
-         m_shown_key == render_key(render_scene(false), m_use_gl); // now, not as of the last frame
+  return ready() && !m_loader.opening() && !m_loader.busy_seconds() && m_playback.settled() && !interactive() &&
+         !m_interaction.motion.autofocus_pending() && !m_renders.busy() &&
+         m_schedule.shows(render_key(render_scene(false), m_use_gl, m_volume.get())); // now, not as of the last frame
 }
 
 std::optional<std::string> Viewer::failure() const {
-  if (m_first_load_failed) return m_load_error;
-  if (!m_render_error.empty() && m_shown_key == m_full_key) return m_render_error;
+  if (m_status.first_load_failed) return m_status.load_error;
+  if (!m_schedule.render_error().empty() && m_schedule.shows_full()) return m_schedule.render_error();
   return std::nullopt;
 }
 
 Scene Viewer::render_scene(bool interactive) const {
   Scene s = m_scene;
-  if (const auto f = m_focus_animation.value(m_now)) s.dof.focus = *f;
-  const double scale = m_image_scale * (interactive ? m_options.interactive_scale : 1.0);
-  s.render.width = std::max(1, static_cast<int>(std::lround(m_scene.render.width * scale)));
-  s.render.height = std::max(1, static_cast<int>(std::lround(m_scene.render.height * scale)));
-  if (interactive) {
-    s.render.slice_distance = resolve_slice_distance(m_scene, *m_volume) * m_options.interactive_slices;
-    s.render.lens_samples = std::max(1, s.render.lens_samples / 8);
-  }
-  return s;
-}
-
-std::string Viewer::render_key(const Scene& scene, bool gl) const {
-  return fmt::format("{}|{}|{}", scene_to_json(scene).dump(), gl ? "gl" : "cpu",
-                     static_cast<const void*>(m_volume.get()));
+  if (const auto f = m_interaction.focus.value(m_now)) s.dof.focus = *f;
+  return view::render_scene(std::move(s), m_volume.get(), m_quality, interactive);
 }
 
 void Viewer::schedule_render() {
   if (!m_volume) return;
-  const Scene full = render_scene(false);
-  m_full_key = render_key(full, m_use_gl);
-  const bool moving = interactive();
-  const Scene scene = moving ? render_scene(true) : full;
-  const std::string key = moving ? render_key(scene, m_use_gl) : m_full_key;
-  if (key == m_submitted_key) return;
-  m_submitted_key = key;
-  const std::uint64_t id = m_next_id++;
-  m_key_of_job[id] = key;
-  m_renders.submit(RenderJob{scene, m_volume, m_use_gl, id});
+  const std::optional<Scene> moving = interactive() ? std::optional(render_scene(true)) : std::nullopt;
+  if (auto job = m_schedule.next(render_scene(false), moving, m_volume, m_use_gl)) m_renders.submit(std::move(*job));
 }
 
 void Viewer::receive_render() {
-  auto out = m_renders.poll();
-  if (!out || out->id <= m_shown_id) return;
-  m_shown_id = out->id;
-  m_shown_key = m_key_of_job[out->id];
-  m_key_of_job.erase(m_key_of_job.begin(), m_key_of_job.upper_bound(out->id));
-  m_render_seconds = out->seconds;
-  m_render_backend = out->backend;
-  if (std::getenv("FOCAL_VIEW_VERBOSE"))
-    std::fprintf(stderr, "focal view: render %llu on %s, %dx%d, %.3f s %s\n", static_cast<unsigned long long>(out->id),
-                 out->backend.c_str(), out->finished.width, out->finished.height, out->seconds, out->error.c_str());
-  if (!out->error.empty()) {
-    m_render_error = out->error;
-    return;
-  }
-  m_render_error.clear();
-  m_texture.upload(out->finished);
-  m_shown = std::move(out->finished);
+  if (auto out = m_renders.poll(); out && m_schedule.receive(std::move(*out))) m_texture.upload(m_schedule.shown());
 }
 
 void Viewer::frame(double now) {
@@ -310,14 +258,12 @@ void Viewer::frame(double now) {
   update_frames();
   if (ready()) {
     handle_input();
-    if (m_motion_pending_autofocus && !m_controller.dragging() && m_now - m_last_motion >= k_settle_seconds) {
-      m_motion_pending_autofocus = false;
+    if (m_interaction.motion.take_autofocus(m_now, m_interaction.controller.dragging()))
       click_focus({0.5 * m_scene.render.width, 0.5 * m_scene.render.height});
-    }
   }
   update_animation();
   receive_render(); // before the panels, so that the header names the image drawn this frame
-  if (show_panels) draw_panels();
+  if (m_panels.show_panels) draw_panels();
   schedule_render();
   draw_image();
 }

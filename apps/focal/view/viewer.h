@@ -1,8 +1,6 @@
 #pragma once
 // The viewer's state and the commands that change it. Mouse, keyboard, panels and script
 // steps all go through these methods, so a script exercises what a user does.
-#include <cstdint>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,29 +9,22 @@
 
 #include <focal/scene/scene.h>
 
-#include "animation_export.h"
-#include "camera_controller.h"
-#include "focus_animator.h"
+#include "animation_state.h"
 #include "frame_loader.h"
+#include "frame_playback.h"
+#include "image_layout.h"
 #include "image_texture.h"
-#include "keyframes.h"
+#include "interaction.h"
+#include "panel_state.h"
+#include "render_schedule.h"
 #include "render_service.h"
-#include "tf_editor.h"
+#include "script_target.h"
 #include "viewer_options.h"
+#include "viewer_status.h"
 
 namespace focal::view {
 
-/// Width of the panel column on the right of the window (ImGui units).
-inline constexpr float k_panel_width = 380.0f;
-
-/// Where the rendered image sits in the window (ImGui coordinates).
-struct ImageRect {
-  glm::dvec2 origin{0.0}, size{1.0};
-  /// Window point → continuous pixel of an image `w`×`h`.
-  glm::dvec2 to_image(glm::dvec2 window, int w, int h) const { return (window - origin) / size * glm::dvec2(w, h); }
-};
-
-class Viewer {
+class Viewer final : public ScriptTarget {
 public:
   explicit Viewer(const ViewerOptions& options);
 
@@ -41,69 +32,66 @@ public:
   /// NewFrame and Render). `now` is seconds (wall clock, or frames/30 in script mode).
   void frame(double now);
 
-  // --- commands ---------------------------------------------------------------------
-  void orbit(double yaw_deg, double pitch_deg);
-  void pan(glm::dvec2 image_pixels);
-  void zoom(double factor);
-  void reset_camera();
-  void standard_view(NamedView view);
+  // --- commands (ScriptTarget) ---------------------------------------------------------
+  void orbit(double yaw_deg, double pitch_deg) override;
+  void pan(glm::dvec2 image_pixels) override;
+  void zoom(double factor) override;
+  void reset_camera() override;
+  void standard_view(NamedView view) override;
   /// Click to focus at a pixel of the full-size image: pick_focus, animated. Returns
   /// false when the ray never reaches opacity 0.5 (the focus stays).
-  bool click_focus(glm::dvec2 image_pixel);
+  bool click_focus(glm::dvec2 image_pixel) override;
   /// The next three click_focus calls tilt the plane of focus onto their three points
   /// (dof.focal_plane) instead of moving the focus.
-  void pick_plane() {
-    m_picking_plane = true;
-    m_plane_clicks.clear();
-  }
+  void pick_plane() override { m_interaction.plane.start(); }
+  void set_show_focal_plane(bool on) override { m_panels.show_focal_plane = on; }
   /// `set KEY VALUE`: apply_override on the scene (InputError on a bad key or value).
-  void set(const std::string& key, const std::string& value);
+  void set(const std::string& key, const std::string& value) override;
   /// Switches the renderer by name ("cpu", "gl", "reference"); InputError saying why when
   /// GL cannot run on this window.
-  void set_renderer(const std::string& name);
-  void set_autofocus(bool on) { m_autofocus = on; }
-  void open(const std::string& path);
-  void show_frame(int frame);
-  void play(bool on) { m_playing = on; }
+  void set_renderer(const std::string& name) override;
+  void set_autofocus(bool on) override { m_interaction.autofocus = on; }
+  void open(const std::string& path) override;
+  void show_frame(int frame) override;
+  void play(bool on) override { m_playback.playing = on; }
   /// Writes the last full-quality render (PNG or EXR by extension). Needs idle().
-  void screenshot(const std::string& path) const;
-  void save_scene(const std::string& path) const;
+  void screenshot(const std::string& path) const override;
+  void save_scene(const std::string& path) const override;
 
   // --- animation (animation_panel.cpp; docs/animation.md) ----------------------------------
   /// Keyframes the current camera, focus, R and time-series frame at `time` seconds
   /// (replacing a key at that time).
-  void add_keyframe(double time);
-  void remove_keyframe(std::size_t index);
-  const std::vector<ViewerKeyframe>& keyframes() const { return m_keyframes; }
+  void add_keyframe(double time) override;
+  void remove_keyframe(std::size_t index) override { m_animation.remove(index); }
+  const std::vector<ViewerKeyframe>& keyframes() const { return m_animation.keys; }
   /// Shows the animation's state at `time`, as `focal animate` renders it. Needs a keyframe.
-  void scrub(double time);
+  void scrub(double time) override;
   /// Writes the keyframes as an animation file. Needs a keyframe.
-  void save_animation(const std::string& path) const;
+  void save_animation(const std::string& path) const override;
   /// Saves the animation to `animation` and runs `focal animate` on it in the background.
-  void export_animation(const std::string& animation, const std::string& output);
+  void export_animation(const std::string& animation, const std::string& output) override;
   /// An export started by export_animation is still running.
-  bool exporting() const { return m_export.running(); }
+  bool exporting() const override { return m_animation.exporter.running(); }
   /// The last export's error message, once it has failed.
-  const std::optional<std::string>& export_error() const { return m_export_error; }
+  std::optional<std::string> export_error() const override { return m_animation.export_error; }
 
-  // --- state -------------------------------------------------------------------------
+  // --- state (ScriptTarget) ------------------------------------------------------------
   /// A scene and its volume are loaded.
-  bool ready() const { return m_volume != nullptr; }
+  bool ready() const override { return m_volume != nullptr; }
   /// A scene or volume is being opened (the previous one stays on screen meanwhile).
-  bool opening() const { return m_loader.opening(); }
+  bool opening() const override { return m_loader.opening(); }
   /// Nothing left to do: no load, animation, playback or refinement pending, and the shown
   /// image is the full-quality render of the current state.
-  bool idle() const;
+  bool idle() const override;
   /// Fatal for scripts: the first load failed, or the last render failed.
-  std::optional<std::string> failure() const;
-  double focus_depth() const;
+  std::optional<std::string> failure() const override;
+  double focus_depth() const override;
   /// The header of the view panel: the renderer of the image shown (until the first image
   /// arrives, the one drawing it), the image size and its render time ("rendering..." before).
-  std::string header_text() const;
-  int current_frame() const { return m_frame; }
+  std::string header_text() const override;
+  int current_frame() const override { return m_playback.shown; }
+  glm::ivec2 image_size() const override { return {m_scene.render.width, m_scene.render.height}; }
   const Scene& scene() const { return m_scene; }
-  bool show_panels = true;
-  bool show_focal_plane = false; ///< the plane of focus drawn over the image
   /// A window size the viewer asks for once (the image plus the panel after the first load).
   std::optional<glm::ivec2> take_window_request();
   /// Still animating, loading or rendering: the UI loop should not sleep.
@@ -111,20 +99,20 @@ public:
   /// A render or a load is running on a worker.
   bool rendering() const { return m_renders.busy() || m_loader.busy_seconds().has_value(); }
   /// Shows `text` over the image for a few seconds (errors of UI actions).
-  void show_message(std::string text, double seconds = 6.0) {
-    m_message = std::move(text);
-    m_message_until = m_now + seconds;
-  }
+  void show_message(std::string text, double seconds = 6.0) { m_status.show(std::move(text), m_now, seconds); }
 
 private:
   void install(OpenedScene opened);
   void update_frames();
   void handle_input();
+  void handle_keys();
   void schedule_render();
   void receive_render();
   void layout();
   void draw_image();
   void draw_overlays();
+  void draw_focus_marker();
+  void draw_status_lines();
   void draw_panels();
   void draw_view_panel();
   void draw_dof_panel();
@@ -136,55 +124,32 @@ private:
   void draw_files_panel();
   void draw_animation_panel();
   void update_animation();
-  void camera_moved();
+  void camera_moved() { m_interaction.camera_moved(m_now); }
   bool interactive() const;
+  /// The scene to render now, at full quality or reduced while `interactive`.
   Scene render_scene(bool interactive) const;
-  std::string render_key(const Scene& scene, bool gl) const;
 
+  // the scene and its volume
   ViewerOptions m_options;
-  FrameLoader m_loader;
-  RenderService m_renders;
-  ImageTexture m_texture;
-  CameraController m_controller;
-  FocusAnimator m_focus_animation;
-  FocusMarker m_marker;
-  TfEditorState m_tf_state;
-
   Scene m_scene;        ///< the current scene: explicit camera, dof.focus set
   Camera m_home_camera; ///< for reset
   std::shared_ptr<const Volume> m_volume;
   std::shared_ptr<const VolumeHistogram> m_histogram;
-  int m_frame = 0, m_wanted_frame = 0;
-  bool m_playing = false;
-  double m_fps = 10.0, m_next_frame_time = 0.0;
+  FrameLoader m_loader;
+  FramePlayback m_playback;
+  // rendering
+  RenderService m_renders;
+  RenderSchedule m_schedule;
+  RenderQuality m_quality;
   bool m_use_gl = false;
-  bool m_autofocus = false;
-  std::vector<glm::dvec3> m_plane_clicks; ///< picking a plane through three clicked points
-  bool m_picking_plane = false;
-  double m_image_scale = 1.0;
-
-  double m_now = 0.0, m_last_motion = -1e9;
-  bool m_motion_pending_autofocus = false;
-  ImageRect m_rect;
-  glm::dvec2 m_area_origin{0.0}, m_area_size{1.0}; ///< the render area (window minus panel)
-  std::optional<glm::ivec2> m_window_request;
-  bool m_window_sized = false, m_follow_window = false;
-  std::uint64_t m_next_id = 1, m_shown_id = 0;
-  std::string m_submitted_key, m_shown_key, m_full_key;
-  std::map<std::uint64_t, std::string> m_key_of_job;
-  Image m_shown; ///< the last finished render shown
-  double m_render_seconds = 0.0;
-  std::string m_render_backend;
-  std::string m_render_error, m_load_error, m_message;
-  double m_message_until = 0.0;
-  std::string m_open_path, m_save_path = "scene.json", m_shot_path = "screenshot.png";
-  bool m_first_load_failed = false;
-  std::vector<ViewerKeyframe> m_keyframes;
-  double m_anim_time = 0.0, m_anim_fps = 24.0, m_preview_start = 0.0;
-  bool m_previewing = false;
-  std::string m_anim_path = "animation.json", m_anim_output = "animation.mp4";
-  AnimationExport m_export;
-  std::optional<std::string> m_export_error;
+  ImageTexture m_texture;
+  // the user
+  double m_now = 0.0; ///< seconds, as given to frame()
+  Interaction m_interaction;
+  ImageLayout m_layout;
+  PanelState m_panels;
+  ViewerStatus m_status;
+  AnimationState m_animation;
 };
 
 } // namespace focal::view
