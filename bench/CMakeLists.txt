@@ -21,7 +21,7 @@ target_link_libraries(focal_bench_kernels PRIVATE focal::testing focal::focal be
                                                   benchmark::benchmark_main)
 focal_set_warnings(focal_bench_kernels)
 
-# Workload tools (bench/workloads/, used by scripts/bench_workloads.sh and bench/vtk/run.sh):
+# Workload tools (bench/workloads/, used by scripts/bench/bench_workloads.sh and bench/vtk/run.sh):
 #   focal_resample  a volume (any format focal reads) resampled xN per axis to NRRD + raw
 #   focal_make_rm   the synthetic Richtmyer-Meshkov-like 1024x1024x384 uint8 raw volume
 add_executable(focal_resample workloads/resample.cpp)

@@ -2,7 +2,7 @@
 # `san` preset: clang, FOCAL_SANITIZE=address,undefined,fuzzer-no-link so the library is
 # instrumented too; ITK is the Debian shared build and is not instrumented. They link io (and
 # what it links) only: no kernels, no backends.
-# scripts/fuzz.sh SECONDS builds and runs them on the seeds in corpus/<name>/.
+# scripts/checks/fuzz.sh SECONDS builds and runs them on the seeds in corpus/<name>/.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "FOCAL_BUILD_FUZZERS needs clang (cmake --preset san)")
 endif()

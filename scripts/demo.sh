@@ -3,9 +3,11 @@
 # render the built-in demo to demo.png.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-bash scripts/install-deps.sh
+bash scripts/setup/install-deps.sh
 cmake --preset release
 cmake --build --preset release
-./build/release/apps/focal/focal render --demo -o demo.png
+unset FOCAL_BIN # the binary just built
+. scripts/focal_bin.sh
+"$FOCAL_BIN" render --demo -o demo.png
 echo "demo: wrote $(pwd)/demo.png"
-echo "demo: for the README's commands, put focal on PATH: export PATH=$(pwd)/build/release/apps/focal:\$PATH"
+echo "demo: for the README's commands, put focal on PATH: export PATH=$(dirname "$FOCAL_BIN"):\$PATH"

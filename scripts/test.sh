@@ -24,29 +24,29 @@ summary() {
 trap summary EXIT
 
 # first, before anything slow (only a machine without clang-format installs the packages first)
-if ! command -v clang-format > /dev/null; then bash scripts/install-deps.sh; fi
-bash scripts/check-format.sh
-bash scripts/check-layers.sh
-python3 scripts/check-sizes.py
-bash scripts/check-cmake-sources.sh
-bash scripts/install-deps.sh
+if ! command -v clang-format > /dev/null; then bash scripts/setup/install-deps.sh; fi
+bash scripts/checks/check-format.sh
+bash scripts/checks/check-layers.sh
+python3 scripts/checks/check-sizes.py
+bash scripts/checks/check-cmake-sources.sh
+bash scripts/setup/install-deps.sh
 stage "checks, packages"
 
 cmake --preset release
 cmake --build --preset release
 stage "release build"
-./build/release/apps/focal/focal render --demo -o build/release/demo.png
+(unset FOCAL_BIN && . scripts/focal_bin.sh && "$FOCAL_BIN" render --demo -o build/release/demo.png) # the binary just built
 ctest --preset release
 stage "release tests"
 
 cmake --preset san
 cmake --build --preset san
 stage "sanitizer build"
-# The fuzz smoke run (~6 s per target on the committed seed corpora, scripts/fuzz.sh SECONDS)
+# The fuzz smoke run (~6 s per target on the committed seed corpora, scripts/checks/fuzz.sh SECONDS)
 # runs beside the sanitizer tests: its length is set in seconds, not in work, so it takes no
 # longer for sharing the cores. Its output follows the tests'.
 fuzz_log=build/san/fuzz-smoke.log
-bash scripts/fuzz.sh "${FOCAL_FUZZ_SECONDS:-6}" > "$fuzz_log" 2>&1 &
+bash scripts/checks/fuzz.sh "${FOCAL_FUZZ_SECONDS:-6}" > "$fuzz_log" 2>&1 &
 fuzz_pid=$!
 san_status=0
 ctest --preset san || san_status=$?

@@ -213,15 +213,15 @@ if(TARGET focal_python)
   add_subdirectory(python)
 endif()
 # The README's "Use", "Animation" and "Python" commands, run as a user of a fresh clone would
-# (scripts/check_readme.py; release builds only: they need the Python module)
+# (scripts/checks/check_readme.py; release builds only: they need the Python module)
 if(TARGET focal_python AND NOT FOCAL_SANITIZE)
   add_test(NAME readme.commands
-           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_readme.py --build ${PROJECT_BINARY_DIR}
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/checks/check_readme.py --build ${PROJECT_BINARY_DIR}
                    --python ${Python_EXECUTABLE})
   set_tests_properties(readme.commands PROPERTIES LABELS "cli,readme" TIMEOUT 900)
   # the check itself: a README with a failing command fails it
   add_test(NAME readme.fails_on_a_failing_command
-           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_readme.py --build ${PROJECT_BINARY_DIR}
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/checks/check_readme.py --build ${PROJECT_BINARY_DIR}
                    --python ${Python_EXECUTABLE} --readme ${CMAKE_CURRENT_SOURCE_DIR}/readme/failing_command.md)
   set_tests_properties(readme.fails_on_a_failing_command PROPERTIES LABELS "cli,readme" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "FAILED \\(exit 2\\).*check_readme: 1 passed, 1 failed")

@@ -21,7 +21,7 @@ log() { printf '== %s\n' "$*" >&2; }
 
 if [ "${SKIP_DEPS:-0}" != 1 ]; then
   log "installing dependencies"
-  bash scripts/install-deps.sh >&2
+  bash scripts/setup/install-deps.sh >&2
 fi
 if command -v nvidia-smi > /dev/null; then
   log "GPU: $(nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | head -1)"

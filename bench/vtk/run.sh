@@ -8,12 +8,12 @@
 # turn (ROUNDS rounds), so load from other users hits all alike. Prints per round and backend
 # both median frame times and the ratio VTK / focal no-DOF.
 #
-# VTK is not in scripts/debian-packages.txt (python3-vtk9 pulls in ~400 MB): if
+# VTK is not in scripts/setup/debian-packages.txt (python3-vtk9 pulls in ~400 MB): if
 # `/usr/bin/python3 -c "import vtk"` fails this script installs python3-vtk9 (and xvfb,
 # xauth for an X server; Debian's VTK renders through GLX) with apt-get, and says so.
 #
 # Environment: WORKLOADS ("chest-ct mri-head"; also chest-ct-oblique (bench/vtk/chest-ct-oblique.json),
-# chest-ct-x2 mri-head-x2 rm-1024, made as in scripts/bench_workloads.sh), BACKENDS ("cpu gl"), SIZE (512), FRAMES (5), ROUNDS (2), THREADS (0: all cores, for
+# chest-ct-x2 mri-head-x2 rm-1024, made as in scripts/bench/bench_workloads.sh), BACKENDS ("cpu gl"), SIZE (512), FRAMES (5), ROUNDS (2), THREADS (0: all cores, for
 # both), GRADIENTS (precomputed: like VTK, which always precomputes normals; on_the_fly),
 # BUILD_DIR (build/bench), WORK (/tmp/focal-bench), FOCAL_BIN (a prebuilt focal: skips the build).
 set -euo pipefail
@@ -32,7 +32,7 @@ py=/usr/bin/python3
 log() { printf '== %s\n' "$*" >&2; }
 
 if ! "$py" -c "import vtk" 2> /dev/null || ! command -v xvfb-run > /dev/null; then
-  log "python3-vtk9 / xvfb missing: installing them with apt-get (not in scripts/debian-packages.txt: large)"
+  log "python3-vtk9 / xvfb missing: installing them with apt-get (not in scripts/setup/debian-packages.txt: large)"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq >&2
   apt-get install -y -qq --no-install-recommends python3-vtk9 xvfb xauth >&2

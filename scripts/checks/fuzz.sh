@@ -2,13 +2,13 @@
 # Builds the libFuzzer targets (in the san tree: clang, ASan + UBSan) and runs each for
 # SECONDS (default 60) on a working copy of its seed corpus fuzz/corpus/<target>/, then
 # prints executions per second, corpus size and findings per target (docs/robustness.md).
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (targets: nrrd nhdr nifti ... scene animation)
+# Usage: scripts/checks/fuzz.sh [SECONDS] [TARGET...]   (targets: nrrd nhdr nifti ... scene animation)
 # Crashes are written to build/san/fuzz/artifacts/<target>/; the exit status is 1 if any,
 # except for the targets in FOCAL_FUZZ_KNOWN (default: dicom), whose findings are inside
 # Debian's GDCM (assertions on malformed meta headers, docs/robustness.md) and are reported
 # without failing the run. FOCAL_FUZZ_KNOWN= (empty) makes every finding fatal.
 set -euo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 seconds="${1:-60}"
 shift || true
 targets=("$@")

@@ -3,60 +3,42 @@
 # a K = 256 image for fixed lens-sample counts and for adaptive sampling at several noise
 # tolerances, beside the calibrated slice frame. Prints a markdown table; docs/performance.md.
 #
-# usage: scripts/reference_time_to_quality.sh [options]
+# usage: scripts/figures/reference_time_to_quality.sh [options]
 #   --scene FILE        scene file (default scenes/chest-ct.json)
 #   --size N            image size N x N (default 512)
 #   --fixed "K1 K2"     fixed lens-sample counts (default "4 16 64")
 #   --noise "T1 T2"     adaptive tolerances, render.lens_noise (default "0.064 0.032 0.016")
 #   --max K             adaptive: the most samples per pixel (default 64)
 #   --out DIR           keep the images in DIR (default: a temporary folder, removed at the end)
-# environment: FOCAL=path/to/focal (default build/release/apps/focal/focal)
+# environment: FOCAL_BIN=path/to/focal (default build/release/apps/focal/focal, scripts/focal_bin.sh)
 #
 # Times are each render's own (`focal render` prints them: setup and drawing, not the volume
 # load). The K = 256 truth uses seed 1, every other reference image seed 2.
 set -euo pipefail
 
-root=$(cd "$(dirname "$0")/.." && pwd)
-focal=${FOCAL:-$root/build/release/apps/focal/focal}
+. "$(dirname "$0")/figure_args.sh"
 scene=$root/scenes/chest-ct.json
 size=512
 fixed="4 16 64"
 noise="0.064 0.032 0.016"
 max=64
 out=""
-
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --scene) scene=$2; shift 2 ;;
-    --size) size=$2; shift 2 ;;
-    --fixed) fixed=$2; shift 2 ;;
-    --noise) noise=$2; shift 2 ;;
-    --max) max=$2; shift 2 ;;
-    --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
-    *) echo "unknown option: $1" >&2; exit 2 ;;
-  esac
-done
-[[ -x $focal ]] || { echo "reference_time_to_quality: no focal binary at $focal (build first, or set FOCAL)" >&2; exit 1; }
+figure_args 16 scene=scene size=size fixed=fixed noise=noise max=max out=out -- "$@"
 [[ -f $scene ]] || { echo "reference_time_to_quality: no scene file $scene" >&2; exit 1; }
-if [[ -z $out ]]; then
-  out=$(mktemp -d)
-  trap 'rm -rf "$out"' EXIT
-fi
-mkdir -p "$out"
+figure_out_dir
 
 # render NAME ARGS...: writes $out/NAME.png and prints "seconds samples-per-pixel"
 render() {
   local name=$1
   shift
   local line
-  line=$("$focal" render "$scene" --size "$size" --dof "$@" -o "$out/$name.png" | grep '^wrote')
+  line=$("$FOCAL_BIN" render "$scene" --size "$size" --dof "$@" -o "$out/$name.png" | grep '^wrote')
   local seconds samples
   seconds=$(sed -E 's/.*, ([0-9.]+) s\)$/\1/' <<<"$line")
   samples=$(sed -nE 's/.*, ([0-9.]+) lens samples per pixel.*/\1/p' <<<"$line")
   echo "$seconds ${samples:--}"
 }
-psnr() { "$focal" compare "$out/$1.png" "$out/truth.png" | sed -nE 's/^PSNR: ([0-9.]+) dB.*/\1/p'; }
+psnr() { "$FOCAL_BIN" compare "$out/$1.png" "$out/truth.png" | sed -nE 's/^PSNR: ([0-9.]+) dB.*/\1/p'; }
 
 read -r truth_s _ < <(render truth --renderer reference --lens-samples 256 --set render.seed=1)
 read -r cal_s _ < <(render calibrated --dof-mode calibrated)

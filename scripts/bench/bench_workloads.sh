@@ -21,7 +21,7 @@
 # precomputed), FOCAL_BIN (skip the build). The load average is printed before and after: on a
 # shared 2-core machine a number taken under load is not comparable with one taken idle.
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 cd "$root"
 size=${SIZE:-512}
 frames=${FRAMES:-5}
@@ -41,10 +41,9 @@ if [ -z "${FOCAL_BIN:-}" ]; then
     cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFOCAL_BUILD_VIEWER=OFF -DFOCAL_BUILD_TESTS=OFF >&2
   fi
   cmake --build "$build" --target focal_app focal_resample focal_make_rm >&2
-  focal=$build/apps/focal/focal
-else
-  focal=$FOCAL_BIN
+  FOCAL_BIN=$build/apps/focal/focal # a build without the viewer, of its own
 fi
+focal=$FOCAL_BIN
 tools=$build/bench
 mkdir -p "$work"
 

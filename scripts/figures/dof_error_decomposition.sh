@@ -2,14 +2,14 @@
 # Calibrated depth of field against the thin lens, with the error taken apart per scene and R
 # (docs/depth-of-field.md, "Where the error comes from"), printed as a markdown table.
 #
-# usage: scripts/dof_error_decomposition.sh [options]
+# usage: scripts/figures/dof_error_decomposition.sh [options]
 #   --size N            image size N x N (default 128)
 #   --large N           the same comparison at N x N as well (default 256; 0: skip)
 #   --lens-samples K    reference lens samples per pixel (default 128)
 #   --scenes "A B"      scene names in scenes/ (default "demo chest-ct mri-head")
 #   --rates "R1 R2"     rates R (default "0.02 0.05 0.1")
 #   --out DIR           keep the images in DIR (default: a temporary folder)
-# environment: FOCAL=path/to/focal (default build/release/apps/focal/focal)
+# environment: FOCAL_BIN=path/to/focal (default build/release/apps/focal/focal, scripts/focal_bin.sh)
 #
 # Columns, all PSNR (dB) over 8-bit sRGB (docs/design.md §7):
 #   total      calibrated vs the reference (disk aperture)
@@ -22,45 +22,27 @@
 #   large      total at the --large size: the same lens, pixels a quarter the area
 set -euo pipefail
 
-root=$(cd "$(dirname "$0")/.." && pwd)
-focal=${FOCAL:-$root/build/release/apps/focal/focal}
+. "$(dirname "$0")/figure_args.sh"
 size=128
 large=256
 lens=128
 scenes="demo chest-ct mri-head"
 rates="0.02 0.05 0.1"
 out=""
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --size) size=$2; shift 2 ;;
-    --large) large=$2; shift 2 ;;
-    --lens-samples) lens=$2; shift 2 ;;
-    --scenes) scenes=$2; shift 2 ;;
-    --rates) rates=$2; shift 2 ;;
-    --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
-    *) echo "unknown option: $1" >&2; exit 2 ;;
-  esac
-done
-[[ -x "$focal" ]] || { echo "focal binary not found: $focal (build first, or set FOCAL)" >&2; exit 1; }
-if [[ -z "$out" ]]; then
-  out=$(mktemp -d)
-  trap 'rm -rf "$out"' EXIT
-else
-  mkdir -p "$out"
-fi
+figure_args 23 size=size large=large lens-samples=lens scenes=scenes rates=rates out=out -- "$@"
+figure_out_dir
 
 psnr() {
-  "$focal" compare "$1" "$2" --json | sed -n 's/.*"psnr_db": *\([^,}]*\).*/\1/p' | awk '{ if ($1 == "null") print "inf"; else printf "%.1f", $1 }'
+  "$FOCAL_BIN" compare "$1" "$2" --json | sed -n 's/.*"psnr_db": *\([^,}]*\).*/\1/p' | awk '{ if ($1 == "null") print "inf"; else printf "%.1f", $1 }'
 }
 ssim() {
-  "$focal" compare "$1" "$2" --json | sed -n 's/.*"ssim": *\([^,}]*\).*/\1/p' | awk '{ printf "%.4f", $1 }'
+  "$FOCAL_BIN" compare "$1" "$2" --json | sed -n 's/.*"ssim": *\([^,}]*\).*/\1/p' | awk '{ printf "%.4f", $1 }'
 }
 # render SCENE OUT SIZE ARGS...: once per output file
 render() {
   local file=$1 img=$2 n=$3
   shift 3
-  [[ -f "$img" ]] || "$focal" render "$file" -q -o "$img" --size "$n" "$@"
+  [[ -f "$img" ]] || "$FOCAL_BIN" render "$file" -q -o "$img" --size "$n" "$@"
 }
 
 echo "Size ${size}x${size} (large: ${large}x${large}), reference: $lens lens samples per pixel."

@@ -5,8 +5,8 @@
 # ratios. On a shared machine whose speed drifts between rounds, the minimum over interleaved
 # rounds compares binaries where a single pair of medians does not (docs/performance.md).
 #
-#   scripts/bench_ab.sh ROUNDS SCENE BINARY...
-#   scripts/bench_ab.sh 4 scenes/chest-ct.json /tmp/focal_before build/release/apps/focal/focal
+#   scripts/bench/bench_ab.sh ROUNDS SCENE BINARY...
+#   scripts/bench/bench_ab.sh 4 scenes/chest-ct.json /tmp/focal_before build/release/apps/focal/focal
 #
 # Environment: FRAMES (3), GRADIENTS (on_the_fly | precomputed; on_the_fly), EXTRA (more
 # `focal bench` arguments, word-split: EXTRA="--threads 1").

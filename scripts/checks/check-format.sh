@@ -3,9 +3,9 @@
 # (.clang-format; Debian clang-format 14) would make of it, and names the files. Seconds, so
 # scripts/test.sh runs it before the long build. Fix: clang-format -i on the files listed.
 #
-#   scripts/check-format.sh [FILE...]     (default: every tracked *.cpp and *.h)
+#   scripts/checks/check-format.sh [FILE...]     (default: every tracked *.cpp and *.h)
 set -euo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 
 format="${CLANG_FORMAT:-clang-format}"
 if ! command -v "$format" > /dev/null; then

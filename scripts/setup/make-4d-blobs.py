@@ -4,7 +4,7 @@ data/blobs-4d.mha): two soft balls orbiting each other and merging, FRAMES frame
 voxels (1 mm, origin 0) in one zlib-compressed MetaImage file (NDims = 4), which focal reads
 as a time series (docs/volume-io.md).
 
-    python3 scripts/make-4d-blobs.py [OUT.mha] [--size N] [--frames F]
+    python3 scripts/setup/make-4d-blobs.py [OUT.mha] [--size N] [--frames F]
 """
 import argparse
 import math
@@ -12,7 +12,7 @@ import os
 import zlib
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("out", nargs="?", default=os.path.join(os.path.dirname(__file__), "..", "data", "blobs-4d.mha"))
+parser.add_argument("out", nargs="?", default=os.path.join(os.path.dirname(__file__), "..", "..", "data", "blobs-4d.mha"))
 parser.add_argument("--size", type=int, default=48)
 parser.add_argument("--frames", type=int, default=12)
 args = parser.parse_args()

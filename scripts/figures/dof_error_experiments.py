@@ -2,7 +2,7 @@
 """Where calibrated depth of field differs from the thin lens, measured apart
 (docs/depth-of-field.md, "Where the error comes from").
 
-usage: PYTHONPATH=build/release/python /usr/bin/python3 scripts/dof_error_experiments.py [--out DIR]
+usage: PYTHONPATH=build/release/python /usr/bin/python3 scripts/figures/dof_error_experiments.py [--out DIR]
            [--lens-samples K] [--plot]
 
 1. Kernel shape: the point-spread function of one dim voxel at depths giving CoCs of 0.5 to 16

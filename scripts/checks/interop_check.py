@@ -11,7 +11,7 @@ after the modality LUT (RescaleSlope/Intercept).
 Each file ends in one row: `agree`, `DIFFER` (a mismatch: exit status 1), `focal rejects`
 (focal's error message: fine when the library cannot read the file either, or the format is
 one focal does not support, e.g. Analyze 7.5), or `library rejects`.
-Usage: scripts/interop_check.py FOCAL_BINARY [--verbose]"""
+Usage: scripts/checks/interop_check.py FOCAL_BINARY [--verbose]"""
 import glob
 import json
 import math

@@ -5,7 +5,7 @@
 # animation (README "Layout"). The CMake targets catch an upward call at link time; this
 # catches an upward include, which may link anyway.
 set -euo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 declare -A allowed=(
   [core]="core"
   [volume]="core volume"

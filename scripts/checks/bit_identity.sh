@@ -2,11 +2,11 @@
 # Renders the bit-identity set with one focal binary into a folder of EXR files, so two
 # builds can be compared byte for byte (`cmp`): CPU, GL and reference renderers; demo,
 # chest CT and MRI; no DOF, paper and calibrated; tilt and chromatic aberration.
-#   bash scripts/bit_identity.sh BIN OUT      then   diff -r OUT_A OUT_B
+#   bash scripts/checks/bit_identity.sh BIN OUT      then   diff -r OUT_A OUT_B
 set -euo pipefail
 bin=${1:?usage: bit_identity.sh FOCAL_BINARY OUT_DIR}
 out=${2:?usage: bit_identity.sh FOCAL_BINARY OUT_DIR}
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 mkdir -p "$out"
 size=96
 render() { # name, arguments…

@@ -2,7 +2,7 @@
 """Runs every command of the README's "Use", "Animation" and "Python" sections, as a user of a
 fresh clone would, and fails when one fails (CTest: readme.commands).
 
-    python3 scripts/check_readme.py [--build build/release] [--python /usr/bin/python3] [--size 96]
+    python3 scripts/checks/check_readme.py [--build build/release] [--python /usr/bin/python3] [--size 96]
                                     [--readme README.md] [--keep]
 
 Each shell line of a ```sh block runs in one scratch folder that links the repository's
@@ -23,15 +23,15 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SECTIONS = ("Use", "Animation", "Python")
 LINKED = ("scenes", "data", "scripts", "examples", "build", "python")
 # small options for the README's scripts (their defaults take minutes)
 SMALL = {
-    "scripts/dof_error_decomposition.sh": "--size 32 --large 0 --lens-samples 8 --scenes demo --rates 0.05",
+    "scripts/figures/dof_error_decomposition.sh": "--size 32 --large 0 --lens-samples 8 --scenes demo --rates 0.05",
 }
 SIZED = ("render", "bench", "animate")
-SETUP = re.compile(r"^(bash scripts/install-deps\.sh|cmake )")
+SETUP = re.compile(r"^(bash scripts/setup/install-deps\.sh|cmake )")
 
 
 def readme_blocks(text):

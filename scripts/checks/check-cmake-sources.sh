@@ -6,9 +6,9 @@
 # tests/CMakeLists.txt, or "image_test.cpp" in tests/core/CMakeLists.txt, ...). Also fails on
 # any file(GLOB).
 #
-#   scripts/check-cmake-sources.sh
+#   scripts/checks/check-cmake-sources.sh
 set -euo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 
 # sources that are not compiled by the CMake build on purpose (built by their own scripts)
 ignored='^(bench/vtk/|bench/gpu/|examples/)'

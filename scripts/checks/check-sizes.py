@@ -9,7 +9,7 @@ initialiser opens a function body; its length runs from the header's first line 
 '}'. A constructor's brace-initialised members (`x_{a}`) are skipped. Python functions are `def`
 lines; a body runs while the lines are blank or indented deeper than the `def`.
 
-    python3 scripts/check-sizes.py [--list] [--max-file N] [--max-function N] [PATH...]
+    python3 scripts/checks/check-sizes.py [--list] [--max-file N] [--max-function N] [PATH...]
 
 --list prints every file and function with its length (longest first) and never fails.
 """
@@ -20,7 +20,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 DIRS = ("src", "apps", "python")
 CPP_SUFFIXES = {".h", ".hpp", ".cpp", ".cc", ".cxx", ".inl"}
 SCOPE_WORDS = re.compile(r"\b(namespace|class|struct|union|enum)\b")

@@ -1,10 +1,12 @@
 #!/bin/bash
 # The images of docs/depth-of-field.md "The lens: tilt, shift and chromatic aberration":
 # calibrated, paper and reference at 320², PSNR / SSIM of each slice mode against the reference.
-# Usage: [KEEP_REFERENCE=1] [FOCAL=path/to/focal] scripts/lens_images.sh [OUTDIR]
+# Usage: [KEEP_REFERENCE=1] [FOCAL_BIN=path/to/focal] scripts/figures/lens_images.sh [OUTDIR]
 set -euo pipefail
-cd "$(dirname "${BASH_SOURCE[0]}")/.."
-B=${FOCAL:-build/release/apps/focal/focal}; o=${1:-docs/images}
+. "$(dirname "${BASH_SOURCE[0]}")/../focal_bin.sh"
+cd "$focal_root"
+require_focal_bin
+B=$FOCAL_BIN; o=${1:-docs/images}
 CAM='--set camera.eye=[179.3,1000,-250] --set camera.target=[179.3,179.3,165]'
 run() { # name args...
   name=$1; shift

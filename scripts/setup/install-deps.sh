@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs every Debian package listed in scripts/debian-packages.txt that is missing.
+# Installs every Debian package listed in scripts/setup/debian-packages.txt that is missing.
 # Runs apt-get as root (or through sudo when available). Idempotent: does nothing when all
 # packages are present.
 set -euo pipefail
