@@ -12,8 +12,7 @@ public:
   std::string_view name() const override { return "cpu"; }
 
 protected:
-  Image draw(const FrameSetup& frame, const Volume& volume,
-             const ProgressCallback& progress) override {
+  Image draw(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress) override {
     const GradientField* gradients = nullptr;
     if (frame.shading.precomputed_gradients) {
       if (!m_gradients.computed_from(volume)) m_gradients = GradientField(volume);

@@ -112,8 +112,7 @@ public:
   std::string_view name() const override { return "gl"; }
 
 protected:
-  Image draw(const FrameSetup& frame, const Volume& volume,
-             const ProgressCallback& progress) override {
+  Image draw(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress) override {
     m_context->make_current();
     const View& view = frame.view;
     m_targets.resize(view.width, view.height, m_options.half_float_buffers);

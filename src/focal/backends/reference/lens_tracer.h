@@ -35,8 +35,8 @@ public:
   static constexpr int k_segment = 64;
 
   /// `samples`: the lens samples per pixel of a `fixed` sequence (LensGrid of that count).
-  LensTracer(const FrameSetup& frame, const Volume& volume, const SampleShader& shader,
-             LensSequence sequence, int samples);
+  LensTracer(const FrameSetup& frame, const Volume& volume, const SampleShader& shader, LensSequence sequence,
+             int samples);
 
   /// Lens samples [s0, s1) of the n ≤ k_segment pixels `index` (row-major pixel indices),
   /// added to pixels[index[i]]; the sum over the first `half_at` samples goes to half too.
