@@ -11,9 +11,9 @@
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/core/parallel.h>
 #include <focal/core/simd.h>
-#include <focal/render/demo_scene.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/sample_shader.h>
+#include <focal/frame/demo_scene.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/sample_shader.h>
 #include <focal/volume/occupancy_grid.h>
 
 namespace {

@@ -14,8 +14,8 @@
 
 #include <focal/core/simd.h>
 #include <focal/kernels/shade_span.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/sample_shader.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/sample_shader.h>
 
 #include "support/test_volumes.h"
 

@@ -11,7 +11,7 @@ add_library(focal_test_support STATIC
 add_library(focal::test_support ALIAS focal_test_support)
 focal_set_sanitizers(focal_test_support)
 target_include_directories(focal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(focal_test_support PUBLIC focal::testing focal::render GTest::gtest)
+target_link_libraries(focal_test_support PUBLIC focal::testing focal::frame GTest::gtest)
 target_compile_definitions(focal_test_support PUBLIC
   FOCAL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   FOCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -75,19 +75,19 @@ focal_test_module(scene
     scene/scene_format_doc_test.cpp
     scene/scene_keys_test.cpp
   LIBS focal::scene)
-focal_test_module(render
+focal_test_module(frame
   SOURCES
-    render/circle_of_confusion_test.cpp
-    render/focal_plane_test.cpp
-    render/lens_test.cpp
-    render/metrics_test.cpp
-    render/parameter_validation_test.cpp
-    render/pick_focus_test.cpp
-    render/slice_walk_test.cpp
-    render/slicing_test.cpp
-    render/tilted_filters_test.cpp
-    render/volume_scene_test.cpp
-  LIBS focal::render)
+    frame/circle_of_confusion_test.cpp
+    frame/focal_plane_test.cpp
+    frame/lens_test.cpp
+    frame/metrics_test.cpp
+    frame/parameter_validation_test.cpp
+    frame/pick_focus_test.cpp
+    frame/slice_walk_test.cpp
+    frame/slicing_test.cpp
+    frame/tilted_filters_test.cpp
+    frame/volume_scene_test.cpp
+  LIBS focal::frame)
 focal_test_module(kernels
   SOURCES
     kernels/banded_blur_test.cpp

@@ -14,7 +14,7 @@
 #include <focal/animation/frame_scene.h>
 #include <focal/core/error.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 
 #include "commands.h"
 #include "frame_farm.h"

@@ -11,8 +11,8 @@
 
 #include <focal/core/parallel.h>
 #include <focal/core/simd.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/renderer.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/renderer.h>
 
 #include "commands.h"
 #include "scene_loading.h"

@@ -10,7 +10,7 @@
 
 #include <focal/core/error.h>
 #include <focal/io/image_io.h>
-#include <focal/render/metrics.h>
+#include <focal/frame/metrics.h>
 
 #include "commands.h"
 

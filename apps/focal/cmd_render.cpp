@@ -5,8 +5,8 @@
 
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/post_process.h>
-#include <focal/render/renderer.h>
+#include <focal/frame/post_process.h>
+#include <focal/frame/renderer.h>
 
 #include "commands.h"
 #include "scene_loading.h"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include <focal/core/error.h>
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 
 #include "commands.h"
 #include "parallel_run.h"

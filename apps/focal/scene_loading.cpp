@@ -11,10 +11,10 @@
 #include <focal/io/scene_file.h>
 #include <focal/io/scene_volume.h>
 #include <focal/io/volume_reader.h>
-#include <focal/render/demo_scene.h>
-#include <focal/render/pick_focus.h>
-#include <focal/render/renderer.h>
-#include <focal/render/volume_scene.h>
+#include <focal/frame/demo_scene.h>
+#include <focal/frame/pick_focus.h>
+#include <focal/frame/renderer.h>
+#include <focal/frame/volume_scene.h>
 
 namespace focal::app {
 
@@ -93,7 +93,7 @@ LoadedScene load_scene(const SceneOptions& o) {
   ReadOptions read = to_read_options(o.read);
   read.progress = o.load_progress;
   out.volume = load_scene_volume(scene, read);
-  if (bare_volume) // what the command line leaves to the volume (render/volume_scene.h)
+  if (bare_volume) // what the command line leaves to the volume (frame/volume_scene.h)
     complete_scene_for_volume(
         scene, out.volume,
         {.transfer_function =

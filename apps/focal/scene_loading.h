@@ -43,7 +43,7 @@ struct LoadedScene {
 /// Loads the scene (or builds the default for a volume, or the demo), applies every
 /// override (each a "key=value" through apply_override so errors name the JSON path),
 /// reads the volume, and resolves --focus-pixel. A bare volume starts from
-/// default_scene_base (render/volume_scene.h); once the volume is read, the defaults no
+/// default_scene_base (frame/volume_scene.h); once the volume is read, the defaults no
 /// option set (TF, focus at the centre pixel, R) are completed for it.
 LoadedScene load_scene(const SceneOptions& options);
 

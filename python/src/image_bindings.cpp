@@ -5,8 +5,8 @@
 #include <focal/core/image.h>
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/metrics.h>
-#include <focal/render/post_process.h>
+#include <focal/frame/metrics.h>
+#include <focal/frame/post_process.h>
 #include <focal/scene/scene.h>
 
 #include "bindings.h"

@@ -9,7 +9,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 
 namespace focal::python {
 

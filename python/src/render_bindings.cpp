@@ -10,9 +10,9 @@
 #include <focal/core/error.h>
 #include <focal/core/parallel.h>
 #include <focal/io/scene_volume.h>
-#include <focal/render/demo_scene.h>
-#include <focal/render/pick_focus.h>
-#include <focal/render/renderer.h>
+#include <focal/frame/demo_scene.h>
+#include <focal/frame/pick_focus.h>
+#include <focal/frame/renderer.h>
 
 #include "bindings.h"
 #include "image_array.h"

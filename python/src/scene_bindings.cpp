@@ -7,9 +7,9 @@
 
 #include <focal/io/json_document.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/demo_scene.h>
-#include <focal/render/renderer.h>
-#include <focal/render/volume_scene.h>
+#include <focal/frame/demo_scene.h>
+#include <focal/frame/renderer.h>
+#include <focal/frame/volume_scene.h>
 #include <focal/scene/scene.h>
 #include <focal/scene/scene_keys.h>
 
@@ -101,7 +101,7 @@ void bind_scene(py::module_& m) {
             const py::gil_scoped_release release;
             return default_scene_for_volume(volume, source);
           },
-          py::arg("volume"), "What `focal render VOLUME` renders for this volume (render/volume_scene.h)")
+          py::arg("volume"), "What `focal render VOLUME` renders for this volume (frame/volume_scene.h)")
       .def(
           "to_value", [](const Scene& s) { return from_json(scene_to_json(s)); }, "Every key, as a dict")
       .def(

@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 #include <focal/io/volume_reader.h>
-#include <focal/render/demo_scene.h>
+#include <focal/frame/demo_scene.h>
 #include <focal/volume/histogram.h>
 #include <focal/volume/volume.h>
 

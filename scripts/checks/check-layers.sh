@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fails when a library header or source includes a stage above its own: the layers are
-# core < volume, camera < scene < render < kernels < backends; io's scene files (scene_file,
-# scene_volume, json_scene_*) sit above scene, its volume and image readers above volume only; io, render <
+# core < volume, camera < scene < frame < kernels < backends; io's scene files (scene_file,
+# scene_volume, json_scene_*) sit above scene, its volume and image readers above volume only; io, frame <
 # animation (README "Layout"). The CMake targets catch an upward call at link time; this
 # catches an upward include, which may link anyway.
 set -euo pipefail
@@ -11,12 +11,12 @@ declare -A allowed=(
   [volume]="core volume"
   [camera]="core camera"
   [scene]="core volume camera scene"
-  [render]="core volume camera scene render"
+  [frame]="core volume camera scene frame"
   [io]="core volume io"
   [io_scene]="core volume camera scene io"
-  [kernels]="core volume camera scene render kernels"
-  [backends]="core volume camera scene render kernels backends"
-  [animation]="core volume camera scene render io animation"
+  [kernels]="core volume camera scene frame kernels"
+  [backends]="core volume camera scene frame kernels backends"
+  [animation]="core volume camera scene frame io animation"
 )
 status=0
 while IFS= read -r file; do
@@ -37,7 +37,7 @@ while IFS= read -r file; do
   while IFS= read -r line; do
     other=$(echo "$line" | sed -E 's|.*#include <focal/backends/([a-z_]+)/.*|\1|')
     if [ "$other" != "$own" ] && [ "$(basename "$file")" != make_renderer.cpp ]; then
-      echo "check-layers: $file includes backends/$other/ (backends share code through render/ and kernels/)" >&2
+      echo "check-layers: $file includes backends/$other/ (backends share code through frame/ and kernels/)" >&2
       status=1
     fi
   done < <(grep -E '^#include <focal/backends/' "$file" || true)

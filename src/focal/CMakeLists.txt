@@ -18,7 +18,7 @@ endfunction()
 
 # The pipeline's stages as layers, each linking only the ones below it, so an upward include
 # fails to link: core (errors, threads, images, SIMD) ← volume (volume model, TFs, derived
-# grids) and camera ← scene (the settings and their key table) ← render (the frame
+# grids) and camera ← scene (the settings and their key table) ← frame (the frame
 # description, sample shading, slicing, the renderer interface) ← kernels (SIMD) ← backends;
 # volume ← volume_io (volume and image files); scene, volume_io ← io (scene files).
 focal_module(focal_core
@@ -51,22 +51,22 @@ focal_module(focal_scene
     scene/scene_key.cpp
     scene/scene_keys.cpp
   DEPS focal::volume focal::camera)
-focal_module(focal_render
+focal_module(focal_frame
   SOURCES
-    render/chromatic.cpp
-    render/circle_of_confusion.cpp
-    render/demo_scene.cpp
-    render/focal_plane.cpp
-    render/frame_setup.cpp
-    render/lens.cpp
-    render/metrics.cpp
-    render/pick_focus.cpp
-    render/post_process.cpp
-    render/renderer.cpp
-    render/segment_lengths.cpp
-    render/slicing.cpp
-    render/tilted_filters.cpp
-    render/volume_scene.cpp
+    frame/chromatic.cpp
+    frame/circle_of_confusion.cpp
+    frame/demo_scene.cpp
+    frame/focal_plane.cpp
+    frame/frame_setup.cpp
+    frame/lens.cpp
+    frame/metrics.cpp
+    frame/pick_focus.cpp
+    frame/post_process.cpp
+    frame/renderer.cpp
+    frame/segment_lengths.cpp
+    frame/slicing.cpp
+    frame/tilted_filters.cpp
+    frame/volume_scene.cpp
   DEPS focal::scene)
 # SIMD kernels are compiled for SSE4, AVX2 and AVX-512 (plus Highway's portable fallback);
 # SSSE3 and AVX3_DL would only lengthen the build (no float instructions they add are used)
@@ -91,7 +91,7 @@ focal_module(focal_kernels
     kernels/blur_taps.cpp
     kernels/grid_blur.cpp
     kernels/shade_span.cpp
-  DEPS focal::render)
+  DEPS focal::frame)
 
 # volume readers (ITK ImageIO, GDCM, raw) and image files (libpng, OpenEXR): below the
 # scene, so reading a NIfTI links no settings, shading or kernel code

@@ -12,7 +12,7 @@
 #include <focal/camera/camera.h>
 #include <focal/core/error.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/demo_scene.h>
+#include <focal/frame/demo_scene.h>
 #include <focal/volume/procedural.h>
 
 namespace focal {

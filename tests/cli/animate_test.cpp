@@ -12,7 +12,7 @@
 
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/demo_scene.h>
+#include <focal/frame/demo_scene.h>
 
 #include "support/cli_runner.h"
 #include "support/test_data.h"

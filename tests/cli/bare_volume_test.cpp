@@ -1,4 +1,4 @@
-// `focal render VOLUME`: a bare volume renders as a depth-of-field picture (render/volume_scene.h),
+// `focal render VOLUME`: a bare volume renders as a depth-of-field picture (frame/volume_scene.h),
 // and the options given on the command line win over its defaults.
 #include <filesystem>
 #include <limits>
@@ -9,9 +9,9 @@
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
 #include <focal/io/volume_reader.h>
-#include <focal/render/metrics.h>
-#include <focal/render/pick_focus.h>
-#include <focal/render/volume_scene.h>
+#include <focal/frame/metrics.h>
+#include <focal/frame/pick_focus.h>
+#include <focal/frame/volume_scene.h>
 
 #include "support/cli_runner.h"
 #include "support/test_data.h"

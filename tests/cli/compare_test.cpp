@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/io/image_io.h>
-#include <focal/render/metrics.h>
+#include <focal/frame/metrics.h>
 
 #include "support/cli_runner.h"
 #include "support/image_asserts.h"

@@ -10,8 +10,8 @@
 
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/demo_scene.h>
-#include <focal/render/metrics.h>
+#include <focal/frame/demo_scene.h>
+#include <focal/frame/metrics.h>
 
 #include "support/cli_runner.h"
 #include "support/test_data.h"

@@ -9,12 +9,12 @@
 
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/kernels/back_set_culling.h>
-#include <focal/render/demo_scene.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/metrics.h>
-#include <focal/render/post_process.h>
-#include <focal/render/sample_shader.h>
-#include <focal/render/segment_lengths.h>
+#include <focal/frame/demo_scene.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/metrics.h>
+#include <focal/frame/post_process.h>
+#include <focal/frame/sample_shader.h>
+#include <focal/frame/segment_lengths.h>
 
 #include "support/image_asserts.h"
 #include "support/test_volumes.h"

@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/cpu/cpu_renderer.h>
-#include <focal/render/circle_of_confusion.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/metrics.h>
-#include <focal/render/post_process.h>
+#include <focal/frame/circle_of_confusion.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/metrics.h>
+#include <focal/frame/post_process.h>
 
 #include "support/image_asserts.h"
 #include "support/sample_scenes.h"

@@ -5,10 +5,10 @@
 
 #include <focal/backends/cpu/cpu_renderer.h>
 #include <focal/core/parallel.h>
-#include <focal/render/demo_scene.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/metrics.h>
-#include <focal/render/post_process.h>
+#include <focal/frame/demo_scene.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/metrics.h>
+#include <focal/frame/post_process.h>
 
 #include "support/image_asserts.h"
 #include "support/test_volumes.h"

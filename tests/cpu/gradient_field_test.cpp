@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/cpu/cpu_renderer.h>
-#include <focal/render/demo_scene.h>
+#include <focal/frame/demo_scene.h>
 #include <focal/volume/gradient_field.h>
 #include <focal/volume/volume_sampler.h>
 

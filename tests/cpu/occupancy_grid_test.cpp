@@ -3,7 +3,7 @@
 
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/core/rng.h>
-#include <focal/render/demo_scene.h>
+#include <focal/frame/demo_scene.h>
 #include <focal/volume/occupancy_grid.h>
 
 #include "support/test_volumes.h"

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 
 #include "support/random_scenes.h"
 

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <focal/core/error.h>
-#include <focal/render/demo_scene.h>
-#include <focal/render/renderer.h>
+#include <focal/frame/demo_scene.h>
+#include <focal/frame/renderer.h>
 
 namespace focal {
 namespace {

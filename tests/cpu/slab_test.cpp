@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/cpu/cpu_renderer.h>
-#include <focal/render/frame_setup.h>
+#include <focal/frame/frame_setup.h>
 
 #include "support/test_volumes.h"
 

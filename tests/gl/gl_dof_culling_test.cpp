@@ -10,9 +10,9 @@
 #include <focal/backends/cpu/cpu_renderer.h>
 #include <focal/backends/gl/culled_tiles.h>
 #include <focal/backends/gl/gl_renderer.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/sample_shader.h>
-#include <focal/render/segment_lengths.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/sample_shader.h>
+#include <focal/frame/segment_lengths.h>
 
 #include "gl_test_scenes.h"
 #include "gl_test_support.h"

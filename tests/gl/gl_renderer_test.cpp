@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/gl/gl_renderer.h>
-#include <focal/render/frame_setup.h>
+#include <focal/frame/frame_setup.h>
 
 #include "gl_test_scenes.h"
 #include "gl_test_support.h"

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/gl/gl_renderer.h>
-#include <focal/render/metrics.h>
-#include <focal/render/post_process.h>
+#include <focal/frame/metrics.h>
+#include <focal/frame/post_process.h>
 
 namespace focal::test {
 

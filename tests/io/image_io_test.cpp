@@ -15,7 +15,7 @@
 
 #include <focal/core/error.h>
 #include <focal/io/image_io.h>
-#include <focal/render/metrics.h>
+#include <focal/frame/metrics.h>
 
 #include "support/image_asserts.h"
 #include "support/test_data.h"

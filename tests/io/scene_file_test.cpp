@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/error.h>
-#include <focal/render/demo_scene.h>
+#include <focal/frame/demo_scene.h>
 
 #include "support/test_data.h"
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/error.h>
-#include <focal/render/demo_scene.h>
+#include <focal/frame/demo_scene.h>
 
 namespace focal {
 namespace {

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/reference/lens_sampling.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/renderer.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/renderer.h>
 
 #include "support/test_volumes.h"
 

@@ -7,8 +7,8 @@
 
 #include <focal/backends/reference/lens_sampling.h>
 #include <focal/camera/camera.h>
-#include <focal/render/circle_of_confusion.h>
-#include <focal/render/focal_plane.h>
+#include <focal/frame/circle_of_confusion.h>
+#include <focal/frame/focal_plane.h>
 
 namespace focal {
 

@@ -9,13 +9,13 @@
 #include <focal/core/parallel.h>
 #include <focal/io/scene_file.h>
 #include <focal/io/volume_reader.h>
-#include <focal/render/compositing.h>
-#include <focal/render/demo_scene.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/metrics.h>
-#include <focal/render/post_process.h>
-#include <focal/render/renderer.h>
-#include <focal/render/sample_shader.h>
+#include <focal/frame/compositing.h>
+#include <focal/frame/demo_scene.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/metrics.h>
+#include <focal/frame/post_process.h>
+#include <focal/frame/renderer.h>
+#include <focal/frame/sample_shader.h>
 
 #include "support/image_asserts.h"
 #include "support/test_data.h"

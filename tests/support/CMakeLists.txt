@@ -10,5 +10,5 @@ add_library(focal_testing STATIC
 add_library(focal::testing ALIAS focal_testing)
 focal_set_sanitizers(focal_testing)
 target_include_directories(focal_testing PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(focal_testing PUBLIC focal::render)
+target_link_libraries(focal_testing PUBLIC focal::frame)
 focal_set_warnings(focal_testing)

@@ -1,6 +1,6 @@
 #include "support/image_asserts.h"
 
-#include <focal/render/metrics.h>
+#include <focal/frame/metrics.h>
 
 namespace focal::test {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <focal/io/scene_file.h>
 #include <focal/io/volume_reader.h>
-#include <focal/render/demo_scene.h>
+#include <focal/frame/demo_scene.h>
 
 #include "support/test_data.h"
 

@@ -6,8 +6,8 @@
 
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/metrics.h>
-#include <focal/render/pick_focus.h>
+#include <focal/frame/metrics.h>
+#include <focal/frame/pick_focus.h>
 #include <focal/volume/procedural.h>
 
 #include "support/test_data.h"

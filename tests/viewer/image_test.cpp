@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <focal/io/image_io.h>
-#include <focal/render/metrics.h>
+#include <focal/frame/metrics.h>
 
 #include "support/test_data.h"
 #include "viewer_runner.h"

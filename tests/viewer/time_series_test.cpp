@@ -6,7 +6,7 @@
 
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/metrics.h>
+#include <focal/frame/metrics.h>
 
 #include "support/test_data.h"
 #include "viewer_runner.h"

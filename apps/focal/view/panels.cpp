@@ -9,7 +9,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <focal/render/frame_setup.h>
+#include <focal/frame/frame_setup.h>
 
 #include "key_widgets.h"
 #include "viewer.h"

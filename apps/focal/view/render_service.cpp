@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include <focal/render/post_process.h>
+#include <focal/frame/post_process.h>
 #ifdef FOCAL_HAS_GL
 #include <focal/backends/gl/gl_renderer.h>
 #endif

@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 
 #include "render_job.h"
 

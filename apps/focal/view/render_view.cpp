@@ -9,7 +9,7 @@
 #include <imgui.h>
 
 #include <focal/core/error.h>
-#include <focal/render/focal_plane.h>
+#include <focal/frame/focal_plane.h>
 #include <focal/scene/scene.h>
 
 #include "viewer.h"

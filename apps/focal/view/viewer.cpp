@@ -16,8 +16,8 @@
 #include <focal/core/error.h>
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/focal_plane.h>
-#include <focal/render/pick_focus.h>
+#include <focal/frame/focal_plane.h>
+#include <focal/frame/pick_focus.h>
 
 namespace focal::view {
 

@@ -6,7 +6,7 @@
 
 #include <focal/core/error.h>
 #include <focal/io/scene_volume.h>
-#include <focal/render/post_process.h>
+#include <focal/frame/post_process.h>
 
 namespace focal {
 

@@ -12,7 +12,7 @@
 
 #include <focal/core/image.h>
 #include <focal/io/volume_reader.h>
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 #include <focal/scene/scene.h>
 
 namespace focal {

@@ -8,7 +8,7 @@
 #include <focal/core/check.h>
 #include <focal/core/error.h>
 #include <focal/io/scene_file.h>
-#include <focal/render/pick_focus.h>
+#include <focal/frame/pick_focus.h>
 
 namespace focal {
 

@@ -1,7 +1,7 @@
 // The renderer registry: the one table of the renderers focal knows (name, one-line
 // description, factory). make_renderer, renderer_infos() (and through it the CLI's
 // --renderer help and check, the viewer's buttons and Python's renderer_names()) all read it.
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 
 #include <array>
 

@@ -5,7 +5,7 @@
 
 #include <focal/core/parallel.h>
 #include <focal/kernels/blur_taps.h>
-#include <focal/render/slice_walk.h>
+#include <focal/frame/slice_walk.h>
 
 namespace focal {
 

@@ -29,7 +29,7 @@
 #include <vector>
 
 #include <focal/kernels/shade_span.h>
-#include <focal/render/frame_setup.h>
+#include <focal/frame/frame_setup.h>
 
 namespace focal {
 

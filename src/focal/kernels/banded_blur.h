@@ -14,7 +14,7 @@
 #include <focal/core/image.h>
 #include <focal/core/parallel.h>
 #include <focal/kernels/grid_blur.h>
-#include <focal/render/pixel_rect.h>
+#include <focal/frame/pixel_rect.h>
 
 namespace focal::cpu {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <focal/render/circle_of_confusion.h>
+#include <focal/frame/circle_of_confusion.h>
 
 namespace focal {
 

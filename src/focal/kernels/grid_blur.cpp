@@ -138,7 +138,7 @@ HWY_AFTER_NAMESPACE();
 #include <cmath>
 
 #include <focal/core/simd.h>
-#include <focal/render/circle_of_confusion.h>
+#include <focal/frame/circle_of_confusion.h>
 
 namespace focal::cpu {
 

@@ -8,8 +8,8 @@
 
 #include <glm/vec4.hpp>
 
-#include <focal/render/sample_shader.h>
-#include <focal/render/slice_walk.h>
+#include <focal/frame/sample_shader.h>
+#include <focal/frame/slice_walk.h>
 
 namespace focal {
 

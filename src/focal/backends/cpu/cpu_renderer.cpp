@@ -1,7 +1,7 @@
 #include <focal/backends/cpu/cpu_renderer.h>
 
 #include <focal/backends/cpu/slice_compositor.h>
-#include <focal/render/sample_shader.h>
+#include <focal/frame/sample_shader.h>
 
 namespace focal::cpu {
 

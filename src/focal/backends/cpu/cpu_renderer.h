@@ -3,7 +3,7 @@
 // of the paper's method and of the calibrated mode.
 #include <memory>
 
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 
 namespace focal::cpu {
 

@@ -12,9 +12,9 @@
 #include <focal/kernels/banded_blur.h>
 #include <focal/kernels/grid_blur.h>
 #include <focal/kernels/shade_span.h>
-#include <focal/render/compositing.h>
-#include <focal/render/pixel_rect.h>
-#include <focal/render/segment_lengths.h>
+#include <focal/frame/compositing.h>
+#include <focal/frame/pixel_rect.h>
+#include <focal/frame/segment_lengths.h>
 
 namespace focal::cpu {
 

@@ -2,8 +2,8 @@
 // The slice traversals of the CPU backend: plain front-to-back (docs/design.md §3) and the
 // paper's two-set depth-of-field traversal with incremental filtering (docs/design.md §4–5).
 #include <focal/core/image.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/sample_shader.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/sample_shader.h>
 
 namespace focal::cpu {
 

@@ -11,7 +11,7 @@
 #include <focal/kernels/banded_blur.h>
 #include <focal/kernels/grid_blur.h>
 #include <focal/kernels/shade_span.h>
-#include <focal/render/segment_lengths.h>
+#include <focal/frame/segment_lengths.h>
 
 namespace focal::cpu {
 

@@ -5,7 +5,7 @@
 // rectangles would shade pixels twice, so their union is cut into disjoint rectangles.
 #include <vector>
 
-#include <focal/render/pixel_rect.h>
+#include <focal/frame/pixel_rect.h>
 
 namespace focal::gl {
 

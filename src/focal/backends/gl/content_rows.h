@@ -5,7 +5,7 @@
 // hexagonal footprints; one span per image row follows their outline.
 #include <vector>
 
-#include <focal/render/pixel_rect.h>
+#include <focal/frame/pixel_rect.h>
 
 namespace focal::gl {
 

@@ -5,7 +5,7 @@
 // cells are all culled is drawn as if it held no visible sample (blur only, or not at all).
 // It thus culls a subset of what the CPU culls, under the same bound.
 #include <focal/kernels/back_set_culling.h>
-#include <focal/render/pixel_rect.h>
+#include <focal/frame/pixel_rect.h>
 
 namespace focal::gl {
 

@@ -5,7 +5,7 @@
 
 #include <focal/backends/gl/gl_objects.h>
 #include <focal/backends/gl/shader_shared.h>
-#include <focal/render/frame_setup.h>
+#include <focal/frame/frame_setup.h>
 
 namespace focal::gl {
 

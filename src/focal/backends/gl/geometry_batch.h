@@ -10,7 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include <focal/backends/gl/gl_objects.h>
-#include <focal/render/pixel_rect.h>
+#include <focal/frame/pixel_rect.h>
 
 namespace focal::gl {
 

@@ -22,9 +22,9 @@
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
 #include <focal/kernels/back_set_culling.h>
-#include <focal/render/frame_setup.h>
-#include <focal/render/sample_shader.h>
-#include <focal/render/segment_lengths.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/sample_shader.h>
+#include <focal/frame/segment_lengths.h>
 #include <focal/volume/occupancy_grid.h>
 
 namespace focal::gl {

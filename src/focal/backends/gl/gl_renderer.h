@@ -5,7 +5,7 @@
 #include <memory>
 
 #include <focal/backends/gl/gl_context.h>
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 
 namespace focal::gl {
 

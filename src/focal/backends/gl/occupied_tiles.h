@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include <focal/render/pixel_rect.h>
+#include <focal/frame/pixel_rect.h>
 #include <focal/volume/occupancy_grid.h>
 
 namespace focal::gl {

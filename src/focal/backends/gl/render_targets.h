@@ -6,7 +6,7 @@
 #include <array>
 
 #include <focal/backends/gl/gl_objects.h>
-#include <focal/render/pixel_rect.h>
+#include <focal/frame/pixel_rect.h>
 
 namespace focal::gl {
 

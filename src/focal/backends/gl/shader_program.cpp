@@ -9,7 +9,7 @@
 #include <focal/backends/gl/shader_shared.h>
 #include <focal/core/check.h>
 #include <focal/core/error.h>
-#include <focal/render/compositing.h>
+#include <focal/frame/compositing.h>
 #include <focal/scene/render_settings.h>
 
 namespace focal::gl {

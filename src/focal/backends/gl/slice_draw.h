@@ -10,8 +10,8 @@
 #include <focal/backends/gl/geometry_batch.h>
 #include <focal/backends/gl/occupied_tiles.h>
 #include <focal/backends/gl/shader_shared.h>
-#include <focal/render/pixel_rect.h>
-#include <focal/render/slicing.h>
+#include <focal/frame/pixel_rect.h>
+#include <focal/frame/slicing.h>
 
 namespace focal::gl {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <focal/render/circle_of_confusion.h>
-#include <focal/render/compositing.h>
+#include <focal/frame/circle_of_confusion.h>
+#include <focal/frame/compositing.h>
 
 namespace focal::reference {
 

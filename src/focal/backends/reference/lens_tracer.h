@@ -10,7 +10,7 @@
 
 #include <focal/backends/reference/lens_sampling.h>
 #include <focal/kernels/shade_span.h>
-#include <focal/render/frame_setup.h>
+#include <focal/frame/frame_setup.h>
 
 namespace focal::reference {
 

@@ -8,7 +8,7 @@
 #include <focal/core/error.h>
 #include <focal/core/parallel.h>
 #include <focal/core/progress.h>
-#include <focal/render/sample_shader.h>
+#include <focal/frame/sample_shader.h>
 #include <focal/volume/occupancy_grid.h>
 
 namespace focal::reference {

@@ -2,7 +2,7 @@
 // Thin-lens Monte Carlo reference (docs/design.md §6): ground truth for both DOF modes.
 #include <memory>
 
-#include <focal/render/renderer.h>
+#include <focal/frame/renderer.h>
 
 namespace focal::reference {
 
