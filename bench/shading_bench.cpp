@@ -13,9 +13,9 @@
 #include <vector>
 
 #include <focal/core/simd.h>
-#include <focal/kernels/shade_span.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/sample_shader.h>
+#include <focal/kernels/shade_span.h>
 
 #include "support/test_volumes.h"
 

@@ -13,8 +13,8 @@
 #include <focal/animation/frame_renderer.h>
 #include <focal/animation/frame_scene.h>
 #include <focal/core/error.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/renderer.h>
+#include <focal/io/scene_file.h>
 
 #include "commands.h"
 #include "frame_farm.h"

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/error.h>
-#include <focal/io/image_io.h>
 #include <focal/frame/metrics.h>
+#include <focal/io/image_io.h>
 
 #include "commands.h"
 

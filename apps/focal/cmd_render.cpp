@@ -3,10 +3,10 @@
 
 #include <fmt/format.h>
 
-#include <focal/io/image_io.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/post_process.h>
 #include <focal/frame/renderer.h>
+#include <focal/io/image_io.h>
+#include <focal/io/scene_file.h>
 
 #include "commands.h"
 #include "scene_loading.h"

@@ -8,13 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/error.h>
-#include <focal/io/scene_file.h>
-#include <focal/io/scene_volume.h>
-#include <focal/io/volume_reader.h>
 #include <focal/frame/demo_scene.h>
 #include <focal/frame/pick_focus.h>
 #include <focal/frame/renderer.h>
 #include <focal/frame/volume_scene.h>
+#include <focal/io/scene_file.h>
+#include <focal/io/scene_volume.h>
+#include <focal/io/volume_reader.h>
 
 namespace focal::app {
 

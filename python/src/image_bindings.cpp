@@ -3,10 +3,10 @@
 #include <pybind11/stl.h>
 
 #include <focal/core/image.h>
-#include <focal/io/image_io.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/metrics.h>
 #include <focal/frame/post_process.h>
+#include <focal/io/image_io.h>
+#include <focal/io/scene_file.h>
 #include <focal/scene/scene.h>
 
 #include "bindings.h"

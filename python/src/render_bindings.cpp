@@ -9,10 +9,10 @@
 
 #include <focal/core/error.h>
 #include <focal/core/parallel.h>
-#include <focal/io/scene_volume.h>
 #include <focal/frame/demo_scene.h>
 #include <focal/frame/pick_focus.h>
 #include <focal/frame/renderer.h>
+#include <focal/io/scene_volume.h>
 
 #include "bindings.h"
 #include "image_array.h"

@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <focal/io/json_document.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/demo_scene.h>
 #include <focal/frame/renderer.h>
 #include <focal/frame/volume_scene.h>
+#include <focal/io/json_document.h>
+#include <focal/io/scene_file.h>
 #include <focal/scene/scene.h>
 #include <focal/scene/scene_keys.h>
 

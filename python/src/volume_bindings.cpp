@@ -11,8 +11,8 @@
 #include <pybind11/stl.h>
 #include <unistd.h>
 
-#include <focal/io/volume_reader.h>
 #include <focal/frame/demo_scene.h>
+#include <focal/io/volume_reader.h>
 #include <focal/volume/histogram.h>
 #include <focal/volume/volume.h>
 

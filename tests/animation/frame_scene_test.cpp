@@ -10,9 +10,9 @@
 #include <focal/animation/frame_scene.h>
 #include <focal/camera/camera.h>
 #include <focal/core/error.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/demo_scene.h>
 #include <focal/frame/pick_focus.h>
+#include <focal/io/scene_file.h>
 #include <focal/volume/procedural.h>
 
 namespace focal {

@@ -11,8 +11,8 @@
 #include <focal/animation/frame_scene.h>
 #include <focal/camera/camera.h>
 #include <focal/core/error.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/demo_scene.h>
+#include <focal/io/scene_file.h>
 #include <focal/volume/procedural.h>
 
 namespace focal {

@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <focal/frame/demo_scene.h>
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
-#include <focal/frame/demo_scene.h>
 
 #include "support/cli_runner.h"
 #include "support/test_data.h"

@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include <focal/io/image_io.h>
-#include <focal/io/scene_file.h>
-#include <focal/io/volume_reader.h>
 #include <focal/frame/metrics.h>
 #include <focal/frame/pick_focus.h>
 #include <focal/frame/volume_scene.h>
+#include <focal/io/image_io.h>
+#include <focal/io/scene_file.h>
+#include <focal/io/volume_reader.h>
 
 #include "support/cli_runner.h"
 #include "support/test_data.h"

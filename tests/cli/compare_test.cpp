@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <focal/io/image_io.h>
 #include <focal/frame/metrics.h>
+#include <focal/io/image_io.h>
 
 #include "support/cli_runner.h"
 #include "support/image_asserts.h"

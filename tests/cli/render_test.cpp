@@ -8,10 +8,10 @@
 
 #include <glm/geometric.hpp>
 
-#include <focal/io/image_io.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/demo_scene.h>
 #include <focal/frame/metrics.h>
+#include <focal/io/image_io.h>
+#include <focal/io/scene_file.h>
 
 #include "support/cli_runner.h"
 #include "support/test_data.h"

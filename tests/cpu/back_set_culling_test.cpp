@@ -8,13 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/cpu/slice_compositor.h>
-#include <focal/kernels/back_set_culling.h>
 #include <focal/frame/demo_scene.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/metrics.h>
 #include <focal/frame/post_process.h>
 #include <focal/frame/sample_shader.h>
 #include <focal/frame/segment_lengths.h>
+#include <focal/kernels/back_set_culling.h>
 
 #include "support/image_asserts.h"
 #include "support/test_volumes.h"

@@ -14,8 +14,8 @@
 #include <ImfOutputFile.h>
 
 #include <focal/core/error.h>
-#include <focal/io/image_io.h>
 #include <focal/frame/metrics.h>
+#include <focal/io/image_io.h>
 
 #include "support/image_asserts.h"
 #include "support/test_data.h"

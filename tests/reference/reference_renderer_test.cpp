@@ -7,8 +7,6 @@
 #include <focal/backends/reference/lens_sampling.h>
 #include <focal/core/error.h>
 #include <focal/core/parallel.h>
-#include <focal/io/scene_file.h>
-#include <focal/io/volume_reader.h>
 #include <focal/frame/compositing.h>
 #include <focal/frame/demo_scene.h>
 #include <focal/frame/frame_setup.h>
@@ -16,6 +14,8 @@
 #include <focal/frame/post_process.h>
 #include <focal/frame/renderer.h>
 #include <focal/frame/sample_shader.h>
+#include <focal/io/scene_file.h>
+#include <focal/io/volume_reader.h>
 
 #include "support/image_asserts.h"
 #include "support/test_data.h"

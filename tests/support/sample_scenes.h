@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
+#include <focal/frame/demo_scene.h>
 #include <focal/io/scene_file.h>
 #include <focal/io/volume_reader.h>
-#include <focal/frame/demo_scene.h>
 
 #include "support/test_data.h"
 

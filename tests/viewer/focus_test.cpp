@@ -4,10 +4,10 @@
 
 #include <glm/geometric.hpp>
 
-#include <focal/io/image_io.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/metrics.h>
 #include <focal/frame/pick_focus.h>
+#include <focal/io/image_io.h>
+#include <focal/io/scene_file.h>
 #include <focal/volume/procedural.h>
 
 #include "support/test_data.h"

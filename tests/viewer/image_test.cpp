@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <focal/io/image_io.h>
 #include <focal/frame/metrics.h>
+#include <focal/io/image_io.h>
 
 #include "support/test_data.h"
 #include "viewer_runner.h"

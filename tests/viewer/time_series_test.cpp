@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <focal/frame/metrics.h>
 #include <focal/io/image_io.h>
 #include <focal/io/scene_file.h>
-#include <focal/frame/metrics.h>
 
 #include "support/test_data.h"
 #include "viewer_runner.h"

@@ -14,10 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/error.h>
-#include <focal/io/image_io.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/focal_plane.h>
 #include <focal/frame/pick_focus.h>
+#include <focal/io/image_io.h>
+#include <focal/io/scene_file.h>
 
 namespace focal::view {
 

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include <focal/core/error.h>
-#include <focal/io/scene_volume.h>
 #include <focal/frame/post_process.h>
+#include <focal/io/scene_volume.h>
 
 namespace focal {
 

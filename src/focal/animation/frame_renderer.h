@@ -11,8 +11,8 @@
 #include <string>
 
 #include <focal/core/image.h>
-#include <focal/io/volume_reader.h>
 #include <focal/frame/renderer.h>
+#include <focal/io/volume_reader.h>
 #include <focal/scene/scene.h>
 
 namespace focal {

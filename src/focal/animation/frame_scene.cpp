@@ -7,8 +7,8 @@
 #include <focal/animation/camera_orbit.h>
 #include <focal/core/check.h>
 #include <focal/core/error.h>
-#include <focal/io/scene_file.h>
 #include <focal/frame/pick_focus.h>
+#include <focal/io/scene_file.h>
 
 namespace focal {
 

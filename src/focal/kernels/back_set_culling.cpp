@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include <focal/core/parallel.h>
-#include <focal/kernels/blur_taps.h>
 #include <focal/frame/slice_walk.h>
+#include <focal/kernels/blur_taps.h>
 
 namespace focal {
 

@@ -28,8 +28,8 @@
 #include <cstdint>
 #include <vector>
 
-#include <focal/kernels/shade_span.h>
 #include <focal/frame/frame_setup.h>
+#include <focal/kernels/shade_span.h>
 
 namespace focal {
 

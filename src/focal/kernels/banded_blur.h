@@ -13,8 +13,8 @@
 
 #include <focal/core/image.h>
 #include <focal/core/parallel.h>
-#include <focal/kernels/grid_blur.h>
 #include <focal/frame/pixel_rect.h>
+#include <focal/kernels/grid_blur.h>
 
 namespace focal::cpu {
 

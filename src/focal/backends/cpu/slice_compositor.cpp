@@ -8,13 +8,13 @@
 #include <optional>
 
 #include <focal/core/parallel.h>
+#include <focal/frame/compositing.h>
+#include <focal/frame/pixel_rect.h>
+#include <focal/frame/segment_lengths.h>
 #include <focal/kernels/back_set_culling.h>
 #include <focal/kernels/banded_blur.h>
 #include <focal/kernels/grid_blur.h>
 #include <focal/kernels/shade_span.h>
-#include <focal/frame/compositing.h>
-#include <focal/frame/pixel_rect.h>
-#include <focal/frame/segment_lengths.h>
 
 namespace focal::cpu {
 

@@ -8,10 +8,10 @@
 
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/core/parallel.h>
+#include <focal/frame/segment_lengths.h>
 #include <focal/kernels/banded_blur.h>
 #include <focal/kernels/grid_blur.h>
 #include <focal/kernels/shade_span.h>
-#include <focal/frame/segment_lengths.h>
 
 namespace focal::cpu {
 

@@ -4,8 +4,8 @@
 // (occupied_tiles.h), so the GL backend culls whole screen tiles instead: a tile whose pre-pass
 // cells are all culled is drawn as if it held no visible sample (blur only, or not at all).
 // It thus culls a subset of what the CPU culls, under the same bound.
-#include <focal/kernels/back_set_culling.h>
 #include <focal/frame/pixel_rect.h>
+#include <focal/kernels/back_set_culling.h>
 
 namespace focal::gl {
 

@@ -21,10 +21,10 @@
 #include <focal/backends/gl/slice_draw.h>
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
-#include <focal/kernels/back_set_culling.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/sample_shader.h>
 #include <focal/frame/segment_lengths.h>
+#include <focal/kernels/back_set_culling.h>
 #include <focal/volume/occupancy_grid.h>
 
 namespace focal::gl {

@@ -9,8 +9,8 @@
 #include <glm/vec4.hpp>
 
 #include <focal/backends/reference/lens_sampling.h>
-#include <focal/kernels/shade_span.h>
 #include <focal/frame/frame_setup.h>
+#include <focal/kernels/shade_span.h>
 
 namespace focal::reference {
 
