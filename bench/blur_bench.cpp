@@ -6,15 +6,15 @@
 // Items = pixels (per pass, x and y together).
 //
 // Variants: `scalar` and `simd` run the same two library calls (blur_row_x, blur_y_composite
-// without samples) with the SIMD switch (core/simd.h) off and on.
+// without samples) with the SIMD switch (kernels/simd.h) off and on.
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <string>
 
 #include <focal/core/parallel.h>
-#include <focal/core/simd.h>
 #include <focal/kernels/grid_blur.h>
+#include <focal/kernels/simd.h>
 
 namespace {
 

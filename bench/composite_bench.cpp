@@ -3,17 +3,17 @@
 // CPU renderer sets it up), at a small image size, 1 vs 2 threads (focal::set_thread_count;
 // the traversals split rows over parallel_for). Items = pixels × slices (the samples a
 // frame would take without early termination or skipping, as `focal bench` counts them).
-// simd = 0 / 1: the scalar kernels or the SIMD ones (core/simd.h), timed in one run.
+// simd = 0 / 1: the scalar kernels or the SIMD ones (kernels/simd.h), timed in one run.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/core/parallel.h>
-#include <focal/core/simd.h>
 #include <focal/frame/demo_scene.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/sample_shader.h>
+#include <focal/kernels/simd.h>
 #include <focal/volume/occupancy_grid.h>
 
 namespace {

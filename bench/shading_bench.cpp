@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include <focal/core/simd.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/sample_shader.h>
 #include <focal/kernels/shade_span.h>
+#include <focal/kernels/simd.h>
 
 #include "support/test_volumes.h"
 

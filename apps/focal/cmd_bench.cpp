@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include <focal/core/parallel.h>
-#include <focal/core/simd.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/renderer.h>
+#include <focal/kernels/simd.h>
 
 #include "commands.h"
 #include "scene_loading.h"

@@ -27,8 +27,7 @@ focal_module(focal_core
     core/image.cpp
     core/parallel.cpp
     core/progress.cpp
-    core/simd.cpp
-  DEPS glm::glm TBB::tbb fmt::fmt hwy::hwy)
+  DEPS glm::glm TBB::tbb fmt::fmt)
 focal_module(focal_volume
   SOURCES
     volume/gradient_field.cpp
@@ -68,9 +67,21 @@ focal_module(focal_frame
     frame/tilted_filters.cpp
     frame/volume_scene.cpp
   DEPS focal::scene)
+# the SIMD kernels (Highway: shading a run of samples, the grid blurs; the run-time switch and
+# target, simd.h) and the back-set culling that shades through them; the one target that
+# links Highway, and only the backends link it, so the readers (and the fuzz
+# targets, which link only io) compile no kernel code
+focal_module(focal_kernels
+  SOURCES
+    kernels/back_set_culling.cpp
+    kernels/blur_taps.cpp
+    kernels/grid_blur.cpp
+    kernels/shade_span.cpp
+    kernels/simd.cpp
+  DEPS focal::frame hwy::hwy)
 # SIMD kernels are compiled for SSE4, AVX2 and AVX-512 (plus Highway's portable fallback);
 # SSSE3 and AVX3_DL would only lengthen the build (no float instructions they add are used)
-target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
+target_compile_definitions(focal_kernels PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
 # FOCAL_SIMD_STATIC_ONLY (the asan preset): the kernels for Highway's static target alone, no
 # run-time dispatch (HWY_COMPILE_ONLY_STATIC), so the sanitizer build compiles
 # kernels/shade_span.cpp once instead of once per target (docs/robustness.md). With GCC
@@ -79,19 +90,9 @@ target_compile_definitions(focal_core PUBLIC "HWY_DISABLED_TARGETS=(HWY_SSSE3|HW
 option(FOCAL_SIMD_STATIC_ONLY "Compile the SIMD kernels for the baseline target only" OFF)
 if(FOCAL_SIMD_STATIC_ONLY)
   # PUBLIC: every file that includes Highway must agree on the targets
-  target_compile_definitions(focal_core PUBLIC HWY_COMPILE_ONLY_STATIC=1)
+  target_compile_definitions(focal_kernels PUBLIC HWY_COMPILE_ONLY_STATIC=1)
 endif()
 
-# the SIMD kernels (Highway: shading a run of samples, the grid blurs) and the back-set culling
-# that shades through them; only the backends link them, so the readers (and the fuzz
-# targets, which link only io) compile no kernel code
-focal_module(focal_kernels
-  SOURCES
-    kernels/back_set_culling.cpp
-    kernels/blur_taps.cpp
-    kernels/grid_blur.cpp
-    kernels/shade_span.cpp
-  DEPS focal::frame)
 
 # volume readers (ITK ImageIO, GDCM, raw) and image files (libpng, OpenEXR): below the
 # scene, so reading a NIfTI links no settings, shading or kernel code

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include <focal/core/simd.h>
 #include <focal/kernels/grid_blur.h>
+#include <focal/kernels/simd.h>
 
 namespace focal {
 

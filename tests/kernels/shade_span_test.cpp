@@ -11,8 +11,8 @@
 
 #include <fmt/format.h>
 
-#include <focal/core/simd.h>
 #include <focal/kernels/shade_span.h>
+#include <focal/kernels/simd.h>
 #include <focal/volume/occupancy_grid.h>
 
 #include "support/random_scenes.h"

@@ -5,7 +5,7 @@
 
 #include <glm/vec4.hpp>
 
-#include <focal/core/simd.h>
+#include <focal/kernels/simd.h>
 
 namespace focal::test {
 

@@ -137,8 +137,8 @@ HWY_AFTER_NAMESPACE();
 #include <algorithm>
 #include <cmath>
 
-#include <focal/core/simd.h>
 #include <focal/frame/circle_of_confusion.h>
+#include <focal/kernels/simd.h>
 
 namespace focal::cpu {
 

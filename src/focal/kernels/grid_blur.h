@@ -3,7 +3,7 @@
 // previous buffer at offsets r·(g_i, g_j), clamp-to-edge. The grid and bilinear
 // interpolation are both separable, so it is computed exactly as an x pass then a y pass
 // of n linear taps each (4n fetches per pixel instead of 4n²). Both passes have a SIMD
-// kernel (Highway, several pixels per vector, core/simd.h) beside the scalar code here.
+// kernel (Highway, several pixels per vector, kernels/simd.h) beside the scalar code here.
 #include <algorithm>
 #include <vector>
 

@@ -258,7 +258,7 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 #include <cassert>
 
-#include <focal/core/simd.h>
+#include <focal/kernels/simd.h>
 
 namespace focal {
 

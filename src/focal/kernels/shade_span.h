@@ -1,6 +1,6 @@
 #pragma once
 // Shading of a run of pixels along one row of one slice: the hot loop of every CPU
-// traversal. With SIMD enabled (core/simd.h) the pixels go through a Highway kernel, a
+// traversal. With SIMD enabled (kernels/simd.h) the pixels go through a Highway kernel, a
 // batch of 4–16 at a time on the widest instruction set the CPU has; otherwise, and for
 // volumes too large for 32-bit gather indices, through SampleShader one pixel at a time.
 // Both give the same samples up to float rounding (tests/kernels/shade_span_test.cpp).

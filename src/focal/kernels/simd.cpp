@@ -1,4 +1,4 @@
-#include <focal/core/simd.h>
+#include <focal/kernels/simd.h>
 
 #include <atomic>
 #include <cstdlib>
