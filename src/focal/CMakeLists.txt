@@ -35,6 +35,7 @@ focal_module(focal_volume
     volume/histogram.cpp
     volume/occupancy_grid.cpp
     volume/procedural.cpp
+    volume/preintegrated_tf.cpp
     volume/transfer_function.cpp
     volume/volume.cpp
     volume/voxel_buffer.cpp

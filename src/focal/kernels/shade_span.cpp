@@ -32,6 +32,7 @@ struct Queue {
   HWY_ALIGN std::int32_t index[k_capacity]; ///< pixel, from the span's first
   HWY_ALIGN float ux[k_capacity], uy[k_capacity], uz[k_capacity];
   HWY_ALIGN float coord[k_capacity]; ///< the value's TF bin coordinate, (v − value_min)·value_scale
+  HWY_ALIGN float coord_f[k_capacity]; ///< pre-integrated: the segment's front value's
   int size = 0;
 };
 
@@ -110,6 +111,17 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
   const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), coord = hn::IfThenElseZero(m, hn::Load(d, q.coord));
   V alpha_tf = zero, tv = zero;
   VI v0 = hn::Zero(di), v1 = v0;
+  if (sh.preint) { // the segment's TF entry from both ends, then the light at its back end
+    const V coord_f = hn::IfThenElseZero(m, hn::Load(d, q.coord_f));
+    V r, g, b, gx = zero, gy = zero, gz = zero, grad_len = zero;
+    if (sh.tf_2d) world_gradient<T>(a, cell_at(a, ux, uy, uz), l.m, gx, gy, gz, grad_len);
+    preint_classify(a, coord_f, coord, grad_len, r, g, b, alpha_tf);
+    m = hn::And(m, hn::Gt(alpha_tf, zero));
+    if (hn::AllFalse(d, m)) return;
+    if (sh.needs_gradient && !sh.tf_2d) world_gradient<T>(a, cell_at(a, ux, uy, uz), l.m, gx, gy, gz, grad_len);
+    light(sh, l.index, m, r, g, b, alpha_tf, gx, gy, gz, grad_len, count, q.index, visible);
+    return;
+  }
   if (!sh.tf_2d) { // the 1D opacity before the gradient: a transparent lane needs none
     lut_axis(coord, a.value_bins, v0, v1, tv);
     alpha_tf = lut_channel(a.lut, v0, v1, tv, 3);
@@ -151,25 +163,36 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
   // Highway 1.0's Iota builds the vector through the stack (a store-forwarding stall per
   // call): build it once and add the batch's first index.
   const VI iota = hn::Iota(di, 0);
-  const Shading shading{a, seg, out, tf_2d, a.phong || tf_2d, whole_shininess, iota};
+  const bool preint = a.preint_node != nullptr;
+  const Shading shading{a, seg, out, tf_2d, a.phong || tf_2d, preint, whole_shininess, iota};
   Queue q;
   LitQueue lit;
   visible[0] = count, visible[1] = 0;
   for (int i = 0; i < count; i += lanes) {
     const int n = count - i < lanes ? count - i : lanes;
     const M valid = hn::RebindMask(d, hn::Lt(iota, hn::Set(di, n))); // FirstN builds an Iota on AVX2
-    V ux, uy, uz;
+    V ux, uy, uz, fx = zero, fy = zero, fz = zero;
     if (a.points[0] != nullptr) {
       ux = hn::LoadU(d, a.points[0] + i), uy = hn::LoadU(d, a.points[1] + i), uz = hn::LoadU(d, a.points[2] + i);
+      if (preint)
+        fx = hn::LoadU(d, a.front[0] + i), fy = hn::LoadU(d, a.front[1] + i), fz = hn::LoadU(d, a.front[2] + i);
     } else {
       const V xf = hn::ConvertTo(d, hn::Add(iota, hn::Set(di, a.x0 + i)));
       ux = hn::MulAdd(xf, hn::Set(d, a.du[0]), hn::Set(d, a.u0[0]));
       uy = hn::MulAdd(xf, hn::Set(d, a.du[1]), hn::Set(d, a.u0[1]));
       uz = hn::MulAdd(xf, hn::Set(d, a.du[2]), hn::Set(d, a.u0[2]));
+      if (preint) {
+        fx = hn::MulAdd(xf, hn::Set(d, a.duf[0]), hn::Set(d, a.uf0[0]));
+        fy = hn::MulAdd(xf, hn::Set(d, a.duf[1]), hn::Set(d, a.uf0[1]));
+        fz = hn::MulAdd(xf, hn::Set(d, a.duf[2]), hn::Set(d, a.uf0[2]));
+      }
     }
-    M m = hn::And(valid, hn::And(hn::Ge(ux, zero), hn::And(hn::Ge(uy, zero), hn::Ge(uz, zero))));
-    m = hn::And(m, hn::And(hn::Le(ux, hn::Set(d, a.hi[0])),
-                           hn::And(hn::Le(uy, hn::Set(d, a.hi[1])), hn::Le(uz, hn::Set(d, a.hi[2])))));
+    const auto in_box = [&](V x, V y, V z) {
+      return hn::And(hn::And(hn::Ge(x, zero), hn::And(hn::Ge(y, zero), hn::Ge(z, zero))),
+                     hn::And(hn::Le(x, hn::Set(d, a.hi[0])),
+                             hn::And(hn::Le(y, hn::Set(d, a.hi[1])), hn::Le(z, hn::Set(d, a.hi[2])))));
+    };
+    M m = hn::And(valid, in_box(ux, uy, uz));
     const M m_box = m;
     if (skip_values != nullptr) {
       V skip;
@@ -197,16 +220,24 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     // row only those outside the box (a run needs every lane's position)
     const M keep = a.row_runs ? m_box : m;
     ux = hn::IfThenElseZero(keep, ux), uy = hn::IfThenElseZero(keep, uy), uz = hn::IfThenElseZero(keep, uz);
+    // pre-integrated: the segment's front end, where inside the box (elsewhere its value is the back's)
+    const M front_in = preint ? hn::And(m, in_box(fx, fy, fz)) : hn::FirstN(d, 0);
+    if (preint)
+      fx = hn::IfThenElseZero(front_in, fx), fy = hn::IfThenElseZero(front_in, fy), fz = hn::IfThenElseZero(front_in, fz);
     if (a.occupancy != nullptr) {
       const auto cell_axis = [&](V u, int cells) {
         return hn::Min(hn::ShiftRight<MinMaxGrid::k_cell_shift>(hn::ConvertTo(di, u)), hn::Set(di, cells - 1));
       };
-      const VI cell = hn::Add(
-          hn::Mul(hn::Add(hn::Mul(cell_axis(uz, a.cells[2]), hn::Set(di, a.cells[1])), cell_axis(uy, a.cells[1])),
-                  hn::Set(di, a.cells[0])),
-          cell_axis(ux, a.cells[0]));
-      const VI flag = hn::GatherIndex(di, a.occupancy, cell);
-      m = hn::And(m, hn::RebindMask(d, hn::Ne(flag, hn::Zero(di))));
+      const auto occupied = [&](V x, V y, V z) {
+        const VI cell = hn::Add(
+            hn::Mul(hn::Add(hn::Mul(cell_axis(z, a.cells[2]), hn::Set(di, a.cells[1])), cell_axis(y, a.cells[1])),
+                    hn::Set(di, a.cells[0])),
+            cell_axis(x, a.cells[0]));
+        return hn::RebindMask(d, hn::Ne(hn::GatherIndex(di, a.occupancy, cell), hn::Zero(di)));
+      };
+      M flag = occupied(ux, uy, uz);
+      if (preint) flag = hn::Or(flag, hn::And(front_in, occupied(fx, fy, fz))); // a segment ending in an empty cell
+      m = hn::And(m, flag);
       if (hn::AllFalse(d, m)) {
         finish_zero();
         continue;
@@ -225,18 +256,34 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     // outside the TF's visible value range the opacity is zero at any gradient (the TF
     // lookup itself waits for the queue: most lanes here are transparent)
     const V coord = hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale));
-    // (written so that a NaN coordinate passes, as lut_axis sends NaN to bin 0: v = value_min
-    // with an infinite value_scale, for a data range narrower than ~1e-36)
-    m = hn::AndNot(hn::Or(hn::Lt(coord, hn::Set(d, a.visible_lo)), hn::Gt(coord, hn::Set(d, a.visible_hi))), m);
+    V coord_f = coord;
+    if (preint) { // the front value (the back's where outside or not finite), and the run between
+      const Cell front_cell = cell_at(a, fx, fy, fz);
+      V front_corner[8];
+      corners<T>(a, front_cell, front_corner);
+      const V vf = lerp8(front_corner, front_cell);
+      const M use = hn::And(front_in, hn::IsFinite(vf));
+      coord_f = hn::IfThenElse(use, hn::Mul(hn::Sub(vf, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), coord);
+      m = hn::AndNot(hn::Or(hn::Lt(hn::Max(coord, coord_f), hn::Set(d, a.visible_lo)),
+                            hn::Gt(hn::Min(coord, coord_f), hn::Set(d, a.visible_hi))),
+                     m);
+    } else {
+      // (written so that a NaN coordinate passes, as lut_axis sends NaN to bin 0: v = value_min
+      // with an infinite value_scale, for a data range narrower than ~1e-36)
+      m = hn::AndNot(hn::Or(hn::Lt(coord, hn::Set(d, a.visible_lo)), hn::Gt(coord, hn::Set(d, a.visible_hi))), m);
+    }
     finish_zero(); // the shading stage writes the visible lanes
     if (hn::AllFalse(d, m)) continue;
     // queue the lanes left
-    q.size += push_lanes(m, q.size, hn::Add(iota, hn::Set(di, i)), q.index, Column{ux, q.ux}, Column{uy, q.uy},
-                         Column{uz, q.uz}, Column{coord, q.coord});
+    const VI pixel = hn::Add(iota, hn::Set(di, i));
+    q.size += preint ? push_lanes(m, q.size, pixel, q.index, Column{ux, q.ux}, Column{uy, q.uy}, Column{uz, q.uz},
+                                  Column{coord, q.coord}, Column{coord_f, q.coord_f})
+                     : push_lanes(m, q.size, pixel, q.index, Column{ux, q.ux}, Column{uy, q.uy}, Column{uz, q.uz},
+                                  Column{coord, q.coord});
     if (q.size >= lanes) {
       shade_queued<T>(shading, q, lanes, lit, visible);
       q.size -= lanes;
-      shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord);
+      shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord, q.coord_f);
     }
   }
   if (q.size > 0) shade_queued<T>(shading, q, q.size, lit, visible);
@@ -286,6 +333,8 @@ SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
   a.value_min = static_cast<float>(lut.value_min), a.value_scale = lut.value_scale;
   a.gradient_scale = lut.gradient_scale;
   lut.visible_coords(a.visible_lo, a.visible_hi);
+  if (const PreintegratedTf* p = shader.preint(); p != nullptr)
+    a.preint_prefix = &p->prefix.data()->x, a.preint_node = &p->node.data()->x;
   if (const GradientField* g = shader.precomputed(); g != nullptr) {
     a.gradients = g->data();
     for (int k = 0; k < 3; ++k) a.gradient_step[k] = g->step()[k];
@@ -304,6 +353,11 @@ SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
 VisibleRange SpanShader::operator()(const RowWalk& walk, int x0, int x1, const float* seg, SkipTest skip,
                                     glm::vec4* out) const {
   if (x1 <= x0) return {};
+  // the segments' front ends, on the previous slice: eye + s·(u − eye) with s = 1 − Δ/z, and
+  // Δ/z = ℓ_p / |dir_p| (ℓ_p = Δ·|dir_p / z|) the same for every pixel of the slice
+  const glm::vec3 eye = m_shader.eye_index();
+  const float s = 1.0f - seg[0] / glm::length(walk.dir0 + static_cast<float>(x0) * walk.ddir);
+  const RowWalk front{eye + s * (walk.u0 - eye), s * walk.du, walk.dir0, walk.ddir};
   if (!simd_enabled() || !m_fits_32_bits) {
     VisibleRange visible{x1, x0};
     for (int x = x0; x < x1; ++x) {
@@ -312,8 +366,8 @@ VisibleRange SpanShader::operator()(const RowWalk& walk, int x0, int x1, const f
         out[i] = glm::vec4(0.0f);
         continue;
       }
-      out[i] = m_shader.shade_lazy(
-          walk.index(x), [&] { return walk.to_eye(x); }, seg[i]);
+      out[i] = m_shader.shade_segment(
+          front.index(x), walk.index(x), [&] { return walk.to_eye(x); }, seg[i]);
       if (out[i].a > 0.0f) visible.lo = std::min(visible.lo, x), visible.hi = x + 1;
     }
     return visible.empty() ? VisibleRange{} : visible;
@@ -322,6 +376,7 @@ VisibleRange SpanShader::operator()(const RowWalk& walk, int x0, int x1, const f
   a.x0 = x0;
   for (int k = 0; k < 3; ++k)
     a.u0[k] = walk.u0[k], a.du[k] = walk.du[k], a.dir0[k] = walk.dir0[k], a.ddir[k] = walk.ddir[k];
+  for (int k = 0; k < 3; ++k) a.uf0[k] = front.u0[k], a.duf[k] = front.du[k];
   // a batch of 16 pixels moves less than a voxel across rows and its voxels fit the loads
   // along them (14 voxels of 8 bits, 12 of 16): most batches lie in one row (otherwise the
   // test per batch costs more than it finds)
@@ -346,8 +401,11 @@ VisibleRange SpanShader::operator()(const SamplePoints& points, int count, const
       }
       const glm::vec3 u(points.index[0][i], points.index[1][i], points.index[2][i]);
       const glm::vec3 to_sample(points.to_sample[0][i], points.to_sample[1][i], points.to_sample[2][i]);
-      out[i] = m_shader.shade_lazy(
-          u, [&] { return -glm::normalize(to_sample); }, seg[i]);
+      const auto to_light = [&] { return -glm::normalize(to_sample); };
+      out[i] = points.front[0] != nullptr
+                   ? m_shader.shade_segment(glm::vec3(points.front[0][i], points.front[1][i], points.front[2][i]), u,
+                                            to_light, seg[i])
+                   : m_shader.shade_lazy(u, to_light, seg[i]);
       if (out[i].a > 0.0f) visible.lo = std::min(visible.lo, i), visible.hi = i + 1;
     }
     return visible.empty() ? VisibleRange{} : visible;
@@ -355,6 +413,8 @@ VisibleRange SpanShader::operator()(const SamplePoints& points, int count, const
   detail::ShadeSpanArgs a = m_args;
   a.x0 = 0;
   for (int k = 0; k < 3; ++k) a.points[k] = points.index[k], a.to_sample[k] = points.to_sample[k];
+  for (int k = 0; k < 3; ++k) a.front[k] = points.front[k];
+  if (points.front[0] == nullptr) a.preint_node = nullptr, a.preint_prefix = nullptr;
   a.row_runs = false; // no walk along a voxel row
   int visible[2];
   HWY_DYNAMIC_DISPATCH(shade_span_simd)(a, count, seg, skip.values, skip.stride, skip.threshold, &out->x, visible);

@@ -35,6 +35,9 @@ struct SamplePoints {
   static constexpr int k_lanes_max = 16;
   const float* index[3] = {};     ///< index coordinates of each sample
   const float* to_sample[3] = {}; ///< world vector from the eye to the sample (its light comes the other way)
+  /// Pre-integrated classification: index coordinates of each sample's segment's front end (the
+  /// same ray on the previous slice); nullptr: post-classified whatever the shader says.
+  const float* front[3] = {};
 };
 
 namespace detail {
@@ -65,6 +68,11 @@ struct ShadeSpanArgs {
   float dir0[3], ddir[3];         ///< world ray direction at pixel x = 0 and per pixel
   const float* points[3] = {};    ///< SamplePoints::index, or nullptr (the walk above)
   const float* to_sample[3] = {}; ///< SamplePoints::to_sample
+  // pre-integrated classification (PreintegratedTf), when preint_node is set
+  const float* preint_prefix = nullptr; ///< PreintegratedTf::prefix, 4 floats per node
+  const float* preint_node = nullptr;   ///< PreintegratedTf::node
+  float uf0[3] = {}, duf[3] = {};       ///< the segments' front ends: index coordinates at x = 0, per pixel
+  const float* front[3] = {};           ///< SamplePoints::front, or nullptr (the walk uf0, duf)
 };
 
 } // namespace detail

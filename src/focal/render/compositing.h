@@ -2,7 +2,8 @@
 // Constants of front-to-back compositing that every renderer shares (docs/design.md §3).
 namespace focal {
 
-/// Opacity at which a ray counts as opaque: later samples are skipped.
-inline constexpr float k_early_termination_alpha = 0.99f;
+/// Opacity at which a ray counts as opaque: later samples are skipped. The light they could
+/// add is at most 1/1024 of the pixel, below a quarter of an 8-bit step.
+inline constexpr float k_early_termination_alpha = 1.0f - 1.0f / 1024.0f;
 
 } // namespace focal

@@ -105,7 +105,9 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   f.chromatic = f.dof && dof.chromatic();
   f.grid = dof.grid;
   f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
+  if (r.classification == Classification::preintegrated) f.preint = make_preintegrated_tf(f.lut);
   f.shading = sample_shading(scene, volume, f.lut);
+  f.shading.preintegrated = !f.preint.empty();
   return f;
 }
 

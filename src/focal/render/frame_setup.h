@@ -15,6 +15,7 @@
 #include <focal/render/slicing.h>
 #include <focal/render/tilted_filters.h>
 #include <focal/scene/scene.h>
+#include <focal/volume/preintegrated_tf.h>
 #include <focal/volume/transfer_function.h>
 
 namespace focal {
@@ -25,6 +26,7 @@ struct SampleShading {
   ShadingSettings settings;           ///< model, k_a, k_d, k_s, shininess, gradient source
   bool phong = false;                 ///< Blinn-Phong; otherwise emission-absorption
   bool tf_2d = false;                 ///< the TF reads (value, |∇v|)
+  bool preintegrated = false;         ///< segments classified by FrameSetup::preint (§2)
   bool needs_gradient = false;        ///< phong or a 2D TF
   bool precomputed_gradients = false; ///< needs_gradient and settings.gradients == precomputed
   double reference_length = 1.0;      ///< ℓ_ref of the opacity correction, world units
@@ -44,6 +46,7 @@ struct FrameSetup {
   TiltedFilters tilted;  ///< DOF with a tilted plane: the per-pixel split and blur of both sets
   LensDescription lens;  ///< the rate R the frame uses and its focal length and f-number
   TfLut lut;
+  PreintegratedTf preint; ///< lut's integral functions, with render.classification preintegrated
   SampleShading shading;
   bool dof = false; ///< DOF compositing (front/back sets) instead of one front-to-back pass
   int grid = 1;     ///< n of the n×n filter grid (DOF only)

@@ -25,7 +25,9 @@ public:
   SampleShader(const FrameSetup& frame, const Volume& volume, const GradientField* precomputed,
                const OccupancyGrid* occupancy = nullptr)
       : m_sampler(volume), m_lut(frame.lut), m_shading(frame.shading), m_precomputed(precomputed),
-        m_occupancy(occupancy), m_min_gradient(static_cast<float>(frame.shading.min_gradient)),
+        m_occupancy(occupancy), m_preint(frame.shading.preintegrated ? &frame.preint : nullptr),
+        m_eye_index(glm::vec3(volume.geometry.world_to_index(frame.view.eye))),
+        m_min_gradient(static_cast<float>(frame.shading.min_gradient)),
         m_inv_reference_length(static_cast<float>(1.0 / frame.shading.reference_length)) {}
 
   const VolumeSampler& sampler() const { return m_sampler; }
@@ -34,6 +36,11 @@ public:
   const SampleShading& shading() const { return m_shading; }
   const GradientField* precomputed() const { return m_precomputed; }
   const OccupancyGrid* occupancy() const { return m_occupancy; }
+  /// The integral functions of pre-integrated classification, or nullptr (post-classified).
+  const PreintegratedTf* preint() const { return m_preint; }
+  /// The eye in index coordinates: a slice's sample and the previous slice's on the same ray
+  /// are u and eye + s·(u − eye), s = 1 − Δ/z.
+  glm::vec3 eye_index() const { return m_eye_index; }
   float min_gradient() const { return m_min_gradient; }
   float inv_reference_length() const { return m_inv_reference_length; }
 
@@ -50,11 +57,40 @@ public:
   template <class LightFn> glm::vec4 shade_lazy(glm::vec3 u, LightFn&& to_light, float segment_length) const {
     if (!m_sampler.inside(u)) return glm::vec4(0.0f);
     if (m_occupancy && !m_occupancy->occupied(u)) return glm::vec4(0.0f);
+    return classify_and_light(u, to_light, segment_length, [&](float v, float grad_len) {
+      return m_shading.tf_2d ? m_lut.lookup(v, grad_len) : m_lut.lookup(v);
+    });
+  }
+
+  /// The segment from index coordinates `u_front` (the previous slice, nearer the eye) to `u`
+  /// (this slice's sample): pre-integrated over the two values where preint() is set (the
+  /// front value outside the box or not finite is the back value), lit with the gradient at
+  /// u; otherwise shade_lazy(u, …). Zero where u is outside the box.
+  template <class LightFn>
+  glm::vec4 shade_segment(glm::vec3 u_front, glm::vec3 u, LightFn&& to_light, float segment_length) const {
+    if (m_preint == nullptr) return shade_lazy(u, to_light, segment_length);
+    if (!m_sampler.inside(u)) return glm::vec4(0.0f);
+    const bool front_inside = m_sampler.inside(u_front);
+    if (m_occupancy && !m_occupancy->occupied(u) && !(front_inside && m_occupancy->occupied(u_front)))
+      return glm::vec4(0.0f);
+    float v_front = front_inside ? m_sampler.value(u_front) : NAN;
+    return classify_and_light(u, to_light, segment_length, [&](float v, float grad_len) {
+      if (!std::isfinite(v_front)) v_front = v;
+      return m_preint->classify(coord(v_front), coord(v), grad_len * m_lut.gradient_scale);
+    });
+  }
+
+private:
+  float coord(float v) const { return static_cast<float>(v - m_lut.value_min) * m_lut.value_scale; }
+
+  // Steps 1–5 of docs/design.md §2 at u, the TF entry from tf(value, |∇v|).
+  template <class LightFn, class TfFn>
+  glm::vec4 classify_and_light(glm::vec3 u, LightFn&& to_light, float segment_length, TfFn&& tf_of) const {
     const float v = m_sampler.value(u);
     if (!std::isfinite(v)) return glm::vec4(0.0f);
     glm::vec4 tf(0.0f);
     if (!m_shading.tf_2d) {
-      tf = m_lut.lookup(v);
+      tf = tf_of(v, 0.0f);
       if (tf.a <= 0.0f) return glm::vec4(0.0f);
     }
     glm::vec3 grad(0.0f);
@@ -66,7 +102,7 @@ public:
       if (!std::isfinite(grad_len)) grad_len = 0.0f, grad = glm::vec3(0.0f);
     }
     if (m_shading.tf_2d) {
-      tf = m_lut.lookup(v, grad_len);
+      tf = tf_of(v, grad_len);
       if (tf.a <= 0.0f) return glm::vec4(0.0f);
     }
     // opacity correction: α = 1 − (1 − α_tf)^(ℓ/ℓ_ref)
@@ -81,12 +117,13 @@ public:
     return glm::vec4(colour * alpha, alpha);
   }
 
-private:
   VolumeSampler m_sampler;
   const TfLut& m_lut;
   SampleShading m_shading;
   const GradientField* m_precomputed;
   const OccupancyGrid* m_occupancy;
+  const PreintegratedTf* m_preint;
+  glm::vec3 m_eye_index;
   float m_min_gradient;
   float m_inv_reference_length;
 };

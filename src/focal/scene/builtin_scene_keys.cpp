@@ -228,6 +228,11 @@ void add_render_keys(SceneKeys& t) {
             .range(R::at_least(0.0))
             .flag("--slice-distance")
             .help("distance between slices, world units; 0: half the smallest voxel spacing"));
+  t.add(field("render.classification", &Scene::render, &RenderSettings::classification)
+            .unless_default()
+            .flag("--classification")
+            .help("the segment between two slices classified by the TF integrated between its two values "
+                  "(preintegrated) or at its one sample (post) (docs/design.md §2)"));
   t.add(field("render.background", &Scene::render, &RenderSettings::background)
             .help("straight RGBA; [r, g, b] has alpha 1"));
   t.add(field("render.renderer", &Scene::render, &RenderSettings::renderer)

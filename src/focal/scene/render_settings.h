@@ -17,11 +17,20 @@ template <> struct EnumLabels<Tonemap> {
       {{Tonemap::none, "none"}, {Tonemap::reinhard, "reinhard"}, {Tonemap::aces, "aces"}}};
 };
 
+/// How the segment between two slices is classified (docs/design.md §2): pre-integrated over
+/// the values at its two ends (Engel, Kraus, Ertl 2001), or by the TF at one sample.
+enum class Classification { preintegrated, post };
+template <> struct EnumLabels<Classification> {
+  static constexpr std::array<std::pair<Classification, std::string_view>, 2> table{
+      {{Classification::preintegrated, "preintegrated"}, {Classification::post, "post"}}};
+};
+
 struct RenderSettings {
   int width = 512;
   int height = 512;
   /// Distance between view-aligned slices, world units; 0: half the smallest spacing.
   double slice_distance = 0.0;
+  Classification classification = Classification::preintegrated;
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f}; ///< straight RGBA
   /// The renderer to draw with, by name (make_renderer: "cpu", "gl", "reference").
   std::string renderer = "cpu";

@@ -33,7 +33,7 @@ shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const VolumeG
   const TfLut& lut = frame.lut;
   u.tf_map = glm::vec4(glm::dvec4(lut.value_min, lut.value_bins / (lut.value_max - lut.value_min),
                                   lut.gradient_bins / lut.gradient_max, 0.0));
-  u.tf_size = glm::ivec4(lut.value_bins, lut.gradient_bins, 0, 0);
+  u.tf_size = glm::ivec4(lut.value_bins, lut.gradient_bins, sh.preintegrated ? 1 : 0, 0);
   u.opacity = glm::vec4(glm::dvec4(frame.plan.delta / sh.reference_length, sh.min_gradient, 0.0, 0.0));
   const ShadingSettings& s = sh.settings;
   u.phong = glm::vec4(s.ambient, s.diffuse, s.specular, s.shininess);
@@ -64,6 +64,10 @@ shared::SliceUniforms make_slice_uniforms(const FrameSetup& frame, const VolumeG
   u.index_origin = v4(o);
   u.index_dx = v4(index_at(1.0, 0.0) - o);
   u.index_dy = v4(index_at(0.0, 1.0) - o);
+  // the previous slice on the same rays: eye + s·(u − eye), s = 1 − Δ/z_k (docs/design.md §2)
+  const double s = 1.0 - frame.plan.delta / depth;
+  const glm::dvec3 eye = geometry.world_to_index(view.eye);
+  u.front_origin = v4(eye + s * (o - eye), frame.shading.preintegrated ? s : 0.0);
   const bool dof = frame.dof && !frame.filters.radius.empty();
   const int edges = static_cast<int>(footprint.edges.size());
   FOCAL_CHECK(edges <= FOCAL_MAX_EDGES);

@@ -118,7 +118,7 @@ protected:
     const View& view = frame.view;
     m_targets.resize(view.width, view.height, m_options.half_float_buffers);
     m_volume.update(volume);
-    m_tf.update(frame.lut);
+    m_tf.update(frame.lut, frame.preint);
     m_frame_block.upload(make_frame_uniforms(frame, volume.geometry));
 
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_VOLUME);

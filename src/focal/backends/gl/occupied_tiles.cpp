@@ -78,6 +78,10 @@ void OccupiedTiles::classify(const SliceAffine& s, PixelRect bounds, const std::
               const glm::dvec3 u = s.origin + px * s.dx + py * s.dy;
               lo = glm::min(lo, u);
               hi = glm::max(hi, u);
+              if (s.front_scale > 0.0) {
+                const glm::dvec3 f = s.front + s.front_scale * (px * s.dx + py * s.dy);
+                lo = glm::min(lo, f), hi = glm::max(hi, f);
+              }
             }
           if (any_occupied(lo - k_margin, hi + k_margin) && !(hidden && hidden({x0, y0, x1, y1})))
             c = occupied_tile;

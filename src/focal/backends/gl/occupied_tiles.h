@@ -16,8 +16,12 @@
 namespace focal::gl {
 
 /// The sample of pixel centre p on one slice is at index coordinates o + p.x·dx + p.y·dy.
+/// Pre-integrated segments (front_scale > 0) also read the previous slice's sample on the same
+/// ray, at front + front_scale·(p.x·dx + p.y·dy).
 struct SliceAffine {
   glm::dvec3 origin{0.0}, dx{0.0}, dy{0.0};
+  glm::dvec3 front{0.0};
+  double front_scale = 0.0;
 };
 
 class OccupiedTiles {

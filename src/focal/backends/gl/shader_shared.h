@@ -46,7 +46,10 @@ namespace focal::gl::shared {
 #define FOCAL_COMPOSITE_FRONT 2  // I' = D + (1 - D.alpha)*S (docs/design.md sec. 4.3)
 
 // Accumulated opacity at which a pixel's ray stops (k_early_termination_alpha, compositing.h).
-#define FOCAL_TERMINATION_ALPHA 0.99
+#define FOCAL_TERMINATION_ALPHA 0.9990234375
+
+// Below this run of TF bins a pre-integrated segment takes its back value (k_preintegration_min_run).
+#define FOCAL_PREINT_MIN_RUN 1e-3
 
 // A plane cuts a box in at most 6 edges; 8 leaves room.
 #define FOCAL_MAX_EDGES 8
@@ -63,7 +66,7 @@ FOCAL_UNIFORM_BLOCK(FrameUniforms) {
   FOCAL_VEC4 volume_inv_2h;    // xyz: 1 / (2*spacing), central-difference divisor
   FOCAL_VEC4 ray;              // dir_p = (ray.x*p.x + ray.y, ray.z*p.y + ray.w, -1), view space
   FOCAL_VEC4 tf_map;           // x: value_min, y: value_bins / (value_max - value_min), z: gradient_bins / gradient_max
-  FOCAL_IVEC4 tf_size;         // x: value_bins, y: gradient_bins (1: 1D TF)
+  FOCAL_IVEC4 tf_size;         // x: value_bins, y: gradient_bins (1: 1D TF), z: 1 pre-integrated (u_tf rows: see tf_texture.h)
   FOCAL_VEC4 opacity;          // x: delta / l_ref, y: |grad v| at or below which there is no normal
   FOCAL_VEC4 phong;            // k_a, k_d, k_s, shininess
   FOCAL_IVEC4 modes;           // x: shading model, y: gradient mode, z: needs gradient, w: grid n
@@ -81,6 +84,9 @@ FOCAL_UNIFORM_BLOCK(SliceUniforms) {
   FOCAL_VEC4 index_origin;
   FOCAL_VEC4 index_dx;
   FOCAL_VEC4 index_dy;
+  // pre-integrated segments: the previous slice's sample on the same ray is at
+  // front_origin.xyz + front_origin.w*(p.x*dx + p.y*dy), front_origin.w = 1 - delta/z_k
+  FOCAL_VEC4 front_origin;
   FOCAL_VEC4 taps;                   // x: grid radius (pixels), y: footprint dilation rho_k, z: edge count
   FOCAL_VEC4 edges[FOCAL_MAX_EDGES]; // footprint half-planes n*p + c <= 0 as (n.x, n.y, c, 0)
 };

@@ -51,7 +51,8 @@ inline PixelRect bounds_of(const std::vector<PixelRect>& rects) {
 }
 
 inline SliceAffine affine_of(const shared::SliceUniforms& u) {
-  return {glm::dvec3(u.index_origin), glm::dvec3(u.index_dx), glm::dvec3(u.index_dy)};
+  return {glm::dvec3(u.index_origin), glm::dvec3(u.index_dx), glm::dvec3(u.index_dy), glm::dvec3(u.front_origin),
+          u.front_origin.w};
 }
 
 } // namespace focal::gl

@@ -6,15 +6,13 @@
 
 namespace focal::gl {
 
-namespace {
-bool same_table(const TfLut& a, const TfLut& b) {
-  return a.value_bins == b.value_bins && a.gradient_bins == b.gradient_bins && a.table.size() == b.table.size() &&
-         std::memcmp(a.table.data(), b.table.data(), a.table.size() * sizeof(glm::vec4)) == 0;
-}
-} // namespace
-
-void TfTexture::update(const TfLut& lut) {
-  if (m_texture && same_table(lut, m_resident)) return;
+void TfTexture::update(const TfLut& lut, const PreintegratedTf& preint) {
+  std::vector<glm::vec4> texels = lut.table;
+  texels.insert(texels.end(), preint.prefix.begin(), preint.prefix.end());
+  texels.insert(texels.end(), preint.node.begin(), preint.node.end());
+  if (m_texture && m_width == lut.value_bins && texels.size() == m_resident.size() &&
+      std::memcmp(texels.data(), m_resident.data(), texels.size() * sizeof(glm::vec4)) == 0)
+    return;
   if (!m_texture) m_texture = Texture::create();
   glBindTexture(GL_TEXTURE_2D, m_texture.id());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -22,9 +20,11 @@ void TfTexture::update(const TfLut& lut) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, lut.value_bins, lut.gradient_bins, 0, GL_RGBA, GL_FLOAT, lut.table.data());
+  const auto rows = static_cast<GLsizei>(texels.size() / static_cast<std::size_t>(lut.value_bins));
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, lut.value_bins, rows, 0, GL_RGBA, GL_FLOAT, texels.data());
   check_gl_allocation("transfer function upload");
-  m_resident = lut;
+  m_resident = std::move(texels);
+  m_width = lut.value_bins;
   ++m_uploads;
 }
 

@@ -37,6 +37,7 @@ struct LensTracer::Segment {
   float exit[LensTracer::k_segment]; ///< z − z_ref where the ray leaves the box
   alignas(64) float index[3][k_padded];
   alignas(64) float to_sample[3][k_padded];
+  alignas(64) float front[3][k_padded]; ///< the ray on the previous slice (pre-integrated segments)
   alignas(64) float seg[k_padded];
   alignas(64) float stop[k_padded]; ///< ≥ k_early_termination_alpha: no more samples (opaque, or out of the box)
   glm::vec4 out[k_padded];
@@ -47,7 +48,8 @@ struct LensTracer::Segment {
 LensTracer::LensTracer(const FrameSetup& frame, const Scene& scene, const Volume& volume, const SampleShader& shader,
                        LensSequence sequence, int samples)
     : m_frame(frame), m_view(frame.view), m_geometry(volume.geometry), m_span(shader), m_sequence(sequence),
-      m_seed(scene.render.seed), m_gaussian(scene.dof.aperture == Aperture::gaussian) {
+      m_seed(scene.render.seed), m_gaussian(scene.dof.aperture == Aperture::gaussian),
+      m_span_preintegrated(shader.preint() != nullptr) {
   // thin lens: aperture radius a = R·z_f (paper eq. 8 gives the diameter); without DOF a pinhole
   m_aperture = frame.dof ? frame.lens.rate * frame.plan.focus_depth : 0.0;
   m_grid = LensGrid(m_aperture > 0.0 ? samples : 1);
@@ -131,6 +133,8 @@ void LensTracer::trace_sample(const std::uint32_t* index, int n, int s, Segment&
     // say so too): the margin only keeps float rounding from costing a sample
     g.exit[i] = g.stop[i] < 1.0f ? static_cast<float>(exit[i] - z_ref + margin) : -1.0f;
   }
+  const bool preint = m_span_preintegrated;
+  const auto delta = static_cast<float>(m_frame.plan.delta);
   for (int step = 0; k != depths.end() && *k <= z_hi + 1e-9; ++k, ++step) {
     const double depth = *k;
     const auto dz = static_cast<float>(depth - z_ref);
@@ -141,9 +145,14 @@ void LensTracer::trace_sample(const std::uint32_t* index, int n, int s, Segment&
       float* to_sample = g.to_sample[c];
       const float *base = g.base[c], *step_u = g.step[c], *wbase = g.wbase[c], *wstep = g.wstep[c];
       for (int i = lo; i < hi; ++i) index[i] = base[i] + dz * step_u[i], to_sample[i] = wbase[i] + dz * wstep[i];
+      if (preint) {
+        float* front = g.front[c];
+        for (int i = lo; i < hi; ++i) front[i] = base[i] + (dz - delta) * step_u[i];
+      }
     }
-    const SamplePoints points{{g.index[0] + lo, g.index[1] + lo, g.index[2] + lo},
-                              {g.to_sample[0] + lo, g.to_sample[1] + lo, g.to_sample[2] + lo}};
+    SamplePoints points{{g.index[0] + lo, g.index[1] + lo, g.index[2] + lo},
+                        {g.to_sample[0] + lo, g.to_sample[1] + lo, g.to_sample[2] + lo}};
+    if (preint) points.front[0] = g.front[0] + lo, points.front[1] = g.front[1] + lo, points.front[2] = g.front[2] + lo;
     const VisibleRange visible =
         m_span(points, hi - lo, g.seg + lo, {g.stop + lo, 1, k_early_termination_alpha}, g.out);
     for (int j = visible.lo; j < visible.hi; ++j) {

@@ -49,6 +49,55 @@ vec4 tf_lookup(float value, float gradient_magnitude) {
 
 bool not_finite(float x) { return isnan(x) || isinf(x); }
 
+// PreintegratedTf::row_mean: the mean (tau, tau*rgb) over node coordinates lo <= hi in
+// gradient row `row`, from the prefix rows (tf_size.y on) and the node rows (2*tf_size.y on).
+vec4 preint_row_mean(float lo, float hi, int row) {
+  int last = tf_size.x - 2;
+  int il = min(int(lo), last), ih = min(int(hi), last);
+  float tl = lo - float(il), th = hi - float(ih);
+  int pr = tf_size.y + row, nr = 2 * tf_size.y + row;
+  vec4 bh0 = texelFetch(u_tf, ivec2(ih, nr), 0), bh1 = texelFetch(u_tf, ivec2(ih + 1, nr), 0);
+  if (hi - lo < FOCAL_PREINT_MIN_RUN) return mix(bh0, bh1, th);
+  vec4 bl0 = texelFetch(u_tf, ivec2(il, nr), 0), bl1 = texelFetch(u_tf, ivec2(il + 1, nr), 0);
+  vec4 whole = ih == il ? vec4(0.0)
+               : ih == il + 1 ? 0.5 * (bl0 + bl1)
+                              : texelFetch(u_tf, ivec2(ih, pr), 0) - texelFetch(u_tf, ivec2(il, pr), 0);
+  vec4 up = th * bh0 + 0.5 * th * th * (bh1 - bh0), down = tl * bl0 + 0.5 * tl * tl * (bl1 - bl0);
+  return (whole + up - down) / (hi - lo);
+}
+
+// PreintegratedTf::classify: the segment from value vf to vb as a straight TF entry (colour,
+// alpha_eq = 1 - exp(-mean tau)) for the usual opacity correction.
+vec4 preint_classify(float vf, float vb, float gradient_magnitude) {
+  float n = float(tf_size.x - 1);
+  float xf = clamp((vf - tf_map.x) * tf_map.y - 0.5, 0.0, n), xb = clamp((vb - tf_map.x) * tf_map.y - 0.5, 0.0, n);
+  float lo = min(xf, xb), hi = max(xf, xb);
+  vec4 mean;
+  if (tf_size.y <= 1) {
+    mean = preint_row_mean(lo, hi, 0);
+  } else {
+    float fg = clamp(gradient_magnitude * tf_map.z - 0.5, 0.0, float(tf_size.y - 1));
+    int g0 = min(int(fg), tf_size.y - 1);
+    int g1 = min(g0 + 1, tf_size.y - 1);
+    mean = mix(preint_row_mean(lo, hi, g0), preint_row_mean(lo, hi, g1), fg - float(g0));
+  }
+  if (!(mean.x > 0.0)) return vec4(0.0);
+  return vec4(mean.yzw / mean.x, 1.0 - exp(-mean.x));
+}
+
+// The TF entry of the sample at u with value v: post-classified, or the segment from the
+// previous slice's sample on the same ray (its value v's where outside the box or not finite).
+vec4 classify(vec2 p, vec3 u, float v, float gradient_magnitude) {
+  if (tf_size.z == 0) return tf_lookup(v, gradient_magnitude);
+  vec3 uf = front_origin.xyz + front_origin.w * (p.x * index_dx.xyz + p.y * index_dy.xyz);
+  float vf = v;
+  if (!any(lessThan(uf, vec3(0.0))) && !any(greaterThan(uf, volume_hi.xyz))) {
+    vf = volume_value(uf);
+    if (not_finite(vf)) vf = v;
+  }
+  return preint_classify(vf, v, gradient_magnitude);
+}
+
 // The premultiplied source sample S of pixel p on this slice; zero outside the box.
 vec4 source_sample(vec2 p) {
   vec3 u = index_origin.xyz + p.x * index_dx.xyz + p.y * index_dy.xyz;
@@ -58,7 +107,7 @@ vec4 source_sample(vec2 p) {
   bool tf_2d = tf_size.y > 1;
   vec4 tf = vec4(0.0);
   if (!tf_2d) {
-    tf = tf_lookup(v, 0.0);
+    tf = classify(p, u, v, 0.0);
     if (tf.a <= 0.0) return vec4(0.0);
   }
   vec3 g = vec3(0.0);
@@ -72,7 +121,7 @@ vec4 source_sample(vec2 p) {
     }
   }
   if (tf_2d) {
-    tf = tf_lookup(v, g_len);
+    tf = classify(p, u, v, g_len);
     if (tf.a <= 0.0) return vec4(0.0);
   }
   vec3 dir = vec3(ray.x * p.x + ray.y, ray.z * p.y + ray.w, -1.0);

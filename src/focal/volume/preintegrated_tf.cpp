@@ -1,0 +1,68 @@
+#include <focal/volume/preintegrated_tf.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace focal {
+
+namespace {
+float bin_coordinate(float coord, int bins) {
+  const float x = coord - 0.5f;
+  return x >= 0.0f ? std::min(x, static_cast<float>(bins - 1)) : 0.0f; // NaN → 0, as TfLut
+}
+
+// ∫ from node i to i + t of the piecewise-linear integrand with nodes b0, b1
+glm::vec4 local(float t, glm::vec4 b0, glm::vec4 b1) { return t * b0 + 0.5f * t * t * (b1 - b0); }
+} // namespace
+
+glm::vec4 PreintegratedTf::row_mean(float xf, float xb, int row) const {
+  const float lo = std::min(xf, xb), hi = std::max(xf, xb);
+  const glm::vec4* p = &prefix[static_cast<std::size_t>(row) * value_bins];
+  const glm::vec4* b = &node[static_cast<std::size_t>(row) * value_bins];
+  const int last = value_bins - 2;
+  const int il = std::min(static_cast<int>(lo), last), ih = std::min(static_cast<int>(hi), last);
+  const float tl = lo - static_cast<float>(il), th = hi - static_cast<float>(ih);
+  if (hi - lo < k_preintegration_min_run) return b[ih] + th * (b[ih + 1] - b[ih]);
+  // the whole bins between: from the prefix, except for one bin (its exact trapezoid)
+  const glm::vec4 whole = ih == il ? glm::vec4(0.0f) : ih == il + 1 ? 0.5f * (b[il] + b[il + 1]) : p[ih] - p[il];
+  return (whole + local(th, b[ih], b[ih + 1]) - local(tl, b[il], b[il + 1])) / (hi - lo);
+}
+
+glm::vec4 PreintegratedTf::classify(float coord_front, float coord_back, float gradient_coord) const {
+  const float xf = bin_coordinate(coord_front, value_bins), xb = bin_coordinate(coord_back, value_bins);
+  glm::vec4 mean;
+  if (gradient_bins <= 1) {
+    mean = row_mean(xf, xb, 0);
+  } else {
+    const float g = bin_coordinate(gradient_coord, gradient_bins);
+    const int g0 = std::min(static_cast<int>(g), gradient_bins - 1), g1 = std::min(g0 + 1, gradient_bins - 1);
+    const glm::vec4 a = row_mean(xf, xb, g0), c = row_mean(xf, xb, g1);
+    mean = a + (g - static_cast<float>(g0)) * (c - a);
+  }
+  if (!(mean.x > 0.0f)) return glm::vec4(0.0f);
+  return {glm::vec3(mean.y, mean.z, mean.w) / mean.x, 1.0f - std::exp(-mean.x)};
+}
+
+PreintegratedTf make_preintegrated_tf(const TfLut& lut) {
+  PreintegratedTf p;
+  p.value_bins = lut.value_bins, p.gradient_bins = lut.gradient_bins;
+  p.node.resize(lut.table.size());
+  p.prefix.resize(lut.table.size());
+  for (int g = 0; g < lut.gradient_bins; ++g) {
+    const std::size_t row = static_cast<std::size_t>(g) * lut.value_bins;
+    glm::dvec4 sum(0.0), previous(0.0);
+    for (int v = 0; v < lut.value_bins; ++v) {
+      const glm::vec4 e = lut.table[row + v];
+      const double a = std::clamp(static_cast<double>(e.a), 0.0, 1.0);
+      const double tau = a >= 1.0 ? k_opaque_extinction : std::min(-std::log1p(-a), double{k_opaque_extinction});
+      const glm::dvec4 here(tau, tau * e.r, tau * e.g, tau * e.b);
+      if (v > 0) sum += 0.5 * (previous + here);
+      previous = here;
+      p.node[row + v] = glm::vec4(here);
+      p.prefix[row + v] = glm::vec4(sum);
+    }
+  }
+  return p;
+}
+
+} // namespace focal
