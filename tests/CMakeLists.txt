@@ -122,6 +122,7 @@ focal_test_module(cpu
     cpu/back_set_culling_test.cpp
     cpu/dof_slice_distance_test.cpp
     cpu/dof_test.cpp
+    cpu/exact_slab_test.cpp
     cpu/gradient_field_test.cpp
     cpu/lens_effects_test.cpp
     cpu/occupancy_grid_test.cpp
@@ -151,6 +152,7 @@ if(FOCAL_BUILD_GL)
     SOURCES
       gl/content_rows_test.cpp
       gl/egl_context_test.cpp
+      gl/gl_exact_slab_test.cpp
       gl/gl_dof_culling_test.cpp
       gl/gl_dof_slice_distance_test.cpp
       gl/gl_renderer_test.cpp

@@ -43,9 +43,10 @@ PreintegratedTf make_preintegrated_tf(const TfLut& lut);
 /// linear integrand over a vanishing run); above it the integrals' float rounding stays below
 /// 10⁻⁴ of the segment's own extinction.
 inline constexpr float k_preintegration_min_run = 1e-3f;
-/// Extinction per reference length of an opaque TF entry (α_tf = 1), standing in for infinity:
-/// a segment of 1/64 reference length through it is opaque to float precision, as a post-
-/// classified sample of α_tf = 1 is at any length.
-inline constexpr float k_opaque_extinction = 1000.0f;
+/// Extinction per reference length of an opaque TF entry (α_tf = 1): transmittance 10⁻⁷ per
+/// reference length. A larger value keeps a segment's self-attenuation out of its colour less
+/// well (the colour is the extinction-weighted mean over the segment, docs/design.md §2): with
+/// 1000 the demo at the default slice distance was 1.7 dB further from converged.
+inline constexpr float k_opaque_extinction = 16.1f;
 
 } // namespace focal
