@@ -44,6 +44,9 @@ struct Dot {
   Dot(DofMode mode, double rate) {
     scene = test::axis_scene(volume, 70.0, 129, test::step_tf(0.9, 0.01, {1, 1, 1, 1}));
     scene.dof.enabled = true;
+    // a one-voxel layer: post-classified, it is one slice's sample (pre-integrated, the segments
+    // on both sides of the voxel take its peak), which the blur's moments assume
+    scene.render.classification = Classification::post;
     scene.dof.mode = mode;
     scene.dof.rate = rate;
   }
@@ -110,6 +113,7 @@ TEST_P(DofModes, ForegroundBlurSpreadsOverInFocusBackground) {
   tf.tf1d.points = {{0.30, {0, 1, 0, 0}}, {0.35, {0, 1, 0, 1}}, {0.45, {0, 1, 0, 1}},
                     {0.50, {1, 0, 0, 0}}, {0.90, {1, 0, 0, 0}}, {0.95, {1, 0, 0, 1}}};
   Scene scene = test::axis_scene(v, 70.0, 129, tf);
+  scene.render.classification = Classification::post; // one-voxel plates: one slice's sample each
   auto renderer = cpu::make_cpu_renderer();
   const Image sharp = renderer->render(scene, v).image;
   scene.dof.enabled = true;

@@ -95,8 +95,8 @@ TEST(ShadeSpan, SamplePointsMatchTheWalk) {
     const SampleShader shader(frame, rc.volume, nullptr, c % 2 == 0 ? &occupancy : nullptr);
     const int width = frame.view.width;
     const std::size_t padded = static_cast<std::size_t>(width) + SamplePoints::k_lanes_max;
-    std::vector<float> u[3], w[3];
-    for (int k = 0; k < 3; ++k) u[k].assign(padded, 0.0f), w[k].assign(padded, 0.0f);
+    std::vector<float> u[3], w[3], f[3];
+    for (int k = 0; k < 3; ++k) u[k].assign(padded, 0.0f), w[k].assign(padded, 0.0f), f[k].assign(padded, 0.0f);
     std::vector<float> seg(padded), seg_reversed(padded), stop(padded), stop_reversed(padded);
     std::vector<glm::vec4> walked(padded), simd(padded), scalar(padded);
     for (int k = 0; k < frame.plan.slice_count(); k += 2) {
@@ -107,9 +107,16 @@ TEST(ShadeSpan, SamplePointsMatchTheWalk) {
         const glm::vec3 p = walk.index(x), d = walk.dir0 + static_cast<float>(x) * walk.ddir;
         for (int a = 0; a < 3; ++a) u[a][i] = p[a], w[a][i] = d[a];
         seg[x] = seg_reversed[i] = static_cast<float>(frame.plan.delta * pixel_dir_length(frame.view, x, y));
+        // the segment's front end: the same ray on the previous slice (as the walk derives it)
+        const glm::vec3 eye = shader.eye_index();
+        const float s = 1.0f - seg[0] / glm::length(walk.dir0);
+        const glm::vec3 front = eye + s * (walk.u0 - eye) + static_cast<float>(x) * (s * walk.du);
+        for (int a = 0; a < 3; ++a) f[a][i] = front[a];
         stop[x] = stop_reversed[i] = rng() % 5 == 0 ? 1.0f : 0.0f;
       }
-      const SamplePoints points{{u[0].data(), u[1].data(), u[2].data()}, {w[0].data(), w[1].data(), w[2].data()}};
+      const SamplePoints points{{u[0].data(), u[1].data(), u[2].data()},
+                                {w[0].data(), w[1].data(), w[2].data()},
+                                {f[0].data(), f[1].data(), f[2].data()}};
       const SkipTest skip{stop.data(), 1, 0.5f}, skip_reversed{stop_reversed.data(), 1, 0.5f};
       set_simd_enabled(false);
       shade_span(shader, walk, 0, width, seg.data(), skip, walked.data());
@@ -310,6 +317,7 @@ TEST(ShadeSpan, SimdMatchesScalarAtTheTfVisibleRangeEdges) {
     const double lo = -0.2 + 0.7 * unit(rng), hi = lo + 0.05 + unit(rng);
     FrameSetup frame = prepare_frame(scene, volume);
     frame.lut = make_tf_lut(tf, lo, hi, 1.0, bins);
+    frame.preint = make_preintegrated_tf(frame.lut);
     const SampleShader shader(frame, volume, nullptr, nullptr);
     RowWalk walk;
     walk.u0 = {static_cast<float>(0.05 * unit(rng)), 1.0f, 1.0f};
@@ -343,6 +351,7 @@ TEST(ShadeSpan, SimdMatchesScalarOnAnInfiniteValueScale) {
   tf.tf1d.points = {{0.0, {1, 1, 1, 1}}};
   FrameSetup frame = prepare_frame(scene, volume);
   frame.lut = make_tf_lut(tf, 0.0, 1e-37, 1.0, 1024);
+  frame.preint = make_preintegrated_tf(frame.lut);
   ASSERT_TRUE(std::isinf(frame.lut.value_scale));
   const SampleShader shader(frame, volume, nullptr, nullptr);
   RowWalk walk;

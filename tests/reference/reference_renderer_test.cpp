@@ -121,6 +121,7 @@ TEST(ReferenceRenderer, MatchesThePerRayMarch) {
   auto ref = make_renderer("reference");
   Scene plain = demo_scene(32);
   plain.render.lens_samples = 4;
+  plain.render.classification = Classification::post; // per_ray_reference classifies one sample
   Scene sharp = plain, lens = plain, tilted = plain;
   sharp.dof.enabled = false;
   lens.dof.enabled = tilted.dof.enabled = true;

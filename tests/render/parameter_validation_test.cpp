@@ -210,8 +210,10 @@ TEST(ParameterValidation, NonFiniteVoxelsAreLeftOutOfTheRange) {
   EXPECT_FLOAT_EQ(v.range.min, 2.0f);
   EXPECT_FLOAT_EQ(v.range.max, 4.0f);
   const FrameSetup f = prepare_frame(test::axis_scene(v, 10.0, 8, test::step_tf(2.5, 0.5, {1, 1, 1, 1})), v);
-  EXPECT_FLOAT_EQ(f.lut.value_min, 2.0f);
-  EXPECT_FLOAT_EQ(f.lut.value_max, 4.0f);
+  // the TF table's first and last bin centres lie on the range's ends
+  const double half_bin = 0.5 * (f.lut.value_max - f.lut.value_min) / f.lut.value_bins;
+  EXPECT_FLOAT_EQ(static_cast<float>(f.lut.value_min + half_bin), 2.0f);
+  EXPECT_FLOAT_EQ(static_cast<float>(f.lut.value_max - half_bin), 4.0f);
 }
 
 } // namespace focal

@@ -31,7 +31,7 @@ struct Queue {
   static constexpr int k_capacity = 2 * HWY_MAX_BYTES / sizeof(float);
   HWY_ALIGN std::int32_t index[k_capacity]; ///< pixel, from the span's first
   HWY_ALIGN float ux[k_capacity], uy[k_capacity], uz[k_capacity];
-  HWY_ALIGN float coord[k_capacity]; ///< the value's TF bin coordinate, (v − value_min)·value_scale
+  HWY_ALIGN float coord[k_capacity];   ///< the value's TF bin coordinate, (v − value_min)·value_scale
   HWY_ALIGN float coord_f[k_capacity]; ///< pre-integrated: the segment's front value's
   int size = 0;
 };
@@ -148,6 +148,56 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
   }
 }
 
+// Index coordinates of a batch's samples: from `points` when given, else the walk u0 + x·du.
+struct Position {
+  V x, y, z;
+};
+HWY_INLINE Position batch_position(const detail::ShadeSpanArgs& a, const float* const* points, const float* u0,
+                                   const float* du, VI iota, int i) {
+  const D d;
+  const DI di;
+  if (points[0] != nullptr)
+    return {hn::LoadU(d, points[0] + i), hn::LoadU(d, points[1] + i), hn::LoadU(d, points[2] + i)};
+  const V xf = hn::ConvertTo(d, hn::Add(iota, hn::Set(di, a.x0 + i)));
+  return {hn::MulAdd(xf, hn::Set(d, du[0]), hn::Set(d, u0[0])), hn::MulAdd(xf, hn::Set(d, du[1]), hn::Set(d, u0[1])),
+          hn::MulAdd(xf, hn::Set(d, du[2]), hn::Set(d, u0[2]))};
+}
+
+// Inside the box spanned by the voxel centres.
+HWY_INLINE M in_box(const detail::ShadeSpanArgs& a, V x, V y, V z) {
+  const D d;
+  const V zero = hn::Zero(d);
+  return hn::And(
+      hn::And(hn::Ge(x, zero), hn::And(hn::Ge(y, zero), hn::Ge(z, zero))),
+      hn::And(hn::Le(x, hn::Set(d, a.hi[0])), hn::And(hn::Le(y, hn::Set(d, a.hi[1])), hn::Le(z, hn::Set(d, a.hi[2])))));
+}
+
+// Whether the macro cell (OccupancyGrid) of each sample may be visible.
+HWY_INLINE M occupied(const detail::ShadeSpanArgs& a, V x, V y, V z) {
+  const D d;
+  const DI di;
+  const auto cell_axis = [&](V u, int cells) {
+    return hn::Min(hn::ShiftRight<MinMaxGrid::k_cell_shift>(hn::ConvertTo(di, u)), hn::Set(di, cells - 1));
+  };
+  const VI cell =
+      hn::Add(hn::Mul(hn::Add(hn::Mul(cell_axis(z, a.cells[2]), hn::Set(di, a.cells[1])), cell_axis(y, a.cells[1])),
+                      hn::Set(di, a.cells[0])),
+              cell_axis(x, a.cells[0]));
+  return hn::RebindMask(d, hn::Ne(hn::GatherIndex(di, a.occupancy, cell), hn::Zero(di)));
+}
+
+// The TF bin coordinate of a pre-integrated segment's front end at (fx, fy, fz): the back's,
+// `coord`, outside `front_in` or where the value is not finite.
+template <VoxelType T> HWY_INLINE V front_coord(const detail::ShadeSpanArgs& a, V fx, V fy, V fz, M front_in, V coord) {
+  const D d;
+  const Cell cell = cell_at(a, fx, fy, fz);
+  V corner[8];
+  corners<T>(a, cell, corner);
+  const V v = lerp8(corner, cell);
+  const V c = hn::MulAdd(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale), hn::Set(d, 0.5f));
+  return hn::IfThenElse(hn::And(front_in, hn::IsFinite(v)), c, coord);
+}
+
 template <VoxelType T>
 void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
                       int skip_stride, float skip_threshold, float* out, int* visible) {
@@ -171,28 +221,13 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
   for (int i = 0; i < count; i += lanes) {
     const int n = count - i < lanes ? count - i : lanes;
     const M valid = hn::RebindMask(d, hn::Lt(iota, hn::Set(di, n))); // FirstN builds an Iota on AVX2
-    V ux, uy, uz, fx = zero, fy = zero, fz = zero;
-    if (a.points[0] != nullptr) {
-      ux = hn::LoadU(d, a.points[0] + i), uy = hn::LoadU(d, a.points[1] + i), uz = hn::LoadU(d, a.points[2] + i);
-      if (preint)
-        fx = hn::LoadU(d, a.front[0] + i), fy = hn::LoadU(d, a.front[1] + i), fz = hn::LoadU(d, a.front[2] + i);
-    } else {
-      const V xf = hn::ConvertTo(d, hn::Add(iota, hn::Set(di, a.x0 + i)));
-      ux = hn::MulAdd(xf, hn::Set(d, a.du[0]), hn::Set(d, a.u0[0]));
-      uy = hn::MulAdd(xf, hn::Set(d, a.du[1]), hn::Set(d, a.u0[1]));
-      uz = hn::MulAdd(xf, hn::Set(d, a.du[2]), hn::Set(d, a.u0[2]));
-      if (preint) {
-        fx = hn::MulAdd(xf, hn::Set(d, a.duf[0]), hn::Set(d, a.uf0[0]));
-        fy = hn::MulAdd(xf, hn::Set(d, a.duf[1]), hn::Set(d, a.uf0[1]));
-        fz = hn::MulAdd(xf, hn::Set(d, a.duf[2]), hn::Set(d, a.uf0[2]));
-      }
+    const Position back = batch_position(a, a.points, a.u0, a.du, iota, i);
+    V ux = back.x, uy = back.y, uz = back.z, fx = zero, fy = zero, fz = zero;
+    if (preint) {
+      const Position front = batch_position(a, a.front, a.uf0, a.duf, iota, i);
+      fx = front.x, fy = front.y, fz = front.z;
     }
-    const auto in_box = [&](V x, V y, V z) {
-      return hn::And(hn::And(hn::Ge(x, zero), hn::And(hn::Ge(y, zero), hn::Ge(z, zero))),
-                     hn::And(hn::Le(x, hn::Set(d, a.hi[0])),
-                             hn::And(hn::Le(y, hn::Set(d, a.hi[1])), hn::Le(z, hn::Set(d, a.hi[2])))));
-    };
-    M m = hn::And(valid, in_box(ux, uy, uz));
+    M m = hn::And(valid, in_box(a, ux, uy, uz));
     const M m_box = m;
     if (skip_values != nullptr) {
       V skip;
@@ -221,22 +256,13 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     const M keep = a.row_runs ? m_box : m;
     ux = hn::IfThenElseZero(keep, ux), uy = hn::IfThenElseZero(keep, uy), uz = hn::IfThenElseZero(keep, uz);
     // pre-integrated: the segment's front end, where inside the box (elsewhere its value is the back's)
-    const M front_in = preint ? hn::And(m, in_box(fx, fy, fz)) : hn::FirstN(d, 0);
+    const M front_in = preint ? hn::And(m, in_box(a, fx, fy, fz)) : hn::FirstN(d, 0);
     if (preint)
-      fx = hn::IfThenElseZero(front_in, fx), fy = hn::IfThenElseZero(front_in, fy), fz = hn::IfThenElseZero(front_in, fz);
+      fx = hn::IfThenElseZero(front_in, fx), fy = hn::IfThenElseZero(front_in, fy),
+      fz = hn::IfThenElseZero(front_in, fz);
     if (a.occupancy != nullptr) {
-      const auto cell_axis = [&](V u, int cells) {
-        return hn::Min(hn::ShiftRight<MinMaxGrid::k_cell_shift>(hn::ConvertTo(di, u)), hn::Set(di, cells - 1));
-      };
-      const auto occupied = [&](V x, V y, V z) {
-        const VI cell = hn::Add(
-            hn::Mul(hn::Add(hn::Mul(cell_axis(z, a.cells[2]), hn::Set(di, a.cells[1])), cell_axis(y, a.cells[1])),
-                    hn::Set(di, a.cells[0])),
-            cell_axis(x, a.cells[0]));
-        return hn::RebindMask(d, hn::Ne(hn::GatherIndex(di, a.occupancy, cell), hn::Zero(di)));
-      };
-      M flag = occupied(ux, uy, uz);
-      if (preint) flag = hn::Or(flag, hn::And(front_in, occupied(fx, fy, fz))); // a segment ending in an empty cell
+      M flag = occupied(a, ux, uy, uz);
+      if (preint) flag = hn::Or(flag, hn::And(front_in, occupied(a, fx, fy, fz))); // a segment ending in an empty cell
       m = hn::And(m, flag);
       if (hn::AllFalse(d, m)) {
         finish_zero();
@@ -255,15 +281,11 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     v = hn::IfThenElseZero(m, v); // NaN/Inf data: transparent, and no NaN reaches an index
     // outside the TF's visible value range the opacity is zero at any gradient (the TF
     // lookup itself waits for the queue: most lanes here are transparent)
-    const V coord = hn::Mul(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale));
+    // (from the first bin's centre, which is the data's minimum: exact in float there)
+    const V coord = hn::MulAdd(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale), hn::Set(d, 0.5f));
     V coord_f = coord;
     if (preint) { // the front value (the back's where outside or not finite), and the run between
-      const Cell front_cell = cell_at(a, fx, fy, fz);
-      V front_corner[8];
-      corners<T>(a, front_cell, front_corner);
-      const V vf = lerp8(front_corner, front_cell);
-      const M use = hn::And(front_in, hn::IsFinite(vf));
-      coord_f = hn::IfThenElse(use, hn::Mul(hn::Sub(vf, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale)), coord);
+      coord_f = front_coord<T>(a, fx, fy, fz, front_in, coord);
       m = hn::AndNot(hn::Or(hn::Lt(hn::Max(coord, coord_f), hn::Set(d, a.visible_lo)),
                             hn::Gt(hn::Min(coord, coord_f), hn::Set(d, a.visible_hi))),
                      m);
@@ -330,7 +352,7 @@ SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
   const TfLut& lut = shader.lut();
   a.lut = &lut.table.data()->x;
   a.value_bins = lut.value_bins, a.gradient_bins = lut.gradient_bins;
-  a.value_min = static_cast<float>(lut.value_min), a.value_scale = lut.value_scale;
+  a.value_min = static_cast<float>(lut.first_centre()), a.value_scale = lut.value_scale;
   a.gradient_scale = lut.gradient_scale;
   lut.visible_coords(a.visible_lo, a.visible_hi);
   if (const PreintegratedTf* p = shader.preint(); p != nullptr)

@@ -44,21 +44,21 @@ namespace detail {
 
 /// Everything the SIMD kernel reads, as plain values (built from a SampleShader and a RowWalk).
 struct ShadeSpanArgs {
-  const std::byte* voxels;         ///< as stored, x fastest, VoxelBuffer::k_padding bytes past the end
-  VoxelType voxel_type;            ///< uint8, int8, uint16, int16 or float32
-  float voxel_scale, voxel_offset; ///< data units = stored·scale + offset
-  int nx, ny, nz, sy, sz;          ///< dims and strides (voxel count < 2³¹)
-  float hi[3];                     ///< last voxel centre per axis
-  float inv_2h[3];                 ///< 1 / (2·spacing)
-  const std::int32_t* occupancy;   ///< flags per macro cell, or nullptr
-  int cells[3];                    ///< macro cells per axis
-  const float* lut;                ///< RGBA per bin, value fastest
-  int value_bins, gradient_bins;   ///< gradient_bins > 1: 2D TF
-  float value_min, value_scale, gradient_scale;
-  float visible_lo, visible_hi;  ///< TfLut::visible_coords
-  const std::int32_t* gradients; ///< precomputed, packed (GradientField), or nullptr (on the fly)
-  float gradient_step[3];        ///< GradientField::step()
-  float to_world[9];             ///< index gradient → world, row major
+  const std::byte* voxels;                      ///< as stored, x fastest, VoxelBuffer::k_padding bytes past the end
+  VoxelType voxel_type;                         ///< uint8, int8, uint16, int16 or float32
+  float voxel_scale, voxel_offset;              ///< data units = stored·scale + offset
+  int nx, ny, nz, sy, sz;                       ///< dims and strides (voxel count < 2³¹)
+  float hi[3];                                  ///< last voxel centre per axis
+  float inv_2h[3];                              ///< 1 / (2·spacing)
+  const std::int32_t* occupancy;                ///< flags per macro cell, or nullptr
+  int cells[3];                                 ///< macro cells per axis
+  const float* lut;                             ///< RGBA per bin, value fastest
+  int value_bins, gradient_bins;                ///< gradient_bins > 1: 2D TF
+  float value_min, value_scale, gradient_scale; ///< value_min: TfLut::first_centre (bin coordinate 0.5)
+  float visible_lo, visible_hi;                 ///< TfLut::visible_coords
+  const std::int32_t* gradients;                ///< precomputed, packed (GradientField), or nullptr (on the fly)
+  float gradient_step[3];                       ///< GradientField::step()
+  float to_world[9];                            ///< index gradient → world, row major
   float min_gradient, inv_reference_length;
   bool phong;
   float ambient, diffuse, specular, shininess;

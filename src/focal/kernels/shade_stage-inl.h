@@ -150,19 +150,16 @@ HWY_INLINE void preint_row_mean(const detail::ShadeSpanArgs& a, VI row, V lo, V 
   V bl0[4], bl1[4], bh0[4], bh1[4], pl[4], ph[4];
   gather4(a.preint_node, el, bl0), gather4(a.preint_node, hn::Add(el, one_i), bl1);
   gather4(a.preint_node, eh, bh0), gather4(a.preint_node, hn::Add(eh, one_i), bh1);
-  gather4(a.preint_prefix, el, pl), gather4(a.preint_prefix, eh, ph);
-  const M same = hn::RebindMask(d, hn::Eq(ih, il)), next = hn::RebindMask(d, hn::Eq(ih, hn::Add(il, one_i)));
-  const V dx = hn::Sub(hi, lo), half = hn::Set(d, 0.5f);
-  const M small = hn::Lt(dx, hn::Set(d, k_preintegration_min_run));
-  const V inv_dx = hn::Div(hn::Set(d, 1.0f), hn::IfThenElse(small, hn::Set(d, 1.0f), dx));
-  const V hh = hn::Mul(half, hn::Mul(th, th)), hl = hn::Mul(half, hn::Mul(tl, tl));
+  gather4(a.preint_prefix, hn::Add(el, one_i), pl), gather4(a.preint_prefix, eh, ph);
+  const M same = hn::RebindMask(d, hn::Eq(ih, il));
+  const V one = hn::Set(d, 1.0f), half = hn::Set(d, 0.5f);
+  const V rest = hn::Sub(one, tl), mid_lo = hn::Mul(half, hn::Add(one, tl)), mid_hi = hn::Mul(half, th);
+  const V within = hn::Mul(half, hn::Add(tl, th));
+  const V inv_dx = hn::Div(one, hn::IfThenElse(same, one, hn::Sub(hi, lo)));
   for (int c = 0; c < 4; ++c) {
-    const V whole = hn::IfThenZeroElse(
-        same, hn::IfThenElse(next, hn::Mul(half, hn::Add(bl0[c], bl1[c])), hn::Sub(ph[c], pl[c])));
-    const V up = hn::MulAdd(th, bh0[c], hn::Mul(hh, hn::Sub(bh1[c], bh0[c])));
-    const V down = hn::MulAdd(tl, bl0[c], hn::Mul(hl, hn::Sub(bl1[c], bl0[c])));
-    const V point = lerp(bh0[c], bh1[c], th);
-    mean[c] = hn::IfThenElse(small, point, hn::Mul(hn::Sub(hn::Add(whole, up), down), inv_dx));
+    const V integral = hn::MulAdd(rest, lerp(bl0[c], bl1[c], mid_lo),
+                                  hn::MulAdd(th, lerp(bh0[c], bh1[c], mid_hi), hn::Sub(ph[c], pl[c])));
+    mean[c] = hn::IfThenElse(same, lerp(bl0[c], bl1[c], within), hn::Mul(integral, inv_dx));
   }
 }
 

@@ -27,6 +27,7 @@ public:
       : m_sampler(volume), m_lut(frame.lut), m_shading(frame.shading), m_precomputed(precomputed),
         m_occupancy(occupancy), m_preint(frame.shading.preintegrated ? &frame.preint : nullptr),
         m_eye_index(glm::vec3(volume.geometry.world_to_index(frame.view.eye))),
+        m_first_centre(static_cast<float>(frame.lut.first_centre())),
         m_min_gradient(static_cast<float>(frame.shading.min_gradient)),
         m_inv_reference_length(static_cast<float>(1.0 / frame.shading.reference_length)) {}
 
@@ -81,7 +82,8 @@ public:
   }
 
 private:
-  float coord(float v) const { return static_cast<float>(v - m_lut.value_min) * m_lut.value_scale; }
+  // the TF bin coordinate, as the SIMD kernel computes it (from the first bin's centre)
+  float coord(float v) const { return (v - m_first_centre) * m_lut.value_scale + 0.5f; }
 
   // Steps 1–5 of docs/design.md §2 at u, the TF entry from tf(value, |∇v|).
   template <class LightFn, class TfFn>
@@ -124,6 +126,7 @@ private:
   const OccupancyGrid* m_occupancy;
   const PreintegratedTf* m_preint;
   glm::vec3 m_eye_index;
+  float m_first_centre;
   float m_min_gradient;
   float m_inv_reference_length;
 };

@@ -10,9 +10,6 @@ float bin_coordinate(float coord, int bins) {
   const float x = coord - 0.5f;
   return x >= 0.0f ? std::min(x, static_cast<float>(bins - 1)) : 0.0f; // NaN → 0, as TfLut
 }
-
-// ∫ from node i to i + t of the piecewise-linear integrand with nodes b0, b1
-glm::vec4 local(float t, glm::vec4 b0, glm::vec4 b1) { return t * b0 + 0.5f * t * t * (b1 - b0); }
 } // namespace
 
 glm::vec4 PreintegratedTf::row_mean(float xf, float xb, int row) const {
@@ -22,10 +19,13 @@ glm::vec4 PreintegratedTf::row_mean(float xf, float xb, int row) const {
   const int last = value_bins - 2;
   const int il = std::min(static_cast<int>(lo), last), ih = std::min(static_cast<int>(hi), last);
   const float tl = lo - static_cast<float>(il), th = hi - static_cast<float>(ih);
-  if (hi - lo < k_preintegration_min_run) return b[ih] + th * (b[ih + 1] - b[ih]);
-  // the whole bins between: from the prefix, except for one bin (its exact trapezoid)
-  const glm::vec4 whole = ih == il ? glm::vec4(0.0f) : ih == il + 1 ? 0.5f * (b[il] + b[il + 1]) : p[ih] - p[il];
-  return (whole + local(th, b[ih], b[ih + 1]) - local(tl, b[il], b[il + 1])) / (hi - lo);
+  const auto at = [&](int i, float t) { return b[i] + t * (b[i + 1] - b[i]); };
+  // within one bin the integrand is linear: its mean is its value halfway (no division)
+  if (ih == il) return at(il, 0.5f * (tl + th));
+  // the rest of the first bin, the whole bins between (prefix sums), the start of the last bin:
+  // each term positive, so nothing cancels however short the run
+  const glm::vec4 integral = (1.0f - tl) * at(il, 0.5f * (1.0f + tl)) + (p[ih] - p[il + 1]) + th * at(ih, 0.5f * th);
+  return integral / (hi - lo);
 }
 
 glm::vec4 PreintegratedTf::classify(float coord_front, float coord_back, float gradient_coord) const {

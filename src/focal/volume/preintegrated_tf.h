@@ -39,10 +39,6 @@ struct PreintegratedTf {
 /// The integral functions of `lut` (its bins, its entries: control points exact as there).
 PreintegratedTf make_preintegrated_tf(const TfLut& lut);
 
-/// Below this |xb − xf| (bins) a segment is classified by its back value alone (the mean of a
-/// linear integrand over a vanishing run); above it the integrals' float rounding stays below
-/// 10⁻⁴ of the segment's own extinction.
-inline constexpr float k_preintegration_min_run = 1e-3f;
 /// Extinction per reference length of an opaque TF entry (α_tf = 1): transmittance 10⁻⁷ per
 /// reference length. A larger value keeps a segment's self-attenuation out of its colour less
 /// well (the colour is the extinction-weighted mean over the segment, docs/design.md §2): with

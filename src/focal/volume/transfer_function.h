@@ -83,6 +83,8 @@ struct TfLut {
   int first_visible = 0, last_visible = -1;
 
   bool is_2d() const { return gradient_bins > 1; }
+  /// The value at the first bin's centre (bin coordinate 0.5): the data range's minimum.
+  double first_centre() const { return value_min + 0.5 * (value_max - value_min) / value_bins; }
   /// Whether value bin v has non-zero opacity at some gradient.
   bool bin_visible(int v) const {
     for (int g = 0; g < gradient_bins; ++g)

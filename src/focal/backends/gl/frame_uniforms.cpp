@@ -31,7 +31,7 @@ shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const VolumeG
   u.ray = glm::vec4(glm::dvec4(2.0 * sx / view.width, sx * (2.0 * view.shift_x - 1.0), -2.0 * sy / view.height,
                                sy * (1.0 + 2.0 * view.shift_y)));
   const TfLut& lut = frame.lut;
-  u.tf_map = glm::vec4(glm::dvec4(lut.value_min, lut.value_bins / (lut.value_max - lut.value_min),
+  u.tf_map = glm::vec4(glm::dvec4(lut.first_centre(), lut.value_bins / (lut.value_max - lut.value_min),
                                   lut.gradient_bins / lut.gradient_max, 0.0));
   u.tf_size = glm::ivec4(lut.value_bins, lut.gradient_bins, sh.preintegrated ? 1 : 0, 0);
   u.opacity = glm::vec4(glm::dvec4(frame.plan.delta / sh.reference_length, sh.min_gradient, 0.0, 0.0));

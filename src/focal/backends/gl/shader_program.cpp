@@ -10,13 +10,10 @@
 #include <focal/core/check.h>
 #include <focal/core/error.h>
 #include <focal/render/compositing.h>
-#include <focal/volume/preintegrated_tf.h>
 #include <focal/scene/render_settings.h>
 
 namespace focal::gl {
 
-static_assert(static_cast<float>(FOCAL_PREINT_MIN_RUN) == k_preintegration_min_run,
-              "shader_shared.h and preintegrated_tf.h disagree on the shortest pre-integrated run");
 static_assert(static_cast<float>(FOCAL_TERMINATION_ALPHA) == k_early_termination_alpha,
               "shader_shared.h and compositing.h disagree on early termination");
 static_assert(FOCAL_MAX_GRID == k_max_grid, "shader_shared.h and render_settings.h disagree on the grid limit");

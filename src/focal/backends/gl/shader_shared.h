@@ -48,9 +48,6 @@ namespace focal::gl::shared {
 // Accumulated opacity at which a pixel's ray stops (k_early_termination_alpha, compositing.h).
 #define FOCAL_TERMINATION_ALPHA 0.9990234375
 
-// Below this run of TF bins a pre-integrated segment takes its back value (k_preintegration_min_run).
-#define FOCAL_PREINT_MIN_RUN 1e-3
-
 // A plane cuts a box in at most 6 edges; 8 leaves room.
 #define FOCAL_MAX_EDGES 8
 // Largest DOF grid n (k_max_grid in render_settings.h).
@@ -65,13 +62,14 @@ FOCAL_UNIFORM_BLOCK(FrameUniforms) {
   FOCAL_VEC4 volume_hi;        // xyz: dims - 1, the box of voxel centres in index space
   FOCAL_VEC4 volume_inv_2h;    // xyz: 1 / (2*spacing), central-difference divisor
   FOCAL_VEC4 ray;              // dir_p = (ray.x*p.x + ray.y, ray.z*p.y + ray.w, -1), view space
-  FOCAL_VEC4 tf_map;           // x: value_min, y: value_bins / (value_max - value_min), z: gradient_bins / gradient_max
-  FOCAL_IVEC4 tf_size;         // x: value_bins, y: gradient_bins (1: 1D TF), z: 1 pre-integrated (u_tf rows: see tf_texture.h)
-  FOCAL_VEC4 opacity;          // x: delta / l_ref, y: |grad v| at or below which there is no normal
-  FOCAL_VEC4 phong;            // k_a, k_d, k_s, shininess
-  FOCAL_IVEC4 modes;           // x: shading model, y: gradient mode, z: needs gradient, w: grid n
-  FOCAL_VEC4 focal_plane;      // tilted plane of focus: 1/z_f(p) = x*p.x + y*p.y + z; w: a*s (pixels per unit 1/z)
-  FOCAL_IVEC4 lens_modes;      // x: 1 with a tilted plane (u_tilted per slice), y: 1 in calibrated mode
+  FOCAL_VEC4 tf_map; // x: the first bin centre's value (TfLut::first_centre), y: value_bins / (value_max - value_min),
+                     // z: gradient_bins / gradient_max
+  FOCAL_IVEC4 tf_size; // x: value_bins, y: gradient_bins (1: 1D TF), z: 1 pre-integrated (u_tf rows: see tf_texture.h)
+  FOCAL_VEC4 opacity;  // x: delta / l_ref, y: |grad v| at or below which there is no normal
+  FOCAL_VEC4 phong;    // k_a, k_d, k_s, shininess
+  FOCAL_IVEC4 modes;   // x: shading model, y: gradient mode, z: needs gradient, w: grid n
+  FOCAL_VEC4 focal_plane; // tilted plane of focus: 1/z_f(p) = x*p.x + y*p.y + z; w: a*s (pixels per unit 1/z)
+  FOCAL_IVEC4 lens_modes; // x: 1 with a tilted plane (u_tilted per slice), y: 1 in calibrated mode
 };
 
 // Under a tilted plane a slice belongs to both sets, so its per-set values are a plain

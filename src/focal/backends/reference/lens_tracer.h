@@ -62,9 +62,9 @@ private:
   std::uint64_t m_seed;
   bool m_gaussian;
   bool m_span_preintegrated; ///< segments pre-integrated between slices (SamplePoints::front)
-  double m_aperture;     ///< lens radius a = R·z_f, view units; 0: a pinhole
-  glm::dvec3 m_lo, m_hi; ///< the box of occupied cells, index space (occupied_box)
-  bool m_visible = true; ///< any cell occupied
+  double m_aperture;         ///< lens radius a = R·z_f, view units; 0: a pinhole
+  glm::dvec3 m_lo, m_hi;     ///< the box of occupied cells, index space (occupied_box)
+  bool m_visible = true;     ///< any cell occupied
   glm::dvec2 m_centre;
   double m_inv_scale;
 };

@@ -33,7 +33,7 @@ vec3 index_gradient(vec3 u) {
 
 // TfLut::lookup: linear between bin centres, clamped to the edge bins.
 vec4 tf_lookup(float value, float gradient_magnitude) {
-  float fv = clamp((value - tf_map.x) * tf_map.y - 0.5, 0.0, float(tf_size.x - 1));
+  float fv = clamp((value - tf_map.x) * tf_map.y, 0.0, float(tf_size.x - 1));
   int v0 = min(int(fv), tf_size.x - 1);
   int v1 = min(v0 + 1, tf_size.x - 1);
   float tv = fv - float(v0);
@@ -56,21 +56,19 @@ vec4 preint_row_mean(float lo, float hi, int row) {
   int il = min(int(lo), last), ih = min(int(hi), last);
   float tl = lo - float(il), th = hi - float(ih);
   int pr = tf_size.y + row, nr = 2 * tf_size.y + row;
-  vec4 bh0 = texelFetch(u_tf, ivec2(ih, nr), 0), bh1 = texelFetch(u_tf, ivec2(ih + 1, nr), 0);
-  if (hi - lo < FOCAL_PREINT_MIN_RUN) return mix(bh0, bh1, th);
   vec4 bl0 = texelFetch(u_tf, ivec2(il, nr), 0), bl1 = texelFetch(u_tf, ivec2(il + 1, nr), 0);
-  vec4 whole = ih == il ? vec4(0.0)
-               : ih == il + 1 ? 0.5 * (bl0 + bl1)
-                              : texelFetch(u_tf, ivec2(ih, pr), 0) - texelFetch(u_tf, ivec2(il, pr), 0);
-  vec4 up = th * bh0 + 0.5 * th * th * (bh1 - bh0), down = tl * bl0 + 0.5 * tl * tl * (bl1 - bl0);
-  return (whole + up - down) / (hi - lo);
+  if (ih == il) return mix(bl0, bl1, 0.5 * (tl + th)); // linear within a bin: its value halfway
+  vec4 bh0 = texelFetch(u_tf, ivec2(ih, nr), 0), bh1 = texelFetch(u_tf, ivec2(ih + 1, nr), 0);
+  vec4 whole = texelFetch(u_tf, ivec2(ih, pr), 0) - texelFetch(u_tf, ivec2(il + 1, pr), 0);
+  vec4 integral = (1.0 - tl) * mix(bl0, bl1, 0.5 * (1.0 + tl)) + whole + th * mix(bh0, bh1, 0.5 * th);
+  return integral / (hi - lo);
 }
 
 // PreintegratedTf::classify: the segment from value vf to vb as a straight TF entry (colour,
 // alpha_eq = 1 - exp(-mean tau)) for the usual opacity correction.
 vec4 preint_classify(float vf, float vb, float gradient_magnitude) {
   float n = float(tf_size.x - 1);
-  float xf = clamp((vf - tf_map.x) * tf_map.y - 0.5, 0.0, n), xb = clamp((vb - tf_map.x) * tf_map.y - 0.5, 0.0, n);
+  float xf = clamp((vf - tf_map.x) * tf_map.y, 0.0, n), xb = clamp((vb - tf_map.x) * tf_map.y, 0.0, n);
   float lo = min(xf, xb), hi = max(xf, xb);
   vec4 mean;
   if (tf_size.y <= 1) {
