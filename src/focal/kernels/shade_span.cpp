@@ -96,6 +96,34 @@ template <class... Arrays> HWY_INLINE void shift_queue(int lanes, std::int32_t* 
   (hn::Store(hn::LoadU(d, arrays + lanes), d, arrays), ...);
 }
 
+// Inside the box spanned by the voxel centres.
+HWY_INLINE M in_box(const detail::ShadeSpanArgs& a, V x, V y, V z) {
+  const D d;
+  const V zero = hn::Zero(d);
+  return hn::And(
+      hn::And(hn::Ge(x, zero), hn::And(hn::Ge(y, zero), hn::Ge(z, zero))),
+      hn::And(hn::Le(x, hn::Set(d, a.hi[0])), hn::And(hn::Le(y, hn::Set(d, a.hi[1])), hn::Le(z, hn::Set(d, a.hi[2])))));
+}
+
+// The cell halfway along the queued lanes' pre-integrated segments (SampleShader::shade_segment):
+// between the front end (the walk uf0, duf or SamplePoints::front at the lane's pixel) and the
+// back end u, or u where the front end is outside the box.
+HWY_INLINE Cell segment_midpoint(const detail::ShadeSpanArgs& a, const QueueLanes& l, V ux, V uy, V uz) {
+  const D d;
+  const DI di;
+  V f[3];
+  if (a.front[0] != nullptr) {
+    for (int c = 0; c < 3; ++c) f[c] = hn::GatherIndex(d, a.front[c], l.index);
+  } else {
+    const V xf = hn::ConvertTo(d, hn::Add(l.index, hn::Set(di, a.x0)));
+    for (int c = 0; c < 3; ++c) f[c] = hn::MulAdd(xf, hn::Set(d, a.duf[c]), hn::Set(d, a.uf0[c]));
+  }
+  const M inside = in_box(a, f[0], f[1], f[2]);
+  const V half = hn::Set(d, 0.5f);
+  const auto mid = [&](V u, V front) { return hn::IfThenElse(inside, hn::Mul(half, hn::Add(u, front)), u); };
+  return cell_at(a, mid(ux, f[0]), mid(uy, f[1]), mid(uz, f[2]));
+}
+
 // Shades the first `count` (≤ lanes) queued lanes and writes their samples to out; widens
 // visible[0, 1) (span indices) to those that may be visible. With a 2D TF the lanes left
 // after its lookup go on to `lit` instead (light_queued finishes them).
@@ -111,14 +139,15 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
   const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), coord = hn::IfThenElseZero(m, hn::Load(d, q.coord));
   V alpha_tf = zero, tv = zero;
   VI v0 = hn::Zero(di), v1 = v0;
-  if (sh.preint) { // the segment's TF entry from both ends, then the light at its back end
+  if (sh.preint) { // the segment's TF entry from both ends, then the light halfway along it
     const V coord_f = hn::IfThenElseZero(m, hn::Load(d, q.coord_f));
     V r, g, b, gx = zero, gy = zero, gz = zero, grad_len = zero;
-    if (sh.tf_2d) world_gradient<T>(a, cell_at(a, ux, uy, uz), l.m, gx, gy, gz, grad_len);
+    const Cell mid = sh.needs_gradient ? segment_midpoint(a, l, ux, uy, uz) : Cell{};
+    if (sh.tf_2d) world_gradient<T>(a, mid, l.m, gx, gy, gz, grad_len);
     preint_classify(a, coord_f, coord, grad_len, r, g, b, alpha_tf);
     m = hn::And(m, hn::Gt(alpha_tf, zero));
     if (hn::AllFalse(d, m)) return;
-    if (sh.needs_gradient && !sh.tf_2d) world_gradient<T>(a, cell_at(a, ux, uy, uz), l.m, gx, gy, gz, grad_len);
+    if (sh.needs_gradient && !sh.tf_2d) world_gradient<T>(a, mid, l.m, gx, gy, gz, grad_len);
     light(sh, l.index, m, r, g, b, alpha_tf, gx, gy, gz, grad_len, count, q.index, visible);
     return;
   }
@@ -161,15 +190,6 @@ HWY_INLINE Position batch_position(const detail::ShadeSpanArgs& a, const float* 
   const V xf = hn::ConvertTo(d, hn::Add(iota, hn::Set(di, a.x0 + i)));
   return {hn::MulAdd(xf, hn::Set(d, du[0]), hn::Set(d, u0[0])), hn::MulAdd(xf, hn::Set(d, du[1]), hn::Set(d, u0[1])),
           hn::MulAdd(xf, hn::Set(d, du[2]), hn::Set(d, u0[2]))};
-}
-
-// Inside the box spanned by the voxel centres.
-HWY_INLINE M in_box(const detail::ShadeSpanArgs& a, V x, V y, V z) {
-  const D d;
-  const V zero = hn::Zero(d);
-  return hn::And(
-      hn::And(hn::Ge(x, zero), hn::And(hn::Ge(y, zero), hn::Ge(z, zero))),
-      hn::And(hn::Le(x, hn::Set(d, a.hi[0])), hn::And(hn::Le(y, hn::Set(d, a.hi[1])), hn::Le(z, hn::Set(d, a.hi[2])))));
 }
 
 // Whether the macro cell (OccupancyGrid) of each sample may be visible.

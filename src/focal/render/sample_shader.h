@@ -58,15 +58,16 @@ public:
   template <class LightFn> glm::vec4 shade_lazy(glm::vec3 u, LightFn&& to_light, float segment_length) const {
     if (!m_sampler.inside(u)) return glm::vec4(0.0f);
     if (m_occupancy && !m_occupancy->occupied(u)) return glm::vec4(0.0f);
-    return classify_and_light(u, to_light, segment_length, [&](float v, float grad_len) {
+    return classify_and_light(u, u, to_light, segment_length, [&](float v, float grad_len) {
       return m_shading.tf_2d ? m_lut.lookup(v, grad_len) : m_lut.lookup(v);
     });
   }
 
   /// The segment from index coordinates `u_front` (the previous slice, nearer the eye) to `u`
   /// (this slice's sample): pre-integrated over the two values where preint() is set (the
-  /// front value outside the box or not finite is the back value), lit with the gradient at
-  /// u; otherwise shade_lazy(u, …). Zero where u is outside the box.
+  /// front value outside the box or not finite is the back value), with the gradient halfway
+  /// between u_front and u (at u where u_front is outside); otherwise shade_lazy(u, …). Zero
+  /// where u is outside the box.
   template <class LightFn>
   glm::vec4 shade_segment(glm::vec3 u_front, glm::vec3 u, LightFn&& to_light, float segment_length) const {
     if (m_preint == nullptr) return shade_lazy(u, to_light, segment_length);
@@ -75,7 +76,10 @@ public:
     if (m_occupancy && !m_occupancy->occupied(u) && !(front_inside && m_occupancy->occupied(u_front)))
       return glm::vec4(0.0f);
     float v_front = front_inside ? m_sampler.value(u_front) : NAN;
-    return classify_and_light(u, to_light, segment_length, [&](float v, float grad_len) {
+    // lit with the gradient halfway along the segment: at its back end the light would move by
+    // Δ/2 with the slice distance (3 dB on the demo at the default Δ)
+    const glm::vec3 lit_at = front_inside ? 0.5f * (u_front + u) : u;
+    return classify_and_light(u, lit_at, to_light, segment_length, [&](float v, float grad_len) {
       if (!std::isfinite(v_front)) v_front = v;
       return m_preint->classify(coord(v_front), coord(v), grad_len * m_lut.gradient_scale);
     });
@@ -85,9 +89,10 @@ private:
   // the TF bin coordinate, as the SIMD kernel computes it (from the first bin's centre)
   float coord(float v) const { return (v - m_first_centre) * m_lut.value_scale + 0.5f; }
 
-  // Steps 1–5 of docs/design.md §2 at u, the TF entry from tf(value, |∇v|).
+  // Steps 1–5 of docs/design.md §2 at u, the TF entry from tf(value, |∇v|), the gradient at lit_at.
   template <class LightFn, class TfFn>
-  glm::vec4 classify_and_light(glm::vec3 u, LightFn&& to_light, float segment_length, TfFn&& tf_of) const {
+  glm::vec4 classify_and_light(glm::vec3 u, glm::vec3 lit_at, LightFn&& to_light, float segment_length,
+                               TfFn&& tf_of) const {
     const float v = m_sampler.value(u);
     if (!std::isfinite(v)) return glm::vec4(0.0f);
     glm::vec4 tf(0.0f);
@@ -98,7 +103,7 @@ private:
     glm::vec3 grad(0.0f);
     float grad_len = 0.0f;
     if (m_shading.needs_gradient) {
-      const glm::vec3 gi = m_precomputed ? m_precomputed->gradient(u) : m_sampler.gradient(u);
+      const glm::vec3 gi = m_precomputed ? m_precomputed->gradient(lit_at) : m_sampler.gradient(lit_at);
       grad = glm::vec3(m_shading.gradient_to_world * glm::dvec3(gi));
       grad_len = glm::length(grad);
       if (!std::isfinite(grad_len)) grad_len = 0.0f, grad = glm::vec3(0.0f);

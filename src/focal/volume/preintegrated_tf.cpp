@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#include <focal/core/parallel.h>
 
 namespace focal {
 
@@ -43,25 +46,33 @@ glm::vec4 PreintegratedTf::classify(float coord_front, float coord_back, float g
   return {glm::vec3(mean.y, mean.z, mean.w) / mean.x, 1.0f - std::exp(-mean.x)};
 }
 
+namespace {
+// The nodes and prefix sums of one gradient row, starting at node `row`: τ = −ln(1 − α_tf),
+// the prefix by the trapezoid rule, in double.
+void build_row(const TfLut& lut, std::size_t row, PreintegratedTf& p) {
+  glm::dvec4 sum(0.0), previous(0.0);
+  for (int v = 0; v < lut.value_bins; ++v) {
+    const glm::vec4 e = lut.table[row + v];
+    const double a = std::clamp(static_cast<double>(e.a), 0.0, 1.0);
+    const double tau = a >= 1.0 ? k_opaque_extinction : std::min(-std::log1p(-a), double{k_opaque_extinction});
+    const glm::dvec4 here(tau, tau * e.r, tau * e.g, tau * e.b);
+    if (v > 0) sum += 0.5 * (previous + here);
+    previous = here;
+    p.node[row + v] = glm::vec4(here);
+    p.prefix[row + v] = glm::vec4(sum);
+  }
+}
+} // namespace
+
 PreintegratedTf make_preintegrated_tf(const TfLut& lut) {
   PreintegratedTf p;
   p.value_bins = lut.value_bins, p.gradient_bins = lut.gradient_bins;
   p.node.resize(lut.table.size());
   p.prefix.resize(lut.table.size());
-  for (int g = 0; g < lut.gradient_bins; ++g) {
-    const std::size_t row = static_cast<std::size_t>(g) * lut.value_bins;
-    glm::dvec4 sum(0.0), previous(0.0);
-    for (int v = 0; v < lut.value_bins; ++v) {
-      const glm::vec4 e = lut.table[row + v];
-      const double a = std::clamp(static_cast<double>(e.a), 0.0, 1.0);
-      const double tau = a >= 1.0 ? k_opaque_extinction : std::min(-std::log1p(-a), double{k_opaque_extinction});
-      const glm::dvec4 here(tau, tau * e.r, tau * e.g, tau * e.b);
-      if (v > 0) sum += 0.5 * (previous + here);
-      previous = here;
-      p.node[row + v] = glm::vec4(here);
-      p.prefix[row + v] = glm::vec4(sum);
-    }
-  }
+  // rows are independent (a 2D TF has 256 of 1024 nodes each: ~10 ms on one core)
+  parallel_for(lut.gradient_bins, 8, [&](std::int64_t g0, std::int64_t g1) {
+    for (std::int64_t g = g0; g < g1; ++g) build_row(lut, static_cast<std::size_t>(g) * lut.value_bins, p);
+  });
   return p;
 }
 

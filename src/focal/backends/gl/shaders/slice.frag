@@ -83,13 +83,17 @@ vec4 preint_classify(float vf, float vb, float gradient_magnitude) {
   return vec4(mean.yzw / mean.x, 1.0 - exp(-mean.x));
 }
 
+// The previous slice's sample on pixel p's ray (pre-integrated segments), and whether it is in the box.
+vec3 segment_front(vec2 p) { return front_origin.xyz + front_origin.w * (p.x * index_dx.xyz + p.y * index_dy.xyz); }
+bool in_box(vec3 u) { return !any(lessThan(u, vec3(0.0))) && !any(greaterThan(u, volume_hi.xyz)); }
+
 // The TF entry of the sample at u with value v: post-classified, or the segment from the
 // previous slice's sample on the same ray (its value v's where outside the box or not finite).
 vec4 classify(vec2 p, vec3 u, float v, float gradient_magnitude) {
   if (tf_size.z == 0) return tf_lookup(v, gradient_magnitude);
-  vec3 uf = front_origin.xyz + front_origin.w * (p.x * index_dx.xyz + p.y * index_dy.xyz);
+  vec3 uf = segment_front(p);
   float vf = v;
-  if (!any(lessThan(uf, vec3(0.0))) && !any(greaterThan(uf, volume_hi.xyz))) {
+  if (in_box(uf)) {
     vf = volume_value(uf);
     if (not_finite(vf)) vf = v;
   }
@@ -111,7 +115,10 @@ vec4 source_sample(vec2 p) {
   vec3 g = vec3(0.0);
   float g_len = 0.0;
   if (modes.z != 0) {
-    g = (gradient_to_view * vec4(index_gradient(u), 0.0)).xyz;
+    // pre-integrated: halfway along the segment (SampleShader::shade_segment)
+    vec3 uf = segment_front(p);
+    vec3 lit_at = tf_size.z != 0 && in_box(uf) ? 0.5 * (u + uf) : u;
+    g = (gradient_to_view * vec4(index_gradient(lit_at), 0.0)).xyz;
     g_len = length(g);
     if (not_finite(g_len)) {
       g = vec3(0.0);
