@@ -3,7 +3,7 @@
 namespace focal {
 
 /// Opacity at which a ray counts as opaque: later samples are skipped. The light they could
-/// add is at most 1/1024 of the pixel, below a quarter of an 8-bit step.
+/// add is at most 1/1024 of the pixel's light.
 inline constexpr float k_early_termination_alpha = 1.0f - 1.0f / 1024.0f;
 
 } // namespace focal

@@ -331,7 +331,7 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
         if (!sample_span(footprints[k], y, view.width, x0, x1)) continue;
         x0 = std::max(x0, open_lo), x1 = std::min(x1, open_hi);
         if (x0 >= x1) continue;
-        // terminated pixels (α ≥ 0.99) get a zero sample, so they stay as they are
+        // terminated pixels (α ≥ k_early_termination_alpha) get a zero sample, so they stay as they are
         const VisibleRange shaded =
             span_shader(walks[k].row(y), x0, x1, seg + x0,
                         {&alpha[static_cast<std::size_t>(x0)], 1, k_early_termination_alpha}, span.data());

@@ -7,7 +7,7 @@
 
 namespace focal::cpu {
 
-/// Front to back over every slice with early termination at α ≥ 0.99.
+/// Front to back over every slice with early termination at α ≥ k_early_termination_alpha (1 − 1/1024).
 Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
 
 /// Options of composite_dof that trade exactness for speed.

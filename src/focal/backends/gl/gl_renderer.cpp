@@ -57,7 +57,7 @@ bool separable_filter(int n, double radius, const GlRendererOptions& options) {
 
 // No-DOF slices drawn between two updates of the early-termination mask: each update is a
 // pass over the drawn pixels (and a sync point), so it is paid for every few slices; a pixel
-// goes on compositing for at most this many slices after its opacity reached 0.99.
+// goes on compositing for at most this many slices after its opacity reached k_early_termination_alpha.
 constexpr int k_termination_period = 4;
 
 // Pixels by which a blurring slice's polygon is drawn larger than its dilated footprint, so
@@ -271,7 +271,7 @@ private:
   }
 
   // Early ray termination: marks in target 0's stencil the pixels of `rect` whose opacity
-  // reached 0.99 (saturated.frag), so later slices' fragments there fail the stencil test
+  // reached k_early_termination_alpha (saturated.frag), so later slices' fragments there fail the stencil test
   // before they are shaded. Already marked pixels are not tested again.
   void mark_saturated(PixelRect rect) {
     if (rect.empty()) return;
