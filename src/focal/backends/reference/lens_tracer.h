@@ -61,9 +61,10 @@ private:
   LensGrid m_grid{1};
   std::uint64_t m_seed;
   bool m_gaussian;
-  double m_aperture;     ///< lens radius a = R·z_f, view units; 0: a pinhole
-  glm::dvec3 m_lo, m_hi; ///< the box of occupied cells, index space (occupied_box)
-  bool m_visible = true; ///< any cell occupied
+  bool m_span_preintegrated; ///< segments pre-integrated between slices (SamplePoints::front)
+  double m_aperture;         ///< lens radius a = R·z_f, view units; 0: a pinhole
+  glm::dvec3 m_lo, m_hi;     ///< the box of occupied cells, index space (occupied_box)
+  bool m_visible = true;     ///< any cell occupied
   glm::dvec2 m_centre;
   double m_inv_scale;
 };

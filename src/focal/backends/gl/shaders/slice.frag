@@ -33,7 +33,7 @@ vec3 index_gradient(vec3 u) {
 
 // TfLut::lookup: linear between bin centres, clamped to the edge bins.
 vec4 tf_lookup(float value, float gradient_magnitude) {
-  float fv = clamp((value - tf_map.x) * tf_map.y - 0.5, 0.0, float(tf_size.x - 1));
+  float fv = clamp((value - tf_map.x) * tf_map.y, 0.0, float(tf_size.x - 1));
   int v0 = min(int(fv), tf_size.x - 1);
   int v1 = min(v0 + 1, tf_size.x - 1);
   float tv = fv - float(v0);
@@ -49,6 +49,57 @@ vec4 tf_lookup(float value, float gradient_magnitude) {
 
 bool not_finite(float x) { return isnan(x) || isinf(x); }
 
+// PreintegratedTf::row_mean: the mean (tau, tau*rgb) over node coordinates lo <= hi in
+// gradient row `row`, from the prefix rows (tf_size.y on) and the node rows (2*tf_size.y on).
+vec4 preint_row_mean(float lo, float hi, int row) {
+  int last = tf_size.x - 2;
+  int il = min(int(lo), last), ih = min(int(hi), last);
+  float tl = lo - float(il), th = hi - float(ih);
+  int pr = tf_size.y + row, nr = 2 * tf_size.y + row;
+  vec4 bl0 = texelFetch(u_tf, ivec2(il, nr), 0), bl1 = texelFetch(u_tf, ivec2(il + 1, nr), 0);
+  if (ih == il) return mix(bl0, bl1, 0.5 * (tl + th)); // linear within a bin: its value halfway
+  vec4 bh0 = texelFetch(u_tf, ivec2(ih, nr), 0), bh1 = texelFetch(u_tf, ivec2(ih + 1, nr), 0);
+  vec4 whole = texelFetch(u_tf, ivec2(ih, pr), 0) - texelFetch(u_tf, ivec2(il + 1, pr), 0);
+  vec4 integral = (1.0 - tl) * mix(bl0, bl1, 0.5 * (1.0 + tl)) + whole + th * mix(bh0, bh1, 0.5 * th);
+  return integral / (hi - lo);
+}
+
+// PreintegratedTf::classify: the segment from value vf to vb as a straight TF entry (colour,
+// alpha_eq = 1 - exp(-mean tau)) for the usual opacity correction.
+vec4 preint_classify(float vf, float vb, float gradient_magnitude) {
+  float n = float(tf_size.x - 1);
+  float xf = clamp((vf - tf_map.x) * tf_map.y, 0.0, n), xb = clamp((vb - tf_map.x) * tf_map.y, 0.0, n);
+  float lo = min(xf, xb), hi = max(xf, xb);
+  vec4 mean;
+  if (tf_size.y <= 1) {
+    mean = preint_row_mean(lo, hi, 0);
+  } else {
+    float fg = clamp(gradient_magnitude * tf_map.z - 0.5, 0.0, float(tf_size.y - 1));
+    int g0 = min(int(fg), tf_size.y - 1);
+    int g1 = min(g0 + 1, tf_size.y - 1);
+    mean = mix(preint_row_mean(lo, hi, g0), preint_row_mean(lo, hi, g1), fg - float(g0));
+  }
+  if (!(mean.x > 0.0)) return vec4(0.0);
+  return vec4(mean.yzw / mean.x, 1.0 - exp(-mean.x));
+}
+
+// The previous slice's sample on pixel p's ray (pre-integrated segments), and whether it is in the box.
+vec3 segment_front(vec2 p) { return front_origin.xyz + front_origin.w * (p.x * index_dx.xyz + p.y * index_dy.xyz); }
+bool in_box(vec3 u) { return !any(lessThan(u, vec3(0.0))) && !any(greaterThan(u, volume_hi.xyz)); }
+
+// The TF entry of the sample at u with value v: post-classified, or the segment from the
+// previous slice's sample on the same ray (its value v's where outside the box or not finite).
+vec4 classify(vec2 p, vec3 u, float v, float gradient_magnitude) {
+  if (tf_size.z == 0) return tf_lookup(v, gradient_magnitude);
+  vec3 uf = segment_front(p);
+  float vf = v;
+  if (in_box(uf)) {
+    vf = volume_value(uf);
+    if (not_finite(vf)) vf = v;
+  }
+  return preint_classify(vf, v, gradient_magnitude);
+}
+
 // The premultiplied source sample S of pixel p on this slice; zero outside the box.
 vec4 source_sample(vec2 p) {
   vec3 u = index_origin.xyz + p.x * index_dx.xyz + p.y * index_dy.xyz;
@@ -58,13 +109,16 @@ vec4 source_sample(vec2 p) {
   bool tf_2d = tf_size.y > 1;
   vec4 tf = vec4(0.0);
   if (!tf_2d) {
-    tf = tf_lookup(v, 0.0);
+    tf = classify(p, u, v, 0.0);
     if (tf.a <= 0.0) return vec4(0.0);
   }
   vec3 g = vec3(0.0);
   float g_len = 0.0;
   if (modes.z != 0) {
-    g = (gradient_to_view * vec4(index_gradient(u), 0.0)).xyz;
+    // pre-integrated: halfway along the segment (SampleShader::shade_segment)
+    vec3 uf = segment_front(p);
+    vec3 lit_at = tf_size.z != 0 && in_box(uf) ? 0.5 * (u + uf) : u;
+    g = (gradient_to_view * vec4(index_gradient(lit_at), 0.0)).xyz;
     g_len = length(g);
     if (not_finite(g_len)) {
       g = vec3(0.0);
@@ -72,7 +126,7 @@ vec4 source_sample(vec2 p) {
     }
   }
   if (tf_2d) {
-    tf = tf_lookup(v, g_len);
+    tf = classify(p, u, v, g_len);
     if (tf.a <= 0.0) return vec4(0.0);
   }
   vec3 dir = vec3(ray.x * p.x + ray.y, ray.z * p.y + ray.w, -1.0);
