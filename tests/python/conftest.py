@@ -48,6 +48,22 @@ def ball(n=24, dtype=np.float32):
     return value.astype(dtype)
 
 
+def away_from_page_end(values, order="C"):
+    """A copy of `values` placed in a larger buffer so that it ends at least 64 bytes before a
+    memory page's end: an array focal may share (it copies one that ends within 32 bytes of a
+    page's end, where its SIMD loads could read past it), whatever numpy's allocator does."""
+    import mmap
+
+    nbytes = values.nbytes
+    buffer = np.zeros(nbytes + 2 * mmap.PAGESIZE + 128, np.uint8)
+    start = buffer.ctypes.data
+    offset = next(o for o in range(0, 2 * mmap.PAGESIZE, 64)
+                  if 64 <= (start + o + nbytes) % mmap.PAGESIZE <= mmap.PAGESIZE - 64)
+    array = buffer[offset:offset + nbytes].view(values.dtype).reshape(values.shape, order=order)
+    array[...] = values
+    return array
+
+
 def ball_scene(n=24, size=32):
     """A scene for ball(n): an opaque white TF above 0.5, anterior view, size x size pixels."""
     return focal.Scene(

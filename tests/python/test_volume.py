@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import focal
-from conftest import ball
+from conftest import away_from_page_end, ball
 
 KEPT = [np.uint8, np.int8, np.uint16, np.int16, np.float32]
 CONVERTED = [np.uint32, np.int32, np.int64, np.float64, np.float16]
@@ -16,12 +16,7 @@ CONVERTED = [np.uint32, np.int32, np.int64, np.float64, np.float16]
 
 @pytest.mark.parametrize("dtype", KEPT)
 def test_kept_dtypes_share_memory(dtype):
-    # the array inside a larger buffer: memory follows its end, so it can never end within 32
-    # bytes of a page's end (where focal copies rather than let its SIMD loads read past it)
-    values = ball(16, dtype)
-    buffer = np.zeros(values.size + 64, dtype)
-    array = buffer[: values.size].reshape(values.shape)
-    array[...] = values
+    array = away_from_page_end(ball(16, dtype))
     volume = focal.Volume(array)
     assert volume.dtype == np.dtype(dtype)
     assert volume.is_view
@@ -66,10 +61,7 @@ def test_non_contiguous_arrays_are_copied_contiguously():
 
 
 def test_transposed_nibabel_style_arrays_share_memory():
-    values = ball(12, np.int16).transpose(2, 1, 0)
-    # (nx, ny, nz), Fortran order, inside a larger buffer so that it never ends near a page's end
-    xyz = np.zeros(values.size + 64, np.int16)[: values.size].reshape(values.shape, order="F")
-    xyz[...] = values
+    xyz = away_from_page_end(ball(12, np.int16).transpose(2, 1, 0), order="F")  # (nx, ny, nz), Fortran order
     volume = focal.Volume(xyz.T)  # (nz, ny, nx), C order: no copy
     assert np.shares_memory(volume.array, xyz)
 
