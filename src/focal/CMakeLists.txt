@@ -155,6 +155,7 @@ if(FOCAL_BUILD_GL)
       backends/gl/content_rows.cpp
       backends/gl/culled_tiles.cpp
       backends/gl/egl_context.cpp
+      backends/gl/frame_plan.cpp
       backends/gl/frame_uniforms.cpp
       backends/gl/geometry_batch.cpp
       backends/gl/gl_check.cpp
@@ -163,6 +164,7 @@ if(FOCAL_BUILD_GL)
       backends/gl/occupied_tiles.cpp
       backends/gl/render_targets.cpp
       backends/gl/shader_program.cpp
+      backends/gl/shader_programs.cpp
       backends/gl/tf_texture.cpp
       backends/gl/volume_textures.cpp
     DEPS focal::kernels PkgConfig::EPOXY OpenGL::EGL)

@@ -48,9 +48,10 @@ struct Occluded {
   }
 
   Image render(bool cull) const {
-    const FrameSetup frame = prepare_frame(scene, volume);
+    FrameSetup frame = prepare_frame(scene, volume);
+    frame.cull_occluded = cull;
     const SampleShader shader(frame, volume, nullptr, nullptr);
-    return cpu::composite_dof(frame, shader, volume.geometry, {cull});
+    return cpu::composite_dof(frame, shader, volume.geometry);
   }
 };
 
@@ -142,10 +143,12 @@ TEST_P(CullingModes, KeepsTheFarFacesOfAReliefFinerThanACell) {
   const FrameSetup coarse = prepare_frame(scene, v);
   for (const double fraction : {0.5, 0.25}) {
     scene.render.slice_distance = coarse.plan.delta * fraction;
-    const FrameSetup frame = prepare_frame(scene, v);
+    FrameSetup frame = prepare_frame(scene, v);
     const SampleShader shader(frame, v, nullptr, nullptr);
-    const Image on = finish_image(cpu::composite_dof(frame, shader, v.geometry, {true}), scene.render);
-    const Image off = finish_image(cpu::composite_dof(frame, shader, v.geometry, {false}), scene.render);
+    frame.cull_occluded = true;
+    const Image on = finish_image(cpu::composite_dof(frame, shader, v.geometry), scene.render);
+    frame.cull_occluded = false;
+    const Image off = finish_image(cpu::composite_dof(frame, shader, v.geometry), scene.render);
     EXPECT_PSNR_AT_LEAST(on, off, 50.0) << "Δ × " << fraction;
     std::printf("Δ × %.2f: culling on vs off %.1f dB\n", fraction, psnr_db(on, off));
   }

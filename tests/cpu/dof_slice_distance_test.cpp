@@ -60,7 +60,7 @@ double paper_blur_variance(const TestCase& c, double rate, double fraction) {
   const FrameSetup frame = prepare_frame(scene, *c.volume);
   double back = 0.0, front = 0.0;
   for (int k = 0; k < frame.plan.slice_count(); ++k)
-    (k < frame.plan.first_back ? front : back) += grid_filter_variance(frame.filters.radius[k], frame.grid);
+    (k < frame.plan.first_back ? front : back) += grid_filter_variance(frame.untilted_filters().radius[k], frame.grid);
   return std::max(back, front);
 }
 

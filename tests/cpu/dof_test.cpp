@@ -141,7 +141,7 @@ TEST(CalibratedDof, BlurSecondMomentMatchesCircleOfConfusion) {
     const double measured = blur_variance(dot);
     // ρ_T of the last front slice (depth 69.5) is subtracted by construction (docs/design.md §5)
     const FrameSetup f = prepare_frame(dot.scene, dot.volume);
-    const double rho_last = f.filters.dilation[f.plan.first_back - 1];
+    const double rho_last = f.untilted_filters().dilation[f.plan.first_back - 1];
     const double expected = (rho * rho - rho_last * rho_last) / 4.0;
     EXPECT_NEAR(measured, rho * rho / 4.0, 0.05 * rho * rho / 4.0) << "rate " << rate << " rho " << rho;
     EXPECT_NEAR(measured, expected, 0.02 * expected) << "rate " << rate;

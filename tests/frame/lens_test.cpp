@@ -59,8 +59,8 @@ TEST(Lens, AnFNumberSceneDrawsTheFrameOfItsRate) {
   scene.dof.f_number.reset();
   scene.dof.rate = rate;
   const FrameSetup by_rate = prepare_frame(scene, volume);
-  EXPECT_EQ(by_stop.filters.radius, by_rate.filters.radius);
-  EXPECT_EQ(by_stop.filters.dilation, by_rate.filters.dilation);
+  EXPECT_EQ(by_stop.untilted_filters().radius, by_rate.untilted_filters().radius);
+  EXPECT_EQ(by_stop.untilted_filters().dilation, by_rate.untilted_filters().dilation);
 }
 
 TEST(Lens, BadParametersNameThemselves) {

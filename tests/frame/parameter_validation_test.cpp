@@ -139,10 +139,10 @@ TEST(ParameterValidation, HugeRateIsClampedToTheImageWithAWarning) {
     s.dof.rate = 1e12;
     const FrameSetup f = prepare_frame(s, cube());
     const double diagonal = std::hypot(16.0, 16.0);
-    for (std::size_t k = 0; k < f.filters.radius.size(); ++k) {
-      EXPECT_LE(f.filters.radius[k], diagonal);
-      EXPECT_LE(f.filters.dilation[k], diagonal);
-      EXPECT_TRUE(std::isfinite(f.filters.radius[k]));
+    for (std::size_t k = 0; k < f.untilted_filters().radius.size(); ++k) {
+      EXPECT_LE(f.untilted_filters().radius[k], diagonal);
+      EXPECT_LE(f.untilted_filters().dilation[k], diagonal);
+      EXPECT_TRUE(std::isfinite(f.untilted_filters().radius[k]));
     }
     ASSERT_EQ(f.warnings.size(), 1u);
     EXPECT_NE(f.warnings[0].find("dof.R"), std::string::npos) << f.warnings[0];
@@ -198,7 +198,7 @@ TEST(ParameterValidation, CameraInsideTheVolumeDropsSlicesBehindIt) {
   ASSERT_GT(f.plan.slice_count(), 0);
   for (double z : f.plan.depths) EXPECT_GT(z, 0.0);
   EXPECT_LE(f.plan.depths.back(), 5.0 + 1e-9); // the far face z = 0 is 5 away
-  for (double r : f.filters.radius) EXPECT_TRUE(std::isfinite(r));
+  for (double r : f.untilted_filters().radius) EXPECT_TRUE(std::isfinite(r));
 }
 
 TEST(ParameterValidation, NonFiniteVoxelsAreLeftOutOfTheRange) {

@@ -67,9 +67,10 @@ TEST_F(GlDofSpeedups, SeparableBlurEqualsTheOnePassFilter) {
     c.scene.dof.mode = DofMode::paper;
     c.scene.dof.rate = 0.08;
     c.scene.dof.grid = grid;
-    const auto separable = gl::make_gl_renderer();
-    const auto one_pass = gl::make_gl_renderer({.separable_blur = false});
-    const Image a = separable->render(c.scene, *c.volume).image, b = one_pass->render(c.scene, *c.volume).image;
+    const auto renderer = gl::make_gl_renderer();
+    const Image a = renderer->render(c.scene, *c.volume).image;
+    c.scene.render.gl_separable_blur = false;
+    const Image b = renderer->render(c.scene, *c.volume).image;
     const float d = max_difference(a, b);
     std::printf("n = %d: separable vs one-pass filter: max difference %.2g\n", grid, d);
     EXPECT_LE(d, 1e-4f) << "n = " << grid << ": the same sum up to float rounding";

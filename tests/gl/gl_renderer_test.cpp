@@ -100,19 +100,23 @@ TEST_F(GlRendererTest, PrecomputedGradientsMatchOnTheFly) {
 }
 
 TEST_F(GlRendererTest, HalfFloatBuffersStayClose) {
-  const TestCase c = demo_case(48, 96);
-  auto half = gl::make_gl_renderer({.half_float_buffers = true});
-  const double psnr =
-      finished_psnr(half->render(c.scene, *c.volume).image, renderer->render(c.scene, *c.volume).image, c.scene.render);
+  TestCase c = demo_case(48, 96);
+  const Image full = renderer->render(c.scene, *c.volume).image;
+  c.scene.render.gl_half_float = true;
+  const Image half = renderer->render(c.scene, *c.volume).image;
+  EXPECT_NE(half.pixels, full.pixels) << "render.gl_half_float changes the buffers";
+  const double psnr = finished_psnr(half, full, c.scene.render);
   std::printf("RGBA16F vs RGBA32F buffers: %.1f dB\n", psnr);
   EXPECT_GE(psnr, 35.0);
 }
 
 TEST_F(GlRendererTest, HardwareFilteringStaysClose) {
-  const TestCase c = demo_case(48, 96);
-  auto hardware = gl::make_gl_renderer({.hardware_filtering = true});
-  const double psnr = finished_psnr(hardware->render(c.scene, *c.volume).image,
-                                    renderer->render(c.scene, *c.volume).image, c.scene.render);
+  TestCase c = demo_case(48, 96);
+  const Image exact = renderer->render(c.scene, *c.volume).image;
+  c.scene.render.gl_hardware_filter = true;
+  const Image hardware = renderer->render(c.scene, *c.volume).image;
+  EXPECT_NE(hardware.pixels, exact.pixels) << "render.gl_hardware_filter changes the taps";
+  const double psnr = finished_psnr(hardware, exact, c.scene.render);
   std::printf("hardware vs exact bilinear taps: %.1f dB\n", psnr);
   EXPECT_GE(psnr, 35.0);
 }

@@ -23,21 +23,21 @@ bool finite3(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 void set_dof_filters(FrameSetup& f) {
   const double aperture = f.lens.rate * f.plan.focus_depth; // a = R·z_f
   if (f.plane.tilted()) {
-    f.tilted = tilted_filters(f.plan, f.view, f.plane, aperture, f.mode, f.grid);
+    f.filters = tilted_filters(f.plan, f.view, f.plane, aperture, f.mode, f.grid);
     return;
   }
   DofSettings lens_dof;
   lens_dof.mode = f.mode;
   lens_dof.grid = f.grid;
   lens_dof.rate = f.lens.rate;
-  f.filters = slice_filters(f.plan, lens_dof, f.view.pixels_per_unit);
+  SliceFilters& filters = f.filters.emplace<SliceFilters>(slice_filters(f.plan, lens_dof, f.view.pixels_per_unit));
   // A CoC wider than the image blurs a slice over all of it already; clamping ρ_k and the
   // grid radius at the image diagonal changes no visible result but keeps the filter
   // offsets finite (a huge R, or slices just in front of a camera inside the volume,
   // where ρ = R·|z − z_f|·s/z grows without bound).
   const double diagonal = std::hypot(double(f.view.width), double(f.view.height));
   bool clamped = false;
-  for (auto* list : {&f.filters.radius, &f.filters.dilation})
+  for (auto* list : {&filters.radius, &filters.dilation})
     for (double& rho : *list)
       if (!(rho <= diagonal)) rho = diagonal, clamped = true;
   if (clamped)
@@ -109,6 +109,7 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   if (f.dof) f.chromatic = {dof.axial_ca, dof.lateral_ca};
   f.reference = {r.lens_samples, r.lens_noise, r.seed, dof.aperture};
   f.cull_occluded = r.cull_occluded;
+  f.gl = {r.gl_half_float, r.gl_hardware_filter, r.gl_separable_blur};
   f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
   if (r.classification == Classification::preintegrated) f.preint = make_preintegrated_tf(f.lut);
   f.shading = sample_shading(scene, volume, f.lut);

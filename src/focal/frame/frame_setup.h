@@ -5,6 +5,7 @@
 // thin-lens reference and the GL uniform packer, so the backends cannot disagree.
 #include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -59,13 +60,24 @@ struct ChannelFrame {
   double lateral_scale = 1.0; ///< the channel's image scale about the optical centre
 };
 
+/// What only the GL renderer reads (render.gl_half_float, gl_hardware_filter, gl_separable_blur).
+struct GlOptions {
+  bool half_float_buffers = false; ///< RGBA16F colour buffers, as the paper used, instead of RGBA32F
+  bool hardware_filtering = false; ///< the texture unit's bilinear filter for the DOF grid taps
+  bool separable_blur = true;      ///< a DOF grid filter of radius >= 2 px as an x and a y pass
+};
+
+/// A frame's DOF filters: none without DOF; per slice (grid radius and footprint dilation)
+/// under a fronto-parallel plane of focus; the per-pixel split and blur of both sets under a
+/// tilted one.
+using DofFilters = std::variant<std::monostate, SliceFilters, TiltedFilters>;
+
 struct FrameSetup {
   View view;
   glm::dvec3 focus{0.0}; ///< world space
   SlicePlan plan;        ///< z_k near → far, anchored on the focal plane
-  SliceFilters filters;  ///< per-slice grid radius and footprint dilation (DOF, untilted)
+  DofFilters filters;    ///< which apply: untilted_filters(), tilted_filters()
   FocalPlane plane;      ///< the plane of sharp focus (fronto-parallel at z_f unless tilted)
-  TiltedFilters tilted;  ///< DOF with a tilted plane: the per-pixel split and blur of both sets
   LensDescription lens;  ///< the rate R the frame uses and its focal length and f-number
   TfLut lut;
   PreintegratedTf preint; ///< lut's integral functions, with render.classification preintegrated
@@ -79,8 +91,14 @@ struct FrameSetup {
   ChannelFrame channel;       ///< which channel this frame draws (channel frames only)
   ReferenceOptions reference; ///< the thin-lens reference's sampling and aperture
   bool cull_occluded = false; ///< render.cull_occluded: back-set occlusion culling (DOF, untilted)
+  GlOptions gl;
   /// Parameters clamped rather than rejected ("dof.R: ... clamped"), for the caller to show.
   std::vector<std::string> warnings;
+
+  /// The per-slice filters of DOF under a fronto-parallel plane (std::bad_variant_access otherwise).
+  const SliceFilters& untilted_filters() const { return std::get<SliceFilters>(filters); }
+  /// The filters of DOF under a tilted plane (std::bad_variant_access otherwise).
+  const TiltedFilters& tilted_filters() const { return std::get<TiltedFilters>(filters); }
 };
 
 /// Validates the render parameters (InputError naming the parameter) and derives the frame.

@@ -178,7 +178,8 @@ BackSetCulling::BackSetCulling(const FrameSetup& frame, const SpanShader& span, 
   // they spread it so wide that it could hide little): the front set's content is the nearest
   // front slice's, which all the front blurs spread
   double front_variance = 0.0;
-  for (int k = 1; k < m_first_back; ++k) front_variance += blur_spread_variance(frame.filters.radius[k], frame.grid);
+  for (int k = 1; k < m_first_back; ++k)
+    front_variance += blur_spread_variance(frame.untilted_filters().radius[k], frame.grid);
   const double front_spread = std::sqrt(front_variance);
   if (front_spread <= k_cull_max_spread) front_phase(pass, front, front_spread);
   // 2. every cell row
@@ -199,7 +200,7 @@ void BackSetCulling::group_back_slices(const FrameSetup& frame) {
   double variance = 0.0;
   for (int k = m_first_back; k < count; ++k) {
     m_spread[static_cast<std::size_t>(k)] = std::sqrt(variance);
-    variance += blur_spread_variance(frame.filters.radius[k], frame.grid);
+    variance += blur_spread_variance(frame.untilted_filters().radius[k], frame.grid);
   }
   // groups of back slices sharing a mask
   m_group_of.assign(static_cast<std::size_t>(count), -1);

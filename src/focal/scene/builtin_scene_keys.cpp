@@ -256,6 +256,20 @@ void add_render_keys(SceneKeys& t) {
             .flag("--cull-occluded")
             .help("depth of field: skip back-set samples behind what the back set provably makes opaque (a "
                   "pre-pass that pays where a dense layer hides much; docs/design.md §4)"));
+  t.add(field("render.gl_half_float", &Scene::render, &RenderSettings::gl_half_float)
+            .unless_default()
+            .flag("--gl-half-float")
+            .help("GL renderer: RGBA16F colour buffers, as the paper used, instead of RGBA32F"));
+  t.add(field("render.gl_hardware_filter", &Scene::render, &RenderSettings::gl_hardware_filter)
+            .unless_default()
+            .flag("--gl-hardware-filter")
+            .help("GL renderer: the texture unit's bilinear filter for the DOF taps (faster, 8-bit weights) "
+                  "instead of exact interpolation in the shader"));
+  t.add(field("render.gl_separable_blur", &Scene::render, &RenderSettings::gl_separable_blur)
+            .unless_default()
+            .flag("--gl-separable-blur")
+            .help("GL renderer: DOF filters of radius >= 2 px as an x and a y pass instead of one pass "
+                  "(the same sum up to rounding)"));
   t.add(field("render.tonemap", &Scene::render, &RenderSettings::tonemap).flag("--tonemap").help("tone mapping"));
   t.add(field("render.exposure", &Scene::render, &RenderSettings::exposure)
             .range(R::above(0.0))

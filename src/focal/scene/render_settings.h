@@ -43,6 +43,15 @@ struct RenderSettings {
   /// (kernels/back_set_culling.h). Exact within its bound; its pre-pass costs about what it
   /// saves on most scenes, so it is off unless asked for.
   bool cull_occluded = false;
+  /// GL renderer: RGBA16F colour buffers, as the paper used, instead of RGBA32F.
+  bool gl_half_float = false;
+  /// GL renderer: the texture unit's bilinear filter for the DOF grid taps (faster; its
+  /// weights have only 8 fractional bits on most GPUs) instead of exact float interpolation
+  /// in the shader, which is what matches the CPU.
+  bool gl_hardware_filter = false;
+  /// GL renderer: a DOF grid filter of radius >= 2 px as an x pass and a y pass of 2n fetches
+  /// each (docs/gpu-backend.md) instead of one pass of 4n²; the same sum up to float rounding.
+  bool gl_separable_blur = true;
   Tonemap tonemap = Tonemap::none;
   float exposure = 1.0f;
 };

@@ -23,7 +23,7 @@ protected:
     const SampleShader shader(frame, volume, gradients, &occupancy);
     Image image = !frame.dof          ? composite_no_dof(frame, shader, volume.geometry)
                   : tilted_dof(frame) ? composite_dof_tilted(frame, shader, volume.geometry)
-                                      : composite_dof(frame, shader, volume.geometry, {frame.cull_occluded});
+                                      : composite_dof(frame, shader, volume.geometry);
     if (progress) progress(1.0);
     return image;
   }

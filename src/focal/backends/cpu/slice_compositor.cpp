@@ -160,7 +160,7 @@ public:
   }
 
 private:
-  bool blurs(int k) const { return m_frame.filters.radius[k] > 0.0 && m_grid > 1; }
+  bool blurs(int k) const { return m_frame.untilted_filters().radius[k] > 0.0 && m_grid > 1; }
 
   // The threads for one of this set's loops: a share of the pool while the other set runs
   // (on two threads: this one alone, so that neither set's loops wait on or take work from
@@ -178,7 +178,7 @@ private:
     s.fp = slice_footprint(view, m_geometry, s.depth);
     if (s.fp.empty()) return false;
     s.walk = SliceWalk(view, m_geometry, s.depth);
-    s.dilation = m_frame.filters.dilation[k];
+    s.dilation = m_frame.untilted_filters().dilation[k];
     PixelRect footprint;
     footprint = s.fp.bounds(s.dilation, view.width, view.height);
     s.blur = blurs(k);
@@ -186,7 +186,7 @@ private:
     // a pixel with no sample keeps its value, so only the samples need work
     const PixelRect& c = m_content;
     if (s.blur) {
-      s.taps = make_blur_taps(m_frame.filters.radius[k], m_grid);
+      s.taps = make_blur_taps(m_frame.untilted_filters().radius[k], m_grid);
       const PixelRect reached{c.x0 - s.taps.reach_hi, c.y0 - s.taps.reach_hi, c.x1 - s.taps.reach_lo,
                               c.y1 - s.taps.reach_lo};
       if (!c.empty()) s.active = intersect(reached, footprint);
@@ -348,8 +348,7 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
   return out;
 }
 
-Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry,
-                    DofOptions options) {
+Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry) {
   const int grid = frame.grid;
   const View& view = frame.view;
   const FrameBuffersLease buffers;
@@ -374,7 +373,7 @@ Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const V
       [&] {
         // the pre-pass runs on the back set's share of the threads, beside the front set
         std::optional<BackSetCulling> culling;
-        if (options.cull_occluded && first_back < count) culling.emplace(frame, SpanShader(shader), geometry, seg);
+        if (frame.cull_occluded && first_back < count) culling.emplace(frame, SpanShader(shader), geometry, seg);
         traverse(Set::back, eye, back_halo, count - 1, first_back - 1, -1,
                  culling && culling->enabled() ? &*culling : nullptr);
       },

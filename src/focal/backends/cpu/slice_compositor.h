@@ -10,21 +10,13 @@ namespace focal::cpu {
 /// Front to back over every slice with early termination at α ≥ k_early_termination_alpha (1 − 1/1024).
 Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
 
-/// Options of composite_dof that trade exactness for speed.
-struct DofOptions {
-  /// Skip back-set samples behind what the back set makes opaque (back_set_culling.h): the
-  /// image moves by at most the bound documented there. Off by default: its pre-pass costs
-  /// about what it saves.
-  bool cull_occluded = false;
-};
-
 /// Back set far→near into the eye buffer, front set near→far into the intermediate
 /// buffer, each slice blurring the buffer with its grid over its dilated footprint;
-/// returns intermediate over eye.
-Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry,
-                    DofOptions options = {});
+/// returns intermediate over eye. With frame.cull_occluded, back-set samples behind what the
+/// back set makes opaque are skipped (kernels/back_set_culling.h: exact within its bound).
+Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
 
-/// The same under a tilted plane of focus (frame.tilted): each slice's samples split between
+/// The same under a tilted plane of focus (frame.tilted_filters()): each slice's samples split between
 /// the sets along a line, the blur radius varying across the image (tilted_compositor.cpp).
 Image composite_dof_tilted(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
 

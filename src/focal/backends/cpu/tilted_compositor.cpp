@@ -54,7 +54,7 @@ class TiltedTraversal {
 public:
   TiltedTraversal(const FrameSetup& frame, const TiltedSet& set, const SampleShader& shader,
                   const VolumeGeometry& geometry, const std::vector<float>& seg, Image& buffer)
-      : m_frame(frame), m_filters(frame.tilted), m_set(set),
+      : m_frame(frame), m_filters(frame.tilted_filters()), m_set(set),
         m_over(set.side > 0 ? Over::sample_over_buffer : Over::buffer_over_sample), m_span(shader),
         m_geometry(geometry), m_seg(seg), m_buffer(buffer) {}
 
@@ -269,8 +269,9 @@ Image composite_dof_tilted(const FrameSetup& frame, const SampleShader& shader, 
   Image eye(view.width, view.height), intermediate(view.width, view.height);
   std::vector<float> seg_storage;
   const std::vector<float>& seg = segment_lengths(frame, seg_storage);
-  parallel_invoke([&] { TiltedTraversal(frame, frame.tilted.back, shader, geometry, seg, eye).run(); },
-                  [&] { TiltedTraversal(frame, frame.tilted.front, shader, geometry, seg, intermediate).run(); });
+  parallel_invoke(
+      [&] { TiltedTraversal(frame, frame.tilted_filters().back, shader, geometry, seg, eye).run(); },
+      [&] { TiltedTraversal(frame, frame.tilted_filters().front, shader, geometry, seg, intermediate).run(); });
   // F = I + (1 − I.α)·E
   parallel_for(static_cast<std::int64_t>(eye.pixels.size()), 4096, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t i = a; i < b; ++i)

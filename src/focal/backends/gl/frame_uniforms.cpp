@@ -1,5 +1,7 @@
 #include <focal/backends/gl/frame_uniforms.h>
 
+#include <variant>
+
 #include <cstring>
 
 #include <glm/mat3x3.hpp>
@@ -43,9 +45,9 @@ shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const VolumeG
                  sh.needs_gradient ? 1 : 0, frame.grid);
   if (tilted_dof(frame)) {
     // L(x, y) over pixel indices; gl_FragCoord p = (x, y) + 0.5
-    const InverseDepthField& l = frame.tilted.field;
-    u.focal_plane = glm::vec4(glm::dvec4(l.lx, l.ly, l.l00 - 0.5 * (l.lx + l.ly), frame.tilted.rate_pixels));
-    u.lens_modes = glm::ivec4(1, frame.tilted.mode == DofMode::calibrated ? 1 : 0, 0, 0);
+    const InverseDepthField& l = frame.tilted_filters().field;
+    u.focal_plane = glm::vec4(glm::dvec4(l.lx, l.ly, l.l00 - 0.5 * (l.lx + l.ly), frame.tilted_filters().rate_pixels));
+    u.lens_modes = glm::ivec4(1, frame.tilted_filters().mode == DofMode::calibrated ? 1 : 0, 0, 0);
   }
   return u;
 }
@@ -68,10 +70,10 @@ shared::SliceUniforms make_slice_uniforms(const FrameSetup& frame, const VolumeG
   const double s = 1.0 - frame.plan.delta / depth;
   const glm::dvec3 eye = geometry.world_to_index(view.eye);
   u.front_origin = v4(eye + s * (o - eye), frame.shading.preintegrated ? s : 0.0);
-  const bool dof = frame.dof && !frame.filters.radius.empty();
+  const SliceFilters* filters = std::get_if<SliceFilters>(&frame.filters);
   const int edges = static_cast<int>(footprint.edges.size());
   FOCAL_CHECK(edges <= FOCAL_MAX_EDGES);
-  u.taps = glm::vec4(glm::dvec4(dof ? frame.filters.radius[k] : 0.0, dof ? frame.filters.dilation[k] : 0.0,
+  u.taps = glm::vec4(glm::dvec4(filters ? filters->radius[k] : 0.0, filters ? filters->dilation[k] : 0.0,
                                 static_cast<double>(edges), 0.0));
   for (int e = 0; e < edges; ++e) u.edges[e] = v4(footprint.edges[e]);
   return u;

@@ -1,0 +1,55 @@
+#pragma once
+// The GL backend's shader programs, keyed by their variant and compiled the first time a
+// frame needs them: the slice shader's variants (slice.frag: composite, blur-only, separable
+// y pass, hardware filtering) and the fixed passes (x pass, termination mask, copy, combine,
+// gradients).
+#include <array>
+#include <compare>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <focal/backends/gl/shader_program.h>
+#include <focal/backends/gl/shader_shared.h>
+
+namespace focal::gl {
+
+/// One variant of slice.frag (its #defines).
+struct SliceVariant {
+  int composite = FOCAL_COMPOSITE_SOURCE; ///< FOCAL_COMPOSITE_SOURCE, _FRONT or _BACK
+  bool blur_only = false;                 ///< filters the buffer and adds no sample (FOCAL_NO_SAMPLE)
+  bool separable = false;                 ///< the y pass of a separable filter (FOCAL_SEPARABLE)
+  bool hardware_filter = false;           ///< the texture unit's bilinear taps (FOCAL_HARDWARE_FILTER)
+  auto operator<=>(const SliceVariant&) const = default;
+};
+
+/// The programs of the fixed passes.
+enum class Pass { blur_x, saturated, copy, combine, gradient, count };
+
+/// slice.frag's #define lines for `v`.
+std::string slice_defines(const SliceVariant& v);
+
+class ShaderPrograms {
+public:
+  /// The program of slice variant `v`, compiled on first use (the GL context must be current).
+  const ShaderProgram& slice(const SliceVariant& v);
+  /// The program of pass `p`, compiled on first use.
+  const ShaderProgram& pass(Pass p);
+  /// The target size the programs draw into (u_target_size): set in each program when it is
+  /// next handed out. The gradient pass sets its own.
+  void set_target_size(int width, int height);
+
+private:
+  struct Entry {
+    ShaderProgram program;
+    int width = -1, height = -1; ///< its u_target_size
+  };
+  const ShaderProgram& sized(Entry& entry) const;
+
+  std::map<SliceVariant, Entry> m_slices;
+  std::array<std::optional<Entry>, static_cast<std::size_t>(Pass::count)> m_passes;
+  int m_width = 0, m_height = 0;
+};
+
+} // namespace focal::gl
