@@ -187,8 +187,15 @@ void Viewer::draw_render_panel() {
   if (ImGui::SliderFloat("slice distance x while moving", &slices, 1.0f, 8.0f, "%.1f"))
     m_quality.interactive_slices = slices;
   ImGui::ColorEdit3("background", &r.background.r, ImGuiColorEditFlags_Float);
+  key_widget(m_scene, "render.classification", "classification");
+  key_widget(m_scene, "render.cull_occluded", "cull occluded back-set samples");
   key_widget(m_scene, "render.tonemap", "tone map");
   key_widget(m_scene, "render.exposure", "exposure", "%.2f");
+  if (r.renderer == "gl") {
+    key_widget(m_scene, "render.gl_half_float", "half-float buffers");
+    key_widget(m_scene, "render.gl_hardware_filter", "hardware-filtered DOF taps");
+    key_widget(m_scene, "render.gl_separable_blur", "separable DOF blur");
+  }
   if (r.renderer == "reference") {
     key_widget(m_scene, "render.lens_samples", "lens samples");
     // 0 takes every pixel to `lens samples`; above it, adaptive sampling (design.md §6)
