@@ -29,23 +29,6 @@ Scene checked(Scene scene, const std::string& source) {
   return scene;
 }
 
-const char* type_name(KeyType t) {
-  switch (t) {
-  case KeyType::boolean: return "boolean";
-  case KeyType::integer: return "integer";
-  case KeyType::seed: return "seed";
-  case KeyType::number:
-  case KeyType::number32: return "number";
-  case KeyType::choice: return "choice";
-  case KeyType::text: return "string";
-  case KeyType::file: return "path";
-  case KeyType::vec3: return "vec3";
-  case KeyType::rgba: return "rgba";
-  case KeyType::structured: return "structured";
-  }
-  return "";
-}
-
 // The key table (scene/scene_keys.h) as a list of dicts: what focal.scene_keys() returns.
 py::list scene_key_list() {
   py::list out;
@@ -54,7 +37,7 @@ py::list scene_key_list() {
   for (const SceneKey& k : SceneKeys::builtin().rows()) {
     py::dict d;
     d["path"] = k.path;
-    d["type"] = type_name(k.type);
+    d["type"] = std::string(key_type_name(k.type));
     d["help"] = k.help;
     const auto pointer =
         nlohmann::json::json_pointer("/" + k.path.substr(0, k.path.find('.')) + "/" + std::string(k.name()));

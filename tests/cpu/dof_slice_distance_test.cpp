@@ -15,38 +15,15 @@
 #include <focal/frame/post_process.h>
 
 #include "support/image_asserts.h"
-#include "support/sample_scenes.h"
+#include "support/sample_sources.h"
 
 namespace focal::test {
 namespace {
 
-struct Source {
-  const char* name;      // "demo" or a scenes/*.json stem
-  const char* data_file; // in data/; nullptr for the demo
-};
-
-constexpr Source k_sources[] = {
-    {"demo", nullptr},
-    {"chest-ct", "lidc2-chest-ct.nhdr"},
-    {"mri-head", "colin27-mri-head.nii.gz"},
-};
-
-// The case of `source` at image² pixels (the demo at the CLI's volume size, 160³, whose 4 mm
-// checker relief is 8 px a period at 256²); empty when its data file is absent.
-std::optional<TestCase> source_case(const Source& source, int image) {
-  return source.data_file ? real_case(source.name, source.data_file, image) : demo_case(160, image);
-}
-
-// The finished image of c at `fraction` of the default slice distance (half the smallest
-// spacing, design.md §3); dof: nullopt for none.
+// The finished CPU image of c at `fraction` of the default slice distance; dof: nullopt for none.
 Image render(const TestCase& c, std::optional<DofMode> dof, double rate, double fraction) {
   static const std::unique_ptr<Renderer> cpu = cpu::make_cpu_renderer();
-  Scene scene = c.scene;
-  scene.dof.enabled = dof.has_value();
-  if (dof) scene.dof.mode = *dof, scene.dof.rate = rate;
-  const glm::dvec3 spacing = c.volume->geometry.spacing;
-  scene.render.slice_distance = 0.5 * std::min({spacing.x, spacing.y, spacing.z}) * fraction;
-  return finish_image(cpu->render(scene, *c.volume).image, scene.render);
+  return render_at(*cpu, c, dof, rate, fraction);
 }
 
 // Paper mode's grid of radius ρ_k blurs with per-axis variance ρ_k/2 for n = 2 while ρ_k < 2
@@ -55,8 +32,7 @@ Image render(const TestCase& c, std::optional<DofMode> dof, double rate, double 
 double paper_blur_variance(const TestCase& c, double rate, double fraction) {
   Scene scene = c.scene;
   scene.dof.enabled = true, scene.dof.mode = DofMode::paper, scene.dof.rate = rate;
-  const glm::dvec3 spacing = c.volume->geometry.spacing;
-  scene.render.slice_distance = 0.5 * std::min({spacing.x, spacing.y, spacing.z}) * fraction;
+  scene.render.slice_distance = slice_distance_at(*c.volume, fraction);
   const FrameSetup frame = prepare_frame(scene, *c.volume);
   double back = 0.0, front = 0.0;
   for (int k = 0; k < frame.plan.slice_count(); ++k)
@@ -64,7 +40,7 @@ double paper_blur_variance(const TestCase& c, double rate, double fraction) {
   return std::max(back, front);
 }
 
-class ZeroRate : public ::testing::TestWithParam<std::tuple<Source, int>> {};
+class ZeroRate : public ::testing::TestWithParam<std::tuple<SampleSource, int>> {};
 
 // Calibrated mode at R = 10⁻⁴ owes variances of ~10⁻⁵ px²: no DOF at every Δ (design.md §7 asks
 // ≥ 60 dB at R = 0 with the same early termination; ≥ 50 dB here, as the DOF traversal does not
@@ -89,25 +65,15 @@ TEST_P(ZeroRate, EqualsNoDofAtEverySliceDistance) {
   }
 }
 
-std::string zero_rate_name(const ::testing::TestParamInfo<std::tuple<Source, int>>& param) {
-  std::string name = std::string(std::get<0>(param.param).name) + "_" + std::to_string(std::get<1>(param.param));
-  for (char& ch : name)
-    if (ch == '-') ch = '_';
-  return name;
+std::string zero_rate_name(const ::testing::TestParamInfo<std::tuple<SampleSource, int>>& param) {
+  return param_name(std::get<0>(param.param)) + "_" + std::to_string(std::get<1>(param.param));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ZeroRate,
-                         ::testing::Combine(::testing::ValuesIn(k_sources), ::testing::Values(128, 256)),
+                         ::testing::Combine(::testing::ValuesIn(k_sample_sources), ::testing::Values(128, 256)),
                          zero_rate_name);
 
-class SliceDistance : public ::testing::TestWithParam<Source> {};
-
-std::string source_name(const ::testing::TestParamInfo<Source>& param) {
-  std::string name = param.param.name;
-  for (char& ch : name)
-    if (ch == '-') ch = '_';
-  return name;
-}
+class SliceDistance : public ::testing::TestWithParam<SampleSource> {};
 
 // At Δ and Δ/2 calibrated DOF is as close to itself at Δ/8 as the image without DOF is to its
 // own: the DOF adds no dependence on Δ of its own (1 dB to spare; measured 128², CPU: demo
@@ -139,7 +105,8 @@ TEST_P(SliceDistance, DISABLED_CalibratedWithin45DbOfConverged) {
     EXPECT_PSNR_AT_LEAST(render(*c, DofMode::calibrated, rate, fraction), calibrated8, 45.0) << "Δ × " << fraction;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, SliceDistance, ::testing::ValuesIn(k_sources), source_name);
+INSTANTIATE_TEST_SUITE_P(Scenes, SliceDistance, ::testing::ValuesIn(k_sample_sources),
+                         [](const auto& info) { return param_name(info.param); });
 
 } // namespace
 } // namespace focal::test

@@ -10,52 +10,26 @@
 
 #include "gl_test_scenes.h"
 #include "gl_test_support.h"
+#include "support/sample_sources.h"
 
 namespace focal::test {
 namespace {
 
-struct Source {
-  const char* name;      // "demo" or a scenes/*.json stem
-  const char* data_file; // in data/; nullptr for the demo
-};
-
-constexpr Source k_sources[] = {
-    {"demo", nullptr},
-    {"chest-ct", "lidc2-chest-ct.nhdr"},
-    {"mri-head", "colin27-mri-head.nii.gz"},
-};
-
 constexpr int k_image = 128; // llvmpipe pays per fragment: 128² keeps Δ/8 affordable
-
-std::optional<TestCase> source_case(const Source& source) {
-  return source.data_file ? real_case(source.name, source.data_file, k_image) : demo_case(160, k_image);
-}
 
 // The finished GL image of c at `fraction` of the default slice distance; dof: nullopt for none.
 Image render(const TestCase& c, std::optional<DofMode> dof, double rate, double fraction) {
   static const std::unique_ptr<Renderer> gl = gl::make_gl_renderer();
-  Scene scene = c.scene;
-  scene.dof.enabled = dof.has_value();
-  if (dof) scene.dof.mode = *dof, scene.dof.rate = rate;
-  const glm::dvec3 spacing = c.volume->geometry.spacing;
-  scene.render.slice_distance = 0.5 * std::min({spacing.x, spacing.y, spacing.z}) * fraction;
-  return finish_image(gl->render(scene, *c.volume).image, scene.render);
+  return render_at(*gl, c, dof, rate, fraction);
 }
 
-std::string source_name(const ::testing::TestParamInfo<Source>& param) {
-  std::string name = param.param.name;
-  for (char& ch : name)
-    if (ch == '-') ch = '_';
-  return name;
-}
-
-class GlSliceDistance : public ::testing::TestWithParam<Source> {};
+class GlSliceDistance : public ::testing::TestWithParam<SampleSource> {};
 
 // Calibrated at R = 10⁻⁴, paper at R = 10⁻⁶ (paper mode's sub-pixel blur is linear in R and in
 // the slice count: tests/cpu/dof_slice_distance_test.cpp).
 TEST_P(GlSliceDistance, ZeroRateEqualsNoDofAtEverySliceDistance) {
   FOCAL_REQUIRE_GL();
-  const std::optional<TestCase> c = source_case(GetParam());
+  const std::optional<TestCase> c = source_case(GetParam(), k_image);
   ASSERT_TRUE(c) << "data/" << GetParam().data_file << " is missing from the source tree";
   for (const double fraction : {1.0, 0.5, 0.25}) {
     const Image sharp = render(*c, std::nullopt, 0.0, fraction);
@@ -73,7 +47,7 @@ TEST_P(GlSliceDistance, ZeroRateEqualsNoDofAtEverySliceDistance) {
 // CPU test's numbers).
 TEST_P(GlSliceDistance, CalibratedConvergesLikeNoDof) {
   FOCAL_REQUIRE_GL();
-  const std::optional<TestCase> c = source_case(GetParam());
+  const std::optional<TestCase> c = source_case(GetParam(), k_image);
   ASSERT_TRUE(c) << "data/" << GetParam().data_file << " is missing from the source tree";
   const double rate = c->scene.dof.rate;
   const Image calibrated8 = render(*c, DofMode::calibrated, rate, 0.125), sharp8 = render(*c, std::nullopt, 0, 0.125);
@@ -86,7 +60,8 @@ TEST_P(GlSliceDistance, CalibratedConvergesLikeNoDof) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, GlSliceDistance, ::testing::ValuesIn(k_sources), source_name);
+INSTANTIATE_TEST_SUITE_P(Scenes, GlSliceDistance, ::testing::ValuesIn(k_sample_sources),
+                         [](const auto& info) { return param_name(info.param); });
 
 } // namespace
 } // namespace focal::test

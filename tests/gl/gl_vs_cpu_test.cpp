@@ -10,36 +10,21 @@
 
 #include "gl_test_scenes.h"
 #include "gl_test_support.h"
+#include "support/sample_sources.h"
 
 namespace focal::test {
 namespace {
 
 enum class Dof { none, paper, calibrated };
 
-struct Source {
-  const char* name;      // "demo" or a scenes/*.json stem
-  const char* data_file; // in data/; nullptr for the demo
-};
-
-constexpr Source k_sources[] = {
-    {"demo", nullptr},
-    {"chest-ct", "lidc2-chest-ct.nhdr"},
-    {"mri-head", "colin27-mri-head.nii.gz"},
-};
-
 constexpr int k_image = 128;
 
-// The case of `source` at k_image pixels; empty when its data file is absent.
-std::optional<TestCase> source_case(const Source& source) {
-  return source.data_file ? real_case(source.name, source.data_file, k_image) : demo_case(64, k_image);
-}
-
-class GlVsCpu : public ::testing::TestWithParam<std::tuple<Source, Dof>> {};
+class GlVsCpu : public ::testing::TestWithParam<std::tuple<SampleSource, Dof>> {};
 
 TEST_P(GlVsCpu, MatchesTheCpuBackend) {
   FOCAL_REQUIRE_GL();
   const auto [source, dof] = GetParam();
-  std::optional<TestCase> c = source_case(source);
+  std::optional<TestCase> c = source_case(source, k_image, 64);
   ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
   c->scene.dof.enabled = dof != Dof::none;
   if (dof != Dof::none) c->scene.dof.mode = dof == Dof::paper ? DofMode::paper : DofMode::calibrated;
@@ -56,16 +41,14 @@ TEST_P(GlVsCpu, MatchesTheCpuBackend) {
   EXPECT_GE(m.psnr_db, 40.0);
 }
 
-std::string case_name(const ::testing::TestParamInfo<std::tuple<Source, Dof>>& info) {
-  std::string name = std::get<0>(info.param).name;
-  for (char& ch : name)
-    if (ch == '-') ch = '_';
+std::string case_name(const ::testing::TestParamInfo<std::tuple<SampleSource, Dof>>& info) {
+  const std::string name = param_name(std::get<0>(info.param));
   const Dof dof = std::get<1>(info.param);
   return name + (dof == Dof::none ? "_no_dof" : (dof == Dof::paper ? "_paper" : "_calibrated"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GlVsCpu,
-                         ::testing::Combine(::testing::ValuesIn(k_sources),
+                         ::testing::Combine(::testing::ValuesIn(k_sample_sources),
                                             ::testing::Values(Dof::none, Dof::paper, Dof::calibrated)),
                          case_name);
 
@@ -85,12 +68,12 @@ constexpr LensCase k_lens_cases[] = {
     {"lateral_ca", DofMode::calibrated, 0.0, 0.0, 0.0, 0.0, 0.0, 0.01},
 };
 
-class GlLensVsCpu : public ::testing::TestWithParam<std::tuple<Source, LensCase>> {};
+class GlLensVsCpu : public ::testing::TestWithParam<std::tuple<SampleSource, LensCase>> {};
 
 TEST_P(GlLensVsCpu, MatchesTheCpuBackend) {
   FOCAL_REQUIRE_GL();
   const auto [source, lens] = GetParam();
-  std::optional<TestCase> c = source_case(source);
+  std::optional<TestCase> c = source_case(source, k_image, 64);
   ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
   DofSettings& dof = c->scene.dof;
   dof.enabled = true;
@@ -108,12 +91,9 @@ TEST_P(GlLensVsCpu, MatchesTheCpuBackend) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lens, GlLensVsCpu,
-                         ::testing::Combine(::testing::ValuesIn(k_sources), ::testing::ValuesIn(k_lens_cases)),
-                         [](const ::testing::TestParamInfo<std::tuple<Source, LensCase>>& info) {
-                           std::string name = std::get<0>(info.param).name;
-                           for (char& ch : name)
-                             if (ch == '-') ch = '_';
-                           return name + "_" + std::get<1>(info.param).name;
+                         ::testing::Combine(::testing::ValuesIn(k_sample_sources), ::testing::ValuesIn(k_lens_cases)),
+                         [](const ::testing::TestParamInfo<std::tuple<SampleSource, LensCase>>& info) {
+                           return param_name(std::get<0>(info.param)) + "_" + std::get<1>(info.param).name;
                          });
 
 } // namespace

@@ -122,28 +122,29 @@ private:
   SceneKey m_key;
 };
 
-/// A row for `scene.*section.*member` at `path`.
-template <class Root, class S, class T> KeyBuilder field(std::string path, S Root::*section, T S::*member) {
+/// A row at `path` for the field of type T that `access` reaches in the scene (a function
+/// object taking Root& or const Root&, returning a reference to the field).
+template <class T, class Root, class Access> KeyBuilder accessed_field(std::string path, Access access) {
   SceneKey k;
   k.path = std::move(path);
   k.type = FieldTraits<T>::type;
   k.optional = IsOptional<T>::value;
   k.choices = choices_of<T>();
-  k.get = [section, member](const Root& s) { return FieldTraits<T>::to(s.*section.*member); };
-  k.set = [section, member](Root& s, const KeyValue& v) { s.*section.*member = FieldTraits<T>::from(v); };
+  k.get = [access](const Root& s) { return FieldTraits<T>::to(access(s)); };
+  k.set = [access](Root& s, const KeyValue& v) { access(s) = FieldTraits<T>::from(v); };
   return KeyBuilder(std::move(k));
+}
+
+/// A row for `scene.*section.*member` at `path`.
+template <class Root, class S, class T> KeyBuilder field(std::string path, S Root::*section, T S::*member) {
+  return accessed_field<T, Root>(
+      std::move(path), [ section, member ](auto& s) -> auto& { return s.*section.*member; });
 }
 
 /// A row for a member of the scene itself (`scene.*member`, e.g. camera.view's camera_fit).
 template <class Root, class T> KeyBuilder field(std::string path, T Root::*member) {
-  SceneKey k;
-  k.path = std::move(path);
-  k.type = FieldTraits<T>::type;
-  k.optional = IsOptional<T>::value;
-  k.choices = choices_of<T>();
-  k.get = [member](const Root& s) { return FieldTraits<T>::to(s.*member); };
-  k.set = [member](Root& s, const KeyValue& v) { s.*member = FieldTraits<T>::from(v); };
-  return KeyBuilder(std::move(k));
+  return accessed_field<T, Root>(
+      std::move(path), [member](auto& s) -> auto& { return s.*member; });
 }
 
 /// A row the reader and writer handle by name (lists, point sets): `present` tells the

@@ -1,10 +1,13 @@
 #include <focal/scene/scene_key.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include <focal/core/check.h>
 
 namespace focal {
 
@@ -28,6 +31,42 @@ std::string range_failure(const SceneKey& key, double v) {
 }
 
 } // namespace
+
+namespace {
+
+struct KeyTypeText {
+  KeyType type;
+  std::string_view name, description;
+};
+
+constexpr std::array<KeyTypeText, 11> k_key_types{{
+    {KeyType::boolean, "boolean", "boolean"},
+    {KeyType::integer, "integer", "integer"},
+    {KeyType::seed, "seed", "integer ≥ 0 (64 bit)"},
+    {KeyType::number, "number", "number"},
+    {KeyType::number32, "number", "number"},
+    {KeyType::choice, "choice", "choice"},
+    {KeyType::text, "string", "string"},
+    {KeyType::file, "path", "path"},
+    {KeyType::vec3, "vec3", "[x, y, z]"},
+    {KeyType::rgba, "rgba", "[r, g, b] or [r, g, b, a], each in [0, 1]"},
+    {KeyType::structured, "structured", ""},
+}};
+
+const KeyTypeText& type_text(KeyType type) {
+  for (const KeyTypeText& t : k_key_types)
+    if (t.type == type) return t;
+  FOCAL_CHECK(false);
+  return k_key_types.front();
+}
+
+} // namespace
+
+std::string_view key_type_name(KeyType type) { return type_text(type).name; }
+
+std::string key_type_description(const SceneKey& key) {
+  return key.type == KeyType::structured ? key.type_text : std::string(type_text(key.type).description);
+}
 
 SliderSpan SceneKey::slider_span() const {
   if (!slider.empty()) return slider;

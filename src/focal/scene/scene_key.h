@@ -33,6 +33,12 @@ enum class KeyType {
   structured ///< lists and point sets the reader and writer handle by name (io/json_scene_reader.cpp)
 };
 
+/// The type's name ("boolean", "number", "vec3", …): Python's scene_keys() "type".
+std::string_view key_type_name(KeyType type);
+/// What a value of the type looks like, for docs/scene-format.md's type column ("[x, y, z]");
+/// a structured key's own type_text.
+std::string key_type_description(const struct SceneKey& key);
+
 /// A key's value in the table's typed form (choices as their label); monostate: not set.
 using KeyValue =
     std::variant<std::monostate, bool, std::int64_t, std::uint64_t, double, std::string, glm::dvec3, glm::dvec4>;

@@ -52,23 +52,6 @@ void SceneKeys::validate(const Scene& scene, const std::string& source) const {
 
 namespace {
 
-std::string type_column(const SceneKey& k) {
-  switch (k.type) {
-  case KeyType::boolean: return "boolean";
-  case KeyType::integer: return "integer";
-  case KeyType::seed: return "integer ≥ 0 (64 bit)";
-  case KeyType::number:
-  case KeyType::number32: return "number";
-  case KeyType::choice: return "choice";
-  case KeyType::text: return "string";
-  case KeyType::file: return "path";
-  case KeyType::vec3: return "[x, y, z]";
-  case KeyType::rgba: return "[r, g, b] or [r, g, b, a], each in [0, 1]";
-  case KeyType::structured: return k.type_text;
-  }
-  return {};
-}
-
 std::string range_column(const SceneKey& k) {
   if (k.type == KeyType::choice) {
     std::vector<std::string> quoted;
@@ -101,7 +84,7 @@ std::string SceneKeys::markdown() const {
                                : k->type == KeyType::boolean
                                    ? fmt::format("`{0}`, `--no-{1}`", k->flag, k->flag.substr(2))
                                    : fmt::format("`{}`", k->flag);
-      out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k->name(), escape_cell(type_column(*k)),
+      out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k->name(), escape_cell(key_type_description(*k)),
                          escape_cell(def), range_column(*k), flag, escape_cell(k->help));
     }
     out += "<!-- end keys -->\n";
