@@ -1,6 +1,7 @@
 // `focal info FILE`: what a volume file holds — header, geometry, value range and a
-// histogram summary — as text or `--json`. Reading the voxels is what makes the range
-// honest, so the memory cap and every reader check apply here as in `focal render`.
+// histogram summary — as text or `--json`; for a scene file, the frame it renders (renderer,
+// size, slices, DOF, classification) and then its volume. Reading the voxels is what makes the
+// range honest, so the memory cap and every reader check apply here as in `focal render`.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,11 +12,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/renderer.h>
+#include <focal/io/scene_file.h>
+#include <focal/io/scene_volume.h>
 #include <focal/io/volume_reader.h>
 #include <focal/volume/histogram.h>
 
 #include "commands.h"
 #include "raw_options.h"
+#include "scene_loading.h"
 #include "terminal_progress.h"
 
 namespace focal::app {
@@ -72,10 +78,10 @@ struct Summary {
   std::vector<std::size_t> bins;
 };
 
-Summary summarise(const std::string& path, const ReadOptions& options) {
+Summary summarise(VolumeInfo info, Volume volume) {
   Summary s;
-  s.info = read_volume_info(path, options);
-  s.volume = read_volume(path, options);
+  s.info = std::move(info);
+  s.volume = std::move(volume);
   s.volume.voxels.for_each_value([&](float v) { (std::isfinite(v) ? s.finite : s.non_finite)++; });
   const FineHistogram fine = fine_histogram(s.volume);
   s.p1 = percentile(fine, 1);
@@ -125,7 +131,7 @@ void print_text(const Summary& s) {
   }
 }
 
-void print_json(const Summary& s) {
+nlohmann::json volume_json(const Summary& s) {
   const VolumeInfo& info = s.info;
   const VolumeGeometry& g = info.geometry;
   const auto v3 = [](const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
@@ -148,7 +154,54 @@ void print_json(const Summary& s) {
   j["non_finite_voxels"] = s.non_finite;
   j["percentiles"] = {{"p1", s.p1}, {"p50", s.p50}, {"p99", s.p99}};
   j["histogram"] = {{"min", s.volume.range.min}, {"max", s.volume.range.max}, {"counts", s.bins}};
-  std::cout << j.dump(2) << "\n";
+  return j;
+}
+
+void print_json(const Summary& s) { std::cout << volume_json(s).dump(2) << "\n"; }
+
+/// What a scene file renders: its frame, resolved as `focal render` resolves it.
+struct SceneSummary {
+  std::string path;
+  Scene scene;
+  FrameSetup frame;
+};
+
+nlohmann::json scene_json(const SceneSummary& s) {
+  const FrameSetup& f = s.frame;
+  const RenderSettings& r = s.scene.render;
+  nlohmann::json j;
+  j["path"] = s.path;
+  j["renderer"] = r.renderer;
+  j["size"] = {f.view.width, f.view.height};
+  j["slice_distance"] = f.plan.delta;
+  j["slices"] = f.plan.slice_count();
+  j["front_set_slices"] = f.dof ? f.plan.first_back : f.plan.slice_count();
+  j["classification"] = std::string(to_string(r.classification));
+  j["shading"] = std::string(to_string(s.scene.shading.model));
+  j["dof"] = f.dof ? std::string(to_string(f.mode)) : "none";
+  if (f.dof)
+    j["lens"] = {{"R", f.lens.rate}, {"f_number", f.lens.f_number}, {"focus_distance_mm", f.lens.focus_distance_mm}};
+  j["focus"] = {f.focus.x, f.focus.y, f.focus.z};
+  return j;
+}
+
+void print_scene_text(const SceneSummary& s) {
+  const FrameSetup& f = s.frame;
+  const RenderSettings& r = s.scene.render;
+  std::printf("scene        %s\n", s.path.c_str());
+  std::printf("renders      %d x %d, %s renderer, %s shading, %s classification\n", f.view.width, f.view.height,
+              r.renderer.c_str(), std::string(to_string(s.scene.shading.model)).c_str(),
+              std::string(to_string(r.classification)).c_str());
+  std::printf("slices       %d, %s apart%s\n", f.plan.slice_count(), num(f.plan.delta).c_str(),
+              r.slice_distance == 0.0 ? " (half the smallest spacing)" : "");
+  if (f.dof)
+    std::printf("dof          %s, %s; %d slices in front of the focal plane\n", std::string(to_string(f.mode)).c_str(),
+                to_string(f.lens).c_str(), f.plan.first_back);
+  else
+    std::printf("dof          none\n");
+  std::printf("focus        %s\n", vec(f.focus).c_str());
+  for (const std::string& w : f.warnings) std::printf("warning      %s\n", w.c_str());
+  std::printf("\n");
 }
 
 } // namespace
@@ -161,18 +214,46 @@ Action add_info_command(CLI::App& app) {
     ReadCliOptions read;
   };
   auto state = std::make_shared<State>();
-  command->add_option("file", state->path, "volume file (.nrrd .nhdr .nii .nii.gz .hdr .mhd .mha .raw) or DICOM folder")
+  command
+      ->add_option("file", state->path,
+                   "volume file (.nrrd .nhdr .nii .nii.gz .hdr .mhd .mha .raw), DICOM folder, or scene file (.json)")
       ->required();
   command->add_flag("--json", state->json, "print JSON instead of text");
   add_read_options(*command, state->read);
   return [state] {
     ReadOptions read = to_read_options(state->read);
     read.progress = terminal_progress("loading");
-    const Summary s = summarise(state->path, read);
-    if (state->json)
-      print_json(s);
-    else
+    if (!is_scene_file(state->path)) {
+      const Summary s = summarise(read_volume_info(state->path, read), read_volume(state->path, read));
+      if (state->json)
+        print_json(s);
+      else
+        print_text(s);
+      return 0;
+    }
+    SceneSummary scene{state->path, load_scene_file(state->path), {}};
+    check_renderer_name(scene.scene.render.renderer, state->path, "render.renderer");
+    Volume volume = load_scene_volume(scene.scene, read, state->path);
+    scene.frame = prepare_frame(scene.scene, volume);
+    const VolumeSource& source = scene.scene.volume;
+    VolumeInfo info;
+    if (source.demo) {
+      info.path = "(the built-in demo volume)";
+      info.format = "procedural";
+      info.compression = "none";
+      info.geometry = volume.geometry;
+      info.stored_type = volume.voxels.type();
+      info.stored_bytes = volume.voxels.byte_size();
+    } else {
+      info = read_volume_info(source.path, read);
+    }
+    const Summary s = summarise(std::move(info), std::move(volume));
+    if (state->json) {
+      std::cout << nlohmann::json{{"scene", scene_json(scene)}, {"volume", volume_json(s)}}.dump(2) << "\n";
+    } else {
+      print_scene_text(scene);
       print_text(s);
+    }
     return 0;
   };
 }

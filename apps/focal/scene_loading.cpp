@@ -34,9 +34,9 @@ bool sets_key(const std::vector<std::string>& sets, std::string_view key) {
   });
 }
 
-bool is_scene_file(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
-
 } // namespace
+
+bool is_scene_file(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
 
 void add_scene_options(CLI::App& cmd, SceneOptions& o, const SceneKeys& keys) {
   o.keys = &keys;

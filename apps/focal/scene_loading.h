@@ -47,4 +47,7 @@ struct LoadedScene {
 /// option set (TF, focus at the centre pixel, R) are completed for it.
 LoadedScene load_scene(const SceneOptions& options);
 
+/// Whether `path` names a scene file (.json) rather than a volume.
+bool is_scene_file(const std::string& path);
+
 } // namespace focal::app

@@ -52,6 +52,32 @@ TEST(InfoCli, PrintsMriHeadAsJson) {
   EXPECT_LE(j["percentiles"]["p1"].get<double>(), j["percentiles"]["p99"].get<double>());
 }
 
+// A scene file: the frame `focal render` would draw (its slices as design.md §3 plans them),
+// then its volume.
+TEST(InfoCli, DescribesASceneFileAndItsVolume) {
+  FOCAL_REQUIRE_DATA(path, "lidc2-chest-ct.nhdr");
+  const std::string scene = (std::filesystem::path(FOCAL_SOURCE_DIR) / "scenes" / "chest-ct.json").string();
+  const auto run = focal_cli("info --json " + shell_quote(scene) + " --set render.slice_distance=1.4 2>/dev/null");
+  ASSERT_NE(run.exit_code, 0) << "info takes no scene overrides: " << run.output;
+  const auto json = focal_cli("info --json " + shell_quote(scene) + " 2>/dev/null");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const auto j = nlohmann::json::parse(json.output);
+  EXPECT_EQ(j["scene"]["slice_distance"].get<double>(), 0.703125) << "half of the CT's 1.40625 mm spacing";
+  const int slices = j["scene"]["slices"].get<int>();
+  EXPECT_GT(slices, 133 * 2.5 / 0.703125) << "at least the box's depth along z over Δ";
+  EXPECT_LT(j["scene"]["front_set_slices"].get<int>(), slices);
+  EXPECT_EQ(j["scene"]["dof"], "calibrated");
+  EXPECT_EQ(j["volume"]["dims"], nlohmann::json::array({256, 256, 133}));
+  const auto text = focal_cli("info " + shell_quote(scene));
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_TRUE(contains(text.output, "slices       " + std::to_string(slices) + ", 0.703125 apart")) << text.output;
+  EXPECT_TRUE(contains(text.output, "256 x 256 x 133 voxels")) << text.output;
+  const auto demo =
+      focal_cli("info " + shell_quote((std::filesystem::path(FOCAL_SOURCE_DIR) / "scenes" / "demo.json").string()));
+  ASSERT_EQ(demo.exit_code, 0) << demo.output;
+  EXPECT_TRUE(contains(demo.output, "(the built-in demo volume)")) << demo.output;
+}
+
 TEST(InfoCli, ReadsRawWithLayoutOptions) {
   const auto path = write_raw("plain.bin", 4 * 3 * 2 * 2);
   const auto run =
