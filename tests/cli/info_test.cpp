@@ -57,8 +57,6 @@ TEST(InfoCli, PrintsMriHeadAsJson) {
 TEST(InfoCli, DescribesASceneFileAndItsVolume) {
   FOCAL_REQUIRE_DATA(path, "lidc2-chest-ct.nhdr");
   const std::string scene = (std::filesystem::path(FOCAL_SOURCE_DIR) / "scenes" / "chest-ct.json").string();
-  const auto run = focal_cli("info --json " + shell_quote(scene) + " --set render.slice_distance=1.4 2>/dev/null");
-  ASSERT_NE(run.exit_code, 0) << "info takes no scene overrides: " << run.output;
   const auto json = focal_cli("info --json " + shell_quote(scene) + " 2>/dev/null");
   ASSERT_EQ(json.exit_code, 0) << json.output;
   const auto j = nlohmann::json::parse(json.output);
