@@ -10,11 +10,14 @@
 #   mri-head-x2   the MRI resampled x2 per axis (362x434x362), same scene
 #   rm-1024       synthetic Richtmyer-Meshkov-like 1024x1024x384 uint8 (focal_make_rm),
 #                 bench/workloads/rm-1024x1024x384.json, BIG_FRAMES frames
+#   rm-1024-cube  the same generator at 1024^3 (1 GiB), bench/workloads/rm-1024x1024x1024.json,
+#                 camera moved back, BIG_FRAMES frames
 # each at SIZE x SIZE with the slice distance of docs/design.md §3 (half the smallest spacing), under
 # /usr/bin/time -v for the peak RSS; prints one table (and keeps the JSON in $WORK).
 #
-# Generated volumes go to $WORK (default /tmp/focal-bench) and /tmp/rm_1024x1024x384_uint8.raw
-# (400 MB): made on demand, reused when present, never committed.
+# Generated volumes go to $WORK (default /tmp/focal-bench), /tmp/rm_1024x1024x384_uint8.raw
+# (400 MB) and /tmp/rm_1024x1024x1024_uint8.raw (1 GiB): made on demand, reused when present,
+# never committed.
 #
 # Environment: SIZE (512), FRAMES (5), BIG_FRAMES (1), THREADS (0: all), BUILD_DIR (build/bench),
 # WORK (/tmp/focal-bench), ONLY (space-separated workload names), GRADIENTS (on_the_fly |
@@ -30,8 +33,9 @@ threads=${THREADS:-0}
 build=${BUILD_DIR:-build/bench}
 work=${WORK:-/tmp/focal-bench}
 gradients=${GRADIENTS:-on_the_fly}
-only=${ONLY:-chest-ct mri-head chest-ct-oblique chest-ct-oblique-back mri-head-oblique chest-ct-x2 mri-head-x2 rm-1024}
+only=${ONLY:-chest-ct mri-head chest-ct-oblique chest-ct-oblique-back mri-head-oblique chest-ct-x2 mri-head-x2 rm-1024 rm-1024-cube}
 rm_raw=/tmp/rm_1024x1024x384_uint8.raw
+rm_cube_raw=/tmp/rm_1024x1024x1024_uint8.raw
 py=/usr/bin/python3 # the system python: json and nothing else needed
 
 log() { printf '== %s\n' "$*" >&2; }
@@ -60,6 +64,10 @@ if want rm-1024 && [ "$(stat -c %s "$rm_raw" 2> /dev/null || echo 0)" != 4026531
   log "generating $rm_raw (400 MB)"
   "$tools/focal_make_rm" "$rm_raw" >&2
 fi
+if want rm-1024-cube && [ "$(stat -c %s "$rm_cube_raw" 2> /dev/null || echo 0)" != 1073741824 ]; then
+  log "generating $rm_cube_raw (1 GiB)"
+  "$tools/focal_make_rm" "$rm_cube_raw" 1024 1024 1024 >&2
+fi
 
 # Oblique cameras: the scene's target, 900 mm (CT) / 540 mm (MRI) away along a diagonal, so the
 # slices cut the box in hexagons and the view crosses the volume's long diagonal.
@@ -77,6 +85,7 @@ workloads=(
   "chest-ct-x2|scenes/chest-ct.json|$work/chest-ct-x2.nhdr|$frames|--set volume.path=\"$work/chest-ct-x2.nhdr\""
   "mri-head-x2|scenes/mri-head.json|$work/mri-head-x2.nhdr|$frames|--set volume.path=\"$work/mri-head-x2.nhdr\""
   "rm-1024|bench/workloads/rm-1024x1024x384.json|$rm_raw|$big_frames|"
+  "rm-1024-cube|bench/workloads/rm-1024x1024x1024.json|$rm_cube_raw|$big_frames|"
 )
 
 log "machine: $(nproc) CPUs, $(lscpu | sed -n 's/^Model name: *//p')"
