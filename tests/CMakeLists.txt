@@ -125,6 +125,7 @@ focal_test_module(cpu
     cpu/exact_slab_test.cpp
     cpu/gradient_field_test.cpp
     cpu/lens_effects_test.cpp
+    cpu/occlusion_test.cpp
     cpu/occupancy_grid_test.cpp
     cpu/random_render_property_test.cpp
     cpu/renderer_api_test.cpp
@@ -144,6 +145,7 @@ focal_test_module(animation
 focal_test_module(reference
   SOURCES
     reference/aperture_test.cpp
+    reference/cone_occlusion_test.cpp
     reference/lens_test.cpp
     reference/reference_renderer_test.cpp
   LIBS focal::backends focal::io)

@@ -60,6 +60,7 @@ focal_module(focal_frame
     frame/frame_setup.cpp
     frame/lens.cpp
     frame/metrics.cpp
+    frame/occlusion_cone.cpp
     frame/pick_focus.cpp
     frame/post_process.cpp
     frame/renderer.cpp
@@ -77,6 +78,7 @@ focal_module(focal_kernels
     kernels/back_set_culling.cpp
     kernels/blur_taps.cpp
     kernels/grid_blur.cpp
+    kernels/occlusion_gather.cpp
     kernels/shade_span.cpp
     kernels/simd.cpp
   DEPS focal::frame hwy::hwy)
@@ -137,12 +139,14 @@ focal_module(focal_io
 focal_module(focal_cpu
   SOURCES
     backends/cpu/cpu_renderer.cpp
+    backends/cpu/occlusion_field.cpp
     backends/cpu/slice_compositor.cpp
     backends/cpu/tilted_compositor.cpp
   DEPS focal::kernels)
 focal_module(focal_reference
   SOURCES
     backends/reference/adaptive_sampling.cpp
+    backends/reference/cone_occlusion.cpp
     backends/reference/lens_tracer.cpp
     backends/reference/reference_renderer.cpp
   DEPS focal::kernels)

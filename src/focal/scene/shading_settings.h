@@ -19,6 +19,17 @@ template <> struct EnumLabels<GradientMode> {
       {{GradientMode::on_the_fly, "on_the_fly"}, {GradientMode::precomputed, "precomputed"}}};
 };
 
+/// Directional occlusion shading (Schott et al. 2009, docs/design.md §2.1): each sample's
+/// colour is scaled by the light that reaches it through a cone toward the eye.
+enum class OcclusionModel { none, directional };
+template <> struct EnumLabels<OcclusionModel> {
+  static constexpr std::array<std::pair<OcclusionModel, std::string_view>, 2> table{
+      {{OcclusionModel::none, "none"}, {OcclusionModel::directional, "directional"}}};
+};
+
+/// Bounds of the occlusion keys (the key table's ranges).
+inline constexpr int k_max_occlusion_grid = 8;
+
 struct ShadingSettings {
   ShadingModel model = ShadingModel::phong;
   float ambient = 0.3f;  ///< k_a
@@ -26,6 +37,10 @@ struct ShadingSettings {
   float specular = 0.3f; ///< k_s
   float shininess = 32.0f;
   GradientMode gradients = GradientMode::on_the_fly;
+  OcclusionModel occlusion = OcclusionModel::none;
+  float occlusion_angle = 45.0f;   ///< the cone's half-angle θ, degrees, in (0, 90)
+  int occlusion_grid = 4;          ///< G of the G×G gather grid, clipped to the disk
+  float occlusion_strength = 1.0f; ///< s: the colour is scaled by 1 − s·(1 − O)
 };
 
 } // namespace focal

@@ -1,5 +1,6 @@
 #include <focal/backends/cpu/cpu_renderer.h>
 
+#include <focal/backends/cpu/occlusion_field.h>
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/frame/sample_shader.h>
 
@@ -21,16 +22,22 @@ protected:
     if (!m_minmax.computed_from(volume)) m_minmax = MinMaxGrid(volume);
     const OccupancyGrid occupancy(m_minmax, frame.lut);
     const SampleShader shader(frame, volume, gradients, &occupancy);
-    Image image = !frame.dof          ? composite_no_dof(frame, shader, volume.geometry)
-                  : tilted_dof(frame) ? composite_dof_tilted(frame, shader, volume.geometry)
-                                      : composite_dof(frame, shader, volume.geometry, {frame.cull_occluded});
+    const OcclusionField* occlusion = nullptr;
+    if (frame.shading.settings.occlusion != OcclusionModel::none) {
+      m_occlusion.compute(frame, shader, volume.geometry);
+      occlusion = &m_occlusion;
+    }
+    Image image = !frame.dof          ? composite_no_dof(frame, shader, volume.geometry, occlusion)
+                  : tilted_dof(frame) ? composite_dof_tilted(frame, shader, volume.geometry, occlusion)
+                                      : composite_dof(frame, shader, volume.geometry, {frame.cull_occluded, occlusion});
     if (progress) progress(1.0);
     return image;
   }
 
 private:
-  GradientField m_gradients; // cached across frames for the same Volume::key()
-  MinMaxGrid m_minmax;       // likewise; the occupancy derived from it follows the TF
+  GradientField m_gradients;  // cached across frames for the same Volume::key()
+  MinMaxGrid m_minmax;        // likewise; the occupancy derived from it follows the TF
+  OcclusionField m_occlusion; // its planes' storage, kept across frames
 };
 
 } // namespace

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 
+#include <focal/backends/cpu/occlusion_field.h>
 #include <focal/core/parallel.h>
 #include <focal/frame/compositing.h>
 #include <focal/frame/pixel_rect.h>
@@ -117,10 +118,10 @@ public:
   // sets_running: how many of the frame's two traversals have not finished yet
   SetTraversal(const FrameSetup& frame, int grid, Set set, const SampleShader& shader, const VolumeGeometry& geometry,
                const std::vector<float>& seg, Image& buffer, std::vector<glm::vec4>& halo,
-               const std::atomic<int>& sets_running, BackSetCulling* culling)
+               const std::atomic<int>& sets_running, BackSetCulling* culling, const OcclusionField* occlusion)
       : m_frame(frame), m_grid(grid), m_over(set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample),
         m_span(shader), m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_halo(halo), m_sets_running(sets_running),
-        m_culling(culling) {}
+        m_culling(culling), m_occlusion(occlusion) {}
 
   // Slices first, first + step, … up to (not including) end. Consecutive slices without a
   // blur go through one row loop together, each row through all of them in order: without a
@@ -260,6 +261,8 @@ private:
           m_span(s.walk.row(y), s0, s1, &m_seg[static_cast<std::size_t>(y) * view.width + s0], skip, span.data());
       any_sample = !shaded.empty();
       if (any_sample) vis.x0 = shaded.lo, vis.x1 = shaded.hi;
+      if (any_sample && m_occlusion != nullptr)
+        m_occlusion->attenuate(s.index, y, vis.x0, vis.x1, span.data() + (vis.x0 - s0));
       samples_row = span.data() - s0;
     }
     glm::vec4* out = &m_buffer.pixels[static_cast<std::size_t>(y) * view.width];
@@ -297,12 +300,14 @@ private:
   std::vector<glm::vec4>& m_halo;
   const std::atomic<int>& m_sets_running;
   BackSetCulling* m_culling; ///< back set: what it may skip, or nullptr
-  PixelRect m_content;       ///< bounds the buffer's non-zero pixels
+  const OcclusionField* m_occlusion;
+  PixelRect m_content; ///< bounds the buffer's non-zero pixels
 };
 
 } // namespace
 
-Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry) {
+Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry,
+                       const OcclusionField* occlusion) {
   const View& view = frame.view;
   Image out(view.width, view.height);
   const int count = frame.plan.slice_count();
@@ -336,6 +341,8 @@ Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, cons
             span_shader(walks[k].row(y), x0, x1, seg + x0,
                         {&alpha[static_cast<std::size_t>(x0)], 1, k_early_termination_alpha}, span.data());
         if (shaded.empty()) continue; // (then lo may lie left of x0)
+        if (occlusion != nullptr)
+          occlusion->attenuate(k, y, shaded.lo, shaded.hi, &span[static_cast<std::size_t>(shaded.lo - x0)]);
         // A ← A + (1 − A.α)·S (A unchanged where S = 0)
         composite_span(&span[static_cast<std::size_t>(shaded.lo - x0)], shaded.hi - shaded.lo, Over::buffer_over_sample,
                        row + shaded.lo);
@@ -367,7 +374,8 @@ Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const V
   std::atomic<int> sets_running{2};
   const auto traverse = [&](Set set, Image& buffer, std::vector<glm::vec4>& halo, int first, int end, int step,
                             BackSetCulling* culling) {
-    SetTraversal(frame, grid, set, shader, geometry, seg, buffer, halo, sets_running, culling).run(first, end, step);
+    SetTraversal(frame, grid, set, shader, geometry, seg, buffer, halo, sets_running, culling, options.occlusion)
+        .run(first, end, step);
     sets_running.fetch_sub(1, std::memory_order_relaxed);
   };
   parallel_invoke(

@@ -7,8 +7,12 @@
 
 namespace focal::cpu {
 
+class OcclusionField;
+
 /// Front to back over every slice with early termination at α ≥ k_early_termination_alpha (1 − 1/1024).
-Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
+/// With `occlusion`, every sample's colour is scaled by its slice's occlusion (occlusion_field.h).
+Image composite_no_dof(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry,
+                       const OcclusionField* occlusion = nullptr);
 
 /// Options of composite_dof that trade exactness for speed.
 struct DofOptions {
@@ -16,6 +20,8 @@ struct DofOptions {
   /// image moves by at most the bound documented there. Off by default: its pre-pass costs
   /// about what it saves.
   bool cull_occluded = false;
+  /// Directional occlusion: each sample's colour scaled by its slice's O, or nullptr.
+  const OcclusionField* occlusion = nullptr;
 };
 
 /// Back set far→near into the eye buffer, front set near→far into the intermediate
@@ -26,6 +32,7 @@ Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const V
 
 /// The same under a tilted plane of focus (frame.tilted): each slice's samples split between
 /// the sets along a line, the blur radius varying across the image (tilted_compositor.cpp).
-Image composite_dof_tilted(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
+Image composite_dof_tilted(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry,
+                           const OcclusionField* occlusion = nullptr);
 
 } // namespace focal::cpu

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <focal/backends/cpu/occlusion_field.h>
 #include <focal/backends/cpu/slice_compositor.h>
 #include <focal/core/parallel.h>
 #include <focal/frame/segment_lengths.h>
@@ -53,10 +54,11 @@ PixelRect side_bounds(const InverseDepthField& l, int side, double inv, bool str
 class TiltedTraversal {
 public:
   TiltedTraversal(const FrameSetup& frame, const TiltedSet& set, const SampleShader& shader,
-                  const VolumeGeometry& geometry, const std::vector<float>& seg, Image& buffer)
+                  const VolumeGeometry& geometry, const std::vector<float>& seg, Image& buffer,
+                  const OcclusionField* occlusion)
       : m_frame(frame), m_filters(frame.tilted), m_set(set),
         m_over(set.side > 0 ? Over::sample_over_buffer : Over::buffer_over_sample), m_span(shader),
-        m_geometry(geometry), m_seg(seg), m_buffer(buffer) {}
+        m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_occlusion(occlusion) {}
 
   // The set's slices in order. Consecutive slices whose blur reaches no content go through
   // one row loop together, each row through all of them in order (as in slice_compositor.cpp).
@@ -149,6 +151,7 @@ private:
     const VisibleRange shaded =
         m_span(w.walk.row(y), s0, s1, &m_seg[static_cast<std::size_t>(y) * width + s0], {}, span.data());
     if (shaded.empty()) return {};
+    if (m_occlusion != nullptr) m_occlusion->attenuate(w.t.k, y, shaded.lo, shaded.hi, span.data() + (shaded.lo - s0));
     return {std::max(s0, shaded.lo), y, std::min(s1, shaded.hi), y + 1};
   }
 
@@ -257,6 +260,7 @@ private:
   SpanShader m_span;
   const VolumeGeometry& m_geometry;
   const std::vector<float>& m_seg;
+  const OcclusionField* m_occlusion; ///< or nullptr
   Image& m_buffer;
   std::vector<glm::vec4> m_halo;
   PixelRect m_content; ///< bounds the buffer's non-zero pixels
@@ -264,13 +268,15 @@ private:
 
 } // namespace
 
-Image composite_dof_tilted(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry) {
+Image composite_dof_tilted(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry,
+                           const OcclusionField* occlusion) {
   const View& view = frame.view;
   Image eye(view.width, view.height), intermediate(view.width, view.height);
   std::vector<float> seg_storage;
   const std::vector<float>& seg = segment_lengths(frame, seg_storage);
-  parallel_invoke([&] { TiltedTraversal(frame, frame.tilted.back, shader, geometry, seg, eye).run(); },
-                  [&] { TiltedTraversal(frame, frame.tilted.front, shader, geometry, seg, intermediate).run(); });
+  parallel_invoke(
+      [&] { TiltedTraversal(frame, frame.tilted.back, shader, geometry, seg, eye, occlusion).run(); },
+      [&] { TiltedTraversal(frame, frame.tilted.front, shader, geometry, seg, intermediate, occlusion).run(); });
   // F = I + (1 − I.α)·E
   parallel_for(static_cast<std::int64_t>(eye.pixels.size()), 4096, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t i = a; i < b; ++i)

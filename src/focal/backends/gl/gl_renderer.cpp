@@ -21,6 +21,7 @@
 #include <focal/backends/gl/slice_draw.h>
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
+#include <focal/core/error.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/sample_shader.h>
 #include <focal/frame/segment_lengths.h>
@@ -113,6 +114,9 @@ public:
 
 protected:
   Image draw(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress) override {
+    if (frame.shading.settings.occlusion != OcclusionModel::none)
+      throw InputError("render", "shading.occlusion",
+                       "the GL renderer has no occlusion shading yet (use --renderer cpu or reference)");
     m_context->make_current();
     const View& view = frame.view;
     m_targets.resize(view.width, view.height, m_options.half_float_buffers);

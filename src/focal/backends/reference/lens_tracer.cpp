@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <focal/core/rng.h>
 #include <focal/frame/circle_of_confusion.h>
 #include <focal/frame/compositing.h>
 
@@ -46,9 +47,9 @@ struct LensTracer::Segment {
 };
 
 LensTracer::LensTracer(const FrameSetup& frame, const Volume& volume, const SampleShader& shader, LensSequence sequence,
-                       int samples)
-    : m_frame(frame), m_view(frame.view), m_geometry(volume.geometry), m_span(shader), m_sequence(sequence),
-      m_seed(frame.reference.seed), m_gaussian(frame.reference.aperture == Aperture::gaussian),
+                       int samples, const ConeOcclusion* occlusion)
+    : m_frame(frame), m_occlusion(occlusion), m_view(frame.view), m_geometry(volume.geometry), m_span(shader),
+      m_sequence(sequence), m_seed(frame.reference.seed), m_gaussian(frame.reference.aperture == Aperture::gaussian),
       m_span_preintegrated(shader.preint() != nullptr) {
   // thin lens: aperture radius a = R·z_f (paper eq. 8 gives the diameter); without DOF a pinhole
   m_aperture = frame.dof ? frame.lens.rate * frame.plan.focus_depth : 0.0;
@@ -158,6 +159,13 @@ void LensTracer::trace_sample(const std::uint32_t* index, int n, int s, Segment&
     for (int j = visible.lo; j < visible.hi; ++j) {
       const int i = lo + j;
       if (g.out[j].a <= 0.0f) continue;
+      if (m_occlusion != nullptr) {
+        const std::uint64_t key = mix64(index[i]) ^ mix64((static_cast<std::uint64_t>(s) << 20) + step);
+        const float o = (*m_occlusion)(glm::vec3(g.index[0][i], g.index[1][i], g.index[2][i]),
+                                       glm::vec3(g.to_sample[0][i], g.to_sample[1][i], g.to_sample[2][i]), key);
+        const float factor = occlusion_factor(o, m_occlusion->cone().strength);
+        g.out[j].r *= factor, g.out[j].g *= factor, g.out[j].b *= factor;
+      }
       g.acc[i] += (1.0f - g.acc[i].a) * g.out[j];
       g.stop[i] = std::max(g.stop[i], g.acc[i].a);
       g.near[i] = std::min(g.near[i], static_cast<float>(depth)), g.far[i] = static_cast<float>(depth);

@@ -8,6 +8,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <focal/backends/reference/cone_occlusion.h>
 #include <focal/backends/reference/lens_sampling.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/kernels/shade_span.h>
@@ -35,8 +36,9 @@ public:
   static constexpr int k_segment = 64;
 
   /// `samples`: the lens samples per pixel of a `fixed` sequence (LensGrid of that count).
+  /// `occlusion`: each visible sample's colour scaled by its Monte Carlo occlusion, or nullptr.
   LensTracer(const FrameSetup& frame, const Volume& volume, const SampleShader& shader, LensSequence sequence,
-             int samples);
+             int samples, const ConeOcclusion* occlusion = nullptr);
 
   /// Lens samples [s0, s1) of the n ≤ k_segment pixels `index` (row-major pixel indices),
   /// added to pixels[index[i]]; the sum over the first `half_at` samples goes to half too.
@@ -54,6 +56,7 @@ private:
   void trace_sample(const std::uint32_t* index, int n, int s, Segment& seg, PixelSamples* pixels) const;
 
   const FrameSetup& m_frame;
+  const ConeOcclusion* m_occlusion;
   const View& m_view;
   const VolumeGeometry& m_geometry;
   SpanShader m_span;

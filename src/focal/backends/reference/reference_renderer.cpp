@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <focal/backends/reference/adaptive_sampling.h>
 #include <focal/backends/reference/lens_tracer.h>
@@ -14,6 +15,9 @@
 namespace focal::reference {
 
 namespace {
+
+constexpr int k_cone_rays_pinhole = 64; // cone rays per sample without a lens
+constexpr int k_cone_rays_lens = 8;     // with one (each pixel averages its lens samples' estimates)
 
 class ReferenceRenderer final : public Renderer {
 public:
@@ -31,8 +35,13 @@ protected:
     const SampleShader shader(frame, volume, nullptr, &occupancy);
     const bool lens = frame.dof && frame.lens.rate > 0.0;
     const bool adaptive = lens && options.lens_noise > 0.0;
+    // occlusion: its Monte Carlo noise falls with the lens samples a pixel averages, so fewer
+    // cone rays per sample with a lens
+    std::optional<ConeOcclusion> occlusion;
+    if (frame.shading.settings.occlusion != OcclusionModel::none)
+      occlusion.emplace(frame, volume, shader, lens ? k_cone_rays_lens : k_cone_rays_pinhole);
     const LensTracer tracer(frame, volume, shader, adaptive ? LensSequence::progressive : LensSequence::fixed,
-                            options.lens_samples);
+                            options.lens_samples, occlusion ? &*occlusion : nullptr);
     const int max_samples = adaptive ? options.lens_samples : tracer.fixed_count();
     const std::vector<int> rounds = sample_rounds(max_samples, adaptive);
 

@@ -1,0 +1,127 @@
+#include <focal/backends/cpu/occlusion_field.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include <focal/core/parallel.h>
+#include <focal/frame/slice_walk.h>
+#include <focal/frame/slicing.h>
+#include <focal/kernels/occlusion_gather.h>
+#include <focal/kernels/shade_span.h>
+
+namespace focal::cpu {
+
+namespace {
+
+constexpr int k_row_grain = 4;
+
+std::uint16_t to_u16(float o) { return static_cast<std::uint16_t>(std::clamp(o, 0.0f, 1.0f) * 65535.0f + 0.5f); }
+
+} // namespace
+
+void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry) {
+  const View& view = frame.view;
+  const int count = frame.plan.slice_count();
+  m_cone = occlusion_cone(frame.shading.settings);
+  // the coarsest resolution the budget needs: count planes of ⌈W/f⌉·⌈H/f⌉ 16-bit texels
+  const auto texels = [&](int f) {
+    return static_cast<std::size_t>((view.width + f - 1) / f) * static_cast<std::size_t>((view.height + f - 1) / f);
+  };
+  m_factor = k_min_factor;
+  while (m_factor < std::max(view.width, view.height) &&
+         texels(m_factor) * sizeof(std::uint16_t) * static_cast<std::size_t>(count) > k_max_bytes)
+    ++m_factor;
+  const int f = m_factor;
+  m_width = (view.width + f - 1) / f, m_height = (view.height + f - 1) / f;
+  m_texels = texels(f);
+  m_origin = 0.5f * static_cast<float>(f - 1);
+  m_first = count, m_stored = 0;
+  // each texel's segment length ℓ_p along its eye ray (the sweep's α is the sample's own)
+  std::vector<float> seg(m_texels + SamplePoints::k_lanes_max, 0.0f);
+  for (int j = 0; j < m_height; ++j)
+    for (int i = 0; i < m_width; ++i)
+      seg[static_cast<std::size_t>(j) * m_width + i] = static_cast<float>(
+          frame.plan.delta * pixel_dir_length(view, f * i + m_origin, f * j + static_cast<double>(m_origin)));
+  std::vector<float> cur(m_texels, 1.0f), trans(m_texels, 1.0f);
+  const SpanShader unlit = SpanShader(shader).opacity_only();
+  const auto path_factor = static_cast<float>(m_cone.path_factor);
+  const double x0 = m_origin;
+  for (int k = 0; k < count; ++k) {
+    if (k > m_first) { // O_k, the light reaching slice k through slices 0 … k − 1
+      if (m_planes.size() < static_cast<std::size_t>(m_stored + 1) * m_texels)
+        m_planes.resize(static_cast<std::size_t>(m_stored + 1) * m_texels);
+      std::uint16_t* out = m_planes.data() + static_cast<std::size_t>(m_stored) * m_texels;
+      for (std::size_t t = 0; t < m_texels; ++t) out[t] = to_u16(cur[t]);
+      ++m_stored;
+    }
+    const double depth = frame.plan.depths[k];
+    const SliceFootprint fp = slice_footprint(view, geometry, depth);
+    std::atomic<bool> any{false};
+    if (!fp.empty()) {
+      const SliceWalk walk(view, geometry, depth);
+      parallel_for(m_height, k_row_grain, [&](std::int64_t a, std::int64_t b) {
+        thread_local std::vector<glm::vec4> span;
+        span.resize(static_cast<std::size_t>(m_width));
+        for (int j = static_cast<int>(a); j < b; ++j) {
+          float* t_row = &trans[static_cast<std::size_t>(j) * m_width];
+          const float* o_row = &cur[static_cast<std::size_t>(j) * m_width];
+          std::copy_n(o_row, m_width, t_row);
+          const double yy = f * j + x0;
+          int p0 = 0, p1 = 0;
+          if (!fp.row_span(yy + 0.5, f, m_width * f, p0, p1)) continue;
+          const int i0 = std::max(0, static_cast<int>(std::floor((p0 - 1 - x0) / f)));
+          const int i1 = std::min(m_width, static_cast<int>(std::floor((p1 - x0) / f)) + 1);
+          if (i0 >= i1) continue;
+          const RowWalk rw{glm::vec3(walk.u00 + yy * walk.dv + x0 * walk.du),
+                           glm::vec3(static_cast<double>(f) * walk.du),
+                           glm::vec3(walk.dir00 + yy * walk.ddir_y + x0 * walk.ddir_x),
+                           glm::vec3(static_cast<double>(f) * walk.ddir_x)};
+          const VisibleRange v = unlit(rw, i0, i1, &seg[static_cast<std::size_t>(j) * m_width + i0], {}, span.data());
+          if (v.empty()) continue;
+          any.store(true, std::memory_order_relaxed);
+          // the sample's transmittance along the cone's rays: (1 − α)^c̄
+          for (int i = v.lo; i < v.hi; ++i) {
+            const float alpha = span[static_cast<std::size_t>(i - i0)].a;
+            if (alpha > 0.0f) t_row[i] *= alpha >= 1.0f ? 0.0f : std::pow(1.0f - alpha, path_factor);
+          }
+        }
+      });
+    }
+    if (m_first == count) {
+      if (!any.load()) continue; // nothing visible yet: O stays 1
+      m_first = k;
+    }
+    if (fp.empty()) trans = cur;
+    // O_{k+1}(p): the mean of (1 − α_k)·O_k over the disk of radius Δ·tan θ around p in slice k
+    const double radius = frame.plan.delta * m_cone.tan_theta * view.pixels_per_unit / depth / f;
+    const GatherStencil stencil = gather_stencil(static_cast<float>(radius), m_cone.taps);
+    parallel_for(m_height, k_row_grain, [&](std::int64_t a, std::int64_t b) {
+      gather_rows(stencil, trans.data(), cur.data(), m_width, m_height, static_cast<int>(a), static_cast<int>(b));
+    });
+  }
+}
+
+float OcclusionField::at(int k, double x, double y) const {
+  if (k <= m_first || k > m_first + m_stored) return 1.0f;
+  const auto inv = 1.0f / static_cast<float>(m_factor);
+  return bilinear_u16(plane(k), m_width, m_height, (static_cast<float>(x) - m_origin) * inv,
+                      (static_cast<float>(y) - m_origin) * inv);
+}
+
+void OcclusionField::attenuate(int k, int y, int x0, int x1, glm::vec4* out) const {
+  if (k <= m_first || k > m_first + m_stored) return; // O = 1
+  const std::uint16_t* p = plane(k);
+  const auto inv = 1.0f / static_cast<float>(m_factor);
+  const float ty = (static_cast<float>(y) - m_origin) * inv;
+  const float strength = m_cone.strength;
+  for (int x = x0; x < x1; ++x) {
+    glm::vec4& s = out[x - x0];
+    if (s.a <= 0.0f) continue;
+    const float o = bilinear_u16(p, m_width, m_height, (static_cast<float>(x) - m_origin) * inv, ty);
+    const float factor = occlusion_factor(o, strength);
+    s.r *= factor, s.g *= factor, s.b *= factor;
+  }
+}
+
+} // namespace focal::cpu

@@ -1,0 +1,56 @@
+#pragma once
+// Directional occlusion for the CPU slice traversals (docs/design.md §2.1): O of every slice,
+// computed before any shading by one opacity-only sweep front to back (TF lookup and the
+// disk gather, no gradient, no lighting) and stored at reduced resolution, so that each
+// traversal (no DOF, the DOF front set eye → focal, the back set far → focal, tilted) reads
+// the O of a slice in any order. O belongs to the volume sample and the light cone toward the
+// pinhole eye, not to the lens: the sweep is the same with and without DOF.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/occlusion_cone.h>
+#include <focal/frame/sample_shader.h>
+
+namespace focal::cpu {
+
+class OcclusionField {
+public:
+  /// The stored planes take at most this many bytes: the resolution drops (factor f) until
+  /// they fit, so the memory is bounded whatever the slice count and image size.
+  static constexpr std::size_t k_max_bytes = std::size_t{48} << 20;
+  /// The finest plane: one texel per f × f pixels (O is low-frequency: a cone's mean).
+  static constexpr int k_min_factor = 2;
+
+  /// The sweep for `frame` (frame.shading.settings.occlusion must not be none). Storage is
+  /// kept between calls on the same object.
+  void compute(const FrameSetup& frame, const SampleShader& shader, const VolumeGeometry& geometry);
+
+  /// Scales the colour of samples out[0, x1 − x0) (pixels [x0, x1) of row y of slice k,
+  /// premultiplied) by the slice's occlusion there, 1 − strength·(1 − O); α stays.
+  void attenuate(int k, int y, int x0, int x1, glm::vec4* out) const;
+
+  /// O of slice k at pixel (x, y) (bilinear between texels).
+  [[nodiscard]] float at(int k, double x, double y) const;
+
+  [[nodiscard]] int factor() const { return m_factor; }
+  [[nodiscard]] std::size_t bytes() const { return m_planes.size() * sizeof(std::uint16_t); }
+
+private:
+  const std::uint16_t* plane(int k) const {
+    return m_planes.data() + static_cast<std::size_t>(k - m_first - 1) * m_texels;
+  }
+
+  OcclusionCone m_cone;
+  int m_factor = k_min_factor, m_width = 0, m_height = 0;
+  std::size_t m_texels = 0;
+  int m_first = 0;       ///< slices k ≤ m_first see O = 1 (nothing in front of them is visible)
+  int m_stored = 0;      ///< planes of slices m_first + 1 … m_first + m_stored are stored
+  float m_origin = 0.0f; ///< (f − 1)/2: the pixel coordinate of texel 0's centre
+  std::vector<std::uint16_t> m_planes;
+};
+
+} // namespace focal::cpu

@@ -1,0 +1,35 @@
+#pragma once
+// The gather of directional occlusion shading (docs/design.md §2.1): the mean of a
+// low-resolution screen-space buffer over a disk around each texel, sampled bilinearly at a
+// G×G grid of taps clipped to the disk. The taps' offsets are the same for every texel, so
+// their bilinear weights fold into one small stencil per slice (a few texels across: the
+// disk's radius is Δ·tan θ, under a texel on most scenes), applied as plain loops over rows
+// that the compiler vectorises.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+namespace focal {
+
+/// The weights of the disk mean of radius `radius` texels at `taps` (offsets in the unit
+/// disk), bilinear taps folded together: offsets (dx, dy) with their weights, summing to 1.
+struct GatherStencil {
+  struct Entry {
+    int dx, dy;
+    float weight;
+  };
+  std::vector<Entry> entries;
+  int reach = 0; ///< max |dx|, |dy|
+};
+
+GatherStencil gather_stencil(float radius, const std::vector<glm::vec2>& taps);
+
+/// dst = the stencil over src, for rows [y0, y1) of a width × height buffer, edges clamped.
+void gather_rows(const GatherStencil& stencil, const float* src, float* dst, int width, int height, int y0, int y1);
+
+/// An occlusion plane stored as 16 bits (65535 = 1), read bilinearly at continuous texel
+/// coordinates (texel centres at integers), edges clamped.
+float bilinear_u16(const std::uint16_t* plane, int width, int height, float x, float y);
+
+} // namespace focal
