@@ -57,7 +57,7 @@ TEST(Occlusion, SlabGivesTheClosedFormPerSliceAndNearTheConeAverage) {
     int inside = 0;
     for (int j = 0; j < k; ++j) inside += frame.plan.depths[j] >= top - 1e-9 ? 1 : 0;
     const double o = field.at(k, 32.0, 32.0);
-    EXPECT_NEAR(o, std::exp(-sigma * inside * delta * cone.path_factor), 1e-3) << below;
+    EXPECT_NEAR(o, std::exp(-sigma * inside * delta * cone.path_factor), 3e-3) << below; // 8-bit planes: ±0.5/255
     // the continuous cone average over the same thickness: the slices attenuate by the
     // cone's mean path (Jensen: within a few thousandths for these depths)
     EXPECT_NEAR(o, slab_cone_transmittance(sigma * below, cone.tan_theta), 0.01) << below;

@@ -28,8 +28,8 @@ GatherStencil gather_stencil(float radius, const std::vector<glm::vec2>& taps);
 /// dst = the stencil over src, for rows [y0, y1) of a width × height buffer, edges clamped.
 void gather_rows(const GatherStencil& stencil, const float* src, float* dst, int width, int height, int y0, int y1);
 
-/// An occlusion plane stored as 16 bits (65535 = 1), read bilinearly at continuous texel
+/// An occlusion plane stored as 8 bits (255 = 1), read bilinearly at continuous texel
 /// coordinates (texel centres at integers), edges clamped.
-float bilinear_u16(const std::uint16_t* plane, int width, int height, float x, float y);
+float bilinear_u8(const std::uint8_t* plane, int width, int height, float x, float y);
 
 } // namespace focal

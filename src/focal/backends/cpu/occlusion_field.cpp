@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include <focal/core/parallel.h>
 #include <focal/frame/slice_walk.h>
@@ -16,7 +18,7 @@ namespace {
 
 constexpr int k_row_grain = 4;
 
-std::uint16_t to_u16(float o) { return static_cast<std::uint16_t>(std::clamp(o, 0.0f, 1.0f) * 65535.0f + 0.5f); }
+std::uint8_t to_u8(float o) { return static_cast<std::uint8_t>(std::clamp(o, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
 } // namespace
 
@@ -24,17 +26,18 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
   const View& view = frame.view;
   const int count = frame.plan.slice_count();
   m_cone = occlusion_cone(frame.shading.settings);
-  // the coarsest resolution the budget needs: count planes of ⌈W/f⌉·⌈H/f⌉ 16-bit texels
+  // the finest resolution the budget allows: count planes of ⌈W/f⌉·⌈H/f⌉ 8-bit texels
   const auto texels = [&](int f) {
     return static_cast<std::size_t>((view.width + f - 1) / f) * static_cast<std::size_t>((view.height + f - 1) / f);
   };
   m_factor = k_min_factor;
   while (m_factor < std::max(view.width, view.height) &&
-         texels(m_factor) * sizeof(std::uint16_t) * static_cast<std::size_t>(count) > k_max_bytes)
+         texels(m_factor) * static_cast<std::size_t>(count) > k_max_bytes)
     ++m_factor;
   const int f = m_factor;
   m_width = (view.width + f - 1) / f, m_height = (view.height + f - 1) / f;
   m_texels = texels(f);
+  if (std::getenv("FOCAL_OCCL_DEBUG")) std::fprintf(stderr, "occlusion: %d slices, factor %d, %zu MiB\n", count, f, texels(f) * count >> 20);
   m_origin = 0.5f * static_cast<float>(f - 1);
   m_first = count, m_stored = 0;
   // each texel's segment length ℓ_p along its eye ray (the sweep's α is the sample's own)
@@ -51,8 +54,8 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
     if (k > m_first) { // O_k, the light reaching slice k through slices 0 … k − 1
       if (m_planes.size() < static_cast<std::size_t>(m_stored + 1) * m_texels)
         m_planes.resize(static_cast<std::size_t>(m_stored + 1) * m_texels);
-      std::uint16_t* out = m_planes.data() + static_cast<std::size_t>(m_stored) * m_texels;
-      for (std::size_t t = 0; t < m_texels; ++t) out[t] = to_u16(cur[t]);
+      std::uint8_t* out = m_planes.data() + static_cast<std::size_t>(m_stored) * m_texels;
+      for (std::size_t t = 0; t < m_texels; ++t) out[t] = to_u8(cur[t]);
       ++m_stored;
     }
     const double depth = frame.plan.depths[k];
@@ -105,20 +108,20 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
 float OcclusionField::at(int k, double x, double y) const {
   if (k <= m_first || k > m_first + m_stored) return 1.0f;
   const auto inv = 1.0f / static_cast<float>(m_factor);
-  return bilinear_u16(plane(k), m_width, m_height, (static_cast<float>(x) - m_origin) * inv,
+  return bilinear_u8(plane(k), m_width, m_height, (static_cast<float>(x) - m_origin) * inv,
                       (static_cast<float>(y) - m_origin) * inv);
 }
 
 void OcclusionField::attenuate(int k, int y, int x0, int x1, glm::vec4* out) const {
   if (k <= m_first || k > m_first + m_stored) return; // O = 1
-  const std::uint16_t* p = plane(k);
+  const std::uint8_t* p = plane(k);
   const auto inv = 1.0f / static_cast<float>(m_factor);
   const float ty = (static_cast<float>(y) - m_origin) * inv;
   const float strength = m_cone.strength;
   for (int x = x0; x < x1; ++x) {
     glm::vec4& s = out[x - x0];
     if (s.a <= 0.0f) continue;
-    const float o = bilinear_u16(p, m_width, m_height, (static_cast<float>(x) - m_origin) * inv, ty);
+    const float o = bilinear_u8(p, m_width, m_height, (static_cast<float>(x) - m_origin) * inv, ty);
     const float factor = occlusion_factor(o, strength);
     s.r *= factor, s.g *= factor, s.b *= factor;
   }

@@ -22,8 +22,10 @@ public:
   /// The stored planes take at most this many bytes: the resolution drops (factor f) until
   /// they fit, so the memory is bounded whatever the slice count and image size.
   static constexpr std::size_t k_max_bytes = std::size_t{48} << 20;
-  /// The finest plane: one texel per f × f pixels (O is low-frequency: a cone's mean).
-  static constexpr int k_min_factor = 2;
+  /// The finest plane: one texel per pixel (O holds the self-shadowing of surfaces, which is
+  /// as sharp as they are: one texel per 2 × 2 pixels costs the demo 5–15 dB against the
+  /// reference at θ = 5–45°).
+  static constexpr int k_min_factor = 1;
 
   /// The sweep for `frame` (frame.shading.settings.occlusion must not be none). Storage is
   /// kept between calls on the same object.
@@ -37,10 +39,12 @@ public:
   [[nodiscard]] float at(int k, double x, double y) const;
 
   [[nodiscard]] int factor() const { return m_factor; }
-  [[nodiscard]] std::size_t bytes() const { return m_planes.size() * sizeof(std::uint16_t); }
+  /// The stored planes' bytes: 8 bits a texel, which moves a pixel by at most half an 8-bit
+  /// step (each sample's colour by 0.5/255 of itself, and the samples' weights sum to ≤ 1).
+  [[nodiscard]] std::size_t bytes() const { return m_planes.size(); }
 
 private:
-  const std::uint16_t* plane(int k) const {
+  const std::uint8_t* plane(int k) const {
     return m_planes.data() + static_cast<std::size_t>(k - m_first - 1) * m_texels;
   }
 
@@ -50,7 +54,7 @@ private:
   int m_first = 0;       ///< slices k ≤ m_first see O = 1 (nothing in front of them is visible)
   int m_stored = 0;      ///< planes of slices m_first + 1 … m_first + m_stored are stored
   float m_origin = 0.0f; ///< (f − 1)/2: the pixel coordinate of texel 0's centre
-  std::vector<std::uint16_t> m_planes;
+  std::vector<std::uint8_t> m_planes;
 };
 
 } // namespace focal::cpu
