@@ -155,6 +155,7 @@ if(FOCAL_BUILD_GL)
       gl/content_rows_test.cpp
       gl/egl_context_test.cpp
       gl/gl_exact_slab_test.cpp
+      gl/gl_occlusion_test.cpp
       gl/gl_dof_culling_test.cpp
       gl/gl_dof_slice_distance_test.cpp
       gl/gl_renderer_test.cpp

@@ -58,7 +58,8 @@ TEST(ConeOcclusion, ReferenceImageIsCloseToTheSliceRenderers) {
   // slice model's: a disk mean per slice spreads the shadow as √n slices, the cone as n;
   // docs/design.md §2.1)
   const double with = psnr_db(slices, reference), without = psnr_db(none, reference);
-  EXPECT_GT(with, without + 2.0) << with << " dB against " << without << " dB";
+  EXPECT_GT(with, without + 4.0) << with << " dB against " << without << " dB"; // 24.4 and 18.7 dB
+  EXPECT_GT(with, 23.0);
 }
 
 } // namespace focal

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <focal/core/parallel.h>
 #include <focal/frame/slice_walk.h>
@@ -17,6 +15,7 @@ namespace focal::cpu {
 namespace {
 
 constexpr int k_row_grain = 4;
+constexpr float k_dark = 1.0f / 1024.0f; // O below this: the sweep takes no more samples there
 
 std::uint8_t to_u8(float o) { return static_cast<std::uint8_t>(std::clamp(o, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
@@ -37,7 +36,6 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
   const int f = m_factor;
   m_width = (view.width + f - 1) / f, m_height = (view.height + f - 1) / f;
   m_texels = texels(f);
-  if (std::getenv("FOCAL_OCCL_DEBUG")) std::fprintf(stderr, "occlusion: %d slices, factor %d, %zu MiB\n", count, f, texels(f) * count >> 20);
   m_origin = 0.5f * static_cast<float>(f - 1);
   m_first = count, m_stored = 0;
   // each texel's segment length ℓ_p along its eye ray (the sweep's α is the sample's own)
@@ -80,7 +78,13 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
                            glm::vec3(static_cast<double>(f) * walk.du),
                            glm::vec3(walk.dir00 + yy * walk.ddir_y + x0 * walk.ddir_x),
                            glm::vec3(static_cast<double>(f) * walk.ddir_x)};
-          const VisibleRange v = unlit(rw, i0, i1, &seg[static_cast<std::size_t>(j) * m_width + i0], {}, span.data());
+          // texels the light no longer reaches (O < 1/1024, under the planes' 8-bit step) need
+          // no sample: whatever lies there, O behind them stays as dark
+          thread_local std::vector<float> dark;
+          dark.resize(static_cast<std::size_t>(m_width));
+          for (int i = i0; i < i1; ++i) dark[static_cast<std::size_t>(i)] = 1.0f - o_row[i];
+          const SkipTest skip{&dark[static_cast<std::size_t>(i0)], 1, 1.0f - k_dark};
+          const VisibleRange v = unlit(rw, i0, i1, &seg[static_cast<std::size_t>(j) * m_width + i0], skip, span.data());
           if (v.empty()) continue;
           any.store(true, std::memory_order_relaxed);
           // the sample's transmittance along the cone's rays: (1 − α)^c̄
@@ -109,7 +113,7 @@ float OcclusionField::at(int k, double x, double y) const {
   if (k <= m_first || k > m_first + m_stored) return 1.0f;
   const auto inv = 1.0f / static_cast<float>(m_factor);
   return bilinear_u8(plane(k), m_width, m_height, (static_cast<float>(x) - m_origin) * inv,
-                      (static_cast<float>(y) - m_origin) * inv);
+                     (static_cast<float>(y) - m_origin) * inv);
 }
 
 void OcclusionField::attenuate(int k, int y, int x0, int x1, glm::vec4* out) const {
