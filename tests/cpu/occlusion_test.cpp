@@ -98,6 +98,13 @@ TEST(Occlusion, ZeroApertureEqualsNoDof) {
     dof.dof.mode = mode;
     dof.dof.rate = 0.0;
     EXPECT_PSNR_AT_LEAST(renderer->render(dof, *c.volume).image, reference, 50.0);
+    // the tilted plane's traversal and the channel frames of axial CA read the same sweep
+    Scene tilted = dof;
+    tilted.dof.tilt_x = 20.0, tilted.dof.tilt_y = -10.0;
+    EXPECT_PSNR_AT_LEAST(renderer->render(tilted, *c.volume).image, reference, 50.0);
+    Scene axial = dof;
+    axial.dof.axial_ca = 0.05;
+    EXPECT_PSNR_AT_LEAST(renderer->render(axial, *c.volume).image, reference, 50.0);
   }
 }
 
