@@ -29,7 +29,7 @@ protected:
     }
     Image image = !frame.dof          ? composite_no_dof(frame, shader, volume.geometry, occlusion)
                   : tilted_dof(frame) ? composite_dof_tilted(frame, shader, volume.geometry, occlusion)
-                                      : composite_dof(frame, shader, volume.geometry, {frame.cull_occluded, occlusion});
+                                      : composite_dof(frame, shader, volume.geometry, occlusion);
     if (progress) progress(1.0);
     return image;
   }
