@@ -23,7 +23,7 @@ public:
   /// they fit, so the memory is bounded whatever the slice count and image size.
   static constexpr std::size_t k_max_bytes = std::size_t{48} << 20;
   /// The finest plane: one texel per pixel (O holds the self-shadowing of surfaces, which is
-  /// as sharp as they are: one texel per 2 × 2 pixels costs the demo 5–15 dB against the
+  /// as sharp as they are: one texel per 2 × 2 pixels costs the demo 5–21 dB against the
   /// reference at θ = 5–45°).
   static constexpr int k_min_factor = 1;
 
