@@ -58,16 +58,17 @@ public:
   template <class LightFn> glm::vec4 shade_lazy(glm::vec3 u, LightFn&& to_light, float segment_length) const {
     if (!m_sampler.inside(u)) return glm::vec4(0.0f);
     if (m_occupancy && !m_occupancy->occupied(u)) return glm::vec4(0.0f);
-    return classify_and_light(u, u, to_light, segment_length, [&](float v, float grad_len) {
+    return classify_and_light(u, to_light, segment_length, [&](float v, float grad_len) {
       return m_shading.tf_2d ? m_lut.lookup(v, grad_len) : m_lut.lookup(v);
     });
   }
 
   /// The segment from index coordinates `u_front` (the previous slice, nearer the eye) to `u`
-  /// (this slice's sample): pre-integrated over the two values where preint() is set (the
-  /// front value outside the box or not finite is the back value), with the gradient halfway
-  /// between u_front and u (at u where u_front is outside); otherwise shade_lazy(u, …). Zero
-  /// where u is outside the box.
+  /// (this slice's sample), pre-integrated where preint() is set (PreintegratedTf::integrate)
+  /// over the values at its two ends and halfway (where u_front is outside the box or a value
+  /// not finite: linear from the back value), lit with the gradient where its emission is
+  /// centred (a 2D TF: halfway, where its gradient magnitude is taken); otherwise
+  /// shade_lazy(u, …). Zero where u is outside the box.
   template <class LightFn>
   glm::vec4 shade_segment(glm::vec3 u_front, glm::vec3 u, LightFn&& to_light, float segment_length) const {
     if (m_preint == nullptr) return shade_lazy(u, to_light, segment_length);
@@ -75,24 +76,49 @@ public:
     const bool front_inside = m_sampler.inside(u_front);
     if (m_occupancy && !m_occupancy->occupied(u) && !(front_inside && m_occupancy->occupied(u_front)))
       return glm::vec4(0.0f);
-    float v_front = front_inside ? m_sampler.value(u_front) : NAN;
-    // lit with the gradient halfway along the segment: at its back end the light would move by
-    // Δ/2 with the slice distance (3 dB on the demo at the default Δ)
-    const glm::vec3 lit_at = front_inside ? 0.5f * (u_front + u) : u;
-    return classify_and_light(u, lit_at, to_light, segment_length, [&](float v, float grad_len) {
-      if (!std::isfinite(v_front)) v_front = v;
-      return m_preint->classify(coord(v_front), coord(v), grad_len * m_lut.gradient_scale);
-    });
+    const float v = m_sampler.value(u);
+    if (!std::isfinite(v)) return glm::vec4(0.0f);
+    const float c_back = coord(v);
+    float c_front = c_back, c_mid = c_back;
+    const glm::vec3 mid = front_inside ? 0.5f * (u_front + u) : u;
+    if (front_inside) {
+      const float vf = m_sampler.value(u_front), vm = m_sampler.value(mid);
+      if (std::isfinite(vf)) c_front = coord(vf);
+      c_mid = std::isfinite(vm) ? coord(vm) : 0.5f * (c_front + c_back);
+    }
+    glm::vec3 grad(0.0f);
+    float grad_len = 0.0f;
+    if (m_shading.tf_2d) grad = world_gradient(mid, grad_len);
+    const PreintegratedTf::Segment s = m_preint->integrate(c_front, c_mid, c_back, grad_len * m_lut.gradient_scale,
+                                                           segment_length * m_inv_reference_length);
+    if (!(s.alpha > 0.0f)) return glm::vec4(0.0f);
+    glm::vec3 colour = s.colour;
+    if (m_shading.phong) {
+      if (!m_shading.tf_2d) grad = world_gradient(front_inside ? u_front + s.centroid * (u - u_front) : u, grad_len);
+      const bool has_normal = grad_len > m_min_gradient;
+      const float n_dot_l = has_normal ? glm::dot(grad, to_light()) / grad_len : 0.0f;
+      const auto [diffuse, specular] = phong_terms(m_shading.settings, n_dot_l, has_normal);
+      colour = colour * diffuse + glm::vec3(specular);
+    }
+    return glm::vec4(colour * s.alpha, s.alpha);
   }
 
 private:
+  // The world gradient at index coordinates `at` and its length (zero where not finite).
+  glm::vec3 world_gradient(glm::vec3 at, float& grad_len) const {
+    const glm::vec3 gi = m_precomputed ? m_precomputed->gradient(at) : m_sampler.gradient(at);
+    glm::vec3 grad = glm::vec3(m_shading.gradient_to_world * glm::dvec3(gi));
+    grad_len = glm::length(grad);
+    if (!std::isfinite(grad_len)) grad_len = 0.0f, grad = glm::vec3(0.0f);
+    return grad;
+  }
+
   // the TF bin coordinate, as the SIMD kernel computes it (from the first bin's centre)
   float coord(float v) const { return (v - m_first_centre) * m_lut.value_scale + 0.5f; }
 
-  // Steps 1–5 of docs/design.md §2 at u, the TF entry from tf(value, |∇v|), the gradient at lit_at.
+  // Steps 1–5 of docs/design.md §2 at u, the TF entry from tf(value, |∇v|).
   template <class LightFn, class TfFn>
-  glm::vec4 classify_and_light(glm::vec3 u, glm::vec3 lit_at, LightFn&& to_light, float segment_length,
-                               TfFn&& tf_of) const {
+  glm::vec4 classify_and_light(glm::vec3 u, LightFn&& to_light, float segment_length, TfFn&& tf_of) const {
     const float v = m_sampler.value(u);
     if (!std::isfinite(v)) return glm::vec4(0.0f);
     glm::vec4 tf(0.0f);
@@ -102,12 +128,7 @@ private:
     }
     glm::vec3 grad(0.0f);
     float grad_len = 0.0f;
-    if (m_shading.needs_gradient) {
-      const glm::vec3 gi = m_precomputed ? m_precomputed->gradient(lit_at) : m_sampler.gradient(lit_at);
-      grad = glm::vec3(m_shading.gradient_to_world * glm::dvec3(gi));
-      grad_len = glm::length(grad);
-      if (!std::isfinite(grad_len)) grad_len = 0.0f, grad = glm::vec3(0.0f);
-    }
+    if (m_shading.needs_gradient) grad = world_gradient(u, grad_len);
     if (m_shading.tf_2d) {
       tf = tf_of(v, grad_len);
       if (tf.a <= 0.0f) return glm::vec4(0.0f);

@@ -13,6 +13,7 @@
 
 #include <hwy/highway.h>
 
+#include <focal/kernels/preint_stage-inl.h>
 #include <focal/kernels/shade_span.h>
 #include <focal/kernels/shade_stage-inl.h>
 #include <focal/kernels/voxel_fetch-inl.h>
@@ -33,6 +34,7 @@ struct Queue {
   HWY_ALIGN float ux[k_capacity], uy[k_capacity], uz[k_capacity];
   HWY_ALIGN float coord[k_capacity];   ///< the value's TF bin coordinate, (v − value_min)·value_scale
   HWY_ALIGN float coord_f[k_capacity]; ///< pre-integrated: the segment's front value's
+  HWY_ALIGN float coord_m[k_capacity]; ///< pre-integrated: its middle value's
   int size = 0;
 };
 
@@ -105,10 +107,11 @@ HWY_INLINE M in_box(const detail::ShadeSpanArgs& a, V x, V y, V z) {
       hn::And(hn::Le(x, hn::Set(d, a.hi[0])), hn::And(hn::Le(y, hn::Set(d, a.hi[1])), hn::Le(z, hn::Set(d, a.hi[2])))));
 }
 
-// The cell halfway along the queued lanes' pre-integrated segments (SampleShader::shade_segment):
-// between the front end (the walk uf0, duf or SamplePoints::front at the lane's pixel) and the
-// back end u, or u where the front end is outside the box.
-HWY_INLINE Cell segment_midpoint(const detail::ShadeSpanArgs& a, const QueueLanes& l, V ux, V uy, V uz) {
+// The cell at fraction t (0 front, 1 back) along the queued lanes' pre-integrated segments
+// (SampleShader::shade_segment): between the front end (the walk uf0, duf or
+// SamplePoints::front at the lane's pixel) and the back end u, or u where the front end is
+// outside the box; halfway (t null) as (front + u)/2.
+HWY_INLINE Cell segment_point(const detail::ShadeSpanArgs& a, const QueueLanes& l, V ux, V uy, V uz, const V* t) {
   const D d;
   const DI di;
   V f[3];
@@ -120,8 +123,10 @@ HWY_INLINE Cell segment_midpoint(const detail::ShadeSpanArgs& a, const QueueLane
   }
   const M inside = in_box(a, f[0], f[1], f[2]);
   const V half = hn::Set(d, 0.5f);
-  const auto mid = [&](V u, V front) { return hn::IfThenElse(inside, hn::Mul(half, hn::Add(u, front)), u); };
-  return cell_at(a, mid(ux, f[0]), mid(uy, f[1]), mid(uz, f[2]));
+  const auto at = [&](V u, V front) {
+    return hn::IfThenElse(inside, t ? hn::MulAdd(*t, hn::Sub(u, front), front) : hn::Mul(half, hn::Add(u, front)), u);
+  };
+  return cell_at(a, at(ux, f[0]), at(uy, f[1]), at(uz, f[2]));
 }
 
 // Shades the first `count` (≤ lanes) queued lanes and writes their samples to out; widens
@@ -139,15 +144,17 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
   const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), coord = hn::IfThenElseZero(m, hn::Load(d, q.coord));
   V alpha_tf = zero, tv = zero;
   VI v0 = hn::Zero(di), v1 = v0;
-  if (sh.preint) { // the segment's TF entry from both ends, then the light halfway along it
-    const V coord_f = hn::IfThenElseZero(m, hn::Load(d, q.coord_f));
-    V r, g, b, gx = zero, gy = zero, gz = zero, grad_len = zero;
-    const Cell mid = sh.needs_gradient ? segment_midpoint(a, l, ux, uy, uz) : Cell{};
-    if (sh.tf_2d) world_gradient<T>(a, mid, l.m, gx, gy, gz, grad_len);
-    preint_classify(a, coord_f, coord, grad_len, r, g, b, alpha_tf);
+  if (sh.preint) { // the segment integrated over its three values, then lit where its emission is
+    const V coord_f = hn::IfThenElseZero(m, hn::Load(d, q.coord_f)),
+            coord_m = hn::IfThenElseZero(m, hn::Load(d, q.coord_m));
+    V r, g, b, centroid, gx = zero, gy = zero, gz = zero, grad_len = zero;
+    if (sh.tf_2d) world_gradient<T>(a, segment_point(a, l, ux, uy, uz, nullptr), l.m, gx, gy, gz, grad_len);
+    const V ratio = hn::Mul(hn::GatherIndex(d, sh.seg, l.index), hn::Set(d, a.inv_reference_length));
+    preint_stage::integrate(a, coord_f, coord_m, coord, grad_len, ratio, r, g, b, alpha_tf, centroid);
     m = hn::And(m, hn::Gt(alpha_tf, zero));
     if (hn::AllFalse(d, m)) return;
-    if (sh.needs_gradient && !sh.tf_2d) world_gradient<T>(a, mid, l.m, gx, gy, gz, grad_len);
+    if (a.phong && !sh.tf_2d)
+      world_gradient<T>(a, segment_point(a, l, ux, uy, uz, &centroid), l.m, gx, gy, gz, grad_len);
     light(sh, l.index, m, r, g, b, alpha_tf, gx, gy, gz, grad_len, count, q.index, visible);
     return;
   }
@@ -303,12 +310,16 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     // lookup itself waits for the queue: most lanes here are transparent)
     // (from the first bin's centre, which is the data's minimum: exact in float there)
     const V coord = hn::MulAdd(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale), hn::Set(d, 0.5f));
-    V coord_f = coord;
-    if (preint) { // the front value (the back's where outside or not finite), and the run between
+    V coord_f = coord, coord_m = coord;
+    if (preint) { // the front and middle values (linear from the back's where outside or not finite)
       coord_f = front_coord<T>(a, fx, fy, fz, front_in, coord);
-      m = hn::AndNot(hn::Or(hn::Lt(hn::Max(coord, coord_f), hn::Set(d, a.visible_lo)),
-                            hn::Gt(hn::Min(coord, coord_f), hn::Set(d, a.visible_hi))),
-                     m);
+      const V half = hn::Set(d, 0.5f);
+      const V mx = hn::Mul(half, hn::Add(ux, fx)), my = hn::Mul(half, hn::Add(uy, fy)),
+              mz = hn::Mul(half, hn::Add(uz, fz));
+      coord_m = front_coord<T>(a, mx, my, mz, front_in, hn::Mul(half, hn::Add(coord_f, coord)));
+      // the pieces are linear between the three: none visible where all three lie on one side
+      const V lo = hn::Min(coord_m, hn::Min(coord, coord_f)), hi = hn::Max(coord_m, hn::Max(coord, coord_f));
+      m = hn::AndNot(hn::Or(hn::Lt(hi, hn::Set(d, a.visible_lo)), hn::Gt(lo, hn::Set(d, a.visible_hi))), m);
     } else {
       // (written so that a NaN coordinate passes, as lut_axis sends NaN to bin 0: v = value_min
       // with an infinite value_scale, for a data range narrower than ~1e-36)
@@ -319,13 +330,13 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     // queue the lanes left
     const VI pixel = hn::Add(iota, hn::Set(di, i));
     q.size += preint ? push_lanes(m, q.size, pixel, q.index, Column{ux, q.ux}, Column{uy, q.uy}, Column{uz, q.uz},
-                                  Column{coord, q.coord}, Column{coord_f, q.coord_f})
+                                  Column{coord, q.coord}, Column{coord_f, q.coord_f}, Column{coord_m, q.coord_m})
                      : push_lanes(m, q.size, pixel, q.index, Column{ux, q.ux}, Column{uy, q.uy}, Column{uz, q.uz},
                                   Column{coord, q.coord});
     if (q.size >= lanes) {
       shade_queued<T>(shading, q, lanes, lit, visible);
       q.size -= lanes;
-      shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord, q.coord_f);
+      shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord, q.coord_f, q.coord_m);
     }
   }
   if (q.size > 0) shade_queued<T>(shading, q, q.size, lit, visible);

@@ -19,7 +19,6 @@
 
 #include <focal/kernels/shade_span.h>
 #include <focal/kernels/voxel_fetch-inl.h>
-#include <focal/volume/preintegrated_tf.h>
 
 HWY_BEFORE_NAMESPACE();
 namespace focal::HWY_NAMESPACE {
@@ -123,74 +122,6 @@ HWY_INLINE V channel_2d(const float* lut, const Bins2D& b, int ch) {
   return lerp(lut_channel(lut, b.e00, b.e01, b.tv, ch), lut_channel(lut, b.e10, b.e11, b.tv, ch), b.tg);
 }
 
-// PreintegratedTf's bin-centre coordinate of a TF bin coordinate: clamped, NaN → 0.
-HWY_INLINE V node_coordinate(V coord, int bins) {
-  const D d;
-  V c = hn::Sub(coord, hn::Set(d, 0.5f));
-  c = hn::IfThenZeroElse(hn::IsNaN(c), c);
-  return hn::Min(hn::Max(c, hn::Zero(d)), hn::Set(d, static_cast<float>(bins - 1)));
-}
-
-// The 4 floats of entry e of a table of float quadruples.
-HWY_INLINE void gather4(const float* table, VI e, V* out) {
-  const D d;
-  const DI di;
-  const VI base = hn::Mul(e, hn::Set(di, 4));
-  for (int c = 0; c < 4; ++c) out[c] = hn::GatherIndex(d, table, hn::Add(base, hn::Set(di, c)));
-}
-
-// PreintegratedTf::row_mean for node coordinates lo ≤ hi in the row starting at node `row`.
-HWY_INLINE void preint_row_mean(const detail::ShadeSpanArgs& a, VI row, V lo, V hi, V* mean) {
-  const D d;
-  const DI di;
-  const VI last = hn::Set(di, a.value_bins - 2), one_i = hn::Set(di, 1);
-  const VI il = hn::Min(hn::ConvertTo(di, lo), last), ih = hn::Min(hn::ConvertTo(di, hi), last);
-  const V tl = hn::Sub(lo, hn::ConvertTo(d, il)), th = hn::Sub(hi, hn::ConvertTo(d, ih));
-  const VI el = hn::Add(row, il), eh = hn::Add(row, ih);
-  V bl0[4], bl1[4], bh0[4], bh1[4], pl[4], ph[4];
-  gather4(a.preint_node, el, bl0), gather4(a.preint_node, hn::Add(el, one_i), bl1);
-  gather4(a.preint_node, eh, bh0), gather4(a.preint_node, hn::Add(eh, one_i), bh1);
-  gather4(a.preint_prefix, hn::Add(el, one_i), pl), gather4(a.preint_prefix, eh, ph);
-  const M same = hn::RebindMask(d, hn::Eq(ih, il));
-  const V one = hn::Set(d, 1.0f), half = hn::Set(d, 0.5f);
-  const V rest = hn::Sub(one, tl), mid_lo = hn::Mul(half, hn::Add(one, tl)), mid_hi = hn::Mul(half, th);
-  const V within = hn::Mul(half, hn::Add(tl, th));
-  const V inv_dx = hn::Div(one, hn::IfThenElse(same, one, hn::Sub(hi, lo)));
-  for (int c = 0; c < 4; ++c) {
-    const V integral = hn::MulAdd(rest, lerp(bl0[c], bl1[c], mid_lo),
-                                  hn::MulAdd(th, lerp(bh0[c], bh1[c], mid_hi), hn::Sub(ph[c], pl[c])));
-    mean[c] = hn::IfThenElse(same, lerp(bl0[c], bl1[c], within), hn::Mul(integral, inv_dx));
-  }
-}
-
-// PreintegratedTf::classify: the segment from TF bin coordinate coord_f to coord_b (and, for a
-// 2D TF, at gradient magnitude grad_len) as a straight TF entry r, g, b, α_eq.
-HWY_INLINE void preint_classify(const detail::ShadeSpanArgs& a, V coord_f, V coord_b, V grad_len, V& r, V& g, V& b,
-                                V& alpha) {
-  const D d;
-  const DI di;
-  const V xf = node_coordinate(coord_f, a.value_bins), xb = node_coordinate(coord_b, a.value_bins);
-  const V lo = hn::Min(xf, xb), hi = hn::Max(xf, xb);
-  V mean[4];
-  if (a.gradient_bins <= 1) {
-    preint_row_mean(a, hn::Zero(di), lo, hi, mean);
-  } else {
-    VI g0, g1;
-    V tg;
-    lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, tg);
-    const VI bins = hn::Set(di, a.value_bins);
-    V m1[4];
-    preint_row_mean(a, hn::Mul(g0, bins), lo, hi, mean);
-    preint_row_mean(a, hn::Mul(g1, bins), lo, hi, m1);
-    for (int c = 0; c < 4; ++c) mean[c] = lerp(mean[c], m1[c], tg);
-  }
-  const V one = hn::Set(d, 1.0f);
-  const M positive = hn::Gt(mean[0], hn::Zero(d));
-  const V inv = hn::Div(one, hn::IfThenElse(positive, mean[0], one));
-  r = hn::Mul(mean[1], inv), g = hn::Mul(mean[2], inv), b = hn::Mul(mean[3], inv);
-  alpha = hn::IfThenElseZero(positive, hn::Sub(one, hn::Exp(d, hn::Neg(mean[0]))));
-}
-
 // The last stage of the lanes `m` (pixels `index` from the span's first): colour, opacity
 // correction and lighting; writes their samples and widens visible[0, 1) to them.
 HWY_INLINE void light(const Shading& sh, VI index, M m, V r, V g, V b, V alpha_tf, V gx, V gy, V gz, V grad_len,
@@ -199,10 +130,13 @@ HWY_INLINE void light(const Shading& sh, VI index, M m, V r, V g, V b, V alpha_t
   const DI di;
   const detail::ShadeSpanArgs& a = sh.a;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  // opacity correction: α = 1 − (1 − α_tf)^(ℓ/ℓ_ref)
-  const V ratio = hn::Mul(hn::GatherIndex(d, sh.seg, index), hn::Set(d, a.inv_reference_length));
-  const M opaque = hn::Ge(alpha_tf, one);
-  const V alpha = hn::IfThenElse(opaque, one, hn::Sub(one, pow01(hn::Sub(one, hn::Min(alpha_tf, one)), ratio)));
+  // opacity correction: α = 1 − (1 − α_tf)^(ℓ/ℓ_ref) (a pre-integrated segment's opacity is its own)
+  V alpha = alpha_tf;
+  if (!sh.preint) {
+    const V ratio = hn::Mul(hn::GatherIndex(d, sh.seg, index), hn::Set(d, a.inv_reference_length));
+    const M opaque = hn::Ge(alpha_tf, one);
+    alpha = hn::IfThenElse(opaque, one, hn::Sub(one, pow01(hn::Sub(one, hn::Min(alpha_tf, one)), ratio)));
+  }
   if (a.phong) {
     const M has_normal = hn::Gt(grad_len, hn::Set(d, a.min_gradient));
     V lx, ly, lz;

@@ -8,42 +8,79 @@
 
 namespace focal {
 
-namespace {
-float bin_coordinate(float coord, int bins) {
+float preint_node_coordinate(float coord, int bins) {
   const float x = coord - 0.5f;
   return x >= 0.0f ? std::min(x, static_cast<float>(bins - 1)) : 0.0f; // NaN → 0, as TfLut
 }
-} // namespace
 
-glm::vec4 PreintegratedTf::row_mean(float xf, float xb, int row) const {
-  const float lo = std::min(xf, xb), hi = std::max(xf, xb);
-  const glm::vec4* p = &prefix[static_cast<std::size_t>(row) * value_bins];
-  const glm::vec4* b = &node[static_cast<std::size_t>(row) * value_bins];
-  const int last = value_bins - 2;
-  const int il = std::min(static_cast<int>(lo), last), ih = std::min(static_cast<int>(hi), last);
-  const float tl = lo - static_cast<float>(il), th = hi - static_cast<float>(ih);
-  const auto at = [&](int i, float t) { return b[i] + t * (b[i + 1] - b[i]); };
-  // within one bin the integrand is linear: its mean is its value halfway (no division)
-  if (ih == il) return at(il, 0.5f * (tl + th));
-  // the rest of the first bin, the whole bins between (prefix sums), the start of the last bin:
-  // each term positive, so nothing cancels however short the run
-  const glm::vec4 integral = (1.0f - tl) * at(il, 0.5f * (1.0f + tl)) + (p[ih] - p[il + 1]) + th * at(ih, 0.5f * th);
-  return integral / (hi - lo);
+PreintegratedTf::Point PreintegratedTf::point(float x, int row) const {
+  Point p;
+  p.bin = std::min(static_cast<int>(x), value_bins - 2);
+  p.t = x - static_cast<float>(p.bin);
+  const std::size_t e = static_cast<std::size_t>(row) * value_bins + p.bin;
+  p.n0 = node[e], p.n1 = node[e + 1], p.p0 = prefix[e];
+  return p;
 }
 
-glm::vec4 PreintegratedTf::classify(float coord_front, float coord_back, float gradient_coord) const {
-  const float xf = bin_coordinate(coord_front, value_bins), xb = bin_coordinate(coord_back, value_bins);
-  glm::vec4 mean;
-  if (gradient_bins <= 1) {
-    mean = row_mean(xf, xb, 0);
-  } else {
-    const float g = bin_coordinate(gradient_coord, gradient_bins);
-    const int g0 = std::min(static_cast<int>(g), gradient_bins - 1), g1 = std::min(g0 + 1, gradient_bins - 1);
-    const glm::vec4 a = row_mean(xf, xb, g0), c = row_mean(xf, xb, g1);
-    mean = a + (g - static_cast<float>(g0)) * (c - a);
+glm::vec4 preint_run_mean(const PreintegratedTf::Point& a, const PreintegratedTf::Point& b) {
+  const bool a_first = static_cast<float>(a.bin) + a.t <= static_cast<float>(b.bin) + b.t;
+  const PreintegratedTf::Point& l = a_first ? a : b;
+  const PreintegratedTf::Point& h = a_first ? b : a;
+  const auto at = [](const PreintegratedTf::Point& p, float t) { return p.n0 + t * (p.n1 - p.n0); };
+  if (l.bin == h.bin) return at(l, 0.5f * (l.t + h.t));
+  // the prefix at the first bin's end: its start plus that bin's trapezoid
+  const glm::vec4 whole = h.p0 - (l.p0 + 0.5f * (l.n0 + l.n1));
+  const glm::vec4 integral = (1.0f - l.t) * at(l, 0.5f * (1.0f + l.t)) + whole + h.t * at(h, 0.5f * h.t);
+  const float run = (static_cast<float>(h.bin) - static_cast<float>(l.bin)) + (h.t - l.t);
+  return integral / run;
+}
+
+PreintegratedTf::Segment PreintegratedTf::integrate(float coord_front, float coord_mid, float coord_back,
+                                                    float gradient_coord, float length_ratio) const {
+  // the piece ends: linear from front to middle, then from middle to back
+  constexpr int half = k_preint_pieces / 2;
+  float x[k_preint_pieces + 1];
+  const float xf = preint_node_coordinate(coord_front, value_bins), xm = preint_node_coordinate(coord_mid, value_bins);
+  const float xb = preint_node_coordinate(coord_back, value_bins);
+  for (int k = 0; k <= half; ++k) {
+    const float t = static_cast<float>(k) / static_cast<float>(half);
+    x[k] = xf + t * (xm - xf), x[half + k] = xm + t * (xb - xm);
   }
-  if (!(mean.x > 0.0f)) return glm::vec4(0.0f);
-  return {glm::vec3(mean.y, mean.z, mean.w) / mean.x, 1.0f - std::exp(-mean.x)};
+  x[0] = xf, x[half] = xm, x[k_preint_pieces] = xb;
+  // a 2D TF: the two gradient rows around gradient_coord, blended entry by entry (each piece's
+  // mean is linear in the entries)
+  int g0 = 0, g1 = 0;
+  float tg = 0.0f;
+  if (gradient_bins > 1) {
+    const float g = preint_node_coordinate(gradient_coord, gradient_bins);
+    g0 = std::min(static_cast<int>(g), gradient_bins - 1), g1 = std::min(g0 + 1, gradient_bins - 1);
+    tg = g - static_cast<float>(g0);
+  }
+  Point p[k_preint_pieces + 1];
+  for (int k = 0; k <= k_preint_pieces; ++k) {
+    p[k] = point(x[k], g0);
+    if (gradient_bins > 1) {
+      const Point q = point(x[k], g1);
+      p[k].n0 += tg * (q.n0 - p[k].n0), p[k].n1 += tg * (q.n1 - p[k].n1), p[k].p0 += tg * (q.p0 - p[k].p0);
+    }
+  }
+  Segment s;
+  glm::vec3 colour(0.0f);
+  float transmittance = 1.0f, centroid = 0.0f;
+  const float piece_ratio = length_ratio / static_cast<float>(k_preint_pieces);
+  for (int k = 0; k < k_preint_pieces; ++k) {
+    const glm::vec4 m = preint_run_mean(p[k], p[k + 1]);
+    if (!(m.x > 0.0f)) continue;
+    const float w = transmittance * -std::expm1(-m.x * piece_ratio); // this piece's share of the opacity
+    colour += (w / m.x) * glm::vec3(m.y, m.z, m.w);
+    centroid += w * (static_cast<float>(k) + 0.5f);
+    transmittance -= w;
+  }
+  s.alpha = 1.0f - transmittance;
+  if (!(s.alpha > 0.0f)) return Segment{};
+  s.colour = colour / s.alpha;
+  s.centroid = centroid / (s.alpha * static_cast<float>(k_preint_pieces));
+  return s;
 }
 
 namespace {

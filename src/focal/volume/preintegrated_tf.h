@@ -24,17 +24,50 @@ struct PreintegratedTf {
 
   [[nodiscard]] bool empty() const { return node.empty(); }
 
-  /// The mean (τ, τ·rgb) over a segment whose value runs from bin-centre coordinate xf to xb
-  /// (TfLut coordinate − 0.5, clamped to [0, value_bins − 1]) in gradient row `row`.
-  [[nodiscard]] glm::vec4 row_mean(float xf, float xb, int row) const;
+  /// The integral functions at node coordinate x (TfLut coordinate − 0.5, clamped to
+  /// [0, value_bins − 1]) of gradient row `row`: the bin i ≤ x (at most value_bins − 2), the
+  /// offset x − i, the nodes i and i + 1 and the prefix at i.
+  struct Point {
+    int bin = 0;
+    float t = 0.0f;
+    glm::vec4 n0{0.0f}, n1{0.0f}, p0{0.0f};
+  };
+  [[nodiscard]] Point point(float x, int row) const;
 
-  /// The segment as a TF entry: straight colour (the extinction-weighted mean colour) and the
-  /// opacity α_eq = 1 − exp(−mean τ) of one reference length, so the usual opacity correction
-  /// 1 − (1 − α_eq)^(ℓ/ℓ_ref) = 1 − exp(−ℓ/ℓ_ref · mean τ) is exact for any segment length ℓ.
-  /// `coord_front`, `coord_back`: TfLut bin coordinates ((v − value_min)·value_scale); the
-  /// gradient magnitude as the TF table's gradient coordinate (|∇v|·gradient_scale).
-  [[nodiscard]] glm::vec4 classify(float coord_front, float coord_back, float gradient_coord = 0.0f) const;
+  /// A segment integrated with its self-attenuation: straight colour (unlit), opacity, and
+  /// where along it (0 front, 1 back) its emission is centred, where it is lit.
+  struct Segment {
+    glm::vec3 colour{0.0f};
+    float alpha = 0.0f;
+    float centroid = 0.5f;
+  };
+
+  /// The segment of `length_ratio` = ℓ/ℓ_ref reference lengths whose value runs from
+  /// `coord_front` through `coord_mid` (halfway along it) to `coord_back` (TfLut bin
+  /// coordinates, (v − value_min)·value_scale; a 2D TF's gradient magnitude as its gradient
+  /// coordinate |∇v|·gradient_scale): linear between the three values, split into
+  /// k_preint_pieces pieces of equal length, each piece's mean extinction and
+  /// extinction-weighted colour from the integral functions, composited front to back. The
+  /// opacity is 1 − exp(−ℓ/ℓ_ref · mean τ) however it is split (exact for the table's TF); the
+  /// split puts the attenuation inside the segment into its colour (a surface turning opaque
+  /// inside it shows its front, not the mean over its depth).
+  [[nodiscard]] Segment integrate(float coord_front, float coord_mid, float coord_back, float gradient_coord,
+                                  float length_ratio) const;
 };
+
+/// Pieces of a pre-integrated segment (PreintegratedTf::integrate), half on each side of its
+/// middle value: with 1 piece (and no middle value) the demo at the default slice distance is
+/// 39.5 dB from converged, with 4 about 56 dB.
+inline constexpr int k_preint_pieces = 4;
+
+/// The node coordinate of a TfLut bin coordinate (clamped, NaN → 0).
+float preint_node_coordinate(float coord, int bins);
+
+/// The mean (τ, τ·rgb) over the run of node coordinates between two points (in either order):
+/// the rest of the first bin, the whole bins between (prefix sums), the start of the last, each
+/// term positive so that nothing cancels however short the run; within one bin the integrand is
+/// linear and its mean is its value halfway.
+glm::vec4 preint_run_mean(const PreintegratedTf::Point& a, const PreintegratedTf::Point& b);
 
 /// The integral functions of `lut` (its bins, its entries: control points exact as there).
 PreintegratedTf make_preintegrated_tf(const TfLut& lut);
