@@ -11,12 +11,14 @@
 #include <focal/core/error.h>
 #include <focal/frame/compositing.h>
 #include <focal/scene/render_settings.h>
+#include <focal/volume/preintegrated_tf.h>
 
 namespace focal::gl {
 
 static_assert(static_cast<float>(FOCAL_TERMINATION_ALPHA) == k_early_termination_alpha,
               "shader_shared.h and compositing.h disagree on early termination");
 static_assert(FOCAL_MAX_GRID == k_max_grid, "shader_shared.h and render_settings.h disagree on the grid limit");
+static_assert(FOCAL_PREINT_PIECES == k_preint_pieces, "shader_shared.h and preintegrated_tf.h disagree on the pieces");
 
 namespace {
 

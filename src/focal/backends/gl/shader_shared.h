@@ -29,6 +29,9 @@ namespace focal::gl::shared {
 #define FOCAL_UNIT_BUFFER 3    // sampler2D u_buffer: the buffer being filtered (E or I)
 #define FOCAL_UNIT_EYE 4       // sampler2D u_eye: the eye buffer E in the final combine
 
+// Pieces of a pre-integrated segment (preintegrated_tf.h k_preint_pieces).
+#define FOCAL_PREINT_PIECES 4
+
 // Uniform-block binding points.
 #define FOCAL_BINDING_FRAME 0
 #define FOCAL_BINDING_SLICE 1

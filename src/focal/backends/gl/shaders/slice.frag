@@ -49,55 +49,133 @@ vec4 tf_lookup(float value, float gradient_magnitude) {
 
 bool not_finite(float x) { return isnan(x) || isinf(x); }
 
-// PreintegratedTf::row_mean: the mean (tau, tau*rgb) over node coordinates lo <= hi in
-// gradient row `row`, from the prefix rows (tf_size.y on) and the node rows (2*tf_size.y on).
-vec4 preint_row_mean(float lo, float hi, int row) {
-  int last = tf_size.x - 2;
-  int il = min(int(lo), last), ih = min(int(hi), last);
-  float tl = lo - float(il), th = hi - float(ih);
-  int pr = tf_size.y + row, nr = 2 * tf_size.y + row;
-  vec4 bl0 = texelFetch(u_tf, ivec2(il, nr), 0), bl1 = texelFetch(u_tf, ivec2(il + 1, nr), 0);
-  if (ih == il) return mix(bl0, bl1, 0.5 * (tl + th)); // linear within a bin: its value halfway
-  vec4 bh0 = texelFetch(u_tf, ivec2(ih, nr), 0), bh1 = texelFetch(u_tf, ivec2(ih + 1, nr), 0);
-  vec4 whole = texelFetch(u_tf, ivec2(ih, pr), 0) - texelFetch(u_tf, ivec2(il + 1, pr), 0);
-  vec4 integral = (1.0 - tl) * mix(bl0, bl1, 0.5 * (1.0 + tl)) + whole + th * mix(bh0, bh1, 0.5 * th);
-  return integral / (hi - lo);
+// PreintegratedTf::Point: the integral functions at node coordinate x of gradient rows g0 and
+// g1 blended by tg (a 1D TF: row 0), from the node rows (2*tf_size.y on) and the prefix rows
+// (tf_size.y on).
+struct PreintPoint {
+  int bin;
+  float t, x;
+  vec4 n0, n1, p0;
+};
+PreintPoint preint_point(float x, int g0, int g1, float tg) {
+  PreintPoint p;
+  p.x = x;
+  p.bin = min(int(x), tf_size.x - 2);
+  p.t = x - float(p.bin);
+  p.n0 = texelFetch(u_tf, ivec2(p.bin, 2 * tf_size.y + g0), 0);
+  p.n1 = texelFetch(u_tf, ivec2(p.bin + 1, 2 * tf_size.y + g0), 0);
+  p.p0 = texelFetch(u_tf, ivec2(p.bin, tf_size.y + g0), 0);
+  if (tf_size.y > 1) {
+    p.n0 = mix(p.n0, texelFetch(u_tf, ivec2(p.bin, 2 * tf_size.y + g1), 0), tg);
+    p.n1 = mix(p.n1, texelFetch(u_tf, ivec2(p.bin + 1, 2 * tf_size.y + g1), 0), tg);
+    p.p0 = mix(p.p0, texelFetch(u_tf, ivec2(p.bin, tf_size.y + g1), 0), tg);
+  }
+  return p;
 }
 
-// PreintegratedTf::classify: the segment from value vf to vb as a straight TF entry (colour,
-// alpha_eq = 1 - exp(-mean tau)) for the usual opacity correction.
-vec4 preint_classify(float vf, float vb, float gradient_magnitude) {
+// preint_run_mean: the mean (tau, tau*rgb) over the run between two points, in either order.
+vec4 preint_run_mean(PreintPoint a, PreintPoint b) {
+  PreintPoint l = a.x <= b.x ? a : b;
+  PreintPoint h = a.x <= b.x ? b : a;
+  if (l.bin == h.bin) return mix(l.n0, l.n1, 0.5 * (l.t + h.t)); // linear within a bin: its value halfway
+  vec4 whole = h.p0 - (l.p0 + 0.5 * (l.n0 + l.n1));
+  vec4 integral = (1.0 - l.t) * mix(l.n0, l.n1, 0.5 * (1.0 + l.t)) + whole + h.t * mix(h.n0, h.n1, 0.5 * h.t);
+  return integral / (float(h.bin - l.bin) + (h.t - l.t));
+}
+
+// 1 - exp(-x), x >= 0, without the cancellation of small x
+float one_minus_exp(float x) { return x < 1e-3 ? x * (1.0 - 0.5 * x) : 1.0 - exp(-x); }
+
+// PreintegratedTf::integrate: the segment of `ratio` reference lengths from value vf through vm
+// to vb, FOCAL_PREINT_PIECES pieces composited front to back: (straight colour, opacity), and
+// the centroid of its emission (0 front, 1 back).
+vec4 preint_integrate(float vf, float vm, float vb, float gradient_magnitude, float ratio, out float centroid) {
   float n = float(tf_size.x - 1);
-  float xf = clamp((vf - tf_map.x) * tf_map.y, 0.0, n), xb = clamp((vb - tf_map.x) * tf_map.y, 0.0, n);
-  float lo = min(xf, xb), hi = max(xf, xb);
-  vec4 mean;
-  if (tf_size.y <= 1) {
-    mean = preint_row_mean(lo, hi, 0);
-  } else {
+  float xf = clamp((vf - tf_map.x) * tf_map.y, 0.0, n), xm = clamp((vm - tf_map.x) * tf_map.y, 0.0, n);
+  float xb = clamp((vb - tf_map.x) * tf_map.y, 0.0, n);
+  int g0 = 0, g1 = 0;
+  float tg = 0.0;
+  if (tf_size.y > 1) {
     float fg = clamp(gradient_magnitude * tf_map.z - 0.5, 0.0, float(tf_size.y - 1));
-    int g0 = min(int(fg), tf_size.y - 1);
-    int g1 = min(g0 + 1, tf_size.y - 1);
-    mean = mix(preint_row_mean(lo, hi, g0), preint_row_mean(lo, hi, g1), fg - float(g0));
+    g0 = min(int(fg), tf_size.y - 1);
+    g1 = min(g0 + 1, tf_size.y - 1);
+    tg = fg - float(g0);
   }
-  if (!(mean.x > 0.0)) return vec4(0.0);
-  return vec4(mean.yzw / mean.x, 1.0 - exp(-mean.x));
+  const int pieces = FOCAL_PREINT_PIECES, half_pieces = pieces / 2;
+  PreintPoint previous = preint_point(xf, g0, g1, tg);
+  vec3 colour = vec3(0.0);
+  float transmittance = 1.0, weighted = 0.0;
+  for (int k = 0; k < pieces; ++k) {
+    float t = float(k + 1 <= half_pieces ? k + 1 : k + 1 - half_pieces) / float(half_pieces);
+    float x = k + 1 == half_pieces ? xm : k + 1 == pieces ? xb : k + 1 < half_pieces ? mix(xf, xm, t) : mix(xm, xb, t);
+    PreintPoint next = preint_point(x, g0, g1, tg);
+    vec4 mean = preint_run_mean(previous, next);
+    previous = next;
+    if (!(mean.x > 0.0)) continue;
+    float w = transmittance * one_minus_exp(mean.x * ratio / float(pieces));
+    colour += (w / mean.x) * mean.yzw;
+    weighted += w * (float(k) + 0.5);
+    transmittance -= w;
+  }
+  float alpha = 1.0 - transmittance;
+  centroid = 0.5;
+  if (!(alpha > 0.0)) return vec4(0.0);
+  centroid = weighted / (alpha * float(pieces));
+  return vec4(colour / alpha, alpha);
 }
 
 // The previous slice's sample on pixel p's ray (pre-integrated segments), and whether it is in the box.
 vec3 segment_front(vec2 p) { return front_origin.xyz + front_origin.w * (p.x * index_dx.xyz + p.y * index_dy.xyz); }
 bool in_box(vec3 u) { return !any(lessThan(u, vec3(0.0))) && !any(greaterThan(u, volume_hi.xyz)); }
 
-// The TF entry of the sample at u with value v: post-classified, or the segment from the
-// previous slice's sample on the same ray (its value v's where outside the box or not finite).
-vec4 classify(vec2 p, vec3 u, float v, float gradient_magnitude) {
-  if (tf_size.z == 0) return tf_lookup(v, gradient_magnitude);
-  vec3 uf = segment_front(p);
-  float vf = v;
-  if (in_box(uf)) {
-    vf = volume_value(uf);
-    if (not_finite(vf)) vf = v;
+// Blinn-Phong, light at the eye, two-sided, h = l = -normalize(dir) (shading.h phong_terms),
+// on straight colour.
+vec3 phong_lit(vec3 colour, vec3 g, float g_len, vec3 dir) {
+  if (g_len > opacity.y) {
+    float d = abs(dot(g, -normalize(dir)) / g_len);
+    return colour * (phong.x + phong.y * d) + vec3(phong.z * pow(d, phong.w));
   }
-  return preint_classify(vf, v, gradient_magnitude);
+  return colour * (phong.x + phong.y);
+}
+
+// The view-space gradient at u and its length (zero where not finite).
+vec3 view_gradient(vec3 u, out float g_len) {
+  vec3 g = (gradient_to_view * vec4(index_gradient(u), 0.0)).xyz;
+  g_len = length(g);
+  if (not_finite(g_len)) {
+    g_len = 0.0;
+    return vec3(0.0);
+  }
+  return g;
+}
+
+// SampleShader::shade_segment: the pre-integrated segment from the previous slice's sample on
+// pixel p's ray to u (value v), over its values at both ends and halfway (linear from v where
+// the front is outside the box or a value not finite), lit where its emission is centred (a 2D
+// TF: halfway, where its gradient magnitude is taken).
+vec4 segment_sample(vec2 p, vec3 u, float v, vec3 dir) {
+  vec3 uf = segment_front(p);
+  bool front_inside = in_box(uf);
+  vec3 mid = front_inside ? 0.5 * (uf + u) : u;
+  float vf = v, vm = v;
+  if (front_inside) {
+    float f = volume_value(uf), m = volume_value(mid);
+    if (!not_finite(f)) vf = f;
+    vm = not_finite(m) ? 0.5 * (vf + v) : m;
+  }
+  vec3 g = vec3(0.0);
+  float g_len = 0.0;
+  bool tf_2d = tf_size.y > 1;
+  if (tf_2d) g = view_gradient(mid, g_len);
+  float centroid;
+  vec4 s = preint_integrate(vf, vm, v, g_len, opacity.x * length(dir), centroid);
+  if (s.a <= 0.0) return vec4(0.0);
+  vec3 colour = s.rgb;
+  if (modes.x == FOCAL_SHADING_PHONG) {
+    if (!tf_2d) g = view_gradient(front_inside ? uf + centroid * (u - uf) : u, g_len);
+    colour = phong_lit(colour, g, g_len, dir);
+  }
+  return vec4(colour * s.a, s.a);
 }
 
 // The premultiplied source sample S of pixel p on this slice; zero outside the box.
@@ -106,42 +184,25 @@ vec4 source_sample(vec2 p) {
   if (any(lessThan(u, vec3(0.0))) || any(greaterThan(u, volume_hi.xyz))) return vec4(0.0);
   float v = volume_value(u);
   if (not_finite(v)) return vec4(0.0);
+  vec3 dir = vec3(ray.x * p.x + ray.y, ray.z * p.y + ray.w, -1.0);
+  if (tf_size.z != 0) return segment_sample(p, u, v, dir);
   bool tf_2d = tf_size.y > 1;
   vec4 tf = vec4(0.0);
   if (!tf_2d) {
-    tf = classify(p, u, v, 0.0);
+    tf = tf_lookup(v, 0.0);
     if (tf.a <= 0.0) return vec4(0.0);
   }
   vec3 g = vec3(0.0);
   float g_len = 0.0;
-  if (modes.z != 0) {
-    // pre-integrated: halfway along the segment (SampleShader::shade_segment)
-    vec3 uf = segment_front(p);
-    vec3 lit_at = tf_size.z != 0 && in_box(uf) ? 0.5 * (u + uf) : u;
-    g = (gradient_to_view * vec4(index_gradient(lit_at), 0.0)).xyz;
-    g_len = length(g);
-    if (not_finite(g_len)) {
-      g = vec3(0.0);
-      g_len = 0.0;
-    }
-  }
+  if (modes.z != 0) g = view_gradient(u, g_len);
   if (tf_2d) {
-    tf = classify(p, u, v, g_len);
+    tf = tf_lookup(v, g_len);
     if (tf.a <= 0.0) return vec4(0.0);
   }
-  vec3 dir = vec3(ray.x * p.x + ray.y, ray.z * p.y + ray.w, -1.0);
   // opacity correction alpha = 1 - (1 - alpha_tf)^(l/l_ref), l = delta*|dir_p| (docs/design.md sec. 2-3)
   float alpha = tf.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - tf.a, opacity.x * length(dir));
   vec3 colour = tf.rgb;
-  if (modes.x == FOCAL_SHADING_PHONG) {
-    // Blinn-Phong, light at the eye, two-sided, h = l = -normalize(dir) (shading.h phong_terms)
-    if (g_len > opacity.y) {
-      float d = abs(dot(g, -normalize(dir)) / g_len);
-      colour = colour * (phong.x + phong.y * d) + vec3(phong.z * pow(d, phong.w));
-    } else {
-      colour = colour * (phong.x + phong.y);
-    }
-  }
+  if (modes.x == FOCAL_SHADING_PHONG) colour = phong_lit(colour, g, g_len, dir);
   return vec4(colour * alpha, alpha);
 }
 

@@ -1,0 +1,109 @@
+// PreintegratedTf::integrate against the volume rendering integral of the same segment, taken
+// numerically in double: emission and absorption linear in the value between the TF's nodes
+// (what the integral functions hold), the value linear from the front to the middle and on to
+// the back, the colour attenuated by the segment itself.
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <focal/volume/preintegrated_tf.h>
+#include <focal/volume/transfer_function.h>
+
+namespace focal {
+namespace {
+
+TfLut ramp_lut() {
+  // red and transparent at 0 to blue and nearly opaque at 1: a surface turning opaque inside a
+  // segment shows its front (red) more than the extinction-weighted mean (blue) does
+  TransferFunction tf;
+  tf.tf1d.points = {{0.0, {1, 0, 0, 0}}, {1.0, {0, 0, 1, 0.95f}}};
+  return make_tf_lut(tf, 0.0, 1.0, 1.0, 64);
+}
+
+float coord_of(const TfLut& lut, double v) {
+  return static_cast<float>((v - lut.first_centre()) * lut.value_scale + 0.5);
+}
+
+struct Exact {
+  glm::dvec3 colour{0.0}; // premultiplied
+  double alpha = 0.0;
+};
+
+// The integral by the midpoint rule over `steps` pieces: (τ, τ·rgb) linear between nodes.
+Exact exact(const PreintegratedTf& p, float cf, float cm, float cb, double ratio, int steps = 200000) {
+  const auto node_at = [&](double c) {
+    const double x = std::clamp(c - 0.5, 0.0, static_cast<double>(p.value_bins - 1));
+    const int i = std::min(static_cast<int>(x), p.value_bins - 2);
+    const double t = x - i;
+    return glm::dvec4(p.node[i]) * (1.0 - t) + glm::dvec4(p.node[i + 1]) * t;
+  };
+  Exact e;
+  double depth = 0.0;
+  const double dt = 1.0 / steps;
+  for (int k = 0; k < steps; ++k) {
+    const double t = (k + 0.5) * dt;
+    const double c = t < 0.5 ? cf + 2.0 * t * (cm - cf) : cm + (2.0 * t - 1.0) * (cb - cm);
+    const glm::dvec4 n = node_at(c);
+    const double d = n.x * ratio * dt;
+    // the piece's own attenuation in closed form: emission τc/τ · (1 − e^−d) after e^−depth
+    if (n.x > 0.0) e.colour += std::exp(-depth) * -std::expm1(-d) * glm::dvec3(n.y, n.z, n.w) / n.x;
+    depth += d;
+  }
+  e.alpha = -std::expm1(-depth);
+  return e;
+}
+
+double distance(glm::dvec3 a, glm::dvec3 b) { return glm::length(a - b); }
+
+TEST(PreintegratedTf, SelfAttenuationInsideASegment) {
+  const TfLut ramp = ramp_lut();
+  const PreintegratedTf p = make_preintegrated_tf(ramp);
+  const float cf = coord_of(ramp, 0.1), cb = coord_of(ramp, 0.9), cm = 0.5f * (cf + cb);
+  const double ratio = 3.0; // optical depth ~3.5: the back of the segment is mostly hidden
+  const PreintegratedTf::Segment s = p.integrate(cf, cm, cb, 0.0f, static_cast<float>(ratio));
+  const Exact e = exact(p, cf, cm, cb, ratio);
+  // the opacity is exact for any split
+  EXPECT_NEAR(s.alpha, e.alpha, 1e-5);
+  const glm::dvec3 got = glm::dvec3(s.colour) * static_cast<double>(s.alpha);
+  // one piece: the extinction-weighted mean colour, no attenuation inside the segment
+  const PreintegratedTf::Segment one = p.integrate(cf, cf, cb, 0.0f, 1e-6f); // optical depth ~0: the mean
+  const glm::dvec3 unattenuated = glm::dvec3(one.colour) * e.alpha;
+  const double err = distance(got, e.colour), err_one = distance(unattenuated, e.colour);
+  EXPECT_LT(err, 0.03) << "pieces: " << err << ", one piece: " << err_one;
+  EXPECT_LT(err, 0.25 * err_one) << "pieces: " << err << ", one piece: " << err_one;
+  // the emission is centred in front of the middle: the surface's front
+  EXPECT_LT(s.centroid, 0.45f);
+  EXPECT_GT(s.centroid, 0.0f);
+}
+
+TEST(PreintegratedTf, MiddleValueMakesAThinFeatureVisible) {
+  // both ends transparent (value 0), the middle at 0.9: a feature thinner than a segment
+  const TfLut ramp = ramp_lut();
+  const PreintegratedTf p = make_preintegrated_tf(ramp);
+  const float c0 = coord_of(ramp, 0.0), c9 = coord_of(ramp, 0.9);
+  const PreintegratedTf::Segment s = p.integrate(c0, c9, c0, 0.0f, 1.0f);
+  const Exact e = exact(p, c0, c9, c0, 1.0);
+  EXPECT_GT(e.alpha, 0.3);
+  EXPECT_NEAR(s.alpha, e.alpha, 1e-5);
+  EXPECT_LT(distance(glm::dvec3(s.colour) * static_cast<double>(s.alpha), e.colour), 0.03);
+  // symmetric about the middle: emission centred in front of it (the back half is attenuated)
+  EXPECT_LT(s.centroid, 0.5f);
+}
+
+TEST(PreintegratedTf, HomogeneousSegmentIsTheClosedForm) {
+  const TfLut ramp = ramp_lut();
+  const PreintegratedTf p = make_preintegrated_tf(ramp);
+  const float c = coord_of(ramp, 0.5);
+  const float alpha_tf = ramp.lookup(0.5f).a;
+  for (const float ratio : {0.25f, 1.0f, 3.0f}) {
+    const PreintegratedTf::Segment s = p.integrate(c, c, c, 0.0f, ratio);
+    EXPECT_NEAR(s.alpha, 1.0 - std::pow(1.0 - alpha_tf, ratio), 1e-5) << ratio;
+    // nearly transparent: the emission is spread evenly; dense: the front hides the back
+    if (ratio < 0.5f) EXPECT_NEAR(s.centroid, 0.5f, 0.03f);
+    if (ratio > 2.0f) EXPECT_LT(s.centroid, 0.4f);
+  }
+}
+
+} // namespace
+} // namespace focal
