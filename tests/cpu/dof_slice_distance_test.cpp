@@ -127,9 +127,11 @@ TEST_P(SliceDistance, CalibratedConvergesLikeNoDof) {
   }
 }
 
-// Issue 31's target: within 45 dB of Δ/8 at Δ and Δ/2. Not met without DOF either (the numbers
-// above): post-classification under-resolves the TFs' steep ramps at Δ, which pre-integrated
-// classification is to fix; enable this test with it.
+// Issue 31's target: within 45 dB of Δ/8 at Δ and Δ/2. Not met by post-classification, which
+// under-resolves the TFs' steep ramps at Δ (the numbers above), nor, on the MRI, by
+// pre-integration: its 2D TF's gradient axis is looked up at one gradient per segment (39.5 dB at
+// Δ, 256², docs/depth-of-field.md "Against the converged integral"). Enable this test when both
+// meet it.
 TEST_P(SliceDistance, DISABLED_CalibratedWithin45DbOfConverged) {
   const std::optional<TestCase> c = source_case(GetParam(), 128);
   ASSERT_TRUE(c);
@@ -137,6 +139,21 @@ TEST_P(SliceDistance, DISABLED_CalibratedWithin45DbOfConverged) {
   const Image calibrated8 = render(*c, DofMode::calibrated, rate, 0.125);
   for (const double fraction : {1.0, 0.5})
     EXPECT_PSNR_AT_LEAST(render(*c, DofMode::calibrated, rate, fraction), calibrated8, 45.0) << "Δ × " << fraction;
+}
+
+// The same target pre-integrated, where it is met: the demo and the chest CT, without DOF and
+// calibrated (the MRI's 2D TF is not: above).
+TEST_P(SliceDistance, PreintegratedWithin45DbOfConverged) {
+  if (std::string(GetParam().name) == "mri-head") GTEST_SKIP() << "the 2D TF misses it (see above)";
+  std::optional<TestCase> c = source_case(GetParam(), 128);
+  ASSERT_TRUE(c);
+  c->scene.render.classification = Classification::preintegrated;
+  const double rate = c->scene.dof.rate;
+  const Image calibrated8 = render(*c, DofMode::calibrated, rate, 0.125), sharp8 = render(*c, std::nullopt, 0, 0.125);
+  for (const double fraction : {1.0, 0.5}) {
+    EXPECT_PSNR_AT_LEAST(render(*c, DofMode::calibrated, rate, fraction), calibrated8, 45.0) << "Δ × " << fraction;
+    EXPECT_PSNR_AT_LEAST(render(*c, std::nullopt, 0, fraction), sharp8, 45.0) << "no DOF, Δ × " << fraction;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SliceDistance, ::testing::ValuesIn(k_sources), source_name);

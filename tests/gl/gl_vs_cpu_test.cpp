@@ -1,5 +1,6 @@
 // The GL backend renders the CPU backend's images (docs/design.md §7: GPU vs CPU ≥ 40 dB), on the
-// demo and on both real scenes, without DOF and in both DOF modes.
+// demo and on both real scenes, without DOF and in both DOF modes, through every lens, in both
+// classifications (design.md §2).
 #include <string>
 #include <tuple>
 
@@ -34,13 +35,16 @@ std::optional<TestCase> source_case(const Source& source) {
   return source.data_file ? real_case(source.name, source.data_file, k_image) : demo_case(64, k_image);
 }
 
-class GlVsCpu : public ::testing::TestWithParam<std::tuple<Source, Dof>> {};
+const char* class_name(Classification c) { return c == Classification::post ? "post" : "preintegrated"; }
+
+class GlVsCpu : public ::testing::TestWithParam<std::tuple<Source, Dof, Classification>> {};
 
 TEST_P(GlVsCpu, MatchesTheCpuBackend) {
   FOCAL_REQUIRE_GL();
-  const auto [source, dof] = GetParam();
+  const auto [source, dof, classification] = GetParam();
   std::optional<TestCase> c = source_case(source);
   ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
+  c->scene.render.classification = classification;
   c->scene.dof.enabled = dof != Dof::none;
   if (dof != Dof::none) c->scene.dof.mode = dof == Dof::paper ? DofMode::paper : DofMode::calibrated;
 
@@ -50,23 +54,26 @@ TEST_P(GlVsCpu, MatchesTheCpuBackend) {
   const Image cpu_image = cpu->render(c->scene, *c->volume).image;
   const ImageMetrics m =
       compare_images(finish_image(gpu_image, c->scene.render), finish_image(cpu_image, c->scene.render));
-  std::printf("GL vs CPU, %s, %s: PSNR %.1f dB, SSIM %.5f\n", source.name,
-              dof == Dof::none ? "no DOF" : (dof == Dof::paper ? "paper" : "calibrated"), m.psnr_db, m.ssim);
+  std::printf("GL vs CPU, %s, %s, %s: PSNR %.1f dB, SSIM %.5f\n", source.name,
+              dof == Dof::none ? "no DOF" : (dof == Dof::paper ? "paper" : "calibrated"), class_name(classification),
+              m.psnr_db, m.ssim);
   RecordProperty("psnr_db", std::to_string(m.psnr_db));
   EXPECT_GE(m.psnr_db, 40.0);
 }
 
-std::string case_name(const ::testing::TestParamInfo<std::tuple<Source, Dof>>& info) {
+std::string case_name(const ::testing::TestParamInfo<std::tuple<Source, Dof, Classification>>& info) {
   std::string name = std::get<0>(info.param).name;
   for (char& ch : name)
     if (ch == '-') ch = '_';
   const Dof dof = std::get<1>(info.param);
-  return name + (dof == Dof::none ? "_no_dof" : (dof == Dof::paper ? "_paper" : "_calibrated"));
+  return name + (dof == Dof::none ? "_no_dof" : (dof == Dof::paper ? "_paper" : "_calibrated")) + "_" +
+         class_name(std::get<2>(info.param));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GlVsCpu,
                          ::testing::Combine(::testing::ValuesIn(k_sources),
-                                            ::testing::Values(Dof::none, Dof::paper, Dof::calibrated)),
+                                            ::testing::Values(Dof::none, Dof::paper, Dof::calibrated),
+                                            ::testing::Values(Classification::post, Classification::preintegrated)),
                          case_name);
 
 // The lens of docs/design.md §1 and §4.6–4.7: a tilted plane (both modes), a shifted and
@@ -85,13 +92,14 @@ constexpr LensCase k_lens_cases[] = {
     {"lateral_ca", DofMode::calibrated, 0.0, 0.0, 0.0, 0.0, 0.0, 0.01},
 };
 
-class GlLensVsCpu : public ::testing::TestWithParam<std::tuple<Source, LensCase>> {};
+class GlLensVsCpu : public ::testing::TestWithParam<std::tuple<Source, LensCase, Classification>> {};
 
 TEST_P(GlLensVsCpu, MatchesTheCpuBackend) {
   FOCAL_REQUIRE_GL();
-  const auto [source, lens] = GetParam();
+  const auto [source, lens, classification] = GetParam();
   std::optional<TestCase> c = source_case(source);
   ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
+  c->scene.render.classification = classification;
   DofSettings& dof = c->scene.dof;
   dof.enabled = true;
   dof.mode = lens.mode;
@@ -102,18 +110,20 @@ TEST_P(GlLensVsCpu, MatchesTheCpuBackend) {
   static std::unique_ptr<Renderer> cpu = cpu::make_cpu_renderer();
   const ImageMetrics m = compare_images(finish_image(gl->render(c->scene, *c->volume).image, c->scene.render),
                                         finish_image(cpu->render(c->scene, *c->volume).image, c->scene.render));
-  std::printf("GL vs CPU, %s, %s: PSNR %.1f dB, SSIM %.5f\n", source.name, lens.name, m.psnr_db, m.ssim);
+  std::printf("GL vs CPU, %s, %s, %s: PSNR %.1f dB, SSIM %.5f\n", source.name, lens.name, class_name(classification),
+              m.psnr_db, m.ssim);
   RecordProperty("psnr_db", std::to_string(m.psnr_db));
   EXPECT_GE(m.psnr_db, 40.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Lens, GlLensVsCpu,
-                         ::testing::Combine(::testing::ValuesIn(k_sources), ::testing::ValuesIn(k_lens_cases)),
-                         [](const ::testing::TestParamInfo<std::tuple<Source, LensCase>>& info) {
+                         ::testing::Combine(::testing::ValuesIn(k_sources), ::testing::ValuesIn(k_lens_cases),
+                                            ::testing::Values(Classification::post, Classification::preintegrated)),
+                         [](const ::testing::TestParamInfo<std::tuple<Source, LensCase, Classification>>& info) {
                            std::string name = std::get<0>(info.param).name;
                            for (char& ch : name)
                              if (ch == '-') ch = '_';
-                           return name + "_" + std::get<1>(info.param).name;
+                           return name + "_" + std::get<1>(info.param).name + "_" + class_name(std::get<2>(info.param));
                          });
 
 } // namespace
