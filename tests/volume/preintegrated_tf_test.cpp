@@ -72,8 +72,10 @@ TEST(PreintegratedTf, SelfAttenuationInsideASegment) {
   const double err = distance(got, e.colour), err_one = distance(unattenuated, e.colour);
   EXPECT_LT(err, 0.03) << "pieces: " << err << ", one piece: " << err_one;
   EXPECT_LT(err, 0.25 * err_one) << "pieces: " << err << ", one piece: " << err_one;
-  // the emission is centred in front of the middle: the surface's front
-  EXPECT_LT(s.centroid, 0.45f);
+  // the emission is centred in front of where it would be without attenuation (the extinction
+  // rises along the segment, so nearer the back then)
+  EXPECT_GT(one.centroid, 0.55f);
+  EXPECT_LT(s.centroid, one.centroid - 0.05f);
   EXPECT_GT(s.centroid, 0.0f);
 }
 
@@ -94,8 +96,10 @@ TEST(PreintegratedTf, MiddleValueMakesAThinFeatureVisible) {
 TEST(PreintegratedTf, HomogeneousSegmentIsTheClosedForm) {
   const TfLut ramp = ramp_lut();
   const PreintegratedTf p = make_preintegrated_tf(ramp);
-  const float c = coord_of(ramp, 0.5);
-  const float alpha_tf = ramp.lookup(0.5f).a;
+  // on a node: the table's τ is linear between nodes, −ln(1 − α) of the TF's linear α is not
+  const double v = 32.0 / 63.0;
+  const float c = coord_of(ramp, v);
+  const float alpha_tf = ramp.lookup(static_cast<float>(v)).a;
   for (const float ratio : {0.25f, 1.0f, 3.0f}) {
     const PreintegratedTf::Segment s = p.integrate(c, c, c, 0.0f, ratio);
     EXPECT_NEAR(s.alpha, 1.0 - std::pow(1.0 - alpha_tf, ratio), 1e-5) << ratio;

@@ -231,8 +231,8 @@ void add_render_keys(SceneKeys& t) {
   t.add(field("render.classification", &Scene::render, &RenderSettings::classification)
             .unless_default()
             .flag("--classification")
-            .help("the segment between two slices classified by the TF integrated between its two values "
-                  "(preintegrated) or at its one sample (post) (docs/design.md §2)"));
+            .help("the segment between two slices classified by the TF integrated along it through its values at "
+                  "both ends and halfway (preintegrated) or at its one sample (post) (docs/design.md §2)"));
   t.add(field("render.background", &Scene::render, &RenderSettings::background)
             .help("straight RGBA; [r, g, b] has alpha 1"));
   t.add(field("render.renderer", &Scene::render, &RenderSettings::renderer)

@@ -88,8 +88,8 @@ float one_minus_exp(float x) { return x < 1e-3 ? x * (1.0 - 0.5 * x) : 1.0 - exp
 
 // PreintegratedTf::integrate: the segment of `ratio` reference lengths from value vf through vm
 // to vb, FOCAL_PREINT_PIECES pieces composited front to back: (straight colour, opacity), and
-// the centroid of its emission (0 front, 1 back).
-vec4 preint_integrate(float vf, float vm, float vb, float gradient_magnitude, float ratio, out float centroid) {
+// the emission_at of its emission (0 front, 1 back).
+vec4 preint_integrate(float vf, float vm, float vb, float gradient_magnitude, float ratio, out float emission_at) {
   float n = float(tf_size.x - 1);
   float xf = clamp((vf - tf_map.x) * tf_map.y, 0.0, n), xm = clamp((vm - tf_map.x) * tf_map.y, 0.0, n);
   float xb = clamp((vb - tf_map.x) * tf_map.y, 0.0, n);
@@ -118,9 +118,9 @@ vec4 preint_integrate(float vf, float vm, float vb, float gradient_magnitude, fl
     transmittance -= w;
   }
   float alpha = 1.0 - transmittance;
-  centroid = 0.5;
+  emission_at = 0.5;
   if (!(alpha > 0.0)) return vec4(0.0);
-  centroid = weighted / (alpha * float(pieces));
+  emission_at = weighted / (alpha * float(pieces));
   return vec4(colour / alpha, alpha);
 }
 
@@ -167,12 +167,12 @@ vec4 segment_sample(vec2 p, vec3 u, float v, vec3 dir) {
   float g_len = 0.0;
   bool tf_2d = tf_size.y > 1;
   if (tf_2d) g = view_gradient(mid, g_len);
-  float centroid;
-  vec4 s = preint_integrate(vf, vm, v, g_len, opacity.x * length(dir), centroid);
+  float emission_at;
+  vec4 s = preint_integrate(vf, vm, v, g_len, opacity.x * length(dir), emission_at);
   if (s.a <= 0.0) return vec4(0.0);
   vec3 colour = s.rgb;
   if (modes.x == FOCAL_SHADING_PHONG) {
-    if (!tf_2d) g = view_gradient(front_inside ? uf + centroid * (u - uf) : u, g_len);
+    if (!tf_2d) g = view_gradient(front_inside ? uf + emission_at * (u - uf) : u, g_len);
     colour = phong_lit(colour, g, g_len, dir);
   }
   return vec4(colour * s.a, s.a);
