@@ -93,9 +93,11 @@ TEST_P(SliceDistance, CalibratedConvergesLikeNoDof) {
   }
 }
 
-// Issue 31's target: within 45 dB of Δ/8 at Δ and Δ/2. Not met without DOF either (the numbers
-// above): post-classification under-resolves the TFs' steep ramps at Δ, which pre-integrated
-// classification is to fix; enable this test with it.
+// Issue 31's target: within 45 dB of Δ/8 at Δ and Δ/2. Not met by post-classification, which
+// under-resolves the TFs' steep ramps at Δ (the numbers above), nor, on the MRI, by
+// pre-integration: its 2D TF's gradient axis is looked up at one gradient per segment (39.5 dB at
+// Δ, 256², docs/depth-of-field.md "Against the converged integral"). Enable this test when both
+// meet it.
 TEST_P(SliceDistance, DISABLED_CalibratedWithin45DbOfConverged) {
   const std::optional<TestCase> c = source_case(GetParam(), 128);
   ASSERT_TRUE(c);
@@ -106,6 +108,27 @@ TEST_P(SliceDistance, DISABLED_CalibratedWithin45DbOfConverged) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SliceDistance, ::testing::ValuesIn(k_sample_sources),
+                         [](const auto& info) { return param_name(info.param); });
+
+// The same target pre-integrated, where it is met: the demo and the chest CT, without DOF and
+// calibrated (the MRI's 2D TF is not: above), at the issue's 256² (the chest CT without DOF at
+// Δ: 45.7 dB; at 128² 44.9).
+class PreintegratedSliceDistance : public ::testing::TestWithParam<SampleSource> {};
+
+TEST_P(PreintegratedSliceDistance, Within45DbOfConverged) {
+  std::optional<TestCase> c = source_case(GetParam(), 256);
+  ASSERT_TRUE(c);
+  c->scene.render.classification = Classification::preintegrated;
+  const double rate = c->scene.dof.rate;
+  const Image calibrated8 = render(*c, DofMode::calibrated, rate, 0.125), sharp8 = render(*c, std::nullopt, 0, 0.125);
+  for (const double fraction : {1.0, 0.5}) {
+    EXPECT_PSNR_AT_LEAST(render(*c, DofMode::calibrated, rate, fraction), calibrated8, 45.0) << "Δ × " << fraction;
+    EXPECT_PSNR_AT_LEAST(render(*c, std::nullopt, 0, fraction), sharp8, 45.0) << "no DOF, Δ × " << fraction;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PreintegratedSliceDistance,
+                         ::testing::Values(k_sample_sources[0], k_sample_sources[1]),
                          [](const auto& info) { return param_name(info.param); });
 
 } // namespace
