@@ -107,6 +107,8 @@ def test_numpy_values_are_accepted():
         ({"render": {"width": "512"}}, "expected an integer"),
         ({"dof": {"mode": "fast"}}, "expected one of paper, calibrated"),
         ({"render": {"renderer": "vulkan"}}, "unknown renderer"),
+        ({"shading": {"occlusion_angle": 95}}, "shading.occlusion_angle: must be in (0, 90), got 95"),
+        ({"shading": {"occlusion": "ambient"}}, "expected one of none, directional"),
     ],
 )
 def test_errors_are_the_clis_messages(tmp_path, cli, section, expected):

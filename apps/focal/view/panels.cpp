@@ -165,6 +165,13 @@ void Viewer::draw_shading_panel() {
   key_widget(m_scene, "shading.specular", "specular k_s");
   key_widget(m_scene, "shading.shininess", "shininess", "%.0f");
   key_widget(m_scene, "shading.gradients", "gradients");
+  ImGui::Separator();
+  key_widget(m_scene, "shading.occlusion", "occlusion");
+  if (m_scene.shading.occlusion != ShadingSettings{}.occlusion) {
+    key_widget(m_scene, "shading.occlusion_angle", "cone half-angle (deg)", "%.0f");
+    key_widget(m_scene, "shading.occlusion_strength", "strength", "%.2f");
+    key_widget(m_scene, "shading.occlusion_grid", "gather grid G");
+  }
 }
 
 void Viewer::draw_render_panel() {

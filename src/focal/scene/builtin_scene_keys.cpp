@@ -102,11 +102,13 @@ void add_shading_keys(SceneKeys& t) {
             .help("central differences per sample, or once per volume"));
   t.add(field("shading.occlusion", &Scene::shading, &ShadingSettings::occlusion)
             .unless_default()
+            .flag("--occlusion")
             .help("directional occlusion: light through a cone toward the eye (docs/design.md §2.1)"));
   t.add(field("shading.occlusion_angle", &Scene::shading, &ShadingSettings::occlusion_angle)
             .range(R::open(0.0, 90.0))
             .unless_default()
             .slider(5.0, 80.0)
+            .flag("--occlusion-angle")
             .help("the occlusion cone's half-angle θ, degrees"));
   t.add(field("shading.occlusion_grid", &Scene::shading, &ShadingSettings::occlusion_grid)
             .range(R::closed(1, k_max_occlusion_grid))
@@ -116,6 +118,7 @@ void add_shading_keys(SceneKeys& t) {
             .range(R::unit())
             .unless_default()
             .slider(0.0, 1.0)
+            .flag("--occlusion-strength")
             .help("how much of the occlusion the colour takes: 1 − strength·(1 − O)"));
 }
 
