@@ -99,26 +99,26 @@ TEST_F(GlRendererTest, PrecomputedGradientsMatchOnTheFly) {
   EXPECT_GE(psnr, 40.0);
 }
 
-TEST_F(GlRendererTest, HalfFloatBuffersStayClose) {
+// The demo with one render.gl_* key switched on against the default: a different image (the key
+// reaches the renderer) within `min_db` of it.
+void with_gl_key(Renderer& renderer, bool RenderSettings::*key, const char* what, double min_db) {
   TestCase c = demo_case(48, 96);
-  const Image full = renderer->render(c.scene, *c.volume).image;
-  c.scene.render.gl_half_float = true;
-  const Image half = renderer->render(c.scene, *c.volume).image;
-  EXPECT_NE(half.pixels, full.pixels) << "render.gl_half_float changes the buffers";
-  const double psnr = finished_psnr(half, full, c.scene.render);
-  std::printf("RGBA16F vs RGBA32F buffers: %.1f dB\n", psnr);
-  EXPECT_GE(psnr, 35.0);
+  const Image base = renderer.render(c.scene, *c.volume).image;
+  c.scene.render.*key = !(c.scene.render.*key);
+  const Image changed = renderer.render(c.scene, *c.volume).image;
+  EXPECT_NE(changed.pixels, base.pixels) << what << " changes the image";
+  const double psnr = finished_psnr(changed, base, c.scene.render);
+  std::printf("%s: %.1f dB\n", what, psnr);
+  EXPECT_GE(psnr, min_db) << what;
+}
+
+TEST_F(GlRendererTest, HalfFloatBuffersStayClose) {
+  with_gl_key(*renderer, &RenderSettings::gl_half_float, "RGBA16F vs RGBA32F buffers (render.gl_half_float)", 35.0);
 }
 
 TEST_F(GlRendererTest, HardwareFilteringStaysClose) {
-  TestCase c = demo_case(48, 96);
-  const Image exact = renderer->render(c.scene, *c.volume).image;
-  c.scene.render.gl_hardware_filter = true;
-  const Image hardware = renderer->render(c.scene, *c.volume).image;
-  EXPECT_NE(hardware.pixels, exact.pixels) << "render.gl_hardware_filter changes the taps";
-  const double psnr = finished_psnr(hardware, exact, c.scene.render);
-  std::printf("hardware vs exact bilinear taps: %.1f dB\n", psnr);
-  EXPECT_GE(psnr, 35.0);
+  with_gl_key(*renderer, &RenderSettings::gl_hardware_filter,
+              "hardware vs exact bilinear taps (render.gl_hardware_filter)", 35.0);
 }
 
 TEST_F(GlRendererTest, ReusedAcrossFramesAndNoticesEditedVolumes) {
