@@ -82,6 +82,7 @@ focal_test_module(frame
     frame/focal_plane_test.cpp
     frame/lens_test.cpp
     frame/metrics_test.cpp
+    frame/occlusion_cone_test.cpp
     frame/parameter_validation_test.cpp
     frame/pick_focus_test.cpp
     frame/slice_walk_test.cpp
@@ -126,6 +127,7 @@ focal_test_module(cpu
     cpu/exact_slab_test.cpp
     cpu/gradient_field_test.cpp
     cpu/lens_effects_test.cpp
+    cpu/occlusion_light_test.cpp
     cpu/occlusion_test.cpp
     cpu/occupancy_grid_test.cpp
     cpu/random_render_property_test.cpp

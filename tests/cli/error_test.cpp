@@ -56,6 +56,15 @@ const std::vector<CliError> k_errors = {
     {"OcclusionGridOutOfRange",
      [](const fs::path& d) { return "render --demo --size 16 --set shading.occlusion_grid=0" + never(d); }, 2,
      "shading.occlusion_grid: must be in [1, 8], got 0"},
+    {"OcclusionLightAwayFromTheViewer",
+     [](const fs::path& d) { return "render --demo --size 16 --occlusion-light 1,0,-1" + never(d); }, 2,
+     "shading.occlusion_light: must point toward the viewer (z > 0), got [1, 0, -1]"},
+    {"OcclusionConeReachesTheImagePlane",
+     [](const fs::path& d) {
+       return "render --demo --size 16 --occlusion directional --occlusion-angle 45 --occlusion-light 1,0,0.5" +
+              never(d);
+     },
+     2, "shading.occlusion_light: is 63.43° from the view axis: with shading.occlusion_angle 45°"},
     {"UnknownOcclusionModel",
      [](const fs::path& d) { return "render --demo --size 16 --set shading.occlusion=ambient" + never(d); }, 2,
      "shading.occlusion"},

@@ -109,6 +109,7 @@ def test_numpy_values_are_accepted():
         ({"render": {"renderer": "vulkan"}}, "unknown renderer"),
         ({"shading": {"occlusion_angle": 95}}, "shading.occlusion_angle: must be in (0, 90), got 95"),
         ({"shading": {"occlusion": "ambient"}}, "expected one of none, directional"),
+        ({"shading": {"occlusion_light": [0, 1, 0]}}, "shading.occlusion_light: must point toward the viewer"),
     ],
 )
 def test_errors_are_the_clis_messages(tmp_path, cli, section, expected):

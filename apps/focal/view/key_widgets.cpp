@@ -64,6 +64,11 @@ bool key_widget(Scene& scene, std::string_view path, const char* label, const ch
   case KeyType::integer: return integer_slider(scene, *key, label);
   case KeyType::number:
   case KeyType::number32: return number_slider(scene, *key, label, std::get<double>(value), format);
+  case KeyType::vec3: {
+    glm::dvec3 v = std::get<glm::dvec3>(value);
+    return ImGui::DragScalarN(label, ImGuiDataType_Double, &v.x, 3, 0.01f, nullptr, nullptr, format) &&
+           set_if_valid(scene, *key, KeyValue{v});
+  }
   default: FOCAL_CHECK(false); // no widget for this type: the panel draws its own
   }
   return false;

@@ -8,9 +8,9 @@
 
 namespace focal::view {
 
-/// A checkbox (boolean), combo (choice), integer slider or number slider for the key at
-/// `path`; `format` is the number's printf format. Returns whether the value changed. An
-/// unset optional key shows nothing (the panel offers its own way to set it).
+/// A checkbox (boolean), combo (choice), integer slider, number slider or three drags (vec3)
+/// for the key at `path`; `format` is the number's printf format. Returns whether the value
+/// changed. An unset optional key shows nothing (the panel offers its own way to set it).
 bool key_widget(Scene& scene, std::string_view path, const char* label, const char* format = "%.3f");
 
 } // namespace focal::view

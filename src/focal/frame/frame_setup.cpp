@@ -8,6 +8,7 @@
 
 #include <focal/core/check.h>
 #include <focal/core/error.h>
+#include <focal/frame/occlusion_cone.h>
 #include <focal/scene/scene_keys.h>
 
 namespace focal {
@@ -112,6 +113,13 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   f.gl = {r.gl_half_float, r.gl_hardware_filter, r.gl_separable_blur};
   f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
   if (r.classification == Classification::preintegrated) f.preint = make_preintegrated_tf(f.lut);
+  if (scene.shading.occlusion != OcclusionModel::none) {
+    const double tilt = occlusion_light_tilt(scene.shading);
+    require(tilt + scene.shading.occlusion_angle < 90.0, "shading.occlusion_light",
+            fmt::format("is {:.4g}° from the view axis: with shading.occlusion_angle {:.4g}° the cone must stay "
+                        "under 90° from it (the viewer's side of every slice)",
+                        tilt, scene.shading.occlusion_angle));
+  }
   f.shading = sample_shading(scene, volume, f.lut);
   f.shading.preintegrated = !f.preint.empty();
   return f;

@@ -66,7 +66,12 @@ KeyValue read_value(const SceneKey& key, const json& v, const JsonPath& at, cons
     if (path.empty()) at.fail("must not be empty");
     return resolve_path(path, base_dir);
   }
-  case KeyType::vec3: return detail::json_to_dvec3(v, at);
+  case KeyType::vec3: {
+    const KeyValue value = detail::json_to_dvec3(v, at);
+    if (key.check)
+      if (const std::string why = key.check(value); !why.empty()) at.fail(why);
+    return value;
+  }
   case KeyType::rgba: return glm::dvec4(detail::json_to_color(v, at, true));
   case KeyType::structured: break;
   }

@@ -1,6 +1,8 @@
 // The rows of the built-in key table, section by section, in the order docs/scene-format.md
 // lists them. A row gives the key's path and field; its type follows from the field, the
 // rest (range, flag, exclusive group, slider span, help) is stated here once.
+#include <fmt/format.h>
+
 #include <focal/scene/key_builder.h>
 #include <focal/scene/scene.h>
 #include <focal/scene/scene_keys.h>
@@ -12,6 +14,13 @@ namespace {
 using keys::field;
 using keys::structured;
 using R = NumberRange;
+
+// A direction on the viewer's side of the image plane (view space, z toward the viewer).
+std::string toward_viewer(const KeyValue& value) {
+  const auto& v = std::get<glm::dvec3>(value);
+  if (v.z > 0.0) return {};
+  return fmt::format("must point toward the viewer (z > 0), got [{}, {}, {}]", v.x, v.y, v.z);
+}
 
 void add_volume_keys(SceneKeys& t) {
   t.add(field("volume.path", &Scene::volume, &VolumeSource::path)
@@ -120,6 +129,12 @@ void add_shading_keys(SceneKeys& t) {
             .slider(0.0, 1.0)
             .flag("--occlusion-strength")
             .help("how much of the occlusion the colour takes: 1 − strength·(1 − O)"));
+  t.add(field("shading.occlusion_light", &Scene::shading, &ShadingSettings::occlusion_light)
+            .unless_default()
+            .check(toward_viewer)
+            .flag("--occlusion-light")
+            .help("view-space direction toward the occlusion's light at the image centre (x right, y up, z "
+                  "toward the viewer; must have z > 0); [0, 0, 1] is the headlight"));
 }
 
 void add_camera_keys(SceneKeys& t) {

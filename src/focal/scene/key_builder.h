@@ -115,6 +115,8 @@ public:
   /// only while the camera is fitted).
   template <class F> KeyBuilder& get(F&& f) { return m_key.get = std::forward<F>(f), *this; }
   template <class F> KeyBuilder& set(F&& f) { return m_key.set = std::forward<F>(f), *this; }
+  /// A further condition on the value (SceneKey::check).
+  template <class F> KeyBuilder& check(F&& f) { return m_key.check = std::forward<F>(f), *this; }
 
   operator SceneKey() const { return m_key; } // NOLINT(google-explicit-constructor)
 

@@ -90,7 +90,7 @@ std::string check_key_value(const SceneKey& key, const KeyValue& value) {
     for (int i = 0; i < 4; ++i)
       if (!((*c)[i] >= 0.0 && (*c)[i] <= 1.0))
         return fmt::format("each component must be in [0, 1], got [{}, {}, {}, {}]", c->r, c->g, c->b, c->a);
-  return {};
+  return key.check ? key.check(value) : std::string();
 }
 
 std::string key_value_text(const SceneKey& key, const KeyValue& value) {

@@ -77,6 +77,9 @@ struct SceneKey {
   std::string type_text;    ///< the documented type of a structured key ("array of points")
   std::function<KeyValue(const Scene&)> get;
   std::function<void(Scene&, const KeyValue&)> set; ///< the value is checked (check_key_value)
+  /// A further condition on a vec3 value (a direction's side): why it fails, or
+  /// empty. None: the type and range are the whole check.
+  std::function<std::string(const KeyValue&)> check;
 
   std::string_view section() const { return std::string_view(path).substr(0, path.find('.')); }
   std::string_view name() const { return std::string_view(path).substr(path.find('.') + 1); }

@@ -3,6 +3,8 @@
 #include <array>
 #include <utility>
 
+#include <glm/vec3.hpp>
+
 #include <focal/core/enum_labels.h>
 
 namespace focal {
@@ -41,6 +43,11 @@ struct ShadingSettings {
   float occlusion_angle = 45.0f;   ///< the cone's half-angle θ, degrees, in (0, 90)
   int occlusion_grid = 4;          ///< G of the G×G gather grid, clipped to the disk
   float occlusion_strength = 1.0f; ///< s: the colour is scaled by 1 − s·(1 − O)
+  /// The direction toward the light in view space at the image centre (z > 0: the viewer's
+  /// side); at other pixels the cone's axis keeps the same offset from the pixel's ray toward
+  /// the eye. (0, 0, 1) is the headlight; any other direction is multidirectional occlusion
+  /// (Šoltészová et al. 2010).
+  glm::dvec3 occlusion_light{0.0, 0.0, 1.0};
 };
 
 } // namespace focal

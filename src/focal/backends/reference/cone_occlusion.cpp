@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <focal/core/rng.h>
 
@@ -29,7 +30,7 @@ constexpr int k_padded = ConeOcclusion::k_max_rays + SamplePoints::k_lanes_max;
 ConeOcclusion::ConeOcclusion(const FrameSetup& frame, const Volume& volume, const SampleShader& shader, int rays)
     : m_geometry(volume.geometry), m_unlit(SpanShader(shader).opacity_only()),
       m_cone(occlusion_cone(frame.shading.settings)), m_rays(std::clamp(rays, 1, k_max_rays)),
-      m_seed(frame.reference.seed), m_step(frame.plan.delta) {
+      m_seed(frame.reference.seed), m_step(frame.plan.delta), m_world_to_view(frame.view.world_to_view_rot) {
   const glm::dvec3 last(glm::max(m_geometry.dims - 1, glm::ivec3(0)));
   m_visible = shader.occupancy() == nullptr ? (m_lo = glm::dvec3(0.0), m_hi = last, true)
                                             : shader.occupancy()->occupied_box(last, m_lo, m_hi);
@@ -41,9 +42,18 @@ ConeOcclusion::ConeOcclusion(const FrameSetup& frame, const Volume& volume, cons
   }
 }
 
+glm::dvec3 ConeOcclusion::light_axis(glm::vec3 to_sample) const {
+  const glm::dvec3 v = m_world_to_view * glm::dvec3(to_sample);
+  const double depth = -v.z;
+  const glm::dvec3 axis_view = -v / depth + glm::dvec3(m_cone.shear, 0.0); // z component 1
+  return glm::normalize(glm::transpose(m_world_to_view) * axis_view);
+}
+
 float ConeOcclusion::operator()(glm::vec3 index, glm::vec3 to_sample, std::uint64_t key) const {
   if (!m_visible) return 1.0f;
-  const glm::dvec3 axis = -glm::normalize(glm::dvec3(to_sample)); // toward the eye
+  // toward the eye, or sheared toward the light (OcclusionCone::shear)
+  const glm::dvec3 axis =
+      m_cone.shear == glm::dvec2(0.0) ? -glm::normalize(glm::dvec3(to_sample)) : light_axis(to_sample);
   const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 e1 = glm::normalize(glm::cross(axis, helper)), e2 = glm::cross(axis, e1);
   alignas(64) float px[k_padded] = {}, py[k_padded] = {}, pz[k_padded] = {};
