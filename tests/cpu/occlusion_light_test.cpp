@@ -2,6 +2,7 @@
 // §2.1): a slab under a tilted cone, and a shadow that moves away from the light by the
 // distance its rays travel sideways.
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -93,21 +94,25 @@ TEST(OcclusionLight, ShadowMovesAwayFromTheLight) {
     EXPECT_GT(mass, 30.0);
     return glm::dvec2(x / mass, y / mass);
   };
-  double depth = 0.0;
-  const glm::dvec2 head = shadow({0.0, 0.0, 1.0}, depth);
-  EXPECT_NEAR(head.x, 32.0, 0.5);
-  EXPECT_NEAR(head.y, 32.0, 0.5);
-  const FrameSetup frame = prepare_frame(scene, volume);
-  const double tile = 90.0 - 14.5; // the tile's mid-depth
-  for (const glm::dvec2 angles : {glm::dvec2(20.0, 0.0), glm::dvec2(0.0, 30.0), glm::dvec2(-15.0, -15.0)}) {
-    const glm::dvec3 light = light_at(angles.x, angles.y);
-    const glm::dvec2 moved = shadow(light, depth);
-    // a plate point at depth z is in shadow where its ray toward the light meets the tile: h
-    // nearer, ppu·h·(l_x/l_z, l_y/l_z)/(z − h) pixels from its own ray, y down
-    const double h = depth - tile, scale = frame.view.pixels_per_unit * h / tile;
-    const glm::dvec2 expected = head - scale * glm::dvec2(light.x / light.z, -light.y / light.z);
-    EXPECT_NEAR(moved.x, expected.x, 0.75) << angles.x << ", " << angles.y;
-    EXPECT_NEAR(moved.y, expected.y, 0.75) << angles.x << ", " << angles.y;
+  for (const OcclusionGather gather : {OcclusionGather::disk, OcclusionGather::rays}) {
+    SCOPED_TRACE(std::string(to_string(gather)));
+    scene.shading.occlusion_gather = gather;
+    double depth = 0.0;
+    const glm::dvec2 head = shadow({0.0, 0.0, 1.0}, depth);
+    EXPECT_NEAR(head.x, 32.0, 0.5);
+    EXPECT_NEAR(head.y, 32.0, 0.5);
+    const FrameSetup frame = prepare_frame(scene, volume);
+    const double tile = 90.0 - 14.5; // the tile's mid-depth
+    for (const glm::dvec2 angles : {glm::dvec2(20.0, 0.0), glm::dvec2(0.0, 30.0), glm::dvec2(-15.0, -15.0)}) {
+      const glm::dvec3 light = light_at(angles.x, angles.y);
+      const glm::dvec2 moved = shadow(light, depth);
+      // a plate point at depth z is in shadow where its ray toward the light meets the tile: h
+      // nearer, ppu·h·(l_x/l_z, l_y/l_z)/(z − h) pixels from its own ray, y down
+      const double h = depth - tile, scale = frame.view.pixels_per_unit * h / tile;
+      const glm::dvec2 expected = head - scale * glm::dvec2(light.x / light.z, -light.y / light.z);
+      EXPECT_NEAR(moved.x, expected.x, 0.75) << angles.x << ", " << angles.y;
+      EXPECT_NEAR(moved.y, expected.y, 0.75) << angles.x << ", " << angles.y;
+    }
   }
 }
 

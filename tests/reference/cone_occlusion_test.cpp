@@ -86,6 +86,11 @@ TEST(ConeOcclusion, ReferenceImageIsCloseToTheSliceRenderers) {
   const double with = psnr_db(slices, reference), without = psnr_db(none, reference);
   EXPECT_GT(with, without + 4.0) << with << " dB against " << without << " dB"; // 24.4 and 18.7 dB
   EXPECT_GT(with, 23.0);
+  // one buffer per cone ray spreads the shadow as the cone does: closer still
+  Scene rays = scene;
+  rays.shading.occlusion_gather = OcclusionGather::rays;
+  const double along_rays = psnr_db(cpu::make_cpu_renderer()->render(rays, *c.volume).image, reference);
+  EXPECT_GT(along_rays, with + 1.0) << along_rays << " dB against the disk's " << with << " dB"; // 25.9, 24.4
   // under a light 25° to the left and up the shadows move, and they move alike: the change
   // the light makes to the slice image follows the change it makes to the reference's
   // (correlation 0.66 on the demo at 128²; the slices' change is 1.6× as large there: their

@@ -171,6 +171,7 @@ void Viewer::draw_shading_panel() {
     key_widget(m_scene, "shading.occlusion_angle", "cone half-angle (deg)", "%.0f");
     key_widget(m_scene, "shading.occlusion_strength", "strength", "%.2f");
     key_widget(m_scene, "shading.occlusion_grid", "gather grid G");
+    key_widget(m_scene, "shading.occlusion_gather", "gather");
     key_widget(m_scene, "shading.occlusion_light", "light (view x, y, z)", "%.2f");
   }
 }

@@ -69,6 +69,7 @@ OcclusionCone occlusion_cone(const ShadingSettings& settings) {
   cone.shear = glm::dvec2(axis.x / axis.z, axis.y / axis.z);
   cone.path_factor = cone_path_factor(cone.tan_theta, axis);
   cone.strength = settings.occlusion_strength;
+  cone.rays = settings.occlusion_gather == OcclusionGather::rays;
   glm::dvec3 e1, e2;
   cone_basis(axis, e1, e2);
   const int g = settings.occlusion_grid;

@@ -18,6 +18,7 @@ struct OcclusionCone {
   double tan_theta = 0.0;   ///< tan θ: the cone's radius per unit distance along its axis
   double path_factor = 1.0; ///< c̄: the mean path length through a slab, over the cone, per unit thickness
   float strength = 1.0f;    ///< the colour is scaled by 1 − strength·(1 − O)
+  bool rays = false;        ///< shading.occlusion_gather is rays: one buffer per tap
   /// The light's offset from a pixel's ray toward the eye, per unit of view depth (x right,
   /// y up): shading.occlusion_light's (x/z, y/z); zero for the headlight. The cone's axis at a
   /// sample at view depth z on the ray dir (z = −1, §1) is −dir + (shear, 0).

@@ -129,6 +129,11 @@ void add_shading_keys(SceneKeys& t) {
             .slider(0.0, 1.0)
             .flag("--occlusion-strength")
             .help("how much of the occlusion the colour takes: 1 − strength·(1 − O)"));
+  t.add(field("shading.occlusion_gather", &Scene::shading, &ShadingSettings::occlusion_gather)
+            .unless_default()
+            .flag("--occlusion-gather")
+            .help("how occlusion passes from slice to slice: a disk mean (the 2009 paper) or one buffer per cone "
+                  "ray, shifted along it (closer to the cone's straight rays)"));
   t.add(field("shading.occlusion_light", &Scene::shading, &ShadingSettings::occlusion_light)
             .unless_default()
             .check(toward_viewer)

@@ -29,6 +29,14 @@ template <> struct EnumLabels<OcclusionModel> {
       {{OcclusionModel::none, "none"}, {OcclusionModel::directional, "directional"}}};
 };
 
+/// How the occlusion reaches a slice from the one in front of it (docs/design.md §2.1): the
+/// 2009 paper's mean over a disk, or one buffer per cone ray shifted along it.
+enum class OcclusionGather { disk, rays };
+template <> struct EnumLabels<OcclusionGather> {
+  static constexpr std::array<std::pair<OcclusionGather, std::string_view>, 2> table{
+      {{OcclusionGather::disk, "disk"}, {OcclusionGather::rays, "rays"}}};
+};
+
 /// Bounds of the occlusion keys (the key table's ranges).
 inline constexpr int k_max_occlusion_grid = 8;
 
@@ -43,6 +51,7 @@ struct ShadingSettings {
   float occlusion_angle = 45.0f;   ///< the cone's half-angle θ, degrees, in (0, 90)
   int occlusion_grid = 4;          ///< G of the G×G gather grid, clipped to the disk
   float occlusion_strength = 1.0f; ///< s: the colour is scaled by 1 − s·(1 − O)
+  OcclusionGather occlusion_gather = OcclusionGather::disk;
   /// The direction toward the light in view space at the image centre (z > 0: the viewer's
   /// side); at other pixels the cone's axis keeps the same offset from the pixel's ray toward
   /// the eye. (0, 0, 1) is the headlight; any other direction is multidirectional occlusion

@@ -25,14 +25,15 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
   const View& view = frame.view;
   const int count = frame.plan.slice_count();
   m_cone = occlusion_cone(frame.shading.settings);
-  // the finest resolution the budget allows: count planes of ⌈W/f⌉·⌈H/f⌉ 8-bit texels
+  // the finest resolution the budget allows: count planes of ⌈W/f⌉·⌈H/f⌉ 8-bit texels, and
+  // under the rays gather one float buffer per tap
   const auto texels = [&](int f) {
     return static_cast<std::size_t>((view.width + f - 1) / f) * static_cast<std::size_t>((view.height + f - 1) / f);
   };
+  const std::size_t ray_count = m_cone.rays ? m_cone.taps.size() : 0;
+  const std::size_t bytes_per_texel = static_cast<std::size_t>(count) + ray_count * sizeof(float);
   m_factor = k_min_factor;
-  while (m_factor < std::max(view.width, view.height) &&
-         texels(m_factor) * static_cast<std::size_t>(count) > k_max_bytes)
-    ++m_factor;
+  while (m_factor < std::max(view.width, view.height) && texels(m_factor) * bytes_per_texel > k_max_bytes) ++m_factor;
   const int f = m_factor;
   m_width = (view.width + f - 1) / f, m_height = (view.height + f - 1) / f;
   m_texels = texels(f);
@@ -67,7 +68,11 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
         for (int j = static_cast<int>(a); j < b; ++j) {
           float* t_row = &trans[static_cast<std::size_t>(j) * m_width];
           const float* o_row = &cur[static_cast<std::size_t>(j) * m_width];
-          std::copy_n(o_row, m_width, t_row);
+          // disk: T = O·(1 − α)^c̄; rays: the factor alone, each ray's buffer takes it
+          if (ray_count == 0)
+            std::copy_n(o_row, m_width, t_row);
+          else
+            std::fill_n(t_row, m_width, 1.0f);
           const double yy = f * j + x0;
           int p0 = 0, p1 = 0;
           if (!fp.row_span(yy + 0.5, f, m_width * f, p0, p1)) continue;
@@ -98,13 +103,45 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
     if (m_first == count) {
       if (!any.load()) continue; // nothing visible yet: O stays 1
       m_first = k;
+      m_rays.assign(ray_count * m_texels, 1.0f);
     }
-    if (fp.empty()) trans = cur;
+    if (fp.empty()) { // nothing to attenuate: T is O (disk) or the factor 1 (rays)
+      if (ray_count == 0)
+        trans = cur;
+      else
+        std::fill(trans.begin(), trans.end(), 1.0f);
+    }
     // O_{k+1}(p): the mean of (1 − α_k)·O_k over the disk of radius Δ·tan θ around p in slice k
     const double radius = frame.plan.delta * m_cone.tan_theta * view.pixels_per_unit / depth / f;
+    if (ray_count > 0) {
+      advance_rays(static_cast<float>(radius), trans, cur);
+      continue;
+    }
     const GatherStencil stencil = gather_stencil(static_cast<float>(radius), m_cone.taps);
     parallel_for(m_height, k_row_grain, [&](std::int64_t a, std::int64_t b) {
       gather_rows(stencil, trans.data(), cur.data(), m_width, m_height, static_cast<int>(a), static_cast<int>(b));
+    });
+  }
+}
+
+void OcclusionField::advance_rays(float radius, const std::vector<float>& factor, std::vector<float>& o) {
+  // ray i's buffer B_i: B_i ← B_i·(1 − α)^c̄ read where ray i crosses this slice, a bilinear
+  // shift by its tap; O of the next slice is the mean of the B_i
+  std::fill(o.begin(), o.end(), 0.0f);
+  const std::size_t count = m_cone.taps.size();
+  const auto share = 1.0f / static_cast<float>(count);
+  m_scratch.resize(m_texels);
+  for (std::size_t i = 0; i < count; ++i) {
+    float* b = m_rays.data() + i * m_texels;
+    const GatherStencil shift = gather_stencil(radius, {m_cone.taps[i]});
+    parallel_for(m_height, k_row_grain, [&](std::int64_t y0, std::int64_t y1) {
+      const auto t0 = static_cast<std::size_t>(y0) * m_width, t1 = static_cast<std::size_t>(y1) * m_width;
+      for (std::size_t t = t0; t < t1; ++t) m_scratch[t] = b[t] * factor[t];
+    });
+    parallel_for(m_height, k_row_grain, [&](std::int64_t y0, std::int64_t y1) {
+      gather_rows(shift, m_scratch.data(), b, m_width, m_height, static_cast<int>(y0), static_cast<int>(y1));
+      const auto t0 = static_cast<std::size_t>(y0) * m_width, t1 = static_cast<std::size_t>(y1) * m_width;
+      for (std::size_t t = t0; t < t1; ++t) o[t] += share * b[t];
     });
   }
 }

@@ -39,11 +39,15 @@ public:
   [[nodiscard]] float at(int k, double x, double y) const;
 
   [[nodiscard]] int factor() const { return m_factor; }
-  /// The stored planes' bytes: 8 bits a texel, which moves a pixel by at most half an 8-bit
-  /// step (each sample's colour by 0.5/255 of itself, and the samples' weights sum to ≤ 1).
-  [[nodiscard]] std::size_t bytes() const { return m_planes.size(); }
+  /// The stored planes' bytes (and the rays gather's buffers): 8 bits a texel, which moves a pixel by at most half an
+  /// 8-bit step (each sample's colour by 0.5/255 of itself, and the samples' weights sum to ≤ 1).
+  [[nodiscard]] std::size_t bytes() const { return m_planes.size() + m_rays.size() * sizeof(float); }
 
 private:
+  /// The rays gather: each tap's buffer takes `factor` ((1 − α)^c̄ of this slice) and moves
+  /// along its ray to the next slice; `o` becomes their mean.
+  void advance_rays(float radius, const std::vector<float>& factor, std::vector<float>& o);
+
   const std::uint8_t* plane(int k) const {
     return m_planes.data() + static_cast<std::size_t>(k - m_first - 1) * m_texels;
   }
@@ -55,6 +59,8 @@ private:
   int m_stored = 0;      ///< planes of slices m_first + 1 … m_first + m_stored are stored
   float m_origin = 0.0f; ///< (f − 1)/2: the pixel coordinate of texel 0's centre
   std::vector<std::uint8_t> m_planes;
+  std::vector<float> m_rays;    ///< the rays gather's buffers, one plane per tap
+  std::vector<float> m_scratch; ///< one buffer's factor-scaled copy
 };
 
 } // namespace focal::cpu
