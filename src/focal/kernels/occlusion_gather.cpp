@@ -52,6 +52,42 @@ void gather_rows(const GatherStencil& stencil, const float* src, float* dst, int
   }
 }
 
+RayShift ray_shift(float ox, float oy) {
+  const float fx = std::floor(ox), fy = std::floor(oy);
+  const float ax = ox - fx, ay = oy - fy;
+  return {static_cast<int>(fx), static_cast<int>(fy), (1.0f - ax) * (1.0f - ay),
+          ax * (1.0f - ay),     (1.0f - ax) * ay,     ax * ay};
+}
+
+void advance_ray_rows(const std::vector<RayShift>& shifts, const float* const* src, float* const* dst,
+                      const float* factor, float* o, int width, int height, int y0, int y1) {
+  const auto share = 1.0f / static_cast<float>(std::max<std::size_t>(shifts.size(), 1));
+  const auto row = [&](const float* plane, int y) { return plane + static_cast<std::ptrdiff_t>(y) * width; };
+  for (int y = y0; y < y1; ++y) {
+    float* out = o + static_cast<std::ptrdiff_t>(y) * width;
+    std::fill(out, out + width, 0.0f);
+    for (std::size_t i = 0; i < shifts.size(); ++i) {
+      const RayShift& s = shifts[i];
+      const int ya = std::clamp(y + s.dy, 0, height - 1), yb = std::clamp(y + s.dy + 1, 0, height - 1);
+      const float *a = row(src[i], ya), *b = row(src[i], yb), *fa = row(factor, ya), *fb = row(factor, yb);
+      float* d = dst[i] + static_cast<std::ptrdiff_t>(y) * width;
+      // columns whose reads x + dx and x + dx + 1 both lie inside the row: no clamp there
+      const int in0 = std::clamp(-s.dx, 0, width), in1 = std::clamp(width - 1 - s.dx, in0, width);
+      const auto at = [&](int x) {
+        const int xa = std::clamp(x + s.dx, 0, width - 1), xb = std::clamp(x + s.dx + 1, 0, width - 1);
+        return s.w00 * a[xa] * fa[xa] + s.w10 * a[xb] * fa[xb] + s.w01 * b[xa] * fb[xa] + s.w11 * b[xb] * fb[xb];
+      };
+      for (int x = 0; x < in0; ++x) d[x] = at(x);
+      const float *a0 = a + s.dx, *b0 = b + s.dx, *fa0 = fa + s.dx, *fb0 = fb + s.dx;
+      for (int x = in0; x < in1; ++x)
+        d[x] = s.w00 * a0[x] * fa0[x] + s.w10 * a0[x + 1] * fa0[x + 1] + s.w01 * b0[x] * fb0[x] +
+               s.w11 * b0[x + 1] * fb0[x + 1];
+      for (int x = in1; x < width; ++x) d[x] = at(x);
+      for (int x = 0; x < width; ++x) out[x] += share * d[x];
+    }
+  }
+}
+
 float bilinear_u8(const std::uint8_t* plane, int width, int height, float x, float y) {
   x = std::clamp(x, 0.0f, static_cast<float>(width - 1));
   y = std::clamp(y, 0.0f, static_cast<float>(height - 1));

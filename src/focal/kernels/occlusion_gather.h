@@ -28,6 +28,23 @@ GatherStencil gather_stencil(float radius, const std::vector<glm::vec2>& taps);
 /// dst = the stencil over src, for rows [y0, y1) of a width × height buffer, edges clamped.
 void gather_rows(const GatherStencil& stencil, const float* src, float* dst, int width, int height, int y0, int y1);
 
+/// One cone ray's move from a slice to the next (the rays gather, docs/design.md §2.1): a
+/// bilinear read at a constant offset, (dx, dy) the texel below and left of it and the four
+/// weights of that texel and its neighbours to the right, below and below right.
+struct RayShift {
+  int dx = 0, dy = 0;
+  float w00 = 1.0f, w10 = 0.0f, w01 = 0.0f, w11 = 0.0f;
+};
+
+/// The shift by (ox, oy) texels.
+RayShift ray_shift(float ox, float oy);
+
+/// One slice of the rays gather for rows [y0, y1) of width × height buffers, edges clamped:
+/// for each ray i, dst[i] = (src[i] · factor) read at its shift, and o = the mean over the
+/// rays of dst[i]. dst and src are distinct buffers.
+void advance_ray_rows(const std::vector<RayShift>& shifts, const float* const* src, float* const* dst,
+                      const float* factor, float* o, int width, int height, int y0, int y1);
+
 /// An occlusion plane stored as 8 bits (255 = 1), read bilinearly at continuous texel
 /// coordinates (texel centres at integers), edges clamped.
 float bilinear_u8(const std::uint8_t* plane, int width, int height, float x, float y);

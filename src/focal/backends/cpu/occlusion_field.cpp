@@ -26,12 +26,12 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
   const int count = frame.plan.slice_count();
   m_cone = occlusion_cone(frame.shading.settings);
   // the finest resolution the budget allows: count planes of ⌈W/f⌉·⌈H/f⌉ 8-bit texels, and
-  // under the rays gather one float buffer per tap
+  // under the rays gather two float buffers per tap
   const auto texels = [&](int f) {
     return static_cast<std::size_t>((view.width + f - 1) / f) * static_cast<std::size_t>((view.height + f - 1) / f);
   };
   const std::size_t ray_count = m_cone.rays ? m_cone.taps.size() : 0;
-  const std::size_t bytes_per_texel = static_cast<std::size_t>(count) + ray_count * sizeof(float);
+  const std::size_t bytes_per_texel = static_cast<std::size_t>(count) + 2 * ray_count * sizeof(float);
   m_factor = k_min_factor;
   while (m_factor < std::max(view.width, view.height) && texels(m_factor) * bytes_per_texel > k_max_bytes) ++m_factor;
   const int f = m_factor;
@@ -103,7 +103,7 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
     if (m_first == count) {
       if (!any.load()) continue; // nothing visible yet: O stays 1
       m_first = k;
-      m_rays.assign(ray_count * m_texels, 1.0f);
+      m_rays.assign(2 * ray_count * m_texels, 1.0f), m_ray_half = 0;
     }
     if (fp.empty()) { // nothing to attenuate: T is O (disk) or the factor 1 (rays)
       if (ray_count == 0)
@@ -125,25 +125,22 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
 }
 
 void OcclusionField::advance_rays(float radius, const std::vector<float>& factor, std::vector<float>& o) {
-  // ray i's buffer B_i: B_i ← B_i·(1 − α)^c̄ read where ray i crosses this slice, a bilinear
-  // shift by its tap; O of the next slice is the mean of the B_i
-  std::fill(o.begin(), o.end(), 0.0f);
+  // ray i's buffer B_i: B_i ← B_i·(1 − α)^c̄ read where ray i crosses this slice (a bilinear
+  // shift by its tap), into the other half of the pool; O of the next slice is their mean
   const std::size_t count = m_cone.taps.size();
-  const auto share = 1.0f / static_cast<float>(count);
-  m_scratch.resize(m_texels);
+  std::vector<RayShift> shifts;
+  std::vector<const float*> src(count);
+  std::vector<float*> dst(count);
   for (std::size_t i = 0; i < count; ++i) {
-    float* b = m_rays.data() + i * m_texels;
-    const GatherStencil shift = gather_stencil(radius, {m_cone.taps[i]});
-    parallel_for(m_height, k_row_grain, [&](std::int64_t y0, std::int64_t y1) {
-      const auto t0 = static_cast<std::size_t>(y0) * m_width, t1 = static_cast<std::size_t>(y1) * m_width;
-      for (std::size_t t = t0; t < t1; ++t) m_scratch[t] = b[t] * factor[t];
-    });
-    parallel_for(m_height, k_row_grain, [&](std::int64_t y0, std::int64_t y1) {
-      gather_rows(shift, m_scratch.data(), b, m_width, m_height, static_cast<int>(y0), static_cast<int>(y1));
-      const auto t0 = static_cast<std::size_t>(y0) * m_width, t1 = static_cast<std::size_t>(y1) * m_width;
-      for (std::size_t t = t0; t < t1; ++t) o[t] += share * b[t];
-    });
+    shifts.push_back(ray_shift(radius * m_cone.taps[i].x, radius * m_cone.taps[i].y));
+    src[i] = m_rays.data() + (m_ray_half * count + i) * m_texels;
+    dst[i] = m_rays.data() + ((1 - m_ray_half) * count + i) * m_texels;
   }
+  parallel_for(m_height, k_row_grain, [&](std::int64_t y0, std::int64_t y1) {
+    advance_ray_rows(shifts, src.data(), dst.data(), factor.data(), o.data(), m_width, m_height, static_cast<int>(y0),
+                     static_cast<int>(y1));
+  });
+  m_ray_half = 1 - m_ray_half;
 }
 
 float OcclusionField::at(int k, double x, double y) const {

@@ -59,8 +59,8 @@ private:
   int m_stored = 0;      ///< planes of slices m_first + 1 … m_first + m_stored are stored
   float m_origin = 0.0f; ///< (f − 1)/2: the pixel coordinate of texel 0's centre
   std::vector<std::uint8_t> m_planes;
-  std::vector<float> m_rays;    ///< the rays gather's buffers, one plane per tap
-  std::vector<float> m_scratch; ///< one buffer's factor-scaled copy
+  std::vector<float> m_rays; ///< the rays gather's buffers: two halves of one plane per tap
+  int m_ray_half = 0;        ///< the half that holds this slice's
 };
 
 } // namespace focal::cpu
