@@ -39,15 +39,17 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
   m_texels = texels(f);
   m_origin = 0.5f * static_cast<float>(f - 1);
   m_first = count, m_stored = 0;
-  // each texel's segment length ℓ_p along its eye ray (the sweep's α is the sample's own)
+  // each texel's segment length ℓ_p along its eye ray, times the cone's mean path c̄: the
+  // opacity correction then gives the sample's transmittance along the cone's rays,
+  // 1 − α' = (1 − α)^c̄, where α is the sample's own over ℓ_p
   std::vector<float> seg(m_texels + SamplePoints::k_lanes_max, 0.0f);
   for (int j = 0; j < m_height; ++j)
     for (int i = 0; i < m_width; ++i)
-      seg[static_cast<std::size_t>(j) * m_width + i] = static_cast<float>(
-          frame.plan.delta * pixel_dir_length(view, f * i + m_origin, f * j + static_cast<double>(m_origin)));
+      seg[static_cast<std::size_t>(j) * m_width + i] =
+          static_cast<float>(frame.plan.delta * m_cone.path_factor *
+                             pixel_dir_length(view, f * i + m_origin, f * j + static_cast<double>(m_origin)));
   std::vector<float> cur(m_texels, 1.0f), trans(m_texels, 1.0f);
   const SpanShader unlit = SpanShader(shader).opacity_only();
-  const auto path_factor = static_cast<float>(m_cone.path_factor);
   const double x0 = m_origin;
   for (int k = 0; k < count; ++k) {
     if (k > m_first) { // O_k, the light reaching slice k through slices 0 … k − 1
@@ -92,11 +94,7 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
           const VisibleRange v = unlit(rw, i0, i1, &seg[static_cast<std::size_t>(j) * m_width + i0], skip, span.data());
           if (v.empty()) continue;
           any.store(true, std::memory_order_relaxed);
-          // the sample's transmittance along the cone's rays: (1 − α)^c̄
-          for (int i = v.lo; i < v.hi; ++i) {
-            const float alpha = span[static_cast<std::size_t>(i - i0)].a;
-            if (alpha > 0.0f) t_row[i] *= alpha >= 1.0f ? 0.0f : std::pow(1.0f - alpha, path_factor);
-          }
+          for (int i = v.lo; i < v.hi; ++i) t_row[i] *= 1.0f - span[static_cast<std::size_t>(i - i0)].a;
         }
       });
     }
