@@ -88,17 +88,4 @@ void advance_ray_rows(const std::vector<RayShift>& shifts, const float* const* s
   }
 }
 
-float bilinear_u8(const std::uint8_t* plane, int width, int height, float x, float y) {
-  x = std::clamp(x, 0.0f, static_cast<float>(width - 1));
-  y = std::clamp(y, 0.0f, static_cast<float>(height - 1));
-  const int x0 = std::min(static_cast<int>(x), width - 1), y0 = std::min(static_cast<int>(y), height - 1);
-  const int x1 = std::min(x0 + 1, width - 1), y1 = std::min(y0 + 1, height - 1);
-  const float ax = x - static_cast<float>(x0), ay = y - static_cast<float>(y0);
-  const std::uint8_t* r0 = plane + static_cast<std::ptrdiff_t>(y0) * width;
-  const std::uint8_t* r1 = plane + static_cast<std::ptrdiff_t>(y1) * width;
-  const float top = static_cast<float>(r0[x0]) + ax * (static_cast<float>(r0[x1]) - static_cast<float>(r0[x0]));
-  const float bottom = static_cast<float>(r1[x0]) + ax * (static_cast<float>(r1[x1]) - static_cast<float>(r1[x0]));
-  return (top + ay * (bottom - top)) * (1.0f / 255.0f);
-}
-
 } // namespace focal
