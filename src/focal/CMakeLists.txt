@@ -61,6 +61,7 @@ focal_module(focal_frame
     frame/lens.cpp
     frame/metrics.cpp
     frame/occlusion_cone.cpp
+    frame/occlusion_planes.cpp
     frame/pick_focus.cpp
     frame/post_process.cpp
     frame/renderer.cpp
@@ -165,6 +166,7 @@ if(FOCAL_BUILD_GL)
       backends/gl/gl_check.cpp
       backends/gl/gl_context.cpp
       backends/gl/gl_renderer.cpp
+      backends/gl/occlusion_layers.cpp
       backends/gl/occupied_tiles.cpp
       backends/gl/render_targets.cpp
       backends/gl/shader_program.cpp
@@ -180,6 +182,8 @@ if(FOCAL_BUILD_GL)
       backends/gl/shaders/combine.frag
       backends/gl/shaders/copy.frag
       backends/gl/shaders/gradient.frag
+      backends/gl/shaders/occlusion.frag
+      backends/gl/shaders/occlusion_sweep.frag
       backends/gl/shaders/quad.vert
       backends/gl/shaders/rects.vert
       backends/gl/shaders/saturated.frag

@@ -1,30 +1,170 @@
-// The GL renderer has no directional occlusion yet (docs/design.md §2.1): it says so, naming
-// the key, instead of drawing without it.
+// Directional occlusion in the GL renderer (docs/design.md §2.1): the CPU's sweep on the GPU.
+// GL vs CPU ≥ 40 dB on the three sample scenes without DOF, in both DOF modes and under a
+// tilted plane; R = 0 against no DOF (≥ 50 dB); zero strength is no occlusion; occlusion
+// darkens the image; a stencil longer than one pass's uniforms gives the CPU's image too.
+#include <algorithm>
+#include <cstdio>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
+#include <focal/backends/cpu/cpu_renderer.h>
 #include <focal/backends/gl/gl_renderer.h>
-#include <focal/core/error.h>
+#include <focal/backends/gl/shader_shared.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/occlusion_cone.h>
+#include <focal/frame/occlusion_planes.h>
+#include <focal/kernels/occlusion_gather.h>
 
 #include "gl_test_support.h"
-#include "support/test_volumes.h"
+#include "support/sample_sources.h"
 
-namespace focal {
+namespace focal::test {
+namespace {
 
-TEST(GlOcclusion, IsRejectedNamingTheKey) {
-  FOCAL_REQUIRE_GL();
-  const Volume volume = test::make_volume({8, 8, 8}, glm::dvec3(1.0), [](int, int, int) { return 1.0f; });
-  Scene scene = test::axis_scene(volume, 40.0, 16, test::step_tf(0.0, 0.5, {1, 1, 1, 0.1f}));
-  auto renderer = gl::make_gl_renderer();
-  EXPECT_NO_THROW(renderer->render(scene, volume));
+constexpr int k_image = 96;
+
+enum class Lens { none, paper, calibrated, tilt, preintegrated };
+
+const char* lens_name(Lens l) {
+  switch (l) {
+  case Lens::none: return "no_dof";
+  case Lens::paper: return "paper";
+  case Lens::calibrated: return "calibrated";
+  case Lens::tilt: return "tilt";
+  case Lens::preintegrated: return "calibrated_preintegrated";
+  }
+  return "";
+}
+
+Scene occluded(Scene scene, Lens lens) {
   scene.shading.occlusion = OcclusionModel::directional;
-  try {
-    renderer->render(scene, volume);
-    ADD_FAILURE() << "occlusion was drawn without it";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.location(), "shading.occlusion");
+  scene.dof.enabled = lens != Lens::none;
+  scene.dof.mode = lens == Lens::paper ? DofMode::paper : DofMode::calibrated;
+  if (lens == Lens::tilt) scene.dof.tilt_x = 30.0, scene.dof.tilt_y = -15.0;
+  if (lens == Lens::preintegrated) scene.render.classification = Classification::preintegrated;
+  return scene;
+}
+
+Renderer& gl_renderer() {
+  static std::unique_ptr<Renderer> gl = gl::make_gl_renderer(); // reused: also exercises the caches
+  return *gl;
+}
+
+Renderer& cpu_renderer() {
+  static std::unique_ptr<Renderer> cpu = cpu::make_cpu_renderer();
+  return *cpu;
+}
+
+double gl_vs_cpu_psnr(const Scene& scene, const Volume& volume) {
+  return finished_psnr(gl_renderer().render(scene, volume).image, cpu_renderer().render(scene, volume).image,
+                       scene.render);
+}
+
+class GlOcclusionVsCpu : public ::testing::TestWithParam<std::tuple<SampleSource, Lens>> {};
+
+TEST_P(GlOcclusionVsCpu, MatchesTheCpuBackend) {
+  FOCAL_REQUIRE_GL();
+  const auto [source, lens] = GetParam();
+  const std::optional<TestCase> c = source_case(source, k_image, 64);
+  ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
+  const double psnr = gl_vs_cpu_psnr(occluded(c->scene, lens), *c->volume);
+  std::printf("GL vs CPU with occlusion, %s, %s: PSNR %.1f dB\n", source.name, lens_name(lens), psnr);
+  RecordProperty("psnr_db", std::to_string(psnr));
+  EXPECT_GE(psnr, 40.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GlOcclusionVsCpu,
+                         ::testing::Combine(::testing::ValuesIn(k_sample_sources),
+                                            ::testing::Values(Lens::none, Lens::paper, Lens::calibrated, Lens::tilt,
+                                                              Lens::preintegrated)),
+                         [](const ::testing::TestParamInfo<std::tuple<SampleSource, Lens>>& param) {
+                           return param_name(std::get<0>(param.param)) + "_" + lens_name(std::get<1>(param.param));
+                         });
+
+// The render.gl_* options (half-float buffers, hardware filtering, the one-pass blur) change
+// how the traversal filters and stores its buffers, not the sweep.
+TEST(GlOcclusion, MatchesTheCpuWithEveryGlOption) {
+  FOCAL_REQUIRE_GL();
+  const TestCase c = demo_case(64, 64);
+  for (const int option : {0, 1, 2}) {
+    Scene scene = occluded(c.scene, Lens::calibrated);
+    scene.render.gl_half_float = option == 0;
+    scene.render.gl_hardware_filter = option == 1;
+    scene.render.gl_separable_blur = option != 2;
+    scene.dof.rate *= 4.0; // radii of several pixels: the separable and hardware-filtered paths run
+    const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
+    std::printf("GL vs CPU with occlusion, demo, option %d: PSNR %.1f dB\n", option, psnr);
+    EXPECT_GE(psnr, 40.0) << "option " << option;
   }
 }
 
-} // namespace focal
+TEST(GlOcclusion, ZeroApertureEqualsNoDof) {
+  FOCAL_REQUIRE_GL();
+  const TestCase c = demo_case(64, 64);
+  const Image reference = gl_renderer().render(occluded(c.scene, Lens::none), *c.volume).image;
+  for (const Lens lens : {Lens::paper, Lens::calibrated, Lens::tilt}) {
+    Scene scene = occluded(c.scene, lens);
+    scene.dof.rate = 0.0;
+    const double psnr = finished_psnr(gl_renderer().render(scene, *c.volume).image, reference, scene.render);
+    std::printf("GL with occlusion, R = 0, %s vs no DOF: PSNR %.1f dB\n", lens_name(lens), psnr);
+    EXPECT_GE(psnr, 50.0) << lens_name(lens);
+  }
+}
+
+TEST(GlOcclusion, ZeroStrengthIsNoOcclusionAndOcclusionDarkens) {
+  FOCAL_REQUIRE_GL();
+  const TestCase c = demo_case(64, 64);
+  for (const Lens lens : {Lens::none, Lens::calibrated}) {
+    Scene none = occluded(c.scene, lens);
+    none.shading.occlusion = OcclusionModel::none;
+    Scene weak = occluded(c.scene, lens);
+    weak.shading.occlusion_strength = 0.0f;
+    const Image plain = gl_renderer().render(none, *c.volume).image;
+    EXPECT_EQ(gl_renderer().render(weak, *c.volume).image.pixels, plain.pixels) << lens_name(lens);
+    // on, α stays and colour only darkens, by enough to see
+    const Image dark = gl_renderer().render(occluded(c.scene, lens), *c.volume).image;
+    double darker = 0.0;
+    for (std::size_t i = 0; i < plain.pixels.size(); ++i) {
+      EXPECT_NEAR(dark.pixels[i].a, plain.pixels[i].a, lens == Lens::none ? 0.0f : 1e-6f);
+      EXPECT_LE(dark.pixels[i].g, plain.pixels[i].g + 1e-5f);
+      darker += plain.pixels[i].g - dark.pixels[i].g;
+    }
+    const double psnr = finished_psnr(dark, plain, none.render);
+    std::printf("GL, %s: occlusion darkens green by %.1f (sum over pixels), %.1f dB from none\n", lens_name(lens),
+                darker, psnr);
+    EXPECT_GT(darker, 10.0) << lens_name(lens);
+    EXPECT_LT(psnr, 30.0) << lens_name(lens);
+  }
+}
+
+// The most entries any slice's stencil has in `scene` (the sweep's gather, per slice).
+std::size_t longest_stencil(const Scene& scene, const Volume& volume) {
+  const FrameSetup frame = prepare_frame(scene, volume);
+  const OcclusionCone cone = occlusion_cone(scene.shading);
+  const int f = occlusion_planes(frame.view.width, frame.view.height, frame.plan.slice_count()).factor;
+  std::size_t longest = 0;
+  for (const double depth : frame.plan.depths) {
+    const double radius = frame.plan.delta * cone.tan_theta * frame.view.pixels_per_unit / depth / f;
+    longest = std::max(longest, gather_stencil(static_cast<float>(radius), cone.taps).entries.size());
+  }
+  return longest;
+}
+
+TEST(GlOcclusion, LongStencilsTakeSeveralPassesAndMatchTheCpu) {
+  FOCAL_REQUIRE_GL();
+  const TestCase c = demo_case(64, 64);
+  Scene scene = occluded(c.scene, Lens::calibrated);
+  scene.shading.occlusion_angle = 80.0f;
+  scene.shading.occlusion_grid = k_max_occlusion_grid;
+  scene.render.slice_distance = 4.0 * slice_distance_at(*c.volume, 1.0);
+  const std::size_t entries = longest_stencil(scene, *c.volume);
+  ASSERT_GT(entries, static_cast<std::size_t>(FOCAL_MAX_STENCIL)) << "the case must need more than one pass";
+  const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
+  std::printf("GL vs CPU with occlusion, demo, θ = 80°, %zu stencil entries: PSNR %.1f dB\n", entries, psnr);
+  EXPECT_GE(psnr, 40.0);
+}
+
+} // namespace
+} // namespace focal::test

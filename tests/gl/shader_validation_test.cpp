@@ -1,5 +1,6 @@
 // Every shader, in every variant the renderer compiles, passes glslangValidator as the
-// exact text the driver gets (shader_shared.h inserted) — docs/conventions.md "Shaders".
+// exact text the driver gets (shader_shared.h inserted, the files it is joined with) —
+// docs/conventions.md "Shaders".
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -17,21 +18,38 @@ namespace {
 
 bool have_glslang() { return std::system("command -v glslangValidator > /dev/null 2>&1") == 0; }
 
-std::vector<std::string> variants(std::string_view file) {
-  if (file != "slice.frag") return {""};
-  std::vector<std::string> out;
+// The texts of `file` the renderer compiles: its defines and the files it is joined with.
+struct Variant {
+  std::string defines, body;
+};
+
+std::vector<Variant> variants(const ShaderFile& file) {
+  const std::string name(file.name);
+  // occlusion.frag and occlusion_sweep.frag are only compiled joined to slice.frag (below)
+  if (name == "occlusion.frag") return {};
+  if (name == "occlusion_sweep.frag") {
+    const std::string_view files[] = {"slice.frag", "occlusion_sweep.frag"};
+    return {
+        {"#define FOCAL_COMPOSITE FOCAL_COMPOSITE_SOURCE\n#define FOCAL_OCCLUSION_SWEEP 1\n", joined_bodies(files)}};
+  }
+  if (name != "slice.frag") return {{"", std::string(file.body)}};
+  std::vector<Variant> out;
+  const std::string_view with_occlusion[] = {"occlusion.frag", "slice.frag"};
   for (int composite : {FOCAL_COMPOSITE_SOURCE, FOCAL_COMPOSITE_BACK, FOCAL_COMPOSITE_FRONT})
     for (bool hardware : {false, true})
       for (bool no_sample : {false, true})
-        for (bool separable : {false, true}) {
-          if ((no_sample || separable) && composite == FOCAL_COMPOSITE_SOURCE) continue;
-          if (separable && hardware) continue; // the renderer never combines them
-          std::string d = "#define FOCAL_COMPOSITE " + std::to_string(composite) + "\n";
-          if (hardware) d += "#define FOCAL_HARDWARE_FILTER 1\n";
-          if (no_sample) d += "#define FOCAL_NO_SAMPLE 1\n"; // blur-only tiles (occupied_tiles.h)
-          if (separable) d += "#define FOCAL_SEPARABLE 1\n"; // a separable blur's y pass (blur_x.frag)
-          out.push_back(d);
-        }
+        for (bool separable : {false, true})
+          for (bool occlusion : {false, true}) {
+            if ((no_sample || separable) && composite == FOCAL_COMPOSITE_SOURCE) continue;
+            if (separable && hardware) continue;  // the renderer never combines them
+            if (occlusion && no_sample) continue; // blur-only tiles have no sample to occlude
+            std::string d = "#define FOCAL_COMPOSITE " + std::to_string(composite) + "\n";
+            if (hardware) d += "#define FOCAL_HARDWARE_FILTER 1\n";
+            if (no_sample) d += "#define FOCAL_NO_SAMPLE 1\n"; // blur-only tiles (occupied_tiles.h)
+            if (separable) d += "#define FOCAL_SEPARABLE 1\n"; // a separable blur's y pass (blur_x.frag)
+            if (occlusion) d += "#define FOCAL_OCCLUSION 1\n"; // occlusion.frag first
+            out.push_back({d, occlusion ? joined_bodies(with_occlusion) : std::string(file.body)});
+          }
   return out;
 }
 
@@ -41,10 +59,10 @@ TEST(Shaders, PassGlslangValidator) {
   ASSERT_FALSE(shader_files().empty());
   for (const ShaderFile& f : shader_files()) {
     int n = 0;
-    for (const std::string& defines : variants(f.name)) {
+    for (const auto& [defines, body] : variants(f)) {
       // the stage comes from the extension, so keep it last
       const auto path = dir / (std::to_string(n++) + "_" + std::string(f.name));
-      std::ofstream(path) << assemble_shader(f.body, defines);
+      std::ofstream(path) << assemble_shader(body, defines);
       const std::string log = (dir / "log.txt").string();
       const int rc = std::system(("glslangValidator '" + path.string() + "' > '" + log + "' 2>&1").c_str());
       std::ifstream in(log);

@@ -26,17 +26,11 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
   const int count = frame.plan.slice_count();
   m_cone = occlusion_cone(frame.shading.settings);
   // the finest resolution the budget allows: count planes of ⌈W/f⌉·⌈H/f⌉ 8-bit texels
-  const auto texels = [&](int f) {
-    return static_cast<std::size_t>((view.width + f - 1) / f) * static_cast<std::size_t>((view.height + f - 1) / f);
-  };
-  m_factor = k_min_factor;
-  while (m_factor < std::max(view.width, view.height) &&
-         texels(m_factor) * static_cast<std::size_t>(count) > k_max_bytes)
-    ++m_factor;
-  const int f = m_factor;
-  m_width = (view.width + f - 1) / f, m_height = (view.height + f - 1) / f;
-  m_texels = texels(f);
-  m_origin = 0.5f * static_cast<float>(f - 1);
+  const OcclusionPlanes planes = occlusion_planes(view.width, view.height, count, k_min_factor);
+  const int f = m_factor = planes.factor;
+  m_width = planes.width, m_height = planes.height;
+  m_texels = planes.texels;
+  m_origin = planes.origin;
   m_first = count, m_stored = 0;
   // each texel's segment length ℓ_p along its eye ray (the sweep's α is the sample's own)
   std::vector<float> seg(m_texels + SamplePoints::k_lanes_max, 0.0f);

@@ -13,6 +13,7 @@
 
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/occlusion_cone.h>
+#include <focal/frame/occlusion_planes.h>
 #include <focal/frame/sample_shader.h>
 
 namespace focal::cpu {
@@ -21,7 +22,7 @@ class OcclusionField {
 public:
   /// The stored planes take at most this many bytes: the resolution drops (factor f) until
   /// they fit, so the memory is bounded whatever the slice count and image size.
-  static constexpr std::size_t k_max_bytes = std::size_t{48} << 20;
+  static constexpr std::size_t k_max_bytes = k_occlusion_max_bytes;
   /// The finest plane: one texel per pixel (O holds the self-shadowing of surfaces, which is
   /// as sharp as they are: one texel per 2 × 2 pixels costs the demo 5–21 dB against the
   /// reference at θ = 5–45°).

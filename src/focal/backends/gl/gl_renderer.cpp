@@ -10,13 +10,13 @@
 #include <focal/backends/gl/frame_uniforms.h>
 #include <focal/backends/gl/geometry_batch.h>
 #include <focal/backends/gl/gl_check.h>
+#include <focal/backends/gl/occlusion_layers.h>
 #include <focal/backends/gl/occupied_tiles.h>
 #include <focal/backends/gl/render_targets.h>
 #include <focal/backends/gl/shader_programs.h>
 #include <focal/backends/gl/slice_draw.h>
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
-#include <focal/core/error.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/volume/occupancy_grid.h>
 
@@ -53,9 +53,6 @@ public:
 protected:
   // The resources the frame needs, its plan (CPU), then its passes (GL).
   Image draw(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress) override {
-    if (frame.shading.settings.occlusion != OcclusionModel::none)
-      throw InputError("render", "shading.occlusion",
-                       "the GL renderer has no occlusion shading yet (use --renderer cpu or reference)");
     m_context->make_current();
     const View& view = frame.view;
     m_targets.resize(view.width, view.height, frame.gl.half_float_buffers);
@@ -69,6 +66,9 @@ protected:
     const GlFramePlan plan = m_planner.plan(frame, volume, occupancy, occupied, m_geometry);
     m_slice_blocks.upload(plan.blocks);
     m_geometry.upload();
+    // directional occlusion: O of every slice before any shading (docs/design.md §2.1)
+    m_occlusion_on = frame.shading.settings.occlusion != OcclusionModel::none;
+    if (m_occlusion_on) m_occlusion.compute(frame, volume.geometry, m_slice_blocks, m_programs, m_vertex_array.id());
 
     glViewport(0, 0, view.width, view.height);
     glDisable(GL_DEPTH_TEST);
@@ -106,8 +106,8 @@ private:
 
   // The slice shader of a DOF set: with samples or blur-only, one pass or a separable y pass.
   const ShaderProgram& set_program(bool back, bool blur_only, bool separable) {
-    return m_programs.slice(
-        {back ? FOCAL_COMPOSITE_BACK : FOCAL_COMPOSITE_FRONT, blur_only, separable, m_hardware_filter && !separable});
+    return m_programs.slice({back ? FOCAL_COMPOSITE_BACK : FOCAL_COMPOSITE_FRONT, blur_only, separable,
+                             m_hardware_filter && !separable, m_occlusion_on && !blur_only});
   }
 
   static void set_rect(const ShaderProgram& program, PixelRect r) {
@@ -127,7 +127,11 @@ private:
   // (ONE, ONE_MINUS_SRC_ALPHA). No buffer is read, so nothing has to be ping-ponged.
   void blend_slice(const SliceDraw& d, int target, bool back) {
     glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(target));
-    m_programs.slice({}).use();
+    SliceVariant variant;
+    variant.occlusion = m_occlusion_on;
+    const ShaderProgram& program = m_programs.slice(variant);
+    program.use();
+    if (m_occlusion_on) m_occlusion.bind(program, d.k);
     glEnable(GL_BLEND);
     if (back)
       glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -209,6 +213,7 @@ private:
       glUniform1f(program.uniform("u_depth"), z);
       glUniform4f(program.uniform("u_tilted"), d.tilted.x, d.tilted.y, d.tilted.z, d.tilted.w);
       glUniform1f(program.uniform("u_tilted_owed"), d.tilted_owed);
+      if (m_occlusion_on && !blur_only) m_occlusion.bind(program, d.k);
       GeometryBatch::draw(tiles);
     }
     if (d.separable) glBindTexture(GL_TEXTURE_2D, m_targets.texture(current)); // for the catch-up
@@ -284,6 +289,8 @@ private:
   std::shared_ptr<GlContext> m_context; // first member: destroyed last
   ShaderPrograms m_programs;
   bool m_hardware_filter = false; ///< this frame's render.gl_hardware_filter
+  bool m_occlusion_on = false;    ///< this frame's shading.occlusion is not none
+  OcclusionLayers m_occlusion;    ///< its stored planes, kept across frames
   VertexArray m_vertex_array;
   GeometryBatch m_geometry;
   FramePlanner m_planner;

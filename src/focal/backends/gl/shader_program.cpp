@@ -22,7 +22,7 @@ static_assert(FOCAL_PREINT_PIECES == k_preint_pieces, "shader_shared.h and prein
 
 namespace {
 
-const std::array<ShaderFile, 8> k_files{{
+const std::array<ShaderFile, 10> k_files{{
     {"quad.vert", shaders::quad_vert()},
     {"rects.vert", shaders::rects_vert()},
     {"saturated.frag", shaders::saturated_frag()},
@@ -31,6 +31,8 @@ const std::array<ShaderFile, 8> k_files{{
     {"blur_x.frag", shaders::blur_x_frag()},
     {"combine.frag", shaders::combine_frag()},
     {"gradient.frag", shaders::gradient_frag()},
+    {"occlusion.frag", shaders::occlusion_frag()},
+    {"occlusion_sweep.frag", shaders::occlusion_sweep_frag()},
 }};
 
 struct SamplerUnit {
@@ -38,11 +40,14 @@ struct SamplerUnit {
   int unit;
 };
 // the sampler names used by the shaders and their units from shader_shared.h
-constexpr std::array<SamplerUnit, 5> k_samplers{{{"u_volume", FOCAL_UNIT_VOLUME},
+constexpr std::array<SamplerUnit, 8> k_samplers{{{"u_volume", FOCAL_UNIT_VOLUME},
                                                  {"u_gradients", FOCAL_UNIT_GRADIENTS},
                                                  {"u_tf", FOCAL_UNIT_TF},
                                                  {"u_buffer", FOCAL_UNIT_BUFFER},
-                                                 {"u_eye", FOCAL_UNIT_EYE}}};
+                                                 {"u_eye", FOCAL_UNIT_EYE},
+                                                 {"u_occlusion", FOCAL_UNIT_OCCLUSION},
+                                                 {"u_transmittance", FOCAL_UNIT_TRANSMIT},
+                                                 {"u_partial", FOCAL_UNIT_PARTIAL}}};
 
 struct BlockBinding {
   const char* name;
@@ -61,8 +66,8 @@ std::string info_log(GLuint object, bool is_program) {
   return log;
 }
 
-GLuint compile(GLenum stage, std::string_view file, std::string_view defines) {
-  const std::string text = assemble_shader(shader_file(file), defines);
+GLuint compile(GLenum stage, std::string_view file, std::string_view body, std::string_view defines) {
+  const std::string text = assemble_shader(body, defines);
   const GLuint shader = glCreateShader(stage);
   const char* source = text.c_str();
   glShaderSource(shader, 1, &source, nullptr);
@@ -89,6 +94,15 @@ std::string_view shader_file(std::string_view name) {
   ::focal::detail::check_failed("shader file is embedded", __FILE__, __LINE__, std::string(name));
 }
 
+std::string joined_bodies(std::span<const std::string_view> names) {
+  std::string body;
+  for (const std::string_view name : names) {
+    if (!body.empty()) body += "\n#line 1\n";
+    body += shader_file(name);
+  }
+  return body;
+}
+
 std::string assemble_shader(std::string_view body, std::string_view defines) {
   std::string text = "#version 330 core\n";
   text += defines;
@@ -99,11 +113,18 @@ std::string assemble_shader(std::string_view body, std::string_view defines) {
   return text;
 }
 
-ShaderProgram::ShaderProgram(std::string_view vertex_file, std::string_view fragment_file, std::string_view defines) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_file, defines);
+ShaderProgram::ShaderProgram(std::string_view vertex_file, std::string_view fragment_file, std::string_view defines)
+    : ShaderProgram(vertex_file, std::span<const std::string_view>(&fragment_file, 1), defines) {}
+
+ShaderProgram::ShaderProgram(std::string_view vertex_file, std::span<const std::string_view> fragment_files,
+                             std::string_view defines) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_file, shader_file(vertex_file), defines);
+  std::string fragment_file;
+  for (const std::string_view f : fragment_files)
+    fragment_file += (fragment_file.empty() ? "" : " + ") + std::string(f);
   GLuint fs = 0;
   try {
-    fs = compile(GL_FRAGMENT_SHADER, fragment_file, defines);
+    fs = compile(GL_FRAGMENT_SHADER, fragment_file, joined_bodies(fragment_files), defines);
   } catch (...) {
     glDeleteShader(vs);
     throw;
@@ -138,7 +159,7 @@ ShaderProgram::ShaderProgram(std::string_view vertex_file, std::string_view frag
     GLint size = 0;
     GLenum type = 0;
     glGetActiveUniform(p, static_cast<GLuint>(i), name.size(), nullptr, &size, &type, name.data());
-    if (type != GL_SAMPLER_2D && type != GL_SAMPLER_3D) continue;
+    if (type != GL_SAMPLER_2D && type != GL_SAMPLER_3D && type != GL_SAMPLER_2D_ARRAY) continue;
     bool known = false;
     for (const auto& s : k_samplers) known = known || std::string_view(name.data()) == s.name;
     if (!known) ::focal::detail::check_failed("sampler has a texture unit", __FILE__, __LINE__, name.data());

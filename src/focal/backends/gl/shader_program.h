@@ -24,6 +24,10 @@ std::string_view shader_file(std::string_view name);
 /// "#define FOCAL_COMPOSITE 1"), shader_shared.h, a #line directive, the body.
 std::string assemble_shader(std::string_view body, std::string_view defines = {});
 
+/// The bodies of embedded files `names` in order, each after a "#line 1" directive, so that
+/// compiler messages give each file's own line numbers (the first file's line needs none).
+std::string joined_bodies(std::span<const std::string_view> names);
+
 /// A linked program whose sampler uniforms are bound to the FOCAL_UNIT_* texture units and
 /// whose uniform blocks to the FOCAL_BINDING_* points. Throws InputError with the
 /// compiler's or linker's log when the driver rejects it.
@@ -31,6 +35,9 @@ class ShaderProgram {
 public:
   ShaderProgram() = default;
   ShaderProgram(std::string_view vertex_file, std::string_view fragment_file, std::string_view defines = {});
+  /// A fragment shader made of several files, in order (e.g. occlusion.frag + slice.frag).
+  ShaderProgram(std::string_view vertex_file, std::span<const std::string_view> fragment_files,
+                std::string_view defines = {});
 
   GLuint id() const { return m_program.id(); }
   void use() const { glUseProgram(m_program.id()); }

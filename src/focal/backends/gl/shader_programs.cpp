@@ -1,21 +1,25 @@
 #include <focal/backends/gl/shader_programs.h>
 
+#include <span>
 #include <string_view>
 
 namespace focal::gl {
 
 namespace {
 
+constexpr std::string_view k_occlusion_sweep_defines = "#define FOCAL_COMPOSITE 0\n#define FOCAL_OCCLUSION_SWEEP 1\n";
+
 struct PassFiles {
-  std::string_view vertex, fragment;
+  std::string_view vertex, fragment, fragment_after, defines;
 };
 
 constexpr std::array<PassFiles, static_cast<int>(Pass::count)> k_pass_files{{
-    {"rects.vert", "blur_x.frag"},
-    {"quad.vert", "saturated.frag"},
-    {"quad.vert", "copy.frag"},
-    {"quad.vert", "combine.frag"},
-    {"quad.vert", "gradient.frag"},
+    {"rects.vert", "blur_x.frag", {}, {}},
+    {"quad.vert", "saturated.frag", {}, {}},
+    {"quad.vert", "copy.frag", {}, {}},
+    {"quad.vert", "combine.frag", {}, {}},
+    {"quad.vert", "gradient.frag", {}, {}},
+    {"quad.vert", "slice.frag", "occlusion_sweep.frag", k_occlusion_sweep_defines},
 }};
 
 } // namespace
@@ -25,13 +29,18 @@ std::string slice_defines(const SliceVariant& v) {
   if (v.hardware_filter) d += "#define FOCAL_HARDWARE_FILTER 1\n";
   if (v.blur_only) d += "#define FOCAL_NO_SAMPLE 1\n";
   if (v.separable) d += "#define FOCAL_SEPARABLE 1\n";
+  if (v.occlusion) d += "#define FOCAL_OCCLUSION 1\n";
   return d;
 }
 
 const ShaderProgram& ShaderPrograms::slice(const SliceVariant& v) {
   auto it = m_slices.find(v);
-  if (it == m_slices.end())
-    it = m_slices.emplace(v, Entry{ShaderProgram("rects.vert", "slice.frag", slice_defines(v))}).first;
+  if (it == m_slices.end()) {
+    const std::array<std::string_view, 2> with_occlusion{"occlusion.frag", "slice.frag"};
+    const std::span<const std::string_view> files =
+        v.occlusion ? std::span<const std::string_view>(with_occlusion) : std::span(with_occlusion).subspan(1);
+    it = m_slices.emplace(v, Entry{ShaderProgram("rects.vert", files, slice_defines(v))}).first;
+  }
   return sized(it->second);
 }
 
@@ -39,9 +48,11 @@ const ShaderProgram& ShaderPrograms::pass(Pass p) {
   std::optional<Entry>& entry = m_passes[static_cast<std::size_t>(p)];
   if (!entry) {
     const PassFiles& files = k_pass_files[static_cast<std::size_t>(p)];
-    entry.emplace(Entry{ShaderProgram(files.vertex, files.fragment)});
+    const std::array<std::string_view, 2> fragment{files.fragment, files.fragment_after};
+    entry.emplace(Entry{
+        ShaderProgram(files.vertex, std::span(fragment).first(files.fragment_after.empty() ? 1 : 2), files.defines)});
   }
-  return p == Pass::gradient ? entry->program : sized(*entry);
+  return p == Pass::gradient || p == Pass::occlusion_sweep ? entry->program : sized(*entry);
 }
 
 const ShaderProgram& ShaderPrograms::sized(Entry& entry) const {

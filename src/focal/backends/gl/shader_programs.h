@@ -1,8 +1,8 @@
 #pragma once
 // The GL backend's shader programs, keyed by their variant and compiled the first time a
 // frame needs them: the slice shader's variants (slice.frag: composite, blur-only, separable
-// y pass, hardware filtering) and the fixed passes (x pass, termination mask, copy, combine,
-// gradients).
+// y pass, hardware filtering, occlusion) and the fixed passes (x pass, termination mask, copy,
+// combine, gradients, the occlusion sweep).
 #include <array>
 #include <compare>
 #include <cstddef>
@@ -21,11 +21,13 @@ struct SliceVariant {
   bool blur_only = false;                 ///< filters the buffer and adds no sample (FOCAL_NO_SAMPLE)
   bool separable = false;                 ///< the y pass of a separable filter (FOCAL_SEPARABLE)
   bool hardware_filter = false;           ///< the texture unit's bilinear taps (FOCAL_HARDWARE_FILTER)
+  bool occlusion = false;                 ///< directional occlusion: occlusion.frag first (FOCAL_OCCLUSION)
   auto operator<=>(const SliceVariant&) const = default;
 };
 
-/// The programs of the fixed passes.
-enum class Pass { blur_x, saturated, copy, combine, gradient, count };
+/// The programs of the fixed passes. occlusion_sweep is slice.frag followed by
+/// occlusion_sweep.frag; like gradient it draws into a target of its own size (no u_target_size).
+enum class Pass { blur_x, saturated, copy, combine, gradient, occlusion_sweep, count };
 
 /// slice.frag's #define lines for `v`.
 std::string slice_defines(const SliceVariant& v);

@@ -28,6 +28,9 @@ namespace focal::gl::shared {
 #define FOCAL_UNIT_TF 2        // sampler2D u_tf: the TfLut, value fastest
 #define FOCAL_UNIT_BUFFER 3    // sampler2D u_buffer: the buffer being filtered (E or I)
 #define FOCAL_UNIT_EYE 4       // sampler2D u_eye: the eye buffer E in the final combine
+#define FOCAL_UNIT_OCCLUSION 5 // sampler2DArray u_occlusion: the slices' stored occlusion planes (R8)
+#define FOCAL_UNIT_TRANSMIT 6  // sampler2D u_transmittance: the occlusion sweep's T of the slice before
+#define FOCAL_UNIT_PARTIAL 7   // sampler2D u_partial: a gather's sum over the stencil's earlier entries
 
 // Pieces of a pre-integrated segment (preintegrated_tf.h k_preint_pieces).
 #define FOCAL_PREINT_PIECES 4
@@ -55,6 +58,9 @@ namespace focal::gl::shared {
 #define FOCAL_MAX_EDGES 8
 // Largest DOF grid n (k_max_grid in render_settings.h).
 #define FOCAL_MAX_GRID 16
+// Occlusion gather stencil entries per pass (occlusion_sweep.frag); a longer stencil takes
+// several passes (occlusion_layers.cpp).
+#define FOCAL_MAX_STENCIL 64
 
 // Per render. Pixel coordinates p are continuous image coordinates, x right, y down, pixel
 // centres at +0.5; GL window coordinates are used as image coordinates (image row 0 is GL

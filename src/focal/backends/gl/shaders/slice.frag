@@ -4,7 +4,8 @@
 // grid taps instead of exact float interpolation; FOCAL_NO_SAMPLE, when defined, filters
 // and composites a zero sample (tiles of a blurring slice where nothing is visible);
 // FOCAL_SEPARABLE, when defined, reads the x-filtered buffer (blur_x.frag) and takes only the
-// filter's y taps.
+// filter's y taps. FOCAL_OCCLUSION, when defined, scales each sample's colour by its slice's
+// directional occlusion (occlusion.frag, put before this file).
 
 uniform sampler3D u_volume;
 uniform sampler3D u_gradients;
@@ -305,10 +306,14 @@ vec4 filtered_buffer(vec2 p, float r) {
 #endif
 #endif
 
+#ifndef FOCAL_OCCLUSION_SWEEP // occlusion_sweep.frag has the sweep's main
 void main() {
   vec2 p = gl_FragCoord.xy;
 #if FOCAL_COMPOSITE == FOCAL_COMPOSITE_SOURCE
   o_colour = source_sample(p);
+#ifdef FOCAL_OCCLUSION
+  o_colour = occluded(o_colour, p); // occlusion.frag
+#endif
 #else
   // the slice polygon dilated by rho_k (the paper's scaled proxy geometry, docs/design.md sec. 4.5);
   // the geometry drawn is a little larger, so the exact test is here. Pixels outside keep
@@ -342,6 +347,9 @@ void main() {
   vec4 s = vec4(0.0); // a tile where no sample is visible (occupied_tiles.h)
 #else
   vec4 s = with_sample ? source_sample(p) : vec4(0.0);
+#ifdef FOCAL_OCCLUSION
+  s = occluded(s, p); // occlusion.frag
+#endif
 #endif
 #if FOCAL_COMPOSITE == FOCAL_COMPOSITE_BACK
   o_colour = s + (1.0 - s.a) * d;
@@ -350,3 +358,4 @@ void main() {
 #endif
 #endif
 }
+#endif

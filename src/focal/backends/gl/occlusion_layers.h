@@ -1,0 +1,55 @@
+#pragma once
+// Directional occlusion on the GL backend (docs/design.md §2.1), the CPU's scheme
+// (cpu::OcclusionField) on the GPU: before any shading, one opacity-only sweep front to back
+// (occlusion_sweep.frag), one pass per slice between two R32F planes, stores O of every slice
+// as an R8 layer of texture arrays, at the resolution of the shared rule
+// (frame/occlusion_planes.h: at most k_occlusion_max_bytes). Every traversal's slice shader
+// then scales each sample's colour by its slice's layer (occlusion.frag), in any slice order.
+#include <cstddef>
+#include <vector>
+
+#include <focal/backends/gl/gl_objects.h>
+#include <focal/frame/frame_setup.h>
+#include <focal/frame/occlusion_planes.h>
+
+namespace focal::gl {
+
+class ShaderProgram;
+class ShaderPrograms;
+class SliceBlockBuffer;
+
+class OcclusionLayers {
+public:
+  /// The sweep of `frame` (shading.occlusion must not be none) on a volume of `geometry`,
+  /// whose slices' uniform blocks are in `blocks` and whose volume, gradient and TF textures
+  /// are bound. Leaves the viewport, framebuffer and program changed. Storage is kept between
+  /// frames of the same plane and layer counts.
+  void compute(const FrameSetup& frame, const VolumeGeometry& geometry, const SliceBlockBuffer& blocks,
+               ShaderPrograms& programs, GLuint vertex_array);
+
+  /// For slice k drawn by `program` (a FOCAL_OCCLUSION variant, in use): its layer and the
+  /// strength as uniforms, its texture array bound to FOCAL_UNIT_OCCLUSION.
+  void bind(const ShaderProgram& program, int k) const;
+
+  [[nodiscard]] int factor() const { return m_planes.factor; }
+  /// The stored layers' bytes (8 bits a texel), as the CPU's OcclusionField::bytes.
+  [[nodiscard]] std::size_t bytes() const { return m_planes.texels * static_cast<std::size_t>(m_stored); }
+  /// The sweep's working planes (R32F; four where a stencil needs several passes).
+  [[nodiscard]] std::size_t working_bytes() const;
+
+private:
+  void allocate(const OcclusionPlanes& planes, int stored);
+  void gather_partials(const ShaderProgram& program, const std::vector<float>& stencil, int entries, int src);
+
+  OcclusionPlanes m_planes;
+  float m_strength = 1.0f;
+  int m_first = 0;               ///< slices k ≤ m_first see O = 1 (nothing in front of them is in the box)
+  int m_stored = 0;              ///< layers of slices m_first + 1 … m_first + m_stored
+  int m_per_array = 1;           ///< layers per texture array (the GL's limit)
+  std::vector<Texture> m_arrays; ///< R8 layers; layer i in array i / m_per_array
+  Texture m_transmittance[2];    ///< T of the slice before and of this one (R32F)
+  Texture m_partial[2];          ///< a long stencil's sums so far (R32F), allocated when needed
+  Framebuffer m_framebuffer;
+};
+
+} // namespace focal::gl
