@@ -23,7 +23,7 @@
 namespace focal::test {
 namespace {
 
-constexpr int k_image = 96;
+constexpr int k_image = 64;
 
 enum class Lens { none, paper, calibrated, tilt, preintegrated };
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <focal/backends/gl/shader_program.h>
+#include <focal/backends/gl/shader_programs.h>
 #include <focal/backends/gl/shader_shared.h>
 
 #include "support/test_data.h"
@@ -29,8 +30,11 @@ std::vector<Variant> variants(const ShaderFile& file) {
   if (name == "occlusion.frag") return {};
   if (name == "occlusion_sweep.frag") {
     const std::string_view files[] = {"slice.frag", "occlusion_sweep.frag"};
-    return {
-        {"#define FOCAL_COMPOSITE FOCAL_COMPOSITE_SOURCE\n#define FOCAL_OCCLUSION_SWEEP 1\n", joined_bodies(files)}};
+    std::vector<Variant> out;
+    for (int stage : {FOCAL_SWEEP_GATHER, FOCAL_SWEEP_STORE, FOCAL_SWEEP_SAMPLE})
+      for (int classify : {FOCAL_SWEEP_POST_1D, FOCAL_SWEEP_POST_2D, FOCAL_SWEEP_PREINTEGRATED})
+        out.push_back({sweep_defines({stage, classify}), joined_bodies(files)});
+    return out;
   }
   if (name != "slice.frag") return {{"", std::string(file.body)}};
   std::vector<Variant> out;

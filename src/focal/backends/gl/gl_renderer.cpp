@@ -68,7 +68,7 @@ protected:
     m_geometry.upload();
     // directional occlusion: O of every slice before any shading (docs/design.md §2.1)
     m_occlusion_on = frame.shading.settings.occlusion != OcclusionModel::none;
-    if (m_occlusion_on) m_occlusion.compute(frame, volume.geometry, m_slice_blocks, m_programs, m_vertex_array.id());
+    if (m_occlusion_on) m_occlusion.compute(frame, volume.geometry, plan.blocks, occupied, m_slice_blocks, m_programs);
 
     glViewport(0, 0, view.width, view.height);
     glDisable(GL_DEPTH_TEST);

@@ -4,7 +4,9 @@
 
 #include <focal/backends/gl/frame_uniforms.h>
 #include <focal/backends/gl/gl_check.h>
+#include <focal/backends/gl/occupied_tiles.h>
 #include <focal/backends/gl/shader_programs.h>
+#include <focal/backends/gl/slice_draw.h>
 #include <focal/core/check.h>
 #include <focal/frame/occlusion_cone.h>
 #include <focal/frame/slicing.h>
@@ -31,15 +33,6 @@ void make_plane(Texture& t, GLenum target, GLint format, int width, int height, 
   check_gl_allocation("occlusion planes");
 }
 
-// The stencil as the sweep's uniform array: (dx, dy, weight, 0) per entry.
-std::vector<float> stencil_uniforms(const GatherStencil& s) {
-  std::vector<float> out;
-  out.reserve(4 * s.entries.size());
-  for (const GatherStencil::Entry& e : s.entries)
-    out.insert(out.end(), {static_cast<float>(e.dx), static_cast<float>(e.dy), e.weight, 0.0f});
-  return out;
-}
-
 } // namespace
 
 std::size_t OcclusionLayers::working_bytes() const {
@@ -49,10 +42,17 @@ std::size_t OcclusionLayers::working_bytes() const {
 
 void OcclusionLayers::allocate(const OcclusionPlanes& planes, int stored) {
   const bool same_planes = planes.width == m_planes.width && planes.height == m_planes.height && m_transmittance[0];
+  if (!m_framebuffer) m_framebuffer = Framebuffer::create();
   if (!same_planes) {
     for (Texture& t : m_transmittance) make_plane(t, GL_TEXTURE_2D, GL_R32F, planes.width, planes.height, 1);
     for (Texture& t : m_partial) t.reset();
     m_arrays.clear();
+    m_dark = Renderbuffer::create();
+    glBindRenderbuffer(GL_RENDERBUFFER, m_dark.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, planes.width, planes.height);
+    check_gl_allocation("occlusion planes");
+    glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_dark.id());
   }
   GLint max_layers = 256;
   glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &max_layers);
@@ -66,52 +66,89 @@ void OcclusionLayers::allocate(const OcclusionPlanes& planes, int stored) {
       make_plane(m_arrays[a], GL_TEXTURE_2D_ARRAY, GL_R8, planes.width, planes.height, layers);
     }
   }
-  if (!m_framebuffer) m_framebuffer = Framebuffer::create();
   m_planes = planes;
   m_stored = stored;
   m_per_array = per_array;
 }
 
-// The entries of `stencil` before its last FOCAL_MAX_STENCIL, summed in passes of that many
-// into the partial planes (each pass adds to the one before); the last holds the sum.
-void OcclusionLayers::gather_partials(const ShaderProgram& program, const std::vector<float>& stencil, int entries,
-                                      int src) {
+namespace {
+
+// The sample path of the sweep's sampling stage for `frame`.
+int classify_path(const FrameSetup& frame) {
+  if (frame.shading.preintegrated) return FOCAL_SWEEP_PREINTEGRATED;
+  return frame.lut.gradient_bins > 1 ? FOCAL_SWEEP_POST_2D : FOCAL_SWEEP_POST_1D;
+}
+
+// Program `v` in use, drawing into the planes: the whole-plane stages one quad over them,
+// the sampling stage pixel rectangles (a target f times the plane's size in pixels).
+const ShaderProgram& use_sweep(ShaderPrograms& programs, const SweepVariant& v, const OcclusionPlanes& planes,
+                               float path_factor) {
+  const ShaderProgram& program = programs.sweep(v);
+  program.use();
+  const auto w = static_cast<float>(planes.width), h = static_cast<float>(planes.height);
+  const float scale = v.stage == FOCAL_SWEEP_SAMPLE ? static_cast<float>(planes.factor) : 1.0f;
+  glUniform2f(program.uniform("u_target_size"), scale * w, scale * h);
+  glUniform4f(program.uniform("u_rect"), 0.0f, 0.0f, w, h);
+  glUniform2f(program.uniform("u_sweep_map"), static_cast<float>(planes.factor), path_factor);
+  return program;
+}
+
+void draw_plane() { glDrawArrays(GL_TRIANGLE_STRIP, 0, 4); }
+
+} // namespace
+
+int OcclusionLayers::gather_partials(ShaderPrograms& programs, const std::vector<float>& stencil, int src) {
+  const int entries = static_cast<int>(stencil.size() / 4);
+  const int last = entries > 0 ? (entries - 1) / FOCAL_MAX_STENCIL * FOCAL_MAX_STENCIL : 0;
+  if (last == 0) return 0;
   if (!m_partial[0])
     for (Texture& t : m_partial) make_plane(t, GL_TEXTURE_2D, GL_R32F, m_planes.width, m_planes.height, 1);
+  const ShaderProgram& program = use_sweep(programs, {FOCAL_SWEEP_GATHER, FOCAL_SWEEP_POST_1D}, m_planes, 1.0f);
+  glDisable(GL_DEPTH_TEST);
   const GLenum one[] = {GL_COLOR_ATTACHMENT0};
   glDrawBuffers(1, one);
   glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, 0, 0, 0);
   glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_TRANSMIT);
   glBindTexture(GL_TEXTURE_2D, m_transmittance[src].id());
-  const int last = (entries - 1) / FOCAL_MAX_STENCIL * FOCAL_MAX_STENCIL; // the last pass's first entry
-  for (int e0 = 0, i = 0; e0 < last; e0 += FOCAL_MAX_STENCIL, ++i) {
+  int i = 0;
+  for (int e0 = 0; e0 < last; e0 += FOCAL_MAX_STENCIL, ++i) { // each pass adds to the one before
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_PARTIAL);
     glBindTexture(GL_TEXTURE_2D, m_partial[1 - i % 2].id());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_partial[i % 2].id(), 0);
     glUniform4fv(program.uniform("u_stencil"), FOCAL_MAX_STENCIL, &stencil[static_cast<std::size_t>(4 * e0)]);
-    glUniform4i(program.uniform("u_sweep"), FOCAL_MAX_STENCIL, e0 > 0 ? 1 : 0, 0, 1);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glUniform2i(program.uniform("u_sweep"), FOCAL_MAX_STENCIL, e0 > 0 ? 1 : 0);
+    draw_plane();
   }
   glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_PARTIAL);
-  glBindTexture(GL_TEXTURE_2D, m_partial[(last / FOCAL_MAX_STENCIL - 1) % 2].id());
+  glBindTexture(GL_TEXTURE_2D, m_partial[(i - 1) % 2].id());
   FOCAL_GL_DCHECK("occlusion gather partials");
+  return last;
 }
 
-void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geometry, const SliceBlockBuffer& blocks,
-                              ShaderPrograms& programs, GLuint vertex_array) {
+void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geometry,
+                              const std::vector<shared::SliceUniforms>& slices, const OccupiedTiles& occupied,
+                              const SliceBlockBuffer& blocks, ShaderPrograms& programs) {
   const View& view = frame.view;
   const int count = frame.plan.slice_count();
   const OcclusionCone cone = occlusion_cone(frame.shading.settings);
   FOCAL_CHECK(cone.enabled);
   m_strength = cone.strength;
-  // slices before the first one that meets the box see O = 1 (the CPU's first visible slice
-  // is at or after it; between the two the gather of O = 1 is 1 within float rounding)
-  std::vector<char> inside(static_cast<std::size_t>(count));
+  // each slice's occupied tiles (where its sample may be non-zero); slices before the first
+  // one that meets the box see O = 1 (the CPU's first visible slice is at or after it, and
+  // between the two the gather of O = 1 is 1 within float rounding)
+  m_tiles.clear();
+  std::vector<VertexRange> tiles(static_cast<std::size_t>(count));
+  std::vector<PixelRect> rects;
   int first = count;
   for (int k = 0; k < count; ++k) {
-    inside[k] = slice_footprint(view, geometry, frame.plan.depths[k]).empty() ? 0 : 1;
-    if (inside[k] && first == count) first = k;
+    const SliceFootprint fp = slice_footprint(view, geometry, frame.plan.depths[k]);
+    if (fp.empty()) continue;
+    first = std::min(first, k);
+    rects.clear();
+    occupied.classify(affine_of(slices[k]), fp.bounds(0.0, view.width, view.height), fp.edges, 0.0, rects);
+    tiles[k] = m_tiles.add(rects.data(), rects.size());
   }
+  m_tiles.upload();
   const OcclusionPlanes planes = occlusion_planes(view.width, view.height, count);
   allocate(planes, std::max(0, count - first - 1));
   m_first = first;
@@ -122,48 +159,63 @@ void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geo
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_STENCIL_TEST);
   glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
-  glBindVertexArray(vertex_array);
-  const ShaderProgram& program = programs.pass(Pass::occlusion_sweep);
-  program.use();
-  glUniform2f(program.uniform("u_target_size"), static_cast<float>(planes.width), static_cast<float>(planes.height));
-  glUniform4f(program.uniform("u_rect"), 0.0f, 0.0f, static_cast<float>(planes.width),
-              static_cast<float>(planes.height));
-  glUniform2f(program.uniform("u_sweep_map"), static_cast<float>(planes.factor), static_cast<float>(cone.path_factor));
-  const GLint stencil_location = program.uniform("u_stencil"), sweep_location = program.uniform("u_sweep");
+  m_tiles.bind();
+  const auto path_factor = static_cast<float>(cone.path_factor);
+  const SweepVariant store{FOCAL_SWEEP_STORE, FOCAL_SWEEP_POST_1D}, sample{FOCAL_SWEEP_SAMPLE, classify_path(frame)};
+  std::vector<float> stencil;
   int src = 0; // m_transmittance[src] holds T of the slice before
   for (int k = first; k < count; ++k) {
     // O_k: the mean of T_(k−1) over the disk of radius Δ·tan θ around p in slice k − 1 (in texels)
-    int entries = 0;
+    stencil.clear();
     if (k > first) {
       const double radius =
           frame.plan.delta * cone.tan_theta * view.pixels_per_unit / frame.plan.depths[k - 1] / planes.factor;
-      const std::vector<float> stencil = stencil_uniforms(gather_stencil(static_cast<float>(radius), cone.taps));
-      entries = static_cast<int>(stencil.size() / 4);
-      if (entries > FOCAL_MAX_STENCIL) gather_partials(program, stencil, entries, src);
-      const int e0 = (entries - 1) / FOCAL_MAX_STENCIL * FOCAL_MAX_STENCIL;
-      entries -= e0;
-      glUniform4fv(stencil_location, entries, &stencil[static_cast<std::size_t>(4 * e0)]);
-      const int layer = k - first - 1;
-      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, m_arrays[layer / m_per_array].id(), 0,
-                                layer % m_per_array);
-      glUniform4i(sweep_location, entries, e0 > 0 ? 1 : 0, inside[k] && k + 1 < count ? 1 : 0, 0);
-    } else { // no layer: a stale attachment of another size would clip the pass to it
-      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, 0, 0, 0);
-      glUniform4i(sweep_location, 0, 0, inside[k], 0);
+      for (const GatherStencil::Entry& e : gather_stencil(static_cast<float>(radius), cone.taps).entries)
+        stencil.insert(stencil.end(), {static_cast<float>(e.dx), static_cast<float>(e.dy), e.weight, 0.0f});
     }
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_transmittance[1 - src].id(), 0);
-    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    const GLenum first_only[] = {GL_COLOR_ATTACHMENT0, GL_NONE};
-    glDrawBuffers(2, k > first ? both : first_only);
-    FOCAL_DCHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+    const int e0 = gather_partials(programs, stencil, src);
+    const int entries = static_cast<int>(stencil.size() / 4) - e0;
+    const float* rest = stencil.empty() ? nullptr : &stencil[static_cast<std::size_t>(4 * e0)];
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_TRANSMIT);
     glBindTexture(GL_TEXTURE_2D, m_transmittance[src].id());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_transmittance[1 - src].id(), 0);
     blocks.bind(k);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    // the whole plane: O_k into its layer (none for the first slice: O = 1) and T_k = O_k
+    const int layer = k - first - 1;
+    if (layer >= 0)
+      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, m_arrays[layer / m_per_array].id(), 0,
+                                layer % m_per_array);
+    else // a stale attachment of another size would clip the pass to it
+      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, 0, 0, 0);
+    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(layer >= 0 ? 2 : 1, both);
+    FOCAL_DCHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+    // (its depth marks where O_k < 1/1024: the CPU takes no sample there, and the sampling
+    // pass's depth test leaves those texels unshaded)
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glDepthMask(GL_TRUE);
+    const ShaderProgram& whole = use_sweep(programs, store, planes, path_factor);
+    if (entries > 0) glUniform4fv(whole.uniform("u_stencil"), entries, rest);
+    glUniform2i(whole.uniform("u_sweep"), entries, e0 > 0 ? 1 : 0);
+    draw_plane();
+    // the occupied tiles: T_k = O_k · (1 − α_k)^c̄ (the last slice's T is not needed)
+    if (k + 1 < count && !tiles[k].empty()) {
+      glDrawBuffers(1, both);
+      glDepthFunc(GL_LESS); // its fragments at depth ½ pass where the plane is not dark (1)
+      glDepthMask(GL_FALSE);
+      const ShaderProgram& sampled = use_sweep(programs, sample, planes, path_factor);
+      if (entries > 0) glUniform4fv(sampled.uniform("u_stencil"), entries, rest);
+      glUniform2i(sampled.uniform("u_sweep"), entries, e0 > 0 ? 1 : 0);
+      GeometryBatch::draw(tiles[k]);
+    }
     src = 1 - src;
   }
   const GLenum one[] = {GL_COLOR_ATTACHMENT0};
   glDrawBuffers(1, one);
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
   FOCAL_GL_DCHECK("occlusion sweep");
 }
 

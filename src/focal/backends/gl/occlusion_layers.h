@@ -8,24 +8,29 @@
 #include <cstddef>
 #include <vector>
 
+#include <focal/backends/gl/geometry_batch.h>
 #include <focal/backends/gl/gl_objects.h>
+#include <focal/backends/gl/shader_shared.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/occlusion_planes.h>
 
 namespace focal::gl {
 
+class OccupiedTiles;
 class ShaderProgram;
 class ShaderPrograms;
 class SliceBlockBuffer;
 
 class OcclusionLayers {
 public:
-  /// The sweep of `frame` (shading.occlusion must not be none) on a volume of `geometry`,
-  /// whose slices' uniform blocks are in `blocks` and whose volume, gradient and TF textures
-  /// are bound. Leaves the viewport, framebuffer and program changed. Storage is kept between
-  /// frames of the same plane and layer counts.
-  void compute(const FrameSetup& frame, const VolumeGeometry& geometry, const SliceBlockBuffer& blocks,
-               ShaderPrograms& programs, GLuint vertex_array);
+  /// The sweep of `frame` (shading.occlusion must not be none) on a volume of `geometry`, whose
+  /// slices' uniform blocks are `slices` (uploaded in `blocks`), with the volume, gradient and
+  /// TF textures bound; the sweep samples only the tiles of each slice that `occupied` finds
+  /// may hold a visible sample. Leaves the viewport, framebuffer, vertex array and program
+  /// changed. Storage is kept between frames of the same plane and layer counts.
+  void compute(const FrameSetup& frame, const VolumeGeometry& geometry,
+               const std::vector<shared::SliceUniforms>& slices, const OccupiedTiles& occupied,
+               const SliceBlockBuffer& blocks, ShaderPrograms& programs);
 
   /// For slice k drawn by `program` (a FOCAL_OCCLUSION variant, in use): its layer and the
   /// strength as uniforms, its texture array bound to FOCAL_UNIT_OCCLUSION.
@@ -39,7 +44,9 @@ public:
 
 private:
   void allocate(const OcclusionPlanes& planes, int stored);
-  void gather_partials(const ShaderProgram& program, const std::vector<float>& stencil, int entries, int src);
+  // A long stencil's entries before its last pass, summed into m_partial; returns that
+  // pass's first entry (0 when the stencil fits one pass).
+  int gather_partials(ShaderPrograms& programs, const std::vector<float>& stencil, int src);
 
   OcclusionPlanes m_planes;
   float m_strength = 1.0f;
@@ -49,7 +56,9 @@ private:
   std::vector<Texture> m_arrays; ///< R8 layers; layer i in array i / m_per_array
   Texture m_transmittance[2];    ///< T of the slice before and of this one (R32F)
   Texture m_partial[2];          ///< a long stencil's sums so far (R32F), allocated when needed
+  Renderbuffer m_dark;           ///< depth 0 where O of the slice is under 1/1024, else 1
   Framebuffer m_framebuffer;
+  GeometryBatch m_tiles; ///< each slice's occupied tiles, in pixels
 };
 
 } // namespace focal::gl

@@ -7,19 +7,16 @@ namespace focal::gl {
 
 namespace {
 
-constexpr std::string_view k_occlusion_sweep_defines = "#define FOCAL_COMPOSITE 0\n#define FOCAL_OCCLUSION_SWEEP 1\n";
-
 struct PassFiles {
-  std::string_view vertex, fragment, fragment_after, defines;
+  std::string_view vertex, fragment;
 };
 
 constexpr std::array<PassFiles, static_cast<int>(Pass::count)> k_pass_files{{
-    {"rects.vert", "blur_x.frag", {}, {}},
-    {"quad.vert", "saturated.frag", {}, {}},
-    {"quad.vert", "copy.frag", {}, {}},
-    {"quad.vert", "combine.frag", {}, {}},
-    {"quad.vert", "gradient.frag", {}, {}},
-    {"quad.vert", "slice.frag", "occlusion_sweep.frag", k_occlusion_sweep_defines},
+    {"rects.vert", "blur_x.frag"},
+    {"quad.vert", "saturated.frag"},
+    {"quad.vert", "copy.frag"},
+    {"quad.vert", "combine.frag"},
+    {"quad.vert", "gradient.frag"},
 }};
 
 } // namespace
@@ -48,11 +45,25 @@ const ShaderProgram& ShaderPrograms::pass(Pass p) {
   std::optional<Entry>& entry = m_passes[static_cast<std::size_t>(p)];
   if (!entry) {
     const PassFiles& files = k_pass_files[static_cast<std::size_t>(p)];
-    const std::array<std::string_view, 2> fragment{files.fragment, files.fragment_after};
-    entry.emplace(Entry{
-        ShaderProgram(files.vertex, std::span(fragment).first(files.fragment_after.empty() ? 1 : 2), files.defines)});
+    entry.emplace(Entry{ShaderProgram(files.vertex, files.fragment)});
   }
-  return p == Pass::gradient || p == Pass::occlusion_sweep ? entry->program : sized(*entry);
+  return p == Pass::gradient ? entry->program : sized(*entry);
+}
+
+std::string sweep_defines(const SweepVariant& v) {
+  return "#define FOCAL_COMPOSITE FOCAL_COMPOSITE_SOURCE\n#define FOCAL_OCCLUSION_SWEEP 1\n#define FOCAL_SWEEP_STAGE " +
+         std::to_string(v.stage) + "\n#define FOCAL_SWEEP_CLASSIFY " + std::to_string(v.classify) + "\n";
+}
+
+const ShaderProgram& ShaderPrograms::sweep(const SweepVariant& v) {
+  auto it = m_sweeps.find(v);
+  if (it == m_sweeps.end()) {
+    const std::array<std::string_view, 2> files{"slice.frag", "occlusion_sweep.frag"};
+    // the sampling stage draws the slice's tiles (pixel rectangles), the others one quad
+    const char* vertex = v.stage == FOCAL_SWEEP_SAMPLE ? "rects.vert" : "quad.vert";
+    it = m_sweeps.emplace(v, ShaderProgram(vertex, files, sweep_defines(v))).first;
+  }
+  return it->second;
 }
 
 const ShaderProgram& ShaderPrograms::sized(Entry& entry) const {

@@ -2,7 +2,7 @@
 // The GL backend's shader programs, keyed by their variant and compiled the first time a
 // frame needs them: the slice shader's variants (slice.frag: composite, blur-only, separable
 // y pass, hardware filtering, occlusion) and the fixed passes (x pass, termination mask, copy,
-// combine, gradients, the occlusion sweep).
+// combine, gradients) and the occlusion sweep's variants.
 #include <array>
 #include <compare>
 #include <cstddef>
@@ -25,12 +25,20 @@ struct SliceVariant {
   auto operator<=>(const SliceVariant&) const = default;
 };
 
-/// The programs of the fixed passes. occlusion_sweep is slice.frag followed by
-/// occlusion_sweep.frag; like gradient it draws into a target of its own size (no u_target_size).
-enum class Pass { blur_x, saturated, copy, combine, gradient, occlusion_sweep, count };
+/// One variant of the occlusion sweep (slice.frag followed by occlusion_sweep.frag).
+struct SweepVariant {
+  int stage = FOCAL_SWEEP_STORE;      ///< FOCAL_SWEEP_GATHER, _STORE or _SAMPLE
+  int classify = FOCAL_SWEEP_POST_1D; ///< the sample's path (FOCAL_SWEEP_SAMPLE): _POST_1D, _POST_2D, _PREINTEGRATED
+  auto operator<=>(const SweepVariant&) const = default;
+};
+
+/// The programs of the fixed passes.
+enum class Pass { blur_x, saturated, copy, combine, gradient, count };
 
 /// slice.frag's #define lines for `v`.
 std::string slice_defines(const SliceVariant& v);
+/// The occlusion sweep's #define lines for `v`.
+std::string sweep_defines(const SweepVariant& v);
 
 class ShaderPrograms {
 public:
@@ -38,6 +46,9 @@ public:
   const ShaderProgram& slice(const SliceVariant& v);
   /// The program of pass `p`, compiled on first use.
   const ShaderProgram& pass(Pass p);
+  /// The occlusion sweep's program of variant `v`, compiled on first use. It draws into planes
+  /// of its own size: the caller sets u_target_size (and u_rect for the whole-plane stages).
+  const ShaderProgram& sweep(const SweepVariant& v);
   /// The target size the programs draw into (u_target_size): set in each program when it is
   /// next handed out. The gradient pass sets its own.
   void set_target_size(int width, int height);
@@ -50,6 +61,7 @@ private:
   const ShaderProgram& sized(Entry& entry) const;
 
   std::map<SliceVariant, Entry> m_slices;
+  std::map<SweepVariant, ShaderProgram> m_sweeps;
   std::array<std::optional<Entry>, static_cast<std::size_t>(Pass::count)> m_passes;
   int m_width = 0, m_height = 0;
 };

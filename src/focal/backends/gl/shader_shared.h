@@ -61,6 +61,13 @@ namespace focal::gl::shared {
 // Occlusion gather stencil entries per pass (occlusion_sweep.frag); a longer stencil takes
 // several passes (occlusion_layers.cpp).
 #define FOCAL_MAX_STENCIL 64
+// Compile-time variants of the occlusion sweep: FOCAL_SWEEP_STAGE and FOCAL_SWEEP_CLASSIFY.
+#define FOCAL_SWEEP_GATHER 1 // a long stencil's earlier entries: their sum
+#define FOCAL_SWEEP_STORE 2  // O of the slice into its layer, T = O
+#define FOCAL_SWEEP_SAMPLE 3 // T = O * (1 - alpha)^c over the slice's occupied tiles
+#define FOCAL_SWEEP_POST_1D 0
+#define FOCAL_SWEEP_POST_2D 1
+#define FOCAL_SWEEP_PREINTEGRATED 2
 
 // Per render. Pixel coordinates p are continuous image coordinates, x right, y down, pixel
 // centres at +0.5; GL window coordinates are used as image coordinates (image row 0 is GL

@@ -1,41 +1,76 @@
 // The opacity-only sweep of directional occlusion (docs/design.md sec. 2.1, the CPU's
 // OcclusionField::compute), put after slice.frag with FOCAL_OCCLUSION_SWEEP (which leaves out
-// slice.frag's main): one fragment per texel of the occlusion planes (texel i's centre at
-// pixel f*(i + 1/2)), one pass per slice, front to back, between two R32F buffers. Slice k's
-// pass gathers O_k from T_(k-1) with the CPU's stencil (kernels/occlusion_gather.h), writes
-// O_k to location 1 (its R8 layer) and T_k = O_k * (1 - alpha_k)^c to location 0, alpha_k
-// the slice's sample at the texel centre (classification and opacity correction, no light).
-// A stencil of more than FOCAL_MAX_STENCIL entries is summed over several passes: the
-// earlier ones gather only (u_sweep.w) and hand their sum on in u_partial.
+// slice.frag's main). One fragment per texel of the occlusion planes (texel i's centre at
+// pixel f*(i + 1/2)); per slice k, front to back, between two R32F planes:
+//   FOCAL_SWEEP_STORE:  over the whole plane, O_k = the gather of T_(k-1) with the CPU's
+//                       stencil (kernels/occlusion_gather.h) to location 1 (the slice's R8
+//                       layer), T_k = O_k to location 0 and depth 0 where O_k < 1/1024;
+//   FOCAL_SWEEP_SAMPLE: over the slice's occupied tiles where the depth test finds O_k at
+//                       least 1/1024 (elsewhere alpha_k = 0 or no sample is taken), the same
+//                       O_k and T_k = O_k * (1 - alpha_k)^c to location 0, alpha_k the slice's
+//                       sample at the texel centre (classification and opacity correction, no
+//                       light; FOCAL_SWEEP_CLASSIFY selects the path at compile time: llvmpipe,
+//                       like a GPU's lanes, runs both sides of a branch);
+//   FOCAL_SWEEP_GATHER: a stencil of more than FOCAL_MAX_STENCIL entries is summed over
+//                       several passes: the earlier ones write their sum (location 0), handed
+//                       on in u_partial.
+// (FOCAL_SWEEP_STAGE and FOCAL_SWEEP_CLASSIFY: their values are in shader_shared.h)
 
 uniform sampler2D u_transmittance;         // T of the slice before (R32F)
 uniform sampler2D u_partial;               // the gather's sum over the stencil's earlier entries
 uniform vec4 u_stencil[FOCAL_MAX_STENCIL]; // (dx, dy, weight, 0): GatherStencil::entries
-// x: entries in u_stencil (0 with y = 0: O = 1, the first visible slice), y: 1 starts from u_partial,
-// z: 1 samples the slice (0: no footprint, alpha = 0), w: 1 only gathers (writes the sum to location 0)
-uniform ivec4 u_sweep;
-uniform vec2 u_sweep_map; // x: f, pixels per texel; y: the cone's path factor c
+uniform ivec2 u_sweep;                     // x: entries in u_stencil (0 and y = 0: O = 1), y: 1 adds u_partial
+uniform vec2 u_sweep_map;                  // x: f, pixels per texel; y: the cone's path factor c
 
+#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE
 layout(location = 1) out vec4 o_occlusion;
+#endif
 
-void main() {
-  ivec2 t = ivec2(gl_FragCoord.xy);
+// The mean over the stencil of T_(k-1) around texel t, edges clamped.
+float gathered(ivec2 t) {
   ivec2 hi = textureSize(u_transmittance, 0) - 1;
   float o = u_sweep.x > 0 || u_sweep.y != 0 ? 0.0 : 1.0;
   if (u_sweep.y != 0) o = texelFetch(u_partial, t, 0).r;
   for (int e = 0; e < u_sweep.x; ++e)
     o += u_stencil[e].z * texelFetch(u_transmittance, clamp(t + ivec2(u_stencil[e].xy), ivec2(0), hi), 0).r;
-  if (u_sweep.w != 0) {
-    o_colour = vec4(o, 0.0, 0.0, 0.0);
-    return;
-  }
+  return o;
+}
+
+#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_SAMPLE
+// The opacity of pixel p's sample on this slice: source_sample's alpha without its light.
+float sample_alpha(vec2 p) {
+#if FOCAL_SWEEP_CLASSIFY == FOCAL_SWEEP_PREINTEGRATED
+  return source_sample(p).a; // the segment's opacity
+#else
+  vec3 u = index_origin.xyz + p.x * index_dx.xyz + p.y * index_dy.xyz;
+  if (any(lessThan(u, vec3(0.0))) || any(greaterThan(u, volume_hi.xyz))) return 0.0;
+  float v = volume_value(u);
+  if (not_finite(v)) return 0.0;
+  float g_len = 0.0;
+#if FOCAL_SWEEP_CLASSIFY == FOCAL_SWEEP_POST_2D
+  view_gradient(u, g_len);
+#endif
+  float a = tf_lookup(v, g_len).a;
+  if (a <= 0.0) return 0.0;
+  vec3 dir = vec3(ray.x * p.x + ray.y, ray.z * p.y + ray.w, -1.0);
+  return a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - a, opacity.x * length(dir));
+#endif
+}
+#endif
+
+void main() {
+  ivec2 t = ivec2(gl_FragCoord.xy);
+  float o = gathered(t);
+#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE
   o_occlusion = vec4(o, 0.0, 0.0, 0.0);
-  float transmittance = o;
-  // where the light no longer reaches (O < 1/1024, under the planes' 8-bit step) no sample
-  // is taken: whatever lies there, O behind stays as dark
-  if (u_sweep.z != 0 && 1.0 - o < 1.0 - 1.0 / 1024.0) {
-    float alpha = source_sample(u_sweep_map.x * (vec2(t) + 0.5)).a;
-    if (alpha > 0.0) transmittance *= alpha >= 1.0 ? 0.0 : pow(1.0 - alpha, u_sweep_map.y);
+  gl_FragDepth = 1.0 - o < 1.0 - 1.0 / 1024.0 ? 1.0 : 0.0; // 0: dark, the sampling pass's depth test fails
+#elif FOCAL_SWEEP_STAGE == FOCAL_SWEEP_SAMPLE
+  // where the light no longer reaches (O < 1/1024, under the planes' 8-bit step) the CPU
+  // takes no sample: whatever lies there, O behind stays as dark
+  if (1.0 - o < 1.0 - 1.0 / 1024.0) {
+    float alpha = sample_alpha(u_sweep_map.x * (vec2(t) + 0.5));
+    if (alpha > 0.0) o *= alpha >= 1.0 ? 0.0 : pow(1.0 - alpha, u_sweep_map.y);
   }
-  o_colour = vec4(transmittance, 0.0, 0.0, 0.0);
+#endif
+  o_colour = vec4(o, 0.0, 0.0, 0.0);
 }
