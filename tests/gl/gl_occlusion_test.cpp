@@ -83,17 +83,21 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GlOcclusionVsCpu,
                            return param_name(std::get<0>(param.param)) + "_" + lens_name(std::get<1>(param.param));
                          });
 
-// The render.gl_* options (half-float buffers, hardware filtering, the one-pass blur) change
-// how the traversal filters and stores its buffers, not the sweep.
+// The render.gl_* options (half-float buffers, hardware filtering, the one-pass blur; 3: the
+// defaults, a separable blur) change how the traversal filters and stores its buffers, not the
+// sweep.
 TEST(GlOcclusion, MatchesTheCpuWithEveryGlOption) {
   FOCAL_REQUIRE_GL();
   const TestCase c = demo_case(64, 64);
-  for (const int option : {0, 1, 2}) {
+  for (const int option : {0, 1, 2, 3}) {
     Scene scene = occluded(c.scene, Lens::calibrated);
     scene.render.gl_half_float = option == 0;
     scene.render.gl_hardware_filter = option == 1;
     scene.render.gl_separable_blur = option != 2;
-    scene.dof.rate *= 4.0; // radii of several pixels: the separable and hardware-filtered paths run
+    scene.dof.rate *= 20.0; // radii of several pixels: the separable and hardware-filtered paths run
+    const FrameSetup frame = prepare_frame(scene, *c.volume);
+    const std::vector<double>& radius = frame.untilted_filters().radius;
+    ASSERT_GT(*std::max_element(radius.begin(), radius.end()), 3.0);
     const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
     std::printf("GL vs CPU with occlusion, demo, option %d: PSNR %.1f dB\n", option, psnr);
     EXPECT_GE(psnr, 40.0) << "option " << option;

@@ -216,7 +216,10 @@ private:
       if (m_occlusion_on && !blur_only) m_occlusion.bind(program, d.k);
       GeometryBatch::draw(tiles);
     }
-    if (d.separable) glBindTexture(GL_TEXTURE_2D, m_targets.texture(current)); // for the catch-up
+    if (d.separable) { // for the catch-up
+      glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
+      glBindTexture(GL_TEXTURE_2D, m_targets.texture(current));
+    }
     FOCAL_GL_DCHECK("DOF slice");
   }
 
