@@ -105,6 +105,7 @@ int OcclusionLayers::gather_partials(ShaderPrograms& programs, const std::vector
     for (Texture& t : m_partial) make_plane(t, GL_TEXTURE_2D, GL_R32F, m_planes.width, m_planes.height, 1);
   const ShaderProgram& program = use_sweep(programs, {FOCAL_SWEEP_GATHER, FOCAL_SWEEP_POST_1D}, m_planes, 1.0f);
   glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
   const GLenum one[] = {GL_COLOR_ATTACHMENT0};
   glDrawBuffers(1, one);
   glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, 0, 0, 0);
@@ -199,15 +200,17 @@ void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geo
     if (entries > 0) glUniform4fv(whole.uniform("u_stencil"), entries, rest);
     glUniform2i(whole.uniform("u_sweep"), entries, e0 > 0 ? 1 : 0);
     draw_plane();
-    // the occupied tiles: T_k = O_k · (1 − α_k)^c̄ (the last slice's T is not needed)
+    // the occupied tiles: T_k = O_k · (1 − α_k)^c̄, the factor multiplied in by blending (the
+    // last slice's T is not needed)
     if (k + 1 < count && !tiles[k].empty()) {
       glDrawBuffers(1, both);
       glDepthFunc(GL_LESS); // its fragments at depth ½ pass where the plane is not dark (1)
       glDepthMask(GL_FALSE);
-      const ShaderProgram& sampled = use_sweep(programs, sample, planes, path_factor);
-      if (entries > 0) glUniform4fv(sampled.uniform("u_stencil"), entries, rest);
-      glUniform2i(sampled.uniform("u_sweep"), entries, e0 > 0 ? 1 : 0);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ZERO, GL_SRC_COLOR);
+      use_sweep(programs, sample, planes, path_factor);
       GeometryBatch::draw(tiles[k]);
+      glDisable(GL_BLEND);
     }
     src = 1 - src;
   }

@@ -6,11 +6,12 @@
 //                       stencil (kernels/occlusion_gather.h) to location 1 (the slice's R8
 //                       layer), T_k = O_k to location 0 and depth 0 where O_k < 1/1024;
 //   FOCAL_SWEEP_SAMPLE: over the slice's occupied tiles where the depth test finds O_k at
-//                       least 1/1024 (elsewhere alpha_k = 0 or no sample is taken), the same
-//                       O_k and T_k = O_k * (1 - alpha_k)^c to location 0, alpha_k the slice's
-//                       sample at the texel centre (classification and opacity correction, no
-//                       light; FOCAL_SWEEP_CLASSIFY selects the path at compile time: llvmpipe,
-//                       like a GPU's lanes, runs both sides of a branch);
+//                       least 1/1024 (elsewhere alpha_k = 0, or the CPU takes no sample: the
+//                       light is gone), (1 - alpha_k)^c to location 0, which blending
+//                       multiplies into T_k: T_k = O_k * (1 - alpha_k)^c. alpha_k is the
+//                       slice's sample at the texel centre (classification and opacity
+//                       correction, no light; FOCAL_SWEEP_CLASSIFY selects the path at compile
+//                       time: llvmpipe, like a GPU's lanes, runs both sides of a branch);
 //   FOCAL_SWEEP_GATHER: a stencil of more than FOCAL_MAX_STENCIL entries is summed over
 //                       several passes: the earlier ones write their sum (location 0), handed
 //                       on in u_partial.
@@ -60,17 +61,18 @@ float sample_alpha(vec2 p) {
 
 void main() {
   ivec2 t = ivec2(gl_FragCoord.xy);
+#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_SAMPLE
+  float alpha = sample_alpha(u_sweep_map.x * (vec2(t) + 0.5));
+  float attenuation = alpha <= 0.0 ? 1.0 : alpha >= 1.0 ? 0.0 : pow(1.0 - alpha, u_sweep_map.y);
+  o_colour = vec4(attenuation, 0.0, 0.0, 0.0);
+#else
   float o = gathered(t);
 #if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE
   o_occlusion = vec4(o, 0.0, 0.0, 0.0);
-  gl_FragDepth = 1.0 - o < 1.0 - 1.0 / 1024.0 ? 1.0 : 0.0; // 0: dark, the sampling pass's depth test fails
-#elif FOCAL_SWEEP_STAGE == FOCAL_SWEEP_SAMPLE
-  // where the light no longer reaches (O < 1/1024, under the planes' 8-bit step) the CPU
-  // takes no sample: whatever lies there, O behind stays as dark
-  if (1.0 - o < 1.0 - 1.0 / 1024.0) {
-    float alpha = sample_alpha(u_sweep_map.x * (vec2(t) + 0.5));
-    if (alpha > 0.0) o *= alpha >= 1.0 ? 0.0 : pow(1.0 - alpha, u_sweep_map.y);
-  }
+  // where the light no longer reaches (O < 1/1024, under the planes' 8-bit step) the CPU takes
+  // no sample: depth 0 there fails the sampling pass's depth test
+  gl_FragDepth = 1.0 - o < 1.0 - 1.0 / 1024.0 ? 1.0 : 0.0;
 #endif
   o_colour = vec4(o, 0.0, 0.0, 0.0);
+#endif
 }
