@@ -1,7 +1,8 @@
 // Directional occlusion in the GL renderer (docs/design.md §2.1): the CPU's sweep on the GPU.
 // GL vs CPU ≥ 40 dB on the three sample scenes without DOF, in both DOF modes and under a
-// tilted plane; R = 0 against no DOF (≥ 50 dB); zero strength is no occlusion; occlusion
-// darkens the image; a stencil longer than one pass's uniforms gives the CPU's image too.
+// tilted plane, and with chromatic aberration; R = 0 against no DOF (≥ 50 dB); zero strength
+// is no occlusion; occlusion darkens the image; a stencil longer than one pass's uniforms and
+// planes coarser than the pixels give the CPU's image too.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -167,6 +168,37 @@ TEST(GlOcclusion, LongStencilsTakeSeveralPassesAndMatchTheCpu) {
   ASSERT_GT(entries, static_cast<std::size_t>(FOCAL_MAX_STENCIL)) << "the case must need more than one pass";
   const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
   std::printf("GL vs CPU with occlusion, demo, θ = 80°, %zu stencil entries: PSNR %.1f dB\n", entries, psnr);
+  EXPECT_GE(psnr, 40.0);
+}
+
+// Chromatic aberration draws a frame per channel, each with its own sweep.
+TEST(GlOcclusion, ChromaticAberrationMatchesTheCpu) {
+  FOCAL_REQUIRE_GL();
+  const TestCase c = demo_case(64, 64);
+  for (const bool axial : {true, false}) {
+    Scene scene = occluded(c.scene, Lens::calibrated);
+    (axial ? scene.dof.axial_ca : scene.dof.lateral_ca) = axial ? 0.04 : 0.01;
+    const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
+    std::printf("GL vs CPU with occlusion, demo, %s CA: PSNR %.1f dB\n", axial ? "axial" : "lateral", psnr);
+    EXPECT_GE(psnr, 40.0) << (axial ? "axial" : "lateral");
+  }
+}
+
+// Where the planes do not fit the budget at one texel per pixel, both backends store them at
+// the same coarser factor and read them bilinearly.
+TEST(GlOcclusion, CoarserPlanesMatchTheCpu) {
+  FOCAL_REQUIRE_GL();
+  const TestCase c = demo_case(64, 256);
+  Scene scene = occluded(c.scene, Lens::none);
+  scene.render.slice_distance = slice_distance_at(*c.volume, 1.0);
+  int factor = 1;
+  while (factor == 1) {
+    scene.render.slice_distance *= 0.8;
+    const FrameSetup frame = prepare_frame(scene, *c.volume);
+    factor = occlusion_planes(frame.view.width, frame.view.height, frame.plan.slice_count()).factor;
+  }
+  const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
+  std::printf("GL vs CPU with occlusion, demo 256², planes at f = %d: PSNR %.1f dB\n", factor, psnr);
   EXPECT_GE(psnr, 40.0);
 }
 
