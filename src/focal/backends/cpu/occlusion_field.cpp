@@ -27,17 +27,13 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
   m_cone = occlusion_cone(frame.shading.settings);
   // the finest resolution the budget allows: count planes of ⌈W/f⌉·⌈H/f⌉ 8-bit texels, and
   // under the rays gather two float buffers per tap
-  const auto texels = [&](int f) {
-    return static_cast<std::size_t>((view.width + f - 1) / f) * static_cast<std::size_t>((view.height + f - 1) / f);
-  };
   const std::size_t ray_count = m_cone.rays ? m_cone.taps.size() : 0;
-  const std::size_t bytes_per_texel = static_cast<std::size_t>(count) + 2 * ray_count * sizeof(float);
-  m_factor = k_min_factor;
-  while (m_factor < std::max(view.width, view.height) && texels(m_factor) * bytes_per_texel > k_max_bytes) ++m_factor;
-  const int f = m_factor;
-  m_width = (view.width + f - 1) / f, m_height = (view.height + f - 1) / f;
-  m_texels = texels(f);
-  m_origin = 0.5f * static_cast<float>(f - 1);
+  const OcclusionPlanes planes =
+      occlusion_planes(view.width, view.height, count, k_min_factor, 2 * ray_count * sizeof(float));
+  const int f = m_factor = planes.factor;
+  m_width = planes.width, m_height = planes.height;
+  m_texels = planes.texels;
+  m_origin = planes.origin;
   m_first = count, m_stored = 0;
   // each texel's segment length ℓ_p along its eye ray, times the cone's mean path c̄: the
   // opacity correction then gives the sample's transmittance along the cone's rays,

@@ -1,5 +1,6 @@
 #include <focal/backends/gl/shader_programs.h>
 
+#include <span>
 #include <string_view>
 
 namespace focal::gl {
@@ -25,13 +26,18 @@ std::string slice_defines(const SliceVariant& v) {
   if (v.hardware_filter) d += "#define FOCAL_HARDWARE_FILTER 1\n";
   if (v.blur_only) d += "#define FOCAL_NO_SAMPLE 1\n";
   if (v.separable) d += "#define FOCAL_SEPARABLE 1\n";
+  if (v.occlusion) d += "#define FOCAL_OCCLUSION 1\n";
   return d;
 }
 
 const ShaderProgram& ShaderPrograms::slice(const SliceVariant& v) {
   auto it = m_slices.find(v);
-  if (it == m_slices.end())
-    it = m_slices.emplace(v, Entry{ShaderProgram("rects.vert", "slice.frag", slice_defines(v))}).first;
+  if (it == m_slices.end()) {
+    const std::array<std::string_view, 2> with_occlusion{"occlusion.frag", "slice.frag"};
+    const std::span<const std::string_view> files =
+        v.occlusion ? std::span<const std::string_view>(with_occlusion) : std::span(with_occlusion).subspan(1);
+    it = m_slices.emplace(v, Entry{ShaderProgram("rects.vert", files, slice_defines(v))}).first;
+  }
   return sized(it->second);
 }
 
@@ -42,6 +48,22 @@ const ShaderProgram& ShaderPrograms::pass(Pass p) {
     entry.emplace(Entry{ShaderProgram(files.vertex, files.fragment)});
   }
   return p == Pass::gradient ? entry->program : sized(*entry);
+}
+
+std::string sweep_defines(const SweepVariant& v) {
+  return "#define FOCAL_COMPOSITE FOCAL_COMPOSITE_SOURCE\n#define FOCAL_OCCLUSION_SWEEP 1\n#define FOCAL_SWEEP_STAGE " +
+         std::to_string(v.stage) + "\n#define FOCAL_SWEEP_CLASSIFY " + std::to_string(v.classify) + "\n";
+}
+
+const ShaderProgram& ShaderPrograms::sweep(const SweepVariant& v) {
+  auto it = m_sweeps.find(v);
+  if (it == m_sweeps.end()) {
+    const std::array<std::string_view, 2> files{"slice.frag", "occlusion_sweep.frag"};
+    // the sampling stage draws the slice's tiles (pixel rectangles), the others one quad
+    const char* vertex = v.stage == FOCAL_SWEEP_SAMPLE ? "rects.vert" : "quad.vert";
+    it = m_sweeps.emplace(v, ShaderProgram(vertex, files, sweep_defines(v))).first;
+  }
+  return it->second;
 }
 
 const ShaderProgram& ShaderPrograms::sized(Entry& entry) const {
