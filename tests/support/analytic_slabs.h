@@ -20,10 +20,15 @@ struct AnalyticSlab {
   double alpha_tf = 0.0; ///< the TF's opacity at the column's value (per reference length)
 };
 
-/// The column's opacity in closed form for `scene`'s slices.
+/// The column's opacity in closed form for `scene`'s slices: post-classified over the path they
+/// sample (slice count × Δ), pre-integrated over the box between the first and the last voxel
+/// centre, where its segments are clipped (SampleShader::shade_segment).
 inline double closed_form_alpha(const AnalyticSlab& slab) {
   const FrameSetup frame = prepare_frame(slab.scene, slab.volume);
-  const double path = frame.plan.slice_count() * frame.plan.delta / frame.shading.reference_length;
+  const double length = slab.scene.render.classification == Classification::preintegrated
+                            ? (slab.volume.geometry.dims.z - 1) * slab.volume.geometry.spacing.z
+                            : frame.plan.slice_count() * frame.plan.delta;
+  const double path = length / frame.shading.reference_length;
   return slab.alpha_tf >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - slab.alpha_tf, path);
 }
 

@@ -64,37 +64,51 @@ public:
   }
 
   /// The segment from index coordinates `u_front` (the previous slice, nearer the eye) to `u`
-  /// (this slice's sample), pre-integrated where preint() is set (PreintegratedTf::integrate)
-  /// over the values at its two ends and halfway (where u_front is outside the box or a value
-  /// not finite: linear from the back value), lit with the gradient where its emission is
-  /// centred (a 2D TF: halfway, where its gradient magnitude is taken); otherwise
-  /// shade_lazy(u, …). Zero where u is outside the box.
+  /// (this slice's sample), pre-integrated where preint() is set; otherwise shade_lazy(u, …).
+  /// Zero where u is outside the box. The segment is clipped to the box (its front where
+  /// u_front is outside), and where the next slice's sample on the ray, 2u − u_front, is
+  /// outside, the part of the next segment inside the box is composited behind it (a tail
+  /// piece), so the box's faces cut the integral where they lie, not at a slice. Its pieces
+  /// (preint_pieces) run linearly through the values at the front, halfway and the back; a 1D
+  /// TF's segment is lit with the gradient where its emission is centred, a 2D TF's pieces each
+  /// take the TF row and light of the gradient there, piecewise linear through the gradients at
+  /// the front, halfway and the back (the tail: the back's).
   template <class LightFn>
   glm::vec4 shade_segment(glm::vec3 u_front, glm::vec3 u, LightFn&& to_light, float segment_length) const {
     if (m_preint == nullptr) return shade_lazy(u, to_light, segment_length);
     if (!m_sampler.inside(u)) return glm::vec4(0.0f);
-    const bool front_inside = m_sampler.inside(u_front);
-    if (m_occupancy && !m_occupancy->occupied(u) && !(front_inside && m_occupancy->occupied(u_front)))
+    const glm::vec3 step = u - u_front;
+    const float at0 = 1.0f - m_sampler.inside_fraction(u, u_front); // where the front enters the box
+    const float tail = m_sampler.inside_fraction(u, u + step) < 1.0f ? m_sampler.inside_fraction(u, u + step) : 0.0f;
+    const glm::vec3 hi = m_sampler.upper();
+    const glm::vec3 front = glm::clamp(u_front + at0 * step, glm::vec3(0.0f), hi);
+    const glm::vec3 end = glm::clamp(u + tail * step, glm::vec3(0.0f), hi);
+    if (m_occupancy && !m_occupancy->occupied(u) && !m_occupancy->occupied(front) &&
+        !(tail > 0.0f && m_occupancy->occupied(end)))
       return glm::vec4(0.0f);
     const float v = m_sampler.value(u);
     if (!std::isfinite(v)) return glm::vec4(0.0f);
-    const float c_back = coord(v);
-    float c_front = c_back, c_mid = c_back;
-    const glm::vec3 mid = front_inside ? 0.5f * (u_front + u) : u;
-    if (front_inside) {
-      const float vf = m_sampler.value(u_front), vm = m_sampler.value(mid);
-      if (std::isfinite(vf)) c_front = coord(vf);
-      c_mid = std::isfinite(vm) ? coord(vm) : 0.5f * (c_front + c_back);
+    const glm::vec3 mid = 0.5f * (front + u);
+    const float c_back = coord(v), vf = m_sampler.value(front), vm = m_sampler.value(mid);
+    const float c_front = std::isfinite(vf) ? coord(vf) : c_back;
+    const float c_mid = std::isfinite(vm) ? coord(vm) : 0.5f * (c_front + c_back);
+    const float ratio = segment_length * m_inv_reference_length;
+    PreintegratedTf::Piece pieces[k_preint_pieces + 1];
+    preint_pieces(c_front, c_mid, c_back, ratio * (1.0f - at0), at0, pieces);
+    int count = k_preint_pieces;
+    if (tail > 0.0f) {
+      const float ve = m_sampler.value(end);
+      PreintegratedTf::Piece& p = pieces[count++];
+      p.coord0 = c_back, p.coord1 = std::isfinite(ve) ? coord(ve) : c_back;
+      p.ratio = ratio * tail, p.at = 1.0f + 0.5f * tail;
     }
-    glm::vec3 grad(0.0f);
-    float grad_len = 0.0f;
-    if (m_shading.tf_2d) grad = world_gradient(mid, grad_len);
-    const PreintegratedTf::Segment s = m_preint->integrate(c_front, c_mid, c_back, grad_len * m_lut.gradient_scale,
-                                                           segment_length * m_inv_reference_length);
+    if (m_shading.tf_2d) light_pieces(front, mid, u, to_light, pieces, count);
+    const PreintegratedTf::Segment s = m_preint->composite(pieces, count);
     if (!(s.alpha > 0.0f)) return glm::vec4(0.0f);
     glm::vec3 colour = s.colour;
-    if (m_shading.phong) {
-      if (!m_shading.tf_2d) grad = world_gradient(front_inside ? u_front + s.centroid * (u - u_front) : u, grad_len);
+    if (m_shading.phong && !m_shading.tf_2d) {
+      float grad_len = 0.0f;
+      const glm::vec3 grad = world_gradient(glm::clamp(u_front + s.centroid * step, glm::vec3(0.0f), hi), grad_len);
       const bool has_normal = grad_len > m_min_gradient;
       const float n_dot_l = has_normal ? glm::dot(grad, to_light()) / grad_len : 0.0f;
       const auto [diffuse, specular] = phong_terms(m_shading.settings, n_dot_l, has_normal);
@@ -104,6 +118,33 @@ public:
   }
 
 private:
+  // A 2D TF's pieces: the gradient coordinate and (Phong) light of each from the gradient at
+  // its centre, piecewise linear through the gradients at the front, halfway and the back
+  // (their magnitudes for the TF row; the tail piece takes the back's).
+  template <class LightFn>
+  void light_pieces(glm::vec3 front, glm::vec3 mid, glm::vec3 back, LightFn&& to_light, PreintegratedTf::Piece* pieces,
+                    int count) const {
+    glm::vec3 g[3];
+    float len[3];
+    g[0] = world_gradient(front, len[0]), g[1] = world_gradient(mid, len[1]), g[2] = world_gradient(back, len[2]);
+    glm::vec3 l(0.0f);
+    if (m_shading.phong) l = to_light();
+    for (int k = 0; k < count; ++k) {
+      // the piece's centre in halves of the segment: 2·(k + ½)/pieces, the tail at the back
+      const float h = k < k_preint_pieces ? 2.0f * (static_cast<float>(k) + 0.5f) / k_preint_pieces : 2.0f;
+      const int i = h < 1.0f ? 0 : 1;
+      const float t = h - static_cast<float>(i);
+      const glm::vec3 grad = g[i] + t * (g[i + 1] - g[i]);
+      pieces[k].gradient_coord = (len[i] + t * (len[i + 1] - len[i])) * m_lut.gradient_scale;
+      if (!m_shading.phong) continue;
+      const float grad_len = glm::length(grad);
+      const bool has_normal = grad_len > m_min_gradient;
+      const float n_dot_l = has_normal ? glm::dot(grad, l) / grad_len : 0.0f;
+      const auto [diffuse, specular] = phong_terms(m_shading.settings, n_dot_l, has_normal);
+      pieces[k].diffuse = diffuse, pieces[k].specular = specular;
+    }
+  }
+
   // The world gradient at index coordinates `at` and its length (zero where not finite).
   glm::vec3 world_gradient(glm::vec3 at, float& grad_len) const {
     const glm::vec3 gi = m_precomputed ? m_precomputed->gradient(at) : m_sampler.gradient(at);

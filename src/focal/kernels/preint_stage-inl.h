@@ -93,52 +93,217 @@ HWY_INLINE void run_mean(const Point& a, const Point& b, V* mean) {
   }
 }
 
-// PreintegratedTf::integrate: the segment of `ratio` reference lengths from TF bin coordinate
-// coord_f through coord_m to coord_b (a 2D TF: at gradient magnitude grad_len) as straight
-// colour r, g, b, opacity alpha and the centroid of its emission (0 front, 1 back).
-HWY_INLINE void integrate(const detail::ShadeSpanArgs& a, V coord_f, V coord_m, V coord_b, V grad_len, V ratio, V& r,
-                          V& g, V& b, V& alpha, V& centroid) {
+// Inside the box spanned by the voxel centres.
+HWY_INLINE M in_box(const detail::ShadeSpanArgs& a, V x, V y, V z) {
+  const D d;
+  const V zero = hn::Zero(d);
+  return hn::And(
+      hn::And(hn::Ge(x, zero), hn::And(hn::Ge(y, zero), hn::Ge(z, zero))),
+      hn::And(hn::Le(x, hn::Set(d, a.hi[0])), hn::And(hn::Le(y, hn::Set(d, a.hi[1])), hn::Le(z, hn::Set(d, a.hi[2])))));
+}
+
+// VolumeSampler::inside_fraction lane by lane: from `from` (inside) towards `to`, the largest t
+// in [0, 1] with from + t·(to − from) inside.
+HWY_INLINE V inside_fraction(const detail::ShadeSpanArgs& a, const V* from, const V* to) {
+  const D d;
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  V t = one;
+  for (int k = 0; k < 3; ++k) {
+    const V hi = hn::Set(d, a.hi[k]), delta = hn::Sub(to[k], from[k]);
+    const M below = hn::Lt(to[k], zero), above = hn::Gt(to[k], hi);
+    const V safe = hn::IfThenElse(hn::Or(below, above), delta, one);
+    const V bound = hn::IfThenElse(below, zero, hi);
+    t = hn::IfThenElse(hn::Or(below, above), hn::Min(t, hn::Div(hn::Sub(bound, from[k]), safe)), t);
+  }
+  return hn::Max(t, zero);
+}
+
+// A segment as shade_queued hands it over (SampleShader::shade_segment): the TF bin coordinates
+// at its (clipped) front, halfway and back, and at the tail's end; where its front enters the
+// box (at0) and the tail's length (0: none) as fractions of the segment, its length in reference
+// lengths.
+struct SegmentIn {
+  V coord_f, coord_m, coord_b, coord_e, at0, tail, ratio;
+};
+
+// The composite of PreintegratedTf::composite so far.
+struct Composite {
+  V transmittance, r, g, b, weighted;
+};
+
+// One piece from point p0 to p1 (PreintegratedTf::composite's loop body), `ratio` reference
+// lengths, lit by diffuse, specular (null: unlit), centred at `at`.
+HWY_INLINE void add_piece(const Point& p0, const Point& p1, V ratio, const V* lit, V at, Composite& c) {
+  const D d;
+  const V zero = hn::Zero(d);
+  V mean[4];
+  run_mean(p0, p1, mean);
+  const M positive = hn::Gt(mean[0], zero);
+  const V share = hn::IfThenElseZero(positive, hn::Neg(hn::Expm1(d, hn::Neg(hn::Mul(mean[0], ratio)))));
+  const V w = hn::Mul(c.transmittance, share);
+  V scale = hn::Div(w, hn::IfThenElse(positive, mean[0], hn::Set(d, 1.0f)));
+  V spec = zero;
+  if (lit != nullptr) scale = hn::Mul(scale, lit[0]), spec = hn::Mul(w, lit[1]);
+  c.r = hn::MulAdd(scale, mean[1], hn::Add(c.r, spec)), c.g = hn::MulAdd(scale, mean[2], hn::Add(c.g, spec));
+  c.b = hn::MulAdd(scale, mean[3], hn::Add(c.b, spec));
+  c.weighted = hn::MulAdd(w, at, c.weighted);
+  c.transmittance = hn::Sub(c.transmittance, w);
+}
+
+// The gradient rows (elements) and weight of gradient magnitude grad_len (a 1D TF: row 0).
+HWY_INLINE void rows_of(const detail::ShadeSpanArgs& a, V grad_len, VI& row0, VI& row1, V& tg) {
   const D d;
   const DI di;
+  row0 = hn::Zero(di), row1 = row0, tg = hn::Zero(d);
+  if (a.gradient_bins <= 1) return;
+  VI g0, g1;
+  lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, tg);
+  const VI bins = hn::Set(di, a.value_bins);
+  row0 = hn::Mul(g0, bins), row1 = hn::Mul(g1, bins);
+}
+
+// PreintegratedTf::composite of the segment's k_preint_pieces pieces (preint_pieces) and its tail:
+// straight colour r, g, b (lit where `lit` is given), opacity alpha and the centroid of its
+// emission. A 1D TF (grad_len null): one row, the pieces' ends shared. A 2D TF: piece k (the
+// tail: k_preint_pieces) at gradient magnitude grad_len[k], lit by lit[2k], lit[2k + 1].
+HWY_INLINE void integrate(const detail::ShadeSpanArgs& a, const SegmentIn& in, const V* grad_len, const V* lit, V& r,
+                          V& g, V& b, V& alpha, V& centroid) {
+  const D d;
   constexpr int pieces = k_preint_pieces, half = pieces / 2;
-  VI row0 = hn::Zero(di), row1 = row0;
-  V tg = hn::Zero(d);
-  if (a.gradient_bins > 1) {
-    VI g0, g1;
-    lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, tg);
-    const VI bins = hn::Set(di, a.value_bins);
-    row0 = hn::Mul(g0, bins), row1 = hn::Mul(g1, bins);
-  }
-  const V xf = node_coordinate(coord_f, a.value_bins), xm = node_coordinate(coord_m, a.value_bins);
-  const V xb = node_coordinate(coord_b, a.value_bins);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
-  const V piece_ratio = hn::Mul(ratio, hn::Set(d, 1.0f / static_cast<float>(pieces)));
-  V transmittance = one, cr = zero, cg = zero, cb = zero, weighted = zero;
-  Point previous = point_at(a, xf, row0, row1, tg);
-  for (int k = 0; k < pieces; ++k) {
-    const int j = k + 1 <= half ? k + 1 : k + 1 - half;
+  const V xf = node_coordinate(in.coord_f, a.value_bins), xm = node_coordinate(in.coord_m, a.value_bins);
+  const V xb = node_coordinate(in.coord_b, a.value_bins);
+  const V length = hn::Sub(one, in.at0);
+  const V piece_ratio = hn::Mul(hn::Mul(in.ratio, length), hn::Set(d, 1.0f / static_cast<float>(pieces)));
+  Composite c{one, zero, zero, zero, zero};
+  const auto end = [&](int k) {
+    const int j = k <= half ? k : k - half;
     const V t = hn::Set(d, static_cast<float>(j) / static_cast<float>(half));
-    const V x = k + 1 == half ? xm : k + 1 == pieces ? xb : k + 1 < half ? lerp(xf, xm, t) : lerp(xm, xb, t);
-    const Point next = point_at(a, x, row0, row1, tg);
-    V mean[4];
-    run_mean(previous, next, mean);
-    previous = next;
-    const M positive = hn::Gt(mean[0], zero);
-    const V share = hn::IfThenElseZero(positive, hn::Neg(hn::Expm1(d, hn::Neg(hn::Mul(mean[0], piece_ratio)))));
-    const V w = hn::Mul(transmittance, share);
-    const V scale = hn::Div(w, hn::IfThenElse(positive, mean[0], one));
-    cr = hn::MulAdd(scale, mean[1], cr), cg = hn::MulAdd(scale, mean[2], cg), cb = hn::MulAdd(scale, mean[3], cb);
-    weighted = hn::MulAdd(w, hn::Set(d, static_cast<float>(k) + 0.5f), weighted);
-    transmittance = hn::Sub(transmittance, w);
+    return k == 0 ? xf : k == half ? xm : k == pieces ? xb : k < half ? lerp(xf, xm, t) : lerp(xm, xb, t);
+  };
+  const auto at = [&](float k) {
+    return hn::MulAdd(hn::Set(d, (k + 0.5f) / static_cast<float>(pieces)), length, in.at0);
+  };
+  VI row0, row1;
+  V tg;
+  if (grad_len == nullptr) {
+    rows_of(a, zero, row0, row1, tg);
+    Point previous = point_at(a, xf, row0, row1, tg);
+    for (int k = 0; k < pieces; ++k) {
+      const Point next = point_at(a, end(k + 1), row0, row1, tg);
+      add_piece(previous, next, piece_ratio, nullptr, at(static_cast<float>(k)), c);
+      previous = next;
+    }
+  } else {
+    for (int k = 0; k < pieces; ++k) {
+      rows_of(a, grad_len[k], row0, row1, tg);
+      add_piece(point_at(a, end(k), row0, row1, tg), point_at(a, end(k + 1), row0, row1, tg), piece_ratio,
+                lit ? lit + 2 * k : nullptr, at(static_cast<float>(k)), c);
+    }
   }
-  alpha = hn::Sub(one, transmittance);
+  const M has_tail = hn::Gt(in.tail, zero);
+  if (!hn::AllFalse(d, has_tail)) { // the next segment's part inside the box, where its sample is outside
+    rows_of(a, grad_len ? grad_len[pieces] : zero, row0, row1, tg);
+    const V xe = node_coordinate(in.coord_e, a.value_bins);
+    add_piece(point_at(a, xb, row0, row1, tg), point_at(a, xe, row0, row1, tg), hn::Mul(in.ratio, in.tail),
+              lit ? lit + 2 * pieces : nullptr, hn::MulAdd(hn::Set(d, 0.5f), in.tail, one), c);
+  }
+  alpha = hn::Sub(one, c.transmittance);
   const M visible = hn::Gt(alpha, zero);
   alpha = hn::IfThenElseZero(visible, alpha);
   const V safe = hn::IfThenElse(visible, alpha, one);
   const V inv = hn::Div(one, safe);
-  r = hn::Mul(cr, inv), g = hn::Mul(cg, inv), b = hn::Mul(cb, inv);
-  centroid = hn::IfThenElse(visible, hn::Div(weighted, hn::Mul(safe, hn::Set(d, static_cast<float>(pieces)))),
-                            hn::Set(d, 0.5f));
+  r = hn::Mul(c.r, inv), g = hn::Mul(c.g, inv), b = hn::Mul(c.b, inv);
+  centroid = hn::IfThenElse(visible, hn::Div(c.weighted, safe), hn::Set(d, 0.5f));
+}
+
+// SampleShader::shade_segment's clipping, lanes m: the segment from the front (fx, fy, fz; set
+// to zero outside m) to u clipped to the box (at0: where it enters, front cf), and its tail to
+// e, the part of the next segment inside the box where its sample 2u − front is outside (tail:
+// its length as a fraction of the segment, 0 without; has_tail).
+HWY_INLINE void clip(const detail::ShadeSpanArgs& a, M m, V ux, V uy, V uz, V& fx, V& fy, V& fz, V& at0, V& tail,
+                     M& has_tail, V* cf, V* e) {
+  const D d;
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  const V u3[3] = {ux, uy, uz}, f3[3] = {fx, fy, fz};
+  V next[3];
+  for (int k = 0; k < 3; ++k) next[k] = hn::Sub(hn::Add(u3[k], u3[k]), f3[k]);
+  at0 = hn::IfThenElseZero(m, hn::Sub(one, inside_fraction(a, u3, f3)));
+  const V te = inside_fraction(a, u3, next);
+  has_tail = hn::And(m, hn::Lt(te, one));
+  tail = hn::IfThenElseZero(has_tail, te);
+  for (int k = 0; k < 3; ++k) {
+    const V step = hn::Sub(u3[k], f3[k]), hi = hn::Set(d, a.hi[k]);
+    cf[k] = hn::IfThenElseZero(m, hn::Min(hn::Max(hn::MulAdd(at0, step, f3[k]), zero), hi));
+    e[k] = hn::IfThenElseZero(has_tail, hn::Min(hn::Max(hn::MulAdd(tail, step, u3[k]), zero), hi));
+  }
+  fx = hn::IfThenElseZero(m, fx), fy = hn::IfThenElseZero(m, fy), fz = hn::IfThenElseZero(m, fz);
+}
+
+// The TF bin coordinate of a pre-integrated segment's front end at (fx, fy, fz): the back's,
+// `coord`, outside `front_in` or where the value is not finite.
+template <VoxelType T> HWY_INLINE V front_coord(const detail::ShadeSpanArgs& a, V fx, V fy, V fz, M front_in, V coord) {
+  const D d;
+  const Cell cell = cell_at(a, fx, fy, fz);
+  V corner[8];
+  corners<T>(a, cell, corner);
+  const V v = lerp8(corner, cell);
+  const V c = hn::MulAdd(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale), hn::Set(d, 0.5f));
+  return hn::IfThenElse(hn::And(front_in, hn::IsFinite(v)), c, coord);
+}
+
+// The TF bin coordinates of a clipped segment's front cf, middle and tail's end e (where not
+// finite: from the back's, `coord`), and the lanes that may be visible: the pieces are linear
+// between these, so none is where all lie on one side of the TF's visible range.
+template <VoxelType T>
+HWY_INLINE M segment_coords(const detail::ShadeSpanArgs& a, M m, V ux, V uy, V uz, const V* cf, const V* e, M has_tail,
+                            bool any_tail, V coord, V& coord_f, V& coord_m, V& coord_e) {
+  const D d;
+  coord_f = front_coord<T>(a, cf[0], cf[1], cf[2], m, coord);
+  const V half = hn::Set(d, 0.5f);
+  const V mx = hn::Mul(half, hn::Add(ux, cf[0])), my = hn::Mul(half, hn::Add(uy, cf[1])),
+          mz = hn::Mul(half, hn::Add(uz, cf[2]));
+  coord_m = front_coord<T>(a, mx, my, mz, m, hn::Mul(half, hn::Add(coord_f, coord)));
+  coord_e = any_tail ? front_coord<T>(a, e[0], e[1], e[2], has_tail, coord) : coord;
+  const V lo = hn::Min(hn::Min(coord_m, coord_e), hn::Min(coord, coord_f));
+  const V hi = hn::Max(hn::Max(coord_m, coord_e), hn::Max(coord, coord_f));
+  return hn::Not(hn::Or(hn::Lt(hi, hn::Set(d, a.visible_lo)), hn::Gt(lo, hn::Set(d, a.visible_hi))));
+}
+
+// A 2D TF's pre-integrated segment (SampleShader::light_pieces): the gradients at its clipped
+// front, halfway and the back; each piece at the gradient magnitude at its centre, piecewise
+// linear through the three, and (Phong) lit with the gradient there; the tail at the back's.
+template <VoxelType T>
+HWY_INLINE void preint_2d(const Shading& sh, M lanes, VI index, const SegmentIn& in, const V* step, const V* back, V& r,
+                          V& g, V& b, V& alpha, V& centroid) {
+  const D d;
+  const detail::ShadeSpanArgs& a = sh.a;
+  constexpr int pieces = k_preint_pieces;
+  V front[3], mid[3];
+  for (int k = 0; k < 3; ++k) {
+    front[k] =
+        hn::Min(hn::Max(hn::MulAdd(in.at0, step[k], hn::Sub(back[k], step[k])), hn::Zero(d)), hn::Set(d, a.hi[k]));
+    mid[k] = hn::Mul(hn::Set(d, 0.5f), hn::Add(front[k], back[k]));
+  }
+  V gv[3][3], len[3];
+  world_gradient<T>(a, cell_at(a, front[0], front[1], front[2]), lanes, gv[0][0], gv[0][1], gv[0][2], len[0]);
+  world_gradient<T>(a, cell_at(a, mid[0], mid[1], mid[2]), lanes, gv[1][0], gv[1][1], gv[1][2], len[1]);
+  world_gradient<T>(a, cell_at(a, back[0], back[1], back[2]), lanes, gv[2][0], gv[2][1], gv[2][2], len[2]);
+  V grad_len[pieces + 1], lit[2 * (pieces + 1)];
+  V lx = hn::Zero(d), ly = lx, lz = lx, light_len = lx;
+  if (a.phong) light_direction(sh, index, lx, ly, lz, light_len);
+  for (int k = 0; k <= pieces; ++k) {
+    const float h = k < pieces ? 2.0f * (static_cast<float>(k) + 0.5f) / pieces : 2.0f;
+    const int i = h < 1.0f ? 0 : 1;
+    const V t = hn::Set(d, h - static_cast<float>(i));
+    grad_len[k] = lerp(len[i], len[i + 1], t);
+    if (!a.phong) continue;
+    const V gx = lerp(gv[i][0], gv[i + 1][0], t), gy = lerp(gv[i][1], gv[i + 1][1], t);
+    const V gz = lerp(gv[i][2], gv[i + 1][2], t);
+    const V glen = hn::Sqrt(hn::MulAdd(gx, gx, hn::MulAdd(gy, gy, hn::Mul(gz, gz))));
+    phong_factors(sh, gx, gy, gz, glen, lx, ly, lz, light_len, lit[2 * k], lit[2 * k + 1]);
+  }
+  integrate(a, in, grad_len, a.phong ? lit : nullptr, r, g, b, alpha, centroid);
 }
 
 } // namespace preint_stage

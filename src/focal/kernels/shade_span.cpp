@@ -35,6 +35,10 @@ struct Queue {
   HWY_ALIGN float coord[k_capacity];   ///< the value's TF bin coordinate, (v − value_min)·value_scale
   HWY_ALIGN float coord_f[k_capacity]; ///< pre-integrated: the segment's front value's
   HWY_ALIGN float coord_m[k_capacity]; ///< pre-integrated: its middle value's
+  HWY_ALIGN float coord_e[k_capacity]; ///< pre-integrated: its tail's end value's (coord: none)
+  /// pre-integrated: the front end (the previous slice's sample), where the segment enters
+  /// the box and the tail's length, as fractions of the segment (SampleShader::shade_segment)
+  HWY_ALIGN float fx[k_capacity], fy[k_capacity], fz[k_capacity], at0[k_capacity], tail[k_capacity];
   int size = 0;
 };
 
@@ -98,36 +102,7 @@ template <class... Arrays> HWY_INLINE void shift_queue(int lanes, std::int32_t* 
   (hn::Store(hn::LoadU(d, arrays + lanes), d, arrays), ...);
 }
 
-// Inside the box spanned by the voxel centres.
-HWY_INLINE M in_box(const detail::ShadeSpanArgs& a, V x, V y, V z) {
-  const D d;
-  const V zero = hn::Zero(d);
-  return hn::And(
-      hn::And(hn::Ge(x, zero), hn::And(hn::Ge(y, zero), hn::Ge(z, zero))),
-      hn::And(hn::Le(x, hn::Set(d, a.hi[0])), hn::And(hn::Le(y, hn::Set(d, a.hi[1])), hn::Le(z, hn::Set(d, a.hi[2])))));
-}
-
-// The cell at fraction t (0 front, 1 back) along the queued lanes' pre-integrated segments
-// (SampleShader::shade_segment): between the front end (the walk uf0, duf or
-// SamplePoints::front at the lane's pixel) and the back end u, or u where the front end is
-// outside the box; halfway (t null) as (front + u)/2.
-HWY_INLINE Cell segment_point(const detail::ShadeSpanArgs& a, const QueueLanes& l, V ux, V uy, V uz, const V* t) {
-  const D d;
-  const DI di;
-  V f[3];
-  if (a.front[0] != nullptr) {
-    for (int c = 0; c < 3; ++c) f[c] = hn::GatherIndex(d, a.front[c], l.index);
-  } else {
-    const V xf = hn::ConvertTo(d, hn::Add(l.index, hn::Set(di, a.x0)));
-    for (int c = 0; c < 3; ++c) f[c] = hn::MulAdd(xf, hn::Set(d, a.duf[c]), hn::Set(d, a.uf0[c]));
-  }
-  const M inside = in_box(a, f[0], f[1], f[2]);
-  const V half = hn::Set(d, 0.5f);
-  const auto at = [&](V u, V front) {
-    return hn::IfThenElse(inside, t ? hn::MulAdd(*t, hn::Sub(u, front), front) : hn::Mul(half, hn::Add(u, front)), u);
-  };
-  return cell_at(a, at(ux, f[0]), at(uy, f[1]), at(uz, f[2]));
-}
+using preint_stage::in_box;
 
 // Shades the first `count` (≤ lanes) queued lanes and writes their samples to out; widens
 // visible[0, 1) (span indices) to those that may be visible. With a 2D TF the lanes left
@@ -144,18 +119,32 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
   const V uz = hn::IfThenElseZero(m, hn::Load(d, q.uz)), coord = hn::IfThenElseZero(m, hn::Load(d, q.coord));
   V alpha_tf = zero, tv = zero;
   VI v0 = hn::Zero(di), v1 = v0;
-  if (sh.preint) { // the segment integrated over its three values, then lit where its emission is
-    const V coord_f = hn::IfThenElseZero(m, hn::Load(d, q.coord_f)),
-            coord_m = hn::IfThenElseZero(m, hn::Load(d, q.coord_m));
+  if (sh.preint) { // the segment (SampleShader::shade_segment)
+    const auto load = [&](const float* array) { return hn::IfThenElseZero(m, hn::Load(d, array)); };
+    preint_stage::SegmentIn in{load(q.coord_f),
+                               load(q.coord_m),
+                               coord,
+                               load(q.coord_e),
+                               load(q.at0),
+                               load(q.tail),
+                               hn::Mul(hn::GatherIndex(d, sh.seg, l.index), hn::Set(d, a.inv_reference_length))};
+    const V step[3] = {hn::Sub(ux, load(q.fx)), hn::Sub(uy, load(q.fy)), hn::Sub(uz, load(q.fz))};
+    const V back[3] = {ux, uy, uz};
+    const auto clamped = [&](V at, int k) { // the point at fraction `at` of the segment, in the box
+      return hn::Min(hn::Max(hn::MulAdd(hn::Sub(at, hn::Set(d, 1.0f)), step[k], back[k]), zero), hn::Set(d, a.hi[k]));
+    };
     V r, g, b, centroid, gx = zero, gy = zero, gz = zero, grad_len = zero;
-    if (sh.tf_2d) world_gradient<T>(a, segment_point(a, l, ux, uy, uz, nullptr), l.m, gx, gy, gz, grad_len);
-    const V ratio = hn::Mul(hn::GatherIndex(d, sh.seg, l.index), hn::Set(d, a.inv_reference_length));
-    preint_stage::integrate(a, coord_f, coord_m, coord, grad_len, ratio, r, g, b, alpha_tf, centroid);
+    if (sh.tf_2d) {
+      preint_stage::preint_2d<T>(sh, l.m, l.index, in, step, back, r, g, b, alpha_tf, centroid);
+    } else {
+      preint_stage::integrate(a, in, nullptr, nullptr, r, g, b, alpha_tf, centroid);
+    }
     m = hn::And(m, hn::Gt(alpha_tf, zero));
     if (hn::AllFalse(d, m)) return;
     if (a.phong && !sh.tf_2d)
-      world_gradient<T>(a, segment_point(a, l, ux, uy, uz, &centroid), l.m, gx, gy, gz, grad_len);
-    light(sh, l.index, m, r, g, b, alpha_tf, gx, gy, gz, grad_len, count, q.index, visible);
+      world_gradient<T>(a, cell_at(a, clamped(centroid, 0), clamped(centroid, 1), clamped(centroid, 2)), l.m, gx, gy,
+                        gz, grad_len);
+    light(sh, l.index, m, r, g, b, alpha_tf, gx, gy, gz, grad_len, count, q.index, visible, sh.tf_2d);
     return;
   }
   if (!sh.tf_2d) { // the 1D opacity before the gradient: a transparent lane needs none
@@ -211,18 +200,6 @@ HWY_INLINE M occupied(const detail::ShadeSpanArgs& a, V x, V y, V z) {
                       hn::Set(di, a.cells[0])),
               cell_axis(x, a.cells[0]));
   return hn::RebindMask(d, hn::Ne(hn::GatherIndex(di, a.occupancy, cell), hn::Zero(di)));
-}
-
-// The TF bin coordinate of a pre-integrated segment's front end at (fx, fy, fz): the back's,
-// `coord`, outside `front_in` or where the value is not finite.
-template <VoxelType T> HWY_INLINE V front_coord(const detail::ShadeSpanArgs& a, V fx, V fy, V fz, M front_in, V coord) {
-  const D d;
-  const Cell cell = cell_at(a, fx, fy, fz);
-  V corner[8];
-  corners<T>(a, cell, corner);
-  const V v = lerp8(corner, cell);
-  const V c = hn::MulAdd(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale), hn::Set(d, 0.5f));
-  return hn::IfThenElse(hn::And(front_in, hn::IsFinite(v)), c, coord);
 }
 
 template <VoxelType T>
@@ -282,14 +259,17 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     // row only those outside the box (a run needs every lane's position)
     const M keep = a.row_runs ? m_box : m;
     ux = hn::IfThenElseZero(keep, ux), uy = hn::IfThenElseZero(keep, uy), uz = hn::IfThenElseZero(keep, uz);
-    // pre-integrated: the segment's front end, where inside the box (elsewhere its value is the back's)
-    const M front_in = preint ? hn::And(m, in_box(a, fx, fy, fz)) : hn::FirstN(d, 0);
-    if (preint)
-      fx = hn::IfThenElseZero(front_in, fx), fy = hn::IfThenElseZero(front_in, fy),
-      fz = hn::IfThenElseZero(front_in, fz);
+    // pre-integrated: the segment clipped to the box (at0: where its front enters it) and the
+    // tail, the part of the next segment inside the box where its sample 2u − front is outside
+    V at0 = zero, tail = zero, cf[3] = {zero, zero, zero}, e[3] = {zero, zero, zero};
+    M has_tail = hn::FirstN(d, 0);
+    if (preint) preint_stage::clip(a, m, ux, uy, uz, fx, fy, fz, at0, tail, has_tail, cf, e);
+    const bool any_tail = preint && !hn::AllFalse(d, has_tail);
     if (a.occupancy != nullptr) {
       M flag = occupied(a, ux, uy, uz);
-      if (preint) flag = hn::Or(flag, hn::And(front_in, occupied(a, fx, fy, fz))); // a segment ending in an empty cell
+      if (preint)
+        flag = hn::Or(flag, hn::And(m, occupied(a, cf[0], cf[1], cf[2]))); // a segment ending in an empty cell
+      if (any_tail) flag = hn::Or(flag, hn::And(has_tail, occupied(a, e[0], e[1], e[2])));
       m = hn::And(m, flag);
       if (hn::AllFalse(d, m)) {
         finish_zero();
@@ -310,16 +290,10 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     // lookup itself waits for the queue: most lanes here are transparent)
     // (from the first bin's centre, which is the data's minimum: exact in float there)
     const V coord = hn::MulAdd(hn::Sub(v, hn::Set(d, a.value_min)), hn::Set(d, a.value_scale), hn::Set(d, 0.5f));
-    V coord_f = coord, coord_m = coord;
-    if (preint) { // the front and middle values (linear from the back's where outside or not finite)
-      coord_f = front_coord<T>(a, fx, fy, fz, front_in, coord);
-      const V half = hn::Set(d, 0.5f);
-      const V mx = hn::Mul(half, hn::Add(ux, fx)), my = hn::Mul(half, hn::Add(uy, fy)),
-              mz = hn::Mul(half, hn::Add(uz, fz));
-      coord_m = front_coord<T>(a, mx, my, mz, front_in, hn::Mul(half, hn::Add(coord_f, coord)));
-      // the pieces are linear between the three: none visible where all three lie on one side
-      const V lo = hn::Min(coord_m, hn::Min(coord, coord_f)), hi = hn::Max(coord_m, hn::Max(coord, coord_f));
-      m = hn::AndNot(hn::Or(hn::Lt(hi, hn::Set(d, a.visible_lo)), hn::Gt(lo, hn::Set(d, a.visible_hi))), m);
+    V coord_f = coord, coord_m = coord, coord_e = coord;
+    if (preint) {
+      m = hn::And(m, preint_stage::segment_coords<T>(a, m, ux, uy, uz, cf, e, has_tail, any_tail, coord, coord_f,
+                                                     coord_m, coord_e));
     } else {
       // (written so that a NaN coordinate passes, as lut_axis sends NaN to bin 0: v = value_min
       // with an infinite value_scale, for a data range narrower than ~1e-36)
@@ -330,13 +304,19 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
     // queue the lanes left
     const VI pixel = hn::Add(iota, hn::Set(di, i));
     q.size += preint ? push_lanes(m, q.size, pixel, q.index, Column{ux, q.ux}, Column{uy, q.uy}, Column{uz, q.uz},
-                                  Column{coord, q.coord}, Column{coord_f, q.coord_f}, Column{coord_m, q.coord_m})
+                                  Column{coord, q.coord}, Column{coord_f, q.coord_f}, Column{coord_m, q.coord_m},
+                                  Column{coord_e, q.coord_e}, Column{fx, q.fx}, Column{fy, q.fy}, Column{fz, q.fz},
+                                  Column{at0, q.at0}, Column{tail, q.tail})
                      : push_lanes(m, q.size, pixel, q.index, Column{ux, q.ux}, Column{uy, q.uy}, Column{uz, q.uz},
                                   Column{coord, q.coord});
     if (q.size >= lanes) {
       shade_queued<T>(shading, q, lanes, lit, visible);
       q.size -= lanes;
-      shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord, q.coord_f, q.coord_m);
+      if (preint)
+        shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord, q.coord_f, q.coord_m, q.coord_e, q.fx, q.fy, q.fz, q.at0,
+                    q.tail);
+      else
+        shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord);
     }
   }
   if (q.size > 0) shade_queued<T>(shading, q, q.size, lit, visible);

@@ -122,14 +122,54 @@ HWY_INLINE V channel_2d(const float* lut, const Bins2D& b, int ch) {
   return lerp(lut_channel(lut, b.e00, b.e01, b.tv, ch), lut_channel(lut, b.e10, b.e11, b.tv, ch), b.tg);
 }
 
-// The last stage of the lanes `m` (pixels `index` from the span's first): colour, opacity
-// correction and lighting; writes their samples and widens visible[0, 1) to them.
-HWY_INLINE void light(const Shading& sh, VI index, M m, V r, V g, V b, V alpha_tf, V gx, V gy, V gz, V grad_len,
-                      int count, const std::int32_t* indices, int* visible) {
+// The direction from the lanes' samples towards the eye / lens, unnormalised (its length in
+// light_len): −(the ray's direction), from SamplePoints::to_sample or the walk's.
+HWY_INLINE void light_direction(const Shading& sh, VI index, V& lx, V& ly, V& lz, V& light_len) {
   const D d;
   const DI di;
   const detail::ShadeSpanArgs& a = sh.a;
-  const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
+  if (a.to_sample[0] != nullptr) {
+    lx = hn::GatherIndex(d, a.to_sample[0], index), ly = hn::GatherIndex(d, a.to_sample[1], index);
+    lz = hn::GatherIndex(d, a.to_sample[2], index);
+  } else {
+    const V xf = hn::ConvertTo(d, hn::Add(index, hn::Set(di, a.x0)));
+    lx = hn::MulAdd(xf, hn::Set(d, a.ddir[0]), hn::Set(d, a.dir0[0]));
+    ly = hn::MulAdd(xf, hn::Set(d, a.ddir[1]), hn::Set(d, a.dir0[1]));
+    lz = hn::MulAdd(xf, hn::Set(d, a.ddir[2]), hn::Set(d, a.dir0[2]));
+  }
+  light_len = hn::Sqrt(hn::MulAdd(lx, lx, hn::MulAdd(ly, ly, hn::Mul(lz, lz))));
+}
+
+// phong_terms lane by lane: the diffuse factor and the specular term of gradient (gx, gy, gz)
+// of length grad_len lit from direction (lx, ly, lz) of length light_len.
+HWY_INLINE void phong_factors(const Shading& sh, V gx, V gy, V gz, V grad_len, V lx, V ly, V lz, V light_len,
+                              V& diffuse, V& specular) {
+  const D d;
+  const detail::ShadeSpanArgs& a = sh.a;
+  const V one = hn::Set(d, 1.0f);
+  const M has_normal = hn::Gt(grad_len, hn::Set(d, a.min_gradient));
+  // n·l with l = −dir/|dir|, n = ∇/|∇|; two-sided, so only |n·l| matters
+  const V dot = hn::MulAdd(gx, lx, hn::MulAdd(gy, ly, hn::Mul(gz, lz)));
+  const V safe_len = hn::IfThenElse(has_normal, hn::Mul(grad_len, light_len), one);
+  const V n_dot_l = hn::IfThenElseZero(has_normal, hn::Abs(hn::Div(dot, safe_len)));
+  diffuse = hn::IfThenElse(has_normal, hn::MulAdd(hn::Set(d, a.diffuse), n_dot_l, hn::Set(d, a.ambient)),
+                           hn::Set(d, a.ambient + a.diffuse));
+  specular = hn::Zero(d);
+  if (a.specular > 0.0f) {
+    const V highlight =
+        sh.whole_shininess != 0 ? pow_whole(n_dot_l, sh.whole_shininess) : pow01(n_dot_l, hn::Set(d, a.shininess));
+    specular = hn::IfThenElseZero(has_normal, hn::Mul(hn::Set(d, a.specular), highlight));
+  }
+}
+
+// The last stage of the lanes `m` (pixels `index` from the span's first): colour, opacity
+// correction and lighting (none where `lit`: a 2D TF's pre-integrated pieces are lit each);
+// writes their samples and widens visible[0, 1) to them.
+HWY_INLINE void light(const Shading& sh, VI index, M m, V r, V g, V b, V alpha_tf, V gx, V gy, V gz, V grad_len,
+                      int count, const std::int32_t* indices, int* visible, bool lit = false) {
+  const D d;
+  const detail::ShadeSpanArgs& a = sh.a;
+  const V one = hn::Set(d, 1.0f);
   // opacity correction: α = 1 − (1 − α_tf)^(ℓ/ℓ_ref) (a pre-integrated segment's opacity is its own)
   V alpha = alpha_tf;
   if (!sh.preint) {
@@ -137,31 +177,10 @@ HWY_INLINE void light(const Shading& sh, VI index, M m, V r, V g, V b, V alpha_t
     const M opaque = hn::Ge(alpha_tf, one);
     alpha = hn::IfThenElse(opaque, one, hn::Sub(one, pow01(hn::Sub(one, hn::Min(alpha_tf, one)), ratio)));
   }
-  if (a.phong) {
-    const M has_normal = hn::Gt(grad_len, hn::Set(d, a.min_gradient));
-    V lx, ly, lz;
-    if (a.to_sample[0] != nullptr) {
-      lx = hn::GatherIndex(d, a.to_sample[0], index), ly = hn::GatherIndex(d, a.to_sample[1], index);
-      lz = hn::GatherIndex(d, a.to_sample[2], index);
-    } else {
-      const V xf = hn::ConvertTo(d, hn::Add(index, hn::Set(di, a.x0)));
-      lx = hn::MulAdd(xf, hn::Set(d, a.ddir[0]), hn::Set(d, a.dir0[0]));
-      ly = hn::MulAdd(xf, hn::Set(d, a.ddir[1]), hn::Set(d, a.dir0[1]));
-      lz = hn::MulAdd(xf, hn::Set(d, a.ddir[2]), hn::Set(d, a.dir0[2]));
-    }
-    const V light_len = hn::Sqrt(hn::MulAdd(lx, lx, hn::MulAdd(ly, ly, hn::Mul(lz, lz))));
-    // n·l with l = −dir/|dir|, n = ∇/|∇|; two-sided, so only |n·l| matters
-    const V dot = hn::MulAdd(gx, lx, hn::MulAdd(gy, ly, hn::Mul(gz, lz)));
-    const V safe_len = hn::IfThenElse(has_normal, hn::Mul(grad_len, light_len), one);
-    const V n_dot_l = hn::IfThenElseZero(has_normal, hn::Abs(hn::Div(dot, safe_len)));
-    const V diffuse = hn::IfThenElse(has_normal, hn::MulAdd(hn::Set(d, a.diffuse), n_dot_l, hn::Set(d, a.ambient)),
-                                     hn::Set(d, a.ambient + a.diffuse));
-    V specular = zero;
-    if (a.specular > 0.0f) {
-      const V highlight =
-          sh.whole_shininess != 0 ? pow_whole(n_dot_l, sh.whole_shininess) : pow01(n_dot_l, hn::Set(d, a.shininess));
-      specular = hn::IfThenElseZero(has_normal, hn::Mul(hn::Set(d, a.specular), highlight));
-    }
+  if (a.phong && !lit) {
+    V lx, ly, lz, light_len, diffuse, specular;
+    light_direction(sh, index, lx, ly, lz, light_len);
+    phong_factors(sh, gx, gy, gz, grad_len, lx, ly, lz, light_len, diffuse, specular);
     r = hn::MulAdd(r, diffuse, specular), g = hn::MulAdd(g, diffuse, specular);
     b = hn::MulAdd(b, diffuse, specular);
   }

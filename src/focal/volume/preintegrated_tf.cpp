@@ -35,52 +35,68 @@ glm::vec4 preint_run_mean(const PreintegratedTf::Point& a, const PreintegratedTf
   return integral / run;
 }
 
-PreintegratedTf::Segment PreintegratedTf::integrate(float coord_front, float coord_mid, float coord_back,
-                                                    float gradient_coord, float length_ratio) const {
-  // the piece ends: linear from front to middle, then from middle to back
+void preint_pieces(float coord_front, float coord_mid, float coord_back, float length_ratio, float at0,
+                   PreintegratedTf::Piece* pieces) {
   constexpr int half = k_preint_pieces / 2;
   float x[k_preint_pieces + 1];
-  const float xf = preint_node_coordinate(coord_front, value_bins), xm = preint_node_coordinate(coord_mid, value_bins);
-  const float xb = preint_node_coordinate(coord_back, value_bins);
   for (int k = 0; k <= half; ++k) {
     const float t = static_cast<float>(k) / static_cast<float>(half);
-    x[k] = xf + t * (xm - xf), x[half + k] = xm + t * (xb - xm);
+    x[k] = coord_front + t * (coord_mid - coord_front), x[half + k] = coord_mid + t * (coord_back - coord_mid);
   }
-  x[0] = xf, x[half] = xm, x[k_preint_pieces] = xb;
-  // a 2D TF: the two gradient rows around gradient_coord, blended entry by entry (each piece's
-  // mean is linear in the entries)
-  int g0 = 0, g1 = 0;
-  float tg = 0.0f;
-  if (gradient_bins > 1) {
-    const float g = preint_node_coordinate(gradient_coord, gradient_bins);
-    g0 = std::min(static_cast<int>(g), gradient_bins - 1), g1 = std::min(g0 + 1, gradient_bins - 1);
-    tg = g - static_cast<float>(g0);
+  x[0] = coord_front, x[half] = coord_mid, x[k_preint_pieces] = coord_back;
+  const float piece = 1.0f / static_cast<float>(k_preint_pieces);
+  for (int k = 0; k < k_preint_pieces; ++k) {
+    PreintegratedTf::Piece& p = pieces[k];
+    p = PreintegratedTf::Piece{};
+    p.coord0 = x[k], p.coord1 = x[k + 1], p.ratio = length_ratio * piece;
+    p.at = at0 + (static_cast<float>(k) + 0.5f) * piece * (1.0f - at0);
   }
-  Point p[k_preint_pieces + 1];
-  for (int k = 0; k <= k_preint_pieces; ++k) {
-    p[k] = point(x[k], g0);
-    if (gradient_bins > 1) {
-      const Point q = point(x[k], g1);
-      p[k].n0 += tg * (q.n0 - p[k].n0), p[k].n1 += tg * (q.n1 - p[k].n1), p[k].p0 += tg * (q.p0 - p[k].p0);
-    }
-  }
+}
+
+PreintegratedTf::Segment PreintegratedTf::composite(const Piece* pieces, int count) const {
   Segment s;
   glm::vec3 colour(0.0f);
   float transmittance = 1.0f, centroid = 0.0f;
-  const float piece_ratio = length_ratio / static_cast<float>(k_preint_pieces);
-  for (int k = 0; k < k_preint_pieces; ++k) {
-    const glm::vec4 m = preint_run_mean(p[k], p[k + 1]);
+  for (int k = 0; k < count; ++k) {
+    const Piece& piece = pieces[k];
+    // a 2D TF: the two gradient rows around the piece's, blended entry by entry (the run's
+    // mean is linear in the entries)
+    int g0 = 0, g1 = 0;
+    float tg = 0.0f;
+    if (gradient_bins > 1) {
+      const float g = preint_node_coordinate(piece.gradient_coord, gradient_bins);
+      g0 = std::min(static_cast<int>(g), gradient_bins - 1), g1 = std::min(g0 + 1, gradient_bins - 1);
+      tg = g - static_cast<float>(g0);
+    }
+    Point p[2];
+    for (int e = 0; e < 2; ++e) {
+      const float x = preint_node_coordinate(e == 0 ? piece.coord0 : piece.coord1, value_bins);
+      p[e] = point(x, g0);
+      if (gradient_bins > 1) {
+        const Point q = point(x, g1);
+        p[e].n0 += tg * (q.n0 - p[e].n0), p[e].n1 += tg * (q.n1 - p[e].n1), p[e].p0 += tg * (q.p0 - p[e].p0);
+      }
+    }
+    const glm::vec4 m = preint_run_mean(p[0], p[1]);
     if (!(m.x > 0.0f)) continue;
-    const float w = transmittance * -std::expm1(-m.x * piece_ratio); // this piece's share of the opacity
-    colour += (w / m.x) * glm::vec3(m.y, m.z, m.w);
-    centroid += w * (static_cast<float>(k) + 0.5f);
+    const float w = transmittance * -std::expm1(-m.x * piece.ratio); // this piece's share of the opacity
+    colour += (w / m.x) * glm::vec3(m.y, m.z, m.w) * piece.diffuse + glm::vec3(w * piece.specular);
+    centroid += w * piece.at;
     transmittance -= w;
   }
   s.alpha = 1.0f - transmittance;
   if (!(s.alpha > 0.0f)) return Segment{};
   s.colour = colour / s.alpha;
-  s.centroid = centroid / (s.alpha * static_cast<float>(k_preint_pieces));
+  s.centroid = centroid / s.alpha;
   return s;
+}
+
+PreintegratedTf::Segment PreintegratedTf::integrate(float coord_front, float coord_mid, float coord_back,
+                                                    float gradient_coord, float length_ratio) const {
+  Piece pieces[k_preint_pieces];
+  preint_pieces(coord_front, coord_mid, coord_back, length_ratio, 0.0f, pieces);
+  for (Piece& p : pieces) p.gradient_coord = gradient_coord;
+  return composite(pieces, k_preint_pieces);
 }
 
 namespace {

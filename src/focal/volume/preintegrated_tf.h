@@ -42,15 +42,24 @@ struct PreintegratedTf {
     float centroid = 0.5f;
   };
 
-  /// The segment of `length_ratio` = ℓ/ℓ_ref reference lengths whose value runs from
-  /// `coord_front` through `coord_mid` (halfway along it) to `coord_back` (TfLut bin
-  /// coordinates, (v − value_min)·value_scale; a 2D TF's gradient magnitude as its gradient
-  /// coordinate |∇v|·gradient_scale): linear between the three values, split into
-  /// k_preint_pieces pieces of equal length, each piece's mean extinction and
-  /// extinction-weighted colour from the integral functions, composited front to back. The
-  /// opacity is 1 − exp(−ℓ/ℓ_ref · mean τ) however it is split (exact for the table's TF); the
-  /// split puts the attenuation inside the segment into its colour (a surface turning opaque
-  /// inside it shows its front, not the mean over its depth).
+  /// One piece of a segment: its value runs linearly from TF bin coordinate `coord0` to
+  /// `coord1` ((v − value_min)·value_scale) at gradient coordinate `gradient_coord`
+  /// (|∇v|·gradient_scale, a 2D TF), `ratio` = ℓ/ℓ_ref reference lengths long, its colour
+  /// times `diffuse` plus `specular` (1, 0: unlit), centred at `at` along the segment.
+  struct Piece {
+    float coord0 = 0.0f, coord1 = 0.0f, gradient_coord = 0.0f, ratio = 0.0f;
+    float diffuse = 1.0f, specular = 0.0f, at = 0.5f;
+  };
+
+  /// Pieces composited front to back, each piece's mean extinction and extinction-weighted
+  /// colour from the integral functions: its opacity 1 − exp(−ratio · mean τ) (exact for the
+  /// table's TF, however a run is split). The result's centroid is the opacity-weighted mean
+  /// of the pieces' `at`.
+  [[nodiscard]] Segment composite(const Piece* pieces, int count) const;
+
+  /// The segment of `length_ratio` reference lengths whose value runs from `coord_front`
+  /// through `coord_mid` (halfway) to `coord_back`, at one gradient coordinate, unlit:
+  /// composite() of the k_preint_pieces pieces of preint_pieces.
   [[nodiscard]] Segment integrate(float coord_front, float coord_mid, float coord_back, float gradient_coord,
                                   float length_ratio) const;
 };
@@ -59,6 +68,13 @@ struct PreintegratedTf {
 /// middle value: with 1 piece (and no middle value) the demo at the default slice distance is
 /// 39.5 dB from converged, with 4 about 56 dB.
 inline constexpr int k_preint_pieces = 4;
+
+/// The k_preint_pieces pieces of a segment of `length_ratio` reference lengths whose value runs
+/// linearly from `coord_front` to `coord_mid` (halfway) and on to `coord_back`, equal in length,
+/// centred at `at0 + (k + ½)·(1 − at0)/k_preint_pieces` (the segment starting at `at0` along the
+/// unclipped one), unlit, at gradient coordinate 0.
+void preint_pieces(float coord_front, float coord_mid, float coord_back, float length_ratio, float at0,
+                   PreintegratedTf::Piece* pieces);
 
 /// The node coordinate of a TfLut bin coordinate (clamped, NaN → 0).
 float preint_node_coordinate(float coord, int bins);

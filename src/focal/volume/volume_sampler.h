@@ -34,6 +34,19 @@ public:
   bool inside(glm::vec3 u) const {
     return u.x >= 0.0f && u.y >= 0.0f && u.z >= 0.0f && u.x <= m_hi.x && u.y <= m_hi.y && u.z <= m_hi.z;
   }
+  /// The box's upper corner (its lower is 0).
+  glm::vec3 upper() const { return m_hi; }
+  /// From a point inside the box towards `to`: the largest t in [0, 1] with
+  /// from + t·(to − from) inside (1 where `to` is inside).
+  float inside_fraction(glm::vec3 from, glm::vec3 to) const {
+    float t = 1.0f;
+    for (int k = 0; k < 3; ++k) {
+      const float d = to[k] - from[k];
+      if (to[k] < 0.0f) t = std::min(t, -from[k] / d);
+      if (to[k] > m_hi[k]) t = std::min(t, (m_hi[k] - from[k]) / d);
+    }
+    return std::max(t, 0.0f);
+  }
 
   /// Trilinear value at u, which must be inside(), in data units.
   float value(glm::vec3 u) const {

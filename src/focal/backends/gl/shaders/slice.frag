@@ -86,42 +86,24 @@ vec4 preint_run_mean(PreintPoint a, PreintPoint b) {
 // 1 - exp(-x), x >= 0, without the cancellation of small x
 float one_minus_exp(float x) { return x < 1e-3 ? x * (1.0 - 0.5 * x) : 1.0 - exp(-x); }
 
-// PreintegratedTf::integrate: the segment of `ratio` reference lengths from value vf through vm
-// to vb, FOCAL_PREINT_PIECES pieces composited front to back: (straight colour, opacity), and
-// the emission_at of its emission (0 front, 1 back).
-vec4 preint_integrate(float vf, float vm, float vb, float gradient_magnitude, float ratio, out float emission_at) {
-  float n = float(tf_size.x - 1);
-  float xf = clamp((vf - tf_map.x) * tf_map.y, 0.0, n), xm = clamp((vm - tf_map.x) * tf_map.y, 0.0, n);
-  float xb = clamp((vb - tf_map.x) * tf_map.y, 0.0, n);
-  int g0 = 0, g1 = 0;
-  float tg = 0.0;
-  if (tf_size.y > 1) {
-    float fg = clamp(gradient_magnitude * tf_map.z - 0.5, 0.0, float(tf_size.y - 1));
-    g0 = min(int(fg), tf_size.y - 1);
-    g1 = min(g0 + 1, tf_size.y - 1);
-    tg = fg - float(g0);
-  }
-  const int pieces = FOCAL_PREINT_PIECES, half_pieces = pieces / 2;
-  PreintPoint previous = preint_point(xf, g0, g1, tg);
-  vec3 colour = vec3(0.0);
-  float transmittance = 1.0, weighted = 0.0;
-  for (int k = 0; k < pieces; ++k) {
-    float t = float(k + 1 <= half_pieces ? k + 1 : k + 1 - half_pieces) / float(half_pieces);
-    float x = k + 1 == half_pieces ? xm : k + 1 == pieces ? xb : k + 1 < half_pieces ? mix(xf, xm, t) : mix(xm, xb, t);
-    PreintPoint next = preint_point(x, g0, g1, tg);
-    vec4 mean = preint_run_mean(previous, next);
-    previous = next;
-    if (!(mean.x > 0.0)) continue;
-    float w = transmittance * one_minus_exp(mean.x * ratio / float(pieces));
-    colour += (w / mean.x) * mean.yzw;
-    weighted += w * (float(k) + 0.5);
-    transmittance -= w;
-  }
-  float alpha = 1.0 - transmittance;
-  emission_at = 0.5;
-  if (!(alpha > 0.0)) return vec4(0.0);
-  emission_at = weighted / (alpha * float(pieces));
-  return vec4(colour / alpha, alpha);
+// The gradient rows g0, g1 and weight tg of a 2D TF at gradient magnitude gradient_magnitude.
+void preint_rows(float gradient_magnitude, out int g0, out int g1, out float tg) {
+  float fg = clamp(gradient_magnitude * tf_map.z - 0.5, 0.0, float(tf_size.y - 1));
+  g0 = min(int(fg), tf_size.y - 1);
+  g1 = min(g0 + 1, tf_size.y - 1);
+  tg = fg - float(g0);
+}
+
+// PreintegratedTf::composite's loop body: the piece from point a to b, `ratio` reference
+// lengths, its colour times lit.x plus lit.y, centred at `at` along the segment.
+void preint_piece(PreintPoint a, PreintPoint b, float ratio, vec2 lit, float at, inout vec3 colour,
+                  inout float transmittance, inout float weighted) {
+  vec4 mean = preint_run_mean(a, b);
+  if (!(mean.x > 0.0)) return;
+  float w = transmittance * one_minus_exp(mean.x * ratio);
+  colour += (w / mean.x) * mean.yzw * lit.x + vec3(w * lit.y);
+  weighted += w * at;
+  transmittance -= w;
 }
 
 // The previous slice's sample on pixel p's ray (pre-integrated segments), and whether it is in the box.
@@ -149,33 +131,100 @@ vec3 view_gradient(vec3 u, out float g_len) {
   return g;
 }
 
+// VolumeSampler::inside_fraction: from `from` (inside the box) towards `to`, the largest t in
+// [0, 1] with from + t*(to - from) inside.
+float inside_fraction(vec3 from, vec3 to) {
+  float t = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    float d = to[k] - from[k];
+    if (to[k] < 0.0) t = min(t, -from[k] / d);
+    if (to[k] > volume_hi[k]) t = min(t, (volume_hi[k] - from[k]) / d);
+  }
+  return max(t, 0.0);
+}
+
+// phong_terms: (diffuse factor, specular term) of gradient g of length g_len.
+vec2 phong_factors(vec3 g, float g_len, vec3 dir) {
+  if (!(g_len > opacity.y)) return vec2(phong.x + phong.y, 0.0);
+  float d = abs(dot(g, -normalize(dir)) / g_len);
+  return vec2(phong.x + phong.y * d, phong.z * pow(d, phong.w));
+}
+
 // SampleShader::shade_segment: the pre-integrated segment from the previous slice's sample on
-// pixel p's ray to u (value v), over its values at both ends and halfway (linear from v where
-// the front is outside the box or a value not finite), lit where its emission is centred (a 2D
-// TF: halfway, where its gradient magnitude is taken).
+// pixel p's ray to u (value v), clipped to the box, with the tail of the next segment inside the
+// box where its sample is outside; FOCAL_PREINT_PIECES pieces through the values at the front,
+// halfway and the back. A 1D TF lit where its emission is centred; a 2D TF's pieces each at the
+// gradient at their centre (piecewise linear through the front's, halfway's and the back's),
+// lit with it.
 vec4 segment_sample(vec2 p, vec3 u, float v, vec3 dir) {
   vec3 uf = segment_front(p);
-  bool front_inside = in_box(uf);
-  vec3 mid = front_inside ? 0.5 * (uf + u) : u;
-  float vf = v, vm = v;
-  if (front_inside) {
-    float f = volume_value(uf), m = volume_value(mid);
-    if (!not_finite(f)) vf = f;
-    vm = not_finite(m) ? 0.5 * (vf + v) : m;
+  vec3 step = u - uf;
+  float at0 = 1.0 - inside_fraction(u, uf);
+  float te = inside_fraction(u, u + step);
+  float tail = te < 1.0 ? te : 0.0;
+  vec3 f = clamp(uf + at0 * step, vec3(0.0), volume_hi.xyz);
+  vec3 mid = 0.5 * (f + u);
+  float vf = volume_value(f), vm = volume_value(mid), ve = v;
+  if (not_finite(vf)) vf = v;
+  if (not_finite(vm)) vm = 0.5 * (vf + v);
+  if (tail > 0.0) {
+    float e = volume_value(clamp(u + tail * step, vec3(0.0), volume_hi.xyz));
+    if (!not_finite(e)) ve = e;
   }
-  vec3 g = vec3(0.0);
-  float g_len = 0.0;
-  bool tf_2d = tf_size.y > 1;
-  if (tf_2d) g = view_gradient(mid, g_len);
-  float emission_at;
-  vec4 s = preint_integrate(vf, vm, v, g_len, opacity.x * length(dir), emission_at);
-  if (s.a <= 0.0) return vec4(0.0);
-  vec3 colour = s.rgb;
-  if (modes.x == FOCAL_SHADING_PHONG) {
-    if (!tf_2d) g = view_gradient(front_inside ? uf + emission_at * (u - uf) : u, g_len);
+  float n = float(tf_size.x - 1);
+  float xf = clamp((vf - tf_map.x) * tf_map.y, 0.0, n), xm = clamp((vm - tf_map.x) * tf_map.y, 0.0, n);
+  float xb = clamp((v - tf_map.x) * tf_map.y, 0.0, n), xe = clamp((ve - tf_map.x) * tf_map.y, 0.0, n);
+  float ratio = opacity.x * length(dir);
+  bool tf_2d = tf_size.y > 1, lit_pieces = tf_2d && modes.x == FOCAL_SHADING_PHONG;
+  vec3 gv[3];
+  float gl[3];
+  if (tf_2d) {
+    gv[0] = view_gradient(f, gl[0]);
+    gv[1] = view_gradient(mid, gl[1]);
+    gv[2] = view_gradient(u, gl[2]);
+  }
+  const int pieces = FOCAL_PREINT_PIECES, half_pieces = pieces / 2;
+  float piece_ratio = ratio * (1.0 - at0) / float(pieces);
+  vec3 colour = vec3(0.0);
+  float transmittance = 1.0, weighted = 0.0, tg = 0.0;
+  int g0 = 0, g1 = 0;
+  PreintPoint previous = preint_point(xf, 0, 0, 0.0);
+  float x0 = xf;
+  for (int k = 0; k < pieces; ++k) {
+    float t = float(k + 1 <= half_pieces ? k + 1 : k + 1 - half_pieces) / float(half_pieces);
+    float x1 = k + 1 == half_pieces ? xm : k + 1 == pieces ? xb : k + 1 < half_pieces ? mix(xf, xm, t) : mix(xm, xb, t);
+    float at = at0 + (float(k) + 0.5) / float(pieces) * (1.0 - at0);
+    if (tf_2d) {
+      float h = 2.0 * (float(k) + 0.5) / float(pieces);
+      int i = h < 1.0 ? 0 : 1;
+      float s = h - float(i);
+      preint_rows(mix(gl[i], gl[i + 1], s), g0, g1, tg);
+      vec3 g = mix(gv[i], gv[i + 1], s);
+      vec2 lit = lit_pieces ? phong_factors(g, length(g), dir) : vec2(1.0, 0.0);
+      preint_piece(preint_point(x0, g0, g1, tg), preint_point(x1, g0, g1, tg), piece_ratio, lit, at, colour,
+                   transmittance, weighted);
+    } else {
+      PreintPoint next = preint_point(x1, 0, 0, 0.0);
+      preint_piece(previous, next, piece_ratio, vec2(1.0, 0.0), at, colour, transmittance, weighted);
+      previous = next;
+    }
+    x0 = x1;
+  }
+  if (tail > 0.0) {
+    if (tf_2d) preint_rows(gl[2], g0, g1, tg);
+    vec2 lit = lit_pieces ? phong_factors(gv[2], gl[2], dir) : vec2(1.0, 0.0);
+    preint_piece(preint_point(xb, g0, g1, tg), preint_point(xe, g0, g1, tg), ratio * tail, lit, 1.0 + 0.5 * tail,
+                 colour, transmittance, weighted);
+  }
+  float alpha = 1.0 - transmittance;
+  if (!(alpha > 0.0)) return vec4(0.0);
+  colour /= alpha;
+  if (modes.x == FOCAL_SHADING_PHONG && !tf_2d) {
+    float g_len;
+    vec3 g = view_gradient(clamp(uf + (weighted / alpha) * step, vec3(0.0), volume_hi.xyz), g_len);
     colour = phong_lit(colour, g, g_len, dir);
   }
-  return vec4(colour * s.a, s.a);
+  return vec4(colour * alpha, alpha);
 }
 
 // The premultiplied source sample S of pixel p on this slice; zero outside the box.
