@@ -94,10 +94,7 @@ TEST_P(SliceDistance, CalibratedConvergesLikeNoDof) {
 }
 
 // Issue 31's target: within 45 dB of Δ/8 at Δ and Δ/2. Not met by post-classification, which
-// under-resolves the TFs' steep ramps at Δ (the numbers above), nor, on the MRI, by
-// pre-integration: its 2D TF's gradient axis is looked up at one gradient per segment (39.5 dB at
-// Δ, 256², docs/depth-of-field.md "Against the converged integral"). Enable this test when both
-// meet it.
+// under-resolves the TFs' steep ramps at Δ (the numbers above); pre-integration meets it (below).
 TEST_P(SliceDistance, DISABLED_CalibratedWithin45DbOfConverged) {
   const std::optional<TestCase> c = source_case(GetParam(), 128);
   ASSERT_TRUE(c);
@@ -110,9 +107,9 @@ TEST_P(SliceDistance, DISABLED_CalibratedWithin45DbOfConverged) {
 INSTANTIATE_TEST_SUITE_P(Scenes, SliceDistance, ::testing::ValuesIn(k_sample_sources),
                          [](const auto& info) { return param_name(info.param); });
 
-// The same target pre-integrated, where it is met: the demo and the chest CT, without DOF and
-// calibrated (the MRI's 2D TF is not: above), at the issue's 256² (the chest CT without DOF at
-// Δ: 45.7 dB; at 128² 44.9).
+// The same target pre-integrated, on the three scenes without DOF and calibrated, at the
+// issue's 256² (docs/depth-of-field.md "Against the converged integral": the closest are the
+// chest CT and the MRI without DOF at Δ, 45.9 and 45.8 dB).
 class PreintegratedSliceDistance : public ::testing::TestWithParam<SampleSource> {};
 
 TEST_P(PreintegratedSliceDistance, Within45DbOfConverged) {
@@ -127,8 +124,7 @@ TEST_P(PreintegratedSliceDistance, Within45DbOfConverged) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, PreintegratedSliceDistance,
-                         ::testing::Values(k_sample_sources[0], k_sample_sources[1]),
+INSTANTIATE_TEST_SUITE_P(Scenes, PreintegratedSliceDistance, ::testing::ValuesIn(k_sample_sources),
                          [](const auto& info) { return param_name(info.param); });
 
 } // namespace
