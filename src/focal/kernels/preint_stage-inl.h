@@ -228,6 +228,12 @@ HWY_INLINE void clip(const detail::ShadeSpanArgs& a, M m, V ux, V uy, V uz, V& f
   const V u3[3] = {ux, uy, uz}, f3[3] = {fx, fy, fz};
   V next[3];
   for (int k = 0; k < 3; ++k) next[k] = hn::Sub(hn::Add(u3[k], u3[k]), f3[k]);
+  fx = hn::IfThenElseZero(m, fx), fy = hn::IfThenElseZero(m, fy), fz = hn::IfThenElseZero(m, fz);
+  if (hn::AllTrue(d, hn::Or(hn::Not(m), hn::And(in_box(a, fx, fy, fz), in_box(a, next[0], next[1], next[2]))))) {
+    at0 = zero, tail = zero, has_tail = hn::FirstN(d, 0); // the common case: nothing to clip
+    cf[0] = fx, cf[1] = fy, cf[2] = fz, e[0] = e[1] = e[2] = zero;
+    return;
+  }
   at0 = hn::IfThenElseZero(m, hn::Sub(one, inside_fraction(a, u3, f3)));
   const V te = inside_fraction(a, u3, next);
   has_tail = hn::And(m, hn::Lt(te, one));
@@ -237,7 +243,6 @@ HWY_INLINE void clip(const detail::ShadeSpanArgs& a, M m, V ux, V uy, V uz, V& f
     cf[k] = hn::IfThenElseZero(m, hn::Min(hn::Max(hn::MulAdd(at0, step, f3[k]), zero), hi));
     e[k] = hn::IfThenElseZero(has_tail, hn::Min(hn::Max(hn::MulAdd(tail, step, u3[k]), zero), hi));
   }
-  fx = hn::IfThenElseZero(m, fx), fy = hn::IfThenElseZero(m, fy), fz = hn::IfThenElseZero(m, fz);
 }
 
 // The TF bin coordinate of a pre-integrated segment's front end at (fx, fy, fz): the back's,
