@@ -145,42 +145,16 @@ float OcclusionField::at(int k, double x, double y) const {
 }
 
 void OcclusionField::attenuate(int k, int y, int x0, int x1, glm::vec4* out) const {
-  if (k <= m_first || k > m_first + m_stored || x0 >= x1) return; // O = 1
+  if (k <= m_first || k > m_first + m_stored) return; // O = 1
   const std::uint8_t* p = plane(k);
-  const float strength = m_cone.strength;
-  if (m_factor == 1) { // a texel per pixel: O is the texel's own
-    const std::uint8_t* row = p + static_cast<std::ptrdiff_t>(y) * m_width;
-    for (int x = x0; x < x1; ++x) {
-      glm::vec4& s = out[x - x0];
-      const float factor = occlusion_factor(static_cast<float>(row[x]) * (1.0f / 255.0f), strength);
-      s.r *= factor, s.g *= factor, s.b *= factor;
-    }
-    return;
-  }
-  // the two texel rows around y interpolated once over the span's texels, then each pixel
-  // between two of them
   const auto inv = 1.0f / static_cast<float>(m_factor);
-  const float ty = std::clamp((static_cast<float>(y) - m_origin) * inv, 0.0f, static_cast<float>(m_height - 1));
-  const int ya = std::min(static_cast<int>(ty), m_height - 1), yb = std::min(ya + 1, m_height - 1);
-  const float ay = ty - static_cast<float>(ya);
-  const std::uint8_t* ra = p + static_cast<std::ptrdiff_t>(ya) * m_width;
-  const std::uint8_t* rb = p + static_cast<std::ptrdiff_t>(yb) * m_width;
-  const auto texel_x = [&](int x) {
-    return std::clamp((static_cast<float>(x) - m_origin) * inv, 0.0f, static_cast<float>(m_width - 1));
-  };
-  const int t0 = static_cast<int>(texel_x(x0)), t1 = std::min(static_cast<int>(texel_x(x1 - 1)) + 1, m_width - 1);
-  thread_local std::vector<float> column;
-  column.resize(static_cast<std::size_t>(t1 - t0 + 1));
-  for (int t = t0; t <= t1; ++t) {
-    const auto a = static_cast<float>(ra[t]);
-    column[static_cast<std::size_t>(t - t0)] = (a + ay * (static_cast<float>(rb[t]) - a)) * (1.0f / 255.0f);
-  }
+  const float ty = (static_cast<float>(y) - m_origin) * inv;
+  const float strength = m_cone.strength;
   for (int x = x0; x < x1; ++x) {
-    const float tx = texel_x(x);
-    const int xa = std::min(static_cast<int>(tx), m_width - 1), xb = std::min(xa + 1, m_width - 1);
-    const float va = column[static_cast<std::size_t>(xa - t0)], vb = column[static_cast<std::size_t>(xb - t0)];
-    const float factor = occlusion_factor(va + (tx - static_cast<float>(xa)) * (vb - va), strength);
     glm::vec4& s = out[x - x0];
+    if (s.a <= 0.0f) continue;
+    const float o = bilinear_u8(p, m_width, m_height, (static_cast<float>(x) - m_origin) * inv, ty);
+    const float factor = occlusion_factor(o, strength);
     s.r *= factor, s.g *= factor, s.b *= factor;
   }
 }
