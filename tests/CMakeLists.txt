@@ -135,7 +135,10 @@ focal_test_module(cpu
     cpu/simd_frames_test.cpp
     cpu/slab_test.cpp
     cpu/volume_identity_test.cpp
-  LIBS focal::backends focal::io)
+  LIBS focal::backends focal::io
+  # the converged-integral cases render at Δ/8, 256²: the MRI's pre-integrated one takes over
+  # 300 s under the sanitizers
+  TIMEOUT 900)
 focal_test_module(animation
   SOURCES
     animation/animation_file_test.cpp
