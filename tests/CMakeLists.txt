@@ -94,6 +94,8 @@ focal_test_module(kernels
   SOURCES
     kernels/banded_blur_test.cpp
     kernels/grid_blur_test.cpp
+    kernels/occlusion_attenuate_test.cpp
+    kernels/occlusion_gather_test.cpp
     kernels/shade_span_test.cpp
   LIBS focal::kernels)
 focal_test_module(io

@@ -79,6 +79,7 @@ focal_module(focal_kernels
     kernels/back_set_culling.cpp
     kernels/blur_taps.cpp
     kernels/grid_blur.cpp
+    kernels/occlusion_attenuate.cpp
     kernels/occlusion_gather.cpp
     kernels/shade_span.cpp
     kernels/simd.cpp

@@ -33,8 +33,40 @@ GatherStencil gather_stencil(float radius, const std::vector<glm::vec2>& taps) {
   return s;
 }
 
+namespace {
+
+// The stencil within one texel of the centre (a disk of radius under one texel: most slices of
+// most scenes) as nine fixed weights: one pass per row whose terms the compiler keeps in vector
+// registers, where the general loop reads and writes the row once per entry.
+void gather_rows_3x3(const GatherStencil& stencil, const float* src, float* dst, int width, int height, int y0,
+                     int y1) {
+  float w[3][3] = {};
+  for (const GatherStencil::Entry& e : stencil.entries) w[e.dy + 1][e.dx + 1] = e.weight;
+  for (int y = y0; y < y1; ++y) {
+    const float* rows[3];
+    for (int j = 0; j < 3; ++j)
+      rows[j] = src + static_cast<std::ptrdiff_t>(std::clamp(y + j - 1, 0, height - 1)) * width;
+    float* __restrict out = dst + static_cast<std::ptrdiff_t>(y) * width;
+    const auto at = [&](int x) {
+      float sum = 0.0f;
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) sum += w[j][i] * rows[j][std::clamp(x + i - 1, 0, width - 1)];
+      return sum;
+    };
+    out[0] = at(0);
+    const float *a = rows[0], *b = rows[1], *c = rows[2];
+    for (int x = 1; x < width - 1; ++x)
+      out[x] = w[0][0] * a[x - 1] + w[0][1] * a[x] + w[0][2] * a[x + 1] + w[1][0] * b[x - 1] + w[1][1] * b[x] +
+               w[1][2] * b[x + 1] + w[2][0] * c[x - 1] + w[2][1] * c[x] + w[2][2] * c[x + 1];
+    if (width > 1) out[width - 1] = at(width - 1);
+  }
+}
+
+} // namespace
+
 void gather_rows(const GatherStencil& stencil, const float* src, float* dst, int width, int height, int y0, int y1) {
   const int reach = stencil.reach;
+  if (reach <= 1) return gather_rows_3x3(stencil, src, dst, width, height, y0, y1);
   // columns whose every tap lies inside the row: no clamp there
   const int in0 = std::min(reach, width), in1 = std::max(in0, width - reach);
   for (int y = y0; y < y1; ++y) {

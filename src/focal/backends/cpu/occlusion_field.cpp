@@ -7,6 +7,7 @@
 #include <focal/core/parallel.h>
 #include <focal/frame/slice_walk.h>
 #include <focal/frame/slicing.h>
+#include <focal/kernels/occlusion_attenuate.h>
 #include <focal/kernels/occlusion_gather.h>
 #include <focal/kernels/shade_span.h>
 
@@ -17,7 +18,12 @@ namespace {
 constexpr int k_row_grain = 4;
 constexpr float k_dark = 1.0f / 1024.0f; // O below this: the sweep takes no more samples there
 
-std::uint8_t to_u8(float o) { return static_cast<std::uint8_t>(std::clamp(o, 0.0f, 1.0f) * 255.0f + 0.5f); }
+// O to 8 bits (255 = 1), rounded; clamped as an integer, which vectorises (a float clamp's
+// compares do not)
+void store_u8(const float* __restrict o, std::uint8_t* __restrict out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = static_cast<std::uint8_t>(std::clamp(static_cast<int>(o[i] * 255.0f + 0.5f), 0, 255));
+}
 
 } // namespace
 
@@ -48,13 +54,6 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
   const SpanShader unlit = SpanShader(shader).opacity_only();
   const double x0 = m_origin;
   for (int k = 0; k < count; ++k) {
-    if (k > m_first) { // O_k, the light reaching slice k through slices 0 … k − 1
-      if (m_planes.size() < static_cast<std::size_t>(m_stored + 1) * m_texels)
-        m_planes.resize(static_cast<std::size_t>(m_stored + 1) * m_texels);
-      std::uint8_t* out = m_planes.data() + static_cast<std::size_t>(m_stored) * m_texels;
-      for (std::size_t t = 0; t < m_texels; ++t) out[t] = to_u8(cur[t]);
-      ++m_stored;
-    }
     const double depth = frame.plan.depths[k];
     const SliceFootprint fp = slice_footprint(view, geometry, depth);
     std::atomic<bool> any{false};
@@ -105,20 +104,36 @@ void OcclusionField::compute(const FrameSetup& frame, const SampleShader& shader
       else
         std::fill(trans.begin(), trans.end(), 1.0f);
     }
-    // O_{k+1}(p): the mean of (1 − α_k)·O_k over the disk of radius Δ·tan θ around p in slice k
+    // O_{k+1}(p): the mean of (1 − α_k)·O_k over the disk of radius Δ·tan θ around p in slice k,
+    // stored as the plane of slice k + 1 row by row as it is gathered (the last slice's is not
+    // needed: no slice lies behind it)
+    std::uint8_t* next = nullptr;
+    if (k + 1 < count) {
+      m_stored = k + 1 - m_first;
+      if (m_planes.size() < static_cast<std::size_t>(m_stored) * m_texels)
+        m_planes.resize(static_cast<std::size_t>(m_stored) * m_texels);
+      next = m_planes.data() + static_cast<std::size_t>(m_stored - 1) * m_texels;
+    }
+    const auto store = [&](std::int64_t a, std::int64_t b) {
+      if (next == nullptr) return;
+      const auto t0 = static_cast<std::size_t>(a) * m_width, t1 = static_cast<std::size_t>(b) * m_width;
+      store_u8(cur.data() + t0, next + t0, t1 - t0);
+    };
     const double radius = frame.plan.delta * m_cone.tan_theta * view.pixels_per_unit / depth / f;
     if (ray_count > 0) {
-      advance_rays(static_cast<float>(radius), trans, cur);
+      advance_rays(static_cast<float>(radius), trans, cur, store);
       continue;
     }
     const GatherStencil stencil = gather_stencil(static_cast<float>(radius), m_cone.taps);
     parallel_for(m_height, k_row_grain, [&](std::int64_t a, std::int64_t b) {
       gather_rows(stencil, trans.data(), cur.data(), m_width, m_height, static_cast<int>(a), static_cast<int>(b));
+      store(a, b);
     });
   }
 }
 
-void OcclusionField::advance_rays(float radius, const std::vector<float>& factor, std::vector<float>& o) {
+void OcclusionField::advance_rays(float radius, const std::vector<float>& factor, std::vector<float>& o,
+                                  const std::function<void(std::int64_t, std::int64_t)>& store) {
   // ray i's buffer B_i: B_i ← B_i·(1 − α)^c̄ read where ray i crosses this slice (a bilinear
   // shift by its tap), into the other half of the pool; O of the next slice is their mean
   const std::size_t count = m_cone.taps.size();
@@ -133,6 +148,7 @@ void OcclusionField::advance_rays(float radius, const std::vector<float>& factor
   parallel_for(m_height, k_row_grain, [&](std::int64_t y0, std::int64_t y1) {
     advance_ray_rows(shifts, src.data(), dst.data(), factor.data(), o.data(), m_width, m_height, static_cast<int>(y0),
                      static_cast<int>(y1));
+    store(y0, y1);
   });
   m_ray_half = 1 - m_ray_half;
 }
@@ -146,17 +162,8 @@ float OcclusionField::at(int k, double x, double y) const {
 
 void OcclusionField::attenuate(int k, int y, int x0, int x1, glm::vec4* out) const {
   if (k <= m_first || k > m_first + m_stored) return; // O = 1
-  const std::uint8_t* p = plane(k);
-  const auto inv = 1.0f / static_cast<float>(m_factor);
-  const float ty = (static_cast<float>(y) - m_origin) * inv;
-  const float strength = m_cone.strength;
-  for (int x = x0; x < x1; ++x) {
-    glm::vec4& s = out[x - x0];
-    if (s.a <= 0.0f) continue;
-    const float o = bilinear_u8(p, m_width, m_height, (static_cast<float>(x) - m_origin) * inv, ty);
-    const float factor = occlusion_factor(o, strength);
-    s.r *= factor, s.g *= factor, s.b *= factor;
-  }
+  const OcclusionPlane p{plane(k), m_width, m_height, m_origin, 1.0f / static_cast<float>(m_factor)};
+  attenuate_row(p, y, x0, x1 - x0, m_cone.strength, out);
 }
 
 } // namespace focal::cpu

@@ -7,6 +7,7 @@
 // pinhole eye, not to the lens: the sweep is the same with and without DOF.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -46,8 +47,10 @@ public:
 
 private:
   /// The rays gather: each tap's buffer takes `factor` ((1 − α)^c̄ of this slice) and moves
-  /// along its ray to the next slice; `o` becomes their mean.
-  void advance_rays(float radius, const std::vector<float>& factor, std::vector<float>& o);
+  /// along its ray to the next slice; `o` becomes their mean, and `store(y0, y1)` is called on
+  /// each band of its rows once they are done.
+  void advance_rays(float radius, const std::vector<float>& factor, std::vector<float>& o,
+                    const std::function<void(std::int64_t, std::int64_t)>& store);
 
   const std::uint8_t* plane(int k) const {
     return m_planes.data() + static_cast<std::size_t>(k - m_first - 1) * m_texels;
