@@ -4,12 +4,14 @@
 #   blur_bench.cpp       one separable DOF filter pass (blur_row_x + blur_at_y), 512x512
 #   composite_bench.cpp  composite_no_dof / composite_dof on a small frame, 1 vs 2 threads
 #   gather_bench.cpp     one vector gather (the shading kernel's building block), per SIMD target
+#   occlusion_bench.cpp  the occlusion factor on a row of samples: SIMD, scalar, per-sample bilinear
 # (listed in focal_bench_kernels below). Every benchmark reports items per second (samples or pixels). Run:
 #   build/bench/bench/focal_bench_kernels --benchmark_filter=Blur --benchmark_repetitions=3
 add_executable(focal_bench_kernels
   blur_bench.cpp
   composite_bench.cpp
   gather_bench.cpp
+  occlusion_bench.cpp
   sampling_bench.cpp
   shading_bench.cpp)
 focal_set_sanitizers(focal_bench_kernels)
