@@ -1,8 +1,10 @@
-// Directional occlusion in the GL renderer (docs/design.md §2.1): the CPU's sweep on the GPU.
+// Directional occlusion in the GL renderer (docs/design.md §2.1): the CPU's sweep on the GPU,
+// with either gather (shading.occlusion_gather: the disk, or one buffer per cone ray).
 // GL vs CPU ≥ 40 dB on the three sample scenes without DOF, in both DOF modes and under a
-// tilted plane, and with chromatic aberration; R = 0 against no DOF (≥ 50 dB); zero strength
-// is no occlusion; occlusion darkens the image; a stencil longer than one pass's uniforms and
-// planes coarser than the pixels give the CPU's image too.
+// tilted plane, under a light off the axis, and with chromatic aberration; R = 0 against no
+// DOF (≥ 50 dB); zero strength is no occlusion; occlusion darkens the image; a stencil longer
+// than one pass's uniforms, more rays than one pass's draw buffers and planes coarser than the
+// pixels give the CPU's image too.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -13,7 +15,6 @@
 #include <focal/backends/cpu/cpu_renderer.h>
 #include <focal/backends/gl/gl_renderer.h>
 #include <focal/backends/gl/shader_shared.h>
-#include <focal/core/error.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/frame/occlusion_cone.h>
 #include <focal/frame/occlusion_planes.h>
@@ -41,8 +42,11 @@ const char* lens_name(Lens l) {
   return "";
 }
 
-Scene occluded(Scene scene, Lens lens) {
+const char* gather_name(OcclusionGather g) { return g == OcclusionGather::rays ? "rays" : "disk"; }
+
+Scene occluded(Scene scene, Lens lens, OcclusionGather gather = OcclusionGather::disk) {
   scene.shading.occlusion = OcclusionModel::directional;
+  scene.shading.occlusion_gather = gather;
   scene.dof.enabled = lens != Lens::none;
   scene.dof.mode = lens == Lens::paper ? DofMode::paper : DofMode::calibrated;
   if (lens == Lens::tilt) scene.dof.tilt_x = 30.0, scene.dof.tilt_y = -15.0;
@@ -108,29 +112,58 @@ TEST(GlOcclusion, MatchesTheCpuWithEveryGlOption) {
   }
 }
 
-TEST(GlOcclusion, RaysGatherIsRejectedNamingTheKey) {
+// The rays gather: one R32F buffer per cone ray (12 at G = 4: two passes of draw buffers).
+class GlRaysOcclusionVsCpu : public ::testing::TestWithParam<std::tuple<SampleSource, Lens>> {};
+
+TEST_P(GlRaysOcclusionVsCpu, MatchesTheCpuBackend) {
   FOCAL_REQUIRE_GL();
-  const TestCase c = demo_case(32, 16);
-  Scene scene = occluded(c.scene, Lens::none);
-  scene.shading.occlusion_gather = OcclusionGather::rays;
-  try {
-    gl_renderer().render(scene, *c.volume);
-    ADD_FAILURE() << "the rays gather was drawn with the disk's";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.location(), "shading.occlusion_gather");
-  }
+  const auto [source, lens] = GetParam();
+  const std::optional<TestCase> c = source_case(source, k_image, 64);
+  ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
+  const double psnr = gl_vs_cpu_psnr(occluded(c->scene, lens, OcclusionGather::rays), *c->volume);
+  std::printf("GL vs CPU with occlusion along the rays, %s, %s: PSNR %.1f dB\n", source.name, lens_name(lens), psnr);
+  RecordProperty("psnr_db", std::to_string(psnr));
+  EXPECT_GE(psnr, 40.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GlRaysOcclusionVsCpu,
+                         ::testing::Combine(::testing::ValuesIn(k_sample_sources),
+                                            ::testing::Values(Lens::none, Lens::paper, Lens::calibrated, Lens::tilt,
+                                                              Lens::light)),
+                         [](const ::testing::TestParamInfo<std::tuple<SampleSource, Lens>>& param) {
+                           return param_name(std::get<0>(param.param)) + "_" + lens_name(std::get<1>(param.param));
+                         });
+
+// G = 8 clips to 52 rays (7 passes, the last one with 4), under a wide cone toward a light off
+// the axis: shifts of several texels.
+TEST(GlOcclusion, ManyRaysMatchTheCpu) {
+  FOCAL_REQUIRE_GL();
+  const TestCase c = demo_case(64, 64);
+  Scene scene = occluded(c.scene, Lens::calibrated, OcclusionGather::rays);
+  scene.shading.occlusion_grid = k_max_occlusion_grid;
+  scene.shading.occlusion_angle = 60.0f;
+  scene.shading.occlusion_light = {0.2, -0.3, 1.0};
+  scene.render.slice_distance = 4.0 * slice_distance_at(*c.volume, 1.0);
+  const std::size_t rays = occlusion_cone(scene.shading).taps.size();
+  ASSERT_GT(rays, static_cast<std::size_t>(FOCAL_MAX_RAY_TARGETS)) << "the case must need more than one pass";
+  const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
+  std::printf("GL vs CPU with occlusion along %zu rays, demo, θ = 60°: PSNR %.1f dB\n", rays, psnr);
+  EXPECT_GE(psnr, 40.0);
 }
 
 TEST(GlOcclusion, ZeroApertureEqualsNoDof) {
   FOCAL_REQUIRE_GL();
   const TestCase c = demo_case(64, 64);
-  const Image reference = gl_renderer().render(occluded(c.scene, Lens::none), *c.volume).image;
-  for (const Lens lens : {Lens::paper, Lens::calibrated, Lens::tilt}) {
-    Scene scene = occluded(c.scene, lens);
-    scene.dof.rate = 0.0;
-    const double psnr = finished_psnr(gl_renderer().render(scene, *c.volume).image, reference, scene.render);
-    std::printf("GL with occlusion, R = 0, %s vs no DOF: PSNR %.1f dB\n", lens_name(lens), psnr);
-    EXPECT_GE(psnr, 50.0) << lens_name(lens);
+  for (const OcclusionGather gather : {OcclusionGather::disk, OcclusionGather::rays}) {
+    const Image reference = gl_renderer().render(occluded(c.scene, Lens::none, gather), *c.volume).image;
+    for (const Lens lens : {Lens::paper, Lens::calibrated, Lens::tilt}) {
+      Scene scene = occluded(c.scene, lens, gather);
+      scene.dof.rate = 0.0;
+      const double psnr = finished_psnr(gl_renderer().render(scene, *c.volume).image, reference, scene.render);
+      std::printf("GL with occlusion (%s), R = 0, %s vs no DOF: PSNR %.1f dB\n", gather_name(gather), lens_name(lens),
+                  psnr);
+      EXPECT_GE(psnr, 50.0) << gather_name(gather) << ", " << lens_name(lens);
+    }
   }
 }
 
@@ -201,21 +234,27 @@ TEST(GlOcclusion, ChromaticAberrationMatchesTheCpu) {
 }
 
 // Where the planes do not fit the budget at one texel per pixel, both backends store them at
-// the same coarser factor and read them bilinearly.
+// the same coarser factor and read them bilinearly; the rays' buffers count against the same
+// budget, so the rays gather reaches f = 2 at fewer slices.
 TEST(GlOcclusion, CoarserPlanesMatchTheCpu) {
   FOCAL_REQUIRE_GL();
   const TestCase c = demo_case(64, 256);
-  Scene scene = occluded(c.scene, Lens::none);
-  scene.render.slice_distance = slice_distance_at(*c.volume, 1.0);
-  int factor = 1;
-  while (factor == 1) {
-    scene.render.slice_distance *= 0.8;
-    const FrameSetup frame = prepare_frame(scene, *c.volume);
-    factor = occlusion_planes(frame.view.width, frame.view.height, frame.plan.slice_count()).factor;
+  for (const OcclusionGather gather : {OcclusionGather::disk, OcclusionGather::rays}) {
+    Scene scene = occluded(c.scene, Lens::none, gather);
+    const std::size_t extra =
+        gather == OcclusionGather::rays ? 2 * occlusion_cone(scene.shading).taps.size() * sizeof(float) : 0;
+    scene.render.slice_distance = slice_distance_at(*c.volume, 1.0);
+    int factor = 1;
+    while (factor == 1) {
+      scene.render.slice_distance *= 0.8;
+      const FrameSetup frame = prepare_frame(scene, *c.volume);
+      factor = occlusion_planes(frame.view.width, frame.view.height, frame.plan.slice_count(), 1, extra).factor;
+    }
+    const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
+    std::printf("GL vs CPU with occlusion (%s), demo 256², planes at f = %d: PSNR %.1f dB\n", gather_name(gather),
+                factor, psnr);
+    EXPECT_GE(psnr, 40.0) << gather_name(gather);
   }
-  const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
-  std::printf("GL vs CPU with occlusion, demo 256², planes at f = %d: PSNR %.1f dB\n", factor, psnr);
-  EXPECT_GE(psnr, 40.0);
 }
 
 } // namespace

@@ -17,7 +17,6 @@
 #include <focal/backends/gl/slice_draw.h>
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
-#include <focal/core/error.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/volume/occupancy_grid.h>
 
@@ -69,9 +68,6 @@ protected:
     m_geometry.upload();
     // directional occlusion: O of every slice before any shading (docs/design.md §2.1)
     m_occlusion_on = frame.shading.settings.occlusion != OcclusionModel::none;
-    if (m_occlusion_on && frame.shading.settings.occlusion_gather != OcclusionGather::disk)
-      throw InputError("render", "shading.occlusion_gather",
-                       "the GL renderer has the disk gather only (use --renderer cpu for \"rays\")");
     if (m_occlusion_on) m_occlusion.compute(frame, volume.geometry, plan.blocks, occupied, m_slice_blocks, m_programs);
 
     glViewport(0, 0, view.width, view.height);

@@ -37,12 +37,19 @@ void make_plane(Texture& t, GLenum target, GLint format, int width, int height, 
 
 std::size_t OcclusionLayers::working_bytes() const {
   const std::size_t plane = m_planes.texels * sizeof(float);
-  return plane * (m_partial[0] ? 4 : 2);
+  return plane * ((m_partial[0] ? 4 : 2) + 2 * static_cast<std::size_t>(m_ray_count));
 }
 
-void OcclusionLayers::allocate(const OcclusionPlanes& planes, int stored) {
+void OcclusionLayers::allocate(const OcclusionPlanes& planes, int stored, int rays) {
   const bool same_planes = planes.width == m_planes.width && planes.height == m_planes.height && m_transmittance[0];
   if (!m_framebuffer) m_framebuffer = Framebuffer::create();
+  if (!same_planes || rays != m_ray_count) {
+    for (Texture& t : m_rays) {
+      t.reset();
+      if (rays > 0) make_plane(t, GL_TEXTURE_2D_ARRAY, GL_R32F, planes.width, planes.height, rays);
+    }
+    m_ray_count = rays;
+  }
   if (!same_planes) {
     for (Texture& t : m_transmittance) make_plane(t, GL_TEXTURE_2D, GL_R32F, planes.width, planes.height, 1);
     for (Texture& t : m_partial) t.reset();
@@ -150,8 +157,11 @@ void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geo
     tiles[k] = m_tiles.add(rects.data(), rects.size());
   }
   m_tiles.upload();
-  const OcclusionPlanes planes = occlusion_planes(view.width, view.height, count);
-  allocate(planes, std::max(0, count - first - 1));
+  // under the rays gather two float buffers per ray count against the planes' budget, as on the CPU
+  const int rays = cone.rays ? static_cast<int>(cone.taps.size()) : 0;
+  const OcclusionPlanes planes =
+      occlusion_planes(view.width, view.height, count, 1, 2 * static_cast<std::size_t>(rays) * sizeof(float));
+  allocate(planes, std::max(0, count - first - 1), rays);
   m_first = first;
   if (m_stored == 0) return;
 
@@ -162,48 +172,32 @@ void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geo
   glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.id());
   m_tiles.bind();
   const auto path_factor = static_cast<float>(cone.path_factor);
-  const SweepVariant store{FOCAL_SWEEP_STORE, FOCAL_SWEEP_POST_1D}, sample{FOCAL_SWEEP_SAMPLE, classify_path(frame)};
+  const SweepVariant sample{FOCAL_SWEEP_SAMPLE, classify_path(frame)};
   std::vector<float> stencil;
-  int src = 0; // m_transmittance[src] holds T of the slice before
+  int src = 0; // m_transmittance[src] holds T (rays: the factor F) of the slice before
   for (int k = first; k < count; ++k) {
-    // O_k: the mean of T_(k−1) over the disk of radius Δ·tan θ around p in slice k − 1 (in texels)
+    // O_k: from slice k − 1 over the disk of radius Δ·tan θ around p (in texels), or along the rays
+    const double radius =
+        k > first ? frame.plan.delta * cone.tan_theta * view.pixels_per_unit / frame.plan.depths[k - 1] / planes.factor
+                  : 0.0;
     stencil.clear();
-    if (k > first) {
-      const double radius =
-          frame.plan.delta * cone.tan_theta * view.pixels_per_unit / frame.plan.depths[k - 1] / planes.factor;
+    int e0 = 0;
+    if (rays > 0 && k == first)
+      clear_rays();
+    else if (rays > 0)
+      advance_rays(programs, cone.taps, static_cast<float>(radius), src);
+    else if (k > first) {
       for (const GatherStencil::Entry& e : gather_stencil(static_cast<float>(radius), cone.taps).entries)
         stencil.insert(stencil.end(), {static_cast<float>(e.dx), static_cast<float>(e.dy), e.weight, 0.0f});
+      e0 = gather_partials(programs, stencil, src);
     }
-    const int e0 = gather_partials(programs, stencil, src);
-    const int entries = static_cast<int>(stencil.size() / 4) - e0;
-    const float* rest = stencil.empty() ? nullptr : &stencil[static_cast<std::size_t>(4 * e0)];
-    glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_TRANSMIT);
-    glBindTexture(GL_TEXTURE_2D, m_transmittance[src].id());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_transmittance[1 - src].id(), 0);
     blocks.bind(k);
-    // the whole plane: O_k into its layer (none for the first slice: O = 1) and T_k = O_k
-    const int layer = k - first - 1;
-    if (layer >= 0)
-      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, m_arrays[layer / m_per_array].id(), 0,
-                                layer % m_per_array);
-    else // a stale attachment of another size would clip the pass to it
-      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, 0, 0, 0);
-    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(layer >= 0 ? 2 : 1, both);
-    FOCAL_DCHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
-    // (its depth marks where O_k < 1/1024: the CPU takes no sample there, and the sampling
-    // pass's depth test leaves those texels unshaded)
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
-    glDepthMask(GL_TRUE);
-    const ShaderProgram& whole = use_sweep(programs, store, planes, path_factor);
-    if (entries > 0) glUniform4fv(whole.uniform("u_stencil"), entries, rest);
-    glUniform2i(whole.uniform("u_sweep"), entries, e0 > 0 ? 1 : 0);
-    draw_plane();
-    // the occupied tiles: T_k = O_k · (1 − α_k)^c̄, the factor multiplied in by blending (the
-    // last slice's T is not needed)
+    store(programs, stencil, e0, k - first - 1, src, path_factor);
+    // the occupied tiles: T_k = O_k · (1 − α_k)^c̄ (rays: F_k = (1 − α_k)^c̄), the factor
+    // multiplied in by blending (the last slice's is not needed)
     if (k + 1 < count && !tiles[k].empty()) {
-      glDrawBuffers(1, both);
+      const GLenum one[] = {GL_COLOR_ATTACHMENT0};
+      glDrawBuffers(1, one);
       glDepthFunc(GL_LESS); // its fragments at depth ½ pass where the plane is not dark (1)
       glDepthMask(GL_FALSE);
       glEnable(GL_BLEND);
@@ -220,6 +214,101 @@ void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geo
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
   FOCAL_GL_DCHECK("occlusion sweep");
+}
+
+void OcclusionLayers::store(ShaderPrograms& programs, const std::vector<float>& stencil, int e0, int layer, int src,
+                            float path_factor) {
+  const bool rays = m_ray_count > 0 && layer >= 0;
+  glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_TRANSMIT);
+  glBindTexture(GL_TEXTURE_2D, m_transmittance[src].id());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_transmittance[1 - src].id(), 0);
+  if (layer >= 0)
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, m_arrays[layer / m_per_array].id(), 0,
+                              layer % m_per_array);
+  else // none for the first slice (O = 1); a stale attachment of another size would clip the pass to it
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, 0, 0, 0);
+  const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(layer >= 0 ? 2 : 1, both);
+  FOCAL_DCHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+  // (its depth marks where O_k < 1/1024: the CPU takes no sample there, and the sampling
+  // pass's depth test leaves those texels unshaded)
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glDepthMask(GL_TRUE);
+  const ShaderProgram& whole = use_sweep(
+      programs, {rays ? FOCAL_SWEEP_STORE_RAYS : FOCAL_SWEEP_STORE, FOCAL_SWEEP_POST_1D}, m_planes, path_factor);
+  if (rays) {
+    glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_RAYS);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, m_rays[m_ray_half].id());
+    glUniform2f(whole.uniform("u_ray_mean"), static_cast<float>(m_ray_count), 1.0f / static_cast<float>(m_ray_count));
+  } else {
+    const int entries = static_cast<int>(stencil.size() / 4) - e0;
+    if (entries > 0) glUniform4fv(whole.uniform("u_stencil"), entries, &stencil[static_cast<std::size_t>(4 * e0)]);
+    glUniform2i(whole.uniform("u_sweep"), entries, e0 > 0 ? 1 : 0);
+  }
+  draw_plane();
+}
+
+namespace {
+
+// Rays the rays gather advances per pass: one draw buffer and colour attachment each.
+int ray_targets() {
+  GLint buffers = FOCAL_MAX_RAY_TARGETS, attachments = FOCAL_MAX_RAY_TARGETS;
+  glGetIntegerv(GL_MAX_DRAW_BUFFERS, &buffers);
+  glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &attachments);
+  return std::clamp(std::min<int>(buffers, attachments), 1, FOCAL_MAX_RAY_TARGETS);
+}
+
+} // namespace
+
+void OcclusionLayers::clear_rays() {
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  const GLenum one[] = {GL_COLOR_ATTACHMENT0};
+  glDrawBuffers(1, one);
+  const GLfloat light[] = {1.0f, 0.0f, 0.0f, 0.0f};
+  for (int i = 0; i < m_ray_count; ++i) {
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m_rays[m_ray_half].id(), 0, i);
+    glClearBufferfv(GL_COLOR, 0, light);
+  }
+}
+
+void OcclusionLayers::advance_rays(ShaderPrograms& programs, const std::vector<glm::vec2>& taps, float radius,
+                                   int src) {
+  // ray i's buffer B_i ← B_i·F read where ray i crosses this slice (a bilinear shift by its
+  // tap, the CPU's RayShift), into the other array
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_TRANSMIT);
+  glBindTexture(GL_TEXTURE_2D, m_transmittance[src].id());
+  glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_RAYS);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, m_rays[m_ray_half].id());
+  const GLuint dst = m_rays[1 - m_ray_half].id();
+  const int per_pass = ray_targets();
+  std::vector<GLenum> buffers;
+  std::vector<GLint> tap;
+  std::vector<GLfloat> weight;
+  for (int r0 = 0; r0 < m_ray_count; r0 += per_pass) {
+    const int n = std::min(per_pass, m_ray_count - r0);
+    buffers.clear(), tap.clear(), weight.clear();
+    for (int j = 0; j < n; ++j) {
+      const glm::vec2 t = taps[static_cast<std::size_t>(r0 + j)];
+      const RayShift s = ray_shift(radius * t.x, radius * t.y);
+      tap.insert(tap.end(), {s.dx, s.dy, r0 + j, 0});
+      weight.insert(weight.end(), {s.w00, s.w10, s.w01, s.w11});
+      buffers.push_back(GL_COLOR_ATTACHMENT0 + j);
+      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + j, dst, 0, r0 + j);
+    }
+    glDrawBuffers(n, buffers.data());
+    FOCAL_DCHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+    const ShaderProgram& program = use_sweep(programs, {FOCAL_SWEEP_RAYS, FOCAL_SWEEP_POST_1D, n}, m_planes, 1.0f);
+    glUniform4iv(program.uniform("u_ray_tap"), n, tap.data());
+    glUniform4fv(program.uniform("u_ray_weight"), n, weight.data());
+    draw_plane();
+    for (int j = 1; j < n; ++j) glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + j, 0, 0, 0);
+  }
+  m_ray_half = 1 - m_ray_half;
+  FOCAL_GL_DCHECK("occlusion rays");
 }
 
 void OcclusionLayers::bind(const ShaderProgram& program, int k) const {

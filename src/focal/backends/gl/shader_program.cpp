@@ -40,14 +40,15 @@ struct SamplerUnit {
   int unit;
 };
 // the sampler names used by the shaders and their units from shader_shared.h
-constexpr std::array<SamplerUnit, 8> k_samplers{{{"u_volume", FOCAL_UNIT_VOLUME},
+constexpr std::array<SamplerUnit, 9> k_samplers{{{"u_volume", FOCAL_UNIT_VOLUME},
                                                  {"u_gradients", FOCAL_UNIT_GRADIENTS},
                                                  {"u_tf", FOCAL_UNIT_TF},
                                                  {"u_buffer", FOCAL_UNIT_BUFFER},
                                                  {"u_eye", FOCAL_UNIT_EYE},
                                                  {"u_occlusion", FOCAL_UNIT_OCCLUSION},
                                                  {"u_transmittance", FOCAL_UNIT_TRANSMIT},
-                                                 {"u_partial", FOCAL_UNIT_PARTIAL}}};
+                                                 {"u_partial", FOCAL_UNIT_PARTIAL},
+                                                 {"u_rays", FOCAL_UNIT_RAYS}}};
 
 struct BlockBinding {
   const char* name;

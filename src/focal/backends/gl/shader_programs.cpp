@@ -52,7 +52,8 @@ const ShaderProgram& ShaderPrograms::pass(Pass p) {
 
 std::string sweep_defines(const SweepVariant& v) {
   return "#define FOCAL_COMPOSITE FOCAL_COMPOSITE_SOURCE\n#define FOCAL_OCCLUSION_SWEEP 1\n#define FOCAL_SWEEP_STAGE " +
-         std::to_string(v.stage) + "\n#define FOCAL_SWEEP_CLASSIFY " + std::to_string(v.classify) + "\n";
+         std::to_string(v.stage) + "\n#define FOCAL_SWEEP_CLASSIFY " + std::to_string(v.classify) +
+         "\n#define FOCAL_SWEEP_RAY_TARGETS " + std::to_string(v.ray_targets) + "\n";
 }
 
 const ShaderProgram& ShaderPrograms::sweep(const SweepVariant& v) {

@@ -31,6 +31,7 @@ namespace focal::gl::shared {
 #define FOCAL_UNIT_OCCLUSION 5 // sampler2DArray u_occlusion: the slices' stored occlusion planes (R8)
 #define FOCAL_UNIT_TRANSMIT 6  // sampler2D u_transmittance: the occlusion sweep's T of the slice before
 #define FOCAL_UNIT_PARTIAL 7   // sampler2D u_partial: a gather's sum over the stencil's earlier entries
+#define FOCAL_UNIT_RAYS 8      // sampler2DArray u_rays: the rays gather's buffers, one layer per ray (R32F)
 
 // Pieces of a pre-integrated segment (preintegrated_tf.h k_preint_pieces).
 #define FOCAL_PREINT_PIECES 4
@@ -61,10 +62,15 @@ namespace focal::gl::shared {
 // Occlusion gather stencil entries per pass (occlusion_sweep.frag); a longer stencil takes
 // several passes (occlusion_layers.cpp).
 #define FOCAL_MAX_STENCIL 64
-// Compile-time variants of the occlusion sweep: FOCAL_SWEEP_STAGE and FOCAL_SWEEP_CLASSIFY.
-#define FOCAL_SWEEP_GATHER 1 // a long stencil's earlier entries: their sum
-#define FOCAL_SWEEP_STORE 2  // O of the slice into its layer, T = O
-#define FOCAL_SWEEP_SAMPLE 3 // T = O * (1 - alpha)^c over the slice's occupied tiles
+// Rays the rays gather advances per pass at most, one draw buffer each (GL 3.3 guarantees 8).
+#define FOCAL_MAX_RAY_TARGETS 8
+// Compile-time variants of the occlusion sweep: FOCAL_SWEEP_STAGE, FOCAL_SWEEP_CLASSIFY and
+// (FOCAL_SWEEP_RAYS) FOCAL_SWEEP_RAY_TARGETS.
+#define FOCAL_SWEEP_GATHER 1     // a long stencil's earlier entries: their sum
+#define FOCAL_SWEEP_STORE 2      // O of the slice into its layer, T = O
+#define FOCAL_SWEEP_SAMPLE 3     // T = T * (1 - alpha)^c over the slice's occupied tiles
+#define FOCAL_SWEEP_RAYS 4       // the rays gather: B_i = (B_i * F) read along ray i, for some rays
+#define FOCAL_SWEEP_STORE_RAYS 5 // the rays gather: O = mean of B_i into its layer, T = 1 (F starts)
 #define FOCAL_SWEEP_POST_1D 0
 #define FOCAL_SWEEP_POST_2D 1
 #define FOCAL_SWEEP_PREINTEGRATED 2

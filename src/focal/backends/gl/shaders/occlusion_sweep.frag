@@ -15,16 +15,31 @@
 //   FOCAL_SWEEP_GATHER: a stencil of more than FOCAL_MAX_STENCIL entries is summed over
 //                       several passes: the earlier ones write their sum (location 0), handed
 //                       on in u_partial.
-// (FOCAL_SWEEP_STAGE and FOCAL_SWEEP_CLASSIFY: their values are in shader_shared.h)
+// Under the rays gather (shading.occlusion_gather "rays", the CPU's advance_ray_rows) the
+// R32F plane holds the slice's factor F = (1 - alpha)^c instead (the sampling stage blends
+// it into 1), and one R32F layer of u_rays per cone ray i its buffer B_i:
+//   FOCAL_SWEEP_RAYS:   over the whole plane, for FOCAL_SWEEP_RAY_TARGETS rays (locations 0,
+//                       1, ...: layers of the other array), B_i = (B_i * F_(k-1)) read
+//                       bilinearly at the ray's shift (RayShift), edges clamped;
+//   FOCAL_SWEEP_STORE_RAYS: over the whole plane, O_k = the mean of the B_i to location 1,
+//                       F = 1 to location 0 and depth 0 where O_k < 1/1024.
+// (FOCAL_SWEEP_STAGE, FOCAL_SWEEP_CLASSIFY and FOCAL_SWEEP_RAY_TARGETS: see shader_shared.h)
 
 uniform sampler2D u_transmittance;         // T of the slice before (R32F)
 uniform sampler2D u_partial;               // the gather's sum over the stencil's earlier entries
 uniform vec4 u_stencil[FOCAL_MAX_STENCIL]; // (dx, dy, weight, 0): GatherStencil::entries
 uniform ivec2 u_sweep;                     // x: entries in u_stencil (0 and y = 0: O = 1), y: 1 adds u_partial
 uniform vec2 u_sweep_map;                  // x: f, pixels per texel; y: the cone's path factor c
+uniform sampler2DArray u_rays;             // the rays gather: B_i of the slice before (one layer per ray)
+uniform ivec4 u_ray_tap[FOCAL_MAX_RAY_TARGETS];   // (dx, dy, layer, 0): RayShift's texel and ray i's layer
+uniform vec4 u_ray_weight[FOCAL_MAX_RAY_TARGETS]; // RayShift's w00, w10, w01, w11
+uniform vec2 u_ray_mean;                   // x: the rays (layers of u_rays), y: 1/x
 
-#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE
+#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE || FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE_RAYS
 layout(location = 1) out vec4 o_occlusion;
+#endif
+#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_RAYS && FOCAL_SWEEP_RAY_TARGETS > 1
+layout(location = 1) out vec4 o_rays[FOCAL_SWEEP_RAY_TARGETS - 1]; // the pass's rays after its first
 #endif
 
 // The mean over the stencil of T_(k-1) around texel t, edges clamped.
@@ -34,6 +49,25 @@ float gathered(ivec2 t) {
   if (u_sweep.y != 0) o = texelFetch(u_partial, t, 0).r;
   for (int e = 0; e < u_sweep.x; ++e)
     o += u_stencil[e].z * texelFetch(u_transmittance, clamp(t + ivec2(u_stencil[e].xy), ivec2(0), hi), 0).r;
+  return o;
+}
+
+// Ray r of this pass at texel t: its buffer times the factor, read at its shift, edges clamped.
+float advanced(ivec2 t, int r) {
+  ivec2 hi = textureSize(u_transmittance, 0) - 1;
+  ivec2 a = clamp(t + u_ray_tap[r].xy, ivec2(0), hi), b = clamp(t + u_ray_tap[r].xy + 1, ivec2(0), hi);
+  int l = u_ray_tap[r].z;
+  vec4 w = u_ray_weight[r];
+  return w.x * texelFetch(u_rays, ivec3(a, l), 0).r * texelFetch(u_transmittance, a, 0).r +
+         w.y * texelFetch(u_rays, ivec3(b.x, a.y, l), 0).r * texelFetch(u_transmittance, ivec2(b.x, a.y), 0).r +
+         w.z * texelFetch(u_rays, ivec3(a.x, b.y, l), 0).r * texelFetch(u_transmittance, ivec2(a.x, b.y), 0).r +
+         w.w * texelFetch(u_rays, ivec3(b, l), 0).r * texelFetch(u_transmittance, b, 0).r;
+}
+
+// The mean of the rays' buffers at texel t, summed in the rays' order.
+float ray_mean(ivec2 t) {
+  float o = 0.0;
+  for (int i = 0; i < int(u_ray_mean.x); ++i) o += u_ray_mean.y * texelFetch(u_rays, ivec3(t, i), 0).r;
   return o;
 }
 
@@ -65,14 +99,27 @@ void main() {
   float alpha = sample_alpha(u_sweep_map.x * (vec2(t) + 0.5));
   float attenuation = alpha <= 0.0 ? 1.0 : alpha >= 1.0 ? 0.0 : pow(1.0 - alpha, u_sweep_map.y);
   o_colour = vec4(attenuation, 0.0, 0.0, 0.0);
+#elif FOCAL_SWEEP_STAGE == FOCAL_SWEEP_RAYS
+  o_colour = vec4(advanced(t, 0), 0.0, 0.0, 0.0);
+#if FOCAL_SWEEP_RAY_TARGETS > 1
+  for (int r = 1; r < FOCAL_SWEEP_RAY_TARGETS; ++r) o_rays[r - 1] = vec4(advanced(t, r), 0.0, 0.0, 0.0);
+#endif
+#else
+#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE_RAYS
+  float o = ray_mean(t);
 #else
   float o = gathered(t);
-#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE
+#endif
+#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE || FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE_RAYS
   o_occlusion = vec4(o, 0.0, 0.0, 0.0);
   // where the light no longer reaches (O < 1/1024, under the planes' 8-bit step) the CPU takes
   // no sample: depth 0 there fails the sampling pass's depth test
   gl_FragDepth = 1.0 - o < 1.0 - 1.0 / 1024.0 ? 1.0 : 0.0;
 #endif
+#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE_RAYS
+  o_colour = vec4(1.0, 0.0, 0.0, 0.0); // the factor plane starts at 1: the sampling stage blends F in
+#else
   o_colour = vec4(o, 0.0, 0.0, 0.0);
+#endif
 #endif
 }
