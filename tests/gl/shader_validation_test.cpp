@@ -35,7 +35,8 @@ std::vector<Variant> variants(const ShaderFile& file) {
       for (int classify : {FOCAL_SWEEP_POST_1D, FOCAL_SWEEP_POST_2D, FOCAL_SWEEP_PREINTEGRATED})
         out.push_back({sweep_defines({stage, classify}), joined_bodies(files)});
     for (int targets = 1; targets <= FOCAL_MAX_RAY_TARGETS; ++targets) // the rays gather's passes
-      out.push_back({sweep_defines({FOCAL_SWEEP_RAYS, FOCAL_SWEEP_POST_1D, targets}), joined_bodies(files)});
+      for (int stage : {FOCAL_SWEEP_RAYS, FOCAL_SWEEP_APPLY})
+        out.push_back({sweep_defines({stage, FOCAL_SWEEP_POST_1D, targets}), joined_bodies(files)});
     return out;
   }
   if (name != "slice.frag") return {{"", std::string(file.body)}};

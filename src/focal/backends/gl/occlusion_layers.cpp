@@ -33,6 +33,14 @@ void make_plane(Texture& t, GLenum target, GLint format, int width, int height, 
   check_gl_allocation("occlusion planes");
 }
 
+// Rays the rays gather advances per pass: one draw buffer and colour attachment each.
+int ray_targets() {
+  GLint buffers = FOCAL_MAX_RAY_TARGETS, attachments = FOCAL_MAX_RAY_TARGETS;
+  glGetIntegerv(GL_MAX_DRAW_BUFFERS, &buffers);
+  glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &attachments);
+  return std::clamp(std::min<int>(buffers, attachments), 1, FOCAL_MAX_RAY_TARGETS);
+}
+
 } // namespace
 
 std::size_t OcclusionLayers::working_bytes() const {
@@ -93,7 +101,8 @@ const ShaderProgram& use_sweep(ShaderPrograms& programs, const SweepVariant& v, 
   const ShaderProgram& program = programs.sweep(v);
   program.use();
   const auto w = static_cast<float>(planes.width), h = static_cast<float>(planes.height);
-  const float scale = v.stage == FOCAL_SWEEP_SAMPLE ? static_cast<float>(planes.factor) : 1.0f;
+  const bool tiles = v.stage == FOCAL_SWEEP_SAMPLE || v.stage == FOCAL_SWEEP_APPLY;
+  const float scale = tiles ? static_cast<float>(planes.factor) : 1.0f;
   glUniform2f(program.uniform("u_target_size"), scale * w, scale * h);
   glUniform4f(program.uniform("u_rect"), 0.0f, 0.0f, w, h);
   glUniform2f(program.uniform("u_sweep_map"), static_cast<float>(planes.factor), path_factor);
@@ -163,6 +172,7 @@ void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geo
       occlusion_planes(view.width, view.height, count, 1, 2 * static_cast<std::size_t>(rays) * sizeof(float));
   allocate(planes, std::max(0, count - first - 1), rays);
   m_first = first;
+  m_ray_targets = ray_targets();
   if (m_stored == 0) return;
 
   glViewport(0, 0, planes.width, planes.height);
@@ -185,7 +195,7 @@ void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geo
     if (rays > 0 && k == first)
       clear_rays();
     else if (rays > 0)
-      advance_rays(programs, cone.taps, static_cast<float>(radius), src);
+      advance_rays(programs, cone.taps, static_cast<float>(radius));
     else if (k > first) {
       for (const GatherStencil::Entry& e : gather_stencil(static_cast<float>(radius), cone.taps).entries)
         stencil.insert(stencil.end(), {static_cast<float>(e.dx), static_cast<float>(e.dy), e.weight, 0.0f});
@@ -194,7 +204,8 @@ void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geo
     blocks.bind(k);
     store(programs, stencil, e0, k - first - 1, src, path_factor);
     // the occupied tiles: T_k = O_k · (1 − α_k)^c̄ (rays: F_k = (1 − α_k)^c̄), the factor
-    // multiplied in by blending (the last slice's is not needed)
+    // multiplied in by blending, and under the rays gather into each ray's buffer (the last
+    // slice's is not needed)
     if (k + 1 < count && !tiles[k].empty()) {
       const GLenum one[] = {GL_COLOR_ATTACHMENT0};
       glDrawBuffers(1, one);
@@ -204,6 +215,7 @@ void OcclusionLayers::compute(const FrameSetup& frame, const VolumeGeometry& geo
       glBlendFunc(GL_ZERO, GL_SRC_COLOR);
       use_sweep(programs, sample, planes, path_factor);
       GeometryBatch::draw(tiles[k]);
+      if (rays > 0) apply_rays(programs, tiles[k], 1 - src);
       glDisable(GL_BLEND);
     }
     src = 1 - src;
@@ -249,18 +261,6 @@ void OcclusionLayers::store(ShaderPrograms& programs, const std::vector<float>& 
   draw_plane();
 }
 
-namespace {
-
-// Rays the rays gather advances per pass: one draw buffer and colour attachment each.
-int ray_targets() {
-  GLint buffers = FOCAL_MAX_RAY_TARGETS, attachments = FOCAL_MAX_RAY_TARGETS;
-  glGetIntegerv(GL_MAX_DRAW_BUFFERS, &buffers);
-  glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &attachments);
-  return std::clamp(std::min<int>(buffers, attachments), 1, FOCAL_MAX_RAY_TARGETS);
-}
-
-} // namespace
-
 void OcclusionLayers::clear_rays() {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
@@ -273,42 +273,64 @@ void OcclusionLayers::clear_rays() {
   }
 }
 
-void OcclusionLayers::advance_rays(ShaderPrograms& programs, const std::vector<glm::vec2>& taps, float radius,
-                                   int src) {
-  // ray i's buffer B_i ← B_i·F read where ray i crosses this slice (a bilinear shift by its
-  // tap, the CPU's RayShift), into the other array
+void OcclusionLayers::advance_rays(ShaderPrograms& programs, const std::vector<glm::vec2>& taps, float radius) {
+  // ray i's buffer B_i = C_i of the slice before read where ray i crosses this slice (a
+  // bilinear shift by its tap, the CPU's RayShift), into the other array
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_TRANSMIT);
-  glBindTexture(GL_TEXTURE_2D, m_transmittance[src].id());
   glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_RAYS);
   glBindTexture(GL_TEXTURE_2D_ARRAY, m_rays[m_ray_half].id());
   const GLuint dst = m_rays[1 - m_ray_half].id();
-  const int per_pass = ray_targets();
-  std::vector<GLenum> buffers;
   std::vector<GLint> tap;
   std::vector<GLfloat> weight;
-  for (int r0 = 0; r0 < m_ray_count; r0 += per_pass) {
-    const int n = std::min(per_pass, m_ray_count - r0);
-    buffers.clear(), tap.clear(), weight.clear();
+  for (int r0 = 0; r0 < m_ray_count; r0 += m_ray_targets) {
+    const int n = attach_rays(dst, r0);
+    tap.clear(), weight.clear();
     for (int j = 0; j < n; ++j) {
       const glm::vec2 t = taps[static_cast<std::size_t>(r0 + j)];
       const RayShift s = ray_shift(radius * t.x, radius * t.y);
       tap.insert(tap.end(), {s.dx, s.dy, r0 + j, 0});
       weight.insert(weight.end(), {s.w00, s.w10, s.w01, s.w11});
-      buffers.push_back(GL_COLOR_ATTACHMENT0 + j);
-      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + j, dst, 0, r0 + j);
     }
-    glDrawBuffers(n, buffers.data());
-    FOCAL_DCHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
     const ShaderProgram& program = use_sweep(programs, {FOCAL_SWEEP_RAYS, FOCAL_SWEEP_POST_1D, n}, m_planes, 1.0f);
     glUniform4iv(program.uniform("u_ray_tap"), n, tap.data());
     glUniform4fv(program.uniform("u_ray_weight"), n, weight.data());
     draw_plane();
-    for (int j = 1; j < n; ++j) glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + j, 0, 0, 0);
+    detach_rays(n);
   }
   m_ray_half = 1 - m_ray_half;
   FOCAL_GL_DCHECK("occlusion rays");
+}
+
+void OcclusionLayers::apply_rays(ShaderPrograms& programs, const VertexRange& tiles, int factor) {
+  // C_i = B_i · F: F to every ray's layer, multiplied in by the blending of the sampling pass
+  // (its depth test leaves the dark texels out: F is 1 there)
+  glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_TRANSMIT);
+  glBindTexture(GL_TEXTURE_2D, m_transmittance[factor].id());
+  for (int r0 = 0; r0 < m_ray_count; r0 += m_ray_targets) {
+    const int n = attach_rays(m_rays[m_ray_half].id(), r0);
+    use_sweep(programs, {FOCAL_SWEEP_APPLY, FOCAL_SWEEP_POST_1D, n}, m_planes, 1.0f);
+    GeometryBatch::draw(tiles);
+    detach_rays(n);
+  }
+  FOCAL_GL_DCHECK("occlusion rays' factor");
+}
+
+int OcclusionLayers::attach_rays(GLuint array, int r0) {
+  const int n = std::min(m_ray_targets, m_ray_count - r0);
+  GLenum buffers[FOCAL_MAX_RAY_TARGETS];
+  for (int j = 0; j < n; ++j) {
+    buffers[j] = GL_COLOR_ATTACHMENT0 + j;
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + j, array, 0, r0 + j);
+  }
+  glDrawBuffers(n, buffers);
+  FOCAL_DCHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE);
+  return n;
+}
+
+void OcclusionLayers::detach_rays(int n) {
+  // the other passes draw to attachments 0 and 1 (1 set or cleared by each)
+  for (int j = 1; j < n; ++j) glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + j, 0, 0, 0);
 }
 
 void OcclusionLayers::bind(const ShaderProgram& program, int k) const {

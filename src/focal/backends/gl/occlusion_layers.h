@@ -53,9 +53,16 @@ private:
   // The rays gather's buffers of the first slice: 1 in m_rays[m_ray_half].
   void clear_rays();
   // The rays gather from slice k − 1 to slice k, radius texels per unit of the taps: each
-  // ray's buffer times the factor plane m_transmittance[src], shifted along the ray, into the
-  // other array, FOCAL_MAX_RAY_TARGETS rays (or the GL's draw-buffer limit) a pass.
-  void advance_rays(ShaderPrograms& programs, const std::vector<glm::vec2>& taps, float radius, int src);
+  // ray's buffer through slice k − 1 (C_i), shifted along the ray, into the other array (B_i),
+  // FOCAL_MAX_RAY_TARGETS rays (or the GL's draw-buffer limit) a pass.
+  void advance_rays(ShaderPrograms& programs, const std::vector<glm::vec2>& taps, float radius);
+  // The rays' buffers through this slice, C_i = B_i · F, F in m_transmittance[factor], over
+  // the slice's occupied `tiles` (blending and depth test as the sampling pass).
+  void apply_rays(ShaderPrograms& programs, const VertexRange& tiles, int factor);
+  // Layers r0 … of `array` (at most m_ray_targets) as the framebuffer's draw buffers 0 …;
+  // returns their number.
+  int attach_rays(GLuint array, int r0);
+  void detach_rays(int n);
   // Slice k's pass over the whole plane: O_k (the stencil's gather from entry e0 on, of
   // T_(k−1) in m_transmittance[src] and any partial sums; or the rays' mean) into its layer
   // (none where layer < 0), T_k = O_k (rays: 1) into m_transmittance[1 − src], its dark texels
@@ -76,7 +83,8 @@ private:
   Texture m_partial[2];          ///< a long stencil's sums so far (R32F), allocated when needed
   int m_ray_count = 0;           ///< the rays gather's rays, one per cone tap (0: the disk gather)
   int m_ray_half = 0;            ///< the array of m_rays holding the buffers of the slice before
-  Texture m_rays[2];             ///< the rays gather's buffers, one R32F layer per ray
+  int m_ray_targets = 1;         ///< rays a pass writes: FOCAL_MAX_RAY_TARGETS or the GL's draw-buffer limit
+  Texture m_rays[2];             ///< the rays gather's buffers (B_i, then C_i), one R32F layer per ray
   Renderbuffer m_dark;           ///< depth 0 where O of the slice is under 1/1024, else 1
   Framebuffer m_framebuffer;
   GeometryBatch m_tiles; ///< each slice's occupied tiles, in pixels

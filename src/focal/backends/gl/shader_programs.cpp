@@ -60,8 +60,9 @@ const ShaderProgram& ShaderPrograms::sweep(const SweepVariant& v) {
   auto it = m_sweeps.find(v);
   if (it == m_sweeps.end()) {
     const std::array<std::string_view, 2> files{"slice.frag", "occlusion_sweep.frag"};
-    // the sampling stage draws the slice's tiles (pixel rectangles), the others one quad
-    const char* vertex = v.stage == FOCAL_SWEEP_SAMPLE ? "rects.vert" : "quad.vert";
+    // the sampling and applying stages draw the slice's tiles (pixel rectangles), the others one quad
+    const bool tiles = v.stage == FOCAL_SWEEP_SAMPLE || v.stage == FOCAL_SWEEP_APPLY;
+    const char* vertex = tiles ? "rects.vert" : "quad.vert";
     it = m_sweeps.emplace(v, ShaderProgram(vertex, files, sweep_defines(v))).first;
   }
   return it->second;

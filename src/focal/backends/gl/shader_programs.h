@@ -27,9 +27,9 @@ struct SliceVariant {
 
 /// One variant of the occlusion sweep (slice.frag followed by occlusion_sweep.frag).
 struct SweepVariant {
-  int stage = FOCAL_SWEEP_STORE;      ///< FOCAL_SWEEP_GATHER, _STORE, _SAMPLE, _RAYS or _STORE_RAYS
+  int stage = FOCAL_SWEEP_STORE;      ///< FOCAL_SWEEP_GATHER, _STORE, _SAMPLE, _RAYS, _STORE_RAYS or _APPLY
   int classify = FOCAL_SWEEP_POST_1D; ///< the sample's path (FOCAL_SWEEP_SAMPLE): _POST_1D, _POST_2D, _PREINTEGRATED
-  int ray_targets = 1;                ///< rays one pass advances (FOCAL_SWEEP_RAYS): 1 … FOCAL_MAX_RAY_TARGETS
+  int ray_targets = 1;                ///< rays one pass writes (_RAYS, _APPLY): 1 … FOCAL_MAX_RAY_TARGETS
   auto operator<=>(const SweepVariant&) const = default;
 };
 

@@ -69,8 +69,9 @@ namespace focal::gl::shared {
 #define FOCAL_SWEEP_GATHER 1     // a long stencil's earlier entries: their sum
 #define FOCAL_SWEEP_STORE 2      // O of the slice into its layer, T = O
 #define FOCAL_SWEEP_SAMPLE 3     // T = T * (1 - alpha)^c over the slice's occupied tiles
-#define FOCAL_SWEEP_RAYS 4       // the rays gather: B_i = (B_i * F) read along ray i, for some rays
+#define FOCAL_SWEEP_RAYS 4       // the rays gather: B_i = C_i of the slice before read along ray i, for some rays
 #define FOCAL_SWEEP_STORE_RAYS 5 // the rays gather: O = mean of B_i into its layer, T = 1 (F starts)
+#define FOCAL_SWEEP_APPLY 6      // the rays gather: C_i = B_i * F over the slice's occupied tiles, for some rays
 #define FOCAL_SWEEP_POST_1D 0
 #define FOCAL_SWEEP_POST_2D 1
 #define FOCAL_SWEEP_PREINTEGRATED 2

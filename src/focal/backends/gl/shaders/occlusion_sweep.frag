@@ -17,12 +17,16 @@
 //                       on in u_partial.
 // Under the rays gather (shading.occlusion_gather "rays", the CPU's advance_ray_rows) the
 // R32F plane holds the slice's factor F = (1 - alpha)^c instead (the sampling stage blends
-// it into 1), and one R32F layer of u_rays per cone ray i its buffer B_i:
+// it into 1), and one R32F layer of u_rays per cone ray i its buffer, taken through the slice:
+// C_i = B_i * F. Per slice k:
 //   FOCAL_SWEEP_RAYS:   over the whole plane, for FOCAL_SWEEP_RAY_TARGETS rays (locations 0,
-//                       1, ...: layers of the other array), B_i = (B_i * F_(k-1)) read
+//                       1, ...: layers of the other array), B_i = C_i of slice k-1 read
 //                       bilinearly at the ray's shift (RayShift), edges clamped;
 //   FOCAL_SWEEP_STORE_RAYS: over the whole plane, O_k = the mean of the B_i to location 1,
-//                       F = 1 to location 0 and depth 0 where O_k < 1/1024.
+//                       F = 1 to location 0 and depth 0 where O_k < 1/1024;
+//   (FOCAL_SWEEP_SAMPLE: F_k into the plane);
+//   FOCAL_SWEEP_APPLY:  over the slice's occupied tiles, F_k to FOCAL_SWEEP_RAY_TARGETS
+//                       locations, which blending multiplies into the rays' layers: C_i = B_i * F_k.
 // (FOCAL_SWEEP_STAGE, FOCAL_SWEEP_CLASSIFY and FOCAL_SWEEP_RAY_TARGETS: see shader_shared.h)
 
 uniform sampler2D u_transmittance;         // T of the slice before (R32F)
@@ -30,7 +34,7 @@ uniform sampler2D u_partial;               // the gather's sum over the stencil'
 uniform vec4 u_stencil[FOCAL_MAX_STENCIL]; // (dx, dy, weight, 0): GatherStencil::entries
 uniform ivec2 u_sweep;                     // x: entries in u_stencil (0 and y = 0: O = 1), y: 1 adds u_partial
 uniform vec2 u_sweep_map;                  // x: f, pixels per texel; y: the cone's path factor c
-uniform sampler2DArray u_rays;             // the rays gather: B_i of the slice before (one layer per ray)
+uniform sampler2DArray u_rays;             // the rays gather: C_i of the slice before, or B_i (one layer per ray)
 uniform ivec4 u_ray_tap[FOCAL_MAX_RAY_TARGETS];   // (dx, dy, layer, 0): RayShift's texel and ray i's layer
 uniform vec4 u_ray_weight[FOCAL_MAX_RAY_TARGETS]; // RayShift's w00, w10, w01, w11
 uniform vec2 u_ray_mean;                   // x: the rays (layers of u_rays), y: 1/x
@@ -38,7 +42,7 @@ uniform vec2 u_ray_mean;                   // x: the rays (layers of u_rays), y:
 #if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE || FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE_RAYS
 layout(location = 1) out vec4 o_occlusion;
 #endif
-#if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_RAYS && FOCAL_SWEEP_RAY_TARGETS > 1
+#if (FOCAL_SWEEP_STAGE == FOCAL_SWEEP_RAYS || FOCAL_SWEEP_STAGE == FOCAL_SWEEP_APPLY) && FOCAL_SWEEP_RAY_TARGETS > 1
 layout(location = 1) out vec4 o_rays[FOCAL_SWEEP_RAY_TARGETS - 1]; // the pass's rays after its first
 #endif
 
@@ -52,16 +56,15 @@ float gathered(ivec2 t) {
   return o;
 }
 
-// Ray r of this pass at texel t: its buffer times the factor, read at its shift, edges clamped.
+// Ray r of this pass at texel t: its buffer through the slice before, read at its shift,
+// edges clamped.
 float advanced(ivec2 t, int r) {
-  ivec2 hi = textureSize(u_transmittance, 0) - 1;
+  ivec2 hi = textureSize(u_rays, 0).xy - 1;
   ivec2 a = clamp(t + u_ray_tap[r].xy, ivec2(0), hi), b = clamp(t + u_ray_tap[r].xy + 1, ivec2(0), hi);
   int l = u_ray_tap[r].z;
   vec4 w = u_ray_weight[r];
-  return w.x * texelFetch(u_rays, ivec3(a, l), 0).r * texelFetch(u_transmittance, a, 0).r +
-         w.y * texelFetch(u_rays, ivec3(b.x, a.y, l), 0).r * texelFetch(u_transmittance, ivec2(b.x, a.y), 0).r +
-         w.z * texelFetch(u_rays, ivec3(a.x, b.y, l), 0).r * texelFetch(u_transmittance, ivec2(a.x, b.y), 0).r +
-         w.w * texelFetch(u_rays, ivec3(b, l), 0).r * texelFetch(u_transmittance, b, 0).r;
+  return w.x * texelFetch(u_rays, ivec3(a, l), 0).r + w.y * texelFetch(u_rays, ivec3(b.x, a.y, l), 0).r +
+         w.z * texelFetch(u_rays, ivec3(a.x, b.y, l), 0).r + w.w * texelFetch(u_rays, ivec3(b, l), 0).r;
 }
 
 // The mean of the rays' buffers at texel t, summed in the rays' order.
@@ -103,6 +106,12 @@ void main() {
   o_colour = vec4(advanced(t, 0), 0.0, 0.0, 0.0);
 #if FOCAL_SWEEP_RAY_TARGETS > 1
   for (int r = 1; r < FOCAL_SWEEP_RAY_TARGETS; ++r) o_rays[r - 1] = vec4(advanced(t, r), 0.0, 0.0, 0.0);
+#endif
+#elif FOCAL_SWEEP_STAGE == FOCAL_SWEEP_APPLY
+  vec4 factor = vec4(texelFetch(u_transmittance, t, 0).r, 0.0, 0.0, 0.0);
+  o_colour = factor;
+#if FOCAL_SWEEP_RAY_TARGETS > 1
+  for (int r = 1; r < FOCAL_SWEEP_RAY_TARGETS; ++r) o_rays[r - 1] = factor;
 #endif
 #else
 #if FOCAL_SWEEP_STAGE == FOCAL_SWEEP_STORE_RAYS
