@@ -233,22 +233,34 @@ TEST(GlOcclusion, ChromaticAberrationMatchesTheCpu) {
   }
 }
 
+// The planes' factor f for `scene`, with the rays gather's buffers (two floats a ray a texel)
+// counted against the budget as on the CPU (cpu::OcclusionField::compute).
+int planes_factor(const Scene& scene, const Volume& volume) {
+  const FrameSetup frame = prepare_frame(scene, volume);
+  const OcclusionCone cone = occlusion_cone(scene.shading);
+  const std::size_t extra = cone.rays ? 2 * cone.taps.size() * sizeof(float) : 0;
+  return occlusion_planes(frame.view.width, frame.view.height, frame.plan.slice_count(), 1, extra).factor;
+}
+
 // Where the planes do not fit the budget at one texel per pixel, both backends store them at
-// the same coarser factor and read them bilinearly; the rays' buffers count against the same
-// budget, so the rays gather reaches f = 2 at fewer slices.
+// the same coarser factor and read them bilinearly. The rays' buffers count against the same
+// budget: with G = 8 (52 rays) the rays gather is at f = 2 where the disk is still at f = 1.
 TEST(GlOcclusion, CoarserPlanesMatchTheCpu) {
   FOCAL_REQUIRE_GL();
   const TestCase c = demo_case(64, 256);
   for (const OcclusionGather gather : {OcclusionGather::disk, OcclusionGather::rays}) {
     Scene scene = occluded(c.scene, Lens::none, gather);
-    const std::size_t extra =
-        gather == OcclusionGather::rays ? 2 * occlusion_cone(scene.shading).taps.size() * sizeof(float) : 0;
+    if (gather == OcclusionGather::rays) scene.shading.occlusion_grid = k_max_occlusion_grid;
     scene.render.slice_distance = slice_distance_at(*c.volume, 1.0);
     int factor = 1;
     while (factor == 1) {
       scene.render.slice_distance *= 0.8;
-      const FrameSetup frame = prepare_frame(scene, *c.volume);
-      factor = occlusion_planes(frame.view.width, frame.view.height, frame.plan.slice_count(), 1, extra).factor;
+      factor = planes_factor(scene, *c.volume);
+    }
+    if (gather == OcclusionGather::rays) {
+      Scene disk = scene;
+      disk.shading.occlusion_gather = OcclusionGather::disk;
+      ASSERT_EQ(planes_factor(disk, *c.volume), 1) << "the rays' buffers must be what moves f";
     }
     const double psnr = gl_vs_cpu_psnr(scene, *c.volume);
     std::printf("GL vs CPU with occlusion (%s), demo 256², planes at f = %d: PSNR %.1f dB\n", gather_name(gather),
