@@ -52,15 +52,17 @@ const ShaderProgram& ShaderPrograms::pass(Pass p) {
 
 std::string sweep_defines(const SweepVariant& v) {
   return "#define FOCAL_COMPOSITE FOCAL_COMPOSITE_SOURCE\n#define FOCAL_OCCLUSION_SWEEP 1\n#define FOCAL_SWEEP_STAGE " +
-         std::to_string(v.stage) + "\n#define FOCAL_SWEEP_CLASSIFY " + std::to_string(v.classify) + "\n";
+         std::to_string(v.stage) + "\n#define FOCAL_SWEEP_CLASSIFY " + std::to_string(v.classify) +
+         "\n#define FOCAL_SWEEP_RAY_TARGETS " + std::to_string(v.ray_targets) + "\n";
 }
 
 const ShaderProgram& ShaderPrograms::sweep(const SweepVariant& v) {
   auto it = m_sweeps.find(v);
   if (it == m_sweeps.end()) {
     const std::array<std::string_view, 2> files{"slice.frag", "occlusion_sweep.frag"};
-    // the sampling stage draws the slice's tiles (pixel rectangles), the others one quad
-    const char* vertex = v.stage == FOCAL_SWEEP_SAMPLE ? "rects.vert" : "quad.vert";
+    // the sampling and applying stages draw the slice's tiles (pixel rectangles), the others one quad
+    const bool tiles = v.stage == FOCAL_SWEEP_SAMPLE || v.stage == FOCAL_SWEEP_APPLY;
+    const char* vertex = tiles ? "rects.vert" : "quad.vert";
     it = m_sweeps.emplace(v, ShaderProgram(vertex, files, sweep_defines(v))).first;
   }
   return it->second;
