@@ -48,22 +48,33 @@ struct Point {
   V n0[4], n1[4], p0[4];
 };
 
-// PreintegratedTf::point at node coordinates x, the gradient rows from row0 and row1
-// (elements) blended by tg (a 1D TF: one row, row1 unused).
-HWY_INLINE Point point_at(const detail::ShadeSpanArgs& a, V x, VI row0, VI row1, V tg) {
+// The gradient rows (their first nodes) and weight of a piece (a 1D TF: row 0); one: the two
+// rows are one run of identical rows (PreintegratedTf::row_start) in every lane, so the blend
+// between them is the first row itself.
+struct Rows {
+  VI row0, row1;
+  V tg;
+  bool one;
+};
+
+// PreintegratedTf::point at node coordinates x, the gradient rows blended by their weight (read
+// once where they are one).
+HWY_INLINE Point point_at(const detail::ShadeSpanArgs& a, V x, const Rows& rows) {
   const DI di;
   Point p;
   p.x = x;
   p.bin = hn::Min(hn::ConvertTo(di, x), hn::Set(di, a.value_bins - 2));
   p.t = hn::Sub(x, hn::ConvertTo(D(), p.bin));
-  const VI e = hn::Add(row0, p.bin), one = hn::Set(di, 1);
+  const VI e = hn::Add(rows.row0, p.bin), one = hn::Set(di, 1);
   gather4(a.preint_node, e, p.n0), gather4(a.preint_node, hn::Add(e, one), p.n1), gather4(a.preint_prefix, e, p.p0);
-  if (a.gradient_bins > 1) {
+  if (!rows.one) {
     V n0[4], n1[4], p0[4];
-    const VI e1 = hn::Add(row1, p.bin);
+    const VI e1 = hn::Add(rows.row1, p.bin);
     gather4(a.preint_node, e1, n0), gather4(a.preint_node, hn::Add(e1, one), n1), gather4(a.preint_prefix, e1, p0);
-    for (int c = 0; c < 4; ++c)
-      p.n0[c] = lerp(p.n0[c], n0[c], tg), p.n1[c] = lerp(p.n1[c], n1[c], tg), p.p0[c] = lerp(p.p0[c], p0[c], tg);
+    for (int c = 0; c < 4; ++c) {
+      p.n0[c] = lerp(p.n0[c], n0[c], rows.tg), p.n1[c] = lerp(p.n1[c], n1[c], rows.tg);
+      p.p0[c] = lerp(p.p0[c], p0[c], rows.tg);
+    }
   }
   return p;
 }
@@ -150,24 +161,26 @@ HWY_INLINE void add_piece(const Point& p0, const Point& p1, V ratio, const V* li
   c.transmittance = hn::Sub(c.transmittance, w);
 }
 
-// The gradient rows (elements) and weight of gradient magnitude grad_len (a 1D TF: row 0).
-HWY_INLINE void rows_of(const detail::ShadeSpanArgs& a, V grad_len, VI& row0, VI& row1, V& tg) {
+// The Rows of gradient magnitude grad_len in the lanes m (a 1D TF: row 0).
+HWY_INLINE Rows rows_of(const detail::ShadeSpanArgs& a, M m, V grad_len) {
   const D d;
   const DI di;
-  row0 = hn::Zero(di), row1 = row0, tg = hn::Zero(d);
-  if (a.gradient_bins <= 1) return;
+  Rows rows{hn::Zero(di), hn::Zero(di), hn::Zero(d), true};
+  if (a.gradient_bins <= 1) return rows;
   VI g0, g1;
-  lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, tg);
-  const VI bins = hn::Set(di, a.value_bins);
-  row0 = hn::Mul(g0, bins), row1 = hn::Mul(g1, bins);
+  lut_axis(hn::Mul(grad_len, hn::Set(d, a.gradient_scale)), a.gradient_bins, g0, g1, rows.tg);
+  rows.row0 = hn::GatherIndex(di, a.preint_row, g0), rows.row1 = hn::GatherIndex(di, a.preint_row, g1);
+  rows.one = hn::AllTrue(d, hn::Or(hn::Not(m), hn::RebindMask(d, hn::Eq(rows.row0, rows.row1))));
+  return rows;
 }
 
-// PreintegratedTf::composite of the segment's k_preint_pieces pieces (preint_pieces) and its tail:
-// straight colour r, g, b (lit where `lit` is given), opacity alpha and the centroid of its
-// emission. A 1D TF (grad_len null): one row, the pieces' ends shared. A 2D TF: piece k (the
-// tail: k_preint_pieces) at gradient magnitude grad_len[k], lit by lit[2k], lit[2k + 1].
-HWY_INLINE void integrate(const detail::ShadeSpanArgs& a, const SegmentIn& in, const V* grad_len, const V* lit, V& r,
-                          V& g, V& b, V& alpha, V& centroid) {
+// PreintegratedTf::composite of the segment's k_preint_pieces pieces (preint_pieces) and its tail,
+// lanes m: straight colour r, g, b (lit where `lit` is given), opacity alpha and the centroid of
+// its emission. A 1D TF (grad_len null): one row. A 2D TF: piece k (the tail: k_preint_pieces) at
+// gradient magnitude grad_len[k], lit by lit[2k], lit[2k + 1]. A piece starts with the previous
+// one's end point where both read one row, the same in every lane.
+HWY_INLINE void integrate(const detail::ShadeSpanArgs& a, M m, const SegmentIn& in, const V* grad_len, const V* lit,
+                          V& r, V& g, V& b, V& alpha, V& centroid) {
   const D d;
   constexpr int pieces = k_preint_pieces, half = pieces / 2;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0f);
@@ -181,33 +194,23 @@ HWY_INLINE void integrate(const detail::ShadeSpanArgs& a, const SegmentIn& in, c
     const V t = hn::Set(d, static_cast<float>(j) / static_cast<float>(half));
     return k == 0 ? xf : k == half ? xm : k == pieces ? xb : k < half ? lerp(xf, xm, t) : lerp(xm, xb, t);
   };
-  const auto at = [&](float k) {
-    return hn::MulAdd(hn::Set(d, (k + 0.5f) / static_cast<float>(pieces)), length, in.at0);
+  Point previous;
+  VI previous_row = hn::Zero(DI());
+  bool previous_one = false;
+  const auto piece = [&](V x0, V x1, int k, V ratio, V at) {
+    const Rows rows = rows_of(a, m, grad_len ? grad_len[k] : zero);
+    const bool shared = previous_one && rows.one &&
+                        hn::AllTrue(d, hn::Or(hn::Not(m), hn::RebindMask(d, hn::Eq(rows.row0, previous_row))));
+    const Point p0 = shared ? previous : point_at(a, x0, rows);
+    previous = point_at(a, x1, rows), previous_row = rows.row0, previous_one = rows.one;
+    add_piece(p0, previous, ratio, lit ? lit + 2 * k : nullptr, at, c);
   };
-  VI row0, row1;
-  V tg;
-  if (grad_len == nullptr) {
-    rows_of(a, zero, row0, row1, tg);
-    Point previous = point_at(a, xf, row0, row1, tg);
-    for (int k = 0; k < pieces; ++k) {
-      const Point next = point_at(a, end(k + 1), row0, row1, tg);
-      add_piece(previous, next, piece_ratio, nullptr, at(static_cast<float>(k)), c);
-      previous = next;
-    }
-  } else {
-    for (int k = 0; k < pieces; ++k) {
-      rows_of(a, grad_len[k], row0, row1, tg);
-      add_piece(point_at(a, end(k), row0, row1, tg), point_at(a, end(k + 1), row0, row1, tg), piece_ratio,
-                lit ? lit + 2 * k : nullptr, at(static_cast<float>(k)), c);
-    }
-  }
-  const M has_tail = hn::Gt(in.tail, zero);
-  if (!hn::AllFalse(d, has_tail)) { // the next segment's part inside the box, where its sample is outside
-    rows_of(a, grad_len ? grad_len[pieces] : zero, row0, row1, tg);
-    const V xe = node_coordinate(in.coord_e, a.value_bins);
-    add_piece(point_at(a, xb, row0, row1, tg), point_at(a, xe, row0, row1, tg), hn::Mul(in.ratio, in.tail),
-              lit ? lit + 2 * pieces : nullptr, hn::MulAdd(hn::Set(d, 0.5f), in.tail, one), c);
-  }
+  for (int k = 0; k < pieces; ++k)
+    piece(end(k), end(k + 1), k, piece_ratio,
+          hn::MulAdd(hn::Set(d, (static_cast<float>(k) + 0.5f) / static_cast<float>(pieces)), length, in.at0));
+  if (!hn::AllFalse(d, hn::Gt(in.tail, zero))) // the next segment's part inside the box, where its sample is outside
+    piece(xb, node_coordinate(in.coord_e, a.value_bins), pieces, hn::Mul(in.ratio, in.tail),
+          hn::MulAdd(hn::Set(d, 0.5f), in.tail, one));
   alpha = hn::Sub(one, c.transmittance);
   const M visible = hn::Gt(alpha, zero);
   alpha = hn::IfThenElseZero(visible, alpha);
@@ -308,7 +311,7 @@ HWY_INLINE void preint_2d(const Shading& sh, M lanes, VI index, const SegmentIn&
     const V glen = hn::Sqrt(hn::MulAdd(gx, gx, hn::MulAdd(gy, gy, hn::Mul(gz, gz))));
     phong_factors(sh, gx, gy, gz, glen, lx, ly, lz, light_len, lit[2 * k], lit[2 * k + 1]);
   }
-  integrate(a, in, grad_len, a.phong ? lit : nullptr, r, g, b, alpha, centroid);
+  integrate(a, lanes, in, grad_len, a.phong ? lit : nullptr, r, g, b, alpha, centroid);
 }
 
 } // namespace preint_stage

@@ -137,7 +137,7 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
     if (sh.tf_2d) {
       preint_stage::preint_2d<T>(sh, l.m, l.index, in, step, back, r, g, b, alpha_tf, centroid);
     } else {
-      preint_stage::integrate(a, in, nullptr, nullptr, r, g, b, alpha_tf, centroid);
+      preint_stage::integrate(a, l.m, in, nullptr, nullptr, r, g, b, alpha_tf, centroid);
     }
     m = hn::And(m, hn::Gt(alpha_tf, zero));
     if (hn::AllFalse(d, m)) return;
@@ -367,7 +367,7 @@ SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
   a.gradient_scale = lut.gradient_scale;
   lut.visible_coords(a.visible_lo, a.visible_hi);
   if (const PreintegratedTf* p = shader.preint(); p != nullptr)
-    a.preint_prefix = &p->prefix.data()->x, a.preint_node = &p->node.data()->x;
+    a.preint_prefix = &p->prefix.data()->x, a.preint_node = &p->node.data()->x, a.preint_row = p->row_start.data();
   if (const GradientField* g = shader.precomputed(); g != nullptr) {
     a.gradients = g->data();
     for (int k = 0; k < 3; ++k) a.gradient_step[k] = g->step()[k];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include <focal/core/parallel.h>
 
@@ -126,6 +127,15 @@ PreintegratedTf make_preintegrated_tf(const TfLut& lut) {
   parallel_for(lut.gradient_bins, 8, [&](std::int64_t g0, std::int64_t g1) {
     for (std::int64_t g = g0; g < g1; ++g) build_row(lut, static_cast<std::size_t>(g) * lut.value_bins, p);
   });
+  p.row_start.resize(static_cast<std::size_t>(lut.gradient_bins));
+  const auto bins = static_cast<std::ptrdiff_t>(lut.value_bins);
+  for (int g = 0; g < lut.gradient_bins; ++g) {
+    const std::ptrdiff_t row = g * bins, previous = g > 0 ? p.row_start[g - 1] : 0;
+    const auto same = [&](const std::vector<glm::vec4>& v) {
+      return std::memcmp(&v[row], &v[previous], sizeof(glm::vec4) * lut.value_bins) == 0;
+    };
+    p.row_start[g] = static_cast<std::int32_t>(g > 0 && same(p.node) && same(p.prefix) ? previous : row);
+  }
   return p;
 }
 

@@ -6,6 +6,7 @@
 // TF table's value axis (one row per gradient bin of a 2D TF), so a segment of any length
 // and any pair of values is exact for the table's piecewise-linear TF: no rebuild when the
 // slice distance changes.
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -21,6 +22,9 @@ struct PreintegratedTf {
   /// in bins (the trapezoid rule: exact for τ linear between nodes).
   std::vector<glm::vec4> prefix;
   std::vector<glm::vec4> node; ///< (τ, τ·r, τ·g, τ·b) at node i
+  /// Per gradient bin, the first node of the first row of its run of identical rows (a 2D TF's
+  /// box is one run): where a piece's two rows are one, the kernel reads one row, not two.
+  std::vector<std::int32_t> row_start;
 
   [[nodiscard]] bool empty() const { return node.empty(); }
 
