@@ -275,7 +275,16 @@ HWY_INLINE M segment_coords(const detail::ShadeSpanArgs& a, M m, V ux, V uy, V u
   coord_e = any_tail ? front_coord<T>(a, e[0], e[1], e[2], has_tail, coord) : coord;
   const V lo = hn::Min(hn::Min(coord_m, coord_e), hn::Min(coord, coord_f));
   const V hi = hn::Max(hn::Max(coord_m, coord_e), hn::Max(coord, coord_f));
-  return hn::Not(hn::Or(hn::Lt(hi, hn::Set(d, a.visible_lo)), hn::Gt(lo, hn::Set(d, a.visible_hi))));
+  const M in_range = hn::Not(hn::Or(hn::Lt(hi, hn::Set(d, a.visible_lo)), hn::Gt(lo, hn::Set(d, a.visible_hi))));
+  // the nodes the pieces' runs read (PreintegratedTf::visible_count): from the lowest one's bin
+  // to the node after the highest one's bin (a NaN coordinate passes)
+  const DI di;
+  const VI last_bin = hn::Set(di, a.value_bins - 2);
+  const VI first = hn::Min(hn::ConvertTo(di, node_coordinate(lo, a.value_bins)), last_bin);
+  const VI after = hn::Add(hn::Min(hn::ConvertTo(di, node_coordinate(hi, a.value_bins)), last_bin), hn::Set(di, 2));
+  const M read = hn::RebindMask(
+      d, hn::Gt(hn::GatherIndex(di, a.preint_visible, after), hn::GatherIndex(di, a.preint_visible, first)));
+  return hn::And(in_range, hn::Or(read, hn::Or(hn::IsNaN(lo), hn::IsNaN(hi))));
 }
 
 // A 2D TF's pre-integrated segment (SampleShader::light_pieces): the gradients at its clipped

@@ -366,8 +366,10 @@ SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
   a.value_min = static_cast<float>(lut.first_centre()), a.value_scale = lut.value_scale;
   a.gradient_scale = lut.gradient_scale;
   lut.visible_coords(a.visible_lo, a.visible_hi);
-  if (const PreintegratedTf* p = shader.preint(); p != nullptr)
+  if (const PreintegratedTf* p = shader.preint(); p != nullptr) {
     a.preint_prefix = &p->prefix.data()->x, a.preint_node = &p->node.data()->x, a.preint_row = p->row_start.data();
+    a.preint_visible = p->visible_count.data();
+  }
   if (const GradientField* g = shader.precomputed(); g != nullptr) {
     a.gradients = g->data();
     for (int k = 0; k < 3; ++k) a.gradient_step[k] = g->step()[k];

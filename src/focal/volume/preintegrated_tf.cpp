@@ -136,6 +136,12 @@ PreintegratedTf make_preintegrated_tf(const TfLut& lut) {
     };
     p.row_start[g] = static_cast<std::int32_t>(g > 0 && same(p.node) && same(p.prefix) ? previous : row);
   }
+  p.visible_count.assign(static_cast<std::size_t>(lut.value_bins) + 1, 0);
+  for (int v = 0; v < lut.value_bins; ++v) {
+    bool visible = false;
+    for (int g = 0; g < lut.gradient_bins && !visible; ++g) visible = p.node[g * bins + v].x > 0.0f;
+    p.visible_count[v + 1] = p.visible_count[v] + (visible ? 1 : 0);
+  }
   return p;
 }
 

@@ -25,6 +25,10 @@ struct PreintegratedTf {
   /// Per gradient bin, the first node of the first row of its run of identical rows (a 2D TF's
   /// box is one run): where a piece's two rows are one, the kernel reads one row, not two.
   std::vector<std::int32_t> row_start;
+  /// value_bins + 1 counts: visible_count[i] is how many of nodes 0 … i − 1 have τ > 0 in some
+  /// row. A run whose nodes (from its first bin to the node after its last) count none has a
+  /// mean τ of exactly 0 in every row: it adds nothing.
+  std::vector<std::int32_t> visible_count;
 
   [[nodiscard]] bool empty() const { return node.empty(); }
 
