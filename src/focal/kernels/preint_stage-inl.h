@@ -260,6 +260,27 @@ template <VoxelType T> HWY_INLINE V front_coord(const detail::ShadeSpanArgs& a, 
   return hn::IfThenElse(hn::And(front_in, hn::IsFinite(v)), c, coord);
 }
 
+// The nodes that runs between TF bin coordinates lo ≤ hi read: from lo's bin to the node after
+// hi's bin (PreintegratedTf::point, preint_run_mean).
+struct NodeRange {
+  VI lo, hi;
+};
+HWY_INLINE NodeRange node_range(const detail::ShadeSpanArgs& a, V lo, V hi) {
+  const DI di;
+  const VI last_bin = hn::Set(di, a.value_bins - 2);
+  return {hn::Min(hn::ConvertTo(di, node_coordinate(lo, a.value_bins)), last_bin),
+          hn::Add(hn::Min(hn::ConvertTo(di, node_coordinate(hi, a.value_bins)), last_bin), hn::Set(di, 1))};
+}
+
+// Whether nodes lo … hi (elements of `table`, PreintegratedTf::visible) include one with τ > 0.
+HWY_INLINE M reads_visible(const std::uint32_t* table, VI lo, VI hi) {
+  const DI di;
+  const auto* counts = reinterpret_cast<const std::int32_t*>(table); // NOLINT: counts below 2^16
+  const VI upto = hn::ShiftRight<16>(hn::GatherIndex(di, counts, hi));
+  const VI before = hn::And(hn::GatherIndex(di, counts, lo), hn::Set(di, 0xffff));
+  return hn::RebindMask(D(), hn::Gt(upto, before));
+}
+
 // The TF bin coordinates of a clipped segment's front cf, middle and tail's end e (where not
 // finite: from the back's, `coord`), and the lanes that may be visible: the pieces are linear
 // between these, so none is where all lie on one side of the TF's visible range.
@@ -276,23 +297,67 @@ HWY_INLINE M segment_coords(const detail::ShadeSpanArgs& a, M m, V ux, V uy, V u
   const V lo = hn::Min(hn::Min(coord_m, coord_e), hn::Min(coord, coord_f));
   const V hi = hn::Max(hn::Max(coord_m, coord_e), hn::Max(coord, coord_f));
   const M in_range = hn::Not(hn::Or(hn::Lt(hi, hn::Set(d, a.visible_lo)), hn::Gt(lo, hn::Set(d, a.visible_hi))));
-  // the nodes the pieces' runs read (PreintegratedTf::visible_count): from the lowest one's bin
-  // to the node after the highest one's bin (a NaN coordinate passes)
-  const DI di;
-  const VI last_bin = hn::Set(di, a.value_bins - 2);
-  const VI first = hn::Min(hn::ConvertTo(di, node_coordinate(lo, a.value_bins)), last_bin);
-  const VI after = hn::Add(hn::Min(hn::ConvertTo(di, node_coordinate(hi, a.value_bins)), last_bin), hn::Set(di, 2));
-  const M read = hn::RebindMask(
-      d, hn::Gt(hn::GatherIndex(di, a.preint_visible, after), hn::GatherIndex(di, a.preint_visible, first)));
-  return hn::And(in_range, hn::Or(read, hn::Or(hn::IsNaN(lo), hn::IsNaN(hi))));
+  const NodeRange nodes = node_range(a, lo, hi);
+  const M read = reads_visible(a.preint_visible_any, nodes.lo, nodes.hi);
+  return hn::And(in_range, hn::Or(read, hn::Or(hn::IsNaN(lo), hn::IsNaN(hi)))); // a NaN coordinate passes
 }
 
-// A 2D TF's pre-integrated segment (SampleShader::light_pieces): the gradients at its clipped
-// front, halfway and the back; each piece at the gradient magnitude at its centre, piecewise
-// linear through the three, and (Phong) lit with the gradient there; the tail at the back's.
+// A 2D TF's pre-integrated segments with their gradients, waiting for the tables: about two in
+// three that reach the gradients read only nodes transparent in their rows, so the rest are
+// compacted before the table reads. Per lane: SegmentIn's fields, the gradient magnitudes and
+// vectors at the clipped front, halfway and the back.
+struct SegmentQueue {
+  static constexpr int k_capacity = 2 * HWY_MAX_BYTES / sizeof(float), k_fields = 7 + 3 + 9;
+  HWY_ALIGN std::int32_t index[k_capacity];
+  HWY_ALIGN float field[k_fields][k_capacity];
+  int size = 0;
+};
+
+// The gradient magnitude or component at piece k's centre (the tail, k = k_preint_pieces: the
+// back's), piecewise linear through its values at the front, halfway and the back.
+HWY_INLINE V piece_value(const V* at3, int k) {
+  constexpr int pieces = k_preint_pieces;
+  const float h = k < pieces ? 2.0f * (static_cast<float>(k) + 0.5f) / pieces : 2.0f;
+  const int i = h < 1.0f ? 0 : 1;
+  return lerp(at3[i], at3[i + 1], hn::Set(D(), h - static_cast<float>(i)));
+}
+
+// SampleShader::light_pieces for the first `count` queued segments: each piece at the gradient
+// magnitude at its centre and (Phong) lit with the gradient there; writes their samples.
+HWY_INLINE void light_segments(const Shading& sh, const SegmentQueue& q, int count, int* visible) {
+  const D d;
+  const detail::ShadeSpanArgs& a = sh.a;
+  constexpr int pieces = k_preint_pieces;
+  const QueueLanes l = queue_lanes(sh, q.index, count);
+  const auto load = [&](int f) { return hn::IfThenElseZero(l.m, hn::Load(d, q.field[f])); };
+  const SegmentIn in{load(0), load(1), load(2), load(3), load(4), load(5), load(6)};
+  const V len[3] = {load(7), load(8), load(9)};
+  V gv[3][3];
+  for (int p = 0; p < 3; ++p)
+    for (int k = 0; k < 3; ++k) gv[k][p] = load(10 + 3 * p + k);
+  V grad_len[pieces + 1], lit[2 * (pieces + 1)];
+  V lx = hn::Zero(d), ly = lx, lz = lx, light_len = lx;
+  if (a.phong) light_direction(sh, l.index, lx, ly, lz, light_len);
+  for (int k = 0; k <= pieces; ++k) {
+    grad_len[k] = piece_value(len, k);
+    if (!a.phong) continue;
+    const V gx = piece_value(gv[0], k), gy = piece_value(gv[1], k), gz = piece_value(gv[2], k);
+    const V glen = hn::Sqrt(hn::MulAdd(gx, gx, hn::MulAdd(gy, gy, hn::Mul(gz, gz))));
+    phong_factors(sh, gx, gy, gz, glen, lx, ly, lz, light_len, lit[2 * k], lit[2 * k + 1]);
+  }
+  V r, g, b, alpha, centroid;
+  integrate(a, l.m, in, grad_len, a.phong ? lit : nullptr, r, g, b, alpha, centroid);
+  const V zero = hn::Zero(d);
+  const M m = hn::And(l.m, hn::Gt(alpha, zero));
+  if (!hn::AllFalse(d, m)) light(sh, l.index, m, r, g, b, alpha, zero, zero, zero, zero, count, q.index, visible, true);
+}
+
+// A 2D TF's pre-integrated segments, lanes `lanes` (SampleShader::light_pieces): the gradients at
+// the clipped front, halfway and the back; the segments whose pieces read a node with τ > 0 in
+// their gradient rows go on to q (light_segments finishes them; the others are zero already).
 template <VoxelType T>
-HWY_INLINE void preint_2d(const Shading& sh, M lanes, VI index, const SegmentIn& in, const V* step, const V* back, V& r,
-                          V& g, V& b, V& alpha, V& centroid) {
+HWY_INLINE void queue_2d(const Shading& sh, M lanes, VI index, const SegmentIn& in, const V* step, const V* back,
+                         SegmentQueue& q, int* visible) {
   const D d;
   const detail::ShadeSpanArgs& a = sh.a;
   constexpr int pieces = k_preint_pieces;
@@ -306,21 +371,35 @@ HWY_INLINE void preint_2d(const Shading& sh, M lanes, VI index, const SegmentIn&
   world_gradient<T>(a, cell_at(a, front[0], front[1], front[2]), lanes, gv[0][0], gv[0][1], gv[0][2], len[0]);
   world_gradient<T>(a, cell_at(a, mid[0], mid[1], mid[2]), lanes, gv[1][0], gv[1][1], gv[1][2], len[1]);
   world_gradient<T>(a, cell_at(a, back[0], back[1], back[2]), lanes, gv[2][0], gv[2][1], gv[2][2], len[2]);
-  V grad_len[pieces + 1], lit[2 * (pieces + 1)];
-  V lx = hn::Zero(d), ly = lx, lz = lx, light_len = lx;
-  if (a.phong) light_direction(sh, index, lx, ly, lz, light_len);
+  // the nodes any piece reads (integrate: the tail's end only where there is a tail)
+  const M has_tail = hn::Gt(in.tail, hn::Zero(d));
+  const V ce = hn::IfThenElse(has_tail, in.coord_e, in.coord_b);
+  const V lo = hn::Min(hn::Min(in.coord_f, in.coord_m), hn::Min(in.coord_b, ce));
+  const V hi = hn::Max(hn::Max(in.coord_f, in.coord_m), hn::Max(in.coord_b, ce));
+  const NodeRange nodes = node_range(a, lo, hi);
+  M m = hn::Or(hn::IsNaN(lo), hn::IsNaN(hi));
   for (int k = 0; k <= pieces; ++k) {
-    const float h = k < pieces ? 2.0f * (static_cast<float>(k) + 0.5f) / pieces : 2.0f;
-    const int i = h < 1.0f ? 0 : 1;
-    const V t = hn::Set(d, h - static_cast<float>(i));
-    grad_len[k] = lerp(len[i], len[i + 1], t);
-    if (!a.phong) continue;
-    const V gx = lerp(gv[i][0], gv[i + 1][0], t), gy = lerp(gv[i][1], gv[i + 1][1], t);
-    const V gz = lerp(gv[i][2], gv[i + 1][2], t);
-    const V glen = hn::Sqrt(hn::MulAdd(gx, gx, hn::MulAdd(gy, gy, hn::Mul(gz, gz))));
-    phong_factors(sh, gx, gy, gz, glen, lx, ly, lz, light_len, lit[2 * k], lit[2 * k + 1]);
+    const Rows rows = rows_of(a, lanes, piece_value(len, k));
+    const M row_read =
+        hn::Or(reads_visible(a.preint_visible, hn::Add(rows.row0, nodes.lo), hn::Add(rows.row0, nodes.hi)),
+               reads_visible(a.preint_visible, hn::Add(rows.row1, nodes.lo), hn::Add(rows.row1, nodes.hi)));
+    m = hn::Or(m, k < pieces ? row_read : hn::And(has_tail, row_read));
   }
-  integrate(a, lanes, in, grad_len, a.phong ? lit : nullptr, r, g, b, alpha, centroid);
+  m = hn::And(lanes, m);
+  if (hn::AllFalse(d, m)) return;
+  const DI di;
+  hn::StoreU(hn::Compress(index, hn::RebindMask(di, m)), di, q.index + q.size);
+  const V fields[SegmentQueue::k_fields] = {
+      in.coord_f, in.coord_m, in.coord_b, in.coord_e, in.at0,   in.tail,  in.ratio, len[0],   len[1],  len[2],
+      gv[0][0],   gv[0][1],   gv[0][2],   gv[1][0],   gv[1][1], gv[1][2], gv[2][0], gv[2][1], gv[2][2]};
+  for (int f = 0; f < SegmentQueue::k_fields; ++f) hn::StoreU(hn::Compress(fields[f], m), d, q.field[f] + q.size);
+  q.size += static_cast<int>(hn::CountTrue(d, m));
+  const int lanes_n = static_cast<int>(hn::Lanes(d));
+  if (q.size < lanes_n) return;
+  light_segments(sh, q, lanes_n, visible);
+  q.size -= lanes_n;
+  hn::Store(hn::LoadU(di, q.index + lanes_n), di, q.index);
+  for (float* f : q.field) hn::Store(hn::LoadU(d, f + lanes_n), d, f);
 }
 
 } // namespace preint_stage

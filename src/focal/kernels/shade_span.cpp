@@ -53,19 +53,6 @@ struct LitQueue {
   int size = 0;
 };
 
-// The first `count` (≤ lanes) entries of a queue: the mask of those lanes and their pixels.
-struct QueueLanes {
-  M m;
-  VI index;
-};
-
-HWY_INLINE QueueLanes queue_lanes(const Shading& sh, const std::int32_t* index, int count) {
-  const D d;
-  const DI di;
-  const M m = hn::RebindMask(d, hn::Lt(sh.iota, hn::Set(di, count)));
-  return {m, hn::IfThenElseZero(hn::RebindMask(di, m), hn::Load(di, index))};
-}
-
 // Colour and lighting of the first `count` lanes of the 2D TF's lit queue.
 HWY_INLINE void light_queued(const Shading& sh, const LitQueue& q, int count, int* visible) {
   const D d;
@@ -106,9 +93,11 @@ using preint_stage::in_box;
 
 // Shades the first `count` (≤ lanes) queued lanes and writes their samples to out; widens
 // visible[0, 1) (span indices) to those that may be visible. With a 2D TF the lanes left
-// after its lookup go on to `lit` instead (light_queued finishes them).
+// after its lookup go on to `lit` instead (light_queued finishes them), pre-integrated after
+// their gradients on to `segments` (preint_stage::light_segments).
 template <VoxelType T>
-HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQueue& lit, int* visible) {
+HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQueue& lit,
+                             preint_stage::SegmentQueue& segments, int* visible) {
   const D d;
   const DI di;
   const detail::ShadeSpanArgs& a = sh.a;
@@ -133,18 +122,18 @@ HWY_INLINE void shade_queued(const Shading& sh, const Queue& q, int count, LitQu
     const auto clamped = [&](V at, int k) { // the point at fraction `at` of the segment, in the box
       return hn::Min(hn::Max(hn::MulAdd(hn::Sub(at, hn::Set(d, 1.0f)), step[k], back[k]), zero), hn::Set(d, a.hi[k]));
     };
-    V r, g, b, centroid, gx = zero, gy = zero, gz = zero, grad_len = zero;
     if (sh.tf_2d) {
-      preint_stage::preint_2d<T>(sh, l.m, l.index, in, step, back, r, g, b, alpha_tf, centroid);
-    } else {
-      preint_stage::integrate(a, l.m, in, nullptr, nullptr, r, g, b, alpha_tf, centroid);
+      preint_stage::queue_2d<T>(sh, l.m, l.index, in, step, back, segments, visible);
+      return;
     }
+    V r, g, b, centroid, gx = zero, gy = zero, gz = zero, grad_len = zero;
+    preint_stage::integrate(a, l.m, in, nullptr, nullptr, r, g, b, alpha_tf, centroid);
     m = hn::And(m, hn::Gt(alpha_tf, zero));
     if (hn::AllFalse(d, m)) return;
-    if (a.phong && !sh.tf_2d)
+    if (a.phong)
       world_gradient<T>(a, cell_at(a, clamped(centroid, 0), clamped(centroid, 1), clamped(centroid, 2)), l.m, gx, gy,
                         gz, grad_len);
-    light(sh, l.index, m, r, g, b, alpha_tf, gx, gy, gz, grad_len, count, q.index, visible, sh.tf_2d);
+    light(sh, l.index, m, r, g, b, alpha_tf, gx, gy, gz, grad_len, count, q.index, visible);
     return;
   }
   if (!sh.tf_2d) { // the 1D opacity before the gradient: a transparent lane needs none
@@ -202,6 +191,13 @@ HWY_INLINE M occupied(const detail::ShadeSpanArgs& a, V x, V y, V z) {
   return hn::RebindMask(d, hn::Ne(hn::GatherIndex(di, a.occupancy, cell), hn::Zero(di)));
 }
 
+// The shininess as a whole exponent for pow_whole, or 0 (pow01).
+unsigned whole_shininess(float shininess) {
+  return shininess >= 1.0f && shininess <= 255.0f && shininess == std::floor(shininess)
+             ? static_cast<unsigned>(shininess)
+             : 0U;
+}
+
 template <VoxelType T>
 void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
                       int skip_stride, float skip_threshold, float* out, int* visible) {
@@ -210,17 +206,14 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
   const int lanes = static_cast<int>(hn::Lanes(d));
   const V zero = hn::Zero(d);
   const bool tf_2d = a.gradient_bins > 1;
-  const unsigned whole_shininess =
-      a.shininess >= 1.0f && a.shininess <= 255.0f && a.shininess == std::floor(a.shininess)
-          ? static_cast<unsigned>(a.shininess)
-          : 0U;
   // Highway 1.0's Iota builds the vector through the stack (a store-forwarding stall per
   // call): build it once and add the batch's first index.
   const VI iota = hn::Iota(di, 0);
   const bool preint = a.preint_node != nullptr;
-  const Shading shading{a, seg, out, tf_2d, a.phong || tf_2d, preint, whole_shininess, iota};
+  const Shading shading{a, seg, out, tf_2d, a.phong || tf_2d, preint, whole_shininess(a.shininess), iota};
   Queue q;
   LitQueue lit;
+  preint_stage::SegmentQueue segments;
   visible[0] = count, visible[1] = 0;
   for (int i = 0; i < count; i += lanes) {
     const int n = count - i < lanes ? count - i : lanes;
@@ -310,7 +303,7 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
                      : push_lanes(m, q.size, pixel, q.index, Column{ux, q.ux}, Column{uy, q.uy}, Column{uz, q.uz},
                                   Column{coord, q.coord});
     if (q.size >= lanes) {
-      shade_queued<T>(shading, q, lanes, lit, visible);
+      shade_queued<T>(shading, q, lanes, lit, segments, visible);
       q.size -= lanes;
       if (preint)
         shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord, q.coord_f, q.coord_m, q.coord_e, q.fx, q.fy, q.fz, q.at0,
@@ -319,8 +312,9 @@ void shade_span_typed(const detail::ShadeSpanArgs& a, int count, const float* se
         shift_queue(lanes, q.index, q.ux, q.uy, q.uz, q.coord);
     }
   }
-  if (q.size > 0) shade_queued<T>(shading, q, q.size, lit, visible);
+  if (q.size > 0) shade_queued<T>(shading, q, q.size, lit, segments, visible);
   if (lit.size > 0) light_queued(shading, lit, lit.size, visible);
+  if (segments.size > 0) preint_stage::light_segments(shading, segments, segments.size, visible);
 }
 
 void shade_span_simd(const detail::ShadeSpanArgs& a, int count, const float* seg, const float* skip_values,
@@ -368,7 +362,7 @@ SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
   lut.visible_coords(a.visible_lo, a.visible_hi);
   if (const PreintegratedTf* p = shader.preint(); p != nullptr) {
     a.preint_prefix = &p->prefix.data()->x, a.preint_node = &p->node.data()->x, a.preint_row = p->row_start.data();
-    a.preint_visible = p->visible_count.data();
+    a.preint_visible = p->visible.data(), a.preint_visible_any = p->visible_any.data();
   }
   if (const GradientField* g = shader.precomputed(); g != nullptr) {
     a.gradients = g->data();

@@ -69,12 +69,13 @@ struct ShadeSpanArgs {
   const float* points[3] = {};    ///< SamplePoints::index, or nullptr (the walk above)
   const float* to_sample[3] = {}; ///< SamplePoints::to_sample
   // pre-integrated classification (PreintegratedTf), when preint_node is set
-  const float* preint_prefix = nullptr;         ///< PreintegratedTf::prefix, 4 floats per node
-  const float* preint_node = nullptr;           ///< PreintegratedTf::node
-  const std::int32_t* preint_visible = nullptr; ///< PreintegratedTf::visible_count
-  const std::int32_t* preint_row = nullptr;     ///< PreintegratedTf::row_start
-  float uf0[3] = {}, duf[3] = {};               ///< the segments' front ends: index coordinates at x = 0, per pixel
-  const float* front[3] = {};                   ///< SamplePoints::front, or nullptr (the walk uf0, duf)
+  const float* preint_prefix = nullptr;              ///< PreintegratedTf::prefix, 4 floats per node
+  const float* preint_node = nullptr;                ///< PreintegratedTf::node
+  const std::uint32_t* preint_visible = nullptr;     ///< PreintegratedTf::visible
+  const std::uint32_t* preint_visible_any = nullptr; ///< PreintegratedTf::visible_any
+  const std::int32_t* preint_row = nullptr;          ///< PreintegratedTf::row_start
+  float uf0[3] = {}, duf[3] = {}; ///< the segments' front ends: index coordinates at x = 0, per pixel
+  const float* front[3] = {};     ///< SamplePoints::front, or nullptr (the walk uf0, duf)
 };
 
 } // namespace detail

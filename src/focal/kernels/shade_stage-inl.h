@@ -74,6 +74,19 @@ struct Shading { // per-span constants of the shading stage
   VI iota; ///< 0, 1, 2, … (Iota once per span: see shade_span_typed)
 };
 
+// The first `count` (≤ lanes) entries of a queue: the mask of those lanes and their pixels.
+struct QueueLanes {
+  M m;
+  VI index;
+};
+
+HWY_INLINE QueueLanes queue_lanes(const Shading& sh, const std::int32_t* index, int count) {
+  const D d;
+  const DI di;
+  const M m = hn::RebindMask(d, hn::Lt(sh.iota, hn::Set(di, count)));
+  return {m, hn::IfThenElseZero(hn::RebindMask(di, m), hn::Load(di, index))};
+}
+
 // The world gradient at the cell's samples (index gradient → world, zero where not finite).
 template <VoxelType T>
 HWY_INLINE void world_gradient(const detail::ShadeSpanArgs& a, const Cell& cell, M lanes, V& gx, V& gy, V& gz,

@@ -136,12 +136,24 @@ PreintegratedTf make_preintegrated_tf(const TfLut& lut) {
     };
     p.row_start[g] = static_cast<std::int32_t>(g > 0 && same(p.node) && same(p.prefix) ? previous : row);
   }
-  p.visible_count.assign(static_cast<std::size_t>(lut.value_bins) + 1, 0);
-  for (int v = 0; v < lut.value_bins; ++v) {
-    bool visible = false;
-    for (int g = 0; g < lut.gradient_bins && !visible; ++g) visible = p.node[g * bins + v].x > 0.0f;
-    p.visible_count[v + 1] = p.visible_count[v] + (visible ? 1 : 0);
-  }
+  const auto count = [&](const auto& positive, std::uint32_t* out) {
+    std::uint32_t before = 0;
+    for (int v = 0; v < lut.value_bins; ++v) {
+      const std::uint32_t upto = before + (positive(v) ? 1U : 0U);
+      out[v] = before | upto << 16U, before = upto;
+    }
+  };
+  p.visible.resize(p.node.size());
+  for (int g = 0; g < lut.gradient_bins; ++g)
+    count([&](int v) { return p.node[g * bins + v].x > 0.0f; }, &p.visible[g * bins]);
+  p.visible_any.resize(static_cast<std::size_t>(lut.value_bins));
+  count(
+      [&](int v) {
+        for (int g = 0; g < lut.gradient_bins; ++g)
+          if (p.node[g * bins + v].x > 0.0f) return true;
+        return false;
+      },
+      p.visible_any.data());
   return p;
 }
 

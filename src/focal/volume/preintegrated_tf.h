@@ -25,11 +25,12 @@ struct PreintegratedTf {
   /// Per gradient bin, the first node of the first row of its run of identical rows (a 2D TF's
   /// box is one run): where a piece's two rows are one, the kernel reads one row, not two.
   std::vector<std::int32_t> row_start;
-  /// value_bins + 1 counts: visible_count[i] is how many of nodes 0 … i − 1 have τ > 0 in some
-  /// row. A run whose nodes (from its first bin to the node after its last) count none has a
-  /// mean τ of exactly 0 in every row: it adds nothing.
-  std::vector<std::int32_t> visible_count;
-
+  /// Per node (as `node`), two counts of the nodes of its row with τ > 0: those before it (low
+  /// 16 bits) and those up to it (high 16 bits). A run reading nodes lo … hi (from its first
+  /// bin to the node after its last) has a mean τ of exactly 0 where
+  /// (visible[hi] >> 16) == (visible[lo] & 0xffff): it adds nothing.
+  std::vector<std::uint32_t> visible;
+  std::vector<std::uint32_t> visible_any; ///< `visible` of τ > 0 in some row, value_bins entries
   [[nodiscard]] bool empty() const { return node.empty(); }
 
   /// The integral functions at node coordinate x (TfLut coordinate − 0.5, clamped to
