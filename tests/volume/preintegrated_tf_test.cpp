@@ -3,6 +3,7 @@
 // (what the integral functions hold), the value linear from the front to the middle and on to
 // the back, the colour attenuated by the segment itself.
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -107,6 +108,52 @@ TEST(PreintegratedTf, HomogeneousSegmentIsTheClosedForm) {
     if (ratio < 0.5f) EXPECT_NEAR(s.centroid, 0.5f, 0.03f);
     if (ratio > 2.0f) EXPECT_LT(s.centroid, 0.4f);
   }
+}
+
+TEST(PreintegratedTf, RowRunsAndVisibleCountsOfABoxTf) {
+  // a box over values [0.4, 0.6] and gradients [0, 0.25] of [0, 1]: rows below its gradient edge
+  // are one run, those above another (transparent everywhere)
+  TransferFunction tf;
+  tf.kind = TfKind::two_d;
+  tf.tf2d.primitives = {{Tf2DShape::box, {0.5, 0.0}, {0.1, 0.25}, {1, 1, 1, 0.5f}}};
+  const PreintegratedTf p = make_preintegrated_tf(make_tf_lut(tf, 0.0, 1.0, 1.0, 64, 16));
+  ASSERT_EQ(p.row_start.size(), 16U);
+  ASSERT_EQ(p.visible.size(), p.node.size());
+  ASSERT_EQ(p.visible_any.size(), 64U);
+  const int bins = p.value_bins;
+  for (int g = 0; g < p.gradient_bins; ++g) {
+    const int start = p.row_start[g];
+    EXPECT_EQ(start % bins, 0);
+    EXPECT_LE(start, g * bins);
+    for (int v = 0; v < bins; ++v) { // the run's first row is this row
+      EXPECT_EQ(p.node[start + v], p.node[g * bins + v]);
+      EXPECT_EQ(p.prefix[start + v], p.prefix[g * bins + v]);
+    }
+    if (g > 0 && start == g * bins) EXPECT_NE(p.row_start[g - 1], start);
+  }
+  EXPECT_EQ(p.row_start[1], 0);               // inside the box's gradient range: one run
+  EXPECT_EQ(p.row_start[15], p.row_start[8]); // above it: another
+  EXPECT_NE(p.row_start[15], 0);
+  // the counts: before (low 16 bits) and up to (high) each node, per row and over all rows
+  const auto check = [&](const std::uint32_t* counts, const auto& positive) {
+    std::uint32_t before = 0;
+    for (int v = 0; v < bins; ++v) {
+      EXPECT_EQ(counts[v] & 0xffffU, before);
+      before += positive(v) ? 1U : 0U;
+      EXPECT_EQ(counts[v] >> 16U, before);
+    }
+    return before;
+  };
+  for (int g = 0; g < p.gradient_bins; ++g)
+    check(&p.visible[g * bins], [&](int v) { return p.node[g * bins + v].x > 0.0f; });
+  EXPECT_EQ(p.visible[15 * bins + bins - 1] >> 16U, 0U); // the transparent rows
+  const std::uint32_t any = check(p.visible_any.data(), [&](int v) {
+    for (int g = 0; g < p.gradient_bins; ++g)
+      if (p.node[g * bins + v].x > 0.0f) return true;
+    return false;
+  });
+  EXPECT_GT(any, 0U);
+  EXPECT_LT(any, static_cast<std::uint32_t>(bins));
 }
 
 } // namespace

@@ -205,9 +205,20 @@ HWY_INLINE void integrate(const detail::ShadeSpanArgs& a, M m, const SegmentIn& 
     previous = point_at(a, x1, rows), previous_row = rows.row0, previous_one = rows.one;
     add_piece(p0, previous, ratio, lit ? lit + 2 * k : nullptr, at, c);
   };
-  for (int k = 0; k < pieces; ++k)
-    piece(end(k), end(k + 1), k, piece_ratio,
-          hn::MulAdd(hn::Set(d, (static_cast<float>(k) + 0.5f) / static_cast<float>(pieces)), length, in.at0));
+  const auto at = [&](int k) {
+    return hn::MulAdd(hn::Set(d, (static_cast<float>(k) + 0.5f) / static_cast<float>(pieces)), length, in.at0);
+  };
+  if (grad_len == nullptr) { // one row: every piece starts with the previous one's end
+    const Rows rows = rows_of(a, m, zero);
+    previous = point_at(a, xf, rows), previous_one = true;
+    for (int k = 0; k < pieces; ++k) {
+      const Point next = point_at(a, end(k + 1), rows);
+      add_piece(previous, next, piece_ratio, nullptr, at(k), c);
+      previous = next;
+    }
+  } else {
+    for (int k = 0; k < pieces; ++k) piece(end(k), end(k + 1), k, piece_ratio, at(k));
+  }
   if (!hn::AllFalse(d, hn::Gt(in.tail, zero))) // the next segment's part inside the box, where its sample is outside
     piece(xb, node_coordinate(in.coord_e, a.value_bins), pieces, hn::Mul(in.ratio, in.tail),
           hn::MulAdd(hn::Set(d, 0.5f), in.tail, one));
