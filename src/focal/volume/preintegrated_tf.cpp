@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include <focal/core/parallel.h>
 
@@ -126,6 +127,33 @@ PreintegratedTf make_preintegrated_tf(const TfLut& lut) {
   parallel_for(lut.gradient_bins, 8, [&](std::int64_t g0, std::int64_t g1) {
     for (std::int64_t g = g0; g < g1; ++g) build_row(lut, static_cast<std::size_t>(g) * lut.value_bins, p);
   });
+  p.row_start.resize(static_cast<std::size_t>(lut.gradient_bins));
+  const auto bins = static_cast<std::ptrdiff_t>(lut.value_bins);
+  for (int g = 0; g < lut.gradient_bins; ++g) {
+    const std::ptrdiff_t row = g * bins, previous = g > 0 ? p.row_start[g - 1] : 0;
+    const auto same = [&](const std::vector<glm::vec4>& v) {
+      return std::memcmp(&v[row], &v[previous], sizeof(glm::vec4) * lut.value_bins) == 0;
+    };
+    p.row_start[g] = static_cast<std::int32_t>(g > 0 && same(p.node) && same(p.prefix) ? previous : row);
+  }
+  const auto count = [&](const auto& positive, std::uint32_t* out) {
+    std::uint32_t before = 0;
+    for (int v = 0; v < lut.value_bins; ++v) {
+      const std::uint32_t upto = before + (positive(v) ? 1U : 0U);
+      out[v] = before | upto << 16U, before = upto;
+    }
+  };
+  p.visible.resize(p.node.size());
+  for (int g = 0; g < lut.gradient_bins; ++g)
+    count([&](int v) { return p.node[g * bins + v].x > 0.0f; }, &p.visible[g * bins]);
+  p.visible_any.resize(static_cast<std::size_t>(lut.value_bins));
+  count(
+      [&](int v) {
+        for (int g = 0; g < lut.gradient_bins; ++g)
+          if (p.node[g * bins + v].x > 0.0f) return true;
+        return false;
+      },
+      p.visible_any.data());
   return p;
 }
 
