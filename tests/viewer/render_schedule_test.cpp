@@ -1,4 +1,4 @@
-// Render scheduling: one render per state, reduced while the camera moves, finished renders
+// Render scheduling: one render per state, reduced (and pre-integrated) while the camera moves, finished renders
 // shown newest first, and a failed render keeping the last image.
 #include <gtest/gtest.h>
 
@@ -46,7 +46,23 @@ TEST(RenderScene, ScalesTheImageAndCoarsensOnlyWhileInteractive) {
   EXPECT_EQ(moving.render.width, 50);
   EXPECT_EQ(moving.render.lens_samples, 8);
   EXPECT_DOUBLE_EQ(moving.render.slice_distance, 0.5 * 2.0 * 3.0); // half the spacing, times 3
+  EXPECT_EQ(full.render.classification, Classification::post);     // the scene's
+  EXPECT_EQ(moving.render.classification, Classification::preintegrated);
   EXPECT_EQ(render_scene(scene_of_size(1, 1), nullptr, {0.1, 0.5, 2.0}, false).render.width, 1); // at least 1
+}
+
+TEST(RenderScene, KeepsTheScenesClassificationWhileMovingWhenNotPreintegrating) {
+  const auto volume = small_volume();
+  RenderQuality quality;
+  quality.interactive_preintegrated = false;
+  EXPECT_EQ(render_scene(scene_of_size(64, 64), volume.get(), quality, true).render.classification,
+            Classification::post);
+  Scene preintegrated = scene_of_size(64, 64);
+  preintegrated.render.classification = Classification::preintegrated;
+  EXPECT_EQ(render_scene(preintegrated, volume.get(), quality, true).render.classification,
+            Classification::preintegrated);
+  EXPECT_EQ(render_scene(preintegrated, volume.get(), RenderQuality{}, false).render.classification,
+            Classification::preintegrated);
 }
 
 TEST(RenderKey, TellsScenesRenderersAndVolumesApart) {

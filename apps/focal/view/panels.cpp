@@ -195,6 +195,7 @@ void Viewer::draw_render_panel() {
   float slices = static_cast<float>(m_quality.interactive_slices);
   if (ImGui::SliderFloat("slice distance x while moving", &slices, 1.0f, 8.0f, "%.1f"))
     m_quality.interactive_slices = slices;
+  ImGui::Checkbox("pre-integrate while moving", &m_quality.interactive_preintegrated);
   ImGui::ColorEdit3("background", &r.background.r, ImGuiColorEditFlags_Float);
   key_widget(m_scene, "render.classification", "classification");
   key_widget(m_scene, "render.cull_occluded", "cull occluded back-set samples");

@@ -20,6 +20,7 @@ Scene render_scene(Scene s, const Volume* volume, const RenderQuality& quality, 
   if (interactive) {
     s.render.slice_distance = resolve_slice_distance(s, *volume) * quality.interactive_slices;
     s.render.lens_samples = std::max(1, s.render.lens_samples / 8);
+    if (quality.interactive_preintegrated) s.render.classification = Classification::preintegrated;
   }
   return s;
 }

@@ -21,10 +21,14 @@ struct RenderQuality {
   double image_scale = 1.0;        ///< render resolution / image size
   double interactive_scale = 0.5;  ///< resolution factor while the camera moves
   double interactive_slices = 2.0; ///< slice distance factor while the camera moves
+  /// Pre-integrated classification while the camera moves, whatever the scene's: at the
+  /// coarser slices it is closer to the refined frame (docs/viewer.md, "Responsiveness").
+  bool interactive_preintegrated = true;
 };
 
 /// `scene` at the quality to render: scaled by `quality`, and while `interactive` with
-/// coarser slices and fewer lens samples. `volume` is read only when `interactive`.
+/// coarser slices, fewer lens samples and (`interactive_preintegrated`) pre-integrated
+/// classification. `volume` is read only when `interactive`.
 Scene render_scene(Scene scene, const Volume* volume, const RenderQuality& quality, bool interactive);
 
 /// What tells two renders apart: the scene's JSON form, the renderer, the volume.

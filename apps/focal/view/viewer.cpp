@@ -24,7 +24,8 @@ namespace focal::view {
 Viewer::Viewer(const ViewerOptions& options)
     : m_options(options),
       m_loader(app::to_read_options(options.scene.read)), m_quality{options.image_scale, options.interactive_scale,
-                                                                    options.interactive_slices} {
+                                                                    options.interactive_slices,
+                                                                    options.interactive_preintegrated} {
   m_interaction.autofocus = options.autofocus;
   m_panels.show_panels = !options.no_panels;
   m_loader.open(options.scene);
