@@ -97,6 +97,7 @@ focal_test_module(kernels
     kernels/occlusion_attenuate_test.cpp
     kernels/occlusion_gather_test.cpp
     kernels/shade_span_test.cpp
+    kernels/upsample_test.cpp
   LIBS focal::kernels)
 focal_test_module(io
   SOURCES
@@ -125,6 +126,7 @@ focal_test_module(cpu
   SOURCES
     cpu/back_set_culling_test.cpp
     cpu/dof_slice_distance_test.cpp
+    cpu/dof_levels_test.cpp
     cpu/dof_test.cpp
     cpu/exact_slab_test.cpp
     cpu/gradient_field_test.cpp

@@ -83,6 +83,7 @@ focal_module(focal_kernels
     kernels/occlusion_gather.cpp
     kernels/shade_span.cpp
     kernels/simd.cpp
+    kernels/upsample.cpp
   DEPS focal::frame hwy::hwy)
 # SIMD kernels are compiled for SSE4, AVX2 and AVX-512 (plus Highway's portable fallback);
 # SSSE3 and AVX3_DL would only lengthen the build (no float instructions they add are used)

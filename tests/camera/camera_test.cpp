@@ -295,3 +295,33 @@ TEST(NamedViewLabels, RoundTrip) {
 }
 
 } // namespace focal
+
+namespace focal {
+
+TEST(View, HalvedKeepsTheFrustumAtHalfTheResolution) {
+  Camera cam;
+  cam.eye = {1.0, 2.0, 9.0};
+  cam.target = {0.5, -0.3, 0.0};
+  for (const auto [w, h] : {std::pair{8, 6}, std::pair{7, 5}, std::pair{512, 512}, std::pair{1, 1}})
+    for (const auto [sx, sy] : {std::pair{0.0, 0.0}, std::pair{0.2, -0.1}}) {
+      cam.shift_x = sx, cam.shift_y = sy;
+      const View fine = View::make(cam, w, h);
+      const View coarse = fine.halved();
+      EXPECT_EQ(coarse.width, (w + 1) / 2);
+      EXPECT_EQ(coarse.height, (h + 1) / 2);
+      EXPECT_NEAR(coarse.pixels_per_unit, fine.pixels_per_unit / 2.0, 1e-9 * fine.pixels_per_unit);
+      // coarse pixel (i, j) is the fine block (2i … 2i+1, 2j … 2j+1): its centre, fine
+      // continuous (2i + 1, 2j + 1), is fine pixel (2i + 0.5, 2j + 0.5) in pixel_dir's terms
+      for (int j = 0; j < coarse.height; ++j)
+        for (int i = 0; i < coarse.width; ++i) {
+          const glm::dvec3 a = coarse.pixel_dir(i, j), b = fine.pixel_dir(2.0 * i + 0.5, 2.0 * j + 0.5);
+          EXPECT_NEAR(glm::length(a - b), 0.0, 1e-12) << w << "x" << h << " pixel " << i << "," << j;
+          const glm::dvec2 p = coarse.project(a);
+          EXPECT_NEAR(p.x, i + 0.5, 1e-9);
+          EXPECT_NEAR(p.y, j + 0.5, 1e-9);
+        }
+      EXPECT_NEAR(glm::length(coarse.optical_centre() - fine.optical_centre() / 2.0), 0.0, 1e-9);
+    }
+}
+
+} // namespace focal

@@ -47,6 +47,9 @@ struct Dot {
     // a one-voxel layer: post-classified, it is one slice's sample (pre-integrated, the segments
     // on both sides of the voxel take its peak), which the blur's moments assume
     scene.render.classification = Classification::post;
+    // coarser levels average full-resolution samples: a dot narrower than their pixels keeps
+    // its opacity (shaded at their resolution, it would alias)
+    scene.render.coarse_shading = false;
     scene.dof.mode = mode;
     scene.dof.rate = rate;
   }

@@ -84,6 +84,7 @@ struct Dot {
     scene = test::axis_scene(volume, 70.0, 129, test::step_tf(0.9, 0.01, {1, 1, 1, 1}));
     scene.dof.enabled = true;
     scene.dof.mode = DofMode::calibrated;
+    scene.render.coarse_shading = false; // a level's samples average the dot's, which it is narrower than
     // a one-voxel layer: post-classified, it is one slice's sample (pre-integrated, the segments
     // on both sides of the voxel take its peak), which the blur's moments assume
     scene.render.classification = Classification::post;

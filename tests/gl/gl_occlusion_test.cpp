@@ -65,8 +65,11 @@ Renderer& cpu_renderer() {
   return *cpu;
 }
 
+// the CPU at full resolution throughout, as the GL renderer draws (design.md §4, "Levels")
 double gl_vs_cpu_psnr(const Scene& scene, const Volume& volume) {
-  return finished_psnr(gl_renderer().render(scene, volume).image, cpu_renderer().render(scene, volume).image,
+  Scene full = scene;
+  full.render.blur_levels = 0;
+  return finished_psnr(gl_renderer().render(scene, volume).image, cpu_renderer().render(full, volume).image,
                        scene.render);
 }
 

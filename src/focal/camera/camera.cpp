@@ -27,6 +27,20 @@ View View::make(const Camera& camera, int width, int height) {
   return v;
 }
 
+View View::halved() const {
+  // pixel_dir maps continuous x to view x = 2x·T·a/W − T·a·(1 − 2·shift_x); the coarse view
+  // must map x/2 to the same, and likewise y (T = tan_half_fov, a = aspect)
+  View v = *this;
+  v.width = (width + 1) / 2;
+  v.height = (height + 1) / 2;
+  v.tan_half_fov = tan_half_fov * 2.0 * v.height / height;
+  v.aspect = static_cast<double>(v.width) / v.height;
+  v.shift_x = 0.5 - 0.5 * (tan_half_fov * aspect) / (v.tan_half_fov * v.aspect) * (1.0 - 2.0 * shift_x);
+  v.shift_y = -0.5 + 0.5 * tan_half_fov / v.tan_half_fov * (1.0 + 2.0 * shift_y);
+  v.pixels_per_unit = pixels_per_unit / 2.0;
+  return v;
+}
+
 glm::dvec3 View::to_world(glm::dvec3 view) const { return eye + glm::transpose(world_to_view_rot) * view; }
 
 glm::dvec3 View::pixel_dir(double x, double y) const {

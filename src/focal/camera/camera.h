@@ -36,6 +36,11 @@ struct View {
 
   static View make(const Camera& camera, int width, int height);
 
+  /// The same frustum at half the resolution, ⌈W/2⌉ × ⌈H/2⌉ pixels: pixel (i, j) is the 2 × 2
+  /// block of pixels (2i … 2i+1, 2j … 2j+1), so continuous coordinates halve (an odd W's
+  /// last pixel reaches half a pixel past the image). A DOF set's coarser buffers (§4).
+  View halved() const;
+
   glm::dvec3 to_view(glm::dvec3 world) const { return world_to_view_rot * (world - eye); }
   glm::dvec3 to_world(glm::dvec3 view) const;
   /// View depth of a world point (distance along the optical axis).

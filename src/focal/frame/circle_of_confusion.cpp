@@ -58,14 +58,35 @@ double GridRadiusTable::operator()(double variance) const {
   return m_radius[i - 1] + t * (m_radius[i] - m_radius[i - 1]);
 }
 
+double upsample_variance(int level) { return 0.1875 * std::ldexp(1.0, 2 * level); }
+
+double downsample_variance(int level) { return (std::ldexp(1.0, 2 * level) - 1.0) / 12.0; }
+
+double level_change_variance(int level) {
+  return upsample_variance(level) + downsample_variance(level) - downsample_variance(level - 1);
+}
+
 SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit, double merge_variance,
-                           double merge_fraction) {
+                           double merge_fraction, int levels) {
   const int count = plan.slice_count();
   SliceFilters out;
   out.radius.assign(count, 0.0);
   out.dilation.assign(count, 0.0);
+  out.level.assign(count, 0);
   for (int k = 0; k < count; ++k)
     out.dilation[k] = coc_pixels(plan.depths[k], plan.focus_depth, dof.rate, pixels_per_unit);
+  // each set towards the focal plane: the coarsest level the CoC allows, never coarser than
+  // the slice before (a set's buffer only ever gets finer)
+  const auto assign_levels = [&](int begin, int end, int step) {
+    int previous = dof.grid > 1 ? levels : 0;
+    for (int k = begin; k != end; k += step) {
+      int level = 0;
+      while (level < previous && out.dilation[k] >= k_level_coc * std::ldexp(1.0, level + 1)) ++level;
+      out.level[k] = previous = level;
+    }
+  };
+  assign_levels(0, plan.first_back, +1);
+  assign_levels(count - 1, plan.first_back - 1, -1);
   if (dof.mode == DofMode::paper) {
     out.radius = out.dilation;
     return out;
@@ -78,18 +99,33 @@ SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double
     const double before = out.dilation[k - step], here = out.dilation[k];
     return std::max((before * before - here * here) / 4.0, 0.0);
   };
+  // a level change before slice k blurs everything composited so far by its
+  // level_change_variance: paid out of what is owed (a credit while the sum is negative)
+  const auto upsampled_at = [&](int k, int step) {
+    double v = 0.0;
+    for (int level = out.level[k - step]; level > out.level[k]; --level) v += level_change_variance(level);
+    return v;
+  };
   const auto walk = [&](int begin, int end, int step) {
     if (begin == end) return;
     double owed = 0.0;
     int run_begin = begin + step; // the run's first slice that owes anything
+    bool credit = false;          // an upsample has paid ahead of what is owed
     for (int k = begin + step; k != end; k += step) {
       owed += owed_at(k, step);
+      if (const double v = upsampled_at(k, step); v > 0.0) owed -= v, credit = true;
+      if (credit && !(owed > 0.0)) {
+        run_begin = k + step;
+        continue;
+      }
+      credit = false;
       const double rho = out.dilation[k];
       const bool last = k + step == end;
       if (!(owed > 0.0) || (owed < std::max(merge_variance, merge_fraction * rho * rho / 4.0) && !last)) continue;
       int at = run_begin;
       for (double half = owed_at(at, step); half < 0.5 * owed && at != k;) half += owed_at(at += step, step);
-      out.radius[at] = grid_radius_for_variance(owed, dof.grid);
+      const double scale = std::ldexp(1.0, out.level[at]); // full-resolution pixels per level pixel
+      out.radius[at] = scale * grid_radius_for_variance(owed / (scale * scale), dof.grid);
       owed = 0.0;
       run_begin = k + step;
     }

@@ -46,9 +46,31 @@ private:
 /// For every slice of `plan`, the radius (pixels) of the grid that blurs the buffer before
 /// the slice is composited, and the footprint dilation ρ_k.
 struct SliceFilters {
-  std::vector<double> radius;   ///< grid radius per slice
-  std::vector<double> dilation; ///< ρ_k per slice
+  std::vector<double> radius;   ///< grid radius per slice, full-resolution pixels
+  std::vector<double> dilation; ///< ρ_k per slice, full-resolution pixels
+  /// The resolution level L of each slice's buffer: 1/2^L of the image's (0: full); within
+  /// each set never coarser than the slice visited before it (docs/design.md §4, "Levels").
+  std::vector<int> level;
 };
+
+/// A DOF set composites and blurs slice k at level L, the coarsest with ρ_k ≥ k_level_coc · 2^L
+/// full-resolution pixels (L ≤ the frame's render.blur_levels): its circle of confusion then
+/// spans at least three of the level's pixels.
+inline constexpr double k_level_coc = 3.0;
+
+/// Per-axis variance, in full-resolution px², that going from level L to level L − 1 adds to
+/// the buffer: each pixel is ¾ of its coarse pixel and ¼ of the neighbour towards it, per
+/// axis, a second moment of 3/16 coarse px².
+double upsample_variance(int level);
+
+/// Per-axis variance, in full-resolution px², of a level-L sample: the mean of the 2^L × 2^L
+/// full-resolution samples it covers, (4^L − 1)/12.
+double downsample_variance(int level);
+
+/// What a calibrated set pays at a change from level L to L − 1 out of the variance it owes
+/// everything composited before: the upsample, and the box of level L beyond that of L − 1
+/// (the slices after the change get the smaller one), 4^L / 4 in all.
+double level_change_variance(int level);
 
 /// Calibrated mode merges consecutive slices' blurs into one pass per run of slices whose
 /// summed variance stays below max(k_calibrated_merge_variance, k_calibrated_merge_fraction
@@ -62,9 +84,11 @@ inline constexpr double k_calibrated_merge_fraction = 0.05;
 /// paper: radius = ρ_k. calibrated: radius chosen so the filter's variance (bilinear
 /// included) is (ρ_{u−1}² − ρ_u²)/4 along each set's order towards the focal plane,
 /// consecutive small variances merged into runs as above (`merge_variance` and
-/// `merge_fraction` 0: never merge; radius 0 on the slices between a run's blurs).
+/// `merge_fraction` 0: never merge; radius 0 on the slices between a run's blurs). Up to
+/// `levels` coarser levels (as above); calibrated radii then give the variance in the slice's
+/// level, and each level change's upsample_variance is paid out of what the set still owes.
 SliceFilters slice_filters(const SlicePlan& plan, const DofSettings& dof, double pixels_per_unit,
                            double merge_variance = k_calibrated_merge_variance,
-                           double merge_fraction = k_calibrated_merge_fraction);
+                           double merge_fraction = k_calibrated_merge_fraction, int levels = 0);
 
 } // namespace focal

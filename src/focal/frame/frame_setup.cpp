@@ -1,6 +1,5 @@
 #include <focal/frame/frame_setup.h>
 
-#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -31,7 +30,9 @@ void set_dof_filters(FrameSetup& f) {
   lens_dof.mode = f.mode;
   lens_dof.grid = f.grid;
   lens_dof.rate = f.lens.rate;
-  SliceFilters& filters = f.filters.emplace<SliceFilters>(slice_filters(f.plan, lens_dof, f.view.pixels_per_unit));
+  SliceFilters& filters = f.filters.emplace<SliceFilters>(slice_filters(f.plan, lens_dof, f.view.pixels_per_unit,
+                                                                        k_calibrated_merge_variance,
+                                                                        k_calibrated_merge_fraction, f.blur_levels));
   // A CoC wider than the image blurs a slice over all of it already; clamping ρ_k and the
   // grid radius at the image diagonal changes no visible result but keeps the filter
   // offsets finite (a huge R, or slices just in front of a camera inside the volume,
@@ -106,10 +107,12 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   f.mode = dof.mode;
   f.grid = dof.grid;
   f.lens = describe_lens(dof, f.plan.focus_depth, camera.fov_y);
+  f.cull_occluded = r.cull_occluded;
+  f.blur_levels = r.cull_occluded ? 0 : r.blur_levels;
+  f.coarse_shading = r.coarse_shading;
   if (f.dof) set_dof_filters(f);
   if (f.dof) f.chromatic = {dof.axial_ca, dof.lateral_ca};
   f.reference = {r.lens_samples, r.lens_noise, r.seed, dof.aperture};
-  f.cull_occluded = r.cull_occluded;
   f.gl = {r.gl_half_float, r.gl_hardware_filter, r.gl_separable_blur};
   f.lut = make_tf_lut(scene.transfer_function, volume.range.min, volume.range.max, gradient_magnitude_limit(volume));
   if (r.classification == Classification::preintegrated) f.preint = make_preintegrated_tf(f.lut);
@@ -122,6 +125,16 @@ FrameSetup prepare_frame(const Scene& scene, const Volume& volume) {
   }
   f.shading = sample_shading(scene, volume, f.lut);
   f.shading.preintegrated = !f.preint.empty();
+  return f;
+}
+
+FrameSetup without_blur_levels(const FrameSetup& frame) {
+  FrameSetup f = frame;
+  f.blur_levels = 0;
+  if (f.dof) {
+    set_dof_filters(f);
+    f.warnings = frame.warnings; // the same CoCs, the same clamping
+  }
   return f;
 }
 

@@ -91,6 +91,10 @@ struct FrameSetup {
   ChannelFrame channel;       ///< which channel this frame draws (channel frames only)
   ReferenceOptions reference; ///< the thin-lens reference's sampling and aperture
   bool cull_occluded = false; ///< render.cull_occluded: back-set occlusion culling (DOF, untilted)
+  /// render.blur_levels: how many coarser levels the DOF filters use (SliceFilters::level);
+  /// 0 under back-set culling, or for a renderer that draws none (without_blur_levels).
+  int blur_levels = 0;
+  bool coarse_shading = false; ///< render.coarse_shading: coarser levels shade at their own resolution
   GlOptions gl;
   /// Parameters clamped rather than rejected ("dof.R: ... clamped"), for the caller to show.
   std::vector<std::string> warnings;
@@ -103,6 +107,10 @@ struct FrameSetup {
 
 /// Validates the render parameters (InputError naming the parameter) and derives the frame.
 FrameSetup prepare_frame(const Scene& scene, const Volume& volume);
+
+/// The frame with its DOF filters for full resolution throughout (blur_levels 0), for
+/// renderers that draw no coarser levels (Renderer::draws_blur_levels).
+FrameSetup without_blur_levels(const FrameSetup& frame);
 
 /// Does the frame composite with the per-pixel split of a tilted plane (tilted_filters.h)?
 inline bool tilted_dof(const FrameSetup& frame) { return frame.dof && frame.plane.tilted(); }

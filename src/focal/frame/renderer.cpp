@@ -16,7 +16,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 RenderResult Renderer::render(const Scene& scene, const Volume& volume, const ProgressCallback& progress) {
   RenderResult result;
   const auto t0 = std::chrono::steady_clock::now();
-  const FrameSetup frame = prepare_frame(scene, volume);
+  FrameSetup frame = prepare_frame(scene, volume);
+  if (frame.blur_levels > 0 && !draws_blur_levels()) frame = without_blur_levels(frame);
   result.stats.setup_ms = ms_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   (void)take_lens_samples(); // forget the counts of a draw that threw

@@ -296,6 +296,19 @@ void add_render_keys(SceneKeys& t) {
             .flag("--cull-occluded")
             .help("depth of field: skip back-set samples behind what the back set provably makes opaque (a "
                   "pre-pass that pays where a dense layer hides much; docs/design.md §4)"));
+  t.add(field("render.blur_levels", &Scene::render, &RenderSettings::blur_levels)
+            .range(R::closed(0, k_max_blur_levels))
+            .flag("--blur-levels")
+            .slider(0, k_max_blur_levels)
+            .help("depth of field: how many coarser resolutions (1/2, 1/4, ...) a set's buffer may drop to where "
+                  "the circle of confusion spans three or more of their pixels; 0: full resolution "
+                  "(docs/design.md §4)"));
+  t.add(field("render.coarse_shading", &Scene::render, &RenderSettings::coarse_shading)
+            .unless_default()
+            .flag("--coarse-shading")
+            .help("depth of field: slices at a coarser level shade their samples at its resolution (a quarter of "
+                  "the samples per level; features smaller than its pixels alias) instead of averaging "
+                  "full-resolution samples (docs/design.md §4)"));
   t.add(field("render.gl_half_float", &Scene::render, &RenderSettings::gl_half_float)
             .unless_default()
             .flag("--gl-half-float")

@@ -43,6 +43,14 @@ struct RenderSettings {
   /// (kernels/back_set_culling.h). Exact within its bound; its pre-pass costs about what it
   /// saves on most scenes, so it is off unless asked for.
   bool cull_occluded = false;
+  /// DOF: how many coarser resolutions (½, ¼, …) a set's buffer may drop to on the slices
+  /// whose circle of confusion spans at least three of their pixels (docs/design.md §4); 0:
+  /// every slice at full resolution.
+  int blur_levels = 2;
+  /// DOF: slices at a coarser level shade their samples at its resolution (a quarter of the
+  /// samples per level; features smaller than its pixels alias) instead of averaging
+  /// full-resolution samples.
+  bool coarse_shading = true;
   /// GL renderer: RGBA16F colour buffers, as the paper used, instead of RGBA32F.
   bool gl_half_float = false;
   /// GL renderer: the texture unit's bilinear filter for the DOF grid taps (faster; its
@@ -60,5 +68,6 @@ struct RenderSettings {
 inline constexpr int k_max_image_size = 16384;
 inline constexpr int k_max_slices = 20000;
 inline constexpr int k_max_grid = 16;
+inline constexpr int k_max_blur_levels = 4;
 
 } // namespace focal

@@ -1,11 +1,13 @@
 #include <focal/backends/cpu/slice_compositor.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <tuple>
 
 #include <focal/backends/cpu/occlusion_field.h>
 #include <focal/core/parallel.h>
@@ -16,6 +18,7 @@
 #include <focal/kernels/banded_blur.h>
 #include <focal/kernels/grid_blur.h>
 #include <focal/kernels/shade_span.h>
+#include <focal/kernels/upsample.h>
 
 namespace focal::cpu {
 
@@ -39,6 +42,16 @@ struct FrameBuffers {
   Image intermediate;
   std::vector<glm::vec4> back_halo, front_halo; ///< for_each_blurred_row's, one per set (they run in parallel)
   std::vector<float> seg;                       ///< segment lengths ℓ_p
+  /// Levels 1 … k_max_blur_levels (index L − 1): each set's buffer and the segment lengths
+  std::array<Image, k_max_blur_levels> back_levels, front_levels;
+  std::array<std::vector<float>, k_max_blur_levels> level_seg;
+
+  std::size_t bytes() const {
+    std::size_t pixels = intermediate.pixels.size() + back_halo.size() + front_halo.size(), floats = seg.size();
+    for (int i = 0; i < k_max_blur_levels; ++i)
+      pixels += back_levels[i].pixels.size() + front_levels[i].pixels.size(), floats += level_seg[i].size();
+    return pixels * sizeof(glm::vec4) + floats * sizeof(float);
+  }
 };
 
 class FrameBufferPool {
@@ -51,10 +64,7 @@ public:
     return buffers;
   }
   void release(std::unique_ptr<FrameBuffers> buffers) {
-    const std::size_t bytes =
-        (buffers->intermediate.pixels.size() + buffers->back_halo.size() + buffers->front_halo.size()) *
-            sizeof(glm::vec4) +
-        buffers->seg.size() * sizeof(float);
+    const std::size_t bytes = buffers->bytes();
     const std::lock_guard lock(m_mutex);
     if (m_free.size() < k_kept && bytes <= k_max_bytes) m_free.push_back(std::move(buffers)); // else freed here
   }
@@ -94,6 +104,13 @@ void reuse(Image& image, const View& view, bool zero) {
   }
 }
 
+// A resolution level of a DOF set (SliceFilters::level): its view, segment lengths and buffer.
+struct Level {
+  View view;
+  const std::vector<float>* seg = nullptr;
+  Image* buffer = nullptr;
+};
+
 // Where one slice of a DOF set works: D = blur(buffer) over the dilated footprint, then
 // composite S. Work is limited to the pixels that can change: those whose blur reads the
 // buffer's content, and those with a non-zero sample; every other pixel of the footprint has
@@ -102,7 +119,8 @@ struct SliceWork {
   int index = 0;
   double depth = 0.0, dilation = 0.0;
   SliceFootprint fp;
-  SliceWalk walk;
+  SliceWalk walk;         ///< at full resolution, where the samples are shaded
+  SliceFootprint fine_fp; ///< at a coarser level: the footprint at full resolution
   bool blur = false;
   BlurTaps taps;
   PixelRect active;  ///< pixels whose blur reads content (empty without a blur)
@@ -116,11 +134,13 @@ struct SliceWork {
 class SetTraversal {
 public:
   // sets_running: how many of the frame's two traversals have not finished yet
+  // levels[L]: level L's view, segment lengths and buffer (levels[0]: the frame's, into
+  // which the set ends), as many as the set's slices use
   SetTraversal(const FrameSetup& frame, int grid, Set set, const SampleShader& shader, const VolumeGeometry& geometry,
-               const std::vector<float>& seg, Image& buffer, std::vector<glm::vec4>& halo,
-               const std::atomic<int>& sets_running, BackSetCulling* culling, const OcclusionField* occlusion)
+               std::vector<Level> levels, std::vector<glm::vec4>& halo, const std::atomic<int>& sets_running,
+               BackSetCulling* culling, const OcclusionField* occlusion)
       : m_frame(frame), m_grid(grid), m_over(set == Set::back ? Over::sample_over_buffer : Over::buffer_over_sample),
-        m_span(shader), m_geometry(geometry), m_seg(seg), m_buffer(buffer), m_halo(halo), m_sets_running(sets_running),
+        m_span(shader), m_geometry(geometry), m_levels(std::move(levels)), m_halo(halo), m_sets_running(sets_running),
         m_culling(culling), m_occlusion(occlusion) {}
 
   // Slices first, first + step, … up to (not including) end. Consecutive slices without a
@@ -128,7 +148,13 @@ public:
   // blur a pixel depends on nothing but itself, and the row stays in the cache.
   void run(int first, int end, int step) {
     std::vector<SliceWork> unblurred;
+    if (first != end) m_level = m_frame.untilted_filters().level[first];
     for (int k = first; k != end; k += step) {
+      if (const int level = m_frame.untilted_filters().level[k]; level < m_level) {
+        composite(unblurred); // at the level they were planned for
+        unblurred.clear();
+        descend(level);
+      }
       SliceWork s;
       if (m_culling != nullptr && (s.cull = m_culling->prepare(k)) && m_culling->mask_pending()) {
         // the unblurred run may read the mask this group replaces
@@ -149,7 +175,7 @@ public:
       }
       std::vector<PixelRect> visible(static_cast<std::size_t>(s.work.y1 - s.work.y0));
       for_each_blurred_row(
-          m_buffer, s.work, s.active, s.taps, m_halo,
+          buffer(), s.work, s.active, s.taps, m_halo,
           [&](int y, const TapRows* tap_rows) {
             visible[static_cast<std::size_t>(y - s.work.y0)] = row(s, y, tap_rows);
           },
@@ -158,9 +184,22 @@ public:
       for (const PixelRect& v : visible) m_content = unite(m_content, v);
     }
     composite(unblurred);
+    descend(0);
   }
 
 private:
+  const View& view() const { return m_levels[m_level].view; }
+  Image& buffer() const { return *m_levels[m_level].buffer; }
+  const std::vector<float>& seg() const { return *m_levels[m_level].seg; }
+  // full-resolution pixels per pixel of the current level
+  double scale() const { return std::ldexp(1.0, m_level); }
+
+  // Upsamples the buffer level by level down to `level` (the finer buffers are still zero).
+  void descend(int level) {
+    for (; m_level > level; --m_level)
+      m_content = upsample_2x(buffer(), m_content, *m_levels[m_level - 1].buffer, workers());
+  }
+
   bool blurs(int k) const { return m_frame.untilted_filters().radius[k] > 0.0 && m_grid > 1; }
 
   // The threads for one of this set's loops: a share of the pool while the other set runs
@@ -173,13 +212,14 @@ private:
 
   // Slice k's work given the buffer's content; false: it has none.
   bool plan(int k, SliceWork& s) const {
-    const View& view = m_frame.view;
+    const View& view = this->view();
     s.index = k;
     s.depth = m_frame.plan.depths[k];
     s.fp = slice_footprint(view, m_geometry, s.depth);
     if (s.fp.empty()) return false;
-    s.walk = SliceWalk(view, m_geometry, s.depth);
-    s.dilation = m_frame.untilted_filters().dilation[k];
+    s.walk = SliceWalk(m_levels[sample_level()].view, m_geometry, s.depth);
+    if (sample_level() != m_level) s.fine_fp = slice_footprint(m_levels[0].view, m_geometry, s.depth);
+    s.dilation = m_frame.untilted_filters().dilation[k] / scale();
     PixelRect footprint;
     footprint = s.fp.bounds(s.dilation, view.width, view.height);
     s.blur = blurs(k);
@@ -187,7 +227,7 @@ private:
     // a pixel with no sample keeps its value, so only the samples need work
     const PixelRect& c = m_content;
     if (s.blur) {
-      s.taps = make_blur_taps(m_frame.untilted_filters().radius[k], m_grid);
+      s.taps = make_blur_taps(m_frame.untilted_filters().radius[k] / scale(), m_grid);
       const PixelRect reached{c.x0 - s.taps.reach_hi, c.y0 - s.taps.reach_hi, c.x1 - s.taps.reach_lo,
                               c.y1 - s.taps.reach_lo};
       if (!c.empty()) s.active = intersect(reached, footprint);
@@ -206,7 +246,7 @@ private:
   void narrow_to_readers(const SliceWork& s, int r, int& x0, int& x1) const {
     const int reach = std::max(-s.taps.reach_lo, s.taps.reach_hi);
     int a = 0, b = 0;
-    if (!s.fp.row_span(r + 0.5, s.dilation + reach + 1.0, m_frame.view.width, a, b)) a = b = x0;
+    if (!s.fp.row_span(r + 0.5, s.dilation + reach + 1.0, view().width, a, b)) a = b = x0;
     x0 = std::max(x0, a), x1 = std::min(x1, b);
   }
 
@@ -240,10 +280,49 @@ private:
     for (const PixelRect& v : visible) m_content = unite(m_content, v);
   }
 
+  // The level whose pixels the samples are shaded at: full resolution, unless
+  // render.coarse_shading lets a coarser level shade its own (occlusion planes are read at
+  // full resolution)
+  int sample_level() const { return m_frame.coarse_shading && m_occlusion == nullptr ? m_level : 0; }
+
+  // Samples [x0, x1) of row y at sample_level() into out[0 … x1 − x0) (zero where nothing is
+  // seen), occlusion applied; returns the visible ones.
+  VisibleRange shade(const SliceWork& s, int y, int x0, int x1, glm::vec4* out) const {
+    const Level& level = m_levels[sample_level()];
+    const SkipTest skip = s.cull ? m_culling->skip(y, x0) : SkipTest{};
+    const VisibleRange shaded =
+        m_span(s.walk.row(y), x0, x1, &(*level.seg)[static_cast<std::size_t>(y) * level.view.width + x0], skip, out);
+    if (!shaded.empty() && m_occlusion != nullptr)
+      m_occlusion->attenuate(s.index, y, shaded.lo, shaded.hi, out + (shaded.lo - x0));
+    return shaded;
+  }
+
+  // The same for pixels [x0, x1) of row y of the current coarser level: each the mean of the
+  // block of full-resolution samples it covers (docs/design.md §4, "Levels").
+  VisibleRange shade_coarse(const SliceWork& s, int y, int x0, int x1, glm::vec4* out) const {
+    const View& fine = m_levels[0].view;
+    const int block = 1 << m_level;
+    const float weight = 1.0f / static_cast<float>(block * block);
+    std::fill(out, out + (x1 - x0), glm::vec4(0.0f));
+    thread_local std::vector<glm::vec4> fine_span;
+    fine_span.resize(static_cast<std::size_t>(x1 - x0) * block);
+    int lo = x1, hi = x0;
+    for (int yf = y * block; yf < std::min((y + 1) * block, fine.height); ++yf) {
+      int f0 = 0, f1 = 0;
+      if (!sample_span(s.fine_fp, yf, fine.width, f0, f1)) continue;
+      f0 = std::max(f0, x0 * block), f1 = std::min(f1, x1 * block);
+      if (f0 >= f1) continue;
+      const VisibleRange v = shade(s, yf, f0, f1, fine_span.data());
+      for (int x = v.lo; x < v.hi; ++x) out[x / block - x0] += weight * fine_span[static_cast<std::size_t>(x - f0)];
+      if (!v.empty()) lo = std::min(lo, v.lo / block), hi = std::max(hi, (v.hi - 1) / block + 1);
+    }
+    return lo < hi ? VisibleRange{lo, hi} : VisibleRange{};
+  }
+
   // Row y of slice s: its samples first, as one span, then the y pass (tap rows: x-filtered,
   // where the row is active) composited with them. Returns the row's non-zero samples.
   PixelRect row(const SliceWork& s, int y, const TapRows* tap_rows) {
-    const View& view = m_frame.view;
+    const View& view = this->view();
     PixelRect vis{view.width, y, 0, y + 1};
     int x0, x1;
     if (!s.fp.row_span(y + 0.5, s.dilation, view.width, x0, x1)) return {};
@@ -256,16 +335,13 @@ private:
     if (row_samples && s0 < s1) {
       thread_local std::vector<glm::vec4> span;
       span.resize(static_cast<std::size_t>(s1 - s0));
-      const SkipTest skip = s.cull ? m_culling->skip(y, s0) : SkipTest{};
       const VisibleRange shaded =
-          m_span(s.walk.row(y), s0, s1, &m_seg[static_cast<std::size_t>(y) * view.width + s0], skip, span.data());
+          sample_level() == m_level ? shade(s, y, s0, s1, span.data()) : shade_coarse(s, y, s0, s1, span.data());
       any_sample = !shaded.empty();
       if (any_sample) vis.x0 = shaded.lo, vis.x1 = shaded.hi;
-      if (any_sample && m_occlusion != nullptr)
-        m_occlusion->attenuate(s.index, y, vis.x0, vis.x1, span.data() + (vis.x0 - s0));
       samples_row = span.data() - s0;
     }
-    glm::vec4* out = &m_buffer.pixels[static_cast<std::size_t>(y) * view.width];
+    glm::vec4* out = &buffer().pixels[static_cast<std::size_t>(y) * view.width];
     if (!s.blur) { // D is the buffer itself; pixels without a sample keep their value
       if (any_sample) composite_span(samples_row + vis.x0, vis.x1 - vis.x0, m_over, out + vis.x0);
       return any_sample ? vis : PixelRect{};
@@ -295,8 +371,8 @@ private:
   Over m_over;
   SpanShader m_span;
   const VolumeGeometry& m_geometry;
-  const std::vector<float>& m_seg;
-  Image& m_buffer;
+  std::vector<Level> m_levels;
+  int m_level = 0; ///< the current level (index into m_levels)
   std::vector<glm::vec4>& m_halo;
   const std::atomic<int>& m_sets_running;
   BackSetCulling* m_culling; ///< back set: what it may skip, or nullptr
@@ -371,10 +447,26 @@ Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const V
   // The two sets write different buffers, so they run in parallel: while both run, each
   // thread sweeps its own set's slices mostly alone (no band boundary, no rows shared with
   // the other core); the one done first joins the other's loops (docs/performance.md).
+  // the coarser levels the sets start at (their first slices'): views, segment lengths, buffers
+  const std::vector<int>& level = frame.untilted_filters().level;
+  const int back_top = first_back < count ? level[count - 1] : 0, front_top = first_back > 0 ? level[0] : 0;
+  std::vector<Level> back_levels{{view, &seg, &eye}}, front_levels{{view, &seg, &intermediate}};
+  View coarse = view;
+  for (int l = 1; l <= std::max(back_top, front_top); ++l) {
+    coarse = coarse.halved();
+    const std::vector<float>* level_seg = &segment_lengths(coarse, frame.plan.delta, (*buffers).level_seg[l - 1]);
+    for (auto [top, list, images] : {std::tuple{back_top, &back_levels, &(*buffers).back_levels},
+                                     std::tuple{front_top, &front_levels, &(*buffers).front_levels}}) {
+      if (l > top) continue;
+      Image& image = (*images)[static_cast<std::size_t>(l - 1)];
+      reuse(image, coarse, true);
+      list->push_back({coarse, level_seg, &image});
+    }
+  }
   std::atomic<int> sets_running{2};
-  const auto traverse = [&](Set set, Image& buffer, std::vector<glm::vec4>& halo, int first, int end, int step,
-                            BackSetCulling* culling) {
-    SetTraversal(frame, grid, set, shader, geometry, seg, buffer, halo, sets_running, culling, occlusion)
+  const auto traverse = [&](Set set, std::vector<Level> levels, std::vector<glm::vec4>& halo, int first, int end,
+                            int step, BackSetCulling* culling) {
+    SetTraversal(frame, grid, set, shader, geometry, std::move(levels), halo, sets_running, culling, occlusion)
         .run(first, end, step);
     sets_running.fetch_sub(1, std::memory_order_relaxed);
   };
@@ -383,10 +475,10 @@ Image composite_dof(const FrameSetup& frame, const SampleShader& shader, const V
         // the pre-pass runs on the back set's share of the threads, beside the front set
         std::optional<BackSetCulling> culling;
         if (frame.cull_occluded && first_back < count) culling.emplace(frame, SpanShader(shader), geometry, seg);
-        traverse(Set::back, eye, back_halo, count - 1, first_back - 1, -1,
+        traverse(Set::back, back_levels, back_halo, count - 1, first_back - 1, -1,
                  culling && culling->enabled() ? &*culling : nullptr);
       },
-      [&] { traverse(Set::front, intermediate, front_halo, 0, first_back, 1, nullptr); });
+      [&] { traverse(Set::front, front_levels, front_halo, 0, first_back, 1, nullptr); });
   // F = I + (1 − I.α)·E
   parallel_for(static_cast<std::int64_t>(eye.pixels.size()), 4096, [&](std::int64_t a, std::int64_t b) {
     for (std::int64_t i = a; i < b; ++i)
