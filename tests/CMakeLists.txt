@@ -61,6 +61,7 @@ focal_test_module(core
   LIBS focal::core)
 focal_test_module(volume
   SOURCES
+    volume/minmax_reduce_test.cpp
     volume/preintegrated_tf_test.cpp
     volume/tf_lut_test.cpp
     volume/tf_opacity_scale_test.cpp

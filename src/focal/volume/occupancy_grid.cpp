@@ -2,10 +2,71 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 #include <focal/core/parallel.h>
+#include <focal/volume/voxel_reduce.h>
 
 namespace focal {
+
+namespace {
+
+// One layer of cells (cz): per row of cells, the elementwise min/max of the voxel rows it
+// covers (a vector loop along x), then each cell's 9 columns of that. Stored values where
+// detail::reduce_stored allows, else values in data units (floats).
+template <class T, bool Stored>
+void minmax_layer(const Volume& volume, const T* data, glm::ivec3 cells, int cz, float* out_min, float* out_max) {
+  constexpr int k = MinMaxGrid::k_cell;
+  const glm::ivec3 d = volume.geometry.dims;
+  const float scale = volume.voxels.scale(), offset = volume.voxels.offset();
+  const std::size_t row = static_cast<std::size_t>(d.x), plane = row * d.y;
+  using S = std::conditional_t<Stored, T, float>;
+  std::vector<S> col_lo(row), col_hi(row);
+  const int z0 = cz * k, z1 = std::min(z0 + k, d.z - 1);
+  for (int cy = 0; cy < cells.y; ++cy) {
+    const int y0 = cy * k, y1 = std::min(y0 + k, d.y - 1);
+    if constexpr (Stored) {
+      std::fill(col_lo.begin(), col_lo.end(), std::numeric_limits<T>::max());
+      std::fill(col_hi.begin(), col_hi.end(), std::numeric_limits<T>::lowest());
+    } else {
+      std::fill(col_lo.begin(), col_lo.end(), INFINITY);
+      std::fill(col_hi.begin(), col_hi.end(), -INFINITY);
+    }
+    for (int z = z0; z <= z1; ++z)
+      for (int y = y0; y <= y1; ++y) {
+        const T* in = data + z * plane + y * row;
+        if constexpr (Stored)
+          detail::fold_stored(in, row, col_lo.data(), col_hi.data());
+        else
+          detail::fold_values(in, row, scale, offset, col_lo.data(), col_hi.data());
+      }
+    for (int cx = 0; cx < cells.x; ++cx) {
+      const int x0 = cx * k, x1 = std::min(x0 + k, d.x - 1);
+      float lo = INFINITY, hi = -INFINITY;
+      if (x0 <= x1 && y0 <= y1 && z0 <= z1) {
+        const auto lo_s = *std::min_element(col_lo.begin() + x0, col_lo.begin() + x1 + 1);
+        const auto hi_s = *std::max_element(col_hi.begin() + x0, col_hi.begin() + x1 + 1);
+        if constexpr (Stored)
+          detail::map_extremes(lo_s, hi_s, scale, offset, lo, hi);
+        else
+          lo = lo_s, hi = hi_s;
+      }
+      detail::fix_zero_sign(lo, hi, [&] {
+        for (int z = z0; z <= z1; ++z)
+          for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x)
+              if (const float v = detail::mapped(data[z * plane + y * row + x], scale, offset); v == 0.0f) return v;
+        return 0.0f;
+      });
+      const std::size_t i = (static_cast<std::size_t>(cz) * cells.y + cy) * cells.x + cx;
+      out_min[i] = lo;
+      out_max[i] = hi;
+    }
+  }
+}
+
+} // namespace
 
 MinMaxGrid::MinMaxGrid(const Volume& volume) : m_key(volume.key()) {
   const glm::ivec3 d = volume.geometry.dims;
@@ -14,25 +75,19 @@ MinMaxGrid::MinMaxGrid(const Volume& volume) : m_key(volume.key()) {
   const std::size_t count = static_cast<std::size_t>(m_cells.x) * m_cells.y * m_cells.z;
   m_min.assign(count, INFINITY);
   m_max.assign(count, -INFINITY);
-  parallel_for(m_cells.z, 1, [&](std::int64_t c0, std::int64_t c1) {
-    for (std::int64_t cz = c0; cz < c1; ++cz)
-      for (int cy = 0; cy < m_cells.y; ++cy)
-        for (int cx = 0; cx < m_cells.x; ++cx) {
-          float lo = INFINITY, hi = -INFINITY;
-          const int z1 = std::min(static_cast<int>(cz) * k_cell + k_cell, d.z - 1);
-          const int y1 = std::min(cy * k_cell + k_cell, d.y - 1), x1 = std::min(cx * k_cell + k_cell, d.x - 1);
-          for (int z = static_cast<int>(cz) * k_cell; z <= z1; ++z)
-            for (int y = cy * k_cell; y <= y1; ++y)
-              for (int x = cx * k_cell; x <= x1; ++x) {
-                const float v = volume.at(x, y, z);
-                if (!std::isfinite(v)) continue; // NaN/Inf samples are transparent
-                lo = std::min(lo, v);
-                hi = std::max(hi, v);
-              }
-          const std::size_t i = (static_cast<std::size_t>(cz) * m_cells.y + cy) * m_cells.x + cx;
-          m_min[i] = lo;
-          m_max[i] = hi;
-        }
+  volume.voxels.visit([&](const auto* data) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
+    const bool stored = detail::reduce_stored<T>(volume.voxels.scale(), volume.voxels.offset());
+    parallel_for(m_cells.z, 1, [&](std::int64_t c0, std::int64_t c1) {
+      for (std::int64_t cz = c0; cz < c1; ++cz) {
+        if constexpr (std::is_floating_point_v<T>)
+          minmax_layer<T, false>(volume, data, m_cells, static_cast<int>(cz), m_min.data(), m_max.data());
+        else if (stored)
+          minmax_layer<T, true>(volume, data, m_cells, static_cast<int>(cz), m_min.data(), m_max.data());
+        else
+          minmax_layer<T, false>(volume, data, m_cells, static_cast<int>(cz), m_min.data(), m_max.data());
+      }
+    });
   });
 }
 

@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
+#include <vector>
 
 #include <glm/matrix.hpp>
+
+#include <focal/core/parallel.h>
+#include <focal/volume/voxel_reduce.h>
 
 namespace focal {
 
@@ -33,16 +38,41 @@ glm::dvec3 VolumeGeometry::world_center() const {
 double VolumeGeometry::min_spacing() const { return std::min({spacing.x, spacing.y, spacing.z}); }
 
 void Volume::update_range() {
-  float lo = std::numeric_limits<float>::infinity();
-  float hi = -lo;
+  // in parallel over fixed chunks (the result does not depend on the thread count), then a
+  // zero's sign from the first zero in order (detail::fix_zero_sign)
+  constexpr std::size_t k_chunk = std::size_t{1} << 22;
+  const std::size_t n = voxels.size();
+  const std::size_t chunks = (n + k_chunk - 1) / k_chunk;
+  std::vector<float> lows(chunks, INFINITY), highs(chunks, -INFINITY);
+  const float scale = voxels.scale(), offset = voxels.offset();
   voxels.visit([&](const auto* data) {
-    const float scale = voxels.scale(), offset = voxels.offset();
-    for (std::size_t i = 0; i < voxels.size(); ++i) {
-      const float v = static_cast<float>(data[i]) * scale + offset;
-      if (!std::isfinite(v)) continue;
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
+    const bool stored = detail::reduce_stored<T>(scale, offset);
+    parallel_for(static_cast<std::int64_t>(chunks), 1, [&](std::int64_t c0, std::int64_t c1) {
+      for (std::int64_t c = c0; c < c1; ++c) {
+        const std::size_t begin = static_cast<std::size_t>(c) * k_chunk, count = std::min(k_chunk, n - begin);
+        if (stored) {
+          T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+          detail::minmax_stored(data + begin, count, lo, hi);
+          detail::map_extremes(lo, hi, scale, offset, lows[c], highs[c]);
+        } else {
+          detail::minmax_values(data + begin, count, scale, offset, lows[c], highs[c]);
+        }
+      }
+    });
+  });
+  float lo = INFINITY, hi = -INFINITY;
+  for (std::size_t c = 0; c < chunks; ++c) lo = std::min(lo, lows[c]), hi = std::max(hi, highs[c]);
+  detail::fix_zero_sign(lo, hi, [&] {
+    float zero = 0.0f;
+    voxels.visit([&](const auto* data) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (const float v = detail::mapped(data[i], scale, offset); v == 0.0f) {
+          zero = v;
+          break;
+        }
+    });
+    return zero;
   });
   range = lo <= hi ? ValueRange{lo, hi} : ValueRange{0.0, 0.0};
 }
