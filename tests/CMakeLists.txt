@@ -178,6 +178,7 @@ focal_test_module(cli
   SOURCES
     cli/animate_test.cpp
     cli/bare_volume_test.cpp
+    cli/bench_test.cpp
     cli/compare_test.cpp
     cli/error_test.cpp
     cli/info_test.cpp

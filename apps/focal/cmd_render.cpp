@@ -48,9 +48,9 @@ Action add_render_command(CLI::App& app) {
       const std::string samples = result.stats.lens_samples > 0.0
                                       ? fmt::format(", {:.1f} lens samples per pixel", result.stats.lens_samples)
                                       : std::string();
-      std::printf("wrote %s (%dx%d, %s renderer, %s, %d slices%s, %.2f s)\n", options->output.c_str(),
+      std::printf("wrote %s (%dx%d, %s renderer, %s, %d slices%s, %.2f s; load %.2f s)\n", options->output.c_str(),
                   scene.render.width, scene.render.height, result.stats.renderer.c_str(), dof.c_str(),
-                  result.stats.slices, samples.c_str(), result.stats.total_ms() * 1e-3);
+                  result.stats.slices, samples.c_str(), result.stats.total_ms() * 1e-3, loaded.load_ms * 1e-3);
     }
     return 0;
   };

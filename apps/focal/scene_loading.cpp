@@ -3,6 +3,7 @@
 #include "key_flags.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -54,6 +55,7 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, const SceneKeys& keys) {
 }
 
 LoadedScene load_scene(const SceneOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
   LoadedScene out;
   Scene& scene = out.scene;
   bool bare_volume = false;
@@ -92,6 +94,7 @@ LoadedScene load_scene(const SceneOptions& o) {
 
   ReadOptions read = to_read_options(o.read);
   read.progress = o.load_progress;
+  read.times = &out.read_times;
   out.volume = load_scene_volume(scene, read);
   if (bare_volume) // what the command line leaves to the volume (frame/volume_scene.h)
     complete_scene_for_volume(
@@ -113,6 +116,7 @@ LoadedScene load_scene(const SceneOptions& o) {
                        fmt::format("the ray of pixel {},{} never reaches opacity 0.5: nothing to focus on", x, y));
     scene.dof.focus = *hit;
   }
+  out.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 

@@ -38,6 +38,8 @@ void add_scene_options(CLI::App& cmd, SceneOptions& options, const SceneKeys& ke
 struct LoadedScene {
   Scene scene;
   Volume volume;
+  ReadTimes read_times; ///< read_volume's phases (zero for the demo)
+  double load_ms = 0.0; ///< all of load_scene: the scene, the volume and its range, the defaults
 };
 
 /// Loads the scene (or builds the default for a volume, or the demo), applies every

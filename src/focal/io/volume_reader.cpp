@@ -2,6 +2,7 @@
 // the table in volume_formats.cpp, and the checks every reader runs on its header.
 #include <focal/io/volume_reader.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -56,7 +57,6 @@ Volume make_volume(const VolumeInfo& info, int frame, VoxelBuffer voxels) {
   volume.path = info.path;
   volume.frame = frame;
   volume.frame_count = info.frame_count;
-  volume.update_range();
   return volume;
 }
 
@@ -67,7 +67,15 @@ VolumeInfo read_volume_info(const std::string& path, const ReadOptions& options)
 }
 
 Volume read_volume(const std::string& path, const ReadOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
   Volume volume = detail::detect_volume_format(path, options).read(path, options);
+  const auto t1 = clock::now();
+  volume.update_range();
+  if (options.times) {
+    options.times->read_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    options.times->range_ms = std::chrono::duration<double, std::milli>(clock::now() - t1).count();
+  }
   if (options.progress) options.progress(1.0);
   return volume;
 }

@@ -29,6 +29,12 @@ struct RawLayout {
   std::size_t header_bytes = 0; ///< bytes to skip at the start of the file
 };
 
+/// How long read_volume's phases took, for callers that report them (`focal bench`).
+struct ReadTimes {
+  double read_ms = 0.0;  ///< the file's voxels into memory: reading, decompressing, converting
+  double range_ms = 0.0; ///< Volume::update_range over them
+};
+
 struct ReadOptions {
   int frame = 0;                ///< frame of a 4D file / time series
   std::size_t max_memory = 0;   ///< bytes the decoded frame may take; 0: default_max_memory()
@@ -36,6 +42,7 @@ struct ReadOptions {
   /// Hears how much of read_volume is done (core/progress.h): per slice for DICOM series, per
   /// chunk for raw data, and at the end for the formats ITK reads in one call.
   ProgressCallback progress;
+  ReadTimes* times = nullptr; ///< where given, read_volume fills it in
 };
 
 /// Default memory cap: half the physical RAM (documented; `--max-memory` raises it).

@@ -16,7 +16,8 @@ void validate_placement(const glm::dvec3& origin, const glm::dmat3& direction, c
 /// Checks options.frame against the file's frame count; returns it.
 int checked_frame(const ReadOptions& options, int frame_count, const std::string& source);
 
-/// Builds the Volume from a header and one decoded frame (float data units); computes range.
+/// Builds the Volume from a header and one decoded frame (float data units); read_volume
+/// computes its range.
 Volume make_volume(const VolumeInfo& info, int frame, VoxelBuffer voxels);
 
 // Per-format entry points (the table in volume_formats.cpp lists them). Each info function

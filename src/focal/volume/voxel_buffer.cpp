@@ -1,19 +1,34 @@
 #include <focal/volume/voxel_buffer.h>
 
 #include <atomic>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <utility>
 
 namespace focal {
+
+namespace detail {
+
+std::byte* ZeroedBytes::allocate(std::size_t n) {
+  // calloc takes large blocks fresh from mmap, zero already: no pass over them here
+  void* p = std::calloc(n > 0 ? n : 1, 1);
+  if (!p) throw std::bad_alloc();
+  return static_cast<std::byte*>(p);
+}
+
+void ZeroedBytes::deallocate(std::byte* p, std::size_t) noexcept { std::free(p); }
+
+} // namespace detail
 
 std::uint64_t VoxelBuffer::next_id() {
   static std::atomic<std::uint64_t> counter{0};
   return counter.fetch_add(1, std::memory_order_relaxed) + 1;
 }
 
-std::vector<std::byte> VoxelBuffer::owned_copy(const VoxelBuffer& other) {
+VoxelBuffer::Bytes VoxelBuffer::owned_copy(const VoxelBuffer& other) {
   if (!other.m_view) return other.m_bytes;
-  std::vector<std::byte> bytes(other.byte_size() + k_padding);
+  Bytes bytes(other.byte_size() + k_padding);
   if (other.m_count > 0) std::memcpy(bytes.data(), other.m_view, other.byte_size());
   return bytes;
 }

@@ -6,12 +6,34 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include <focal/core/check.h>
 #include <focal/volume/voxel_type.h>
 
 namespace focal {
+
+namespace detail {
+/// Zeroed bytes for VoxelBuffer without a pass that writes them: calloc, whose large blocks
+/// are fresh pages the kernel zeroes as they are first touched (so a reader's write is the
+/// only pass over a large volume). Elements are default-initialised: std::vector adds no
+/// zeroing of its own.
+struct ZeroedBytes {
+  using value_type = std::byte;
+  template <class U> struct rebind {
+    using other = ZeroedBytes; // only ever bytes
+  };
+  std::byte* allocate(std::size_t n);
+  void deallocate(std::byte* p, std::size_t n) noexcept;
+  template <class U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
+  template <class U, class... A> void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+  bool operator==(const ZeroedBytes&) const = default;
+};
+} // namespace detail
 
 class VoxelBuffer {
 public:
@@ -107,11 +129,12 @@ private:
   void touch() { m_id = next_id(); }
   const std::byte* storage() const { return m_view ? m_view : m_bytes.data(); }
   /// The voxels and padding of `other`, owned.
-  static std::vector<std::byte> owned_copy(const VoxelBuffer& other);
+  using Bytes = std::vector<std::byte, detail::ZeroedBytes>;
+  static Bytes owned_copy(const VoxelBuffer& other);
 
   VoxelType m_type = VoxelType::float32;
   std::size_t m_count = 0;
-  std::vector<std::byte> m_bytes;      ///< byte_size() + k_padding; empty for a view
+  Bytes m_bytes;                       ///< byte_size() + k_padding; empty for a view
   const std::byte* m_view = nullptr;   ///< a view's voxels
   std::shared_ptr<const void> m_owner; ///< keeps a view's memory alive
   float m_scale = 1.0f, m_offset = 0.0f;
