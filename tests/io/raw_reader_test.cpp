@@ -158,10 +158,11 @@ TEST(RawReader, RejectsOverflowingByteCount) {
 namespace focal {
 namespace {
 
-// read_volume reports its progress: chunk by chunk for raw data, increasing, ending at 1.
+// read_volume reports its progress: chunk by chunk for raw data (the chunks the calling thread
+// reads), increasing, ending at 1.
 TEST(RawReader, ReportsProgressChunkByChunk) {
   const auto path = test::temp_dir("raw_progress") / "big.bin";
-  const glm::ivec3 dims{256, 256, 520}; // 34 MB of uint8: three 16 MiB chunks
+  const glm::ivec3 dims{256, 256, 520}; // 34 MB of uint8: nine 4 MiB chunks
   test::write_file(path, std::vector<unsigned char>(static_cast<std::size_t>(dims.x) * dims.y * dims.z, 7));
   ReadOptions options = raw_options(dims, VoxelType::uint8);
   std::vector<double> heard;

@@ -3,13 +3,18 @@
 #include <bzlib.h>
 #include <zlib.h>
 
+#include <atomic>
 #include <bit>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <system_error>
+#include <thread>
+
+#include <unistd.h>
 
 #include <focal/core/error.h>
+#include <focal/core/parallel.h>
 #include <focal/io/io_helpers.h>
 #include <focal/io/memory_limits.h>
 
@@ -99,15 +104,35 @@ void require_bytes(const std::filesystem::path& path, std::uintmax_t offset, std
 void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::size_t count, std::byte* out,
                 const std::string& source, const ProgressCallback& progress) {
   File file = open_at(path, offset, source);
-  constexpr std::size_t k_chunk = std::size_t{16} << 20; // a progress report per 16 MiB
-  for (std::size_t done = 0; done < count;) {
-    const std::size_t n = std::min(k_chunk, count - done);
-    if (std::fread(out + done, 1, n, file.get()) != n)
-      throw InputError(source, "truncated data: could not read " + std::to_string(count) + " bytes from byte " +
-                                   std::to_string(offset) + " of " + path.string());
-    done += n;
-    if (progress) progress(static_cast<double>(done) / static_cast<double>(count));
-  }
+  // chunks in parallel: copying from the page cache into fresh pages is the kernel's work,
+  // per thread; progress is heard on the calling thread only (a callback may not be thread-safe)
+  const int fd = fileno(file.get());
+  constexpr std::size_t k_chunk = std::size_t{4} << 20;
+  const std::size_t chunks = (count + k_chunk - 1) / k_chunk;
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> failed{false};
+  const std::thread::id caller = std::this_thread::get_id();
+  parallel_for(static_cast<std::int64_t>(chunks), 1, [&](std::int64_t c0, std::int64_t c1) {
+    for (std::int64_t c = c0; c < c1 && !failed.load(std::memory_order_relaxed); ++c) {
+      const std::size_t begin = static_cast<std::size_t>(c) * k_chunk, n = std::min(k_chunk, count - begin);
+      for (std::size_t got = 0; got < n;) {
+        const ssize_t r = pread(fd, out + begin + got, n - got, static_cast<off_t>(offset + begin + got));
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) {
+          failed = true;
+          return;
+        }
+        got += static_cast<std::size_t>(r);
+      }
+      const std::size_t total = done.fetch_add(n) + n;
+      if (progress && std::this_thread::get_id() == caller)
+        progress(static_cast<double>(total) / static_cast<double>(count));
+    }
+  });
+  if (failed)
+    throw InputError(source, "truncated data: could not read " + std::to_string(count) + " bytes from byte " +
+                                 std::to_string(offset) + " of " + path.string());
+  if (progress) progress(1.0);
 }
 
 void inflate_checked(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t expected, std::byte* out,
