@@ -13,7 +13,8 @@
 #   rm-1024-cube  the same generator at 1024^3 (1 GiB), bench/workloads/rm-1024x1024x1024.json,
 #                 camera moved back, BIG_FRAMES frames
 # each at SIZE x SIZE with the slice distance of docs/design.md §3 (half the smallest spacing), under
-# /usr/bin/time -v for the peak RSS; prints one table (and keeps the JSON in $WORK).
+# /usr/bin/time -v for the peak RSS; prints one table with the load time and the first frame (and keeps
+# the JSON in $WORK).
 #
 # Generated volumes go to $WORK (default /tmp/focal-bench), /tmp/rm_1024x1024x384_uint8.raw
 # (400 MB) and /tmp/rm_1024x1024x1024_uint8.raw (1 GiB): made on demand, reused when present,
@@ -110,8 +111,9 @@ def find(obj, *keys):
     for k in keys:
         if isinstance(obj, dict) and k in obj: return obj[k]
     return None
-print(f"{'workload':<12} {'volume':<16} {'slices':>6} {'no-DOF ms':>9} {'fps':>6} {'paper ms':>8} {'x':>5}"
+print(f"{'workload':<12} {'volume':<16} {'load ms':>7} {'first ms':>8} {'slices':>6} {'no-DOF ms':>9} {'fps':>6} {'paper ms':>8} {'x':>5}"
       f" {'calib ms':>8} {'x':>5} {'Msamples/s':>10} {'RSS MiB':>8} {'vol MiB':>8} {'RSS-vol':>8} {'SIMD':>6}")
+def ms(v): return f"{v:.0f}" if isinstance(v, (int, float)) else "?" # "?": a focal without the load phases
 for n in names:
     b = json.load(open(f"{work}/{n}.json"))
     info = json.load(open(f"{work}/{n}.info.json"))
@@ -122,10 +124,12 @@ for n in names:
     # the volume's own bytes: focal holds the voxels as stored (VoxelBuffer)
     vol = (info.get("memory_bytes") or info.get("stored_bytes") or voxels * 4) / 2**20
     nd, pa, ca = m["no_dof"], m["paper"], m["calibrated"]
-    print(f"{n:<12} {'x'.join(map(str, dims)):<16} {nd['slices']:>6.0f} {nd['median_ms']:>9.1f} {nd['fps']:>6.2f}"
+    load, first = ms(b.get("load", {}).get("total_ms")), ms(b.get("first_frame_ms"))
+    print(f"{n:<12} {'x'.join(map(str, dims)):<16} {load:>7} {first:>8} {nd['slices']:>6.0f} {nd['median_ms']:>9.1f} {nd['fps']:>6.2f}"
           f" {pa['median_ms']:>8.1f} {pa['ratio_to_no_dof']:>5.2f} {ca['median_ms']:>8.1f} {ca['ratio_to_no_dof']:>5.2f}"
           f" {nd['samples_per_second']/1e6:>10.1f} {rss:>8.0f} {vol:>8.0f} {rss-vol:>8.0f} {b.get('simd', '?'):>6}")
-print(f"(median of the frames; x = ratio to no-DOF; samples/s = pixels x slices / no-DOF median; "
+print(f"(median of the frames; load = reading the volume and its range; first = the first no-DOF frame, which builds"
+      f" the renderer's derived data; x = ratio to no-DOF; samples/s = pixels x slices / no-DOF median; "
       f"RSS = peak of the whole `focal bench` process; vol = the voxels' own bytes (as stored); threads {b['threads']}, "
       f"{b['width']}x{b['height']})")
 PY

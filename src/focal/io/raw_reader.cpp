@@ -1,5 +1,5 @@
-// The raw reader: a plain fread after checking the file holds exactly the bytes the
-// layout asks for (a multiple of one frame: several frames form a time series).
+// The raw reader: a plain read (raw_stream.h read_bytes) after checking the file holds exactly
+// the bytes the layout asks for (a multiple of one frame: several frames form a time series).
 #include <focal/io/raw_reader.h>
 
 #include <filesystem>

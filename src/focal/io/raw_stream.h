@@ -24,8 +24,8 @@ std::uintmax_t file_size_checked(const std::filesystem::path& path, const std::s
 void require_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::uintmax_t needed,
                    const std::string& source, const std::string& location);
 
-/// Reads `count` bytes at `offset` into `out` (plain fread, checked).
-/// `progress` (optional) hears the fraction read, chunk by chunk.
+/// Reads `count` bytes at `offset` into `out` (pread of 4 MiB chunks in parallel, checked).
+/// `progress` (optional) hears the fraction read, chunk by chunk, on the calling thread.
 void read_bytes(const std::filesystem::path& path, std::uintmax_t offset, std::size_t count, std::byte* out,
                 const std::string& source, const ProgressCallback& progress = {});
 
