@@ -61,6 +61,7 @@ focal_test_module(core
   LIBS focal::core)
 focal_test_module(volume
   SOURCES
+    volume/minmax_reduce_test.cpp
     volume/preintegrated_tf_test.cpp
     volume/tf_lut_test.cpp
     volume/tf_opacity_scale_test.cpp
@@ -179,6 +180,7 @@ focal_test_module(cli
   SOURCES
     cli/animate_test.cpp
     cli/bare_volume_test.cpp
+    cli/bench_test.cpp
     cli/compare_test.cpp
     cli/error_test.cpp
     cli/info_test.cpp
