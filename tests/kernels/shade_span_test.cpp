@@ -43,6 +43,15 @@ BothPaths shade_both(const SampleShader& shader, const RowWalk& walk, int count,
 
 } // namespace
 
+TEST(ShadeSpan, SimdTakesVolumesWhoseByteOffsetsFit32Bits) {
+  EXPECT_TRUE(simd_offsets_fit({1024, 1024, 1024}, VoxelType::uint8)) << "2³⁰ byte offsets";
+  EXPECT_TRUE(simd_offsets_fit({1024, 1024, 1023}, VoxelType::int16));
+  EXPECT_FALSE(simd_offsets_fit({1024, 1024, 1024}, VoxelType::uint16)) << "2³¹ bytes";
+  EXPECT_TRUE(simd_offsets_fit({1024, 1024, 511}, VoxelType::float32));
+  EXPECT_FALSE(simd_offsets_fit({1024, 1024, 512}, VoxelType::float32));
+  EXPECT_FALSE(simd_offsets_fit({1291, 1291, 1291}, VoxelType::uint8)) << "more voxels than 2³¹";
+}
+
 TEST(ShadeSpan, SimdTargetIsNamed) {
   SimdGuard guard;
   set_simd_enabled(true);

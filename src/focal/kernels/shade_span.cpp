@@ -338,11 +338,16 @@ namespace focal {
 
 HWY_EXPORT(shade_span_simd);
 
+bool simd_offsets_fit(glm::ivec3 dims, VoxelType type) {
+  // precomputed gradients are one 4-byte word per voxel, gathered by index like float voxels
+  const double voxels = static_cast<double>(dims.x) * dims.y * dims.z;
+  return voxels * static_cast<double>(voxel_size(type)) + 4.0 < 2147483647.0;
+}
+
 SpanShader::SpanShader(const SampleShader& shader) : m_shader(shader) {
   const VolumeSampler& sampler = shader.sampler();
   const glm::ivec3 dims = sampler.dims();
-  // gather indices and byte offsets are 32-bit: voxels × max(3 gradient floats, voxel bytes)
-  m_fits_32_bits = static_cast<double>(dims.x) * dims.y * dims.z * 4.0 < 2147483647.0;
+  m_fits_32_bits = simd_offsets_fit(dims, sampler.voxels().type());
   detail::ShadeSpanArgs& a = m_args;
   const VoxelBuffer& voxels = sampler.voxels();
   a.voxels = voxels.bytes(), a.voxel_type = voxels.type();

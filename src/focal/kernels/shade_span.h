@@ -111,6 +111,11 @@ private:
   float m_run_step = 0.0f;     ///< RowRun needs |du.x| below this (its load holds 14 8-bit or 12 16-bit voxels)
 };
 
+/// Do a volume's gather indices (one per voxel) and byte offsets (voxels × their bytes, read
+/// as 4-byte words) fit the SIMD kernel's signed 32-bit lanes? Otherwise SpanShader takes the
+/// scalar path.
+bool simd_offsets_fit(glm::ivec3 dims, VoxelType type);
+
 /// SpanShader(shader)(walk, x0, x1, seg, skip, out), for a single span.
 inline VisibleRange shade_span(const SampleShader& shader, const RowWalk& walk, int x0, int x1, const float* seg,
                                SkipTest skip, glm::vec4* out) {
