@@ -33,21 +33,8 @@ figure_args 21 size=size lens-samples=lens scenes=scenes rates=rates grids=grids
 figure_out_dir
 
 # "psnr_db" and "ssim" from `focal compare --json`, formatted for the table
-metrics() {
-  local json
-  json=$("$FOCAL_BIN" compare "$1" "$2" --json)
-  local psnr ssim
-  psnr=$(printf '%s\n' "$json" | sed -n 's/.*"psnr_db": *\([^,}]*\).*/\1/p')
-  ssim=$(printf '%s\n' "$json" | sed -n 's/.*"ssim": *\([^,}]*\).*/\1/p')
-  if [[ "$psnr" =~ ^-?[0-9.]+([eE][-+]?[0-9]+)?$ ]]; then psnr=$(printf '%.2f' "$psnr"); fi
-  if [[ "$ssim" =~ ^-?[0-9.]+([eE][-+]?[0-9]+)?$ ]]; then ssim=$(printf '%.4f' "$ssim"); fi
-  printf '%s | %s' "$psnr" "$ssim"
-}
+metrics() { image_metrics "$1" "$2"; }
 
-# the scene's resolved slice distance (`focal info --json`: render.slice_distance 0 resolved)
-default_slice_distance() {
-  "$FOCAL_BIN" info --json "$1" | sed -n 's/.*"slice_distance": *\([^,}]*\).*/\1/p' | head -n 1
-}
 
 if [[ $converged == 0 ]]; then
   echo "Size ${size}x${size}, reference: thin-lens Monte Carlo with $lens lens samples per pixel."
@@ -67,7 +54,7 @@ for scene in $scenes; do
   file=$root/scenes/$scene.json
   [[ -f "$file" ]] || { echo "no scene file: $file" >&2; exit 1; }
   if [[ $converged != 0 ]]; then
-    delta=$(default_slice_distance "$file")
+    delta=$(scene_slice_distance "$file")
     fine=$(awk -v d="$delta" -v f="$converged" 'BEGIN { printf "%.9g", d / f }')
   fi
   for R in $rates; do

@@ -8,6 +8,8 @@
 #
 # figure_args: `--NAME VALUE` sets the variable VAR of each NAME=VAR; -h / --help prints the
 # script's comment lines 2..HELP_END; anything else is an error (exit 2).
+# image_metrics A B [DIGITS] [SEPARATOR]: "PSNR SEP SSIM" of `focal compare A B` (PSNR with
+# DIGITS decimals, 2; SEPARATOR " | "); scene_slice_distance SCENE: its resolved slice distance.
 . "$(dirname "${BASH_SOURCE[0]}")/../focal_bin.sh"
 root=$focal_root
 
@@ -49,4 +51,20 @@ figure_out_dir() {
   else
     mkdir -p "$out"
   fi
+}
+
+# "PSNR | SSIM" of two images (`focal compare --json`), PSNR to $3 (2) decimals, joined by $4
+image_metrics() {
+  local json psnr ssim
+  json=$("$FOCAL_BIN" compare "$1" "$2" --json)
+  psnr=$(printf '%s\n' "$json" | sed -n 's/.*"psnr_db": *\([^,}]*\).*/\1/p')
+  ssim=$(printf '%s\n' "$json" | sed -n 's/.*"ssim": *\([^,}]*\).*/\1/p')
+  if [[ "$psnr" =~ ^-?[0-9.]+([eE][-+]?[0-9]+)?$ ]]; then psnr=$(printf "%.${3:-2}f" "$psnr"); fi
+  if [[ "$ssim" =~ ^-?[0-9.]+([eE][-+]?[0-9]+)?$ ]]; then ssim=$(printf '%.4f' "$ssim"); fi
+  printf '%s%s%s' "$psnr" "${4:- | }" "$ssim"
+}
+
+# the scene's resolved slice distance (`focal info --json`: render.slice_distance 0 resolved)
+scene_slice_distance() {
+  "$FOCAL_BIN" info --json "$1" | sed -n 's/.*"slice_distance": *\([^,}]*\).*/\1/p' | head -n 1
 }

@@ -44,20 +44,8 @@ PYTHON=${PYTHON:-/usr/bin/python3}
 small=$(awk -v n="$size" -v s="$scale" 'BEGIN { v = int(n * s + 0.5); print (v < 1 ? 1 : v) }')
 
 # "PSNR / SSIM" of two images
-metrics() {
-  local json psnr ssim
-  json=$("$FOCAL_BIN" compare "$1" "$2" --json)
-  psnr=$(printf '%s\n' "$json" | sed -n 's/.*"psnr_db": *\([^,}]*\).*/\1/p')
-  ssim=$(printf '%s\n' "$json" | sed -n 's/.*"ssim": *\([^,}]*\).*/\1/p')
-  if [[ "$psnr" =~ ^-?[0-9.]+([eE][-+]?[0-9]+)?$ ]]; then psnr=$(printf '%.1f' "$psnr"); fi
-  if [[ "$ssim" =~ ^-?[0-9.]+([eE][-+]?[0-9]+)?$ ]]; then ssim=$(printf '%.4f' "$ssim"); fi
-  printf '%s / %s' "$psnr" "$ssim"
-}
+metrics() { image_metrics "$1" "$2" 1 " / "; }
 
-# the scene's resolved slice distance (`focal info --json`: render.slice_distance 0 resolved)
-slice_distance_of() {
-  "$FOCAL_BIN" info --json "$1" | sed -n 's/.*"slice_distance": *\([^,}]*\).*/\1/p' | head -n 1
-}
 
 # the minimum over the bench's min_ms of a mode ("none" or the scene's "calibrated")
 bench_ms() {
@@ -79,7 +67,7 @@ echo "|---|---|---|---|---|---|---|"
 for scene in $scenes; do
   input=$root/scenes/$scene.json
   [[ -f "$input" ]] || { echo "no scene file: $input" >&2; exit 1; }
-  delta=$(slice_distance_of "$input")
+  delta=$(scene_slice_distance "$input")
   coarse=$(awk -v d="$delta" -v f="$slices" 'BEGIN { printf "%.9g", d * f }')
   coarser=$(awk -v d="$delta" -v f="$slices_pre" 'BEGIN { printf "%.9g", d * f }')
   for c in post preintegrated; do

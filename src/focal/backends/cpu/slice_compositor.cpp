@@ -119,8 +119,8 @@ struct SliceWork {
   int index = 0;
   double depth = 0.0, dilation = 0.0;
   SliceFootprint fp;
-  SliceWalk walk;         ///< at full resolution, where the samples are shaded
-  SliceFootprint fine_fp; ///< at a coarser level: the footprint at full resolution
+  SliceWalk walk;         ///< at the level the samples are shaded at (sample_level())
+  SliceFootprint fine_fp; ///< where that is full resolution below a coarser level: its footprint there
   bool blur = false;
   BlurTaps taps;
   PixelRect active;  ///< pixels whose blur reads content (empty without a blur)
@@ -190,7 +190,6 @@ public:
 private:
   const View& view() const { return m_levels[m_level].view; }
   Image& buffer() const { return *m_levels[m_level].buffer; }
-  const std::vector<float>& seg() const { return *m_levels[m_level].seg; }
   // full-resolution pixels per pixel of the current level
   double scale() const { return std::ldexp(1.0, m_level); }
 
