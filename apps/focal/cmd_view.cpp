@@ -21,6 +21,11 @@ Action add_view_command(CLI::App& app) {
   cmd->add_option("--window", options->window, "Window size WxH (default: the image plus the panel)");
   cmd->add_option("--image-scale", options->image_scale, "Render resolution relative to the image size (0.1-1)")
       ->check(CLI::Range(0.1, 1.0));
+  cmd->add_option_function<double>(
+         "--moving-budget", [options](double ms) { options->moving_budget = ms / 1000.0; },
+         "Milliseconds a frame may take while the camera moves: coarser slices, then a lower resolution, until it fits "
+         "(default 100; 0: only the fixed reductions)")
+      ->check(CLI::Range(0.0, 10000.0));
   cmd->add_flag("--autofocus", options->autofocus, "Refocus on the image centre whenever the camera stops moving");
   cmd->add_flag("--no-panels", options->no_panels, "Hide the ImGui panels (toggle with Tab)");
   return [options] {

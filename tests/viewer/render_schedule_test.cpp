@@ -65,6 +65,61 @@ TEST(RenderScene, KeepsTheScenesClassificationWhileMovingWhenNotPreintegrating) 
             Classification::preintegrated);
 }
 
+TEST(RenderScene, AppliesTheMovingReductionOnlyWhileInteractive) {
+  const auto volume = small_volume();
+  RenderQuality quality{1.0, 0.5, 2.0};
+  quality.moving = {3.0, 0.5};
+  const Scene moving = render_scene(scene_of_size(200, 100), volume.get(), quality, true);
+  EXPECT_EQ(moving.render.width, 50); // 200 · 0.5 · 0.5
+  EXPECT_EQ(moving.render.height, 25);
+  EXPECT_DOUBLE_EQ(moving.render.slice_distance, 1.0 * 2.0 * 3.0); // half the spacing, × 2, × 3
+  const Scene full = render_scene(scene_of_size(200, 100), volume.get(), quality, false);
+  EXPECT_EQ(full.render.width, 200);
+  EXPECT_EQ(full.render.slice_distance, scene_of_size(1, 1).render.slice_distance);
+}
+
+TEST(AdaptMoving, KeepsAFrameWithinItsBudgetAndStepsAtMostTwofold) {
+  const MovingReduction r{2.0, 1.0};
+  for (const double seconds : {0.05, 0.07, 0.1}) { // 0.5–1 × the budget: kept
+    const MovingReduction kept = adapt_moving(r, seconds, 0.1);
+    EXPECT_EQ(kept.slices, 2.0) << seconds;
+    EXPECT_EQ(kept.scale, 1.0) << seconds;
+  }
+  EXPECT_DOUBLE_EQ(adapt_moving(r, 0.12, 0.1).factor(), 2.0 * 0.12 / 0.08);
+  EXPECT_DOUBLE_EQ(adapt_moving(r, 10.0, 0.1).factor(), 4.0); // at most 2× per frame
+  EXPECT_DOUBLE_EQ(adapt_moving(r, 0.001, 0.1).factor(), 1.0);
+  EXPECT_DOUBLE_EQ(adapt_moving({1.0, 1.0}, 0.001, 0.1).factor(), 1.0); // never finer than the fixed factors
+  const MovingReduction none = adapt_moving({4.0, 0.5}, 1.0, 0.0);      // no budget: no reduction
+  EXPECT_EQ(none.slices, 1.0);
+  EXPECT_EQ(none.scale, 1.0);
+}
+
+TEST(AdaptMoving, ConvergesOnFramesWhoseTimeFollowsTheReduction) {
+  // a frame costs `base` seconds unreduced and base / factor reduced; the budget 0.1 s
+  for (const double base : {0.03, 0.2, 0.7, 1.5, 30.0}) {
+    MovingReduction r;
+    double seconds = base;
+    for (int frame = 0; frame < 12; ++frame) {
+      r = adapt_moving(r, seconds, 0.1);
+      EXPECT_GE(r.slices, 1.0);
+      EXPECT_LE(r.slices, k_max_moving_slices);
+      EXPECT_GE(r.scale, k_min_moving_scale);
+      EXPECT_LE(r.scale, 1.0);
+      if (r.scale < 1.0) EXPECT_EQ(r.slices, k_max_moving_slices) << "slices before resolution";
+      seconds = base / r.factor();
+    }
+    const double max_factor = k_max_moving_slices / (k_min_moving_scale * k_min_moving_scale);
+    if (base <= 0.1) {
+      EXPECT_EQ(r.factor(), 1.0) << base; // already fast: nothing reduced
+    } else if (base / max_factor <= 0.1) {
+      EXPECT_GE(seconds, 0.05) << base;
+      EXPECT_LE(seconds, 0.1) << base;
+    } else {
+      EXPECT_DOUBLE_EQ(r.factor(), max_factor) << base; // as far as it goes
+    }
+  }
+}
+
 TEST(RenderKey, TellsScenesRenderersAndVolumesApart) {
   const auto a = small_volume(), b = small_volume();
   const Scene s = scene_of_size(64, 64);

@@ -196,6 +196,13 @@ void Viewer::draw_render_panel() {
   if (ImGui::SliderFloat("slice distance x while moving", &slices, 1.0f, 8.0f, "%.1f"))
     m_quality.interactive_slices = slices;
   ImGui::Checkbox("pre-integrate while moving", &m_quality.interactive_preintegrated);
+  float budget_ms = static_cast<float>(1000.0 * m_quality.moving_budget);
+  if (ImGui::SliderFloat("frame budget while moving (ms)", &budget_ms, 0.0f, 1000.0f, "%.0f")) {
+    m_quality.moving_budget = budget_ms / 1000.0;
+    if (m_quality.moving_budget <= 0.0) m_quality.moving = {};
+  }
+  ImGui::TextDisabled("moving: slice distance x%.2f, resolution x%.2f further", m_quality.moving.slices,
+                      m_quality.moving.scale);
   ImGui::ColorEdit3("background", &r.background.r, ImGuiColorEditFlags_Float);
   key_widget(m_scene, "render.classification", "classification");
   key_widget(m_scene, "render.cull_occluded", "cull occluded back-set samples");

@@ -16,6 +16,7 @@ struct RenderJob {
   std::shared_ptr<const Volume> volume;
   bool use_gl = false;
   std::uint64_t id = 0;
+  bool moving = false; ///< drawn while the camera moves (reduced)
 };
 
 struct RenderOutput {
@@ -24,6 +25,7 @@ struct RenderOutput {
   std::string error; ///< the renderer's message when it failed (then `finished` is empty)
   std::string backend;
   double seconds = 0.0;
+  bool moving = false; ///< the job's
 };
 
 } // namespace focal::view

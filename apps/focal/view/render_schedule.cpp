@@ -12,13 +12,24 @@
 
 namespace focal::view {
 
+MovingReduction adapt_moving(MovingReduction reduction, double seconds, double budget) {
+  if (!(budget > 0.0)) return {};
+  if (seconds >= 0.5 * budget && seconds <= budget) return reduction;
+  const double factor = reduction.factor() * std::clamp(seconds / (0.8 * budget), 0.5, 2.0);
+  const double max_factor = k_max_moving_slices / (k_min_moving_scale * k_min_moving_scale);
+  MovingReduction out;
+  out.slices = std::clamp(factor, 1.0, k_max_moving_slices);
+  out.scale = std::clamp(std::sqrt(out.slices / std::min(factor, max_factor)), k_min_moving_scale, 1.0);
+  return out;
+}
+
 Scene render_scene(Scene s, const Volume* volume, const RenderQuality& quality, bool interactive) {
   const int width = s.render.width, height = s.render.height;
-  const double scale = quality.image_scale * (interactive ? quality.interactive_scale : 1.0);
+  const double scale = quality.image_scale * (interactive ? quality.interactive_scale * quality.moving.scale : 1.0);
   s.render.width = std::max(1, static_cast<int>(std::lround(width * scale)));
   s.render.height = std::max(1, static_cast<int>(std::lround(height * scale)));
   if (interactive) {
-    s.render.slice_distance = resolve_slice_distance(s, *volume) * quality.interactive_slices;
+    s.render.slice_distance = resolve_slice_distance(s, *volume) * quality.interactive_slices * quality.moving.slices;
     s.render.lens_samples = std::max(1, s.render.lens_samples / 8);
     if (quality.interactive_preintegrated) s.render.classification = Classification::preintegrated;
   }
@@ -38,7 +49,7 @@ std::optional<RenderJob> RenderSchedule::next(const Scene& full, const std::opti
   m_submitted_key = key;
   const std::uint64_t id = m_next_id++;
   m_key_of_job[id] = key;
-  return RenderJob{scene, std::move(volume), use_gl, id};
+  return RenderJob{scene, std::move(volume), use_gl, id, moving.has_value()};
 }
 
 bool RenderSchedule::receive(RenderOutput out) {

@@ -16,6 +16,23 @@
 
 namespace focal::view {
 
+/// How much further than RenderQuality's factors the frames drawn while the camera moves are
+/// reduced, to fit RenderQuality::moving_budget: the slice distance times `slices`
+/// (1 … k_max_moving_slices), then the resolution times `scale` (k_min_moving_scale … 1).
+struct MovingReduction {
+  double slices = 1.0, scale = 1.0;
+  /// How many times cheaper a frame is under it: slices / scale² (time ∝ pixels × slices).
+  double factor() const { return slices / (scale * scale); }
+};
+inline constexpr double k_max_moving_slices = 4.0;
+inline constexpr double k_min_moving_scale = 0.5;
+
+/// The reduction for the next moving frame, after one under `reduction` took `seconds`, so
+/// that it takes about 0.8 × `budget`: the factor scaled by seconds / (0.8 × budget), by at
+/// most 2× either way per frame, and kept while the frame took 0.5–1 × the budget; spent on
+/// slices first, then on resolution, within the bounds above. budget ≤ 0: no reduction.
+MovingReduction adapt_moving(MovingReduction reduction, double seconds, double budget);
+
 /// How much of the full quality the viewer renders (its Render settings panel).
 struct RenderQuality {
   double image_scale = 1.0;        ///< render resolution / image size
@@ -24,11 +41,15 @@ struct RenderQuality {
   /// Pre-integrated classification while the camera moves, whatever the scene's: at the
   /// coarser slices it is closer to the refined frame (docs/viewer.md, "Responsiveness").
   bool interactive_preintegrated = true;
+  /// Seconds a frame may take while the camera moves (0: the factors above alone); `moving`
+  /// is what adapt_moving made of the last moving frames' times.
+  double moving_budget = 0.1;
+  MovingReduction moving;
 };
 
 /// `scene` at the quality to render: scaled by `quality`, and while `interactive` with
 /// coarser slices, fewer lens samples and (`interactive_preintegrated`) pre-integrated
-/// classification. `volume` is read only when `interactive`.
+/// classification, reduced further by quality.moving. `volume` is read only when `interactive`.
 Scene render_scene(Scene scene, const Volume* volume, const RenderQuality& quality, bool interactive);
 
 /// What tells two renders apart: the scene's JSON form, the renderer, the volume.

@@ -15,6 +15,7 @@ namespace focal::view {
 RenderOutput run_job(Renderer& renderer, const RenderJob& job) {
   RenderOutput out;
   out.id = job.id;
+  out.moving = job.moving;
   out.backend = std::string(renderer.name());
   const auto t0 = std::chrono::steady_clock::now();
   try {

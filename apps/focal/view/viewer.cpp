@@ -25,7 +25,8 @@ Viewer::Viewer(const ViewerOptions& options)
     : m_options(options),
       m_loader(app::to_read_options(options.scene.read)), m_quality{options.image_scale, options.interactive_scale,
                                                                     options.interactive_slices,
-                                                                    options.interactive_preintegrated} {
+                                                                    options.interactive_preintegrated,
+                                                                    options.moving_budget} {
   m_interaction.autofocus = options.autofocus;
   m_panels.show_panels = !options.no_panels;
   m_loader.open(options.scene);
@@ -251,7 +252,12 @@ void Viewer::schedule_render() {
 }
 
 void Viewer::receive_render() {
-  if (auto out = m_renders.poll(); out && m_schedule.receive(std::move(*out))) m_texture.upload(m_schedule.shown());
+  auto out = m_renders.poll();
+  if (!out) return;
+  // the moving frames' reduction follows their times (a full-quality frame is never reduced)
+  if (out->moving && out->error.empty())
+    m_quality.moving = adapt_moving(m_quality.moving, out->seconds, m_quality.moving_budget);
+  if (m_schedule.receive(std::move(*out))) m_texture.upload(m_schedule.shown());
 }
 
 void Viewer::frame(double now) {

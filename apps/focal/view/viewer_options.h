@@ -15,8 +15,9 @@ struct ViewerOptions {
   double interactive_scale = 0.5;        ///< resolution factor while the camera moves
   double interactive_slices = 2.0;       ///< slice distance factor while the camera moves
   bool interactive_preintegrated = true; ///< pre-integrated classification while the camera moves
-  bool autofocus = false;                ///< --autofocus: refocus on the image centre after camera moves
-  bool no_panels = false;                ///< --no-panels: the image only (screenshots, demos)
+  double moving_budget = 0.1; ///< seconds a moving frame may take (--moving-budget, in ms; 0: fixed reductions)
+  bool autofocus = false;     ///< --autofocus: refocus on the image centre after camera moves
+  bool no_panels = false;     ///< --no-panels: the image only (screenshots, demos)
 };
 
 /// Runs the viewer; returns the exit code (0; 2 for a bad script step, with its line).
