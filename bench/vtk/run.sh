@@ -49,28 +49,8 @@ fi
 mkdir -p "$work"
 data=$root/data
 
-# name -> scene, focal --set for the volume, and the raw NRRD VTK reads (focal_resample FACTOR 1)
-prepare() {
-  case $1 in
-  chest-ct) scene=scenes/chest-ct.json src=$data/lidc2-chest-ct.nhdr factor=1 ;;
-  chest-ct-oblique) scene=bench/vtk/chest-ct-oblique.json src=$data/lidc2-chest-ct.nhdr factor=1 ;;
-  mri-head) scene=scenes/mri-head.json src=$data/colin27-mri-head.nii.gz factor=1 ;;
-  chest-ct-x2) scene=scenes/chest-ct.json src=$data/lidc2-chest-ct.nhdr factor=2 ;;
-  mri-head-x2) scene=scenes/mri-head.json src=$data/colin27-mri-head.nii.gz factor=2 ;;
-  rm-1024) scene=bench/workloads/rm-1024x1024x384.json src=/tmp/rm_1024x1024x384_uint8.raw factor=0 ;;
-  *) log "unknown workload $1"; exit 2 ;;
-  esac
-  nhdr=$work/${1%-oblique}.vtk.nhdr
-  if [ "$factor" = 0 ]; then # the raw RM volume: generate it, describe it for VTK
-    [ "$(stat -c %s "$src" 2> /dev/null || echo 0)" = 402653184 ] || "$build/bench/focal_make_rm" "$src" >&2
-    printf 'NRRD0004\ntype: uint8\ndimension: 3\nspace dimension: 3\nsizes: 1024 1024 384\nspace directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (0,0,0)\nencoding: raw\ndata file: %s\n' "$src" > "$nhdr"
-    set_volume=()
-  else
-    [ -f "$nhdr" ] || "$build/bench/focal_resample" "$src" "$nhdr" "$factor" >&2
-    # focal reads the same uncompressed file VTK reads
-    set_volume=(--set "volume.path=\"$nhdr\"")
-  fi
-}
+# shellcheck source=bench/vtk/workloads.sh
+source "$root/bench/vtk/workloads.sh"
 
 log "machine: $(nproc) CPUs, $(lscpu | sed -n 's/^Model name: *//p'); load before: $(uptime)"
 summary=()

@@ -136,13 +136,15 @@ def main():
     ap.add_argument("--mapper", choices=["cpu", "gpu"], default="cpu",
                     help="cpu: vtkFixedPointVolumeRayCastMapper; gpu: vtkOpenGLGPUVolumeRayCastMapper")
     ap.add_argument("--png", help="also write the last frame here (to compare with focal render --no-dof)")
+    ap.add_argument("--sample-distance", type=float,
+                    help="world units between samples (default: the scene's render.slice_distance, or half the smallest spacing)")
     args = ap.parse_args()
     scene, notes = load_jsonc(args.scene), []
     dims, vtype, spacing, origin, direction, data = read_nhdr(args.volume)
     render = scene.get("render", {})
     w = h = args.size if args.size else None
     w = w or render.get("width", 512); h = h or render.get("height", 512)
-    delta = render.get("slice_distance", 0) or 0.5 * min(spacing)
+    delta = args.sample_distance or render.get("slice_distance", 0) or 0.5 * min(spacing)
     ref_len = scene["transfer_function"].get("reference_length") or min(spacing)
 
     reader = vtk.vtkImageReader2()
