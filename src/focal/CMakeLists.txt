@@ -190,6 +190,7 @@ if(FOCAL_BUILD_GL)
       backends/gl/shaders/rects.vert
       backends/gl/shaders/saturated.frag
       backends/gl/shaders/slice.frag
+      backends/gl/shaders/upsample.frag
       backends/gl/shader_shared.h)
   target_compile_definitions(focal_gl PUBLIC FOCAL_HAS_GL=1)
   list(APPEND backend_deps focal::gl)

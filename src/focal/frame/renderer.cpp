@@ -17,7 +17,7 @@ RenderResult Renderer::render(const Scene& scene, const Volume& volume, const Pr
   RenderResult result;
   const auto t0 = std::chrono::steady_clock::now();
   FrameSetup frame = prepare_frame(scene, volume);
-  if (frame.blur_levels > 0 && !draws_blur_levels()) frame = without_blur_levels(frame);
+  if (frame.blur_levels > 0 && !draws_blur_levels(frame)) frame = without_blur_levels(frame);
   result.stats.setup_ms = ms_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   (void)take_lens_samples(); // forget the counts of a draw that threw

@@ -48,9 +48,9 @@ protected:
   /// Does draw() trace a channel frame's lateral scale itself (FrameSetup::channel)?
   /// Otherwise render() scales the drawn channel (chromatic.h).
   virtual bool traces_lateral_ca() const { return false; }
-  /// Does draw() composite DOF sets at the coarser levels of SliceFilters::level? Otherwise
-  /// render() hands it the frame's filters without levels (without_blur_levels).
-  virtual bool draws_blur_levels() const { return false; }
+  /// Does draw() composite `frame`'s DOF sets at the coarser levels of SliceFilters::level?
+  /// Otherwise render() hands it the frame's filters without levels (without_blur_levels).
+  virtual bool draws_blur_levels(const FrameSetup& /*frame*/) const { return false; }
   /// Draws the frame prepare_frame built from (scene, volume), or one channel frame of it:
   /// everything a backend reads of the scene is in `frame`.
   virtual Image draw(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress) = 0;

@@ -11,7 +11,7 @@ namespace {
 class CpuRenderer final : public Renderer {
 public:
   std::string_view name() const override { return "cpu"; }
-  bool draws_blur_levels() const override { return true; }
+  bool draws_blur_levels(const FrameSetup& /*frame*/) const override { return true; }
 
 protected:
   Image draw(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress) override {

@@ -26,6 +26,23 @@ void ContentRows::grow(int reach) {
   }
 }
 
+void ContentRows::upsample(int fine_height) {
+  const int height = static_cast<int>(m_x0.size());
+  m_scratch0.assign(static_cast<std::size_t>(fine_height), INT_MAX);
+  m_scratch1.assign(static_cast<std::size_t>(fine_height), INT_MIN);
+  for (int y = 0; y < height; ++y) {
+    if (m_x0[y] >= m_x1[y]) continue;
+    for (int t = std::max(2 * y - 1, 0); t <= std::min(2 * y + 2, fine_height - 1); ++t) {
+      m_scratch0[t] = std::min(m_scratch0[t], 2 * m_x0[y] - 1);
+      m_scratch1[t] = std::max(m_scratch1[t], 2 * m_x1[y] + 1);
+    }
+  }
+  m_x0.assign(static_cast<std::size_t>(fine_height), 0);
+  m_x1.assign(static_cast<std::size_t>(fine_height), 0);
+  for (int y = 0; y < fine_height; ++y)
+    if (m_scratch0[y] < m_scratch1[y]) m_x0[y] = m_scratch0[y], m_x1[y] = m_scratch1[y];
+}
+
 void ContentRows::add(PixelRect r) {
   if (r.empty()) return;
   const int height = static_cast<int>(m_x0.size());

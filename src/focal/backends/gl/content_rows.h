@@ -17,6 +17,10 @@ public:
   /// After a blur that reads at most `reach` pixels away along each axis: every row's span
   /// becomes the union of the spans `reach` rows around it, widened by `reach`.
   void grow(int reach);
+  /// After the buffer is upsampled into the next finer level (kernels/upsample.h), of
+  /// `fine_height` rows: coarse pixel (x, y) reaches the fine pixels 2x − 1 … 2x + 2 of the
+  /// rows 2y − 1 … 2y + 2.
+  void upsample(int fine_height);
   /// The pixels of `r` may now be non-zero.
   void add(PixelRect r);
   /// Whether `r` meets a row span (some pixel of it may be non-zero).

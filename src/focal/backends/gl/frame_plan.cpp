@@ -1,5 +1,6 @@
 #include <focal/backends/gl/frame_plan.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -30,20 +31,38 @@ std::function<bool(PixelRect)> hidden_tiles(BackSetCulling* culling, int first_b
   return [&c = *culling](PixelRect tile) { return tile_culled(c, tile); };
 }
 
-// The slices with a footprint, in plan order, and their uniform blocks.
-FrameDraws plan_slices(const FrameSetup& frame, const VolumeGeometry& geometry, bool tilted) {
-  const View& view = frame.view;
+// The resolution level slice k is drawn at: SliceFilters::level under DOF with a
+// fronto-parallel plane, full resolution otherwise.
+int slice_level(const FrameSetup& frame, bool tilted, int k) {
+  return frame.dof && !tilted ? frame.untilted_filters().level[k] : 0;
+}
+
+// The views of levels 0 … the coarsest a slice is drawn at.
+std::vector<View> level_views(const FrameSetup& frame, bool tilted) {
+  int top = 0;
+  for (int k = 0; k < frame.plan.slice_count(); ++k) top = std::max(top, slice_level(frame, tilted, k));
+  std::vector<View> views{frame.view};
+  while (static_cast<int>(views.size()) <= top) views.push_back(views.back().halved());
+  return views;
+}
+
+// The slices with a footprint, in plan order, and their uniform blocks, each at its level.
+FrameDraws plan_slices(const FrameSetup& frame, const VolumeGeometry& geometry, bool tilted,
+                       const std::vector<View>& views) {
   const auto count = static_cast<std::size_t>(frame.plan.slice_count());
   FrameDraws plan{std::vector<SliceDraw>(count), std::vector<SliceFootprint>(count),
                   std::vector<shared::SliceUniforms>(count)};
   for (int k = 0; k < frame.plan.slice_count(); ++k) {
-    const SliceFootprint& fp = plan.footprints[k] = slice_footprint(view, geometry, frame.plan.depths[k]);
     SliceDraw& d = plan.draws[k];
     d.k = k;
+    d.level = slice_level(frame, tilted, k);
+    const View& view = views[static_cast<std::size_t>(d.level)];
+    const SliceFootprint& fp = plan.footprints[k] = slice_footprint(view, geometry, frame.plan.depths[k]);
     if (fp.empty()) continue;
-    const double dilation = frame.dof && !tilted ? frame.untilted_filters().dilation[k] : 0.0;
+    const double dilation =
+        frame.dof && !tilted ? frame.untilted_filters().dilation[k] / std::ldexp(1.0, d.level) : 0.0;
     d.rect = fp.bounds(dilation, view.width, view.height);
-    plan.blocks[k] = make_slice_uniforms(frame, geometry, k, fp);
+    plan.blocks[k] = make_slice_uniforms(frame, view, d.level, geometry, k, fp);
     d.blend = !frame.dof || (!tilted && (frame.grid <= 1 || frame.untilted_filters().radius[k] <= 0.0));
   }
   return plan;
@@ -52,14 +71,18 @@ FrameDraws plan_slices(const FrameSetup& frame, const VolumeGeometry& geometry, 
 // The geometry of slices from, from + step, … (to excluded), one set in its order, which
 // follows where the set's buffer can be non-zero: a slice's blur-only tiles are those its
 // blur reaches from the content so far. Returns the set's draws in that order, every slice.
-std::vector<SliceDraw> plan_set(const FrameSetup& frame, const OccupiedTiles& occupied, BackSetCulling* culling,
-                                FrameDraws& plan, GeometryBatch& geometry, int from, int to, int step) {
+std::vector<SliceDraw> plan_set(const FrameSetup& frame, const std::vector<View>& views, const OccupiedTiles& occupied,
+                                BackSetCulling* culling, FrameDraws& plan, GeometryBatch& geometry, int from, int to,
+                                int step) {
   std::vector<SliceDraw> order;
   std::vector<PixelRect> full, blur_only;
-  ContentRows content(frame.view.height); // the buffer is zero outside
+  int level = from != to ? plan.draws[from].level : 0;                // the set's buffer's, from its first slice's on
+  ContentRows content(views[static_cast<std::size_t>(level)].height); // the buffer is zero outside
   const auto meets_content = [&content](PixelRect tile) { return content.meets(tile); };
   for (int k = from; k != to; k += step) {
     SliceDraw& d = plan.draws[k];
+    while (level > d.level) content.upsample(views[static_cast<std::size_t>(--level)].height); // draw_set's upsample
+    const int height = views[static_cast<std::size_t>(level)].height;
     if (d.rect.empty()) {
       order.push_back(d); // draws nothing, but counts among the set's depth steps (draw_set)
       continue;
@@ -68,24 +91,26 @@ std::vector<SliceDraw> plan_set(const FrameSetup& frame, const OccupiedTiles& oc
     blur_only.clear();
     const SliceAffine slice = affine_of(plan.blocks[k]);
     const std::function<bool(PixelRect)> hidden = hidden_tiles(culling, frame.plan.first_back, k);
+    // the filter in the level's pixels; no filters without DOF
+    const double scale = std::ldexp(1.0, d.level);
+    const double radius = d.blend ? 0.0 : frame.untilted_filters().radius[k] / scale;
     if (d.blend) {
       occupied.classify(slice, d.rect, plan.footprints[k].edges, 0.0, full, nullptr, {}, hidden);
     } else {
-      content.grow(blur_reach(frame.untilted_filters().radius[k]));
-      occupied.classify(slice, d.rect, plan.footprints[k].edges, frame.untilted_filters().dilation[k], full, &blur_only,
-                        meets_content, hidden);
+      content.grow(blur_reach(radius));
+      const double dilation = frame.untilted_filters().dilation[k] / scale;
+      occupied.classify(slice, d.rect, plan.footprints[k].edges, dilation, full, &blur_only, meets_content, hidden);
     }
     d.tiles = geometry.add(full.data(), full.size());
     d.blur_tiles = geometry.add(blur_only.data(), blur_only.size());
     d.drawn = unite(bounds_of(full), bounds_of(blur_only));
     // what the slice's samples add (its blur-only tiles stay zero outside the content)
     for (const PixelRect& r : full) content.add(r);
-    const double radius = d.blend ? 0.0 : frame.untilted_filters().radius[k]; // no filters without DOF
     if (separable_filter(frame, radius)) {
       // the y taps read rows floor(y + r·g_j) and the next, |r·g_j| ≤ r(1 − 1/n)
       const int reach = static_cast<int>(std::ceil(radius * (1.0 - 1.0 / frame.grid))) + 1;
       full.insert(full.end(), blur_only.begin(), blur_only.end());
-      const std::vector<PixelRect> x_pass = grown_rows_union(full, reach, frame.view.height);
+      const std::vector<PixelRect> x_pass = grown_rows_union(full, reach, height);
       d.x_pass = geometry.add(x_pass.data(), x_pass.size());
       d.separable = true;
     }
@@ -128,8 +153,9 @@ bool separable_filter(const FrameSetup& frame, double radius) {
 GlFramePlan FramePlanner::plan(const FrameSetup& frame, const Volume& volume, const OccupancyGrid& occupancy,
                                const OccupiedTiles& occupied, GeometryBatch& geometry) {
   const bool tilted = tilted_dof(frame);
-  FrameDraws draws = plan_slices(frame, volume.geometry, tilted);
   GlFramePlan plan;
+  plan.levels = level_views(frame, tilted);
+  FrameDraws draws = plan_slices(frame, volume.geometry, tilted, plan.levels);
   geometry.clear();
   const int count = frame.plan.slice_count(), first_back = frame.plan.first_back;
   if (tilted) {
@@ -147,10 +173,11 @@ GlFramePlan FramePlanner::plan(const FrameSetup& frame, const Volume& volume, co
     BackSetCulling* const cull = culling ? &*culling : nullptr;
     // each set in its order, following where its buffer can be non-zero
     if (!frame.dof) {
-      plan.front = plan_set(frame, occupied, cull, draws, geometry, 0, count, 1);
+      plan.front = plan_set(frame, plan.levels, occupied, cull, draws, geometry, 0, count, 1);
     } else {
-      plan.back = plan_set(frame, occupied, cull, draws, geometry, count - 1, first_back - 1, -1); // far to near
-      plan.front = plan_set(frame, occupied, cull, draws, geometry, 0, first_back, 1);             // near to far
+      plan.back =
+          plan_set(frame, plan.levels, occupied, cull, draws, geometry, count - 1, first_back - 1, -1); // far to near
+      plan.front = plan_set(frame, plan.levels, occupied, cull, draws, geometry, 0, first_back, 1);     // near to far
     }
   }
   plan.blocks = std::move(draws.blocks);

@@ -1,13 +1,14 @@
 #pragma once
 // What the GL backend draws of a frame, planned on the CPU before any GL pass (gl_renderer.cpp
 // runs the passes): each slice's uniform block, and per set the slices in drawing order with
-// the tiles they draw (occupied, blur-only, not culled), their separable x pass, and under a
-// tilted plane their footprint polygons. The geometry goes into one GeometryBatch.
+// the tiles they draw (occupied, blur-only, not culled) at their resolution level, their
+// separable x pass, and under a tilted plane their footprint polygons. The geometry goes into one GeometryBatch.
 #include <vector>
 
 #include <focal/backends/gl/geometry_batch.h>
 #include <focal/backends/gl/shader_shared.h>
 #include <focal/backends/gl/slice_draw.h>
+#include <focal/camera/camera.h>
 
 namespace focal {
 struct FrameSetup;
@@ -20,7 +21,10 @@ namespace focal::gl {
 class OccupiedTiles;
 
 struct GlFramePlan {
-  std::vector<shared::SliceUniforms> blocks; ///< per slice, plan order
+  /// The views of the resolution levels the DOF sets draw at: [0] the frame's, [L] it halved
+  /// L times (View::halved), up to the coarsest level a slice uses (docs/design.md §4, "Levels")
+  std::vector<View> levels;
+  std::vector<shared::SliceUniforms> blocks; ///< per slice, plan order, each at its slice's level
   std::vector<SliceDraw> back;               ///< DOF: the back set, far to near; empty without DOF
   std::vector<SliceDraw> front;              ///< the front set, near to far; without DOF every slice
 };

@@ -1,8 +1,8 @@
 #include <focal/backends/gl/frame_uniforms.h>
 
-#include <variant>
-
+#include <cmath>
 #include <cstring>
+#include <variant>
 
 #include <glm/mat3x3.hpp>
 
@@ -52,9 +52,8 @@ shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const VolumeG
   return u;
 }
 
-shared::SliceUniforms make_slice_uniforms(const FrameSetup& frame, const VolumeGeometry& geometry, int k,
-                                          const SliceFootprint& footprint) {
-  const View& view = frame.view;
+shared::SliceUniforms make_slice_uniforms(const FrameSetup& frame, const View& view, int level,
+                                          const VolumeGeometry& geometry, int k, const SliceFootprint& footprint) {
   const double depth = frame.plan.depths[k];
   // index coordinates of the sample at continuous pixel coordinate p (pixel_dir takes the
   // pixel index, whose centre is p − 0.5)
@@ -73,8 +72,9 @@ shared::SliceUniforms make_slice_uniforms(const FrameSetup& frame, const VolumeG
   const SliceFilters* filters = std::get_if<SliceFilters>(&frame.filters);
   const int edges = static_cast<int>(footprint.edges.size());
   FOCAL_CHECK(edges <= FOCAL_MAX_EDGES);
-  u.taps = glm::vec4(glm::dvec4(filters ? filters->radius[k] : 0.0, filters ? filters->dilation[k] : 0.0,
-                                static_cast<double>(edges), 0.0));
+  const double scale = std::ldexp(1.0, level); // full-resolution pixels per pixel of the level
+  u.taps = glm::vec4(glm::dvec4(filters ? filters->radius[k] / scale : 0.0,
+                                filters ? filters->dilation[k] / scale : 0.0, static_cast<double>(edges), scale));
   for (int e = 0; e < edges; ++e) u.edges[e] = v4(footprint.edges[e]);
   return u;
 }

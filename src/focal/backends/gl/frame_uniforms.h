@@ -13,10 +13,11 @@ namespace focal::gl {
 /// from FrameSetup, the description the CPU kernels and the reference read too).
 shared::FrameUniforms make_frame_uniforms(const FrameSetup& frame, const VolumeGeometry& geometry);
 
-/// Slice k: index coordinates as an affine function of the pixel coordinate, the grid
-/// radius, the dilation and the footprint's half-planes.
-shared::SliceUniforms make_slice_uniforms(const FrameSetup& frame, const VolumeGeometry& geometry, int k,
-                                          const SliceFootprint& footprint);
+/// Slice k drawn at resolution level `level` (0: the frame's), whose view `view` is: index
+/// coordinates as an affine function of the level's pixel coordinate, the grid radius and the
+/// dilation in its pixels, and `footprint`'s half-planes (at `view`).
+shared::SliceUniforms make_slice_uniforms(const FrameSetup& frame, const View& view, int level,
+                                          const VolumeGeometry& geometry, int k, const SliceFootprint& footprint);
 
 /// One uniform buffer with a block per slice at the GL's offset alignment; each draw binds
 /// its slice's range, so a frame uploads its slices once.

@@ -1,5 +1,6 @@
 #include <focal/backends/gl/gl_renderer.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <utility>
@@ -18,6 +19,7 @@
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/volume_textures.h>
 #include <focal/frame/frame_setup.h>
+#include <focal/scene/render_settings.h>
 #include <focal/volume/occupancy_grid.h>
 
 namespace focal::gl {
@@ -49,28 +51,36 @@ public:
   }
 
   std::string_view name() const override { return "gl"; }
+  // Its levels shade at their own pixel centres (render.coarse_shading); the block means of
+  // coarse_shading: false, and directional occlusion (whose planes are full-resolution, so the
+  // CPU takes that path), are drawn at full resolution instead.
+  bool draws_blur_levels(const FrameSetup& frame) const override {
+    return frame.coarse_shading && frame.shading.settings.occlusion == OcclusionModel::none;
+  }
 
 protected:
   // The resources the frame needs, its plan (CPU), then its passes (GL).
   Image draw(const FrameSetup& frame, const Volume& volume, const ProgressCallback& progress) override {
     m_context->make_current();
     const View& view = frame.view;
-    m_targets.resize(view.width, view.height, frame.gl.half_float_buffers);
-    m_programs.set_target_size(m_targets.width(), m_targets.height());
-    bind_resources(frame, volume);
-
     // empty-space skipping: the macro cells the TF makes visible (the CPU's grid)
     if (!m_minmax.computed_from(volume)) m_minmax = MinMaxGrid(volume);
     const OccupancyGrid occupancy(m_minmax, frame.lut);
     const OccupiedTiles occupied(occupancy, glm::dvec3(glm::max(volume.geometry.dims - 1, glm::ivec3(0))));
     const GlFramePlan plan = m_planner.plan(frame, volume, occupancy, occupied, m_geometry);
+    // the targets of the frame and of the DOF sets' coarser levels, before the resources are
+    // bound (allocating a texture binds it to the active unit)
+    for (std::size_t level = 0; level < plan.levels.size(); ++level)
+      m_targets[level].resize(plan.levels[level].width, plan.levels[level].height, frame.gl.half_float_buffers);
+    use_level(0);
+    bind_resources(frame, volume);
     m_slice_blocks.upload(plan.blocks);
     m_geometry.upload();
     // directional occlusion: O of every slice before any shading (docs/design.md §2.1)
     m_occlusion_on = frame.shading.settings.occlusion != OcclusionModel::none;
     if (m_occlusion_on) m_occlusion.compute(frame, volume.geometry, plan.blocks, occupied, m_slice_blocks, m_programs);
 
-    glViewport(0, 0, view.width, view.height);
+    use_level(0);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_STENCIL_TEST);
@@ -80,7 +90,7 @@ protected:
     const int result = !frame.dof ? draw_no_dof(plan.front) : combine(draw_set(true, plan.back, 0, 1), plan.front);
 
     Image image(view.width, view.height);
-    m_targets.read(result, &image.pixels[0].x);
+    m_targets[0].read(result, &image.pixels[0].x);
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (progress) progress(1.0);
@@ -88,6 +98,16 @@ protected:
   }
 
 private:
+  // The render targets of the level the passes draw at now (use_level).
+  const RenderTargets& targets() const { return m_targets[static_cast<std::size_t>(m_level)]; }
+
+  // The passes from now on draw into resolution level `level`'s targets (0: the frame's).
+  void use_level(int level) {
+    m_level = level;
+    glViewport(0, 0, targets().width(), targets().height());
+    m_programs.set_target_size(targets().width(), targets().height());
+  }
+
   // The volume, its gradients where precomputed, the TF and the frame's uniform block.
   void bind_resources(const FrameSetup& frame, const Volume& volume) {
     m_volume.update(volume);
@@ -126,7 +146,7 @@ private:
   // A <- A + (1 - A.alpha)*S (ONE_MINUS_DST_ALPHA, ONE); the back set E <- S + (1 - S.alpha)*E
   // (ONE, ONE_MINUS_SRC_ALPHA). No buffer is read, so nothing has to be ping-ponged.
   void blend_slice(const SliceDraw& d, int target, bool back) {
-    glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(target));
+    glBindFramebuffer(GL_FRAMEBUFFER, targets().framebuffer(target));
     SliceVariant variant;
     variant.occlusion = m_occlusion_on;
     const ShaderProgram& program = m_programs.slice(variant);
@@ -149,9 +169,9 @@ private:
   void mark_saturated(PixelRect rect) {
     if (rect.empty()) return;
     glDisable(GL_BLEND);
-    glBindFramebuffer(GL_FRAMEBUFFER, m_targets.stencil_framebuffer());
+    glBindFramebuffer(GL_FRAMEBUFFER, targets().stencil_framebuffer());
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
-    glBindTexture(GL_TEXTURE_2D, m_targets.texture(0));
+    glBindTexture(GL_TEXTURE_2D, targets().texture(0));
     const ShaderProgram& saturated = m_programs.pass(Pass::saturated);
     saturated.use();
     glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
@@ -163,8 +183,8 @@ private:
   // docs/design.md §3: every slice front to back, A <- A + (1 - A.alpha)*S, by blending, over
   // its occupied tiles only, and not where the stencil marks the ray as finished.
   int draw_no_dof(const std::vector<SliceDraw>& draws) {
-    m_targets.clear(0);
-    m_targets.clear_depth_stencil();
+    targets().clear(0);
+    targets().clear_depth_stencil();
     glEnable(GL_STENCIL_TEST);
     glStencilFunc(GL_EQUAL, 0, 0xff);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -190,21 +210,21 @@ private:
   void blur_slice(const SliceDraw& d, bool back, int current, int other, float z) {
     glDisable(GL_BLEND);
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
-    glBindTexture(GL_TEXTURE_2D, m_targets.texture(current));
+    glBindTexture(GL_TEXTURE_2D, targets().texture(current));
     m_geometry.bind();
     m_slice_blocks.bind(d.k);
     if (d.separable) { // the x pass, read by the slice's y pass
       glDisable(GL_DEPTH_TEST);
-      glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(k_x_pass_target));
+      glBindFramebuffer(GL_FRAMEBUFFER, targets().framebuffer(k_x_pass_target));
       m_programs.pass(Pass::blur_x).use();
       GeometryBatch::draw(d.x_pass);
-      glBindTexture(GL_TEXTURE_2D, m_targets.texture(k_x_pass_target));
+      glBindTexture(GL_TEXTURE_2D, targets().texture(k_x_pass_target));
       FOCAL_GL_DCHECK("DOF x pass");
     }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_ALWAYS);
     glDepthMask(GL_TRUE);
-    glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(other));
+    glBindFramebuffer(GL_FRAMEBUFFER, targets().framebuffer(other));
     for (const bool blur_only : {false, true}) {
       const VertexRange tiles = blur_only ? d.blur_tiles : d.tiles;
       if (blur_only && tiles.empty()) continue;
@@ -218,12 +238,39 @@ private:
     }
     if (d.separable) { // for the catch-up
       glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
-      glBindTexture(GL_TEXTURE_2D, m_targets.texture(current));
+      glBindTexture(GL_TEXTURE_2D, targets().texture(current));
     }
     FOCAL_GL_DCHECK("DOF slice");
   }
 
-  // One DOF set (docs/design.md §4, traversal steps 2–3) in targets a and b, visiting `order`.
+  // Upsamples the set's buffer, in target `current` of the present level, level by level down
+  // to `level` (kernels/upsample.h), each into target `current` of the next finer level, which
+  // is still zero (a set only gets finer). `content` bounds the buffer's non-zero pixels;
+  // returns their bounds at `level`.
+  PixelRect descend(int level, int current, PixelRect content) {
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    while (m_level > level) {
+      glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
+      glBindTexture(GL_TEXTURE_2D, targets().texture(current));
+      use_level(m_level - 1);
+      if (content.empty()) continue;
+      // fine pixel 2i reads coarse i and i − 1, 2i + 1 reads i and i + 1
+      content = intersect({2 * content.x0 - 1, 2 * content.y0 - 1, 2 * content.x1 + 1, 2 * content.y1 + 1},
+                          {0, 0, targets().width(), targets().height()});
+      glBindFramebuffer(GL_FRAMEBUFFER, targets().framebuffer(current));
+      const ShaderProgram& upsample = m_programs.pass(Pass::upsample);
+      upsample.use();
+      glUniform1f(upsample.uniform("u_depth"), 0.0f);
+      draw_quad(upsample, content);
+      FOCAL_GL_DCHECK("DOF upsample");
+    }
+    return content;
+  }
+
+  // One DOF set (docs/design.md §4, traversal steps 2–3) in targets a and b, visiting `order`,
+  // each slice at its level (SliceDraw::level): the set starts at its first slice's and, where
+  // a slice's is finer, upsamples the buffer into that level's targets (descend).
   // A slice with a blur reads the buffer from `current` and writes the other target over its
   // dilated footprint; one without (radius 0) blends into `current` (blend_slice). Invariant:
   // `current` holds the buffer everywhere, and the other target differs from it only inside
@@ -231,18 +278,25 @@ private:
   // writes colour; then the catch-up pass copies `stale` from `current` with the depth test
   // LESS, so only the stale pixels the slice did not write are copied (the blurred slice
   // already brought the others up to date) and no full copy pass is needed.
-  // Returns the target holding the result.
+  // Returns the target holding the result, at full resolution.
   int draw_set(bool back, const std::vector<SliceDraw>& order, int a, int b) {
-    m_targets.clear(a);
-    m_targets.clear(b);
-    m_targets.clear_depth_stencil();
+    const int top = order.empty() ? 0 : order.front().level;
+    for (int level = top; level >= 0; --level) {
+      const RenderTargets& t = m_targets[static_cast<std::size_t>(level)];
+      t.clear(a);
+      t.clear(b);
+      t.clear_depth_stencil();
+    }
+    use_level(top);
     int current = a, other = b;
-    PixelRect stale;
+    PixelRect stale, content; // content: bounds the buffer's non-zero pixels
     int blurring = 0;
     for (const SliceDraw& d : order) blurring += d.blend ? 0 : 1;
     int j = 0;
     for (const SliceDraw& d : order) {
-      if (d.tiles.empty() && d.blur_tiles.empty()) continue; // nothing to change
+      if (d.level < m_level) stale = content = descend(d.level, current, content); // the other target is zero
+      if (d.tiles.empty() && d.blur_tiles.empty()) continue;                       // nothing to change
+      content = unite(content, d.drawn);
       if (d.blend) {
         glDisable(GL_DEPTH_TEST);
         blend_slice(d, current, back);
@@ -263,6 +317,7 @@ private:
       stale = d.drawn; // the slice changed pixels only there
       std::swap(current, other);
     }
+    descend(0, current, content);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
@@ -276,15 +331,15 @@ private:
     const int spare = 1 - eye;
     const int intermediate = draw_set(false, front, 2, spare);
     const int out = intermediate == 2 ? spare : 2;
-    glBindFramebuffer(GL_FRAMEBUFFER, m_targets.framebuffer(out));
+    glBindFramebuffer(GL_FRAMEBUFFER, targets().framebuffer(out));
     const ShaderProgram& combine = m_programs.pass(Pass::combine);
     combine.use();
     glUniform1f(combine.uniform("u_depth"), 0.0f);
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
-    glBindTexture(GL_TEXTURE_2D, m_targets.texture(intermediate));
+    glBindTexture(GL_TEXTURE_2D, targets().texture(intermediate));
     glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_EYE);
-    glBindTexture(GL_TEXTURE_2D, m_targets.texture(eye));
-    draw_quad(combine, {0, 0, m_targets.width(), m_targets.height()});
+    glBindTexture(GL_TEXTURE_2D, targets().texture(eye));
+    draw_quad(combine, {0, 0, targets().width(), targets().height()});
     FOCAL_GL_DCHECK("DOF combine");
     return out;
   }
@@ -302,7 +357,9 @@ private:
   TfTexture m_tf;
   FrameBlockBuffer m_frame_block;
   SliceBlockBuffer m_slice_blocks;
-  RenderTargets m_targets;
+  /// Per resolution level (0: the frame's, L: View::halved L times), as far as a frame used them
+  std::array<RenderTargets, k_max_blur_levels + 1> m_targets;
+  int m_level = 0; ///< the level the passes draw at (use_level)
 };
 
 } // namespace

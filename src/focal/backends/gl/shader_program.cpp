@@ -22,7 +22,7 @@ static_assert(FOCAL_PREINT_PIECES == k_preint_pieces, "shader_shared.h and prein
 
 namespace {
 
-const std::array<ShaderFile, 10> k_files{{
+const std::array<ShaderFile, 11> k_files{{
     {"quad.vert", shaders::quad_vert()},
     {"rects.vert", shaders::rects_vert()},
     {"saturated.frag", shaders::saturated_frag()},
@@ -33,6 +33,7 @@ const std::array<ShaderFile, 10> k_files{{
     {"gradient.frag", shaders::gradient_frag()},
     {"occlusion.frag", shaders::occlusion_frag()},
     {"occlusion_sweep.frag", shaders::occlusion_sweep_frag()},
+    {"upsample.frag", shaders::upsample_frag()},
 }};
 
 struct SamplerUnit {

@@ -17,6 +17,7 @@ constexpr std::array<PassFiles, static_cast<int>(Pass::count)> k_pass_files{{
     {"quad.vert", "copy.frag"},
     {"quad.vert", "combine.frag"},
     {"quad.vert", "gradient.frag"},
+    {"quad.vert", "upsample.frag"},
 }};
 
 } // namespace

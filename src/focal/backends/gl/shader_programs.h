@@ -2,7 +2,7 @@
 // The GL backend's shader programs, keyed by their variant and compiled the first time a
 // frame needs them: the slice shader's variants (slice.frag: composite, blur-only, separable
 // y pass, hardware filtering, occlusion) and the fixed passes (x pass, termination mask, copy,
-// combine, gradients) and the occlusion sweep's variants.
+// combine, gradients, upsample) and the occlusion sweep's variants.
 #include <array>
 #include <compare>
 #include <cstddef>
@@ -34,7 +34,7 @@ struct SweepVariant {
 };
 
 /// The programs of the fixed passes.
-enum class Pass { blur_x, saturated, copy, combine, gradient, count };
+enum class Pass { blur_x, saturated, copy, combine, gradient, upsample, count };
 
 /// slice.frag's #define lines for `v`.
 std::string slice_defines(const SliceVariant& v);

@@ -100,7 +100,9 @@ FOCAL_UNIFORM_BLOCK(FrameUniforms) {
 // blur (0 or 1), footprint dilation); side +1 in the back set, -1 in the front set.
 
 // Per slice k: the sample of pixel p is at index coordinates u = origin + p.x*dx + p.y*dy
-// (affine in p on a view-aligned plane).
+// (affine in p on a view-aligned plane). A DOF set draws slice k into a buffer at its level L
+// (1/2^L of the image's resolution): p, the origin, dx, dy, the edges and the radii are that
+// level's, and its pixel p has the ray of full-resolution coordinate 2^L * p.
 FOCAL_UNIFORM_BLOCK(SliceUniforms) {
   FOCAL_VEC4 index_origin;
   FOCAL_VEC4 index_dx;
@@ -108,7 +110,9 @@ FOCAL_UNIFORM_BLOCK(SliceUniforms) {
   // pre-integrated segments: the previous slice's sample on the same ray is at
   // front_origin.xyz + front_origin.w*(p.x*dx + p.y*dy), front_origin.w = 1 - delta/z_k
   FOCAL_VEC4 front_origin;
-  FOCAL_VEC4 taps;                   // x: grid radius (pixels), y: footprint dilation rho_k, z: edge count
+  // x: grid radius, y: footprint dilation rho_k (both in the slice's level's pixels), z: edge
+  // count, w: full-resolution pixels per pixel of that level, 2^L (docs/design.md sec. 4, "Levels")
+  FOCAL_VEC4 taps;
   FOCAL_VEC4 edges[FOCAL_MAX_EDGES]; // footprint half-planes n*p + c <= 0 as (n.x, n.y, c, 0)
 };
 

@@ -20,9 +20,11 @@ namespace focal::gl {
 // `blend`: a slice that blurs nothing (no DOF, or radius 0), composited by blending over
 // its occupied tiles (`tiles`). A blurring slice draws `tiles` with the full shader and
 // `blur_tiles`, where no sample is visible, with the blur-only one; under a tilted plane
-// `tiles` is its dilated footprint polygon.
+// `tiles` is its dilated footprint polygon. A DOF set draws it at resolution level `level`
+// (SliceFilters::level): its rectangle, geometry and uniform block are in that level's pixels.
 struct SliceDraw {
   int k = 0;
+  int level = 0;
   PixelRect rect;
   VertexRange tiles, blur_tiles;
   PixelRect drawn;    // bounds of the geometry

@@ -234,7 +234,8 @@ vec4 source_sample(vec2 p) {
   if (any(lessThan(u, vec3(0.0))) || any(greaterThan(u, volume_hi.xyz))) return vec4(0.0);
   float v = volume_value(u);
   if (not_finite(v)) return vec4(0.0);
-  vec3 dir = vec3(ray.x * p.x + ray.y, ray.z * p.y + ray.w, -1.0);
+  vec2 q = taps.w * p; // the full-resolution coordinate of p's ray
+  vec3 dir = vec3(ray.x * q.x + ray.y, ray.z * q.y + ray.w, -1.0);
   if (tf_size.z != 0) return segment_sample(p, u, v, dir);
   bool tf_2d = tf_size.y > 1;
   vec4 tf = vec4(0.0);
