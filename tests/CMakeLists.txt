@@ -168,12 +168,14 @@ if(FOCAL_BUILD_GL)
       gl/gl_exact_slab_test.cpp
       gl/gl_occlusion_test.cpp
       gl/gl_dof_culling_test.cpp
+      gl/gl_dof_levels_test.cpp
       gl/gl_dof_slice_distance_test.cpp
       gl/gl_renderer_test.cpp
       gl/gl_vs_cpu_test.cpp
       gl/occupied_tiles_test.cpp
       gl/random_render_property_test.cpp
       gl/shader_validation_test.cpp
+      gl/upsample_pass_test.cpp
     LIBS focal::gl focal::cpu focal::io LABELS gpu FOREIGN_LEAKS)
 endif()
 focal_test_module(cli

@@ -174,6 +174,7 @@ if(FOCAL_BUILD_GL)
       backends/gl/shader_program.cpp
       backends/gl/shader_programs.cpp
       backends/gl/tf_texture.cpp
+      backends/gl/upsample_pass.cpp
       backends/gl/volume_textures.cpp
     DEPS focal::kernels PkgConfig::EPOXY OpenGL::EGL)
   # the shaders, embedded as focal::gl::shaders::<name>_<ext>(); shader_shared.h is embedded

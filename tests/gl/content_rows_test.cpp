@@ -39,5 +39,23 @@ TEST(ContentRows, FollowsADiagonalTighterThanItsBoundingBox) {
   EXPECT_TRUE(c.meets({16, 16, 32, 32}));
 }
 
+TEST(ContentRows, UpsampledReachTheFinePixelsTheUpsampleWrites) {
+  // coarse pixel (x, y) reaches fine pixels 2x − 1 … 2x + 2 of rows 2y − 1 … 2y + 2
+  ContentRows c(8);
+  c.add({3, 2, 4, 3});
+  c.upsample(15);
+  EXPECT_TRUE(c.meets({5, 3, 6, 4}));
+  EXPECT_TRUE(c.meets({8, 6, 9, 7}));
+  EXPECT_FALSE(c.meets({4, 3, 5, 7})) << "left of x = 2·3 − 1";
+  EXPECT_FALSE(c.meets({9, 3, 12, 7})) << "right of x = 2·3 + 2";
+  EXPECT_FALSE(c.meets({5, 0, 9, 3})) << "above row 2·2 − 1";
+  EXPECT_FALSE(c.meets({5, 7, 9, 15})) << "below row 2·2 + 2";
+  ContentRows edge(4);
+  edge.add({0, 3, 1, 4}); // the last coarse row of an odd fine height: rows 5 and 6 only
+  edge.upsample(7);
+  EXPECT_TRUE(edge.meets({0, 6, 1, 7}));
+  EXPECT_FALSE(edge.meets({0, 0, 8, 5}));
+}
+
 } // namespace
 } // namespace focal::gl

@@ -17,6 +17,7 @@
 #include <focal/backends/gl/shader_programs.h>
 #include <focal/backends/gl/slice_draw.h>
 #include <focal/backends/gl/tf_texture.h>
+#include <focal/backends/gl/upsample_pass.h>
 #include <focal/backends/gl/volume_textures.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/scene/render_settings.h>
@@ -244,26 +245,17 @@ private:
   }
 
   // Upsamples the set's buffer, in target `current` of the present level, level by level down
-  // to `level` (kernels/upsample.h), each into target `current` of the next finer level, which
-  // is still zero (a set only gets finer). `content` bounds the buffer's non-zero pixels;
-  // returns their bounds at `level`.
+  // to `level`, each into target `current` of the next finer level, which is still zero (a
+  // set only gets finer). `content` bounds the buffer's non-zero pixels; returns their bounds
+  // at `level`.
   PixelRect descend(int level, int current, PixelRect content) {
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
     while (m_level > level) {
-      glActiveTexture(GL_TEXTURE0 + FOCAL_UNIT_BUFFER);
-      glBindTexture(GL_TEXTURE_2D, targets().texture(current));
+      const GLuint coarse = targets().texture(current);
+      const RenderTargets& fine = m_targets[static_cast<std::size_t>(m_level - 1)];
+      content = upsampled_rect(content, fine.width(), fine.height());
+      draw_upsample(m_programs, m_vertex_array.id(), coarse, fine.framebuffer(current), fine.width(), fine.height(),
+                    content);
       use_level(m_level - 1);
-      if (content.empty()) continue;
-      // fine pixel 2i reads coarse i and i − 1, 2i + 1 reads i and i + 1
-      content = intersect({2 * content.x0 - 1, 2 * content.y0 - 1, 2 * content.x1 + 1, 2 * content.y1 + 1},
-                          {0, 0, targets().width(), targets().height()});
-      glBindFramebuffer(GL_FRAMEBUFFER, targets().framebuffer(current));
-      const ShaderProgram& upsample = m_programs.pass(Pass::upsample);
-      upsample.use();
-      glUniform1f(upsample.uniform("u_depth"), 0.0f);
-      draw_quad(upsample, content);
-      FOCAL_GL_DCHECK("DOF upsample");
     }
     return content;
   }
