@@ -65,7 +65,8 @@ Renderer& cpu_renderer() {
   return *cpu;
 }
 
-// the CPU at full resolution throughout, as the GL renderer draws (design.md §4, "Levels")
+// the CPU at full resolution throughout, as the GL renderer draws a frame with occlusion
+// (Renderer::draws_blur_levels; design.md §4, "Levels")
 double gl_vs_cpu_psnr(const Scene& scene, const Volume& volume) {
   Scene full = scene;
   full.render.blur_levels = 0;
