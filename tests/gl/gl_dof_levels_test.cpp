@@ -116,6 +116,31 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GlDofLevels,
                                   "x" + std::to_string(size.height);
                          });
 
+// The render.gl_* options and chromatic aberration's channel frames with the levels in use: the
+// CPU's levels within 40 dB still (half floats and the texture unit's 8-bit filter weights
+// round; the others are the same sums).
+TEST(GlDofLevels, MatchTheCpuWithEveryGlOption) {
+  FOCAL_REQUIRE_GL();
+  const std::optional<TestCase> base = level_case(k_sample_sources[1], k_sizes[0], DofMode::calibrated);
+  ASSERT_TRUE(base) << "data/" << k_sample_sources[1].data_file << " is missing from the source tree";
+  ASSERT_EQ(coarsest_level(*base), 2);
+  for (int option = 0; option < 5; ++option) {
+    TestCase c = *base;
+    RenderSettings& r = c.scene.render;
+    const char* name = "";
+    switch (option) {
+    case 0: r.gl_half_float = true, name = "half float"; break;
+    case 1: r.gl_hardware_filter = true, name = "hardware filter"; break;
+    case 2: r.gl_separable_blur = false, name = "one-pass blur"; break;
+    case 3: c.scene.dof.axial_ca = 0.04, name = "axial CA"; break;
+    default: c.scene.dof.grid = 3, c.scene.dof.mode = DofMode::paper, name = "paper, grid 3"; break;
+    }
+    const double db = finished_psnr(render(gl_renderer(), c), render(cpu_renderer(), c), r);
+    std::printf("GL levels, chest-ct, 97×97, %s: vs CPU levels %.1f dB\n", name, db);
+    EXPECT_GE(db, 40.0) << name;
+  }
+}
+
 // Where the CPU averages a level's samples (coarse_shading off, or directional occlusion, whose
 // planes are full-resolution), the GL renderer draws the frame at full resolution: the CPU
 // drawing it so too is its like for like.
