@@ -19,6 +19,7 @@
 #include <focal/backends/gl/tf_texture.h>
 #include <focal/backends/gl/upsample_pass.h>
 #include <focal/backends/gl/volume_textures.h>
+#include <focal/core/check.h>
 #include <focal/frame/frame_setup.h>
 #include <focal/scene/render_settings.h>
 #include <focal/volume/occupancy_grid.h>
@@ -79,6 +80,7 @@ protected:
     m_geometry.upload();
     // directional occlusion: O of every slice before any shading (docs/design.md §2.1)
     m_occlusion_on = frame.shading.settings.occlusion != OcclusionModel::none;
+    FOCAL_CHECK(!m_occlusion_on || plan.levels.size() == 1); // its planes are full-resolution (draws_blur_levels)
     if (m_occlusion_on) m_occlusion.compute(frame, volume.geometry, plan.blocks, occupied, m_slice_blocks, m_programs);
 
     use_level(0);
