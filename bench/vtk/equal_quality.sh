@@ -33,24 +33,9 @@ py=/usr/bin/python3
 data=$root/data
 log() { printf '== %s\n' "$*" >&2; }
 
-if ! "$py" -c "import vtk" 2> /dev/null || ! command -v xvfb-run > /dev/null; then
-  log "python3-vtk9 / xvfb missing: installing them with apt-get (not in scripts/setup/debian-packages.txt: large)"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq >&2
-  apt-get install -y -qq --no-install-recommends python3-vtk9 xvfb xauth >&2
-fi
-if [ ! -f "$build/build.ninja" ]; then
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFOCAL_BUILD_VIEWER=OFF -DFOCAL_BUILD_TESTS=OFF >&2
-fi
-if [ -z "${FOCAL_BIN:-}" ]; then
-  cmake --build "$build" --target focal_app focal_resample focal_make_rm >&2
-  focal=$build/apps/focal/focal
-else
-  focal=$FOCAL_BIN
-fi
-mkdir -p "$work"
 # shellcheck source=bench/vtk/workloads.sh
 source "$root/bench/vtk/workloads.sh"
+setup_peer
 
 vtk_run() { # vtk_run DISTANCE ARGS...: vtk_compare.py on the workload at that sample distance
   local d=$1

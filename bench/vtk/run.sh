@@ -31,26 +31,10 @@ backends=${BACKENDS:-cpu gl}
 py=/usr/bin/python3
 log() { printf '== %s\n' "$*" >&2; }
 
-if ! "$py" -c "import vtk" 2> /dev/null || ! command -v xvfb-run > /dev/null; then
-  log "python3-vtk9 / xvfb missing: installing them with apt-get (not in scripts/setup/debian-packages.txt: large)"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq >&2
-  apt-get install -y -qq --no-install-recommends python3-vtk9 xvfb xauth >&2
-fi
-if [ ! -f "$build/build.ninja" ]; then
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFOCAL_BUILD_VIEWER=OFF -DFOCAL_BUILD_TESTS=OFF >&2
-fi
-if [ -z "${FOCAL_BIN:-}" ]; then
-  cmake --build "$build" --target focal_app focal_resample focal_make_rm >&2
-  focal=$build/apps/focal/focal
-else # a pinned binary (the tools must already be built in $build/bench)
-  focal=$FOCAL_BIN
-fi
-mkdir -p "$work"
 data=$root/data
-
 # shellcheck source=bench/vtk/workloads.sh
 source "$root/bench/vtk/workloads.sh"
+setup_peer
 
 log "machine: $(nproc) CPUs, $(lscpu | sed -n 's/^Model name: *//p'); load before: $(uptime)"
 summary=()

@@ -1,7 +1,30 @@
-# Sourced by bench/vtk/run.sh and bench/vtk/equal_quality.sh: prepare NAME sets `scene`, `nhdr`
-# (the raw NRRD VTK reads) and `set_volume` (focal's --set for the same file). Needs $build
-# (its bench/ tools), $work, $data and log().
-# name -> scene, focal --set for the volume, and the raw NRRD VTK reads (focal_resample FACTOR 1)
+# Sourced by bench/vtk/run.sh and bench/vtk/equal_quality.sh. Needs $py, $build, $work, $data
+# and log().
+#
+# setup_peer: installs python3-vtk9, xvfb and xauth with apt-get when `import vtk` or xvfb-run is
+# missing, configures $build when it has no build files, and sets `focal` to $FOCAL_BIN or to the
+# focal built there (with the bench tools); makes $work.
+setup_peer() {
+  if ! "$py" -c "import vtk" 2> /dev/null || ! command -v xvfb-run > /dev/null; then
+    log "python3-vtk9 / xvfb missing: installing them with apt-get (not in scripts/setup/debian-packages.txt: large)"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq >&2
+    apt-get install -y -qq --no-install-recommends python3-vtk9 xvfb xauth >&2
+  fi
+  if [ ! -f "$build/build.ninja" ]; then
+    cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFOCAL_BUILD_VIEWER=OFF -DFOCAL_BUILD_TESTS=OFF >&2
+  fi
+  if [ -z "${FOCAL_BIN:-}" ]; then
+    cmake --build "$build" --target focal_app focal_resample focal_make_rm >&2
+    focal=$build/apps/focal/focal
+  else # a pinned binary (the tools must already be built in $build/bench)
+    focal=$FOCAL_BIN
+  fi
+  mkdir -p "$work"
+}
+
+# prepare NAME sets `scene`, `nhdr` (the raw NRRD VTK reads) and `set_volume` (focal's --set for
+# the same file; FACTOR 1: focal_resample writes the raw NRRD, 0: a generated RM volume).
 prepare() {
   case $1 in
   chest-ct) scene=scenes/chest-ct.json src=$data/lidc2-chest-ct.nhdr factor=1 ;;

@@ -27,16 +27,6 @@ struct Size {
 };
 constexpr Size k_sizes[] = {{97, 97}, {161, 127}};
 
-Renderer& gl_renderer() {
-  static std::unique_ptr<Renderer> gl = gl::make_gl_renderer(); // reused: also exercises the caches
-  return *gl;
-}
-
-Renderer& cpu_renderer() {
-  static std::unique_ptr<Renderer> cpu = cpu::make_cpu_renderer();
-  return *cpu;
-}
-
 // The source's scene at `size` in `mode`, its rate scaled so the CoCs in pixels are about what
 // the scene has at 512 rows (the demo's: focused on its centre, 0.2 at 128 rows, as
 // tests/cpu/dof_levels_test.cpp).
@@ -76,9 +66,9 @@ TEST_P(GlDofLevels, MatchTheCpuAndStayCloseToFullResolution) {
   const std::optional<TestCase> c = level_case(source, size, mode);
   ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
   ASSERT_EQ(coarsest_level(*c), 2) << "the CoC reaches 12 px: levels 1 and 2 are used";
-  const Image gl_levels = render(gl_renderer(), *c);
-  const double vs_cpu = finished_psnr(gl_levels, render(cpu_renderer(), *c), c->scene.render);
-  const double vs_full = finished_psnr(gl_levels, without_levels(gl_renderer(), *c), c->scene.render);
+  const Image gl_levels = render(shared_gl_renderer(), *c);
+  const double vs_cpu = finished_psnr(gl_levels, render(shared_cpu_renderer(), *c), c->scene.render);
+  const double vs_full = finished_psnr(gl_levels, without_levels(shared_gl_renderer(), *c), c->scene.render);
   std::printf("GL levels, %s, %s, %d×%d: vs CPU levels %.1f dB, vs GL blur_levels 0 %.1f dB\n", source.name,
               std::string(to_string(mode)).c_str(), size.width, size.height, vs_cpu, vs_full);
   RecordProperty("psnr_vs_cpu_db", std::to_string(vs_cpu));
@@ -95,11 +85,11 @@ TEST_P(GlDofLevels, NarrowCocsUseNoLevelAndEqualNoDof) {
   ASSERT_TRUE(c) << "data/" << source.data_file << " is missing from the source tree";
   c->scene.dof.rate = mode == DofMode::calibrated ? 1e-4 : 1e-6; // as gl_dof_slice_distance_test.cpp
   EXPECT_EQ(coarsest_level(*c), 0);
-  const Image levels = render(gl_renderer(), *c);
-  EXPECT_EQ(levels.pixels, without_levels(gl_renderer(), *c).pixels) << "no level: the same passes";
+  const Image levels = render(shared_gl_renderer(), *c);
+  EXPECT_EQ(levels.pixels, without_levels(shared_gl_renderer(), *c).pixels) << "no level: the same passes";
   TestCase sharp = *c;
   sharp.scene.dof.enabled = false;
-  const double db = finished_psnr(levels, render(gl_renderer(), sharp), c->scene.render);
+  const double db = finished_psnr(levels, render(shared_gl_renderer(), sharp), c->scene.render);
   std::printf("GL levels, %s, %s, %d×%d, R %g vs no DOF: %.1f dB\n", source.name, std::string(to_string(mode)).c_str(),
               size.width, size.height, c->scene.dof.rate, db);
   EXPECT_GE(db, 50.0);
@@ -135,7 +125,7 @@ TEST(GlDofLevels, MatchTheCpuWithEveryGlOption) {
     case 3: c.scene.dof.axial_ca = 0.04, name = "axial CA"; break;
     default: c.scene.dof.grid = 3, c.scene.dof.mode = DofMode::paper, name = "paper, grid 3"; break;
     }
-    const double db = finished_psnr(render(gl_renderer(), c), render(cpu_renderer(), c), r);
+    const double db = finished_psnr(render(shared_gl_renderer(), c), render(shared_cpu_renderer(), c), r);
     std::printf("GL levels, chest-ct, 97×97, %s: vs CPU levels %.1f dB\n", name, db);
     EXPECT_GE(db, 40.0) << name;
   }
@@ -150,9 +140,9 @@ TEST(GlDofLevels, AveragedFramesAreDrawnAtFullResolution) {
   ASSERT_TRUE(c);
   c->scene.render.coarse_shading = false;
   ASSERT_EQ(coarsest_level(*c), 2);
-  const Image gl_image = render(gl_renderer(), *c);
-  EXPECT_EQ(gl_image.pixels, without_levels(gl_renderer(), *c).pixels);
-  const double db = finished_psnr(gl_image, without_levels(cpu_renderer(), *c), c->scene.render);
+  const Image gl_image = render(shared_gl_renderer(), *c);
+  EXPECT_EQ(gl_image.pixels, without_levels(shared_gl_renderer(), *c).pixels);
+  const double db = finished_psnr(gl_image, without_levels(shared_cpu_renderer(), *c), c->scene.render);
   std::printf("GL, coarse_shading off (full resolution) vs CPU blur_levels 0: %.1f dB\n", db);
   EXPECT_GE(db, 40.0);
 }

@@ -55,22 +55,12 @@ Scene occluded(Scene scene, Lens lens, OcclusionGather gather = OcclusionGather:
   return scene;
 }
 
-Renderer& gl_renderer() {
-  static std::unique_ptr<Renderer> gl = gl::make_gl_renderer(); // reused: also exercises the caches
-  return *gl;
-}
-
-Renderer& cpu_renderer() {
-  static std::unique_ptr<Renderer> cpu = cpu::make_cpu_renderer();
-  return *cpu;
-}
-
 // the CPU at full resolution throughout, as the GL renderer draws a frame with occlusion
 // (Renderer::draws_blur_levels; design.md §4, "Levels")
 double gl_vs_cpu_psnr(const Scene& scene, const Volume& volume) {
   Scene full = scene;
   full.render.blur_levels = 0;
-  return finished_psnr(gl_renderer().render(scene, volume).image, cpu_renderer().render(full, volume).image,
+  return finished_psnr(shared_gl_renderer().render(scene, volume).image, shared_cpu_renderer().render(full, volume).image,
                        scene.render);
 }
 
@@ -159,11 +149,11 @@ TEST(GlOcclusion, ZeroApertureEqualsNoDof) {
   FOCAL_REQUIRE_GL();
   const TestCase c = demo_case(64, 64);
   for (const OcclusionGather gather : {OcclusionGather::disk, OcclusionGather::rays}) {
-    const Image reference = gl_renderer().render(occluded(c.scene, Lens::none, gather), *c.volume).image;
+    const Image reference = shared_gl_renderer().render(occluded(c.scene, Lens::none, gather), *c.volume).image;
     for (const Lens lens : {Lens::paper, Lens::calibrated, Lens::tilt}) {
       Scene scene = occluded(c.scene, lens, gather);
       scene.dof.rate = 0.0;
-      const double psnr = finished_psnr(gl_renderer().render(scene, *c.volume).image, reference, scene.render);
+      const double psnr = finished_psnr(shared_gl_renderer().render(scene, *c.volume).image, reference, scene.render);
       std::printf("GL with occlusion (%s), R = 0, %s vs no DOF: PSNR %.1f dB\n", gather_name(gather), lens_name(lens),
                   psnr);
       EXPECT_GE(psnr, 50.0) << gather_name(gather) << ", " << lens_name(lens);
@@ -179,10 +169,10 @@ TEST(GlOcclusion, ZeroStrengthIsNoOcclusionAndOcclusionDarkens) {
     none.shading.occlusion = OcclusionModel::none;
     Scene weak = occluded(c.scene, lens);
     weak.shading.occlusion_strength = 0.0f;
-    const Image plain = gl_renderer().render(none, *c.volume).image;
-    EXPECT_EQ(gl_renderer().render(weak, *c.volume).image.pixels, plain.pixels) << lens_name(lens);
+    const Image plain = shared_gl_renderer().render(none, *c.volume).image;
+    EXPECT_EQ(shared_gl_renderer().render(weak, *c.volume).image.pixels, plain.pixels) << lens_name(lens);
     // on, α stays and colour only darkens, by enough to see
-    const Image dark = gl_renderer().render(occluded(c.scene, lens), *c.volume).image;
+    const Image dark = shared_gl_renderer().render(occluded(c.scene, lens), *c.volume).image;
     double darker = 0.0;
     for (std::size_t i = 0; i < plain.pixels.size(); ++i) {
       EXPECT_NEAR(dark.pixels[i].a, plain.pixels[i].a, lens == Lens::none ? 0.0f : 1e-6f);

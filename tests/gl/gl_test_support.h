@@ -8,6 +8,7 @@
 #include <epoxy/egl.h>
 #include <gtest/gtest.h>
 
+#include <focal/backends/cpu/cpu_renderer.h>
 #include <focal/backends/gl/gl_renderer.h>
 #include <focal/frame/metrics.h>
 #include <focal/frame/post_process.h>
@@ -30,6 +31,18 @@ inline std::string gl_skip_reason() {
 /// PSNR (dB) of two renders after finishing them over `settings` (background, tone map).
 inline double finished_psnr(const Image& a, const Image& b, const RenderSettings& settings) {
   return psnr_db(finish_image(a, settings), finish_image(b, settings));
+}
+
+/// One GL renderer for the whole test program (reused: its caches are exercised too).
+inline Renderer& shared_gl_renderer() {
+  static std::unique_ptr<Renderer> gl = gl::make_gl_renderer();
+  return *gl;
+}
+
+/// One CPU renderer for the whole test program, to compare the GL renderer with.
+inline Renderer& shared_cpu_renderer() {
+  static std::unique_ptr<Renderer> cpu = cpu::make_cpu_renderer();
+  return *cpu;
 }
 
 } // namespace focal::test
