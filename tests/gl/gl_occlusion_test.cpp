@@ -60,8 +60,8 @@ Scene occluded(Scene scene, Lens lens, OcclusionGather gather = OcclusionGather:
 double gl_vs_cpu_psnr(const Scene& scene, const Volume& volume) {
   Scene full = scene;
   full.render.blur_levels = 0;
-  return finished_psnr(shared_gl_renderer().render(scene, volume).image, shared_cpu_renderer().render(full, volume).image,
-                       scene.render);
+  return finished_psnr(shared_gl_renderer().render(scene, volume).image,
+                       shared_cpu_renderer().render(full, volume).image, scene.render);
 }
 
 class GlOcclusionVsCpu : public ::testing::TestWithParam<std::tuple<SampleSource, Lens>> {};
